@@ -1,0 +1,1 @@
+"""Quasi-static mechanics (numpy/scipy, no MuJoCo)."""

@@ -1,0 +1,228 @@
+"""MJCF generation: a crease pattern plus a scene become a MuJoCo model.
+
+Structure of the generated model (see ``shared/notes/mujoco-findings.md`` for the
+measurements behind each choice):
+
+* one body per vertex, children of the world, bodies 1..n in node order, each with up
+  to three world-aligned slide joints (nv = 3 per free node; a fixed axis is a missing
+  joint). The body frame is the node's reference position, so qpos is the displacement.
+* bars, fold and facet hinges and damping are all computed by the native engine plugin
+  ``origami.lattice`` at the passive-force stage. Bars live in the plugin rather than as
+  spatial tendons: measured at 0.6x the tendon cost with identical accuracy.
+* facets are drawn by a physics-free 2D flex laid over the vertex bodies (no stiffness,
+  no collision unless the scene asks for contact, when the same flex collides with the
+  ground plane).
+* each actuated crease group is one zero-gain ``general`` actuator: its ``data.ctrl``
+  entry is the group's input u, read by the plugin; the actuator itself applies no force.
+* sensor creases are one plugin sensor whose data are their unwrapped angles (rad).
+* option flags switch off every pipeline stage the scene does not use.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from xml.sax.saxutils import quoteattr
+
+import mujoco
+import numpy as np
+
+from origami_mj.mechanics.lattice import LatticeModel
+from origami_mj.patterns.pattern import FACET, FOLD, CreasePattern
+
+from .plugin import PLUGIN_NAME, load_plugin
+from .scene import Scene
+
+AXES = "xyz"
+
+
+@dataclass
+class LatticeParameters:
+    """Per-element arrays of one model, shared by the MJCF writer and numpy mechanics."""
+
+    masses: np.ndarray        # (n,) kg
+    bar_rest: np.ndarray      # (nb,) m
+    bar_ea: np.ndarray        # (nb,) N
+    hinge_k: np.ndarray       # (nh,) N/rad per unit length
+    hinge_l0: np.ndarray      # (nh,) m
+    hinge_rest: np.ndarray    # (nh,) rad
+    hinge_channel: np.ndarray  # (nh,) actuator index or -1
+    hinge_weight: np.ndarray  # (nh,) rad
+    free: np.ndarray          # (n, 3) bool, False where an axis is fixed
+
+    def lattice_model(self, pattern: CreasePattern, scene: Scene) -> LatticeModel:
+        return LatticeModel(
+            pattern.bars, self.bar_rest, self.bar_ea, pattern.hinges, self.hinge_k,
+            self.hinge_rest, self.hinge_l0, self.masses, scene.damping_ratio,
+            scene.gravity if scene.gravity is not None else (0.0, 0.0, 0.0),
+            scene.bar_law, scene.hinge_law)
+
+
+def lattice_parameters(pattern: CreasePattern, scene: Scene) -> LatticeParameters:
+    """Resolve the scene's material onto the pattern's bars and hinges."""
+    scene.validate(pattern)
+    n, nh = pattern.n_nodes, pattern.n_hinges
+    masses = np.broadcast_to(np.asarray(scene.node_mass, dtype=float), (n,)).copy()
+    bar_rest = pattern.bar_lengths()
+    hinge_k = np.where(pattern.hinge_kind == FACET, scene.facet_k, 0.0).astype(float)
+    hinge_k[pattern.hinge_kind == FOLD] = scene.crease_k
+    channel = -np.ones(nh, dtype=int)
+    weight = np.zeros(nh)
+    for ch, group in enumerate(scene.actuation):
+        idx = np.asarray(group.hinges, dtype=int)
+        channel[idx] = ch
+        weight[idx] = group.weights()
+        hinge_k[idx] = scene.actuated_k
+    free = np.ones((n, 3), dtype=bool)
+    for axis, nodes in scene.fixed_axes.items():
+        free[np.asarray(nodes, dtype=int), AXES.index(axis)] = False
+    return LatticeParameters(
+        masses=masses,
+        bar_rest=bar_rest,
+        bar_ea=np.full(pattern.n_bars, float(scene.bar_ea)),
+        hinge_k=hinge_k,
+        hinge_l0=bar_rest[pattern.hinge_bar],
+        hinge_rest=pattern.fold_angles(),
+        hinge_channel=channel,
+        hinge_weight=weight,
+        free=free,
+    )
+
+
+def _numbers(values) -> str:
+    return " ".join(repr(float(v)) if not float(v).is_integer() else str(int(v))
+                    for v in np.ravel(values))
+
+
+def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | None = None,
+             draw_facets: bool | None = None) -> str:
+    """The MJCF text of ``pattern`` under ``scene`` (``draw_facets`` overrides the scene's)."""
+    p = params or lattice_parameters(pattern, scene)
+    draw = scene.draw_facets if draw_facets is None else draw_facets
+    n = pattern.n_nodes
+    flags = {
+        "contact": scene.contact,
+        "constraint": scene.contact,
+        "gravity": scene.gravity is not None,
+        "sensor": scene.sensors is not None and len(scene.sensors) > 0,
+        "equality": False,
+        "frictionloss": False,
+        "limit": False,
+        "actuation": False,  # actuators are control channels with zero gain
+        "autoreset": False,  # divergence must surface, not silently reset the state
+        "island": False,
+    }
+    flag_attr = " ".join(f'{k}="{"enable" if v else "disable"}"' for k, v in flags.items())
+    gravity = scene.gravity if scene.gravity is not None else (0.0, 0.0, 0.0)
+    ext = float(np.ptp(pattern.nodes, axis=0).max())
+    lines = [
+        f'<mujoco model={quoteattr(pattern.name)}>',
+        '  <compiler angle="radian" autolimits="true"/>',
+        f'  <option timestep="{float(scene.timestep)!r}" integrator="{scene.integrator}" '
+        f'gravity="{_numbers(gravity)}">',
+        f'    <flag {flag_attr}/>',
+        '  </option>',
+        f'  <statistic extent="{ext!r}" center="{_numbers(pattern.nodes.mean(axis=0))}"/>',
+        '  <visual><global offwidth="1280" offheight="960"/>'
+        '<quality shadowsize="0" offsamples="0"/></visual>',
+        '  <extension>',
+        f'    <plugin plugin="{PLUGIN_NAME}">',
+        '      <instance name="lattice">',
+    ]
+    hinge_rows = np.column_stack([
+        pattern.hinges, p.hinge_k, p.hinge_l0, p.hinge_rest, p.hinge_channel, p.hinge_weight])
+    bar_rows = np.column_stack([pattern.bars, p.bar_rest, p.bar_ea])
+    config = {
+        "nnode": str(n),
+        "node_body0": "1",
+        "bars": _numbers(bar_rows),
+        "hinges": _numbers(hinge_rows),
+        "zeta": repr(float(scene.damping_ratio)),
+        "bar_law": scene.bar_law,
+        "hinge_law": scene.hinge_law,
+        "sensors": _numbers(scene.sensors) if flags["sensor"] else "",
+    }
+    for key, val in config.items():
+        lines.append(f'        <config key="{key}" value="{val}"/>')
+    lines += ['      </instance>', '    </plugin>', '  </extension>', '  <worldbody>']
+    for a in range(n):
+        lines.append(f'    <body name="node{a}" pos="{_numbers(pattern.nodes[a])}">')
+        for c in range(3):
+            if p.free[a, c]:
+                axis = " ".join("1" if t == c else "0" for t in range(3))
+                lines.append(f'      <joint name="node{a}_{AXES[c]}" type="slide" axis="{axis}"/>')
+        lines.append(f'      <inertial pos="0 0 0" mass="{float(p.masses[a])!r}" diaginertia="1e-9 1e-9 1e-9"/>')
+        lines.append('    </body>')
+    lines.append(f'    <light pos="{_numbers(pattern.nodes.mean(axis=0) + [0, 0, 4 * ext])}" '
+                 'dir="0 0 -1" directional="true"/>')
+    if scene.contact:
+        lines.append(f'    <geom name="ground" type="plane" size="0 0 1" '
+                     f'pos="0 0 {float(scene.ground_height)!r}" friction="{float(scene.friction)!r} 0.005 0.0001" '
+                     'rgba="0.8 0.8 0.8 1"/>')
+    lines.append('  </worldbody>')
+    if draw or scene.contact:
+        collide = 'contype="1" conaffinity="1"' if scene.contact else 'contype="0" conaffinity="0"'
+        bodies = " ".join(f"node{a}" for a in range(n))
+        lines += [
+            '  <deformable>',
+            f'    <flex name="facets" dim="2" body="{bodies}" element="{_numbers(pattern.faces)}" '
+            'rgba="0.95 0.8 0.45 1" radius="0.0005">',
+            '      <edge stiffness="0" damping="0"/>',
+            f'      <contact {collide} selfcollide="none" '
+            f'friction="{float(scene.friction)!r} 0.005 0.0001"/>',
+            '    </flex>',
+            '  </deformable>',
+        ]
+    if scene.actuation:
+        target = next(f"node{a}_{AXES[c]}" for a in range(n) for c in range(3) if p.free[a, c])
+        lines.append('  <actuator>')
+        for group in scene.actuation:
+            lines.append(f'    <general name={quoteattr(group.name)} joint="{target}" '
+                         'gainprm="0" biasprm="0 0 0" ctrllimited="false"/>')
+        lines.append('  </actuator>')
+    if flags["sensor"]:
+        lines += ['  <sensor>', '    <plugin name="crease_angles" instance="lattice"/>',
+                  '  </sensor>']
+    lines.append('</mujoco>')
+    return "\n".join(lines) + "\n"
+
+
+@dataclass
+class BuiltModel:
+    """A compiled model with what produced it: pattern, scene and parameters."""
+
+    pattern: CreasePattern
+    scene: Scene
+    params: LatticeParameters
+    xml: str
+    model: mujoco.MjModel
+
+    @property
+    def n_channels(self) -> int:
+        return len(self.scene.actuation)
+
+    def lattice_model(self) -> LatticeModel:
+        return self.params.lattice_model(self.pattern, self.scene)
+
+    def node_qpos_address(self) -> np.ndarray:
+        """(n, 3) qpos address of each node coordinate, -1 where fixed."""
+        m = self.model
+        adr = -np.ones((self.pattern.n_nodes, 3), dtype=int)
+        for a in range(self.pattern.n_nodes):
+            for c in range(3):
+                if self.params.free[a, c]:
+                    adr[a, c] = m.jnt_qposadr[m.joint(f"node{a}_{AXES[c]}").id]
+        return adr
+
+
+def build(pattern: CreasePattern, scene: Scene | None = None,
+          draw_facets: bool | None = None) -> BuiltModel:
+    """Compile ``pattern`` under ``scene`` into a MuJoCo model (loads the plugin first)."""
+    scene = scene or Scene()
+    load_plugin()
+    params = lattice_parameters(pattern, scene)
+    xml = mjcf_xml(pattern, scene, params, draw_facets=draw_facets)
+    model = mujoco.MjModel.from_xml_string(xml)
+    for a in (0, pattern.n_nodes - 1):  # the plugin's node numbering relies on this
+        if model.body(f"node{a}").id != a + 1:
+            raise RuntimeError("node bodies must be bodies 1..n in node order")
+    return BuiltModel(pattern, scene, params, xml, model)

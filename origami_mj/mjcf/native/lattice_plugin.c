@@ -1,0 +1,418 @@
+// origami.lattice: bar-and-hinge origami forces as a MuJoCo engine plugin.
+//
+// Capabilities: PASSIVE (bar, hinge and damping forces added to qfrc_passive at every
+// evaluation, so every stage of RK4 sees them) and SENSOR (unwrapped crease angles).
+//
+// Model (SI units), Eqs. 5.3-5.14 of Bhovad (2021):
+//   bar (p, q, L0, EA):  f = EA (l - L0) / l_s along the bar, l_s = l ('current', Eq. 5.3)
+//                        or L0 ('rest', Hookean).
+//   hinge (i, j, k, l):  axis j->k, wing i on the left and l on the right seen from the
+//                        top side. phi = pi + atan2((n1 x n2).e/|e|, n1.n2),
+//                        n1 = e x (x_i - x_j), n2 = (x_l - x_j) x e. Valley < pi < mountain.
+//                        Moment -K (phi - phi_rest), K = kb * L0 ('rest') or kb * l
+//                        ('current', the appendix code). Actuated hinges (channel >= 0):
+//                        phi_rest = phi0 + W tanh(ctrl[channel])  (Eqs. 5.12-5.14).
+//   damping (Appendix C.1 form of Eqs. 5.10-5.11): per bar c/2 (v_q - v_p) on p and the
+//                        opposite on q, c = 2 zeta sqrt(EA/l_s * (m_p + m_q)/2).
+//
+// Nodes are the bodies node_body0 .. node_body0 + nnode - 1, children of the world with
+// identity orientation, each with 0..3 world-aligned slide joints (a missing joint is a
+// fixed axis). Positions are read from qpos directly (body_pos + qpos * axis), so the
+// forces do not depend on the kinematics stage having run.
+//
+// Plugin state: one mjtNum per hinge, the continuous (unwrapped) angle of the latest
+// force evaluation; each evaluation takes the representative of phi mod 2 pi nearest to
+// it and stores it back, so creases driven through 0 / 2 pi keep a continuous angle.
+// (Updating it at evaluation time rather than in an advance callback saves recomputing
+// every angle once per step; the reference only has to be within pi of the truth.)
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <mujoco/mujoco.h>
+
+#define TWO_PI 6.283185307179586476925286766559
+#define PI_ 3.14159265358979323846264338327950
+#define NHINGE_FIELDS 9
+#define NBAR_FIELDS 4
+
+typedef struct {
+  int nnode, nbar, nhinge, nsensor;
+  int* qadr;  // 3 * nnode, -1 for a fixed axis
+  int* vadr;  // 3 * nnode
+  mjtNum* ref;   // 3 * nnode body positions
+  mjtNum* mass;  // nnode
+  int* bar_p;
+  int* bar_q;
+  mjtNum* bar_l0;
+  mjtNum* bar_ea;
+  int* hnode;       // 4 * nhinge
+  mjtNum* h_kb;     // stiffness per unit length, N/rad
+  mjtNum* h_l0;     // axis rest length, m
+  mjtNum* h_phi0;   // rest angle, rad
+  int* h_ch;        // actuator id or -1
+  mjtNum* h_w;      // actuation weight, rad
+  int* sensor_hinge;
+  mjtNum zeta;
+  int bar_current;
+  int hinge_current;
+  mjtNum* x;  // scratch 3 * nnode
+  mjtNum* v;
+  mjtNum* f;
+} Lattice;
+
+static const char* kAttributes[] = {"nnode", "node_body0", "bars", "hinges", "zeta",
+                                    "bar_law", "hinge_law", "sensors"};
+
+static int count_numbers(const char* s) {
+  int n = 0;
+  char* end;
+  const char* p = s;
+  while (1) {
+    strtod(p, &end);
+    if (end == p) break;
+    n++;
+    p = end;
+  }
+  return n;
+}
+
+// parse up to max numbers from s into out; returns count
+static int parse_numbers(const char* s, mjtNum* out, int max) {
+  int n = 0;
+  char* end;
+  const char* p = s;
+  while (n < max) {
+    double val = strtod(p, &end);
+    if (end == p) break;
+    out[n++] = val;
+    p = end;
+  }
+  return n;
+}
+
+static const char* config(const mjModel* m, int instance, const char* key) {
+  const char* s = mj_getPluginConfig(m, instance, key);
+  return s ? s : "";
+}
+
+static void lattice_free(Lattice* L) {
+  if (!L) return;
+  free(L->qadr); free(L->vadr); free(L->ref); free(L->mass);
+  free(L->bar_p); free(L->bar_q); free(L->bar_l0); free(L->bar_ea);
+  free(L->hnode); free(L->h_kb); free(L->h_l0); free(L->h_phi0); free(L->h_ch);
+  free(L->h_w); free(L->sensor_hinge); free(L->x); free(L->v); free(L->f);
+  free(L);
+}
+
+static Lattice* lattice_new(const mjModel* m, int instance) {
+  Lattice* L = (Lattice*)calloc(1, sizeof(Lattice));
+  if (!L) return NULL;
+  L->nnode = atoi(config(m, instance, "nnode"));
+  int body0 = atoi(config(m, instance, "node_body0"));
+  if (L->nnode <= 0 || body0 <= 0 || body0 + L->nnode > m->nbody) {
+    mju_warning("origami.lattice: bad nnode/node_body0 (%d, %d, nbody %d)", L->nnode, body0,
+                m->nbody);
+    lattice_free(L);
+    return NULL;
+  }
+  const char* sbars = config(m, instance, "bars");
+  const char* shinges = config(m, instance, "hinges");
+  const char* ssens = config(m, instance, "sensors");
+  int nbarnum = count_numbers(sbars), nhnum = count_numbers(shinges);
+  if (nbarnum % NBAR_FIELDS || nhnum % NHINGE_FIELDS) {
+    mju_warning("origami.lattice: bars need %d numbers each, hinges %d", NBAR_FIELDS,
+                NHINGE_FIELDS);
+    lattice_free(L);
+    return NULL;
+  }
+  L->nbar = nbarnum / NBAR_FIELDS;
+  L->nhinge = nhnum / NHINGE_FIELDS;
+  L->nsensor = count_numbers(ssens);
+  int n = L->nnode;
+  L->qadr = (int*)malloc(sizeof(int) * 3 * n);
+  L->vadr = (int*)malloc(sizeof(int) * 3 * n);
+  L->ref = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
+  L->mass = (mjtNum*)malloc(sizeof(mjtNum) * n);
+  L->x = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
+  L->v = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
+  L->f = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
+  for (int a = 0; a < n; a++) {
+    int b = body0 + a;
+    if (m->body_parentid[b] != 0) {
+      mju_warning("origami.lattice: node body %d is not a child of the world", b);
+      lattice_free(L);
+      return NULL;
+    }
+    for (int c = 0; c < 3; c++) {
+      L->qadr[3 * a + c] = -1;
+      L->vadr[3 * a + c] = -1;
+      L->ref[3 * a + c] = m->body_pos[3 * b + c];
+    }
+    L->mass[a] = m->body_mass[b];
+    for (int jj = 0; jj < m->body_jntnum[b]; jj++) {
+      int jnt = m->body_jntadr[b] + jj;
+      const mjtNum* ax = m->jnt_axis + 3 * jnt;
+      int c = -1;
+      for (int t = 0; t < 3; t++) {
+        if (fabs(ax[t] - 1.0) < 1e-12 && fabs(ax[(t + 1) % 3]) < 1e-12 &&
+            fabs(ax[(t + 2) % 3]) < 1e-12) c = t;
+      }
+      if (m->jnt_type[jnt] != mjJNT_SLIDE || c < 0 || L->qadr[3 * a + c] >= 0) {
+        mju_warning("origami.lattice: node body %d needs distinct +x/+y/+z slide joints", b);
+        lattice_free(L);
+        return NULL;
+      }
+      L->qadr[3 * a + c] = m->jnt_qposadr[jnt];
+      L->vadr[3 * a + c] = m->jnt_dofadr[jnt];
+    }
+  }
+  int nb = L->nbar, nh = L->nhinge;
+  mjtNum* buf = (mjtNum*)malloc(sizeof(mjtNum) * (nbarnum > nhnum ? nbarnum : nhnum) + 8);
+  L->bar_p = (int*)malloc(sizeof(int) * nb + 1);
+  L->bar_q = (int*)malloc(sizeof(int) * nb + 1);
+  L->bar_l0 = (mjtNum*)malloc(sizeof(mjtNum) * nb + 1);
+  L->bar_ea = (mjtNum*)malloc(sizeof(mjtNum) * nb + 1);
+  parse_numbers(sbars, buf, nbarnum);
+  for (int e = 0; e < nb; e++) {
+    const mjtNum* r = buf + NBAR_FIELDS * e;
+    L->bar_p[e] = (int)r[0];
+    L->bar_q[e] = (int)r[1];
+    L->bar_l0[e] = r[2];
+    L->bar_ea[e] = r[3];
+    if (L->bar_p[e] < 0 || L->bar_p[e] >= n || L->bar_q[e] < 0 || L->bar_q[e] >= n ||
+        !(r[2] > 0)) {
+      mju_warning("origami.lattice: bar %d is malformed", e);
+      free(buf);
+      lattice_free(L);
+      return NULL;
+    }
+  }
+  L->hnode = (int*)malloc(sizeof(int) * 4 * nh + 1);
+  L->h_kb = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
+  L->h_l0 = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
+  L->h_phi0 = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
+  L->h_ch = (int*)malloc(sizeof(int) * nh + 1);
+  L->h_w = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
+  parse_numbers(shinges, buf, nhnum);
+  for (int h = 0; h < nh; h++) {
+    const mjtNum* r = buf + NHINGE_FIELDS * h;
+    for (int c = 0; c < 4; c++) {
+      L->hnode[4 * h + c] = (int)r[c];
+      if (r[c] < 0 || r[c] >= n) {
+        mju_warning("origami.lattice: hinge %d node out of range", h);
+        free(buf);
+        lattice_free(L);
+        return NULL;
+      }
+    }
+    L->h_kb[h] = r[4];
+    L->h_l0[h] = r[5];
+    L->h_phi0[h] = r[6];
+    L->h_ch[h] = (int)r[7];
+    L->h_w[h] = r[8];
+    if (L->h_ch[h] >= m->nu) {
+      mju_warning("origami.lattice: hinge %d reads actuator %d but nu = %d", h, L->h_ch[h],
+                  m->nu);
+      free(buf);
+      lattice_free(L);
+      return NULL;
+    }
+  }
+  free(buf);
+  L->sensor_hinge = (int*)malloc(sizeof(int) * L->nsensor + 1);
+  mjtNum* sb = (mjtNum*)malloc(sizeof(mjtNum) * L->nsensor + 1);
+  parse_numbers(ssens, sb, L->nsensor);
+  for (int s = 0; s < L->nsensor; s++) {
+    L->sensor_hinge[s] = (int)sb[s];
+    if (sb[s] < 0 || sb[s] >= nh) {
+      mju_warning("origami.lattice: sensor %d names hinge %d of %d", s, (int)sb[s], nh);
+      free(sb);
+      lattice_free(L);
+      return NULL;
+    }
+  }
+  free(sb);
+  L->zeta = strtod(config(m, instance, "zeta"), NULL);
+  L->bar_current = strcmp(config(m, instance, "bar_law"), "rest") != 0;
+  L->hinge_current = strcmp(config(m, instance, "hinge_law"), "current") == 0;
+  return L;
+}
+
+static void gather(const Lattice* L, const mjData* d, int with_velocity) {
+  for (int t = 0; t < 3 * L->nnode; t++) {
+    int q = L->qadr[t];
+    L->x[t] = L->ref[t] + (q >= 0 ? d->qpos[q] : 0.0);
+    if (with_velocity) {
+      int v = L->vadr[t];
+      L->v[t] = v >= 0 ? d->qvel[v] : 0.0;
+    }
+  }
+}
+
+// dihedral angle of hinge h at L->x, unwrapped near ref; optionally its gradient
+static inline mjtNum hinge_angle(const Lattice* L, int h, mjtNum ref, mjtNum g[12],
+                                 mjtNum* axis_len) {
+  const int* nd = L->hnode + 4 * h;
+  const mjtNum* xi = L->x + 3 * nd[0];
+  const mjtNum* xj = L->x + 3 * nd[1];
+  const mjtNum* xk = L->x + 3 * nd[2];
+  const mjtNum* xl = L->x + 3 * nd[3];
+  mjtNum e[3] = {xk[0] - xj[0], xk[1] - xj[1], xk[2] - xj[2]};
+  mjtNum a[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+  mjtNum c[3] = {xl[0] - xj[0], xl[1] - xj[1], xl[2] - xj[2]};
+  mjtNum n1[3] = {e[1] * a[2] - e[2] * a[1], e[2] * a[0] - e[0] * a[2],
+                  e[0] * a[1] - e[1] * a[0]};
+  mjtNum n2[3] = {c[1] * e[2] - c[2] * e[1], c[2] * e[0] - c[0] * e[2],
+                  c[0] * e[1] - c[1] * e[0]};
+  mjtNum ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  mjtNum en = sqrt(ee);
+  mjtNum cr[3] = {n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2],
+                  n1[0] * n2[1] - n1[1] * n2[0]};
+  mjtNum y = (cr[0] * e[0] + cr[1] * e[1] + cr[2] * e[2]) / en;
+  mjtNum xdot = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+  mjtNum phi = PI_ + atan2(y, xdot);
+  // nearest representative to ref; a crease moves far less than pi per evaluation, so
+  // the loops run at most once (a branch, cheaper than a libm rounding call)
+  while (phi - ref > PI_) phi -= TWO_PI;
+  while (phi - ref < -PI_) phi += TWO_PI;
+  if (axis_len) *axis_len = en;
+  if (g) {
+    mjtNum s1 = -en / (n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
+    mjtNum s2 = -en / (n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]);
+    mjtNum si = (a[0] * e[0] + a[1] * e[1] + a[2] * e[2]) / ee;
+    mjtNum sl = (c[0] * e[0] + c[1] * e[1] + c[2] * e[2]) / ee;
+    for (int t = 0; t < 3; t++) {
+      mjtNum gi = s1 * n1[t], gl = s2 * n2[t];
+      g[t] = gi;
+      g[3 + t] = -(1.0 - si) * gi - (1.0 - sl) * gl;
+      g[6 + t] = -si * gi - sl * gl;
+      g[9 + t] = gl;
+    }
+  }
+  return phi;
+}
+
+static void compute_passive(const mjModel* m, mjData* d, const Lattice* L, mjtNum* state) {
+  int n = L->nnode;
+  gather(L, d, L->zeta > 0);
+  mjtNum* f = L->f;
+  memset(f, 0, sizeof(mjtNum) * 3 * n);
+  const mjtNum* x = L->x;
+  const mjtNum* v = L->v;
+
+  for (int e = 0; e < L->nbar; e++) {
+    int p = 3 * L->bar_p[e], q = 3 * L->bar_q[e];
+    mjtNum dx = x[q] - x[p], dy = x[q + 1] - x[p + 1], dz = x[q + 2] - x[p + 2];
+    mjtNum l = sqrt(dx * dx + dy * dy + dz * dz);
+    mjtNum ls = L->bar_current ? l : L->bar_l0[e];
+    mjtNum ks = L->bar_ea[e] / ls;
+    mjtNum s = ks * (l - L->bar_l0[e]) / l;
+    mjtNum fx = s * dx, fy = s * dy, fz = s * dz;
+    if (L->zeta > 0) {
+      mjtNum cd = L->zeta * sqrt(ks * 0.5 * (L->mass[p / 3] + L->mass[q / 3]));  // c/2
+      fx += cd * (v[q] - v[p]);
+      fy += cd * (v[q + 1] - v[p + 1]);
+      fz += cd * (v[q + 2] - v[p + 2]);
+    }
+    f[p] += fx; f[p + 1] += fy; f[p + 2] += fz;
+    f[q] -= fx; f[q + 1] -= fy; f[q + 2] -= fz;
+  }
+
+  mjtNum g[12];
+  for (int h = 0; h < L->nhinge; h++) {
+    mjtNum axis_len;
+    mjtNum phi = hinge_angle(L, h, state[h], g, &axis_len);
+    state[h] = phi;  // the unwrapping reference: any recent continuous angle will do
+    mjtNum rest = L->h_phi0[h];
+    if (L->h_ch[h] >= 0) rest += L->h_w[h] * tanh(d->ctrl[L->h_ch[h]]);
+    mjtNum K = L->h_kb[h] * (L->hinge_current ? axis_len : L->h_l0[h]);
+    mjtNum moment = -K * (phi - rest);
+    const int* nd = L->hnode + 4 * h;
+    for (int c = 0; c < 4; c++) {
+      mjtNum* fn = f + 3 * nd[c];
+      fn[0] += moment * g[3 * c];
+      fn[1] += moment * g[3 * c + 1];
+      fn[2] += moment * g[3 * c + 2];
+    }
+  }
+
+  for (int t = 0; t < 3 * n; t++) {
+    int dof = L->vadr[t];
+    if (dof >= 0) d->qfrc_passive[dof] += f[t];
+  }
+}
+
+static int lattice_nstate(const mjModel* m, int instance) {
+  const char* s = mj_getPluginConfig(m, instance, "hinges");
+  return s ? count_numbers(s) / NHINGE_FIELDS : 0;
+}
+
+static int lattice_nsensordata(const mjModel* m, int instance, int sensor_id) {
+  const char* s = mj_getPluginConfig(m, instance, "sensors");
+  return s ? count_numbers(s) : 0;
+}
+
+static int lattice_init(const mjModel* m, mjData* d, int instance) {
+  Lattice* L = lattice_new(m, instance);
+  if (!L) return -1;
+  d->plugin_data[instance] = (uintptr_t)L;
+  mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
+  for (int h = 0; h < L->nhinge; h++) state[h] = L->h_phi0[h];
+  return 0;
+}
+
+static void lattice_destroy(mjData* d, int instance) {
+  lattice_free((Lattice*)d->plugin_data[instance]);
+  d->plugin_data[instance] = 0;
+}
+
+static void lattice_copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
+  Lattice* L = lattice_new(m, instance);
+  dest->plugin_data[instance] = (uintptr_t)L;
+}
+
+static void lattice_reset(const mjModel* m, mjtNum* plugin_state, void* plugin_data,
+                          int instance) {
+  const Lattice* L = (const Lattice*)plugin_data;
+  if (!L) return;
+  for (int h = 0; h < L->nhinge; h++) plugin_state[h] = L->h_phi0[h];
+}
+
+static void lattice_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
+  const Lattice* L = (const Lattice*)d->plugin_data[instance];
+  if (!L) return;
+  mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
+  if (capability_bit & mjPLUGIN_PASSIVE) compute_passive(m, d, L, state);
+  if ((capability_bit & mjPLUGIN_SENSOR) && L->nsensor) {
+    gather(L, d, 0);
+    for (int s = 0; s < m->nsensor; s++) {
+      if (m->sensor_type[s] != mjSENS_PLUGIN || m->sensor_plugin[s] != instance) continue;
+      mjtNum* out = d->sensordata + m->sensor_adr[s];
+      for (int t = 0; t < L->nsensor; t++) {
+        int h = L->sensor_hinge[t];
+        out[t] = hinge_angle(L, h, state[h], NULL, NULL);
+      }
+    }
+  }
+}
+
+mjPLUGIN_LIB_INIT(origami_lattice) {
+  mjpPlugin plugin;
+  mjp_defaultPlugin(&plugin);
+  plugin.name = "origami.lattice";
+  plugin.capabilityflags = mjPLUGIN_PASSIVE | mjPLUGIN_SENSOR;
+  plugin.nattribute = sizeof(kAttributes) / sizeof(kAttributes[0]);
+  plugin.attributes = kAttributes;
+  plugin.needstage = mjSTAGE_POS;
+  plugin.nstate = lattice_nstate;
+  plugin.nsensordata = lattice_nsensordata;
+  plugin.init = lattice_init;
+  plugin.destroy = lattice_destroy;
+  plugin.copy = lattice_copy;
+  plugin.reset = lattice_reset;
+  plugin.compute = lattice_compute;
+  mjp_registerPlugin(&plugin);
+}

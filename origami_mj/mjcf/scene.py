@@ -1,0 +1,158 @@
+"""A scene: the material, the effects wanted and the numerics of one simulation.
+
+The MJCF builder compiles only what a scene names: no collision geometry without
+``contact``, no gravity unless ``gravity`` is set, no sensors or actuators that are not
+asked for, no damping computation when ``damping_ratio`` is 0, and a fixed node axis is
+a missing slide joint rather than a constraint.
+
+Parameters are SI. The defaults are Table 5.1 of the dissertation read literally in SI
+(7 g nodes, EA = 100 N, k_b = 0.2525 N/rad for creases, 10 for facets, 1 for actuated
+creases, zeta = 0.2). :func:`appendix_scene` reproduces the numerics of the appendix's
+MATLAB code instead (see :mod:`origami_mj.units`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast", "discrete")
+EARTH_GRAVITY = (0.0, 0.0, -9.81)
+
+
+@dataclass
+class ActuatedCreases:
+    """A group of creases driven by one control channel (one MuJoCo actuator).
+
+    The rest angle of each crease becomes phi0 + weight * tanh(u), u = data.ctrl of the
+    group's actuator (Eqs. 5.12-5.13). ``weight`` is in rad, scalar or one per crease.
+    """
+
+    name: str
+    hinges: np.ndarray
+    weight: float | np.ndarray = 0.5
+
+    def weights(self) -> np.ndarray:
+        return np.broadcast_to(np.asarray(self.weight, dtype=float), (len(self.hinges),)).copy()
+
+
+@dataclass
+class Scene:
+    """Material, effects and numerics of an origami simulation (SI units).
+
+    Material:
+        node_mass: kg per node (scalar or one per node).
+        bar_ea: axial rigidity EA of every bar, N.
+        crease_k: fold-crease stiffness per unit length k_b, N/rad (scalar, or one per
+            fold crease in pattern order).
+        facet_k: facet-diagonal stiffness per unit length, N/rad.
+        actuated_k: stiffness per unit length of actuated creases, N/rad.
+        damping_ratio: zeta of Eq. 5.11; 0 switches damping off (not computed at all).
+        bar_law: 'current' (Eq. 5.3: stiffness EA/l) or 'rest' (Hookean EA/L0).
+        hinge_law: 'rest' (K_b = k_b L0, conservative) or 'current' (K_b = k_b l, as the
+            appendix code).
+    Effects:
+        gravity: None (off) or the acceleration vector, m/s^2.
+        contact: a ground plane at z = ``ground_height`` and facet (flex) collision.
+        fixed_axes: {'x'|'y'|'z': node indices} whose coordinate is held (no joint).
+        actuation: the actuated crease groups, one control channel each.
+        sensors: hinge indices whose angles are MuJoCo sensor data (None: no sensor).
+        draw_facets: add a physics-free flex that draws the facets as shaded surfaces.
+    Numerics:
+        timestep: s. integrator: one of INTEGRATORS.
+    """
+
+    node_mass: float | np.ndarray = 0.007
+    bar_ea: float = 100.0
+    crease_k: float | np.ndarray = 0.2525
+    facet_k: float = 10.0
+    actuated_k: float = 1.0
+    damping_ratio: float = 0.2
+    bar_law: str = "current"
+    hinge_law: str = "rest"
+    gravity: tuple | None = None
+    contact: bool = False
+    ground_height: float = 0.0
+    friction: float = 1.0
+    fixed_axes: dict = field(default_factory=dict)
+    actuation: list = field(default_factory=list)
+    sensors: np.ndarray | None = None
+    draw_facets: bool = True
+    timestep: float = 5e-4
+    integrator: str = "RK4"
+
+    def replace(self, **changes) -> "Scene":
+        return replace(self, **changes)
+
+    def validate(self, pattern) -> None:
+        """Raise ValueError naming any parameter outside its valid range."""
+        def positive(name, val):
+            arr = np.asarray(val, dtype=float)
+            if arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+                raise ValueError(f"{name}={val!r} is invalid: must be > 0 and finite")
+
+        def nonneg(name, val):
+            arr = np.asarray(val, dtype=float)
+            if not np.all(np.isfinite(arr)) or np.any(arr < 0):
+                raise ValueError(f"{name}={val!r} is invalid: must be >= 0 and finite")
+
+        positive("node_mass", self.node_mass)
+        positive("bar_ea", self.bar_ea)
+        nonneg("crease_k", self.crease_k)
+        nonneg("facet_k", self.facet_k)
+        nonneg("actuated_k", self.actuated_k)
+        nonneg("damping_ratio", self.damping_ratio)
+        positive("timestep", self.timestep)
+        positive("friction", self.friction)
+        mass = np.asarray(self.node_mass, dtype=float)
+        if mass.ndim and mass.shape != (pattern.n_nodes,):
+            raise ValueError(
+                f"node_mass has shape {mass.shape}: must be a scalar or ({pattern.n_nodes},)")
+        ck = np.asarray(self.crease_k, dtype=float)
+        nfold = len(pattern.fold_creases)
+        if ck.ndim and ck.shape != (nfold,):
+            raise ValueError(
+                f"crease_k has shape {ck.shape}: must be a scalar or ({nfold},) fold creases")
+        if self.bar_law not in ("current", "rest"):
+            raise ValueError(f"bar_law={self.bar_law!r} is invalid: must be 'current' or 'rest'")
+        if self.hinge_law not in ("current", "rest"):
+            raise ValueError(
+                f"hinge_law={self.hinge_law!r} is invalid: must be 'rest' or 'current'")
+        if self.integrator not in INTEGRATORS:
+            raise ValueError(
+                f"integrator={self.integrator!r} is invalid: must be one of {INTEGRATORS}")
+        if self.gravity is not None:
+            g = np.asarray(self.gravity, dtype=float)
+            if g.shape != (3,) or not np.all(np.isfinite(g)):
+                raise ValueError(f"gravity={self.gravity!r} is invalid: must be None or 3 finite values")
+        for axis, nodes in self.fixed_axes.items():
+            if axis not in ("x", "y", "z"):
+                raise ValueError(f"fixed_axes key {axis!r} is invalid: must be 'x', 'y' or 'z'")
+            idx = np.asarray(nodes, dtype=int)
+            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_nodes):
+                raise ValueError(
+                    f"fixed_axes[{axis!r}] has a node outside [0, {pattern.n_nodes - 1}]")
+        seen: set[int] = set()
+        names: set[str] = set()
+        for group in self.actuation:
+            if group.name in names:
+                raise ValueError(f"actuation group name {group.name!r} is used twice")
+            names.add(group.name)
+            idx = np.asarray(group.hinges, dtype=int)
+            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_hinges):
+                raise ValueError(
+                    f"actuation group {group.name!r} has a hinge outside [0, {pattern.n_hinges - 1}]")
+            if seen & set(idx.tolist()):
+                raise ValueError(f"actuation group {group.name!r} shares creases with another group")
+            seen |= set(idx.tolist())
+            w = group.weights()
+            if not np.all(np.isfinite(w)) or np.any(np.abs(w) >= math.pi):
+                raise ValueError(
+                    f"actuation group {group.name!r} weight={group.weight!r} is invalid: "
+                    "|weight| must be < pi rad")
+        if self.sensors is not None:
+            idx = np.asarray(self.sensors, dtype=int)
+            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_hinges):
+                raise ValueError(f"sensors has a hinge outside [0, {pattern.n_hinges - 1}]")

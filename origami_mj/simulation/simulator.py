@@ -1,0 +1,260 @@
+"""Stepping a built origami model, with divergence surfaced as an error.
+
+Model of computation: the state is MuJoCo's (qpos = node displacements from their
+reference positions, qvel, ctrl = the actuated groups' inputs u, plugin_state = each
+hinge's continuous angle). :meth:`LatticeSimulation.step` advances it with ``mj_step`` in
+chunks and checks after each chunk for non-finite values and MuJoCo's numerical
+warnings (the builder disables MuJoCo's silent auto-reset, so a blow-up stays visible).
+On divergence the state is restored to the last good chunk and :class:`DivergenceError`
+names the time and the worst crease. :meth:`run` records crease angles under an
+open-loop control sequence through ``mujoco.rollout`` (the loop in C, no Python per
+step); :mod:`origami_mj.simulation.batch` runs many designs or inputs at once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from origami_mj.mjcf.builder import BuiltModel, build
+
+_BAD = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
+        mujoco.mjtWarning.mjWARN_BADQVEL)
+STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+class DivergenceError(RuntimeError):
+    """The simulation produced non-finite or huge values (see ``time`` and ``crease``)."""
+
+    def __init__(self, message: str, time: float, crease: int | None):
+        super().__init__(message)
+        self.time = time
+        self.crease = crease
+
+
+@dataclass
+class Recording:
+    """Time series from :meth:`LatticeSimulation.run` (SI units)."""
+
+    time: np.ndarray            # (T,) s, the time of each recorded state
+    crease_angles: np.ndarray   # (T, n_sensors) rad, unwrapped
+    qpos: np.ndarray | None = None  # (T, nq) m
+
+
+class LatticeSimulation:
+    """A built origami model and its MuJoCo data, with physics accessors.
+
+    Args:
+        built: the output of :func:`origami_mj.mjcf.builder.build`.
+        check_every: steps between divergence checks in :meth:`step`.
+        max_strain: a bar strained beyond this (|l/L0 - 1|) counts as divergence. Past its
+            stable step an explicit integrator can blow a sheet up without ever producing
+            a NaN (the Eq. 5.3 bar force saturates at EA), so finiteness alone is not enough.
+    """
+
+    def __init__(self, built: BuiltModel, check_every: int = 50, max_strain: float = 0.5):
+        self.built = built
+        self.model = built.model
+        self.data = mujoco.MjData(self.model)
+        self.check_every = int(check_every)
+        self.max_strain = float(max_strain)
+        self._qadr = built.node_qpos_address()
+        self._free = self._qadr >= 0
+        self._lattice = built.lattice_model()
+        self._state_adr = int(self.model.plugin_stateadr[0])
+        self._nh = built.pattern.n_hinges
+        mujoco.mj_forward(self.model, self.data)
+
+    @classmethod
+    def from_pattern(cls, pattern, scene=None, **kwargs) -> "LatticeSimulation":
+        return cls(build(pattern, scene), **kwargs)
+
+    # -- state ------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    @property
+    def pattern(self):
+        return self.built.pattern
+
+    def reset(self) -> None:
+        """Back to the reference state at rest, t = 0, zero inputs."""
+        mujoco.mj_resetData(self.model, self.data)
+        mujoco.mj_forward(self.model, self.data)
+
+    def get_state(self) -> np.ndarray:
+        """The full physics state (time, qpos, qvel, ctrl, plugin state, ...)."""
+        state = np.empty(mujoco.mj_stateSize(self.model, STATE))
+        mujoco.mj_getState(self.model, self.data, state, STATE)
+        return state
+
+    def set_state(self, state: np.ndarray) -> None:
+        mujoco.mj_setState(self.model, self.data, np.asarray(state, dtype=float), STATE)
+        mujoco.mj_forward(self.model, self.data)
+
+    # -- physics accessors ------------------------------------------------------------
+    def node_positions(self) -> np.ndarray:
+        """(n, 3) current node positions, m."""
+        x = self.pattern.nodes.copy()
+        x[self._free] += self.data.qpos[self._qadr[self._free]]
+        return x
+
+    def node_velocities(self) -> np.ndarray:
+        """(n, 3) current node velocities, m/s."""
+        v = np.zeros((self.pattern.n_nodes, 3))
+        dof = self._qadr  # slide joints: qpos and dof addresses coincide (nq == nv)
+        v[self._free] = self.data.qvel[dof[self._free]]
+        return v
+
+    def set_node_positions(self, x: np.ndarray) -> None:
+        """Place the nodes (fixed coordinates are ignored) and recompute derived data."""
+        x = np.asarray(x, dtype=float)
+        self.data.qpos[self._qadr[self._free]] = (x - self.pattern.nodes)[self._free]
+        mujoco.mj_forward(self.model, self.data)
+
+    def _continuous_reference(self) -> np.ndarray:
+        return self.data.plugin_state[self._state_adr:self._state_adr + self._nh]
+
+    def crease_angles(self) -> np.ndarray:
+        """(n_hinges,) dihedral angles, rad, continuous through 0 / 2 pi."""
+        from origami_mj.mechanics.lattice import dihedral_angles
+
+        return dihedral_angles(self.node_positions(), self.pattern.hinges,
+                               self._continuous_reference())
+
+    def rest_angles(self) -> np.ndarray:
+        """(n_hinges,) current rest angles: phi0 + W tanh(u) on actuated creases, rad."""
+        p = self.built.params
+        rest = p.hinge_rest.copy()
+        act = p.hinge_channel >= 0
+        rest[act] += p.hinge_weight[act] * np.tanh(self.data.ctrl[p.hinge_channel[act]])
+        return rest
+
+    def energy(self) -> dict:
+        """Kinetic and potential energies (J) and their sum ``total``."""
+        pot = self._lattice.energy(self.node_positions(), self.rest_angles(),
+                                   self._continuous_reference())
+        v = self.node_velocities()
+        kin = 0.5 * float(np.sum(self.built.params.masses[:, None] * v * v))
+        out = {"kinetic": kin, **{k: val for k, val in pot.items() if k != "total"}}
+        out["potential"] = pot["total"]
+        out["total"] = kin + pot["total"]
+        return out
+
+    # -- stepping ---------------------------------------------------------------------
+    def set_ctrl(self, ctrl) -> None:
+        """Set the actuated groups' inputs u (one per group)."""
+        ctrl = np.atleast_1d(np.asarray(ctrl, dtype=float))
+        if ctrl.shape != (self.model.nu,):
+            raise ValueError(f"ctrl has shape {ctrl.shape}: must be ({self.model.nu},), "
+                             "one input per actuated crease group")
+        self.data.ctrl[:] = ctrl
+
+    def step(self, nstep: int = 1, ctrl=None) -> None:
+        """Advance ``nstep`` steps with inputs held at ``ctrl`` (if given)."""
+        if ctrl is not None:
+            self.set_ctrl(ctrl)
+        left = int(nstep)
+        while left > 0:
+            chunk = min(left, self.check_every)
+            good = self.get_state()
+            mujoco.mj_step(self.model, self.data, chunk)
+            self._check(good)
+            left -= chunk
+
+    def run(self, controls: np.ndarray | None = None, nstep: int | None = None,
+            record_qpos: bool = False) -> Recording:
+        """Open-loop run through ``mujoco.rollout``; the loop is in C.
+
+        Args:
+            controls: (nstep, nu) inputs, one row per step (None: hold current ctrl).
+            nstep: number of steps when ``controls`` is None.
+        Returns one sample per step. With sensors, MuJoCo evaluates them at the start
+        of each step, so sample i is the state at ``t0 + i * timestep``; without sensors
+        the angles are computed from the states after each step (``t0 + (i+1) dt``).
+        ``time`` holds the sample times either way; ``qpos`` is after each step.
+        """
+        from mujoco import rollout
+
+        m = self.model
+        if controls is None:
+            if nstep is None:
+                raise ValueError("nstep must be given when controls is None")
+            controls = np.tile(self.data.ctrl, (int(nstep), 1))
+        controls = np.asarray(controls, dtype=float).reshape(-1, m.nu)
+        start = self.get_state()
+        state, sensordata = rollout.rollout(m, self.data, start[None], controls[None],
+                                            persistent_pool=False)
+        state, sensordata = state[0], sensordata[0]
+        bad = ~np.all(np.isfinite(state), axis=1)
+        for row in range(0, len(state), max(1, self.check_every)):
+            if not bad[row] and self._max_strain(state[row, 1:1 + m.nq]) > self.max_strain:
+                bad[row] = True
+                break
+        if bad.any() or any(self.data.warning[w].number for w in _BAD):
+            first = int(np.argmax(bad)) if bad.any() else len(state) - 1
+            self.set_state(start)
+            raise DivergenceError(
+                f"simulation diverged within {first + 1} steps of t = {start[0]:.6g} s "
+                f"(timestep {m.opt.timestep:g} s, integrator "
+                f"{self.built.scene.integrator}); reduce the timestep",
+                float(start[0]), None)
+        mujoco.mj_setState(m, self.data, state[-1], STATE)
+        mujoco.mj_forward(m, self.data)
+        t = state[:, 0]
+        if m.nsensordata:
+            angles = sensordata
+            t = t - m.opt.timestep
+        else:
+            angles = self._angles_from_states(state)
+        qpos = state[:, 1:1 + m.nq] if record_qpos else None
+        return Recording(time=t, crease_angles=angles, qpos=qpos)
+
+    def _angles_from_states(self, state):
+        from origami_mj.mechanics.lattice import dihedral_angles
+
+        m = self.model
+        out = np.empty((len(state), self._nh))
+        ref = self.built.params.hinge_rest
+        for i, row in enumerate(state):
+            x = self.pattern.nodes.copy()
+            x[self._free] += row[1:1 + m.nq][self._qadr[self._free]]
+            out[i] = ref = dihedral_angles(x, self.pattern.hinges, ref)
+        return out
+
+    def _max_strain(self, qpos: np.ndarray) -> float:
+        x = self.pattern.nodes.copy()
+        x[self._free] += qpos[self._qadr[self._free]]
+        return float(np.max(np.abs(self.pattern.bar_lengths(x) / self.built.params.bar_rest - 1)))
+
+    def _check(self, good_state: np.ndarray) -> None:
+        d = self.data
+        warned = [w for w in _BAD if d.warning[w].number > 0]
+        finite = np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))
+        strain = self._max_strain(d.qpos) if finite else np.inf
+        if finite and not warned and strain <= self.max_strain:
+            return
+        for w in warned:
+            d.warning[w].number = 0
+        t_bad = float(d.time)
+        # the worst crease is read off the blown-up state when it is still finite (that is
+        # where the instability shows), else off the last good state
+        where = "at the diverged state" if finite else "at the last good state"
+        if not finite:
+            self.set_state(good_state)
+        dev = np.abs(self.crease_angles() - self.rest_angles())
+        worst = int(np.argmax(dev))
+        self.set_state(good_state)
+        kind = "fold crease" if self.pattern.hinge_kind[worst] == 0 else "facet hinge"
+        names = ", ".join(mujoco.mjtWarning(w).name for w in warned) or (
+            "non-finite state" if not finite else f"bar strain {strain:.3g} > {self.max_strain:g}")
+        raise DivergenceError(
+            f"simulation diverged between t = {good_state[0]:.6g} s and t = {t_bad:.6g} s "
+            f"({names}); worst crease: hinge {worst} ({kind}, nodes "
+            f"{self.pattern.hinges[worst].tolist()}, {dev[worst]:.3g} rad from rest {where}). Timestep {self.model.opt.timestep:g} s with "
+            f"{self.built.scene.integrator} is past the stable step: reduce it. "
+            "The state was restored to the last good one.",
+            float(good_state[0]), worst)
