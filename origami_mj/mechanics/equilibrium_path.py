@@ -341,8 +341,15 @@ class ActuationCycle:
     compress_jumps: int
 
 
-def actuation_cycle(stretch: EquilibriumPath, compress: EquilibriumPath) -> ActuationCycle:
-    """Build the cycle g -> b -> c -> d -> d* -> f -> g from the two sweeps."""
+def actuation_cycle(stretch: EquilibriumPath, compress: EquilibriumPath,
+                    closure_tol: float = 1e-3) -> ActuationCycle:
+    """Build the cycle g -> b -> c -> d -> d* -> f -> g from the two sweeps.
+
+    The cycle is valid when each sweep jumps exactly once, the stretching jump comes at
+    a larger l_t than the compressing one, and the cycle closes: the state d reached by
+    the stretching jump lies on the compress path and g on the stretch path, within
+    ``closure_tol`` x (l_t,max - l_t,min).
+    """
     ns, nc = len(stretch.jumps), len(compress.jumps)
     pts: dict = {"a": _pt(stretch, 0), "e": _pt(stretch, -1)}
     if ns != 1 or nc != 1:
@@ -368,8 +375,14 @@ def actuation_cycle(stretch: EquilibriumPath, compress: EquilibriumPath) -> Actu
     gait = 0.5 * (stretch.total_length[js - 1] + stretch.total_length[js]) - 0.5 * (
         compress.total_length[jc - 1] + compress.total_length[jc])
     lt_min = min(stretch.total_length.min(), compress.total_length.min())
-    ok = bool(gait > 0)
-    return ActuationCycle(ok, "ok" if ok else "jumps in the wrong order (non-positive gait)",
+    span = stretch.total_length.max() - stretch.total_length.min()
+    why = []
+    if not gait > 0:
+        why.append("jumps in the wrong order (non-positive gait)")
+    if not closure <= closure_tol * span:
+        why.append(f"the sweeps do not close the cycle (closure error {closure:.3g} m)")
+    ok = not why
+    return ActuationCycle(ok, "ok" if ok else "; ".join(why),
                           pts, float(gait), float(gait / lt_min),
                           (float(pts["c"]["lengths"][0]), float(pts["d"]["lengths"][1])),
                           float(closure), ns, nc)

@@ -188,16 +188,24 @@ class FluidicModule:
         return float(optimize.brentq(lambda x: float(self.residual(x, pressure)), grid[i],
                                      grid[i + 1], xtol=1e-14))
 
-    def free_stroke(self, pressure: float) -> float:
-        """S = X / X0 - 1 (X = L for extension, W for contraction), dimensionless."""
-        key = "length" if self.design_type == "extension" else "width"
+    def _key(self, direction):
+        if direction is None:
+            return "length" if self.design_type == "extension" else "width"
+        require(direction in ("length", "width"), "direction", direction,
+                "None, 'length' or 'width'")
+        return direction
+
+    def free_stroke(self, pressure: float, direction: str | None = None) -> float:
+        """S = X / X0 - 1, dimensionless; X = L for extension, W for contraction types
+        unless ``direction`` ('length' or 'width') says otherwise."""
+        key = self._key(direction)
         x0 = tube_module(self.a, self.b, self.sector_angle, self.rest_fold_angle, self.n_cells)[key]
         x = tube_module(self.a, self.b, self.sector_angle, self.fold_angle(pressure), self.n_cells)[key]
         return float(x / x0 - 1.0)
 
-    def max_free_stroke(self) -> float:
+    def max_free_stroke(self, direction: str | None = None) -> float:
         """Stroke at the locking angle pi/4 (the limit P -> infinity)."""
-        key = "length" if self.design_type == "extension" else "width"
+        key = self._key(direction)
         x0 = tube_module(self.a, self.b, self.sector_angle, self.rest_fold_angle, self.n_cells)[key]
         x = tube_module(self.a, self.b, self.sector_angle, math.pi / 4, self.n_cells)[key]
         return float(x / x0 - 1.0)

@@ -44,6 +44,11 @@ def load_plugin() -> str:
             f"found {mujoco.__version__}: install mujoco=={BUILT_AGAINST}"
         )
     path = plugin_path()
+    if _in_mujoco_plugin_dir(path):
+        # `origami-mj viewer-plugin` linked it into mujoco's own plugin folder, which
+        # `import mujoco` already loaded; loading it again would register it twice
+        _loaded_path = path
+        return path
     # make libmujoco's symbols global so the plugin's references resolve to the copy the
     # bindings already use, whatever the loader's search path
     lib = os.path.join(os.path.dirname(mujoco.__file__), f"libmujoco.so.{mujoco.__version__}")
@@ -52,3 +57,24 @@ def load_plugin() -> str:
     mujoco.mj_loadPluginLibrary(path)
     _loaded_path = path
     return path
+
+
+def _in_mujoco_plugin_dir(path: str) -> bool:
+    plugin_dir = os.path.join(os.path.dirname(mujoco.__file__), "plugin")
+    target = os.path.realpath(path)
+    return any(os.path.realpath(p) == target
+               for p in glob.glob(os.path.join(plugin_dir, "*.so")))
+
+
+def install_into_mujoco_plugin_dir() -> str:
+    """Link the plugin into mujoco's plugin folder so ``python -m mujoco.viewer`` loads it.
+
+    MuJoCo's Python package loads every library in that folder when it is imported, so
+    afterwards generated MJCF files open in the stock viewer of this environment.
+    """
+    plugin_dir = os.path.join(os.path.dirname(mujoco.__file__), "plugin")
+    link = os.path.join(plugin_dir, "liborigami_lattice.so")
+    if os.path.lexists(link):
+        os.remove(link)
+    os.symlink(plugin_path(), link)
+    return link

@@ -240,7 +240,14 @@ def arc_miura(
     (zig-zag; b1 in even 0-based columns, b2 in odd ones), ``b1_creases``,
     ``b2_creases``. Node sets: ``left_edge`` (c = 0), ``right_edge`` (c = n_x - 1),
     ``bottom_edge`` (r = 0), ``top_edge`` (r = n_y - 1), in node-index order. ``mv``
-    is the sign of phi - pi of each fold crease in the folded state (0 when flat).
+    is the sign of phi - pi of each fold crease in the folded state (0 when flat): with
+    faces counter-clockwise seen from +z of the flat sheet (the convex outside of the
+    arc) the b1 creases are mountains, the b2 creases valleys and the straight creases
+    alternate, with phi = th_A or 2 pi - th_A.
+
+    For odd n_x and even n_y (the appendix's 5 x 4) ``anchor='last'`` is the
+    ``'first'`` leg turned by 180 deg about z (nodes relabelled (c, r) ->
+    (n_x-1-c, n_y-1-r)), i.e. the congruent leg for the other side of the body.
     """
     for name, val in (("n_x", n_x), ("n_y", n_y)):
         require(isinstance(val, (int, np.integer)) and not isinstance(val, bool) and val >= 2,

@@ -1,0 +1,217 @@
+"""The ``origami-mj`` command line: pattern counts, MJCF export, rendering, the demo.
+
+    origami-mj pattern miura --rows 9 --cols 9 --a 0.016 --b 0.010 --sector-deg 50 --fold-deg 60 --json
+    origami-mj export miura --out assets/miura_9x9.xml
+    origami-mj render miura --seconds 2 --out out/miura.mp4
+    origami-mj render --xml assets/miura_9x9.xml --seconds 1 --out out/file.mp4
+    origami-mj demo [--out out/demo] [--seconds 4] [--json]
+    origami-mj viewer-plugin     # link the plugin into mujoco's folder for mujoco.viewer
+
+Lengths are metres, angles degrees where the flag says ``-deg``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+
+def _miura_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--rows", type=int, default=9, help="nodes along y (m)")
+    p.add_argument("--cols", type=int, default=9, help="nodes along x (n)")
+    p.add_argument("--a", type=float, default=0.016, help="straight crease length, m")
+    p.add_argument("--b", type=float, default=0.010, help="zig-zag crease length, m")
+    p.add_argument("--sector-deg", type=float, default=50.0, help="sector angle gamma, deg")
+    p.add_argument("--fold-deg", type=float, default=60.0, help="fold angle theta, deg")
+
+
+def _miura(args):
+    from origami_mj.patterns import miura_ori
+
+    return miura_ori(args.cols, args.rows, a=args.a, b=args.b,
+                     sector_angle=math.radians(args.sector_deg),
+                     fold_angle=math.radians(args.fold_deg))
+
+
+def _default_scene(pattern, seed: int):
+    from origami_mj.reservoir.sheet import baseline_scene
+
+    return baseline_scene(pattern, np.random.default_rng(seed), gravity=False,
+                          draw_facets=True)
+
+
+def cmd_pattern(args) -> int:
+    pattern = _miura(args)
+    summary = pattern.summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for k, v in summary.items():
+            print(f"{k:>13}: {v}")
+    return 0
+
+
+def cmd_export(args) -> int:
+    from origami_mj.mjcf.builder import mjcf_xml
+
+    pattern = _miura(args)
+    xml = mjcf_xml(pattern, _default_scene(pattern, args.seed), draw_facets=True)
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, "w") as f:
+        f.write(xml)
+    print(args.out)
+    return 0
+
+
+def cmd_render(args) -> int:
+    if os.environ.get("MUJOCO_GL") != "osmesa" and not os.environ.get("_ORIGAMI_NO_FALLBACK"):
+        try:
+            return _render(args)
+        except Exception as exc:  # noqa: BLE001 - any backend failure falls back
+            from origami_mj.rendering.video import RenderError
+
+            if not isinstance(exc, RenderError):
+                raise
+            print(f"EGL failed ({exc}); retrying with OSMesa", file=sys.stderr)
+            env = dict(os.environ, MUJOCO_GL="osmesa", PYOPENGL_PLATFORM="osmesa",
+                       _ORIGAMI_NO_FALLBACK="1")
+            return subprocess.call([sys.executable, "-m", "origami_mj.cli", *sys.argv[1:]],
+                                   env=env)
+    return _render(args)
+
+
+def _render(args) -> int:
+    import mujoco
+
+    from origami_mj.mjcf.builder import BuiltModel, build
+    from origami_mj.rendering.video import write_video
+    from origami_mj.simulation.simulator import LatticeSimulation
+
+    if args.xml:
+        model = mujoco.MjModel.from_xml_path(args.xml)
+        data = mujoco.MjData(model)
+        frames = []
+        steps_per_frame = max(1, int(round(1.0 / (args.fps * model.opt.timestep))))
+        for _ in range(int(args.seconds * args.fps)):
+            mujoco.mj_step(model, data, steps_per_frame)
+            frames.append(data.qpos.copy())
+        import imageio.v2 as imageio
+
+        renderer = mujoco.Renderer(model, 480, 640)
+        cam = mujoco.MjvCamera()
+        mujoco.mjv_defaultFreeCamera(model, cam)
+        with imageio.get_writer(args.out, fps=args.fps, codec="libx264",
+                                macro_block_size=8) as writer:
+            for q in frames:
+                data.qpos[:] = q
+                mujoco.mj_forward(model, data)
+                renderer.update_scene(data, camera=cam)
+                writer.append_data(renderer.render())
+        renderer.close()
+        print(args.out)
+        return 0
+    pattern = _miura(args)
+    scene = _default_scene(pattern, args.seed)
+    built: BuiltModel = build(pattern, scene)
+    sim = LatticeSimulation(built)
+    dt = scene.timestep
+    t = np.arange(int(round(args.seconds / dt))) * dt
+    u = 2.0 * np.sin(2 * np.pi * args.freq * t)
+    rec = sim.run(u[:, None], record_qpos=True)
+    stride = max(1, int(round(1.0 / (args.fps * dt))))
+    write_video(args.out, built, rec.qpos[::stride], fps=1.0 / (stride * dt))
+    print(args.out)
+    return 0
+
+
+def cmd_demo(args) -> int:
+    from origami_mj.demo import run_demo
+
+    summary = run_demo(out_dir=args.out, seconds=args.seconds, seed=args.seed,
+                       video=not args.no_video)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        p, s, sim = summary["pattern"], summary["settle"], summary["simulation"]
+        print(f"9x9 Miura reservoir: {p['nodes']} nodes, {p['bars']} bars, "
+              f"{p['fold_creases']} fold creases, {p['facet_hinges']} facet hinges")
+        print(f"inputs: {summary['input_creases']} creases, sensors: "
+              f"{summary['sensor_creases']} creases")
+        print(f"settle under gravity: max sag {s['max_sag_m'] * 1e3:.3f} mm, "
+              f"{s['newton_iterations']} Newton steps, residual {s['residual_N']:.1e} N, "
+              f"{s['wall_seconds']:.2f} s")
+        print(f"simulated {sim['seconds']} s ({sim['integrator']}, dt {sim['timestep_s'] * 1e3:g} ms)"
+              f" in {sim['wall_seconds']:.2f} s: {sim['real_time_factor']:.1f}x real time")
+        print(f"crease excursion: max {summary['max_crease_excursion_rad']:.4f} rad, "
+              f"mean {summary['mean_crease_excursion_rad']:.4f} rad")
+        for k, v in summary["outputs"].items():
+            if isinstance(v, str):
+                print(f"wrote {k}: {v}")
+    return 0
+
+
+def cmd_viewer_plugin(args) -> int:
+    from origami_mj.mjcf.plugin import install_into_mujoco_plugin_dir
+
+    print(install_into_mujoco_plugin_dir())
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="origami-mj", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    pp = sub.add_parser("pattern", help="generate a crease pattern and print its counts")
+    pp_sub = pp.add_subparsers(dest="kind", required=True)
+    pm = pp_sub.add_parser("miura", help="Miura-ori sheet")
+    _miura_args(pm)
+    pm.add_argument("--json", action="store_true")
+    pm.set_defaults(func=cmd_pattern)
+
+    pe = sub.add_parser("export", help="write the MJCF of a pattern (opens in mujoco.viewer)")
+    pe_sub = pe.add_subparsers(dest="kind", required=True)
+    pem = pe_sub.add_parser("miura")
+    _miura_args(pem)
+    pem.add_argument("--seed", type=int, default=0)
+    pem.add_argument("--out", default="assets/miura_9x9.xml")
+    pem.set_defaults(func=cmd_export)
+
+    pr = sub.add_parser("render", help="simulate and render to mp4 (headless)")
+    pr.add_argument("kind", nargs="?", choices=["miura"], default="miura")
+    _miura_args(pr)
+    pr.add_argument("--xml", help="render this MJCF file instead of a generated pattern")
+    pr.add_argument("--seconds", type=float, default=2.0)
+    pr.add_argument("--freq", type=float, default=2.0, help="input frequency, Hz")
+    pr.add_argument("--fps", type=float, default=30.0)
+    pr.add_argument("--seed", type=int, default=0)
+    pr.add_argument("--out", default="out/render.mp4")
+    pr.set_defaults(func=cmd_render)
+
+    pd = sub.add_parser("demo", help="the main job: reservoir sheet, settle, drive, outputs")
+    pd.add_argument("--out", default="out/demo")
+    pd.add_argument("--seconds", type=float, default=4.0)
+    pd.add_argument("--seed", type=int, default=0)
+    pd.add_argument("--no-video", action="store_true")
+    pd.add_argument("--json", action="store_true")
+    pd.set_defaults(func=cmd_demo)
+
+    pv = sub.add_parser("viewer-plugin", help="make `python -m mujoco.viewer` load the plugin")
+    pv.set_defaults(func=cmd_viewer_plugin)
+
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except ValueError as exc:
+        print(f"origami-mj: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,103 @@
+"""The main job: build the Table 5.1 reservoir sheet, settle it, drive it, write results.
+
+Steps: 9 x 9 Miura sheet -> static settle under gravity (Newton) -> the settled shape
+becomes the rest state (Appendix C.1) -> drive the input creases with the emulation
+input u(t) for ``seconds`` (RK4, 0.5 ms, through mujoco.rollout) -> mp4 of the motion,
+PNG of input and crease angles, ``summary.json`` and a printed summary.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+
+import numpy as np
+
+from origami_mj.mjcf.builder import build
+from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene, emulation_input
+from origami_mj.simulation.settle import rest_pattern, settle
+from origami_mj.simulation.simulator import LatticeSimulation
+
+
+def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
+             input_gain: float = 10.0, video: bool = True, fps: float = 30.0) -> dict:
+    """Run the demo; returns the summary dict (also written to ``out_dir/summary.json``).
+
+    ``input_gain`` scales u(t) before the tanh of Eq. 5.12 so the drive reaches the
+    weight W_in (u of amplitude 0.2 alone would use a fifth of it).
+    """
+    if seconds <= 0:
+        raise ValueError(f"seconds={seconds!r} is invalid: must be > 0")
+    os.makedirs(out_dir, exist_ok=True)
+    rng = np.random.default_rng(seed)
+    pattern = baseline_pattern()
+    scene = baseline_scene(pattern, rng, draw_facets=False)
+
+    t0 = time.perf_counter()
+    eq = settle(pattern, scene)
+    settle_s = time.perf_counter() - t0
+    sag = float(np.max(np.abs(eq.nodes - pattern.nodes)[:, 2]))
+    settled = rest_pattern(pattern, eq.nodes)
+
+    built = build(settled, scene)
+    sim = LatticeSimulation(built)
+    dt = scene.timestep
+    nstep = int(round(seconds / dt))
+    t = np.arange(nstep) * dt
+    u = input_gain * emulation_input(t)
+    t0 = time.perf_counter()
+    rec = sim.run(u[:, None], record_qpos=True)
+    sim_s = time.perf_counter() - t0
+
+    angles = rec.crease_angles
+    rest = built.params.hinge_rest[scene.sensors]
+    excursion = np.abs(angles - rest[None, :])
+    summary = {
+        "pattern": pattern.summary(),
+        "input_creases": int(len(scene.actuation[0].hinges)),
+        "sensor_creases": int(len(scene.sensors)),
+        "settle": {"max_sag_m": sag, "newton_iterations": eq.iterations,
+                   "residual_N": eq.residual, "wall_seconds": settle_s},
+        "simulation": {"seconds": seconds, "timestep_s": dt, "integrator": scene.integrator,
+                       "steps": nstep, "wall_seconds": sim_s, "real_time_factor": seconds / sim_s},
+        "max_crease_excursion_rad": float(excursion.max()),
+        "mean_crease_excursion_rad": float(excursion.mean()),
+        "final_energy_J": sim.energy(),
+        "outputs": {},
+    }
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    axes[0].plot(t, u, color="k")
+    axes[0].set_ylabel("input u(t)")
+    axes[0].set_title("9x9 Miura reservoir (Table 5.1), input creases driven")
+    show = np.linspace(0, angles.shape[1] - 1, 8).astype(int)
+    axes[1].plot(rec.time, np.degrees(angles[:, show] - rest[show]))
+    axes[1].set_ylabel("crease angle - rest (deg)")
+    axes[1].set_xlabel("time (s)")
+    fig.tight_layout()
+    plot_path = os.path.join(out_dir, "crease_angles.png")
+    fig.savefig(plot_path, dpi=110)
+    plt.close(fig)
+    summary["outputs"]["plot"] = plot_path
+
+    if video:
+        from origami_mj.rendering.video import write_video
+
+        stride = max(1, int(round(1.0 / (fps * dt))))
+        video_path = os.path.join(out_dir, "miura_reservoir.mp4")
+        t0 = time.perf_counter()
+        write_video(video_path, built, rec.qpos[::stride], fps=1.0 / (stride * dt),
+                    progress=True)
+        summary["outputs"]["video"] = video_path
+        summary["outputs"]["video_wall_seconds"] = time.perf_counter() - t0
+
+    with open(os.path.join(out_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    summary["outputs"]["summary"] = os.path.join(out_dir, "summary.json")
+    return summary

@@ -1,0 +1,60 @@
+"""The baseline origami reservoir of Table 5.1: a 9 x 9 Miura-ori sheet.
+
+Material and geometry are Table 5.1 in SI (a = 16 mm, b = 10 mm, gamma = 50 deg,
+theta = 60 deg, 7 g nodes, EA = 100 N, k_b = 0.2525 N/rad, facets 10 N/rad, actuated
+creases 1 N/rad, zeta = 0.2) with the boundary conditions of Appendix C.1. Input creases
+are a seeded random 15 % of the fold creases (Table 5.1: 0.15 N), sensors are all fold
+creases unless given.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
+from origami_mj.patterns.miura import appendix_fixed_axes, miura_ori
+
+
+def baseline_pattern(n: int = 9, m: int = 9):
+    """The Table 5.1 Miura sheet (SI units)."""
+    return miura_ori(n, m, a=0.016, b=0.010, sector_angle=math.radians(50.0),
+                     fold_angle=math.radians(60.0))
+
+
+def baseline_scene(pattern, rng: np.random.Generator, input_fraction: float = 0.15,
+                   input_weight: float = 0.5, gravity: bool = True, **scene_kwargs) -> Scene:
+    """Table 5.1's scene on ``pattern``: input creases drawn with ``rng``, all folds sensed.
+
+    Args:
+        pattern: a Miura sheet (see :func:`baseline_pattern`).
+        rng: the seeded generator that picks the input creases.
+        input_fraction: fraction of fold creases driven by the input, in (0, 1].
+        input_weight: W_in of Eq. 5.12, rad.
+        gravity: Earth gravity on (the appendix settles under gravity first).
+    """
+    if not 0 < input_fraction <= 1:
+        raise ValueError(f"input_fraction={input_fraction!r} is invalid: must be in (0, 1]")
+    folds = pattern.groups["fold"]
+    n_in = math.ceil(input_fraction * len(folds))
+    inputs = np.sort(rng.choice(folds, n_in, replace=False))
+    kwargs = dict(
+        fixed_axes=appendix_fixed_axes(pattern),
+        actuation=[ActuatedCreases("input", inputs, input_weight)],
+        sensors=folds,
+        gravity=EARTH_GRAVITY if gravity else None,
+    )
+    kwargs.update(scene_kwargs)
+    return Scene(**kwargs)
+
+
+def emulation_input(t: np.ndarray, f1: float = 2.11, f2: float = 3.73, f3: float = 4.33,
+                    amplitude: float = 0.2) -> np.ndarray:
+    """u(t) = A sin(2 pi f1 t) sin(2 pi f2 t) sin(2 pi f3 t), the emulation input of 5.3.1.
+
+    Frequencies in Hz; the defaults are C.1's f1, f2, f3 (Table 5.2 is OCR-damaged).
+    """
+    t = np.asarray(t, dtype=float)
+    return amplitude * np.sin(2 * np.pi * f1 * t) * np.sin(2 * np.pi * f2 * t) * np.sin(
+        2 * np.pi * f3 * t)

@@ -1,0 +1,118 @@
+"""The plugin's forces against the numpy reference, and both against energy gradients."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from origami_mj.mechanics.lattice import dihedral_angles, dihedral_gradients
+from origami_mj.mjcf import build
+from origami_mj.simulation import LatticeSimulation
+
+from conftest import driven_scene, sheet
+
+
+def perturbed(pattern, rng, scale=3e-4):
+    return pattern.nodes + rng.normal(0, scale, pattern.nodes.shape)
+
+
+def test_dihedral_gradient_matches_central_differences(rng):
+    p = sheet(5, 5)
+    x = perturbed(p, rng)
+    g = dihedral_gradients(x, p.hinges)
+    h = 1e-7
+    for hinge in rng.choice(p.n_hinges, 12, replace=False):
+        nodes = p.hinges[hinge]
+        for c in range(4):
+            for ax in range(3):
+                xp, xm = x.copy(), x.copy()
+                xp[nodes[c], ax] += h
+                xm[nodes[c], ax] -= h
+                fd = (dihedral_angles(xp, p.hinges[[hinge]])[0]
+                      - dihedral_angles(xm, p.hinges[[hinge]])[0]) / (2 * h)
+                assert g[hinge, c, ax] == pytest.approx(fd, rel=1e-6, abs=1e-4)
+
+
+@pytest.mark.parametrize("bar_law", ["current", "rest"])
+def test_forces_are_minus_the_energy_gradient(rng, bar_law):
+    p = sheet(5, 5)
+    scene = driven_scene(p, bar_law=bar_law, damping_ratio=0.0, gravity=(0.0, 0.0, -9.81))
+    lattice = build(p, scene).lattice_model()
+    x = perturbed(p, rng)
+    rest = lattice.hinge_rest + rng.normal(0, 0.05, p.n_hinges)
+    f = lattice.forces(x, rest_angles=rest)
+    h = 1e-8
+    for node in rng.choice(p.n_nodes, 10, replace=False):
+        for ax in range(3):
+            xp, xm = x.copy(), x.copy()
+            xp[node, ax] += h
+            xm[node, ax] -= h
+            fd = -(lattice.energy(xp, rest)["total"] - lattice.energy(xm, rest)["total"]) / (2 * h)
+            assert f[node, ax] == pytest.approx(fd, rel=1e-5, abs=1e-7)
+
+
+def _plugin_forces(built, x, v, ctrl):
+    m = built.model
+    d = mujoco.MjData(m)
+    adr = built.node_qpos_address()
+    free = adr >= 0
+    d.qpos[adr[free]] = (x - built.pattern.nodes)[free]
+    d.qvel[adr[free]] = v[free]
+    d.ctrl[:] = ctrl
+    mujoco.mj_forward(m, d)
+    return d.qfrc_passive.copy(), adr, free, d
+
+
+@pytest.mark.parametrize("bar_law,hinge_law,zeta", [
+    ("current", "rest", 0.2), ("rest", "rest", 0.0), ("current", "current", 0.5)])
+def test_plugin_equals_numpy_reference(rng, bar_law, hinge_law, zeta):
+    p = sheet(7, 5)
+    scene = driven_scene(p, bar_law=bar_law, hinge_law=hinge_law, damping_ratio=zeta,
+                         weight=0.7)
+    built = build(p, scene)
+    x = perturbed(p, rng)
+    v = rng.normal(0, 0.05, x.shape)
+    ctrl = np.array([0.8])
+    qfrc, adr, free, _ = _plugin_forces(built, x, v, ctrl)
+    x[~free], v[~free] = p.nodes[~free], 0.0  # fixed coordinates stay put in the model
+    params = built.params
+    rest = params.hinge_rest.copy()
+    act = params.hinge_channel >= 0
+    rest[act] += params.hinge_weight[act] * np.tanh(ctrl[0])
+    f = built.lattice_model().forces(x, v, rest_angles=rest)
+    expected = np.zeros(built.model.nv)
+    expected[adr[free]] = f[free]
+    np.testing.assert_allclose(qfrc, expected, rtol=1e-10, atol=1e-12 * np.abs(f).max())
+
+
+def test_plugin_forces_vanish_at_rest():
+    p = sheet(9, 9)
+    built = build(p, driven_scene(p))
+    d = mujoco.MjData(built.model)
+    mujoco.mj_forward(built.model, d)
+    assert np.abs(d.qfrc_passive).max() < 1e-13
+
+
+def test_sensor_data_are_crease_angles(rng):
+    p = sheet(5, 5)
+    sensors = p.groups["fold"][::2]
+    built = build(p, driven_scene(p, sensors=sensors))
+    sim = LatticeSimulation(built)
+    sim.set_node_positions(perturbed(p, rng))
+    np.testing.assert_allclose(sim.data.sensordata, sim.crease_angles()[sensors], atol=1e-14)
+    assert built.model.nsensordata == len(sensors)
+
+
+def test_copied_data_keep_their_own_plugin_data(rng):
+    p = sheet(5, 5)
+    built = build(p, driven_scene(p))
+    m = built.model
+    d = mujoco.MjData(m)
+    d.qvel[:] = rng.normal(0, 0.01, m.nv)
+    mujoco.mj_step(m, d, 10)
+    d2 = d.__copy__()
+    mujoco.mj_step(m, d, 20)
+    mujoco.mj_step(m, d2, 20)
+    np.testing.assert_array_equal(d.qpos, d2.qpos)
+    del d2  # destroying the copy must not free the original's buffers
+    mujoco.mj_step(m, d, 5)
+    assert np.all(np.isfinite(d.qpos))
