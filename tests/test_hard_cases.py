@@ -1,0 +1,83 @@
+"""Hard cases stay finite and correct; a step past stability fails loudly."""
+
+import math
+
+import numpy as np
+import pytest
+
+from origami_mj.mjcf import build
+from origami_mj.simulation import DivergenceError, LatticeSimulation
+
+from conftest import driven_scene, sheet
+
+
+def drive(p, scene, T, freq=5.0, amp=2.0):
+    sim = LatticeSimulation(build(p, scene))
+    dt = scene.timestep
+    t = np.arange(int(round(T / dt))) * dt
+    rec = sim.run(amp * np.sin(2 * np.pi * freq * t)[:, None])
+    return sim, rec
+
+
+def agree_with_finer_step(p, scene, T, tol, **kw):
+    sim, rec = drive(p, scene, T, **kw)
+    fine, _ = drive(p, scene.replace(timestep=scene.timestep / 4), T, **kw)
+    assert np.all(np.isfinite(rec.crease_angles))
+    err = np.abs(sim.crease_angles() - fine.crease_angles()).max()
+    assert err < tol, err
+    return sim, rec
+
+
+@pytest.mark.parametrize("fold_deg", [2.0, 88.0])
+def test_nearly_flat_and_nearly_folded_sheets_under_actuation(fold_deg):
+    p = sheet(7, 7, fold_deg=fold_deg)
+    scene = driven_scene(p, weight=0.3, timestep=2.5e-4)
+    sim, rec = agree_with_finer_step(p, scene, 0.4, tol=1e-3)
+    e = sim.energy()
+    assert np.isfinite(e["total"]) and e["total"] < 1.0
+    assert sim.data.warning[0].number == 0
+
+
+def test_creases_driven_through_zero_and_two_pi_stay_continuous():
+    # at 88 deg the zig-zag creases sit 4 deg from the 0 / 2 pi cut; weight 0.3 rad
+    # drives their rest angles across it
+    p = sheet(5, 5, fold_deg=88.0)
+    phi0 = p.fold_angles()
+    near_cut = np.flatnonzero(np.minimum(phi0, 2 * math.pi - phi0) < math.radians(5))
+    assert len(near_cut) > 0
+    from origami_mj.mjcf import ActuatedCreases
+    scene = driven_scene(p, timestep=1e-4).replace(
+        actuation=[ActuatedCreases("cut", near_cut, 0.3 * np.sign(phi0[near_cut] - math.pi))])
+    sim = LatticeSimulation(build(p, scene))
+    sim.step(3000, ctrl=[3.0])  # tanh(3) ~ 1: the rest angles move 0.3 rad past the cut
+    phi = sim.crease_angles()[near_cut]
+    assert np.all((phi < 0) | (phi > 2 * math.pi)), "creases should have crossed the cut"
+    # measured continuously, the strain is a fraction of a radian; a wrapped angle would
+    # put these creases 2 pi from their rest angles and the hinge energy would explode
+    assert np.abs(phi - sim.rest_angles()[near_cut]).max() < 0.3
+    assert sim.energy()["hinges"] < 1e-3
+    # a finer step agrees
+    fine = LatticeSimulation(build(p, scene.replace(timestep=2.5e-5)))
+    fine.step(12000, ctrl=[3.0])
+    assert np.abs(fine.crease_angles() - sim.crease_angles()).max() < 1e-4
+
+
+def test_stiff_bars_light_nodes_at_their_stable_step():
+    p = sheet(5, 5)
+    scene = driven_scene(p, bar_ea=1000.0, node_mass=0.001, timestep=5e-5)
+    agree_with_finer_step(p, scene, 0.1, tol=1e-3)
+
+
+@pytest.mark.parametrize("integrator,dt", [("RK4", 2e-3), ("Euler", 1.5e-3)])
+def test_past_the_stable_step_fails_loudly(integrator, dt):
+    p = sheet(5, 5)
+    scene = driven_scene(p, bar_ea=1000.0, node_mass=0.001, timestep=dt, integrator=integrator)
+    sim = LatticeSimulation(build(p, scene))
+    with pytest.raises(DivergenceError, match="diverged") as info:
+        sim.step(2000, ctrl=[1.0])
+    assert "reduce it" in str(info.value)
+    assert info.value.crease is not None
+    assert np.all(np.isfinite(sim.data.qpos))  # restored to the last good state
+    with pytest.raises(DivergenceError):
+        sim.reset()
+        sim.run(np.ones((2000, 1)))
