@@ -1,7 +1,7 @@
 """The main job: build the Table 5.1 reservoir sheet, settle it, drive it, write results.
 
 Steps: 9 x 9 Miura sheet -> static settle under gravity (Newton) -> the settled shape
-becomes the rest state (Appendix C.1) -> drive the input creases with the emulation
+becomes the stress-free rest state and gravity is off from then on (Appendix C.1) -> drive the input creases with the emulation
 input u(t) for ``seconds`` (RK4, 0.5 ms, through mujoco.rollout) -> mp4 of the motion,
 PNG of input and crease angles, ``summary.json`` and a printed summary.
 """
@@ -40,6 +40,9 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
     sag = float(np.max(np.abs(eq.nodes - pattern.nodes)[:, 2]))
     settled = rest_pattern(pattern, eq.nodes)
 
+    # as in Appendix C.1, the runs after the settle have no gravity term: the settled
+    # shape is the new stress-free rest state
+    scene = scene.replace(gravity=None)
     built = build(settled, scene)
     sim = LatticeSimulation(built)
     dt = scene.timestep

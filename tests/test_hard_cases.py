@@ -55,7 +55,8 @@ def test_creases_driven_through_zero_and_two_pi_stay_continuous():
     # measured continuously, the strain is a fraction of a radian; a wrapped angle would
     # put these creases 2 pi from their rest angles and the hinge energy would explode
     assert np.abs(phi - sim.rest_angles()[near_cut]).max() < 0.3
-    assert sim.energy()["hinges"] < 1e-3
+    one_wrapped = 0.5 * scene.actuated_k * p.bar_lengths().min() * (2 * math.pi) ** 2
+    assert sim.energy()["hinges"] < 0.1 * one_wrapped
     # a finer step agrees
     fine = LatticeSimulation(build(p, scene.replace(timestep=2.5e-5)))
     fine.step(12000, ctrl=[3.0])

@@ -39,6 +39,7 @@
 #define NBAR_FIELDS 4
 
 typedef struct {
+  const mjModel* model;  // the model these parameters were read from
   int nnode, nbar, nhinge, nsensor;
   int* qadr;  // 3 * nnode, -1 for a fixed axis
   int* vadr;  // 3 * nnode
@@ -110,6 +111,7 @@ static void lattice_free(Lattice* L) {
 static Lattice* lattice_new(const mjModel* m, int instance) {
   Lattice* L = (Lattice*)calloc(1, sizeof(Lattice));
   if (!L) return NULL;
+  L->model = m;
   L->nnode = atoi(config(m, instance, "nnode"));
   int body0 = atoi(config(m, instance, "node_body0"));
   if (L->nnode <= 0 || body0 <= 0 || body0 + L->nnode > m->nbody) {
@@ -382,7 +384,14 @@ static void lattice_reset(const mjModel* m, mjtNum* plugin_state, void* plugin_d
 }
 
 static void lattice_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
-  const Lattice* L = (const Lattice*)d->plugin_data[instance];
+  Lattice* L = (Lattice*)d->plugin_data[instance];
+  if (L && L->model != m) {
+    // this mjData now serves another model of the same size (mujoco.rollout and
+    // mujoco.batch do that with per-simulation models): re-read that model's parameters
+    lattice_free(L);
+    L = lattice_new(m, instance);
+    d->plugin_data[instance] = (uintptr_t)L;
+  }
   if (!L) return;
   mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
   if (capability_bit & mjPLUGIN_PASSIVE) compute_passive(m, d, L, state);
