@@ -94,8 +94,12 @@ def _numbers(values) -> str:
 
 
 def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | None = None,
-             draw_facets: bool | None = None) -> str:
-    """The MJCF text of ``pattern`` under ``scene`` (``draw_facets`` overrides the scene's)."""
+             draw_facets: bool | None = None, hinge_forces: bool = True) -> str:
+    """The MJCF text of ``pattern`` under ``scene`` (``draw_facets`` overrides the scene's).
+
+    ``hinge_forces=False`` keeps the hinges as sensors but applies no hinge force: the
+    ablation the benchmarks use to measure what the hinges cost.
+    """
     p = params or lattice_parameters(pattern, scene)
     draw = scene.draw_facets if draw_facets is None else draw_facets
     n = pattern.n_nodes
@@ -108,6 +112,7 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         "frictionloss": False,
         "limit": False,
         "actuation": False,  # actuators are control channels with zero gain
+        "damper": False,  # no joint or tendon dampers exist; lattice damping is the plugin's
         "autoreset": False,  # divergence must surface, not silently reset the state
         "island": False,
     }
@@ -140,6 +145,7 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         "bar_law": scene.bar_law,
         "hinge_law": scene.hinge_law,
         "sensors": _numbers(scene.sensors) if flags["sensor"] else "",
+        "hinge_forces": "on" if hinge_forces else "off",
     }
     for key, val in config.items():
         lines.append(f'        <config key="{key}" value="{val}"/>')
@@ -186,6 +192,32 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     return "\n".join(lines) + "\n"
 
 
+_EXPECTED_WARNING = "is not rigid and has no equality constraints or passive forces"
+
+
+def _compile_quietly(xml: str) -> mujoco.MjModel:
+    """Compile, dropping only MuJoCo's warning that the drawing flex has no physics.
+
+    The flex is deliberately physics-free (the plugin supplies every force); any other
+    warning is passed on to the previous handler.
+    """
+    previous = mujoco.get_mju_user_warning()
+
+    def handler(msg):
+        if _EXPECTED_WARNING in msg:
+            return
+        if previous is not None:
+            previous(msg)
+        else:
+            print(f"MuJoCo warning: {msg}")
+
+    mujoco.set_mju_user_warning(handler)
+    try:
+        return mujoco.MjModel.from_xml_string(xml)
+    finally:
+        mujoco.set_mju_user_warning(previous)
+
+
 @dataclass
 class BuiltModel:
     """A compiled model with what produced it: pattern, scene and parameters."""
@@ -221,7 +253,7 @@ def build(pattern: CreasePattern, scene: Scene | None = None,
     load_plugin()
     params = lattice_parameters(pattern, scene)
     xml = mjcf_xml(pattern, scene, params, draw_facets=draw_facets)
-    model = mujoco.MjModel.from_xml_string(xml)
+    model = _compile_quietly(xml)
     for a in (0, pattern.n_nodes - 1):  # the plugin's node numbering relies on this
         if model.body(f"node{a}").id != a + 1:
             raise RuntimeError("node bodies must be bodies 1..n in node order")

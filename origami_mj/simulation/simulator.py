@@ -116,7 +116,8 @@ class LatticeSimulation:
         mujoco.mj_forward(self.model, self.data)
 
     def _continuous_reference(self) -> np.ndarray:
-        return self.data.plugin_state[self._state_adr:self._state_adr + self._nh]
+        # the plugin keeps (angle, cos, sin) per hinge; the angle is the continuous one
+        return self.data.plugin_state[self._state_adr:self._state_adr + 3 * self._nh:3]
 
     def crease_angles(self) -> np.ndarray:
         """(n_hinges,) dihedral angles, rad, continuous through 0 / 2 pi."""

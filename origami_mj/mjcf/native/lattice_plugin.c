@@ -20,11 +20,12 @@
 // fixed axis). Positions are read from qpos directly (body_pos + qpos * axis), so the
 // forces do not depend on the kinematics stage having run.
 //
-// Plugin state: one mjtNum per hinge, the continuous (unwrapped) angle of the latest
-// force evaluation; each evaluation takes the representative of phi mod 2 pi nearest to
-// it and stores it back, so creases driven through 0 / 2 pi keep a continuous angle.
-// (Updating it at evaluation time rather than in an advance callback saves recomputing
-// every angle once per step; the reference only has to be within pi of the truth.)
+// Plugin state: three mjtNum per hinge, the continuous (unwrapped) angle of the latest
+// evaluation and a 2-vector pointing at (angle - pi); each evaluation takes the
+// representative of phi mod 2 pi nearest to it and stores it back, so creases driven
+// through 0 / 2 pi keep a continuous angle. (Updating it at evaluation time rather than
+// in an advance callback saves recomputing every angle once per step; the reference
+// only has to be within pi of the truth.)
 
 #include <math.h>
 #include <stdint.h>
@@ -59,13 +60,17 @@ typedef struct {
   mjtNum zeta;
   int bar_current;
   int hinge_current;
+  int hinge_forces;  // 0: hinges only sensed, no forces (benchmark ablation)
   mjtNum* x;  // scratch 3 * nnode
   mjtNum* v;
   mjtNum* f;
+  mjtNum tanh_u[64];  // tanh of each control input, once per evaluation
 } Lattice;
 
+#define MAX_CHANNELS 64
+
 static const char* kAttributes[] = {"nnode", "node_body0", "bars", "hinges", "zeta",
-                                    "bar_law", "hinge_law", "sensors"};
+                                    "bar_law", "hinge_law", "sensors", "hinge_forces"};
 
 static int count_numbers(const char* s) {
   int n = 0;
@@ -116,7 +121,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   int body0 = atoi(config(m, instance, "node_body0"));
   if (L->nnode <= 0 || body0 <= 0 || body0 + L->nnode > m->nbody) {
     mju_warning("origami.lattice: bad nnode/node_body0 (%d, %d, nbody %d)", L->nnode, body0,
-                m->nbody);
+                (int)m->nbody);
     lattice_free(L);
     return NULL;
   }
@@ -217,7 +222,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
     L->h_w[h] = r[8];
     if (L->h_ch[h] >= m->nu) {
       mju_warning("origami.lattice: hinge %d reads actuator %d but nu = %d", h, L->h_ch[h],
-                  m->nu);
+                  (int)m->nu);
       free(buf);
       lattice_free(L);
       return NULL;
@@ -240,6 +245,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->zeta = strtod(config(m, instance, "zeta"), NULL);
   L->bar_current = strcmp(config(m, instance, "bar_law"), "rest") != 0;
   L->hinge_current = strcmp(config(m, instance, "hinge_law"), "current") == 0;
+  L->hinge_forces = strcmp(config(m, instance, "hinge_forces"), "off") != 0;
   return L;
 }
 
@@ -254,50 +260,80 @@ static void gather(const Lattice* L, const mjData* d, int with_velocity) {
   }
 }
 
-// dihedral angle of hinge h at L->x, unwrapped near ref; optionally its gradient
-static inline mjtNum hinge_angle(const Lattice* L, int h, mjtNum ref, mjtNum g[12],
-                                 mjtNum* axis_len) {
-  const int* nd = L->hnode + 4 * h;
-  const mjtNum* xi = L->x + 3 * nd[0];
-  const mjtNum* xj = L->x + 3 * nd[1];
-  const mjtNum* xk = L->x + 3 * nd[2];
-  const mjtNum* xl = L->x + 3 * nd[3];
-  mjtNum e[3] = {xk[0] - xj[0], xk[1] - xj[1], xk[2] - xj[2]};
-  mjtNum a[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
-  mjtNum c[3] = {xl[0] - xj[0], xl[1] - xj[1], xl[2] - xj[2]};
-  mjtNum n1[3] = {e[1] * a[2] - e[2] * a[1], e[2] * a[0] - e[0] * a[2],
-                  e[0] * a[1] - e[1] * a[0]};
-  mjtNum n2[3] = {c[1] * e[2] - c[2] * e[1], c[2] * e[0] - c[0] * e[2],
-                  c[0] * e[1] - c[1] * e[0]};
-  mjtNum ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-  mjtNum en = sqrt(ee);
-  mjtNum cr[3] = {n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2],
-                  n1[0] * n2[1] - n1[1] * n2[0]};
-  mjtNum y = (cr[0] * e[0] + cr[1] * e[1] + cr[2] * e[2]) / en;
-  mjtNum xdot = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
-  mjtNum phi = PI_ + atan2(y, xdot);
-  // nearest representative to ref; a crease moves far less than pi per evaluation, so
-  // the loops run at most once (a branch, cheaper than a libm rounding call)
-  while (phi - ref > PI_) phi -= TWO_PI;
-  while (phi - ref < -PI_) phi += TWO_PI;
+// Dihedral angle of hinge h at L->x, continuous near the reference in `st`
+// (st[0] = previous angle phi_r, (st[1], st[2]) = a vector at angle phi_r - pi of any
+// length), updated in place.
+//
+// With n1 = e x (x_i - x_j), n2 = (x_l - x_j) x e, theta = phi - pi = atan2(Y, X) for
+// Y = (n1 x n2).e and X = |e| n1.n2 (both scaled by |e| |n1| |n2|, which atan2 ignores).
+// Rotating (X, Y) by -theta_r gives the increment d = theta - theta_r directly; it is
+// small between evaluations, where atan(t) is a short odd polynomial (error < 1e-16 for
+// |t| < 0.05), so libm's atan2 is only called after large jumps (a reset, a set state).
+// Optionally returns dphi/dx for the four nodes in g (Eqs. 5.7-5.9) and the axis length.
+static inline mjtNum hinge_angle(const mjtNum* restrict x, const int* restrict nd,
+                                 mjtNum* restrict st, mjtNum* restrict g,
+                                 mjtNum* restrict axis_len) {
+  const mjtNum* xi = x + 3 * nd[0];
+  const mjtNum* xj = x + 3 * nd[1];
+  const mjtNum* xk = x + 3 * nd[2];
+  const mjtNum* xl = x + 3 * nd[3];
+  const mjtNum e0 = xk[0] - xj[0], e1 = xk[1] - xj[1], e2 = xk[2] - xj[2];
+  const mjtNum a0 = xi[0] - xj[0], a1 = xi[1] - xj[1], a2 = xi[2] - xj[2];
+  const mjtNum c0 = xl[0] - xj[0], c1 = xl[1] - xj[1], c2 = xl[2] - xj[2];
+  const mjtNum m0 = e1 * a2 - e2 * a1, m1 = e2 * a0 - e0 * a2, m2 = e0 * a1 - e1 * a0;
+  const mjtNum n0 = c1 * e2 - c2 * e1, n1 = c2 * e0 - c0 * e2, n2 = c0 * e1 - c1 * e0;
+  const mjtNum ee = e0 * e0 + e1 * e1 + e2 * e2;
+  const mjtNum en = sqrt(ee);
+  const mjtNum Y = (m1 * n2 - m2 * n1) * e0 + (m2 * n0 - m0 * n2) * e1 + (m0 * n1 - m1 * n0) * e2;
+  const mjtNum X = en * (m0 * n0 + m1 * n1 + m2 * n2);
+  // increment relative to the reference angle
+  const mjtNum cr = st[1], sr = st[2];
+  const mjtNum Yr = Y * cr - X * sr, Xr = X * cr + Y * sr;
+  mjtNum d;
+  if (Xr > 0 && fabs(Yr) < 0.05 * Xr) {
+    const mjtNum t = Yr / Xr, t2 = t * t;
+    d = t * (1.0 - t2 * (1.0 / 3 - t2 * (1.0 / 5 - t2 * (1.0 / 7 - t2 * (1.0 / 9 - t2 * (1.0 / 11 - t2 * (1.0 / 13)))))));
+  } else {
+    d = atan2(Yr, Xr);  // in (-pi, pi]: the representative nearest to the reference
+  }
+  const mjtNum phi = st[0] + d;
+  // the new reference direction; its length does not matter (only the angle of the
+  // rotated vector is used), which saves normalising it
+  st[0] = phi;
+  st[1] = X;
+  st[2] = Y;
   if (axis_len) *axis_len = en;
   if (g) {
-    mjtNum s1 = -en / (n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
-    mjtNum s2 = -en / (n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]);
-    mjtNum si = (a[0] * e[0] + a[1] * e[1] + a[2] * e[2]) / ee;
-    mjtNum sl = (c[0] * e[0] + c[1] * e[1] + c[2] * e[2]) / ee;
-    for (int t = 0; t < 3; t++) {
-      mjtNum gi = s1 * n1[t], gl = s2 * n2[t];
-      g[t] = gi;
-      g[3 + t] = -(1.0 - si) * gi - (1.0 - sl) * gl;
-      g[6 + t] = -si * gi - sl * gl;
-      g[9 + t] = gl;
-    }
+    // one division for 1/|e|^2, 1/|n1|^2 and 1/|n2|^2 together
+    const mjtNum mm = m0 * m0 + m1 * m1 + m2 * m2, nn = n0 * n0 + n1 * n1 + n2 * n2;
+    const mjtNum inv = 1.0 / (mm * nn * ee);
+    const mjtNum inv_ee = mm * nn * inv;
+    const mjtNum s1 = -en * nn * ee * inv;
+    const mjtNum s2 = -en * mm * ee * inv;
+    const mjtNum si = (a0 * e0 + a1 * e1 + a2 * e2) * inv_ee;
+    const mjtNum sl = (c0 * e0 + c1 * e1 + c2 * e2) * inv_ee;
+    const mjtNum gi0 = s1 * m0, gi1 = s1 * m1, gi2 = s1 * m2;
+    const mjtNum gl0 = s2 * n0, gl1 = s2 * n1, gl2 = s2 * n2;
+    const mjtNum wj = 1.0 - si, wl = 1.0 - sl;
+    g[0] = gi0; g[1] = gi1; g[2] = gi2;
+    g[3] = -wj * gi0 - wl * gl0;
+    g[4] = -wj * gi1 - wl * gl1;
+    g[5] = -wj * gi2 - wl * gl2;
+    g[6] = -si * gi0 - sl * gl0;
+    g[7] = -si * gi1 - sl * gl1;
+    g[8] = -si * gi2 - sl * gl2;
+    g[9] = gl0; g[10] = gl1; g[11] = gl2;
   }
   return phi;
 }
 
-static void compute_passive(const mjModel* m, mjData* d, const Lattice* L, mjtNum* state) {
+static void reference_from_angle(mjtNum* st, mjtNum phi) {
+  st[0] = phi;
+  st[1] = cos(phi - PI_);
+  st[2] = sin(phi - PI_);
+}
+
+static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* state) {
   int n = L->nnode;
   gather(L, d, L->zeta > 0);
   mjtNum* f = L->f;
@@ -323,16 +359,19 @@ static void compute_passive(const mjModel* m, mjData* d, const Lattice* L, mjtNu
     f[q] -= fx; f[q + 1] -= fy; f[q + 2] -= fz;
   }
 
+  // hinge forces (Eqs. 5.4-5.9, 5.14); tanh of each input once per evaluation
   mjtNum g[12];
-  for (int h = 0; h < L->nhinge; h++) {
+  const int nh = L->hinge_forces ? L->nhinge : 0;
+  for (int c = 0; c < m->nu && c < MAX_CHANNELS; c++) L->tanh_u[c] = tanh(d->ctrl[c]);
+  for (int h = 0; h < nh; h++) {
     mjtNum axis_len;
-    mjtNum phi = hinge_angle(L, h, state[h], g, &axis_len);
-    state[h] = phi;  // the unwrapping reference: any recent continuous angle will do
-    mjtNum rest = L->h_phi0[h];
-    if (L->h_ch[h] >= 0) rest += L->h_w[h] * tanh(d->ctrl[L->h_ch[h]]);
-    mjtNum K = L->h_kb[h] * (L->hinge_current ? axis_len : L->h_l0[h]);
-    mjtNum moment = -K * (phi - rest);
     const int* nd = L->hnode + 4 * h;
+    const mjtNum phi = hinge_angle(x, nd, state + 3 * h, g, &axis_len);
+    const int ch = L->h_ch[h];
+    const mjtNum rest = ch < 0 ? L->h_phi0[h] : L->h_phi0[h] + L->h_w[h] *
+        (ch < MAX_CHANNELS ? L->tanh_u[ch] : tanh(d->ctrl[ch]));
+    const mjtNum K = L->h_kb[h] * (L->hinge_current ? axis_len : L->h_l0[h]);
+    const mjtNum moment = -K * (phi - rest);
     for (int c = 0; c < 4; c++) {
       mjtNum* fn = f + 3 * nd[c];
       fn[0] += moment * g[3 * c];
@@ -349,7 +388,7 @@ static void compute_passive(const mjModel* m, mjData* d, const Lattice* L, mjtNu
 
 static int lattice_nstate(const mjModel* m, int instance) {
   const char* s = mj_getPluginConfig(m, instance, "hinges");
-  return s ? count_numbers(s) / NHINGE_FIELDS : 0;
+  return s ? 3 * (count_numbers(s) / NHINGE_FIELDS) : 0;
 }
 
 static int lattice_nsensordata(const mjModel* m, int instance, int sensor_id) {
@@ -362,7 +401,7 @@ static int lattice_init(const mjModel* m, mjData* d, int instance) {
   if (!L) return -1;
   d->plugin_data[instance] = (uintptr_t)L;
   mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
-  for (int h = 0; h < L->nhinge; h++) state[h] = L->h_phi0[h];
+  for (int h = 0; h < L->nhinge; h++) reference_from_angle(state + 3 * h, L->h_phi0[h]);
   return 0;
 }
 
@@ -378,9 +417,9 @@ static void lattice_copy(mjData* dest, const mjModel* m, const mjData* src, int 
 
 static void lattice_reset(const mjModel* m, mjtNum* plugin_state, void* plugin_data,
                           int instance) {
-  const Lattice* L = (const Lattice*)plugin_data;
+  Lattice* L = (Lattice*)plugin_data;
   if (!L) return;
-  for (int h = 0; h < L->nhinge; h++) plugin_state[h] = L->h_phi0[h];
+  for (int h = 0; h < L->nhinge; h++) reference_from_angle(plugin_state + 3 * h, L->h_phi0[h]);
 }
 
 static void lattice_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
@@ -396,13 +435,16 @@ static void lattice_compute(const mjModel* m, mjData* d, int instance, int capab
   mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
   if (capability_bit & mjPLUGIN_PASSIVE) compute_passive(m, d, L, state);
   if ((capability_bit & mjPLUGIN_SENSOR) && L->nsensor) {
+    // position-stage sensors run before the passive forces of the same mj_forward, so
+    // they compute their own angles (an acceleration-stage sensor could reuse the passive
+    // pass, but makes MuJoCo run mj_rnePostConstraint, which costs more than it saves)
     gather(L, d, 0);
     for (int s = 0; s < m->nsensor; s++) {
       if (m->sensor_type[s] != mjSENS_PLUGIN || m->sensor_plugin[s] != instance) continue;
       mjtNum* out = d->sensordata + m->sensor_adr[s];
       for (int t = 0; t < L->nsensor; t++) {
         int h = L->sensor_hinge[t];
-        out[t] = hinge_angle(L, h, state[h], NULL, NULL);
+        out[t] = hinge_angle(L->x, L->hnode + 4 * h, state + 3 * h, NULL, NULL);
       }
     }
   }
