@@ -4,7 +4,9 @@
 
 Scenario (as in shared/notes/mujoco-findings.md): the Table 5.1 sheet with its 17 input
 creases driven by u(t) = sin(2 pi 5 t) (Eq. 5.12, W_in = 0.5 rad), all 112 fold creases
-sensed, no gravity, 2 s. Inputs are updated at every step (mujoco.rollout, loop in C).
+sensed, no gravity, 2 s. Inputs are updated at every step (mujoco.rollout, loop in C),
+sampled at each step's midpoint (the zero-order hold is then second-order accurate; the
+lever is measured against sampling at the step's start).
 
 1. Step cost (median of interleaved rounds) of: the full model; the same model with hinge
    forces switched off (hinges still sensed; bars, damping, sensors unchanged); MuJoCo's
@@ -57,8 +59,12 @@ def compile_variant(p, scene, variant):
     return _compile_quietly(xml)
 
 
-def inputs(dt, t_end):
-    t = np.arange(int(round(t_end / dt))) * dt
+SAMPLING = {"midpoint": 0.5, "start": 0.0}
+
+
+def inputs(dt, t_end, sampling="midpoint"):
+    """u(t) held over each step, sampled at the step's midpoint (second order) or start."""
+    t = (np.arange(int(round(t_end / dt))) + SAMPLING[sampling]) * dt
     return np.sin(2 * np.pi * 5.0 * t)[:, None]
 
 
@@ -72,14 +78,14 @@ def step_cost(m, nstep=2000):
     return (time.perf_counter() - t0) / nstep
 
 
-def trajectory(m, t_end=T_END, sample=SAMPLE):
+def trajectory(m, t_end=T_END, sample=SAMPLE, sampling="midpoint"):
     """Crease angles every ``sample`` s (sensor data) and the wall time of the run."""
     d = mujoco.MjData(m)
     dt = m.opt.timestep
     per = int(round(sample / dt))
     assert abs(per * dt - sample) < 1e-12, (dt, sample)
     n = int(round(t_end / sample))
-    u = inputs(dt, t_end)
+    u = inputs(dt, t_end, sampling)
     state = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_FULLPHYSICS))
     mujoco.mj_getState(m, d, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     out = np.empty((n, m.nsensordata))
@@ -107,9 +113,11 @@ def full_run_wall(m, t_end=T_END):
 
 
 CANDIDATES = [  # (integrator, steps per second); each divides the 10 ms sample period
-    ("RK4", 4000), ("RK4", 2500), ("RK4", 2000), ("RK4", 1600), ("RK4", 1400), ("RK4", 1300), ("RK4", 1200),
-    ("Euler", 10000), ("Euler", 7000), ("Euler", 5000), ("Euler", 3000),
-    ("implicitfast", 5000), ("implicitfast", 2000),
+    ("RK4", 4000), ("RK4", 2500), ("RK4", 2000), ("RK4", 1600), ("RK4", 1400), ("RK4", 1300),
+    ("RK4", 1200),
+    ("Euler", 10000), ("Euler", 7000), ("Euler", 5000), ("Euler", 3000), ("Euler", 2500),
+    ("implicitfast", 5000), ("implicitfast", 2500),
+    ("discrete", 5000), ("discrete", 2500),
 ]
 
 
@@ -147,13 +155,27 @@ def main():
                             "wall_seconds": ref_wall}
     rows = []
     for integ, k in CANDIDATES:
-        m = compile_variant(p, scene.replace(integrator=integ, timestep=1.0 / k), "full")
+        sc = scene.replace(integrator=integ, timestep=1.0 / k)
+        m = compile_variant(p, sc, "full")
         traj, _, finite = trajectory(m)
         err = float(np.abs(traj - ref).max()) if finite else float("inf")
         wall = min(full_run_wall(m) for _ in range(2))
+        # the same run without sensors (angles then come from the states, off the clock)
+        m_ns = compile_variant(p, sc.replace(sensors=None), "full")
+        wall_ns = min(full_run_wall(m_ns) for _ in range(2))
         rows.append({"integrator": integ, "timestep": 1.0 / k, "max_error_rad": err,
                      "wall_seconds_2s": wall, "real_time_factor": T_END / wall,
+                     "real_time_factor_no_sensors": T_END / wall_ns,
                      "us_per_step": wall / (T_END * k) * 1e6})
+    # the input-sampling lever: the same steps with u sampled at each step's start
+    levers = []
+    for integ, k in (("RK4", 2000), ("Euler", 2500)):
+        m = compile_variant(p, scene.replace(integrator=integ, timestep=1.0 / k), "full")
+        for sampling in ("start", "midpoint"):
+            traj, _, finite = trajectory(m, sampling=sampling)
+            levers.append({"integrator": integ, "timestep": 1.0 / k, "input_sampling": sampling,
+                           "max_error_rad": float(np.abs(traj - ref).max()) if finite else None})
+    results["input_sampling_lever"] = levers
     results["accuracy"] = rows
     good = [r for r in rows if r["max_error_rad"] <= 1e-3]
     best = max(good, key=lambda r: r["real_time_factor"]) if good else None
@@ -203,7 +225,11 @@ def main():
               f"{results['reference']['self_convergence_vs_2x_step_rad']:.2e} rad")
         for r in rows:
             print(f"{r['integrator']:12s} dt={r['timestep'] * 1e3:.4f} ms  err {r['max_error_rad']:.2e} rad"
-                  f"  {r['real_time_factor']:.2f}x real time")
+                  f"  {r['real_time_factor']:.2f}x real time "
+                  f"({r['real_time_factor_no_sensors']:.2f}x without sensors)")
+        for lv in levers:
+            print(f"input sampled at step {lv['input_sampling']:8s}: {lv['integrator']} "
+                  f"dt={lv['timestep'] * 1e3:.2f} ms err {lv['max_error_rad']:.2e} rad")
         if best:
             print("best at <= 1e-3 rad:", best["integrator"], best["timestep"],
                   f"{best['real_time_factor']:.2f}x;", "vs Octave:",

@@ -47,7 +47,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
     sim = LatticeSimulation(built)
     dt = scene.timestep
     nstep = int(round(seconds / dt))
-    t = np.arange(nstep) * dt
+    t = (np.arange(nstep) + 0.5) * dt  # midpoint sampling (see controls_from_function)
     u = input_gain * emulation_input(t)
     t0 = time.perf_counter()
     rec = sim.run(u[:, None], record_qpos=True)

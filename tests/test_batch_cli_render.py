@@ -81,3 +81,16 @@ def test_headless_render_gives_frames_of_the_requested_size(tmp_path):
     assert np.mean(np.any(frame != background, axis=2)) > 0.05
     path = write_video(str(tmp_path / "m.mp4"), built, np.zeros((5, built.model.nq)))
     assert os.path.getsize(path) > 1000
+
+
+def test_shipped_default_model_matches_the_generator():
+    """assets/miura_9x9.xml is `origami-mj export miura` output (regenerate with that)."""
+    from origami_mj.cli import _default_scene
+    from origami_mj.mjcf.builder import mjcf_xml
+    from origami_mj.reservoir.sheet import baseline_pattern
+
+    path = os.path.join(os.path.dirname(__file__), "..", "assets", "miura_9x9.xml")
+    with open(path) as f:
+        shipped = f.read()
+    p = baseline_pattern()
+    assert shipped == mjcf_xml(p, _default_scene(p, 0), draw_facets=True)

@@ -25,6 +25,18 @@ _BAD = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
+def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0) -> np.ndarray:
+    """Per-step inputs from a function of time u(t) (t in s), shape (nstep, nu).
+
+    MuJoCo holds ``ctrl`` constant over a step. Sampling u at the step's midpoint
+    t0 + (k + 1/2) dt makes that hold second-order accurate; sampling at the step's start
+    lags the input by dt/2 and costs first-order accuracy (measured in BENCHMARKS.md).
+    """
+    t = t0 + (np.arange(int(nstep)) + 0.5) * timestep
+    out = np.asarray(u(t), dtype=float)
+    return out.reshape(len(t), -1)
+
+
 class DivergenceError(RuntimeError):
     """The simulation produced non-finite or huge values (see ``time`` and ``crease``)."""
 
@@ -166,13 +178,15 @@ class LatticeSimulation:
             self._check(good)
             left -= chunk
 
-    def run(self, controls: np.ndarray | None = None, nstep: int | None = None,
+    def run(self, controls=None, nstep: int | None = None,
             record_qpos: bool = False) -> Recording:
         """Open-loop run through ``mujoco.rollout``; the loop is in C.
 
         Args:
-            controls: (nstep, nu) inputs, one row per step (None: hold current ctrl).
-            nstep: number of steps when ``controls`` is None.
+            controls: (nstep, nu) inputs, one row per step; or a function u(t) of time
+                (s), sampled by :func:`controls_from_function` at each step's midpoint;
+                or None to hold the current ctrl.
+            nstep: number of steps when ``controls`` is None or a function.
         Returns one sample per step. With sensors, MuJoCo evaluates them at the start
         of each step, so sample i is the state at ``t0 + i * timestep``; without sensors
         the angles are computed from the states after each step (``t0 + (i+1) dt``).
@@ -181,6 +195,10 @@ class LatticeSimulation:
         from mujoco import rollout
 
         m = self.model
+        if callable(controls):
+            if nstep is None:
+                raise ValueError("nstep must be given when controls is a function")
+            controls = controls_from_function(controls, int(nstep), m.opt.timestep, self.time)
         if controls is None:
             if nstep is None:
                 raise ValueError("nstep must be given when controls is None")

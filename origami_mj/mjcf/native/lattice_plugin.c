@@ -53,6 +53,7 @@ typedef struct {
   int* hnode;       // 4 * nhinge
   mjtNum* h_kb;     // stiffness per unit length, N/rad
   mjtNum* h_l0;     // axis rest length, m
+  mjtNum* h_K;      // k_b * L0, N m/rad
   mjtNum* h_phi0;   // rest angle, rad
   int* h_ch;        // actuator id or -1
   mjtNum* h_w;      // actuation weight, rad
@@ -64,10 +65,8 @@ typedef struct {
   mjtNum* x;  // scratch 3 * nnode
   mjtNum* v;
   mjtNum* f;
-  mjtNum tanh_u[64];  // tanh of each control input, once per evaluation
+  mjtNum* tanh_u;  // 1 + nu: 0, then tanh of each control input, once per evaluation
 } Lattice;
-
-#define MAX_CHANNELS 64
 
 static const char* kAttributes[] = {"nnode", "node_body0", "bars", "hinges", "zeta",
                                     "bar_law", "hinge_law", "sensors", "hinge_forces"};
@@ -108,8 +107,8 @@ static void lattice_free(Lattice* L) {
   if (!L) return;
   free(L->qadr); free(L->vadr); free(L->ref); free(L->mass);
   free(L->bar_p); free(L->bar_q); free(L->bar_l0); free(L->bar_ea);
-  free(L->hnode); free(L->h_kb); free(L->h_l0); free(L->h_phi0); free(L->h_ch);
-  free(L->h_w); free(L->sensor_hinge); free(L->x); free(L->v); free(L->f);
+  free(L->hnode); free(L->h_kb); free(L->h_l0); free(L->h_K); free(L->h_phi0); free(L->h_ch);
+  free(L->h_w); free(L->sensor_hinge); free(L->x); free(L->v); free(L->f); free(L->tanh_u);
   free(L);
 }
 
@@ -200,9 +199,11 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->hnode = (int*)malloc(sizeof(int) * 4 * nh + 1);
   L->h_kb = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
   L->h_l0 = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
+  L->h_K = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
   L->h_phi0 = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
   L->h_ch = (int*)malloc(sizeof(int) * nh + 1);
   L->h_w = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
+  L->tanh_u = (mjtNum*)calloc(m->nu + 1, sizeof(mjtNum));
   parse_numbers(shinges, buf, nhnum);
   for (int h = 0; h < nh; h++) {
     const mjtNum* r = buf + NHINGE_FIELDS * h;
@@ -217,9 +218,10 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
     }
     L->h_kb[h] = r[4];
     L->h_l0[h] = r[5];
+    L->h_K[h] = r[4] * r[5];
     L->h_phi0[h] = r[6];
     L->h_ch[h] = (int)r[7];
-    L->h_w[h] = r[8];
+    L->h_w[h] = L->h_ch[h] < 0 ? 0.0 : r[8];
     if (L->h_ch[h] >= m->nu) {
       mju_warning("origami.lattice: hinge %d reads actuator %d but nu = %d", h, L->h_ch[h],
                   (int)m->nu);
@@ -260,77 +262,95 @@ static void gather(const Lattice* L, const mjData* d, int with_velocity) {
   }
 }
 
-// Dihedral angle of hinge h at L->x, continuous near the reference in `st`
+// Dihedral angle of the hinge with nodes nd at x, continuous near the reference in `st`
 // (st[0] = previous angle phi_r, (st[1], st[2]) = a vector at angle phi_r - pi of any
 // length), updated in place.
 //
 // With n1 = e x (x_i - x_j), n2 = (x_l - x_j) x e, theta = phi - pi = atan2(Y, X) for
 // Y = (n1 x n2).e and X = |e| n1.n2 (both scaled by |e| |n1| |n2|, which atan2 ignores).
 // Rotating (X, Y) by -theta_r gives the increment d = theta - theta_r directly; it is
-// small between evaluations, where atan(t) is a short odd polynomial (error < 1e-16 for
-// |t| < 0.05), so libm's atan2 is only called after large jumps (a reset, a set state).
-// Optionally returns dphi/dx for the four nodes in g (Eqs. 5.7-5.9) and the axis length.
-static inline mjtNum hinge_angle(const mjtNum* restrict x, const int* restrict nd,
-                                 mjtNum* restrict st, mjtNum* restrict g,
-                                 mjtNum* restrict axis_len) {
-  const mjtNum* xi = x + 3 * nd[0];
-  const mjtNum* xj = x + 3 * nd[1];
-  const mjtNum* xk = x + 3 * nd[2];
-  const mjtNum* xl = x + 3 * nd[3];
-  const mjtNum e0 = xk[0] - xj[0], e1 = xk[1] - xj[1], e2 = xk[2] - xj[2];
-  const mjtNum a0 = xi[0] - xj[0], a1 = xi[1] - xj[1], a2 = xi[2] - xj[2];
-  const mjtNum c0 = xl[0] - xj[0], c1 = xl[1] - xj[1], c2 = xl[2] - xj[2];
-  const mjtNum m0 = e1 * a2 - e2 * a1, m1 = e2 * a0 - e0 * a2, m2 = e0 * a1 - e1 * a0;
-  const mjtNum n0 = c1 * e2 - c2 * e1, n1 = c2 * e0 - c0 * e2, n2 = c0 * e1 - c1 * e0;
-  const mjtNum ee = e0 * e0 + e1 * e1 + e2 * e2;
-  const mjtNum en = sqrt(ee);
-  const mjtNum Y = (m1 * n2 - m2 * n1) * e0 + (m2 * n0 - m0 * n2) * e1 + (m0 * n1 - m1 * n0) * e2;
-  const mjtNum X = en * (m0 * n0 + m1 * n1 + m2 * n2);
-  // increment relative to the reference angle
+// small between evaluations (|t| < 0.01: a crease turning less than 0.01 rad per force
+// evaluation), where atan(t) is a four-term odd polynomial, so libm's atan2 is only called
+// after large jumps (a reset, a set state, a violent snap).
+// The new reference direction is (X, Y) itself: its length does not matter.
+static inline mjtNum increment_angle(mjtNum* restrict st, mjtNum X, mjtNum Y) {
   const mjtNum cr = st[1], sr = st[2];
   const mjtNum Yr = Y * cr - X * sr, Xr = X * cr + Y * sr;
   mjtNum d;
-  if (Xr > 0 && fabs(Yr) < 0.05 * Xr) {
+  if (Xr > 0 && fabs(Yr) < 0.01 * Xr) {
+    // atan(t) = t - t^3/3 + t^5/5 - t^7/7 + O(t^9): the remainder is < 1.2e-19 rad here
     const mjtNum t = Yr / Xr, t2 = t * t;
-    d = t * (1.0 - t2 * (1.0 / 3 - t2 * (1.0 / 5 - t2 * (1.0 / 7 - t2 * (1.0 / 9 - t2 * (1.0 / 11 - t2 * (1.0 / 13)))))));
+    d = t * ((1.0 - t2 * (1.0 / 3)) + (t2 * t2) * (1.0 / 5 - t2 * (1.0 / 7)));
   } else {
     d = atan2(Yr, Xr);  // in (-pi, pi]: the representative nearest to the reference
   }
   const mjtNum phi = st[0] + d;
-  // the new reference direction; its length does not matter (only the angle of the
-  // rotated vector is used), which saves normalising it
   st[0] = phi;
   st[1] = X;
   st[2] = Y;
-  if (axis_len) *axis_len = en;
-  if (g) {
-    // one division for 1/|e|^2, 1/|n1|^2 and 1/|n2|^2 together
-    const mjtNum mm = m0 * m0 + m1 * m1 + m2 * m2, nn = n0 * n0 + n1 * n1 + n2 * n2;
-    const mjtNum inv = 1.0 / (mm * nn * ee);
-    const mjtNum inv_ee = mm * nn * inv;
-    const mjtNum s1 = -en * nn * ee * inv;
-    const mjtNum s2 = -en * mm * ee * inv;
-    const mjtNum si = (a0 * e0 + a1 * e1 + a2 * e2) * inv_ee;
-    const mjtNum sl = (c0 * e0 + c1 * e1 + c2 * e2) * inv_ee;
-    const mjtNum gi0 = s1 * m0, gi1 = s1 * m1, gi2 = s1 * m2;
-    const mjtNum gl0 = s2 * n0, gl1 = s2 * n1, gl2 = s2 * n2;
-    const mjtNum wj = 1.0 - si, wl = 1.0 - sl;
-    g[0] = gi0; g[1] = gi1; g[2] = gi2;
-    g[3] = -wj * gi0 - wl * gl0;
-    g[4] = -wj * gi1 - wl * gl1;
-    g[5] = -wj * gi2 - wl * gl2;
-    g[6] = -si * gi0 - sl * gl0;
-    g[7] = -si * gi1 - sl * gl1;
-    g[8] = -si * gi2 - sl * gl2;
-    g[9] = gl0; g[10] = gl1; g[11] = gl2;
-  }
   return phi;
+}
+
+// the geometry shared by the sensor and force paths
+#define HINGE_GEOMETRY                                                                   \
+  const mjtNum* xi = x + 3 * nd[0];                                                      \
+  const mjtNum* xj = x + 3 * nd[1];                                                      \
+  const mjtNum* xk = x + 3 * nd[2];                                                      \
+  const mjtNum* xl = x + 3 * nd[3];                                                      \
+  const mjtNum e0 = xk[0] - xj[0], e1 = xk[1] - xj[1], e2 = xk[2] - xj[2];               \
+  const mjtNum a0 = xi[0] - xj[0], a1 = xi[1] - xj[1], a2 = xi[2] - xj[2];               \
+  const mjtNum c0 = xl[0] - xj[0], c1 = xl[1] - xj[1], c2 = xl[2] - xj[2];               \
+  const mjtNum m0 = e1 * a2 - e2 * a1, m1 = e2 * a0 - e0 * a2, m2 = e0 * a1 - e1 * a0;   \
+  const mjtNum ee = e0 * e0 + e1 * e1 + e2 * e2;                                         \
+  const mjtNum en = sqrt(ee);                                                            \
+  const mjtNum ae = a0 * e0 + a1 * e1 + a2 * e2, ce = c0 * e0 + c1 * e1 + c2 * e2;       \
+  /* theta = atan2(-|e| (n1.c), n1.n2): (n1 x n2).e = -|e|^2 n1.c and Binet-Cauchy */     \
+  /* n1.n2 = (e.c)(a.e) - |e|^2 (a.c), so n2 is not needed for the angle */              \
+  const mjtNum Y = -en * (m0 * c0 + m1 * c1 + m2 * c2);                                  \
+  const mjtNum X = ce * ae - ee * (a0 * c0 + a1 * c1 + a2 * c2);
+
+static inline mjtNum hinge_angle(const mjtNum* restrict x, const int* restrict nd,
+                                 mjtNum* restrict st) {
+  HINGE_GEOMETRY
+  return increment_angle(st, X, Y);
 }
 
 static void reference_from_angle(mjtNum* st, mjtNum phi) {
   st[0] = phi;
   st[1] = cos(phi - PI_);
   st[2] = sin(phi - PI_);
+}
+
+// Angle, moment and forces of hinge h, accumulated into f: hinge_angle()'s arithmetic
+// with the gradient folded into the scatter (F_i = M dphi/dx_i etc., Eqs. 5.4, 5.7-5.9).
+static inline void hinge_force(const Lattice* restrict L, const mjtNum* restrict x,
+                               mjtNum* restrict f, mjtNum* restrict st, int h,
+                               mjtNum rest) {
+  const int* nd = L->hnode + 4 * h;
+  HINGE_GEOMETRY
+  const mjtNum phi = increment_angle(st, X, Y);
+  const mjtNum K = L->hinge_current ? L->h_kb[h] * en : L->h_K[h];
+  const mjtNum M = -K * (phi - rest);
+  const mjtNum n0 = c1 * e2 - c2 * e1, n1 = c2 * e0 - c0 * e2, n2 = c0 * e1 - c1 * e0;
+  const mjtNum mm = m0 * m0 + m1 * m1 + m2 * m2, nn = n0 * n0 + n1 * n1 + n2 * n2;
+  const mjtNum inv = 1.0 / (mm * nn * ee);
+  const mjtNum inv_ee = mm * nn * inv;
+  const mjtNum s1 = -M * en * nn * ee * inv;  // F_i = s1 * n1
+  const mjtNum s2 = -M * en * mm * ee * inv;  // F_l = s2 * n2
+  const mjtNum si = ae * inv_ee;
+  const mjtNum sl = ce * inv_ee;
+  const mjtNum Fi0 = s1 * m0, Fi1 = s1 * m1, Fi2 = s1 * m2;
+  const mjtNum Fl0 = s2 * n0, Fl1 = s2 * n1, Fl2 = s2 * n2;
+  mjtNum* fi = f + 3 * nd[0];
+  mjtNum* fj = f + 3 * nd[1];
+  mjtNum* fk = f + 3 * nd[2];
+  mjtNum* fl = f + 3 * nd[3];
+  (void)xi; (void)xl;
+  fi[0] += Fi0; fi[1] += Fi1; fi[2] += Fi2;
+  fl[0] += Fl0; fl[1] += Fl1; fl[2] += Fl2;
+  const mjtNum wj = 1.0 - si, wl = 1.0 - sl;
+  fj[0] -= wj * Fi0 + wl * Fl0; fj[1] -= wj * Fi1 + wl * Fl1; fj[2] -= wj * Fi2 + wl * Fl2;
+  fk[0] -= si * Fi0 + sl * Fl0; fk[1] -= si * Fi1 + sl * Fl1; fk[2] -= si * Fi2 + sl * Fl2;
 }
 
 static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* state) {
@@ -360,24 +380,13 @@ static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* sta
   }
 
   // hinge forces (Eqs. 5.4-5.9, 5.14); tanh of each input once per evaluation
-  mjtNum g[12];
   const int nh = L->hinge_forces ? L->nhinge : 0;
-  for (int c = 0; c < m->nu && c < MAX_CHANNELS; c++) L->tanh_u[c] = tanh(d->ctrl[c]);
+  // slot 0 holds tanh = 0 for unactuated hinges (weight 0 too), so no branch per hinge
+  L->tanh_u[0] = 0.0;
+  for (int c = 0; c < m->nu; c++) L->tanh_u[c + 1] = tanh(d->ctrl[c]);
   for (int h = 0; h < nh; h++) {
-    mjtNum axis_len;
-    const int* nd = L->hnode + 4 * h;
-    const mjtNum phi = hinge_angle(x, nd, state + 3 * h, g, &axis_len);
-    const int ch = L->h_ch[h];
-    const mjtNum rest = ch < 0 ? L->h_phi0[h] : L->h_phi0[h] + L->h_w[h] *
-        (ch < MAX_CHANNELS ? L->tanh_u[ch] : tanh(d->ctrl[ch]));
-    const mjtNum K = L->h_kb[h] * (L->hinge_current ? axis_len : L->h_l0[h]);
-    const mjtNum moment = -K * (phi - rest);
-    for (int c = 0; c < 4; c++) {
-      mjtNum* fn = f + 3 * nd[c];
-      fn[0] += moment * g[3 * c];
-      fn[1] += moment * g[3 * c + 1];
-      fn[2] += moment * g[3 * c + 2];
-    }
+    const mjtNum rest = L->h_phi0[h] + L->h_w[h] * L->tanh_u[L->h_ch[h] + 1];
+    hinge_force(L, x, f, state + 3 * h, h, rest);
   }
 
   for (int t = 0; t < 3 * n; t++) {
@@ -444,7 +453,7 @@ static void lattice_compute(const mjModel* m, mjData* d, int instance, int capab
       mjtNum* out = d->sensordata + m->sensor_adr[s];
       for (int t = 0; t < L->nsensor; t++) {
         int h = L->sensor_hinge[t];
-        out[t] = hinge_angle(L->x, L->hnode + 4 * h, state + 3 * h, NULL, NULL);
+        out[t] = hinge_angle(L->x, L->hnode + 4 * h, state + 3 * h);
       }
     }
   }
