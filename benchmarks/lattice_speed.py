@@ -5,8 +5,9 @@
 Scenario (as in shared/notes/mujoco-findings.md): the Table 5.1 sheet with its 17 input
 creases driven by u(t) = sin(2 pi 5 t) (Eq. 5.12, W_in = 0.5 rad), all 112 fold creases
 sensed, no gravity, 2 s. Inputs are updated at every step (mujoco.rollout, loop in C),
-sampled at each step's midpoint (the zero-order hold is then second-order accurate; the
-lever is measured against sampling at the step's start).
+sampled where the integrator wants it (RK4: each step's midpoint, which makes the
+zero-order hold second-order accurate; Euler family: the step's start); the other choice
+is measured as a lever.
 
 1. Step cost (median of interleaved rounds) of: the full model; the same model with hinge
    forces switched off (hinges still sensed; bars, damping, sensors unchanged); MuJoCo's
@@ -35,6 +36,7 @@ from mujoco import rollout
 
 import origami_mj  # noqa: F401
 from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
+from origami_mj.mjcf.presets import PRESETS, input_sampling
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -115,6 +117,7 @@ def full_run_wall(m, t_end=T_END):
 CANDIDATES = [  # (integrator, steps per second); each divides the 10 ms sample period
     ("RK4", 4000), ("RK4", 2500), ("RK4", 2000), ("RK4", 1600), ("RK4", 1400), ("RK4", 1300),
     ("RK4", 1200),
+    ("RK4", 10000),
     ("Euler", 10000), ("Euler", 7000), ("Euler", 5000), ("Euler", 3000), ("Euler", 2500),
     ("implicitfast", 5000), ("implicitfast", 2500),
     ("discrete", 5000), ("discrete", 2500),
@@ -157,13 +160,15 @@ def main():
     for integ, k in CANDIDATES:
         sc = scene.replace(integrator=integ, timestep=1.0 / k)
         m = compile_variant(p, sc, "full")
-        traj, _, finite = trajectory(m)
+        sampling = input_sampling(integ)
+        traj, _, finite = trajectory(m, sampling=sampling)
         err = float(np.abs(traj - ref).max()) if finite else float("inf")
         wall = min(full_run_wall(m) for _ in range(2))
         # the same run without sensors (angles then come from the states, off the clock)
         m_ns = compile_variant(p, sc.replace(sensors=None), "full")
         wall_ns = min(full_run_wall(m_ns) for _ in range(2))
-        rows.append({"integrator": integ, "timestep": 1.0 / k, "max_error_rad": err,
+        rows.append({"integrator": integ, "timestep": 1.0 / k, "input_sampling": sampling,
+                     "max_error_rad": err,
                      "wall_seconds_2s": wall, "real_time_factor": T_END / wall,
                      "real_time_factor_no_sensors": T_END / wall_ns,
                      "us_per_step": wall / (T_END * k) * 1e6})
@@ -180,6 +185,10 @@ def main():
     good = [r for r in rows if r["max_error_rad"] <= 1e-3]
     best = max(good, key=lambda r: r["real_time_factor"]) if good else None
     results["best_at_1e-3_rad"] = best
+    results["presets"] = {
+        name: next((r for r in rows if r["integrator"] == cfg["integrator"]
+                    and abs(r["timestep"] - cfg["timestep"]) < 1e-12), None)
+        for name, cfg in PRESETS.items()}
     if best:
         s_per_sim_s = 1.0 / best["real_time_factor"]
         results["vs_octave"] = {
@@ -224,7 +233,8 @@ def main():
         print(f"reference RK4 dt={1.0 / ref_k:g}: self-convergence "
               f"{results['reference']['self_convergence_vs_2x_step_rad']:.2e} rad")
         for r in rows:
-            print(f"{r['integrator']:12s} dt={r['timestep'] * 1e3:.4f} ms  err {r['max_error_rad']:.2e} rad"
+            print(f"{r['integrator']:12s} dt={r['timestep'] * 1e3:.4f} ms ({r['input_sampling']:8s}) "
+                  f"err {r['max_error_rad']:.2e} rad"
                   f"  {r['real_time_factor']:.2f}x real time "
                   f"({r['real_time_factor_no_sensors']:.2f}x without sensors)")
         for lv in levers:

@@ -94,3 +94,23 @@ def test_shipped_default_model_matches_the_generator():
         shipped = f.read()
     p = baseline_pattern()
     assert shipped == mjcf_xml(p, _default_scene(p, 0), draw_facets=True)
+
+
+def test_mujoco_batch_records_crease_sensors_bit_identically():
+    from mujoco import batch as mjbatch
+
+    p = sheet(5, 5)
+    scene = driven_scene(p, sensors=p.groups["fold"])
+    built = build(p, scene)
+    b = mjbatch.Batch(built.model, nsim=3, nthread=2)
+    ctrl, sensordata = b.bind("ctrl"), b.bind("sensordata")
+    inputs = np.array([[0.5], [1.0], [-1.0]])
+    ctrl[:] = inputs
+    rows = []
+    for _ in range(50):
+        b.step()
+        rows.append(sensordata.copy())
+    for i in range(3):
+        sim = LatticeSimulation(build(p, scene))
+        rec = sim.run(np.tile(inputs[i], (50, 1)))
+        np.testing.assert_array_equal(np.array(rows)[:, i], rec.crease_angles)

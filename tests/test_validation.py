@@ -49,3 +49,15 @@ def test_ctrl_shape_is_checked():
 def test_function_controls_are_sampled_at_step_midpoints():
     u = controls_from_function(lambda t: t, 4, 0.1, t0=1.0)
     np.testing.assert_allclose(u[:, 0], [1.05, 1.15, 1.25, 1.35])
+
+
+def test_presets_and_sampling():
+    from origami_mj.mjcf import apply_preset
+    s = apply_preset(Scene(), "fast")
+    assert (s.integrator, s.timestep) == ("Euler", 4e-4)
+    with pytest.raises(ValueError, match="preset"):
+        apply_preset(Scene(), "ludicrous")
+    with pytest.raises(ValueError, match="sampling"):
+        controls_from_function(lambda t: t, 3, 0.1, sampling="end")
+    np.testing.assert_allclose(controls_from_function(lambda t: t, 2, 0.1, sampling="start")[:, 0],
+                               [0.0, 0.1])

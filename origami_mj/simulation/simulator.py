@@ -25,14 +25,19 @@ _BAD = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
-def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0) -> np.ndarray:
+def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0,
+                           sampling: str = "midpoint") -> np.ndarray:
     """Per-step inputs from a function of time u(t) (t in s), shape (nstep, nu).
 
-    MuJoCo holds ``ctrl`` constant over a step. Sampling u at the step's midpoint
-    t0 + (k + 1/2) dt makes that hold second-order accurate; sampling at the step's start
-    lags the input by dt/2 and costs first-order accuracy (measured in BENCHMARKS.md).
+    MuJoCo holds ``ctrl`` constant over a step. ``sampling='midpoint'`` evaluates u at
+    t0 + (k + 1/2) dt, which makes that hold second-order accurate (the right choice for
+    RK4); ``'start'`` evaluates it at t0 + k dt, which suits semi-implicit Euler (see
+    :mod:`origami_mj.mjcf.presets` and BENCHMARKS.md for the measurements).
     """
-    t = t0 + (np.arange(int(nstep)) + 0.5) * timestep
+    offsets = {"midpoint": 0.5, "start": 0.0}
+    if sampling not in offsets:
+        raise ValueError(f"sampling={sampling!r} is invalid: must be 'midpoint' or 'start'")
+    t = t0 + (np.arange(int(nstep)) + offsets[sampling]) * timestep
     out = np.asarray(u(t), dtype=float)
     return out.reshape(len(t), -1)
 
@@ -184,8 +189,9 @@ class LatticeSimulation:
 
         Args:
             controls: (nstep, nu) inputs, one row per step; or a function u(t) of time
-                (s), sampled by :func:`controls_from_function` at each step's midpoint;
-                or None to hold the current ctrl.
+                (s), sampled by :func:`controls_from_function` where the integrator wants
+                it (midpoint for RK4, start for the Euler family); or None to hold the
+                current ctrl.
             nstep: number of steps when ``controls`` is None or a function.
         Returns one sample per step. With sensors, MuJoCo evaluates them at the start
         of each step, so sample i is the state at ``t0 + i * timestep``; without sensors
@@ -198,7 +204,10 @@ class LatticeSimulation:
         if callable(controls):
             if nstep is None:
                 raise ValueError("nstep must be given when controls is a function")
-            controls = controls_from_function(controls, int(nstep), m.opt.timestep, self.time)
+            from origami_mj.mjcf.presets import input_sampling
+
+            controls = controls_from_function(controls, int(nstep), m.opt.timestep, self.time,
+                                              input_sampling(self.built.scene.integrator))
         if controls is None:
             if nstep is None:
                 raise ValueError("nstep must be given when controls is None")
