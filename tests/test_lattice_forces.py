@@ -62,10 +62,13 @@ def _plugin_forces(built, x, v, ctrl):
     return d.qfrc_passive.copy(), adr, free, d
 
 
-@pytest.mark.parametrize("bar_law,hinge_law,zeta", [
-    ("current", "rest", 0.2), ("rest", "rest", 0.0), ("current", "current", 0.5)])
-def test_plugin_equals_numpy_reference(rng, bar_law, hinge_law, zeta):
-    p = sheet(7, 5)
+@pytest.mark.parametrize("bar_law,hinge_law,zeta,shape", [
+    ("current", "rest", 0.2, (7, 5)), ("rest", "rest", 0.0, (7, 5)),
+    ("current", "current", 0.5, (7, 5)),
+    ("current", "rest", 0.2, (3, 4))])  # 13 hinges: the pairwise pass's odd last hinge
+def test_plugin_equals_numpy_reference(rng, bar_law, hinge_law, zeta, shape):
+    p = sheet(*shape)
+    assert shape != (3, 4) or p.n_hinges % 2 == 1
     scene = driven_scene(p, bar_law=bar_law, hinge_law=hinge_law, damping_ratio=zeta,
                          weight=0.7)
     built = build(p, scene)

@@ -321,36 +321,72 @@ static void reference_from_angle(mjtNum* st, mjtNum phi) {
   st[2] = sin(phi - PI_);
 }
 
-// Angle, moment and forces of hinge h, accumulated into f: hinge_angle()'s arithmetic
-// with the gradient folded into the scatter (F_i = M dphi/dx_i etc., Eqs. 5.4, 5.7-5.9).
-static inline void hinge_force(const Lattice* restrict L, const mjtNum* restrict x,
-                               mjtNum* restrict f, mjtNum* restrict st, int h,
-                               mjtNum rest) {
-  const int* nd = L->hnode + 4 * h;
-  HINGE_GEOMETRY
-  const mjtNum phi = increment_angle(st, X, Y);
-  const mjtNum K = L->hinge_current ? L->h_kb[h] * en : L->h_K[h];
-  const mjtNum M = -K * (phi - rest);
-  const mjtNum n0 = c1 * e2 - c2 * e1, n1 = c2 * e0 - c0 * e2, n2 = c0 * e1 - c1 * e0;
-  const mjtNum mm = m0 * m0 + m1 * m1 + m2 * m2, nn = n0 * n0 + n1 * n1 + n2 * n2;
-  const mjtNum inv = 1.0 / (mm * nn * ee);
-  const mjtNum inv_ee = mm * nn * inv;
-  const mjtNum s1 = -M * en * nn * ee * inv;  // F_i = s1 * n1
-  const mjtNum s2 = -M * en * mm * ee * inv;  // F_l = s2 * n2
-  const mjtNum si = ae * inv_ee;
-  const mjtNum sl = ce * inv_ee;
-  const mjtNum Fi0 = s1 * m0, Fi1 = s1 * m1, Fi2 = s1 * m2;
-  const mjtNum Fl0 = s2 * n0, Fl1 = s2 * n1, Fl2 = s2 * n2;
-  mjtNum* fi = f + 3 * nd[0];
-  mjtNum* fj = f + 3 * nd[1];
-  mjtNum* fk = f + 3 * nd[2];
-  mjtNum* fl = f + 3 * nd[3];
-  (void)xi; (void)xl;
-  fi[0] += Fi0; fi[1] += Fi1; fi[2] += Fi2;
-  fl[0] += Fl0; fl[1] += Fl1; fl[2] += Fl2;
-  const mjtNum wj = 1.0 - si, wl = 1.0 - sl;
-  fj[0] -= wj * Fi0 + wl * Fl0; fj[1] -= wj * Fi1 + wl * Fl1; fj[2] -= wj * Fi2 + wl * Fl2;
-  fk[0] -= si * Fi0 + sl * Fl0; fk[1] -= si * Fi1 + sl * Fl1; fk[2] -= si * Fi2 + sl * Fl2;
+// Two lanes of doubles (SSE2 on x86-64, NEON on arm64): the hinge force pass evaluates
+// hinges in pairs, so the two dependency chains (sqrt, division, polynomial) overlap.
+typedef double v2 __attribute__((vector_size(16)));
+
+static inline v2 v2sqrt(v2 a) { return (v2){sqrt(a[0]), sqrt(a[1])}; }
+
+// Angle, moment and forces of hinges ha and hb (two lanes), accumulated into f: the
+// arithmetic of HINGE_GEOMETRY/increment_angle with the gradient (Eqs. 5.7-5.9) folded
+// into the scatter (F_i = M dphi/dx_i, ...). With nb_lanes = 1 only hinge ha is applied.
+static inline void hinge_force2(const Lattice* restrict L, const mjtNum* restrict x,
+                                mjtNum* restrict f, mjtNum* restrict state, int ha, int hb,
+                                v2 rest, int nb_lanes) {
+  const int* na = L->hnode + 4 * ha;
+  const int* nb = L->hnode + 4 * hb;
+#define LD(node, c) ((v2){x[3 * na[node] + (c)], x[3 * nb[node] + (c)]})
+  const v2 xj0 = LD(1, 0), xj1 = LD(1, 1), xj2 = LD(1, 2);
+  const v2 e0 = LD(2, 0) - xj0, e1 = LD(2, 1) - xj1, e2 = LD(2, 2) - xj2;
+  const v2 a0 = LD(0, 0) - xj0, a1 = LD(0, 1) - xj1, a2 = LD(0, 2) - xj2;
+  const v2 c0 = LD(3, 0) - xj0, c1 = LD(3, 1) - xj1, c2 = LD(3, 2) - xj2;
+#undef LD
+  const v2 m0 = e1 * a2 - e2 * a1, m1 = e2 * a0 - e0 * a2, m2 = e0 * a1 - e1 * a0;
+  const v2 ee = e0 * e0 + e1 * e1 + e2 * e2;
+  const v2 en = v2sqrt(ee);
+  const v2 ae = a0 * e0 + a1 * e1 + a2 * e2, ce = c0 * e0 + c1 * e1 + c2 * e2;
+  const v2 Y = -en * (m0 * c0 + m1 * c1 + m2 * c2);
+  const v2 X = ce * ae - ee * (a0 * c0 + a1 * c1 + a2 * c2);
+  mjtNum* sa = state + 3 * ha;
+  mjtNum* sb = state + 3 * hb;
+  const v2 cr = {sa[1], sb[1]}, sr = {sa[2], sb[2]};
+  const v2 Yr = Y * cr - X * sr, Xr = X * cr + Y * sr;
+  const v2 t = Yr / Xr, t2 = t * t;
+  v2 d = t * ((1.0 - t2 * (1.0 / 3)) + (t2 * t2) * (1.0 / 5 - t2 * (1.0 / 7)));
+  for (int k = 0; k < 2; k++) {  // rare: a large increment takes the exact atan2
+    if (!(Xr[k] > 0 && fabs(Yr[k]) < 0.01 * Xr[k])) d[k] = atan2(Yr[k], Xr[k]);
+  }
+  const v2 phi = (v2){sa[0], sb[0]} + d;
+  const v2 K = L->hinge_current ? (v2){L->h_kb[ha], L->h_kb[hb]} * en
+                                : (v2){L->h_K[ha], L->h_K[hb]};
+  const v2 M = -K * (phi - rest);
+  const v2 n0 = c1 * e2 - c2 * e1, n1 = c2 * e0 - c0 * e2, n2 = c0 * e1 - c1 * e0;
+  const v2 mm = m0 * m0 + m1 * m1 + m2 * m2, nn = n0 * n0 + n1 * n1 + n2 * n2;
+  const v2 inv = 1.0 / (mm * nn * ee);
+  const v2 inv_ee = mm * nn * inv;
+  const v2 s1 = -M * en * nn * ee * inv;  // F_i = s1 * n1
+  const v2 s2 = -M * en * mm * ee * inv;  // F_l = s2 * n2
+  const v2 si = ae * inv_ee, sl = ce * inv_ee;
+  const v2 wj = 1.0 - si, wl = 1.0 - sl;
+  const v2 Fi0 = s1 * m0, Fi1 = s1 * m1, Fi2 = s1 * m2;
+  const v2 Fl0 = s2 * n0, Fl1 = s2 * n1, Fl2 = s2 * n2;
+  const v2 Fj0 = -(wj * Fi0 + wl * Fl0), Fj1 = -(wj * Fi1 + wl * Fl1), Fj2 = -(wj * Fi2 + wl * Fl2);
+  const v2 Fk0 = -(si * Fi0 + sl * Fl0), Fk1 = -(si * Fi1 + sl * Fl1), Fk2 = -(si * Fi2 + sl * Fl2);
+  for (int k = 0; k < nb_lanes; k++) {
+    const int* nd = k ? nb : na;
+    mjtNum* st = k ? sb : sa;
+    st[0] = phi[k];
+    st[1] = X[k];
+    st[2] = Y[k];
+    mjtNum* fi = f + 3 * nd[0];
+    mjtNum* fj = f + 3 * nd[1];
+    mjtNum* fk = f + 3 * nd[2];
+    mjtNum* fl = f + 3 * nd[3];
+    fi[0] += Fi0[k]; fi[1] += Fi1[k]; fi[2] += Fi2[k];
+    fj[0] += Fj0[k]; fj[1] += Fj1[k]; fj[2] += Fj2[k];
+    fk[0] += Fk0[k]; fk[1] += Fk1[k]; fk[2] += Fk2[k];
+    fl[0] += Fl0[k]; fl[1] += Fl1[k]; fl[2] += Fl2[k];
+  }
 }
 
 static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* state) {
@@ -384,9 +420,11 @@ static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* sta
   // slot 0 holds tanh = 0 for unactuated hinges (weight 0 too), so no branch per hinge
   L->tanh_u[0] = 0.0;
   for (int c = 0; c < m->nu; c++) L->tanh_u[c + 1] = tanh(d->ctrl[c]);
-  for (int h = 0; h < nh; h++) {
-    const mjtNum rest = L->h_phi0[h] + L->h_w[h] * L->tanh_u[L->h_ch[h] + 1];
-    hinge_force(L, x, f, state + 3 * h, h, rest);
+  for (int h = 0; h < nh; h += 2) {
+    const int hb = h + 1 < nh ? h + 1 : h;  // an odd last hinge pairs with itself, once
+    const v2 rest = {L->h_phi0[h] + L->h_w[h] * L->tanh_u[L->h_ch[h] + 1],
+                     L->h_phi0[hb] + L->h_w[hb] * L->tanh_u[L->h_ch[hb] + 1]};
+    hinge_force2(L, x, f, state, h, hb, rest, hb == h ? 1 : 2);
   }
 
   for (int t = 0; t < 3 * n; t++) {
