@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from origami_mj.mechanics.kresling_energy import TABLE_3_1, KreslingSegment, bistability_map
+from origami_mj.patterns import kresling_segment
 
 SEG = KreslingSegment(8, 0.030, 0.8, 0.015)
 
@@ -143,3 +144,31 @@ def test_invalid_parameters():
         SEG.energy(1.0)
     with pytest.raises(ValueError, match="angle_ratio"):
         KreslingSegment(8, 0.03, 0.5, 0.01).extended_length
+
+
+@pytest.mark.parametrize("n, p, lam, l0", [(8, 0.030, 0.8, 0.015), (8, 0.030, 0.6, 0.005),
+                                           (5, 0.02, 0.95, 0.001), (6, 0.04, 0.55, 0.02)])
+def test_segment_agrees_with_crease_pattern(n, p, lam, l0):
+    # one geometry across the layers: the CreasePattern generator and the truss model
+    seg = KreslingSegment(n, p, lam, l0)
+    assert seg.is_bistable
+    heights = seg.stable_lengths
+    assert len(heights) == 2
+    for state, height in zip((0, 1), heights):
+        cp = kresling_segment(n_sides=n, side_length=p, lambda_ratio=lam,
+                              contracted_length=l0, state=state)
+        lengths = cp.bar_lengths()
+        mountain = lengths[cp.hinge_bar[cp.groups["mountain"]]]
+        valley = lengths[cp.hinge_bar[cp.groups["valley"]]]
+        assert len(mountain) == n and len(valley) == n
+        assert mountain == pytest.approx(seg.mountain_length, rel=1e-12)
+        assert valley == pytest.approx(seg.valley_length, rel=1e-12)
+        bottom = cp.nodes[cp.node_sets["ring0"]]
+        top = cp.nodes[cp.node_sets["ring1"]]
+        assert np.hypot(top[:, 0], top[:, 1]) == pytest.approx(seg.radius, rel=1e-12)
+        assert top[:, 2] - bottom[:, 2] == pytest.approx(height, rel=1e-12)
+        twist = math.atan2(top[0, 1], top[0, 0]) - math.atan2(bottom[0, 1], bottom[0, 0])
+        assert twist == pytest.approx(seg.alpha0 if state == 0 else seg.alpha1, abs=1e-12)
+        # the pattern's creases are unstrained: zero energy at both stable heights
+        assert float(seg.energy(height)) == pytest.approx(0.0, abs=1e-20)
+    assert heights[0] == pytest.approx(l0, rel=1e-12)

@@ -1,19 +1,19 @@
-"""Generalized Kresling origami segment: kinematics and bistable strain energy (Eqs. 3.1-3.12).
+"""Generalized Kresling origami segment: bistable strain energy (Eqs. 3.10-3.12).
 
 A Kresling segment is a twisted prism between two rigid regular N-gons (side P,
 circumradius R = P / (2 sin phi), phi = pi / N, gamma = pi/2 - phi). The equivalent
 truss model (Section 3.2.1) keeps the valley creases at their length D_g and lets the
 mountain creases stretch; the top polygon rotates by alpha relative to the bottom.
 
-    traditional creases  D_i = 2 R cos(gamma - lambda gamma)                 (3.1)
-                         B_i = sqrt(P^2 + D_i^2 - 2 P D_i cos(lambda gamma))  (3.2)
-    generalized creases  D_g = sqrt(D_i^2 + L0^2), B_g = sqrt(B_i^2 + L0^2)   (3.3-3.4)
-    facet angle          theta_g = acos((P^2 + D_g^2 - B_g^2) / (2 P D_g))    (3.5)
-    length               l(alpha) = sqrt(L0^2 + 2R^2 [cos(alpha+2phi) - cos(alpha0+2phi)])  (3.6)
-    mountain crease      b(alpha) = sqrt(2R^2 (1 - cos alpha) + l^2)                       (3.7)
-    stable states        alpha0 = 2 lambda gamma (l = L0), alpha1 = 2 (1 - lambda) gamma   (3.8-3.9)
+The geometry (crease lengths D_i, B_i, D_g, B_g and theta_g of Eqs. 3.1-3.5, the
+kinematics l(alpha), b(alpha) of Eqs. 3.6-3.7, the stable twists of Eqs. 3.8-3.9 and
+the critical length L0* of Eq. 3.12) is computed once, by
+:mod:`origami_mj.patterns.kresling` (``kresling_geometry``, ``kresling_height_squared``,
+``kresling_mountain_squared``, ``kresling_twist_roots``); this module adds
+
     strain, energy       eps = b / B_g - 1,  U = K eps^2 / 2,  E = U / K = eps^2 / 2      (3.10-3.11)
-    critical length      L0* = sqrt(2R^2 (cos(2 lambda gamma) + cos(2 lambda gamma + 2 phi)))  (3.12)
+
+with its derivatives, the stability classification and the energy barrier.
 
 Closed forms used here (derived from 3.6-3.7, checked in the tests):
     b^2 - B_g^2 = -4 R^2 sin(phi) [sin(alpha + phi) - sin(alpha0 + phi)],
@@ -38,6 +38,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
+from ..patterns.kresling import (_check_design, kresling_geometry, kresling_height_squared,
+                                 kresling_mountain_squared, kresling_twist_roots)
 from ..patterns.pattern import require
 
 __all__ = ["KreslingSegment", "bistability_map", "TABLE_3_1"]
@@ -60,70 +62,64 @@ class KreslingSegment:
     contracted_length: float
 
     def __post_init__(self):
-        n = self.n_sides
-        require(isinstance(n, (int, np.integer)) and not isinstance(n, bool) and n >= 3,
-                "n_sides", n, "an integer >= 3")
-        require(math.isfinite(self.side_length) and self.side_length > 0, "side_length",
-                self.side_length, "a positive length in m")
-        require(math.isfinite(self.angle_ratio) and 0 < self.angle_ratio <= 1, "angle_ratio",
-                self.angle_ratio, "in (0, 1]")
-        require(math.isfinite(self.contracted_length) and self.contracted_length >= 0,
-                "contracted_length", self.contracted_length, "a length >= 0 in m")
+        _check_design(self.n_sides, self.side_length, self.angle_ratio, self.contracted_length,
+                      lambda_name="angle_ratio", allow_lambda_one=True)
+        # the pattern layer's geometry (Eqs. 3.1-3.9, 3.12), computed once
+        object.__setattr__(self, "_geometry", kresling_geometry(
+            self.n_sides, self.side_length, self.angle_ratio, self.contracted_length,
+            allow_lambda_one=True))
 
-    # ---- design (Eqs. 3.1-3.5) -------------------------------------------------------
+    # ---- design (Eqs. 3.1-3.5, from origami_mj.patterns.kresling) --------------------
     @property
     def phi(self) -> float:
         """pi / N, rad."""
-        return math.pi / self.n_sides
+        return self._geometry["phi"]
 
     @property
     def gamma(self) -> float:
         """Angle between a polygon diagonal and side, pi/2 - phi, rad."""
-        return 0.5 * math.pi - self.phi
+        return self._geometry["gamma"]
 
     @property
     def radius(self) -> float:
         """Circumscribed radius R = P / (2 sin phi), m."""
-        return 0.5 * self.side_length / math.sin(self.phi)
+        return self._geometry["radius"]
 
     @property
     def valley_traditional(self) -> float:
         """D_i, Eq. 3.1, m."""
-        return 2.0 * self.radius * math.cos(self.gamma - self.angle_ratio * self.gamma)
+        return self._geometry["valley_length_traditional"]
 
     @property
     def mountain_traditional(self) -> float:
         """B_i, Eq. 3.2, m."""
-        p, d = self.side_length, self.valley_traditional
-        lg = self.angle_ratio * self.gamma
-        return math.sqrt(max(p * p + d * d - 2.0 * p * d * math.cos(lg), 0.0))
+        return self._geometry["mountain_length_traditional"]
 
     @property
     def valley_length(self) -> float:
         """D_g, Eq. 3.3, m (constant during folding)."""
-        return math.hypot(self.valley_traditional, self.contracted_length)
+        return self._geometry["valley_length"]
 
     @property
     def mountain_length(self) -> float:
         """B_g, Eq. 3.4, m (unstrained mountain crease)."""
-        return math.hypot(self.mountain_traditional, self.contracted_length)
+        return self._geometry["mountain_length"]
 
     @property
     def facet_angle(self) -> float:
         """theta_g, Eq. 3.5: angle between polygon side and valley crease, rad."""
-        p, d, b = self.side_length, self.valley_length, self.mountain_length
-        return math.acos(min(1.0, max(-1.0, (p * p + d * d - b * b) / (2.0 * p * d))))
+        return self._geometry["theta_g"]
 
-    # ---- kinematics (Eqs. 3.6-3.9) ---------------------------------------------------
+    # ---- kinematics (Eqs. 3.6-3.9, from origami_mj.patterns.kresling) ----------------
     @property
     def alpha0(self) -> float:
         """Rotation at state (0), 2 lambda gamma, rad."""
-        return 2.0 * self.angle_ratio * self.gamma
+        return self._geometry["twist0"]
 
     @property
     def alpha1(self) -> float:
         """Rotation at state (1), Eq. 3.9: 2 (1 - lambda) gamma, rad (the other root of b = B_g)."""
-        return 2.0 * (1.0 - self.angle_ratio) * self.gamma
+        return kresling_twist_roots(self._geometry)[1]
 
     @property
     def alpha_range(self) -> tuple[float, float]:
@@ -136,9 +132,7 @@ class KreslingSegment:
 
     def length_squared(self, alpha):
         """l(alpha)^2 of Eq. 3.6, m^2 (negative where that rotation is unreachable)."""
-        a = np.asarray(alpha, dtype=float)
-        return self.contracted_length ** 2 + 2 * self.radius ** 2 * (
-            np.cos(a + 2 * self.phi) - math.cos(self.alpha0 + 2 * self.phi))
+        return kresling_height_squared(alpha, self._geometry)
 
     def length(self, alpha):
         """l(alpha), Eq. 3.6, m. Raises ValueError where l^2 < 0."""
@@ -150,8 +144,7 @@ class KreslingSegment:
 
     def mountain(self, alpha):
         """b(alpha), Eq. 3.7, m."""
-        a = np.asarray(alpha, dtype=float)
-        return np.sqrt(2 * self.radius ** 2 * (1 - np.cos(a)) + self.length(a) ** 2)
+        return np.sqrt(kresling_mountain_squared(alpha, self.length(alpha) ** 2, self._geometry))
 
     @property
     def length_range(self) -> tuple[float, float]:
@@ -177,7 +170,7 @@ class KreslingSegment:
         """
         lo, hi = self.alpha_range
         bg2 = self.mountain_length ** 2
-        f = lambda a: 2 * self.radius ** 2 * (1 - math.cos(a)) + float(self.length_squared(a)) - bg2
+        f = lambda a: float(kresling_mountain_squared(a, self.length_squared(a), self._geometry)) - bg2
         a0 = self.alpha0
         grid = np.linspace(lo, hi, 2001)
         vals = np.array([f(a) for a in grid])
@@ -197,9 +190,8 @@ class KreslingSegment:
     @property
     def critical_contracted_length(self) -> float:
         """L0* of Eq. 3.12, m; 0 when its radicand is <= 0 (lambda >= 1/2: no threshold)."""
-        lg2 = 2 * self.angle_ratio * self.gamma
-        s = 2 * self.radius ** 2 * (math.cos(lg2) + math.cos(lg2 + 2 * self.phi))
-        return math.sqrt(s) if s > 0 else 0.0
+        crit = self._geometry["critical_length"]
+        return 0.0 if crit is None else crit
 
     @property
     def extended_length_squared(self) -> float:
@@ -236,8 +228,7 @@ class KreslingSegment:
     def mountain_of_length(self, length):
         """b as a function of l, m."""
         l = np.asarray(length, dtype=float)
-        a = self.alpha_of_length(l)
-        return np.sqrt(2 * self.radius ** 2 * (1 - np.cos(a)) + l ** 2)
+        return np.sqrt(kresling_mountain_squared(self.alpha_of_length(l), l ** 2, self._geometry))
 
     def strain(self, length):
         """eps = b / B_g - 1 (Eq. 3.10), dimensionless."""
@@ -251,7 +242,7 @@ class KreslingSegment:
         l = np.asarray(length, dtype=float)
         a = self.alpha_of_length(l)
         r2 = self.radius ** 2
-        b = np.sqrt(2 * r2 * (1 - np.cos(a)) + l ** 2)
+        b = np.sqrt(kresling_mountain_squared(a, l ** 2, self._geometry))
         s2 = np.sin(a + 2 * self.phi)
         with np.errstate(divide="ignore", invalid="ignore"):
             u = 1.0 - np.sin(a) / s2

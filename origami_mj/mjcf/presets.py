@@ -7,9 +7,9 @@ scale ``timestep`` accordingly (the simulator raises DivergenceError past it).
 
 | preset    | integrator | timestep | input sampled at | max crease error | real time |
 |-----------|------------|----------|------------------|------------------|-----------|
-| fast      | Euler      | 0.4 ms   | step start       | 3.2e-4 rad       | ~10-11x   |
-| balanced  | RK4        | 0.5 ms   | step midpoint    | 6.2e-6 rad       | ~3.6x     |
-| reference | RK4        | 0.1 ms   | step midpoint    | < 1e-8 rad       | ~0.7x     |
+| fast      | Euler      | 0.4 ms   | step start       | 3.2e-4 rad       | ~12x      |
+| balanced  | RK4        | 0.5 ms   | step midpoint    | 6.2e-6 rad       | ~3.8x     |
+| reference | RK4        | 0.1 ms   | step midpoint    | 1.5e-7 rad       | ~0.8x     |
 
 Why the sampling differs: MuJoCo holds ``ctrl`` over a step. For RK4 the hold is
 second-order accurate when u is sampled at the step's midpoint (start-sampling costs two

@@ -81,18 +81,55 @@ TABLE_3_1_SEGMENTS: tuple[dict, dict] = (
 _DESIGN_KEYS = ("n_sides", "side_length", "lambda_ratio", "contracted_length")
 
 
-def _check_design(n_sides, side_length, lambda_ratio, contracted_length, prefix=""):
+def _check_design(n_sides, side_length, lambda_ratio, contracted_length, prefix="", *,
+                  lambda_name="lambda_ratio", allow_lambda_one=False):
+    """Validate a design (shared with :class:`origami_mj.mechanics.KreslingSegment`).
+
+    ``lambda_name`` is the name used for lambda in the error message; ``allow_lambda_one``
+    widens its range from (0, 1) to (0, 1] (the truss model accepts lambda = 1).
+    """
     require(isinstance(n_sides, (int, np.integer)) and not isinstance(n_sides, bool)
             and n_sides >= 3, prefix + "n_sides", n_sides, "an integer >= 3")
     require(isinstance(side_length, (int, float, np.number)) and math.isfinite(side_length)
             and side_length > 0, prefix + "side_length", side_length,
             "a positive length in m")
-    require(isinstance(lambda_ratio, (int, float, np.number)) and 0 < lambda_ratio < 1,
-            prefix + "lambda_ratio", lambda_ratio,
-            "in (0, 1) (lambda = 1 makes the extended side panels planar rectangles)")
+    if allow_lambda_one:
+        lam_ok = isinstance(lambda_ratio, (int, float, np.number)) and 0 < lambda_ratio <= 1
+        lam_valid = "in (0, 1]"
+    else:
+        lam_ok = isinstance(lambda_ratio, (int, float, np.number)) and 0 < lambda_ratio < 1
+        lam_valid = "in (0, 1) (lambda = 1 makes the extended side panels planar rectangles)"
+    require(lam_ok, prefix + lambda_name, lambda_ratio, lam_valid)
     require(isinstance(contracted_length, (int, float, np.number))
             and math.isfinite(contracted_length) and contracted_length >= 0,
             prefix + "contracted_length", contracted_length, "a length >= 0 in m")
+
+
+def kresling_height_squared(twist, geometry: Mapping):
+    """l(alpha)^2 of Eq. 3.6 (m^2, vectorised over ``twist`` in rad) for a
+    :func:`kresling_geometry` dict; negative where the valley creases cannot reach."""
+    a = np.asarray(twist, dtype=float)
+    r, phi = geometry["radius"], geometry["phi"]
+    return geometry["height0"] ** 2 + 2 * r**2 * (
+        np.cos(a + 2 * phi) - math.cos(geometry["twist0"] + 2 * phi))
+
+
+def kresling_mountain_squared(twist, height_squared, geometry: Mapping):
+    """b(alpha)^2 of Eq. 3.7 (m^2, vectorised) from the twist (rad) and l^2 (m^2)."""
+    a = np.asarray(twist, dtype=float)
+    return 2 * geometry["radius"] ** 2 * (1 - np.cos(a)) + height_squared
+
+
+def kresling_twist_roots(geometry: Mapping) -> tuple[float, float]:
+    """The two roots of b(alpha) = B_g (Eq. 3.8), rad, for any lambda.
+
+    ``(alpha_(0), alpha_other)`` with alpha_(0) = 2 lambda gamma and
+    alpha_other = pi - 2 phi - alpha_(0) = 2 (1 - lambda) gamma (Eq. 3.9), since
+    b^2 - B_g^2 = -4 R^2 sin(phi) [sin(alpha + phi) - sin(alpha_(0) + phi)]. alpha_other is
+    the extended state (1) for lambda > 0.5; for lambda < 0.5 it is a stable state only
+    where its l^2 (:func:`kresling_height_squared`) is > 0, i.e. L_(0) > L*_(0).
+    """
+    return geometry["twist0"], 2 * geometry["gamma"] - geometry["twist0"]
 
 
 def kresling_geometry(
@@ -100,6 +137,8 @@ def kresling_geometry(
     side_length: float = 0.030,
     lambda_ratio: float = 0.8,
     contracted_length: float = 0.015,
+    *,
+    allow_lambda_one: bool = False,
 ) -> dict:
     """Crease lengths (Eqs. 3.1-3.5) and the two stable states (Eqs. 3.6-3.9).
 
@@ -109,6 +148,9 @@ def kresling_geometry(
         lambda_ratio: lambda, angle ratio in (0, 1) (Table 3.1: 0.8 and 0.6).
         contracted_length: L_(0), length at the contracted state (0), m, >= 0
             (0 is the traditional Kresling; Table 3.1: 15 mm and 5 mm).
+        allow_lambda_one: also accept lambda = 1 (alpha_(1) = 0, planar rectangular side
+            panels), which the truss model of the mechanics layer admits and the crease-
+            pattern generators do not.
 
     Returns a dict (lengths in m, angles in rad):
         ``phi`` (pi/N), ``gamma`` (pi/2 - phi), ``radius`` (R), ``side_length`` (P),
@@ -119,7 +161,8 @@ def kresling_geometry(
         range of Region A, Section 3.2.3), ``critical_length`` (L*_(0) of Eq. 3.12 for
         lambda < 0.5, else None) and ``bistable`` (lambda > 0.5).
     """
-    _check_design(n_sides, side_length, lambda_ratio, contracted_length)
+    _check_design(n_sides, side_length, lambda_ratio, contracted_length,
+                  allow_lambda_one=allow_lambda_one)
     n, p, lam, l0 = int(n_sides), float(side_length), float(lambda_ratio), float(contracted_length)
     phi = math.pi / n
     gamma = math.pi / 2 - phi
@@ -131,14 +174,7 @@ def kresling_geometry(
     cos_t = (p**2 + d_g**2 - b_g**2) / (2 * p * d_g)
     theta_g = math.acos(min(1.0, max(-1.0, cos_t)))                              # (3.5)
     twist0 = 2 * lam * gamma
-    s = 2 * radius**2 * (math.cos(2 * lam * gamma) + math.cos(2 * lam * gamma + 2 * phi))
-    twist1 = height1 = critical = None
-    if lam > 0.5:
-        twist1 = 2 * (1 - lam) * gamma                                          # (3.9)
-        height1 = math.sqrt(l0**2 - s)      # Eq. 3.6 at alpha_(1); s < 0 for lambda > 0.5
-    elif lam < 0.5:
-        critical = math.sqrt(max(s, 0.0))                                        # (3.12)
-    return {
+    g = {
         "phi": phi,
         "gamma": gamma,
         "radius": radius,
@@ -150,11 +186,18 @@ def kresling_geometry(
         "theta_g": theta_g,
         "twist0": twist0,
         "height0": l0,
-        "twist1": twist1,
-        "height1": height1,
-        "critical_length": critical,
+        "twist1": None,
+        "height1": None,
+        "critical_length": None,
         "bistable": lam > 0.5,
     }
+    if lam > 0.5:
+        g["twist1"] = kresling_twist_roots(g)[1]                                # (3.9)
+        g["height1"] = math.sqrt(float(kresling_height_squared(g["twist1"], g)))  # (3.6)
+    elif lam < 0.5:
+        s = 2 * radius**2 * (math.cos(twist0) + math.cos(twist0 + 2 * phi))
+        g["critical_length"] = math.sqrt(max(s, 0.0))                           # (3.12)
+    return g
 
 
 def kresling_folding(
@@ -171,12 +214,10 @@ def kresling_folding(
     creases keep ``valley_length`` D_g throughout.
     """
     g = kresling_geometry(n_sides, side_length, lambda_ratio, contracted_length)
-    a = np.asarray(twist, dtype=float)
-    r, phi = g["radius"], g["phi"]
-    l2 = g["height0"] ** 2 + 2 * r**2 * (np.cos(a + 2 * phi) - math.cos(g["twist0"] + 2 * phi))
+    l2 = kresling_height_squared(twist, g)
     with np.errstate(invalid="ignore"):
         height = np.where(l2 >= 0, np.sqrt(np.maximum(l2, 0.0)), np.nan)
-        b = np.sqrt(2 * r**2 * (1 - np.cos(a)) + height**2)
+        b = np.sqrt(kresling_mountain_squared(twist, height**2, g))
     return {"height": height, "mountain_length": b, "valley_length": g["valley_length"]}
 
 
