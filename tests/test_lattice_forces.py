@@ -119,3 +119,50 @@ def test_copied_data_keep_their_own_plugin_data(rng):
     del d2  # destroying the copy must not free the original's buffers
     mujoco.mj_step(m, d, 5)
     assert np.all(np.isfinite(d.qpos))
+
+
+def test_plugin_hinge_forces_are_minus_the_hinge_energy_gradient(rng):
+    """The plugin's hinge forces against central differences of Eq. 5.4's energy.
+
+    The plugin's total minus the (numpy) bar forces leaves its hinge forces."""
+    p = sheet(5, 5)
+    scene = driven_scene(p, damping_ratio=0.0, weight=0.6)
+    built = build(p, scene)
+    x = perturbed(p, rng)
+    ctrl = np.array([0.7])
+    qfrc, adr, free, data = _plugin_forces(built, x, np.zeros_like(x), ctrl)
+    x[~free] = p.nodes[~free]
+    params = built.params
+    lattice = built.lattice_model()
+    rest = params.hinge_rest.copy()
+    act = params.hinge_channel >= 0
+    rest[act] += params.hinge_weight[act] * np.tanh(ctrl[0])
+    # the bar part of the plugin's force, from the numpy bar law alone
+    f_bars = lattice.forces(x, rest_angles=rest) - _hinge_only_forces(lattice, x, rest)
+    bar_qfrc = np.zeros_like(qfrc)
+    bar_qfrc[adr[free]] = f_bars[free]
+    hinge_qfrc = qfrc - bar_qfrc
+
+    def hinge_energy(xx):
+        phi = dihedral_angles(xx, p.hinges, params.hinge_rest)
+        return 0.5 * np.sum(params.hinge_k * params.hinge_l0 * (phi - rest) ** 2)
+
+    h = 1e-8
+    dofs = [(a, c) for a in range(p.n_nodes) for c in range(3) if adr[a, c] >= 0]
+    for k in rng.choice(len(dofs), 25, replace=False):
+        a, c = dofs[k]
+        xp, xm = x.copy(), x.copy()
+        xp[a, c] += h
+        xm[a, c] -= h
+        fd = -(hinge_energy(xp) - hinge_energy(xm)) / (2 * h)
+        assert hinge_qfrc[adr[a, c]] == pytest.approx(fd, rel=1e-5, abs=1e-8)
+
+
+def _hinge_only_forces(lattice, x, rest):
+    g = dihedral_gradients(x, lattice.hinges)
+    phi = dihedral_angles(x, lattice.hinges, rest)
+    moment = -lattice.hinge_stiffness(x) * (phi - rest)
+    f = np.zeros_like(x)
+    for c in range(4):
+        np.add.at(f, lattice.hinges[:, c], moment[:, None] * g[:, c])
+    return f

@@ -141,11 +141,12 @@ class EquilibriumPath:
 
 
 class _Problem:
-    def __init__(self, segments):
+    def __init__(self, segments, coupling=None):
         self.segs = segments
         self.n = len(segments)
         self.lo = np.array([s.bounds[0] for s in segments])
         self.hi = np.array([s.bounds[1] for s in segments])
+        self.coupling = coupling
 
     def full(self, x, lt):
         return np.append(x, lt - np.sum(x))
@@ -154,19 +155,34 @@ class _Problem:
         l = self.full(x, lt)
         return bool(np.all(l >= self.lo - tol) and np.all(l <= self.hi + tol))
 
+    def total_energy(self, l):
+        e = sum(float(s.energy(li)) for s, li in zip(self.segs, l))
+        if self.coupling is not None:
+            e += float(self.coupling.energy(l))
+        return e
+
     def energy(self, x, lt):
-        return sum(float(s.energy(li)) for s, li in zip(self.segs, self.full(x, lt)))
+        return self.total_energy(self.full(x, lt))
 
     def seg_grads(self, l):
-        return np.array([s.grad(li) for s, li in zip(self.segs, l)])
+        """dE_t/dl_i of the total energy (segment energies plus any coupling)."""
+        g = np.array([s.grad(li) for s, li in zip(self.segs, l)])
+        if self.coupling is not None:
+            g = g + np.asarray(self.coupling.gradient(l), dtype=float)
+        return g
 
     def grad(self, x, lt):
         g = self.seg_grads(self.full(x, lt))
         return g[:-1] - g[-1]
 
     def hessian(self, l):
+        """Reduced Hessian P^T H P of E_t in x = l_1..l_{n-1} (l_n = l_t - sum x)."""
         c = np.array([s.curv(li) for s, li in zip(self.segs, l)])
-        return np.diag(c[:-1]) + c[-1]
+        if self.coupling is None:
+            return np.diag(c[:-1]) + c[-1]
+        H = np.diag(c) + np.asarray(self.coupling.hessian(l), dtype=float)
+        P = np.vstack([np.eye(self.n - 1), -np.ones((1, self.n - 1))])
+        return P.T @ H @ P
 
     def box(self, lt):
         """Bounds of x = l_1..l_{n-1}; for n = 2 the last segment's bounds are folded in."""
@@ -224,7 +240,7 @@ def _descend(prob: _Problem, x0, lt, max_step, gtol, max_iter=200000):
 
 def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
                gtol: float = 1e-10, kkt_tol: float = 1e-5,
-               direction: str | None = None) -> EquilibriumPath:
+               direction: str | None = None, coupling=None) -> EquilibriumPath:
     """Follow local minima of E_t along the sequence ``total_lengths`` (m).
 
     Args:
@@ -236,6 +252,11 @@ def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
         gtol: gradient tolerance of the minimisers (units of E per m).
         kkt_tol: relative tolerance (to the largest |dE_i/dl_i| on the path) of the
             force-balance check reported in ``converged``.
+        coupling: optional extra energy of the whole length vector l (n,), for elements
+            that are not purely serial (e.g. a mechanism nested in parallel around
+            several serial elements): an object with ``energy(l)``, ``gradient(l)`` (n,)
+            and ``hessian(l)`` (n, n). E_t = sum E_i(l_i) + coupling.energy(l); the
+            recorded ``force`` and ``force_imbalance`` then use dE_t/dl_i.
     """
     segs = [as_segment(s) for s in segments]
     require(len(segs) >= 2, "segments", len(segs), "at least 2 segments")
@@ -245,7 +266,7 @@ def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
     require(start.shape == (len(segs),), "start", start, f"{len(segs)} segment lengths")
     require(abs(start.sum() - lt[0]) <= 1e-9 * max(abs(lt[0]), 1e-3), "start", start,
             f"lengths summing to total_lengths[0] = {lt[0]}")
-    prob = _Problem(segs)
+    prob = _Problem(segs, coupling)
     m, n = lt.size, len(segs)
     L = np.zeros((m, n))
     jumps = []
@@ -268,7 +289,7 @@ def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
                     jumps.append(j)
         x = xn
         L[j] = prob.full(x, lt[j])
-    energy = np.array([sum(float(s.energy(li)) for s, li in zip(segs, row)) for row in L])
+    energy = np.array([prob.total_energy(row) for row in L])
     grads = np.array([prob.seg_grads(row) for row in L])
     force = grads.mean(axis=1)
     imbalance = np.max(np.abs(grads - force[:, None]), axis=1)

@@ -27,23 +27,24 @@ TWO_PI = 2.0 * np.pi
 
 
 def _rows_dot(a, b):
-    return np.einsum("ij,ij->i", a, b)
+    return np.sum(a * b, axis=-1)
 
 
 def dihedral_angles(x: np.ndarray, hinges: np.ndarray, reference=None) -> np.ndarray:
     """Dihedral angle phi (rad) of each hinge; in (0, 2 pi), or unwrapped near ``reference``.
 
-    ``reference`` (nh,) gives the previous continuous angle: the result is the
-    representative of phi (mod 2 pi) closest to it (how the plugin tracks creases
+    ``x`` is (n, 3) or a stack (..., n, 3) of node positions (the result is then
+    (..., nh)). ``reference`` (nh,) gives the previous continuous angle: the result is
+    the representative of phi (mod 2 pi) closest to it (how the plugin tracks creases
     driven through 0 / 2 pi).
     """
     x = np.asarray(x, dtype=float)
     h = np.asarray(hinges, dtype=int)
-    xi, xj, xk, xl = (x[h[:, c]] for c in range(4))
+    xi, xj, xk, xl = (x[..., h[:, c], :] for c in range(4))
     e = xk - xj
     n1 = np.cross(e, xi - xj)
     n2 = np.cross(xl - xj, e)
-    en = np.linalg.norm(e, axis=1)
+    en = np.linalg.norm(e, axis=-1)
     y = _rows_dot(np.cross(n1, n2), e) / en
     phi = np.pi + np.arctan2(y, _rows_dot(n1, n2))
     if reference is not None:

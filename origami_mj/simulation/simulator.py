@@ -56,7 +56,7 @@ class Recording:
     """Time series from :meth:`LatticeSimulation.run` (SI units)."""
 
     time: np.ndarray            # (T,) s, the time of each recorded state
-    crease_angles: np.ndarray   # (T, n_sensors) rad, unwrapped
+    crease_angles: np.ndarray | None  # (T, n_sensors) rad, unwrapped (None if not recorded)
     qpos: np.ndarray | None = None  # (T, nq) m
 
 
@@ -184,7 +184,7 @@ class LatticeSimulation:
             left -= chunk
 
     def run(self, controls=None, nstep: int | None = None,
-            record_qpos: bool = False) -> Recording:
+            record_qpos: bool = False, record_angles: bool = True) -> Recording:
         """Open-loop run through ``mujoco.rollout``; the loop is in C.
 
         Args:
@@ -193,6 +193,9 @@ class LatticeSimulation:
                 it (midpoint for RK4, start for the Euler family); or None to hold the
                 current ctrl.
             nstep: number of steps when ``controls`` is None or a function.
+            record_qpos: also return qpos after each step.
+            record_angles: return crease angles (sensor data, or computed from the
+                states when the scene has no sensors; False skips that work).
         Returns one sample per step. With sensors, MuJoCo evaluates them at the start
         of each step, so sample i is the state at ``t0 + i * timestep``; without sensors
         the angles are computed from the states after each step (``t0 + (i+1) dt``).
@@ -214,6 +217,7 @@ class LatticeSimulation:
             controls = np.tile(self.data.ctrl, (int(nstep), 1))
         controls = np.asarray(controls, dtype=float).reshape(-1, m.nu)
         start = self.get_state()
+        reference = self._continuous_reference().copy()
         state, sensordata = rollout.rollout(m, self.data, start[None], controls[None],
                                             persistent_pool=False)
         state, sensordata = state[0], sensordata[0]
@@ -236,22 +240,23 @@ class LatticeSimulation:
         if m.nsensordata:
             angles = sensordata
             t = t - m.opt.timestep
+        elif record_angles:
+            angles = self._angles_from_states(state, reference)
         else:
-            angles = self._angles_from_states(state)
+            angles = None
         qpos = state[:, 1:1 + m.nq] if record_qpos else None
         return Recording(time=t, crease_angles=angles, qpos=qpos)
 
-    def _angles_from_states(self, state):
+    def _angles_from_states(self, state, reference):
+        """Continuous crease angles of every row of ``state`` (vectorised over time)."""
         from origami_mj.mechanics.lattice import dihedral_angles
 
         m = self.model
-        out = np.empty((len(state), self._nh))
-        ref = self.built.params.hinge_rest
-        for i, row in enumerate(state):
-            x = self.pattern.nodes.copy()
-            x[self._free] += row[1:1 + m.nq][self._qadr[self._free]]
-            out[i] = ref = dihedral_angles(x, self.pattern.hinges, ref)
-        return out
+        x = np.broadcast_to(self.pattern.nodes, (len(state),) + self.pattern.nodes.shape).copy()
+        x[:, self._free] += state[:, 1:1 + m.nq][:, self._qadr[self._free]]
+        raw = dihedral_angles(x, self.pattern.hinges)
+        # unwrap along time from the continuous angles at the start of the run
+        return np.unwrap(np.vstack([reference[None], raw]), axis=0)[1:]
 
     def _max_strain(self, qpos: np.ndarray) -> float:
         x = self.pattern.nodes.copy()
