@@ -1,5 +1,22 @@
 """Gymnasium environments of origami_mj, importable as ``origami_mj.envs``.
 
-The environments arrive with their scenes (see the project's issue tracker); importing
-this package registers every environment that exists.
+Importing this package registers the environments, and since Gymnasium imports the
+module named before the colon, ``gymnasium.make("origami_mj.envs:origami_mj/MiuraReservoir-v0")``
+works without importing anything first.
+
+| id | scene |
+|---|---|
+| ``origami_mj/MiuraReservoir-v0`` | the Table 5.1 Miura reservoir, feedback creases tracking a target |
+
+The crawler and quadruped environments arrive with their scenes (issues 5-7).
 """
+
+from gymnasium.envs.registration import register, registry
+
+_ENVS = {
+    "origami_mj/MiuraReservoir-v0": "origami_mj.envs.miura_reservoir:MiuraReservoirEnv",
+}
+
+for _id, _entry in _ENVS.items():
+    if _id not in registry:
+        register(id=_id, entry_point=_entry)

@@ -1,0 +1,194 @@
+"""``origami_mj/MiuraReservoir-v0``: the Table 5.1 origami reservoir as a Gymnasium env.
+
+The sheet is the settled 9 x 9 Miura-ori of Table 5.1 with its feedback crease groups
+(one per target output) and, for tasks with an input, input creases, built by
+:class:`origami_mj.reservoir.OrigamiReservoir`. One env step is one reservoir sample
+period (10 ms by default): the action is held on the actuated creases for that long
+(rest angle phi0 + W tanh(a), Eqs. 5.12-5.13), then the sensor crease angles are observed.
+Teacher forcing is ``action = info["target"]``; the closed loop is
+``action = readout(observation)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from origami_mj.reservoir import tasks as task_lib
+from origami_mj.reservoir.reservoir import OrigamiReservoir
+from origami_mj.reservoir.sheet import baseline_pattern, emulation_input
+from origami_mj.simulation.simulator import DivergenceError
+
+# name -> (number of fed-back outputs, target function of time (T,) -> (T, k), has input)
+TASKS = {
+    "van_der_pol": (2, lambda t: task_lib.van_der_pol(t), False),
+    "quadratic_limit_cycle": (2, lambda t: task_lib.quadratic_limit_cycle(t), False),
+    "lissajous": (2, lambda t: task_lib.lissajous(t), False),
+}
+
+DEFAULT_CAMERA_CONFIG = {"azimuth": 60.0, "elevation": -35.0, "zoom": 1.0}
+
+
+class MiuraReservoirEnv(gym.Env):
+    """Drive the origami reservoir's feedback creases toward a target signal.
+
+    ## Action space
+    ``Box(-5, 5, (n_outputs,), float64)``: the signal z sent to each feedback crease group
+    (its rest angles become phi0 + W_fb tanh(z)). W_fb is fixed at construction so the
+    actuated rest angles stay in (0, 2 pi) over the target's range (Appendix C.2's rule).
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. n_outputs-1 | feedback signal z_g of group g | - (argument of tanh) |
+
+    ## Observation space
+    ``Box(-inf, inf, (n_sensors,), float64)``: the sensor crease angles (continuous
+    through 0 / 2 pi), 112 fold creases for the 9 x 9 sheet.
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. n_sensors-1 | dihedral angle of sensor crease i (Eqs. 5.5-5.6) | rad |
+
+    ## Rewards
+    ``reward = -sum_g (a_g - z_g(t))^2``: minus the squared error between the signal sent
+    and the target at this sample; ``info["reward_tracking"]`` holds it and
+    ``info["rewarded_target"]`` the target it was measured against. ``info["target"]``
+    (after ``reset`` and after every step) is the target of the *next* action, so teacher
+    forcing is ``action = info["target"]``.
+
+    ## Episode end
+    Truncated after ``episode_seconds``; terminated when the simulation diverges, with
+    ``info["diverged"]`` saying why.
+
+    ## Arguments
+    task: one of ``TASKS`` ('van_der_pol', 'quadratic_limit_cycle', 'lissajous').
+    rows, cols, a, b, sector_deg, fold_deg: the Miura pattern (m, degrees).
+    layout_seed: seed of the random choice of feedback creases (a design, not an episode).
+    preset: 'fast' (Euler 0.4 ms) or 'balanced' (RK4 0.5 ms).
+    sample_period: s per env step (a multiple of the preset's timestep).
+    frame_skip: optional alias: integrator steps per env step (overrides sample_period).
+    episode_seconds: truncation time, s.
+    reset_noise_scale: std of a random node displacement at reset, m (0: exact rest).
+    feedback_margin: margin of the W_fb rule, rad.
+    default_camera_config, render_mode ('rgb_array' or 'human'), width, height: rendering.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+
+    def __init__(self, task: str = "van_der_pol", rows: int = 9, cols: int = 9,
+                 a: float = 0.016, b: float = 0.010, sector_deg: float = 50.0,
+                 fold_deg: float = 60.0, layout_seed: int = 0, preset: str = "fast",
+                 sample_period: float = 0.01, frame_skip: int | None = None,
+                 episode_seconds: float = 20.0, reset_noise_scale: float = 0.0,
+                 feedback_margin: float = 0.2, default_camera_config: dict | None = None,
+                 render_mode: str | None = None, width: int = 480, height: int = 360):
+        if task not in TASKS:
+            raise ValueError(f"task={task!r} is invalid: must be one of {tuple(TASKS)}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
+                             f"{self.metadata['render_modes']}")
+        if not episode_seconds > 0:
+            raise ValueError(f"episode_seconds={episode_seconds!r} is invalid: must be > 0")
+        if not reset_noise_scale >= 0:
+            raise ValueError(f"reset_noise_scale={reset_noise_scale!r} is invalid: must be >= 0")
+        from origami_mj.patterns.miura import miura_ori
+
+        pattern = (baseline_pattern() if (rows, cols, a, b, sector_deg, fold_deg) ==
+                   (9, 9, 0.016, 0.010, 50.0, 60.0) else
+                   miura_ori(cols, rows, a=a, b=b, sector_angle=math.radians(sector_deg),
+                             fold_angle=math.radians(fold_deg)))
+        n_out, self._target_fn, _ = TASKS[task]
+        self.task = task
+        if frame_skip is not None:
+            from origami_mj.mjcf.presets import PRESETS
+
+            if int(frame_skip) != frame_skip or frame_skip < 1:
+                raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
+            sample_period = frame_skip * PRESETS[preset]["timestep"]
+        self.reservoir = OrigamiReservoir(pattern, n_feedback=n_out, seed=layout_seed,
+                                          input_creases=[], preset=preset,
+                                          sample_period=sample_period,
+                                          feedback_margin=feedback_margin)
+        self.sample_period = self.reservoir.sample_period
+        self.frame_skip = self.reservoir.steps_per_sample
+        self.n_steps = int(round(episode_seconds / self.sample_period))
+        t = np.arange(self.n_steps + 1) * self.sample_period
+        self.targets = np.asarray(self._target_fn(t), dtype=float).reshape(len(t), n_out)
+        ranges = [(float(col.min()), float(col.max())) for col in self.targets.T]
+        self.reservoir.set_feedback_weights(None, ranges)
+        self.sim = self.reservoir.sim
+        self.reset_noise_scale = float(reset_noise_scale)
+        self.action_space = spaces.Box(-5.0, 5.0, (n_out,), dtype=np.float64)
+        n_s = len(self.reservoir.sensors)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (n_s,), dtype=np.float64)
+        self._sensor_idx = np.asarray(self.reservoir.sensors)
+        self._fb = np.asarray(self.reservoir._fb_channels)
+        self.render_mode = render_mode
+        self.width, self.height = int(width), int(height)
+        self.camera_config = {**DEFAULT_CAMERA_CONFIG, **(default_camera_config or {})}
+        self._renderer = None
+        self._k = 0
+
+    # -- gymnasium API ----------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        self.sim.reset()
+        if self.reset_noise_scale > 0:
+            x = self.sim.node_positions()
+            x = x + self.np_random.normal(0.0, self.reset_noise_scale, x.shape)
+            self.sim.set_node_positions(x)
+        self._k = 0
+        return self._obs(), {"target": self.targets[0].copy(), "time": 0.0}
+
+    def step(self, action):
+        action = np.asarray(action, dtype=np.float64).reshape(self.action_space.shape)
+        target = self.targets[self._k]
+        ctrl = np.zeros(self.sim.model.nu)
+        ctrl[self._fb] = np.clip(action, self.action_space.low, self.action_space.high)
+        info = {"rewarded_target": target.copy(), "time": self._k * self.sample_period}
+        terminated = False
+        try:
+            self.sim.step(self.frame_skip, ctrl=ctrl)
+        except DivergenceError as exc:
+            terminated = True
+            info["diverged"] = str(exc)
+        tracking = -float(np.sum((action - target) ** 2))
+        info["reward_tracking"] = tracking
+        self._k += 1
+        info["target"] = self.targets[min(self._k, self.n_steps)].copy()
+        truncated = self._k >= self.n_steps and not terminated
+        if self.render_mode == "human":
+            self.render()
+        return self._obs(), tracking, terminated, truncated, info
+
+    def _obs(self) -> np.ndarray:
+        return self.sim.crease_angles()[self._sensor_idx].astype(np.float64)
+
+    def render(self):
+        if self.render_mode is None:
+            return None
+        if self.render_mode == "human":
+            return self._render_human()
+        from origami_mj.rendering.video import FrameRenderer
+
+        if self._renderer is None:
+            c = self.camera_config
+            self._renderer = FrameRenderer(self.sim.built, self.width, self.height,
+                                           azimuth=c["azimuth"], elevation=c["elevation"],
+                                           zoom=c["zoom"])
+        return self._renderer.render_qpos(self.sim.data.qpos)
+
+    def _render_human(self):
+        import mujoco.viewer
+
+        if self._renderer is None:
+            self._renderer = mujoco.viewer.launch_passive(self.sim.model, self.sim.data)
+        self._renderer.sync()
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

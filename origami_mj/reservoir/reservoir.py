@@ -1,0 +1,460 @@
+"""An origami physical reservoir: input, feedback and sensor creases on a Miura sheet.
+
+Set-up (Sections 5.2.2-5.3, Appendix C.1-C.2): input creases and feedback crease groups
+(one group per fed-back output) are drawn at random from the fold creases with a seed, or
+given; sensor creases default to all fold creases. The sheet is settled statically under
+gravity, the settled shape becomes the stress-free rest state, and every run after that
+has gravity off (Appendix C.1). Actuated creases have rest angle phi0 + W tanh(u)
+(Eqs. 5.12-5.13): u = ``input_gain * u(t)`` on the input creases, u = z on a feedback group.
+
+Timing: states (sensor crease angles) are sampled every ``sample_period`` s (10 ms by
+default, a whole number of integrator steps). A feedback signal is held constant over a
+sample period in both phases: in teacher forcing the group gets the target z(t_j) during
+[t_j, t_j + T_s), in closed loop the readout's output z*(t_j) = W_out^T [1 phi(t_j)]
+(Eq. 5.16) over the same interval, so the readout learns exactly the map it is used for.
+
+Teacher forcing runs through ``mujoco.rollout`` (``LatticeSimulation.run``) in chunks; the
+closed loop is one Python iteration per sample period (``mj_step1`` / ``mj_step2`` split
+for the Euler family so the sensors are read at the sample instant, otherwise a step
+block and ``mj_forward``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from origami_mj.mjcf.builder import build, lattice_parameters
+from origami_mj.mjcf.presets import EULER_FAMILY, apply_preset, input_sampling
+from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
+from origami_mj.patterns.miura import appendix_fixed_axes
+from origami_mj.simulation.settle import rest_pattern, settle
+from origami_mj.simulation.simulator import (DivergenceError, LatticeSimulation,
+                                             controls_from_function)
+
+from .readout import LinearReadout, combined_mse, mse, nmse
+from .sheet import baseline_pattern
+
+__all__ = ["OrigamiReservoir", "TrainResult", "ClosedLoopResult", "feedback_weight"]
+
+TWO_PI = 2.0 * math.pi
+
+
+def feedback_weight(rest_angles, z_range=None, margin: float = 0.2) -> float:
+    """One feedback weight W_fb (rad, > 0) for a group of creases with these rest angles.
+
+    Appendix C.2's rule, given the target's range (zmin, zmax): a crease whose rest angle
+    phi0 is above pi gets w = (2 pi - margin - phi0) / tanh(zmax) (it reaches 2 pi - margin
+    at z = zmax), one below pi gets w = (margin - phi0) / tanh(zmin), and the group uses
+    the mean. That mean can push some crease out of (0, 2 pi) for |z| beyond the target's
+    range, so the weight is capped at min over the group of min(phi0, 2 pi - phi0) - margin:
+    since |tanh| < 1, every rest angle phi0 + W tanh(z) then stays within
+    [margin, 2 pi - margin] for every z. Without ``z_range`` the cap itself is returned.
+    """
+    phi0 = np.asarray(rest_angles, dtype=float).ravel()
+    if phi0.size == 0:
+        raise ValueError("rest_angles is empty: a feedback group needs creases")
+    if not np.all((phi0 > 0) & (phi0 < TWO_PI)):
+        raise ValueError("rest_angles is invalid: must lie in (0, 2 pi)")
+    if not np.isfinite(margin) or margin < 0:
+        raise ValueError(f"margin={margin!r} is invalid: must be >= 0 and finite")
+    cap = float(np.min(np.minimum(phi0, TWO_PI - phi0)) - margin)
+    cap = min(cap, math.pi - 1e-9)  # Scene's |W| < pi
+    if cap <= 0:
+        raise ValueError(f"margin={margin!r} is invalid: a rest angle is within the margin "
+                         "of 0 or 2 pi, no positive weight keeps it in range")
+    if z_range is None:
+        return cap
+    zmin, zmax = (float(v) for v in z_range)
+    if not (np.isfinite(zmin) and np.isfinite(zmax)) or zmin >= zmax:
+        raise ValueError(f"z_range={z_range!r} is invalid: must be finite (zmin, zmax), zmin < zmax")
+    w = []
+    for p in phi0:
+        if p > math.pi and zmax > 0:
+            w.append((TWO_PI - margin - p) / math.tanh(zmax))
+        elif p < math.pi and zmin < 0:
+            w.append((margin - p) / math.tanh(zmin))
+    if not w:
+        return cap
+    return float(min(np.mean(w), cap))
+
+
+@dataclass
+class TrainResult:
+    """Teacher-forced training of a readout (SI units, angles in rad)."""
+
+    time: np.ndarray            # (T,) s, sample times
+    states: np.ndarray          # (T, N_s) sensor crease angles, noise-free
+    targets: np.ndarray         # (T, k)
+    outputs: np.ndarray         # (T, k) readout on the noise-free states
+    train: slice                # rows used for the fit
+    test: slice                 # rows held out
+    mse_train: np.ndarray       # (k,)
+    mse_test: np.ndarray        # (k,)
+    nmse_test: np.ndarray       # (k,)
+    mse_test_combined: float    # 2-norm over the outputs' test MSEs
+    readout: LinearReadout = field(repr=False)
+
+    def summary(self) -> dict:
+        return {"mse_train": self.mse_train.tolist(), "mse_test": self.mse_test.tolist(),
+                "nmse_test": self.nmse_test.tolist(),
+                "mse_test_combined": self.mse_test_combined,
+                "n_train": int(self.train.stop - self.train.start),
+                "n_test": int(self.test.stop - self.test.start)}
+
+
+@dataclass
+class ClosedLoopResult:
+    """A closed-loop run: the readout's outputs fed back every sample period."""
+
+    time: np.ndarray     # (T,) s, sample instants
+    outputs: np.ndarray  # (T, k) z*(t_j)
+    states: np.ndarray   # (T, N_s) crease angles at t_j
+
+
+class OrigamiReservoir:
+    """A settled origami sheet with input, feedback and sensor creases.
+
+    Args:
+        pattern: the crease pattern (default: the 9x9 Table 5.1 sheet).
+        n_feedback: number of fed-back outputs = feedback crease groups (0 for emulation).
+        seed: seeds the random choice of creases (and the default readout noise).
+        input_creases: hinge indices; default: a random ``input_fraction`` of the folds.
+        feedback_creases: a list of ``n_feedback`` index arrays; default: a random
+            ``feedback_fraction`` of the folds split into equal groups (disjoint from the
+            inputs).
+        sensors: hinge indices, or 'all' (every fold crease, default) or 'actuated'.
+        input_fraction: Table 5.1: 0.15 (only used when ``input_creases`` is None).
+        feedback_fraction: Table 5.1: 0.30.
+        input_weight: W_in, rad. input_gain: the input crease control is gain * u(t).
+        feedback_weights: None (C.2's rule fitted to the targets at the first teacher
+            forcing, see :func:`feedback_weight`), a number, or one per group (rad).
+        feedback_margin: the margin of :func:`feedback_weight`, rad.
+        preset: integrator preset ('fast' = Euler 0.4 ms, 'balanced' = RK4 0.5 ms).
+        sample_period: s between recorded states / feedback updates (multiple of the step).
+        fixed_axes: boundary conditions (default: Appendix C.1's).
+        **scene_kwargs: other :class:`~origami_mj.mjcf.scene.Scene` fields (material).
+    """
+
+    def __init__(self, pattern=None, n_feedback: int = 0, seed: int = 0,
+                 input_creases=None, feedback_creases=None, sensors="all",
+                 input_fraction: float = 0.15, feedback_fraction: float = 0.30,
+                 input_weight: float = 0.5, input_gain: float = 1.0,
+                 feedback_weights=None, feedback_margin: float = 0.2,
+                 preset: str = "fast", sample_period: float = 0.01,
+                 fixed_axes=None, **scene_kwargs):
+        self.pattern0 = baseline_pattern() if pattern is None else pattern
+        self.seed = int(seed)
+        rng = np.random.default_rng(self.seed)
+        folds = np.asarray(self.pattern0.groups["fold"])
+        if int(n_feedback) != n_feedback or n_feedback < 0:
+            raise ValueError(f"n_feedback={n_feedback!r} is invalid: must be an integer >= 0")
+        self.n_feedback = int(n_feedback)
+        for name, frac in (("input_fraction", input_fraction),
+                           ("feedback_fraction", feedback_fraction)):
+            if not 0 <= frac <= 1:
+                raise ValueError(f"{name}={frac!r} is invalid: must be in [0, 1]")
+        if not np.isfinite(input_gain):
+            raise ValueError(f"input_gain={input_gain!r} is invalid: must be finite")
+        self.input_gain = float(input_gain)
+        perm = rng.permutation(folds)
+        if input_creases is None:
+            n_in = math.ceil(input_fraction * len(folds))
+            input_creases = perm[:n_in]
+            pool = perm[n_in:]
+        else:
+            input_creases = np.asarray(input_creases, dtype=int)
+            pool = np.array([f for f in perm if f not in set(input_creases.tolist())])
+        self.input_creases = np.sort(np.asarray(input_creases, dtype=int))
+        if feedback_creases is None:
+            groups = []
+            if self.n_feedback:
+                n_fb = math.ceil(feedback_fraction * len(folds))
+                per = max(1, n_fb // self.n_feedback)
+                if per * self.n_feedback > len(pool):
+                    raise ValueError(f"feedback_fraction={feedback_fraction!r} is invalid: "
+                                     "not enough fold creases left after the inputs")
+                groups = [np.sort(pool[g * per:(g + 1) * per]) for g in range(self.n_feedback)]
+        else:
+            groups = [np.sort(np.asarray(g, dtype=int)) for g in feedback_creases]
+            if len(groups) != self.n_feedback:
+                raise ValueError(f"feedback_creases has {len(groups)} groups: must be "
+                                 f"n_feedback={self.n_feedback}")
+        self.feedback_creases = groups
+        if isinstance(sensors, str):
+            if sensors == "all":
+                sensors = folds
+            elif sensors == "actuated":
+                sensors = np.concatenate([self.input_creases, *groups]).astype(int)
+            else:
+                raise ValueError(f"sensors={sensors!r} is invalid: must be 'all', 'actuated' "
+                                 "or hinge indices")
+        self.sensors = np.sort(np.asarray(sensors, dtype=int))
+        if self.sensors.size == 0:
+            raise ValueError("sensors is empty: the reservoir needs sensor creases")
+        self.input_weight = float(input_weight)
+        self.feedback_margin = float(feedback_margin)
+
+        actuation = []
+        if len(self.input_creases):
+            actuation.append(ActuatedCreases("input", self.input_creases, self.input_weight))
+        for g, hinges in enumerate(groups):
+            actuation.append(ActuatedCreases(f"feedback{g}", hinges, 0.5))  # placeholder
+        self._input_channel = 0 if len(self.input_creases) else None
+        self._fb_channels = np.arange(len(groups)) + (1 if len(self.input_creases) else 0)
+        fixed = appendix_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
+        scene = Scene(fixed_axes=fixed, actuation=actuation, sensors=self.sensors,
+                      gravity=EARTH_GRAVITY, draw_facets=False, **scene_kwargs)
+        scene = apply_preset(scene, preset)
+        scene.validate(self.pattern0)
+        self.preset = preset
+        dt = scene.timestep
+        k = sample_period / dt
+        if not np.isfinite(k) or k < 1 or abs(k - round(k)) > 1e-9:
+            raise ValueError(f"sample_period={sample_period!r} is invalid: must be a whole "
+                             f"multiple of the timestep {dt:g} s")
+        self.steps_per_sample = int(round(k))
+        self.sample_period = self.steps_per_sample * dt
+        # Appendix C.1: settle under gravity, adopt the settled shape, gravity off after
+        eq = settle(self.pattern0, scene)
+        self.pattern = rest_pattern(self.pattern0, eq.nodes)
+        self._scene = scene.replace(gravity=None)
+        self.rest_angles = lattice_parameters(self.pattern, self._scene).hinge_rest
+        self.feedback_weights = None
+        self.sim: LatticeSimulation | None = None
+        self.readout: LinearReadout | None = None
+        if feedback_weights is not None or not groups:
+            self.set_feedback_weights(feedback_weights)
+
+    # -- set-up ---------------------------------------------------------------------------
+    @property
+    def n_inputs(self) -> int:
+        return 1 if self._input_channel is not None else 0
+
+    @property
+    def n_channels(self) -> int:
+        return self.n_inputs + self.n_feedback
+
+    def set_feedback_weights(self, weights=None, z_range=None) -> np.ndarray:
+        """Fix W_fb per group (None: :func:`feedback_weight` with ``z_range``) and build."""
+        n = self.n_feedback
+        if weights is None:
+            ranges = [None] * n if z_range is None else list(z_range)
+            if len(ranges) != n:
+                raise ValueError(f"z_range has {len(ranges)} entries: one per group ({n})")
+            w = [feedback_weight(self.rest_angles[g], r, self.feedback_margin)
+                 for g, r in zip(self.feedback_creases, ranges)]
+        else:
+            w = np.broadcast_to(np.asarray(weights, dtype=float), (n,)).tolist()
+        self.feedback_weights = np.asarray(w, dtype=float)
+        actuation = list(self._scene.actuation)
+        for g in range(n):
+            a = actuation[self._fb_channels[g]]
+            actuation[self._fb_channels[g]] = ActuatedCreases(a.name, a.hinges, float(w[g]))
+        self._scene = self._scene.replace(actuation=actuation)
+        self._scene.validate(self.pattern)
+        self.sim = LatticeSimulation(build(self.pattern, self._scene))
+        return self.feedback_weights
+
+    @property
+    def scene(self) -> Scene:
+        return self._scene
+
+    def actuated_rest_angles(self, z) -> np.ndarray:
+        """Rest angles phi0 + W_fb tanh(z_g) of every feedback crease for outputs ``z``."""
+        if self.feedback_weights is None:
+            raise RuntimeError("feedback weights are not set yet")
+        z = np.broadcast_to(np.asarray(z, dtype=float), (self.n_feedback,))
+        return np.concatenate([self.rest_angles[g] + w * np.tanh(zg) for g, w, zg in
+                               zip(self.feedback_creases, self.feedback_weights, z)])
+
+    def _controls(self, n_samples: int, t0: float, targets, inputs) -> np.ndarray:
+        """(n_samples * steps_per_sample, nu) per-step controls."""
+        k = self.steps_per_sample
+        nstep = n_samples * k
+        ctrl = np.zeros((nstep, self.n_channels))
+        if self._input_channel is not None and inputs is not None:
+            if callable(inputs):
+                dt = self._scene.timestep
+                u = controls_from_function(inputs, nstep, dt, t0,
+                                           input_sampling(self._scene.integrator))[:, 0]
+            else:
+                u = np.repeat(np.asarray(inputs, dtype=float).ravel(), k)
+            ctrl[:, self._input_channel] = self.input_gain * u
+        if self.n_feedback:
+            ctrl[:, self._fb_channels] = np.repeat(targets[:, :self.n_feedback], k, axis=0)
+        return ctrl
+
+    # -- training -------------------------------------------------------------------------
+    def teacher_forced(self, targets=None, inputs=None, n_samples: int | None = None,
+                       chunk: int = 200) -> np.ndarray:
+        """Open-loop run from rest; returns the state matrix (T, N_s) at the sample instants.
+
+        Args:
+            targets: (T, k) at the sample instants; the first ``n_feedback`` columns drive
+                the feedback groups (held over each sample period). Extra columns are
+                readout-only outputs and are ignored here.
+            inputs: the input u: a function of time (s), sampled every step where the
+                integrator wants it, or (T,) samples held over each period.
+            n_samples: T when there are no targets.
+            chunk: samples per ``mujoco.rollout`` call (bounds memory).
+        Row j is the sensor crease angles at t_j = j * sample_period (row 0: the rest state).
+        """
+        if targets is not None:
+            targets = np.asarray(targets, dtype=float)
+            if targets.ndim == 1:
+                targets = targets[:, None]
+            if targets.shape[1] < self.n_feedback:
+                raise ValueError(f"targets has {targets.shape[1]} columns: the reservoir has "
+                                 f"{self.n_feedback} feedback groups")
+            if not np.all(np.isfinite(targets)):
+                raise ValueError("targets must be finite")
+            n_samples = len(targets)
+        elif self.n_feedback:
+            raise ValueError("targets is required: the reservoir has feedback groups")
+        if n_samples is None:
+            if inputs is None or callable(inputs):
+                raise ValueError("n_samples is required without targets or input samples")
+            n_samples = len(np.ravel(inputs))
+        if inputs is not None and not callable(inputs) and len(np.ravel(inputs)) != n_samples:
+            raise ValueError(f"inputs has {len(np.ravel(inputs))} samples: must be {n_samples}")
+        if self.sim is None:
+            ranges = [(targets[:, g].min(), targets[:, g].max()) for g in range(self.n_feedback)]
+            ranges = [r if r[0] < r[1] else None for r in ranges]
+            self.set_feedback_weights(None, ranges if all(r is not None for r in ranges)
+                                      else None)
+        sim = self.sim
+        sim.reset()
+        k = self.steps_per_sample
+        out = np.empty((n_samples, len(self.sensors)))
+        dt = self._scene.timestep
+        for start in range(0, n_samples, chunk):
+            stop = min(n_samples, start + chunk)
+            tg = targets[start:stop] if targets is not None else None
+            if inputs is None or callable(inputs):
+                ins = inputs
+            else:
+                ins = np.ravel(inputs)[start:stop]
+            ctrl = self._controls(stop - start, start * k * dt, tg, ins)
+            rec = sim.run(ctrl)
+            out[start:stop] = rec.crease_angles[::k]
+        return out
+
+    def train(self, targets, inputs=None, washout: float = 15.0, train: float | None = 51.0,
+              ridge: float = 0.0, noise: float = 1e-3, rng=None,
+              states: np.ndarray | None = None) -> TrainResult:
+        """Teacher-forced run, then fit the readout (Eq. 5.15) and test it on held-out data.
+
+        Args:
+            targets: (T, k) at the sample instants (every column is a readout output; the
+                first ``n_feedback`` also drive the feedback groups).
+            inputs: input u (see :meth:`teacher_forced`).
+            washout, train: seconds discarded / used for the fit (None: all the rest but
+                nothing is then held out); the remaining samples are the test set.
+                Defaults are 5.3.2's 15 s and 51 s.
+            ridge, noise: see :class:`LinearReadout`. rng: noise generator or seed
+                (default: this reservoir's seed).
+            states: a state matrix from :meth:`teacher_forced` to reuse.
+        """
+        targets = np.asarray(targets, dtype=float)
+        if targets.ndim == 1:
+            targets = targets[:, None]
+        if states is None:
+            states = self.teacher_forced(targets, inputs)
+        T = len(targets)
+        n_wash = int(round(washout / self.sample_period))
+        n_train = T - n_wash if train is None else int(round(train / self.sample_period))
+        if n_wash < 0 or n_train <= 0 or n_wash + n_train > T:
+            raise ValueError(f"washout={washout!r} s and train={train!r} s do not fit in "
+                             f"{T * self.sample_period:g} s of samples")
+        tr = slice(n_wash, n_wash + n_train)
+        te = slice(n_wash + n_train, T)
+        readout = LinearReadout(ridge=ridge, noise=noise, washout=0,
+                                rng=self.seed if rng is None else rng)
+        readout.fit(states[tr], targets[tr])
+        self.readout = readout
+        outputs = readout.predict(states)
+        mse_tr = mse(targets[tr], outputs[tr])
+        if te.stop > te.start:
+            mse_te = mse(targets[te], outputs[te])
+            nmse_te = nmse(targets[te], outputs[te])
+            comb = combined_mse(targets[te], outputs[te])
+        else:
+            mse_te = nmse_te = np.full(targets.shape[1], np.nan)
+            comb = float("nan")
+        self._last_training_state = self.sim.get_state()
+        return TrainResult(time=np.arange(T) * self.sample_period, states=states,
+                           targets=targets, outputs=outputs, train=tr, test=te,
+                           mse_train=mse_tr, mse_test=mse_te, nmse_test=nmse_te,
+                           mse_test_combined=comb, readout=readout)
+
+    # -- closed loop -------------------------------------------------------------------------
+    def closed_loop(self, seconds: float, from_rest: bool = False, inputs=None,
+                    max_output: float = 1e3, check_every: int = 100) -> ClosedLoopResult:
+        """Feed the readout's output back every sample period (Eq. 5.16).
+
+        Continues from the state at the end of the teacher forcing (as C.2 does) unless
+        ``from_rest``, which restarts from the settled sheet at rest. ``inputs`` (a
+        function of time, the modulation task) is held over each sample period, its time
+        counted from the start of this run. Raises :class:`DivergenceError` when an output
+        leaves |z| <= ``max_output``, goes non-finite, or the sheet blows up.
+        """
+        if self.readout is None:
+            raise RuntimeError("the reservoir is not trained: call train() first")
+        if not np.isfinite(seconds) or seconds <= 0:
+            raise ValueError(f"seconds={seconds!r} is invalid: must be > 0 and finite")
+        sim = self.sim
+        m, d = sim.model, sim.data
+        if from_rest:
+            sim.reset()
+        n = int(round(seconds / self.sample_period))
+        k = self.steps_per_sample
+        W = self.readout.weights
+        w0, w1 = W[0], W[1:]
+        nfb = self.n_feedback
+        fb = self._fb_channels
+        ic = self._input_channel
+        sensor = slice(0, len(self.sensors))
+        t_start = float(d.time)
+        times = t_start + np.arange(n) * self.sample_period
+        u = None
+        if ic is not None and inputs is not None:
+            u = self.input_gain * np.asarray(inputs(times - t_start), dtype=float).ravel()
+        states = np.empty((n, len(self.sensors)))
+        outputs = np.empty((n, W.shape[1]))
+        split = self._scene.integrator in EULER_FAMILY
+        if not split:
+            mujoco.mj_forward(m, d)
+        good = sim.get_state()
+        for j in range(n):
+            if split:
+                mujoco.mj_step1(m, d)
+            phi = d.sensordata[sensor]
+            z = w0 + phi @ w1
+            states[j] = phi
+            outputs[j] = z
+            if not (np.all(np.isfinite(z)) and np.all(np.abs(z) <= max_output)):
+                sim.set_state(good)
+                raise DivergenceError(
+                    f"closed loop diverged at t = {times[j]:.6g} s: output {z.tolist()} "
+                    f"left |z| <= {max_output:g}", float(times[j]), None)
+            if nfb:
+                d.ctrl[fb] = z[:nfb]
+            if u is not None:
+                d.ctrl[ic] = u[j]
+            if split:
+                mujoco.mj_step2(m, d)
+                if k > 1:
+                    mujoco.mj_step(m, d, k - 1)
+            else:
+                mujoco.mj_step(m, d, k)
+                mujoco.mj_forward(m, d)
+            if (j + 1) % check_every == 0:
+                sim._check(good)  # raises DivergenceError (state restored) on blow-up
+                good = sim.get_state()
+        if split:
+            mujoco.mj_forward(m, d)
+        return ClosedLoopResult(time=times, outputs=outputs, states=states)

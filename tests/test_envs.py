@@ -1,0 +1,74 @@
+"""Gymnasium environments: API checks, determinism, headless frames."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+ENV = "origami_mj.envs:origami_mj/MiuraReservoir-v0"
+SMALL = dict(rows=5, cols=5, episode_seconds=0.5)
+
+
+@pytest.fixture(scope="module")
+def env():
+    e = gym.make(ENV, **SMALL)
+    yield e
+    e.close()
+
+
+def test_check_env_passes(env):
+    check_env(env.unwrapped, skip_render_check=True)
+
+
+def test_identical_seeds_give_identical_rollouts(env):
+    runs = []
+    for _ in range(2):
+        obs, info = env.reset(seed=3)
+        traj = [obs]
+        rng = np.random.default_rng(0)
+        for _ in range(20):
+            obs, r, term, trunc, info = env.step(rng.uniform(-1, 1, env.action_space.shape))
+            traj.append(obs)
+        runs.append(np.array(traj))
+    np.testing.assert_array_equal(runs[0], runs[1])
+    assert np.abs(runs[0][-1] - runs[0][0]).max() > 1e-4  # the creases moved
+
+
+def test_teacher_forcing_has_zero_tracking_error(env):
+    obs, info = env.reset(seed=0)
+    total = 0.0
+    for _ in range(10):
+        obs, r, term, trunc, info = env.step(info["target"])
+        total += r
+    assert total == pytest.approx(0.0, abs=1e-20)
+
+
+def test_episode_truncates_and_reward_terms_are_reported(env):
+    env.reset(seed=1)
+    steps = 0
+    while True:
+        _, r, term, trunc, info = env.step(np.zeros(env.action_space.shape))
+        steps += 1
+        assert r == info["reward_tracking"]
+        if term or trunc:
+            break
+    assert trunc and steps == env.unwrapped.n_steps
+
+
+def test_bad_arguments_name_themselves():
+    with pytest.raises(ValueError, match="task"):
+        gym.make(ENV, task="juggling", **SMALL)
+
+
+def _gl():
+    from test_batch_cli_render import _gl_available
+    return _gl_available()
+
+
+@pytest.mark.skipif(not _gl(), reason="no OpenGL")
+def test_render_gives_frames_of_the_requested_size():
+    e = gym.make(ENV, render_mode="rgb_array", width=160, height=120, **SMALL)
+    e.reset(seed=0)
+    frame = e.render()
+    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
+    e.close()
