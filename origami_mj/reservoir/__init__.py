@@ -1,5 +1,15 @@
-"""Physical reservoir computing with origami (Chapter 5 of the dissertation)."""
+"""Physical reservoir computing with origami (Chapter 5 of the dissertation).
 
-from .sheet import baseline_scene, emulation_input
+* :mod:`.sheet`: the Table 5.1 baseline sheet and the emulation input.
+* :mod:`.readout`: the linear readout (Eqs. 5.15-5.17), MSE / NMSE, multiplexing.
+* :mod:`.tasks`: target generators (Table 5.2, Eqs. 5.18-5.20).
+* :mod:`.reservoir`: :class:`OrigamiReservoir` (teacher forcing, training, closed loop).
+"""
 
-__all__ = ["baseline_scene", "emulation_input"]
+from .readout import LinearReadout, combined_mse, mse, multiplex, nmse
+from .reservoir import ClosedLoopResult, OrigamiReservoir, TrainResult, feedback_weight
+from .sheet import baseline_pattern, baseline_scene, emulation_input
+
+__all__ = ["baseline_pattern", "baseline_scene", "emulation_input", "LinearReadout", "mse",
+           "nmse", "combined_mse", "multiplex", "OrigamiReservoir", "TrainResult",
+           "ClosedLoopResult", "feedback_weight"]

@@ -32,10 +32,11 @@ from origami_mj.mjcf.presets import EULER_FAMILY, apply_preset, input_sampling
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.patterns.miura import appendix_fixed_axes
 from origami_mj.simulation.settle import rest_pattern, settle
+from origami_mj.units import appendix_scene_kwargs
 from origami_mj.simulation.simulator import (DivergenceError, LatticeSimulation,
                                              controls_from_function)
 
-from .readout import LinearReadout, combined_mse, mse, nmse
+from .readout import LinearReadout, combined_mse, mse, multiplex, nmse
 from .sheet import baseline_pattern
 
 __all__ = ["OrigamiReservoir", "TrainResult", "ClosedLoopResult", "feedback_weight"]
@@ -145,6 +146,7 @@ class OrigamiReservoir:
                  input_weight: float = 0.5, input_gain: float = 1.0,
                  feedback_weights=None, feedback_margin: float = 0.2,
                  preset: str = "fast", sample_period: float = 0.01,
+                 timestep: float | None = None, material: str = "table",
                  fixed_axes=None, **scene_kwargs):
         self.pattern0 = baseline_pattern() if pattern is None else pattern
         self.seed = int(seed)
@@ -206,9 +208,21 @@ class OrigamiReservoir:
         self._input_channel = 0 if len(self.input_creases) else None
         self._fb_channels = np.arange(len(groups)) + (1 if len(self.input_creases) else 0)
         fixed = appendix_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
+        if material == "table":
+            kwargs = {"gravity": EARTH_GRAVITY}
+        elif material == "appendix":
+            # C.1/C.2's numbers in SI with the same dynamics (origami_mj.units), with its
+            # random crease stiffness k_b ~ U[0.005, 0.5] (appendix units) per fold crease
+            kwargs = appendix_scene_kwargs(rng.uniform(0.005, 0.5, len(folds)))
+        else:
+            raise ValueError(f"material={material!r} is invalid: must be 'table' or 'appendix'")
+        self.material = material
+        kwargs.update(scene_kwargs)
         scene = Scene(fixed_axes=fixed, actuation=actuation, sensors=self.sensors,
-                      gravity=EARTH_GRAVITY, draw_facets=False, **scene_kwargs)
+                      draw_facets=False, **kwargs)
         scene = apply_preset(scene, preset)
+        if timestep is not None:
+            scene = scene.replace(timestep=float(timestep))
         scene.validate(self.pattern0)
         self.preset = preset
         dt = scene.timestep
@@ -345,7 +359,7 @@ class OrigamiReservoir:
 
     def train(self, targets, inputs=None, washout: float = 15.0, train: float | None = 51.0,
               ridge: float = 0.0, noise: float = 1e-3, rng=None,
-              states: np.ndarray | None = None) -> TrainResult:
+              states: np.ndarray | None = None, tau: int = 0) -> TrainResult:
         """Teacher-forced run, then fit the readout (Eq. 5.15) and test it on held-out data.
 
         Args:
@@ -358,6 +372,8 @@ class OrigamiReservoir:
             ridge, noise: see :class:`LinearReadout`. rng: noise generator or seed
                 (default: this reservoir's seed).
             states: a state matrix from :meth:`teacher_forced` to reuse.
+            tau: multiplexing (5.4.1): the readout sees [phi(j), ..., phi(j - tau)],
+                N_s (tau + 1) + 1 weights; the closed loop keeps the delayed states too.
         """
         targets = np.asarray(targets, dtype=float)
         if targets.ndim == 1:
@@ -374,9 +390,11 @@ class OrigamiReservoir:
         te = slice(n_wash + n_train, T)
         readout = LinearReadout(ridge=ridge, noise=noise, washout=0,
                                 rng=self.seed if rng is None else rng)
-        readout.fit(states[tr], targets[tr])
+        features = multiplex(states, tau)
+        readout.fit(features[tr], targets[tr])
         self.readout = readout
-        outputs = readout.predict(states)
+        self.tau = int(tau)
+        outputs = readout.predict(features)
         mse_tr = mse(targets[tr], outputs[tr])
         if te.stop > te.start:
             mse_te = mse(targets[te], outputs[te])
@@ -423,8 +441,11 @@ class OrigamiReservoir:
         u = None
         if ic is not None and inputs is not None:
             u = self.input_gain * np.asarray(inputs(times - t_start), dtype=float).ravel()
-        states = np.empty((n, len(self.sensors)))
+        ns = len(self.sensors)
+        tau = getattr(self, "tau", 0)
+        states = np.empty((n, ns))
         outputs = np.empty((n, W.shape[1]))
+        buf = None  # delayed states for multiplexing: [phi(j), phi(j-1), ..., phi(j-tau)]
         split = self._scene.integrator in EULER_FAMILY
         if not split:
             mujoco.mj_forward(m, d)
@@ -433,7 +454,15 @@ class OrigamiReservoir:
             if split:
                 mujoco.mj_step1(m, d)
             phi = d.sensordata[sensor]
-            z = w0 + phi @ w1
+            if tau:
+                if buf is None:
+                    buf = np.tile(phi, tau + 1)
+                else:
+                    buf[ns:] = buf[:-ns]
+                    buf[:ns] = phi
+                z = w0 + buf @ w1
+            else:
+                z = w0 + phi @ w1
             states[j] = phi
             outputs[j] = z
             if not (np.all(np.isfinite(z)) and np.all(np.abs(z) <= max_output)):

@@ -1,0 +1,293 @@
+"""The reduced (plate-and-tendon) Kresling driving module and crawler, as MJCF.
+
+Model (Section 3.2.1's truss model, in MuJoCo): the end polygons of each generalized
+Kresling segment are rigid ring bodies on the pipe axis (world x). Ring 0 slides along
+and twists about the axis; ring k+1 is a child of ring k with a slide (the segment
+length l) and a hinge (the relative twist alpha). Creases are spatial tendons between
+polygon vertices: valley creases (bottom i -> top i+1) are inextensible, which one
+tendon equality per segment enforces (the rings' symmetry makes the others follow);
+mountain creases (bottom i -> top i) are linear springs of rest length B_g with
+stiffness K / (N B_g^2), so a segment stores U = K/2 eps^2, eps = b / B_g - 1 (Eqs.
+3.10-3.11), and its stable states and energy barrier are Eqs. 3.6-3.9's. The valley
+tendons that no equality holds are drawn only.
+
+The crawler adds: a horizontal pipe (polygonal panels of inner radius ``pipe_radius``),
+gravity, foldable anchors and one actuator. An anchor is a set of pads on radial slide
+joints of ring 0 (tail, Segment I) or the last ring (head, Segment II), linked to that
+segment's length by a linear joint equality: the pads reach ``pipe_radius`` at the
+segment's cut-off length and press outward below it (Section 3.4.1), so contact and
+friction with the pipe decide where the robot is anchored. The actuator is a position
+actuator on the total length (a fixed tendon summing the segment slides); it is the only
+input. The rings carry no collision geometry (they are kept on the axis by their joints,
+a frictionless centring of the body in the pipe).
+
+All lengths m, masses kg, stiffness K in J (energy scale of Eq. 3.10).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from origami_mj.patterns.kresling import TABLE_3_1_SEGMENTS, kresling_geometry
+from origami_mj.patterns.pattern import require
+
+from .builder import _compile_quietly
+
+
+@dataclass
+class KreslingModuleSpec:
+    """Parameters of a reduced Kresling module / crawler (SI units).
+
+    segments: per-segment design dicts (n_sides, side_length, lambda_ratio,
+        contracted_length), default Table 3.1.
+    states: initial stable state of each segment (0 contracted, 1 extended).
+    stiffness: K of Eq. 3.10, J, per segment (scalar or one per segment).
+    ring_mass: kg per ring (3 rings for 2 segments; Table 3.3: 70 g robot).
+    length_floor: fraction of L_(0) below which a segment cannot contract (facet
+        contact; the truss model alone lets Segment II collapse to zero).
+    joint_damping: N s/m on the segment slides (and N m s/rad on twists) for snaps to
+        settle.
+    pipe_radius: inner radius of the pipe, m (47.5 mm); None: no pipe, no anchors.
+    cutoff_lengths: (Segment I, Segment II) lengths at which the tail / head anchors
+        touch the pipe, m (Section 3.4.1: the lengths at points c and d).
+    anchor_slope: radial pad travel per unit of segment contraction.
+    n_pads: pads per anchor (evenly around the ring). pad_radius, pad_mass: m, kg.
+    friction: pad-pipe sliding friction coefficient (foam on the pipe wall).
+    actuator_kp: N/m of the total-length position actuator; actuator_damping N s/m.
+    gravity: m/s^2 vector or None.
+    timestep: s.
+    """
+
+    segments: tuple = TABLE_3_1_SEGMENTS
+    states: tuple = (0, 1)
+    chirality: tuple = (1, -1)
+    stiffness: float | tuple = 10.0
+    ring_mass: float = 0.02
+    length_floor: float = 0.8
+    joint_damping: float = 0.5
+    pipe_radius: float | None = 0.0475
+    pipe_length: float = 1.0
+    cutoff_lengths: tuple = (0.0393, 0.0176)
+    anchor_slope: float = 0.05
+    n_pads: int = 4
+    pad_radius: float = 0.003
+    pad_mass: float = 0.002
+    friction: float = 1.0
+    actuator_kp: float = 3000.0
+    actuator_damping: float = 30.0
+    gravity: tuple | None = (0.0, 0.0, -9.81)
+    timestep: float = 2e-4
+    geometry: list = field(default_factory=list, repr=False)
+
+    def __post_init__(self):
+        require(len(self.segments) >= 1, "segments", self.segments, "at least one segment")
+        self.geometry = [kresling_geometry(**s) for s in self.segments]
+        n = len(self.segments)
+        for name in ("states", "chirality"):
+            val = getattr(self, name)
+            require(len(val) == n, name, val, f"one entry per segment ({n})")
+        for k, g in enumerate(self.geometry):
+            require(g["bistable"], f"segments[{k}]", self.segments[k],
+                    "a bistable design (lambda > 0.5)")
+        for name in ("ring_mass", "pad_radius", "pad_mass", "friction", "timestep",
+                     "actuator_kp", "pipe_length"):
+            v = getattr(self, name)
+            require(v > 0 and math.isfinite(v), name, v, "> 0 and finite")
+        k = np.broadcast_to(np.asarray(self.stiffness, dtype=float), (n,))
+        require(bool(np.all(k > 0)), "stiffness", self.stiffness, "> 0 J")
+        require(0 < self.length_floor <= 1, "length_floor", self.length_floor, "in (0, 1]")
+        if self.pipe_radius is not None:
+            r = max(g["radius"] for g in self.geometry)
+            require(self.pipe_radius > r, "pipe_radius", self.pipe_radius,
+                    f"larger than the polygons' circumradius {r:.4g} m")
+            require(len(self.cutoff_lengths) == 2 and n == 2, "cutoff_lengths",
+                    self.cutoff_lengths, "one per segment of a two-segment module")
+
+    @property
+    def n_segments(self) -> int:
+        return len(self.segments)
+
+    def lengths(self, states=None) -> list[float]:
+        states = self.states if states is None else states
+        return [g["height1"] if s else g["height0"] for g, s in zip(self.geometry, states)]
+
+    def twists(self, states=None) -> list[float]:
+        states = self.states if states is None else states
+        return [c * (g["twist1"] if s else g["twist0"])
+                for g, s, c in zip(self.geometry, states, self.chirality)]
+
+    def mountain_stiffness(self, k: int) -> float:
+        g = self.geometry[k]
+        K = float(np.broadcast_to(np.asarray(self.stiffness, dtype=float),
+                                  (self.n_segments,))[k])
+        return K / (self.segments[k]["n_sides"] * g["mountain_length"] ** 2)
+
+
+def _f(x) -> str:
+    return " ".join(repr(float(v)) for v in np.ravel(x))
+
+
+def _quat_x(angle: float) -> str:
+    return _f([math.cos(angle / 2), math.sin(angle / 2), 0.0, 0.0])
+
+
+def kresling_module_xml(spec: KreslingModuleSpec) -> str:
+    """MJCF of the module (with pipe, anchors and actuator when ``pipe_radius`` is set)."""
+    n_seg = spec.n_segments
+    L = spec.lengths()
+    tw = spec.twists()
+    crawler = spec.pipe_radius is not None
+    g_vec = spec.gravity if spec.gravity is not None else (0.0, 0.0, 0.0)
+    lines = [
+        '<mujoco model="kresling_module">',
+        '  <compiler angle="radian" autolimits="true"/>',
+        f'  <option timestep="{spec.timestep!r}" integrator="implicitfast" gravity="{_f(g_vec)}">',
+        f'    <flag contact="{"enable" if crawler else "disable"}" '
+        f'gravity="{"enable" if spec.gravity is not None else "disable"}"/>',
+        '  </option>',
+        '  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>',
+        '  <default>',
+        f'    <joint damping="{spec.joint_damping!r}" armature="1e-5"/>',
+        '    <site size="0.001" rgba="0.2 0.2 0.2 1"/>',
+        '    <tendon width="0.0008"/>',
+        '  </default>',
+        '  <worldbody>',
+        '    <light pos="0 0 0.6" dir="0 0 -1" directional="true"/>',
+    ]
+    if crawler:
+        lines += _pipe(spec)
+    indent = "    "
+    closers = []
+    x = 0.0
+    for k in range(n_seg + 1):
+        if k == 0:
+            lines.append(f'{indent}<body name="ring0" pos="0 0 0">')
+            lines.append(f'{indent}  <joint name="ring0_x" type="slide" axis="1 0 0"/>')
+            r0 = spec.geometry[0]["radius"]
+            lines.append(f'{indent}  <joint name="ring0_twist" type="hinge" axis="1 0 0" '
+                         f'damping="{spec.joint_damping * r0 ** 2!r}"/>')
+        else:
+            seg = k - 1
+            g = spec.geometry[seg]
+            lo = spec.length_floor * g["height0"] - L[seg]
+            hi = 0.999 * math.sqrt(g["height0"] ** 2 + 2 * g["radius"] ** 2 * (
+                1 - math.cos(g["twist0"] + 2 * g["phi"]))) - L[seg]
+            lines.append(f'{indent}<body name="ring{k}" pos="{L[seg]!r} 0 0" quat="{_quat_x(tw[seg])}">')
+            # the floor is facet contact: a stiff limit, not MuJoCo's default soft one
+            lines.append(f'{indent}  <joint name="seg{seg}_length" type="slide" axis="1 0 0" '
+                         f'range="{lo!r} {hi!r}" solreflimit="0.001 1"/>')
+            # rotational damping of the same time scale as the slide's: b R^2
+            lines.append(f'{indent}  <joint name="seg{seg}_twist" type="hinge" axis="1 0 0" '
+                         f'damping="{spec.joint_damping * g["radius"] ** 2!r}"/>')
+        r = spec.geometry[max(0, k - 1)]["radius"]
+        nside = spec.segments[max(0, k - 1)]["n_sides"]
+        ring_i = spec.ring_mass * r * r
+        lines.append(f'{indent}  <inertial pos="0 0 0" mass="{spec.ring_mass!r}" '
+                     f'diaginertia="{ring_i!r} {ring_i / 2!r} {ring_i / 2!r}"/>')
+        lines.append(f'{indent}  <geom type="cylinder" size="{r!r} 0.0008" euler="0 1.5707963 0" '
+                     'contype="0" conaffinity="0" rgba="0.85 0.55 0.2 0.6" mass="0"/>')
+        for i in range(nside):
+            a = 2 * math.pi * i / nside
+            lines.append(f'{indent}  <site name="v{k}_{i}" pos="0 {r * math.cos(a)!r} {r * math.sin(a)!r}"/>')
+        if crawler and (k == 0 or k == n_seg):
+            lines += _anchor(spec, k, indent + "  ")
+        closers.append(f"{indent}</body>")
+        indent += "  "
+        x += 0
+    lines += list(reversed(closers))
+    lines.append('  </worldbody>')
+    lines.append('  <tendon>')
+    for seg in range(n_seg):
+        nside = spec.segments[seg]["n_sides"]
+        km = spec.mountain_stiffness(seg)
+        Bg = spec.geometry[seg]["mountain_length"]
+        c = spec.chirality[seg]
+        for i in range(nside):
+            lines.append(f'    <spatial name="mountain{seg}_{i}" stiffness="{km!r}" '
+                         f'springlength="{Bg!r}" rgba="0.8 0.1 0.1 1">')
+            lines.append(f'      <site site="v{seg}_{i}"/><site site="v{seg + 1}_{i}"/></spatial>')
+        for i in range(nside):
+            # chirality +1: bottom i -> top i+1; -1: bottom i+1 -> top i
+            b, t = (i, (i + 1) % nside) if c > 0 else ((i + 1) % nside, i)
+            lines.append(f'    <spatial name="valley{seg}_{i}" rgba="0.1 0.2 0.8 1">')
+            lines.append(f'      <site site="v{seg}_{b}"/><site site="v{seg + 1}_{t}"/></spatial>')
+    if crawler:
+        lines.append('    <fixed name="total_length">')
+        for seg in range(n_seg):
+            lines.append(f'      <joint joint="seg{seg}_length" coef="1"/>')
+        lines.append('    </fixed>')
+    lines.append('  </tendon>')
+    lines.append('  <equality>')
+    for seg in range(n_seg):
+        lines.append(f'    <tendon tendon1="valley{seg}_0" solref="0.002 1"/>')
+    if crawler:
+        for k, seg in ((0, 0), (n_seg, n_seg - 1)):
+            for j in range(spec.n_pads):
+                # pad travel = slope * (l_init - l): outward as the segment contracts
+                lines.append(f'    <joint joint1="pad{k}_{j}" joint2="seg{seg}_length" '
+                             f'polycoef="0 {-spec.anchor_slope!r} 0 0 0" solref="0.004 1"/>')
+    lines.append('  </equality>')
+    if crawler:
+        lines.append('  <actuator>')
+        lines.append(f'    <position name="total_length" tendon="total_length" kp="{spec.actuator_kp!r}" '
+                     f'kv="{spec.actuator_damping!r}" ctrlrange="-0.05 0.08"/>')
+        lines.append('  </actuator>')
+        lines.append('  <sensor>')
+        for seg in range(n_seg):
+            lines.append(f'    <jointpos name="seg{seg}_length" joint="seg{seg}_length"/>')
+        lines.append('    <jointpos name="tail_x" joint="ring0_x"/>')
+        for k in (0, n_seg):
+            for j in range(spec.n_pads):
+                lines.append(f'    <touch name="pad{k}_{j}" site="pad{k}_{j}"/>')
+        lines.append('  </sensor>')
+    lines.append('</mujoco>')
+    return "\n".join(lines) + "\n"
+
+
+def _pipe(spec: KreslingModuleSpec, n_panels: int = 36) -> list[str]:
+    out = []
+    t = 0.004
+    rp = spec.pipe_radius
+    half_w = rp * math.tan(math.pi / n_panels) * 1.05
+    for p in range(n_panels):
+        psi = 2 * math.pi * p / n_panels
+        rc = rp + t / 2
+        out.append(f'    <geom name="pipe{p}" type="box" size="{spec.pipe_length / 2!r} {half_w!r} {t / 2!r}" '
+                   f'pos="{spec.pipe_length / 2 - 0.1!r} {rc * math.cos(psi)!r} {rc * math.sin(psi)!r}" '
+                   f'quat="{_quat_x(psi - math.pi / 2)}" friction="{spec.friction!r} 0.005 0.0001" '
+                   'rgba="0.7 0.75 0.8 0.25" contype="2" conaffinity="1"/>')
+    return out
+
+
+def _anchor(spec: KreslingModuleSpec, ring: int, indent: str) -> list[str]:
+    """Pads on radial slides; their rest radius puts them at the pipe at the cut-off."""
+    seg = 0 if ring == 0 else spec.n_segments - 1
+    l_init = spec.lengths()[seg]
+    l_cut = spec.cutoff_lengths[seg]
+    # outer pad radius at segment length l: pipe_radius + slope * (l_cut - l)
+    r0 = spec.pipe_radius + spec.anchor_slope * (l_cut - l_init) - spec.pad_radius
+    out = []
+    for j in range(spec.n_pads):
+        a = 2 * math.pi * (j + 0.5) / spec.n_pads
+        ca, sa = math.cos(a), math.sin(a)
+        # gravcomp: the pad hangs on the folding facets, not on its slide joint
+        out.append(f'{indent}<body name="pad{ring}_{j}_body" pos="0 {r0 * ca!r} {r0 * sa!r}" '
+                   'gravcomp="1">')
+        out.append(f'{indent}  <joint name="pad{ring}_{j}" type="slide" axis="0 {ca!r} {sa!r}" damping="0.05"/>')
+        out.append(f'{indent}  <geom name="pad{ring}_{j}" type="sphere" size="{spec.pad_radius!r}" '
+                   f'mass="{spec.pad_mass!r}" friction="{spec.friction!r} 0.005 0.0001" '
+                   'contype="1" conaffinity="2" condim="3" rgba="0.2 0.7 0.3 1"/>')
+        out.append(f'{indent}  <site name="pad{ring}_{j}" type="sphere" size="{1.3 * spec.pad_radius!r}" '
+                   'rgba="0 0 0 0"/>')
+        out.append(f'{indent}</body>')
+    return out
+
+
+def build_kresling_module(spec: KreslingModuleSpec | None = None):
+    """Compile the module; returns (model, xml)."""
+    spec = spec or KreslingModuleSpec()
+    xml = kresling_module_xml(spec)
+    return _compile_quietly(xml), xml

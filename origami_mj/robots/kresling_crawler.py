@@ -1,0 +1,166 @@
+"""The multistable Kresling crawler in a pipe (Chapter 3), driven by one actuator.
+
+The only input is the commanded total length of the two-segment driving module, a
+triangle wave between ``min_length`` and ``max_length``; the segment lengths, the
+snap-throughs between them and the switching of the anchoring from tail to head emerge
+from the model (:mod:`origami_mj.mjcf.kresling_module`): bistable segments, anchors whose
+radial reach follows their segment's length, contact and friction with the pipe.
+
+:meth:`KreslingCrawler.run` steps through ``mujoco.rollout`` (the loop in C) and returns
+a :class:`CrawlerRecord`; :func:`gait_analysis` finds the snap-throughs (a segment
+changing length much faster than the commanded total), which anchor holds the pipe
+(touch sensors on the pads), and the displacement per cycle.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
+from origami_mj.patterns.pattern import require
+
+STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+@dataclass
+class CrawlerRecord:
+    """Time series of a crawler run (SI units), one row per ``record_every`` steps."""
+
+    time: np.ndarray            # (T,) s
+    commanded_length: np.ndarray  # (T,) m
+    lengths: np.ndarray         # (T, 2) segment lengths, m
+    tail_x: np.ndarray          # (T,) tail ring position along the pipe, m
+    head_x: np.ndarray          # (T,) head ring position, m
+    tail_force: np.ndarray      # (T,) total normal force on the tail anchor pads, N
+    head_force: np.ndarray      # (T,) same for the head anchor, N
+    wall_seconds: float
+    cycle_period: float
+
+
+class KreslingCrawler:
+    """The Table 3.1-3.3 crawler in a 47.5 mm pipe with a triangle-wave length command.
+
+    Args:
+        spec: the module/crawler parameters (default: Table 3.1 segments, Table 3.2-like
+            anchors, 20 g rings).
+        min_length, max_length: the triangle wave's range of the total length, m.
+        cycle_period: s per actuation cycle (Table 3.3: 6.7 s for the prototype).
+    """
+
+    def __init__(self, spec: KreslingModuleSpec | None = None, min_length: float = 0.040,
+                 max_length: float = 0.088, cycle_period: float = 4.0):
+        self.spec = spec or KreslingModuleSpec()
+        require(self.spec.pipe_radius is not None, "spec.pipe_radius", None,
+                "a pipe radius (the crawler needs the pipe)")
+        require(0 < min_length < max_length, "min_length", min_length,
+                f"in (0, max_length={max_length})")
+        require(cycle_period > 0, "cycle_period", cycle_period, "> 0 s")
+        self.min_length, self.max_length = float(min_length), float(max_length)
+        self.cycle_period = float(cycle_period)
+        self.model, self.xml = build_kresling_module(self.spec)
+        self.data = mujoco.MjData(self.model)
+        mujoco.mj_forward(self.model, self.data)
+        self.initial_length = float(sum(self.spec.lengths()))
+        m = self.model
+        self._seg = [m.joint(f"seg{k}_length").qposadr[0] for k in range(2)]
+        self._tail = m.joint("ring0_x").qposadr[0]
+        pads = self.spec.n_pads
+        adr = m.sensor("pad0_0").adr[0]
+        self._touch_tail = slice(adr, adr + pads)
+        adr = m.sensor(f"pad{self.spec.n_segments}_0").adr[0]
+        self._touch_head = slice(adr, adr + pads)
+
+    def commanded_length(self, t: np.ndarray) -> np.ndarray:
+        """Total length command, m: from the initial length down to ``min_length``, then a
+        triangle wave min -> max -> min of period ``cycle_period``."""
+        t = np.asarray(t, dtype=float)
+        lo, hi, T = self.min_length, self.max_length, self.cycle_period
+        ramp = 0.25 * T  # the first quarter period brings the module to min_length
+        frac = np.clip(t / ramp, 0.0, 1.0)
+        start = self.initial_length + (lo - self.initial_length) * frac
+        ph = np.mod(np.maximum(t - ramp, 0.0) / T, 1.0)
+        tri = lo + (hi - lo) * np.where(ph < 0.5, 2 * ph, 2 - 2 * ph)
+        return np.where(t < ramp, start, tri)
+
+    def run(self, cycles: float = 3.0, record_every: int = 50) -> CrawlerRecord:
+        """Run ``cycles`` actuation cycles (plus the initial ramp) from the initial state."""
+        require(cycles > 0, "cycles", cycles, "> 0")
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        mujoco.mj_forward(m, d)
+        dt = m.opt.timestep
+        t_end = 0.25 * self.cycle_period + cycles * self.cycle_period
+        nstep = int(round(t_end / dt))
+        # ctrl is the offset of the total-length tendon from its initial value; sampled
+        # at each step's midpoint (implicitfast holds it over the step)
+        t_mid = (np.arange(nstep) + 0.5) * dt
+        ctrl = (self.commanded_length(t_mid) - self.initial_length)[:, None]
+        state0 = np.empty(mujoco.mj_stateSize(m, STATE))
+        mujoco.mj_getState(m, d, state0, STATE)
+        t0 = time.perf_counter()
+        state, sensors = rollout.rollout(m, d, state0[None], ctrl[None])
+        wall = time.perf_counter() - t0
+        state, sensors = state[0, ::record_every], sensors[0, ::record_every]
+        if not np.all(np.isfinite(state)) or any(w.number for w in d.warning[:3]):
+            raise RuntimeError("the crawler simulation diverged: reduce spec.timestep")
+        qpos = state[:, 1:1 + m.nq]
+        lengths = np.column_stack([self.spec.lengths()[k] + qpos[:, self._seg[k]]
+                                   for k in range(2)])
+        tail = qpos[:, self._tail]
+        t = state[:, 0]
+        return CrawlerRecord(
+            time=t, commanded_length=self.commanded_length(t), lengths=lengths,
+            tail_x=tail, head_x=tail + lengths.sum(axis=1),
+            tail_force=sensors[:, self._touch_tail].sum(axis=1),
+            head_force=sensors[:, self._touch_head].sum(axis=1),
+            wall_seconds=wall, cycle_period=self.cycle_period)
+
+
+def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
+    """Snap-throughs, anchor switches and displacement per cycle of a crawler run.
+
+    A snap-through is a sample where a segment's length changes more than ``jump_rate``
+    times faster than the commanded total length. The anchoring segment is the one whose
+    pads press on the pipe harder.
+    """
+    dt = np.diff(rec.time)
+    rate_cmd = np.abs(np.diff(rec.commanded_length)) / dt
+    scale = np.median(rate_cmd[rate_cmd > 0]) if np.any(rate_cmd > 0) else 1.0
+    rates = np.abs(np.diff(rec.lengths, axis=0)) / dt[:, None]
+    snapping = np.any(rates > jump_rate * scale, axis=1)
+    # count separate snap events
+    starts = np.flatnonzero(snapping & ~np.concatenate([[False], snapping[:-1]]))
+    events = []
+    for s in starts:
+        e = s
+        while e + 1 < len(snapping) and snapping[e + 1]:
+            e += 1
+        events.append({"time": float(rec.time[s]),
+                       "total_length": float(rec.commanded_length[s]),
+                       "segment_change": (rec.lengths[e + 1] - rec.lengths[s]).tolist()})
+    anchored = np.where(rec.tail_force > rec.head_force, "tail", "head")
+    anchored = np.where(np.maximum(rec.tail_force, rec.head_force) > 1e-6, anchored, "none")
+    switches = [{"time": float(rec.time[i]), "to": str(anchored[i])}
+                for i in range(1, len(anchored)) if anchored[i] != anchored[i - 1]]
+    T = rec.cycle_period
+    ramp = 0.25 * T
+    n_cycles = int(round((rec.time[-1] - ramp) / T))  # the last sample is one record early
+    per_cycle = []
+    for c in range(n_cycles):
+        i0 = int(np.argmin(np.abs(rec.time - (ramp + c * T))))
+        i1 = int(np.argmin(np.abs(rec.time - (ramp + (c + 1) * T))))
+        per_cycle.append(float(rec.head_x[i1] - rec.head_x[i0]))
+    duration = rec.time[-1] - rec.time[0]
+    return {
+        "snap_throughs": events,
+        "anchor_switches": switches,
+        "gait_lengths": per_cycle,
+        "displacement": float(rec.head_x[-1] - rec.head_x[0]),
+        "mean_speed": float((rec.head_x[-1] - rec.head_x[0]) / duration),
+        "real_time_factor": float(duration / rec.wall_seconds),
+    }

@@ -1,0 +1,161 @@
+"""The origami reservoir on small sheets: emulation, teacher forcing, closed loop."""
+
+import math
+
+import numpy as np
+import pytest
+
+from origami_mj.reservoir import OrigamiReservoir, feedback_weight
+from origami_mj.reservoir.readout import LinearReadout, nmse
+from origami_mj.reservoir.sheet import baseline_pattern, emulation_input
+from origami_mj.reservoir.tasks import emulation_targets, sample_times, van_der_pol
+from origami_mj.simulation.simulator import DivergenceError
+
+
+@pytest.fixture(scope="module")
+def emulation():
+    """A 5x5 sheet (Table 5.1 material) driven by the emulation input for 30 s."""
+    res = OrigamiReservoir(baseline_pattern(5, 5), seed=0, input_gain=10.0)
+    t = sample_times(30.0)
+    u, Z = emulation_targets(t)
+    states = res.teacher_forced(inputs=emulation_input, n_samples=len(t))
+    return res, t, Z, states
+
+
+@pytest.fixture(scope="module")
+def vdp():
+    """A 5x5 sheet (appendix material) trained on Van der Pol for 60 s."""
+    res = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=1, input_fraction=0,
+                           material="appendix", timestep=0.002)
+    z = van_der_pol(sample_times(60.0))
+    train = res.train(z, washout=15.0, train=35.0)
+    return res, z, train
+
+
+def test_emulation_beats_a_bias_only_readout_on_held_out_data(emulation):
+    res, t, Z, states = emulation
+    out = res.train(Z, washout=10.0, train=15.0, states=states)
+    test = out.test
+    assert test.stop - test.start == 500
+    # a bias-only readout predicts the training mean: NMSE about 1 on the test set
+    bias_only = np.broadcast_to(Z[out.train].mean(axis=0), Z[test].shape)
+    base = nmse(Z[test], bias_only)
+    assert np.all(base > 0.9)
+    assert out.nmse_test[0] < 0.3 * base[0]       # 2nd-order system
+    # multiplexing (5.4.1) with delayed states helps the long-memory targets
+    mux = res.train(Z, washout=10.0, train=15.0, states=states, tau=20)
+    assert np.all(mux.nmse_test < 0.5 * base)
+    assert mux.nmse_test[1] < out.nmse_test[1] and mux.nmse_test[2] < out.nmse_test[2]
+
+
+def test_states_are_crease_angles_at_the_sample_instants(emulation):
+    res, t, _, states = emulation
+    assert states.shape == (len(t), len(res.sensors))
+    np.testing.assert_allclose(states[0], res.rest_angles[res.sensors], atol=1e-9)
+    assert np.ptp(states[:, np.searchsorted(res.sensors, res.input_creases)], axis=0).min() > 1e-2
+
+
+def test_teacher_forcing_is_identical_for_identical_seeds():
+    z = van_der_pol(sample_times(3.0))
+    runs = [OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=s, input_fraction=0.1)
+            for s in (3, 3, 4)]
+    sin = lambda tt: np.sin(2 * np.pi * tt)  # noqa: E731
+    a, b, c = (r.teacher_forced(z, inputs=sin) for r in runs)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(runs[0].feedback_creases[1], runs[1].feedback_creases[1])
+    assert not np.array_equal(runs[0].input_creases, runs[2].input_creases) or not np.array_equal(a, c)
+    # reruns of one reservoir also agree (reset to rest each time), and so do readouts
+    np.testing.assert_array_equal(runs[0].teacher_forced(z, inputs=sin), a)
+    w1 = runs[0].train(z, washout=0.5, train=2.0, states=a).readout.weights
+    w2 = runs[1].train(z, washout=0.5, train=2.0, states=b).readout.weights
+    np.testing.assert_array_equal(w1, w2)
+
+
+def test_crease_selection_is_disjoint_and_sized_as_table_5_1():
+    res = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=0)
+    folds = set(baseline_pattern(5, 5).groups["fold"].tolist())
+    groups = [set(res.input_creases.tolist())] + [set(g.tolist()) for g in res.feedback_creases]
+    assert all(g <= folds for g in groups)
+    assert sum(map(len, groups)) == len(set().union(*groups))
+    assert len(groups[0]) == math.ceil(0.15 * len(folds))
+    assert len(groups[1]) == len(groups[2]) == math.ceil(0.30 * len(folds)) // 2
+    np.testing.assert_array_equal(res.sensors, sorted(folds))
+    act = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=0, sensors="actuated")
+    assert set(act.sensors.tolist()) == set().union(*groups)
+
+
+def test_feedback_weights_keep_rest_angles_in_range_for_any_output():
+    res = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=0, input_fraction=0)
+    # C.2's rule for Van der Pol's range would take the mean weight; it is capped
+    w = res.set_feedback_weights(z_range=[(-2.0, 2.0), (-2.7, 2.7)])
+    assert np.all(w > 0)
+    for z in [(-1e6, 1e6), (1e6, -1e6), (50.0, -50.0), (0.0, 0.0), (-3.0, 3.0)]:
+        phi = res.actuated_rest_angles(z)
+        assert np.all(phi > 0) and np.all(phi < 2 * np.pi), z
+    # the pure rule: C.2's mean exceeds the cap for creases at 60 deg and 300 deg
+    angles = np.array([1.047, 1.464, 4.82, 5.236])
+    cap = feedback_weight(angles, margin=0.2)
+    assert cap == pytest.approx(1.047 - 0.2)
+    c2 = np.mean([(0.2 - 1.047) / np.tanh(-2.7), (0.2 - 1.464) / np.tanh(-2.7),
+                  (2 * np.pi - 0.2 - 4.82) / np.tanh(2.7), (2 * np.pi - 0.2 - 5.236) / np.tanh(2.7)])
+    assert c2 > cap
+    assert feedback_weight(angles, (-2.7, 2.7)) == pytest.approx(cap)
+    assert feedback_weight(angles, (-30, 30), margin=0.0) <= 1.047
+    with pytest.raises(ValueError, match="margin"):
+        feedback_weight(angles, margin=1.2)
+    with pytest.raises(ValueError, match="z_range"):
+        feedback_weight(angles, (1.0, -1.0))
+
+
+def test_teacher_forcing_reproduces_the_target_on_training_data(vdp):
+    res, z, train = vdp
+    assert np.all(train.mse_train < 1e-2 * np.var(z, axis=0))
+    assert np.all(train.nmse_test < 1e-2)
+
+
+def test_closed_loop_reproduces_the_van_der_pol_period(vdp):
+    res, z, train = vdp
+    cl = res.closed_loop(30.0)
+    x = cl.outputs[:, 0]
+    up = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    assert len(up) >= 3
+    period = np.diff(up) * res.sample_period
+    ref = van_der_pol(sample_times(60.0), x0=(2.0, 0.0))[:, 0]
+    ref_up = np.flatnonzero((ref[:-1] < 0) & (ref[1:] >= 0))
+    ref_period = np.mean(np.diff(ref_up)) * res.sample_period
+    assert ref_period == pytest.approx(6.663, abs=0.02)
+    np.testing.assert_allclose(period, ref_period, rtol=0.03)
+    np.testing.assert_allclose(np.ptp(cl.outputs[-700:], axis=0), np.ptp(z[-700:], axis=0),
+                               rtol=0.1)
+    assert cl.states.shape == (3000, len(res.sensors))
+
+
+def test_a_diverging_closed_loop_raises_instead_of_returning_numbers(vdp):
+    res, z, train = vdp
+    good = res.readout
+    bad = LinearReadout()
+    bad.weights = good.weights * 1e4
+    res.readout = bad
+    try:
+        with pytest.raises(DivergenceError, match="diverged"):
+            res.closed_loop(5.0)
+    finally:
+        res.readout = good
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"n_feedback": -1}, "n_feedback"), ({"input_fraction": 1.5}, "input_fraction"),
+    ({"sample_period": 0.0101}, "sample_period"), ({"material": "steel"}, "material"),
+    ({"sensors": "some"}, "sensors"), ({"preset": "turbo"}, "preset")])
+def test_invalid_parameters_are_named(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        OrigamiReservoir(baseline_pattern(3, 3), **kwargs)
+
+
+def test_closed_loop_requires_training():
+    res = OrigamiReservoir(baseline_pattern(3, 3), n_feedback=1, seed=0, input_fraction=0,
+                           feedback_weights=0.5)
+    with pytest.raises(RuntimeError, match="train"):
+        res.closed_loop(1.0)
+    with pytest.raises(ValueError, match="targets"):
+        res.teacher_forced()
