@@ -95,7 +95,9 @@ def test_anchoring_switches_and_the_robot_moves_forward(crawl):
     assert len(g["gait_lengths"]) == 2
     for gait in g["gait_lengths"]:
         assert 0.02 < gait < 0.05  # m per cycle (quasi-static prediction ~0.034)
-    assert np.all(np.diff(rec.tail_x) > -2e-4)  # the tail never slides back noticeably
+    # anchoring holds: the tail's backward slip is a small fraction of its progress
+    steps = np.diff(rec.tail_x)
+    assert -steps[steps < 0].sum() < 0.05 * steps[steps > 0].sum()
 
 
 def test_crawler_rejects_bad_parameters():

@@ -38,7 +38,7 @@ from .sheet import emulation_input
 
 __all__ = ["second_order_system", "tenth_order_system", "volterra_series", "emulation_targets",
            "quadratic_limit_cycle", "van_der_pol", "lissajous", "modulation_epsilon",
-           "sample_times"]
+           "sample_times", "pattern_target", "PATTERN_TASKS"]
 
 _RTOL = 1e-11
 _ATOL = 1e-11
@@ -132,7 +132,7 @@ def volterra_series(u, dt: float = 0.01, mu=(0.1, 0.1), sigma=(0.05, 0.05),
     if not np.isfinite(scale):
         raise ValueError(f"scale={scale!r} is invalid: must be finite")
     if lags is None:
-        lags = int(math.ceil((mu.max() + 4 * sigma.max()) / dt))
+        lags = int(math.ceil((mu.max() + 4 * sigma.max()) / dt - 1e-9))
     if int(lags) != lags or lags < 0:
         raise ValueError(f"lags={lags!r} is invalid: must be an integer >= 0")
     tau = np.arange(int(lags) + 1) * dt
@@ -239,3 +239,24 @@ def modulation_epsilon(t, f1: float = 2.11e-3, f2: float = 3.73e-3, f3: float = 
     return (0.5 * (0.1 * s1 * s2 + 2) * sq(t * np.pi / 80)
             + 0.2 * (0.2 * s1 * s3 + 2) * sq(t * np.pi / 150)
             + 0.1 * (0.1 * s2 * s3 + 2) * sq(t * np.pi / 200) + 2)
+
+
+PATTERN_TASKS = ("quadratic", "vanderpol", "lissajous")
+
+
+def pattern_target(name: str, t, x0=None) -> np.ndarray:
+    """A pattern-generation target by name at times ``t`` (s), shape (len(t), 2).
+
+    'quadratic' (Eq. 5.18, eps = 1) and 'vanderpol' (Eq. 5.19) start from ``x0`` at t[0]
+    (default C.2's (0.5, 0.5)); 'lissajous' (Eq. 5.20) is a function of absolute time and
+    ignores ``x0``. For the closed-loop MSE, C.2 restarts the ODE reference from the
+    reservoir's first closed-loop output: ``pattern_target(name, t, x0=outputs[0])``.
+    """
+    x0 = (0.5, 0.5) if x0 is None else x0
+    if name == "quadratic":
+        return quadratic_limit_cycle(t, x0=x0)
+    if name == "vanderpol":
+        return van_der_pol(t, x0=x0)
+    if name == "lissajous":
+        return lissajous(t)
+    raise ValueError(f"name={name!r} is invalid: must be one of {PATTERN_TASKS}")
