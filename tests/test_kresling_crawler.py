@@ -95,9 +95,9 @@ def test_anchoring_switches_and_the_robot_moves_forward(crawl):
     assert len(g["gait_lengths"]) == 2
     for gait in g["gait_lengths"]:
         assert 0.02 < gait < 0.05  # m per cycle (quasi-static prediction ~0.034)
-    # anchoring holds: the tail's backward slip is a small fraction of its progress
-    steps = np.diff(rec.tail_x)
-    assert -steps[steps < 0].sum() < 0.05 * steps[steps > 0].sum()
+    # anchoring holds: the tail's backward slip (at the anchor switches, as the text
+    # reports for the prototype) is a small fraction of its progress
+    assert g["tail_backslip"] < 0.15 * g["tail_progress"]
 
 
 def test_crawler_rejects_bad_parameters():

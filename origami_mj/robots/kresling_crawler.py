@@ -156,11 +156,14 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
         i1 = int(np.argmin(np.abs(rec.time - (ramp + (c + 1) * T))))
         per_cycle.append(float(rec.head_x[i1] - rec.head_x[i0]))
     duration = rec.time[-1] - rec.time[0]
+    tail_steps = np.diff(rec.tail_x)
     return {
         "snap_throughs": events,
         "anchor_switches": switches,
         "gait_lengths": per_cycle,
         "displacement": float(rec.head_x[-1] - rec.head_x[0]),
+        "tail_progress": float(tail_steps[tail_steps > 0].sum()),
+        "tail_backslip": float(-tail_steps[tail_steps < 0].sum()),
         "mean_speed": float((rec.head_x[-1] - rec.head_x[0]) / duration),
         "real_time_factor": float(duration / rec.wall_seconds),
     }

@@ -1,0 +1,126 @@
+"""The Section 5.3 experiments as functions returning plain results (for scripts and CLI).
+
+* :func:`run_emulation` (5.3.1): drive the input creases with u(t) from rest, washout,
+  fit three readouts in parallel (2nd-order, 10th-order, Volterra), test on the rest.
+  Dissertation split: 100 s = 50 s washout + 45 s training + 5 s test.
+* :func:`run_pattern` (5.3.2): two feedback groups, teacher forcing for ``train_seconds``
+  (washout 15 s, fit on the next 51 s), then the closed loop continued from the end of
+  training; the closed-loop MSE is C.2's: the ODE reference restarted from the first
+  closed-loop output, MSE per output over the first 10 s, combined by the 2-norm. Also a
+  closed-loop run from total rest (``recovered``: the last quarter's peak-to-peak
+  amplitude within ``recover_tol`` of the target's, in both outputs).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from origami_mj.simulation.simulator import DivergenceError
+
+from .readout import combined_mse, mse
+from .reservoir import OrigamiReservoir
+from .sheet import baseline_pattern, emulation_input
+from .tasks import emulation_targets, pattern_target, sample_times
+
+EMULATION_NAMES = ("2nd_order", "10th_order", "volterra")
+
+
+def run_emulation(pattern=None, seconds: float = 100.0, seed: int = 0,
+                  washout: float | None = None, train: float | None = None,
+                  taus=(0, 20), material: str = "table", input_gain: float = 10.0,
+                  ridge: float = 0.0, **reservoir_kwargs) -> dict:
+    """Emulation task; returns a dict with per-target test MSE / NMSE for each tau.
+
+    ``washout`` / ``train`` default to the dissertation's fractions (50 % / 45 %).
+    ``input_gain`` scales u(t) (amplitude 0.2) before the tanh of Eq. 5.12.
+    """
+    t0 = time.perf_counter()
+    pattern = baseline_pattern() if pattern is None else pattern
+    res = OrigamiReservoir(pattern, seed=seed, material=material, input_gain=input_gain,
+                           **reservoir_kwargs)
+    t = sample_times(seconds, res.sample_period)
+    u, Z = emulation_targets(t)
+    washout = 0.5 * seconds if washout is None else washout
+    train = 0.45 * seconds if train is None else train
+    t1 = time.perf_counter()
+    states = res.teacher_forced(inputs=emulation_input, n_samples=len(t))
+    sim_s = time.perf_counter() - t1
+    results, outputs = {}, {}
+    for tau in taus:
+        tr = res.train(Z, washout=washout, train=train, states=states, tau=tau, ridge=ridge)
+        results[f"tau={tau}"] = {
+            name: {"mse_test": float(tr.mse_test[i]), "nmse_test": float(tr.nmse_test[i])}
+            for i, name in enumerate(EMULATION_NAMES)}
+        results[f"tau={tau}"]["mse_test_combined"] = tr.mse_test_combined
+        outputs[tau] = tr.outputs
+    return {"task": "emulation", "seed": seed, "material": material,
+            "seconds": seconds, "washout_s": washout, "train_s": train,
+            "sample_period_s": res.sample_period, "input_creases": len(res.input_creases),
+            "sensors": len(res.sensors), "results": results,
+            "simulation_wall_seconds": sim_s, "wall_seconds": time.perf_counter() - t0,
+            "_series": {"time": t, "u": u, "targets": Z, "outputs": outputs,
+                        "test": tr.test}}
+
+
+def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
+                train_seconds: float = 100.0, washout: float = 15.0, train: float = 51.0,
+                closed_seconds: float = 100.0, rest_seconds: float | None = None,
+                material: str = "appendix", timestep: float | None = 0.002,
+                ridge: float = 0.0, recover_tol: float = 0.1, **reservoir_kwargs) -> dict:
+    """Pattern generation in closed loop; ``mse`` is the closed-loop MSE of the first 10 s.
+
+    A diverging closed loop gives ``mse = None`` and ``diverged`` = the message.
+    ``material='appendix'`` (default) is C.1/C.2's material (see :class:`OrigamiReservoir`);
+    its slow folding dynamics are what closes the loop (Table 5.1 read in SI is ~30x
+    stiffer and quasi-static at the limit cycles' time scale).
+    """
+    t0 = time.perf_counter()
+    pattern = baseline_pattern() if pattern is None else pattern
+    if material == "table" and timestep == 0.002:
+        timestep = None  # the preset's step; 2 ms is only stable for the soft material
+    res = OrigamiReservoir(pattern, n_feedback=2, seed=seed, input_fraction=0.0,
+                           material=material, timestep=timestep, **reservoir_kwargs)
+    dt = res.sample_period
+    t = sample_times(train_seconds, dt)
+    z = pattern_target(name, t)
+    tr = res.train(z, washout=washout, train=train, ridge=ridge)
+    out = {"task": name, "seed": seed, "material": material, "sample_period_s": dt,
+           "feedback_creases": [len(g) for g in res.feedback_creases],
+           "feedback_weights": res.feedback_weights.tolist(), "sensors": len(res.sensors),
+           "train": tr.summary(), "mse": None, "mse_per_output": None, "diverged": None,
+           "recovered": None}
+    series = {"train_time": t, "train_target": z, "train_output": tr.outputs}
+    n10 = int(round(10.0 / dt))
+    try:
+        cl = res.closed_loop(closed_seconds)
+        tc = cl.time
+        ref = pattern_target(name, tc if name == "lissajous" else tc - tc[0], x0=cl.outputs[0])
+        m = min(n10, len(tc))
+        out["mse_per_output"] = mse(ref[:m], cl.outputs[:m]).tolist()
+        out["mse"] = combined_mse(ref[:m], cl.outputs[:m])
+        series.update(closed_time=tc, closed_output=cl.outputs, closed_reference=ref)
+    except DivergenceError as exc:
+        out["diverged"] = str(exc)
+    rest_seconds = closed_seconds if rest_seconds is None else rest_seconds
+    if rest_seconds:
+        try:
+            rc = res.closed_loop(rest_seconds, from_rest=True)
+            q = max(1, len(rc.time) // 4)
+            amp = np.ptp(rc.outputs[-q:], axis=0)
+            target_amp = np.ptp(z[-q:], axis=0)
+            out["recovered"] = bool(np.all(np.abs(amp / target_amp - 1) < recover_tol))
+            out["rest_amplitude_ratio"] = (amp / target_amp).tolist()
+            series.update(rest_time=rc.time, rest_output=rc.outputs)
+        except DivergenceError as exc:
+            out["recovered"] = False
+            out["rest_diverged"] = str(exc)
+    out["wall_seconds"] = time.perf_counter() - t0
+    out["_series"] = series
+    return out
+
+
+def public(result: dict) -> dict:
+    """``result`` without its (array) time series, for JSON."""
+    return {k: v for k, v in result.items() if not k.startswith("_")}
