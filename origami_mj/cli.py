@@ -94,6 +94,8 @@ def _render(args) -> int:
     from origami_mj.simulation.simulator import LatticeSimulation
 
     if args.xml:
+        from origami_mj.rendering.video import write_model_video
+
         model = mujoco.MjModel.from_xml_path(args.xml)
         data = mujoco.MjData(model)
         frames = []
@@ -101,19 +103,7 @@ def _render(args) -> int:
         for _ in range(int(args.seconds * args.fps)):
             mujoco.mj_step(model, data, steps_per_frame)
             frames.append(data.qpos.copy())
-        import imageio.v2 as imageio
-
-        renderer = mujoco.Renderer(model, 480, 640)
-        cam = mujoco.MjvCamera()
-        mujoco.mjv_defaultFreeCamera(model, cam)
-        with imageio.get_writer(args.out, fps=args.fps, codec="libx264",
-                                macro_block_size=8) as writer:
-            for q in frames:
-                data.qpos[:] = q
-                mujoco.mj_forward(model, data)
-                renderer.update_scene(data, camera=cam)
-                writer.append_data(renderer.render())
-        renderer.close()
+        write_model_video(args.out, model, np.array(frames), fps=args.fps)
         print(args.out)
         return 0
     pattern = _miura(args)
@@ -153,6 +143,45 @@ def cmd_demo(args) -> int:
         for k, v in summary["outputs"].items():
             if isinstance(v, str):
                 print(f"wrote {k}: {v}")
+    return 0
+
+
+def cmd_robot(args) -> int:
+    import time
+
+    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+    t0 = time.perf_counter()
+    crawler = KreslingCrawler(cycle_period=args.cycle_period)
+    rec = crawler.run(cycles=args.cycles, record_every=25)
+    g = gait_analysis(rec)
+    out = {
+        "robot": args.name,
+        "cycles": args.cycles,
+        "displacement": g["displacement"],
+        "mean_speed": g["mean_speed"],
+        "gait_lengths": g["gait_lengths"],
+        "snap_throughs": len(g["snap_throughs"]),
+        "anchor_switches": [s["to"] for s in g["anchor_switches"]],
+        "tail_backslip": g["tail_backslip"],
+        "real_time_factor": g["real_time_factor"],
+        "wall_seconds": time.perf_counter() - t0,
+    }
+    if args.video:
+        from origami_mj.rendering.video import write_model_video
+
+        m = crawler.model
+        dt = rec.time[1] - rec.time[0]
+        stride = max(1, int(round(1.0 / (30.0 * dt))))
+        qpos = rec.qpos[::stride]
+        write_model_video(args.video, m, qpos, fps=1.0 / (stride * dt), track_body="ring1",
+                          distance=0.35, azimuth=120.0, elevation=-25.0)
+        out["video"] = args.video
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        for k, v in out.items():
+            print(f"{k:>16}: {v}")
     return 0
 
 
@@ -201,6 +230,14 @@ def main(argv=None) -> int:
     pd.add_argument("--no-video", action="store_true")
     pd.add_argument("--json", action="store_true")
     pd.set_defaults(func=cmd_demo)
+
+    pb = sub.add_parser("robot", help="simulate a robot and report its gait")
+    pb.add_argument("name", choices=["kresling-crawler"])
+    pb.add_argument("--cycles", type=float, default=3.0)
+    pb.add_argument("--cycle-period", type=float, default=4.0, help="s per actuation cycle")
+    pb.add_argument("--video", help="write an mp4 of the run here")
+    pb.add_argument("--json", action="store_true")
+    pb.set_defaults(func=cmd_robot)
 
     pv = sub.add_parser("viewer-plugin", help="make `python -m mujoco.viewer` load the plugin")
     pv.set_defaults(func=cmd_viewer_plugin)

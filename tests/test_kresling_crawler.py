@@ -105,3 +105,16 @@ def test_crawler_rejects_bad_parameters():
         KreslingCrawler(min_length=0.09, max_length=0.05)
     with pytest.raises(ValueError, match="pipe_radius"):
         KreslingCrawler(spec=KreslingModuleSpec(pipe_radius=0.03))
+
+
+def test_robot_cli_reports_the_gait_as_json():
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "origami_mj.cli", "robot", "kresling-crawler",
+                          "--cycles", "1", "--json"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout)
+    assert res["displacement"] > 0.01 and res["snap_throughs"] >= 2
+    assert res["real_time_factor"] > 0 and "wall_seconds" in res

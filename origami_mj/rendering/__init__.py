@@ -1,5 +1,5 @@
 """Headless rendering (EGL, OSMesa fallback) of origami models to frames and mp4."""
 
-from .video import FrameRenderer, RenderError, write_video
+from .video import FrameRenderer, RenderError, write_model_video, write_video
 
-__all__ = ["FrameRenderer", "RenderError", "write_video"]
+__all__ = ["FrameRenderer", "RenderError", "write_model_video", "write_video"]

@@ -98,3 +98,46 @@ def write_video(path: str, built, qpos_frames: np.ndarray, fps: float = 30.0,
         for q in iterator:
             writer.append_data(fr.render_qpos(q))
     return path
+
+
+def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
+                      fps: float = 30.0, width: int = 640, height: int = 480,
+                      lookat=None, distance: float | None = None, azimuth: float = 90.0,
+                      elevation: float = -20.0, track_body: str | None = None) -> str:
+    """Render qpos frames of any model with a free camera to mp4 (headless).
+
+    ``track_body`` keeps that body at the centre of the view; otherwise the camera looks
+    at ``lookat`` (default: the model's centre) from ``distance`` (default: 1.5 extents).
+    """
+    import imageio.v2 as imageio
+
+    frames = np.asarray(qpos_frames, dtype=float)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
+    model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+    data = mujoco.MjData(model)
+    try:
+        renderer = mujoco.Renderer(model, height=height, width=width)
+    except Exception as exc:  # backend-specific errors
+        raise RenderError(f"cannot create an OpenGL context: {exc}") from exc
+    cam = mujoco.MjvCamera()
+    mujoco.mjv_defaultFreeCamera(model, cam)
+    cam.azimuth, cam.elevation = azimuth, elevation
+    if distance is not None:
+        cam.distance = distance
+    if lookat is not None:
+        cam.lookat[:] = lookat
+    body = model.body(track_body).id if track_body else None
+    try:
+        with imageio.get_writer(path, fps=fps, codec="libx264", quality=7,
+                                macro_block_size=8) as writer:
+            for q in frames:
+                data.qpos[:] = q
+                mujoco.mj_forward(model, data)
+                if body is not None:
+                    cam.lookat[:] = data.xpos[body]
+                renderer.update_scene(data, camera=cam)
+                writer.append_data(renderer.render())
+    finally:
+        renderer.close()
+    return path

@@ -40,6 +40,7 @@ class CrawlerRecord:
     head_force: np.ndarray      # (T,) same for the head anchor, N
     wall_seconds: float
     cycle_period: float
+    qpos: np.ndarray | None = None  # (T, nq) for replay / video
 
 
 class KreslingCrawler:
@@ -118,7 +119,7 @@ class KreslingCrawler:
             tail_x=tail, head_x=tail + lengths.sum(axis=1),
             tail_force=sensors[:, self._touch_tail].sum(axis=1),
             head_force=sensors[:, self._touch_head].sum(axis=1),
-            wall_seconds=wall, cycle_period=self.cycle_period)
+            wall_seconds=wall, cycle_period=self.cycle_period, qpos=qpos)
 
 
 def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
