@@ -118,3 +118,19 @@ def test_robot_cli_reports_the_gait_as_json():
     res = json.loads(out.stdout)
     assert res["displacement"] > 0.01 and res["snap_throughs"] >= 2
     assert res["real_time_factor"] > 0 and "wall_seconds" in res
+
+
+def test_full_lattice_fidelity_agrees_on_stable_states_and_barrier():
+    """The bar-and-hinge lattice of the capped crease pattern against Eqs. 3.6-3.11."""
+    import os
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks"))
+    from kresling_fidelity import K, lattice_energy_path
+
+    seg = KreslingSegment(8, 0.03, 0.8, 0.015)
+    lo, _ = seg.stable_lengths
+    l_peak, barrier = seg.energy_barrier()  # length (m) and normalised height of the barrier
+    path = lattice_energy_path(np.linspace(lo, l_peak, 8))  # continuation up to the peak
+    assert all(ok for _, ok in path)
+    assert path[0][0] < 1e-12  # the contracted stable state is stress-free
+    assert path[-1][0] == pytest.approx(K * barrier, rel=0.01)

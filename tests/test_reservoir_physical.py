@@ -43,7 +43,7 @@ def test_emulation_beats_a_bias_only_readout_on_held_out_data(emulation):
     assert np.all(base > 0.9)
     assert out.nmse_test[0] < 0.3 * base[0]       # 2nd-order system
     # multiplexing (5.4.1) with delayed states helps the long-memory targets
-    mux = res.train(Z, washout=10.0, train=15.0, states=states, tau=20)
+    mux = res.train(Z, washout=10.0, train=15.0, states=states, tau=20, ridge=1e-6)
     assert np.all(mux.nmse_test < 0.5 * base)
     assert mux.nmse_test[1] < out.nmse_test[1] and mux.nmse_test[2] < out.nmse_test[2]
 

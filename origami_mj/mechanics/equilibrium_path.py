@@ -216,14 +216,21 @@ def _local_min(prob: _Problem, x0, lt, gtol):
 
 
 def _descend(prob: _Problem, x0, lt, max_step, gtol, max_iter=200000):
-    """Small-step projected steepest descent (discrete gradient flow) from x0."""
+    """Small-step projected steepest descent (discrete gradient flow) from x0.
+
+    Stops at |grad| <= gtol or, once the flow has settled into a basin, when |grad| has
+    fallen below 1e-3 of the largest value met on the way (the caller polishes the
+    minimum; this keeps ill-conditioned basins, e.g. stiff end stops, from stalling).
+    """
     x = prob.clip(np.asarray(x0, dtype=float), lt)
     e = prob.energy(x, lt)
     h = max_step
+    gmax = 0.0
     for _ in range(max_iter):
         g = prob.grad(x, lt)
         gn = float(np.linalg.norm(g))
-        if gn <= gtol:
+        gmax = max(gmax, gn)
+        if gn <= gtol or gn <= 1e-3 * gmax:
             break
         step = min(h, max_step)
         while step > 1e-6 * max_step:

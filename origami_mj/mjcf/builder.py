@@ -78,7 +78,7 @@ def lattice_parameters(pattern: CreasePattern, scene: Scene) -> LatticeParameter
     return LatticeParameters(
         masses=masses,
         bar_rest=bar_rest,
-        bar_ea=np.full(pattern.n_bars, float(scene.bar_ea)),
+        bar_ea=np.broadcast_to(np.asarray(scene.bar_ea, dtype=float), (pattern.n_bars,)).copy(),
         hinge_k=hinge_k,
         hinge_l0=bar_rest[pattern.hinge_bar],
         hinge_rest=pattern.fold_angles(),

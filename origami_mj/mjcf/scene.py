@@ -44,7 +44,7 @@ class Scene:
 
     Material:
         node_mass: kg per node (scalar or one per node).
-        bar_ea: axial rigidity EA of every bar, N.
+        bar_ea: axial rigidity EA, N (scalar, or one per bar in pattern order).
         crease_k: fold-crease stiffness per unit length k_b, N/rad (scalar, or one per
             fold crease in pattern order).
         facet_k: facet-diagonal stiffness per unit length, N/rad.
@@ -65,7 +65,7 @@ class Scene:
     """
 
     node_mass: float | np.ndarray = 0.007
-    bar_ea: float = 100.0
+    bar_ea: float | np.ndarray = 100.0
     crease_k: float | np.ndarray = 0.2525
     facet_k: float = 10.0
     actuated_k: float = 1.0
@@ -110,6 +110,10 @@ class Scene:
         if mass.ndim and mass.shape != (pattern.n_nodes,):
             raise ValueError(
                 f"node_mass has shape {mass.shape}: must be a scalar or ({pattern.n_nodes},)")
+        ea = np.asarray(self.bar_ea, dtype=float)
+        if ea.ndim and ea.shape != (pattern.n_bars,):
+            raise ValueError(
+                f"bar_ea has shape {ea.shape}: must be a scalar or ({pattern.n_bars},) bars")
         ck = np.asarray(self.crease_k, dtype=float)
         nfold = len(pattern.fold_creases)
         if ck.ndim and ck.shape != (nfold,):

@@ -30,11 +30,15 @@ EMULATION_NAMES = ("2nd_order", "10th_order", "volterra")
 def run_emulation(pattern=None, seconds: float = 100.0, seed: int = 0,
                   washout: float | None = None, train: float | None = None,
                   taus=(0, 20), material: str = "table", input_gain: float = 10.0,
-                  ridge: float = 0.0, **reservoir_kwargs) -> dict:
+                  ridge: float = 0.0, mux_ridge: float = 1e-6, **reservoir_kwargs) -> dict:
     """Emulation task; returns a dict with per-target test MSE / NMSE for each tau.
 
     ``washout`` / ``train`` default to the dissertation's fractions (50 % / 45 %).
-    ``input_gain`` scales u(t) (amplitude 0.2) before the tanh of Eq. 5.12.
+    ``input_gain`` scales u(t) (amplitude 0.2) before the tanh of Eq. 5.12. ``ridge``
+    is the readout's lambda without multiplexing (0: Eq. 5.15's pseudo-inverse);
+    ``mux_ridge`` the one for tau > 0, where the pseudo-inverse of a T x N_s (tau + 1)
+    matrix costs minutes and ridge's normal equations seconds (the training noise
+    already acts as a ridge of T noise^2 / 3, ~1.5e-3 here, so 1e-6 changes little).
     """
     t0 = time.perf_counter()
     pattern = baseline_pattern() if pattern is None else pattern
@@ -49,11 +53,13 @@ def run_emulation(pattern=None, seconds: float = 100.0, seed: int = 0,
     sim_s = time.perf_counter() - t1
     results, outputs = {}, {}
     for tau in taus:
-        tr = res.train(Z, washout=washout, train=train, states=states, tau=tau, ridge=ridge)
+        tr = res.train(Z, washout=washout, train=train, states=states, tau=tau,
+                       ridge=ridge if tau == 0 else mux_ridge)
         results[f"tau={tau}"] = {
             name: {"mse_test": float(tr.mse_test[i]), "nmse_test": float(tr.nmse_test[i])}
             for i, name in enumerate(EMULATION_NAMES)}
         results[f"tau={tau}"]["mse_test_combined"] = tr.mse_test_combined
+        results[f"tau={tau}"]["ridge"] = ridge if tau == 0 else mux_ridge
         outputs[tau] = tr.outputs
     return {"task": "emulation", "seed": seed, "material": material,
             "seconds": seconds, "washout_s": washout, "train_s": train,

@@ -136,6 +136,15 @@ class OrigamiReservoir:
         feedback_margin: the margin of :func:`feedback_weight`, rad.
         preset: integrator preset ('fast' = Euler 0.4 ms, 'balanced' = RK4 0.5 ms).
         sample_period: s between recorded states / feedback updates (multiple of the step).
+        timestep: overrides the preset's step, s (the appendix material is stable up to
+            ~16 ms with Euler; 2 ms is a good choice for it).
+        material: 'table' (Table 5.1 read in SI, the library default: 7 g nodes,
+            EA = 100 N, Earth gravity) or 'appendix' (C.1/C.2's numbers with the same
+            dynamics in SI, :func:`origami_mj.units.appendix_scene_kwargs`, with C.1's
+            random crease stiffness drawn from the seed). The appendix sheet is 1000x
+            softer for about the same mass, so its folding modes are ~30x slower (a
+            fraction of a hertz, the limit cycles' time scale) - which is what makes the
+            closed loop work; the SI reading is quasi-static at that scale.
         fixed_axes: boundary conditions (default: Appendix C.1's).
         **scene_kwargs: other :class:`~origami_mj.mjcf.scene.Scene` fields (material).
     """
