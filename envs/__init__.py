@@ -7,14 +7,16 @@ works without importing anything first.
 | id | scene |
 |---|---|
 | ``origami_mj/MiuraReservoir-v0`` | the Table 5.1 Miura reservoir, feedback creases tracking a target |
+| ``origami_mj/KreslingCrawler-v0`` | the one-actuator multistable Kresling crawler in a pipe |
 
-The crawler and quadruped environments arrive with their scenes (issues 5-7).
+The compliant crawler, Miura crawler and quadruped environments arrive with their scenes.
 """
 
 from gymnasium.envs.registration import register, registry
 
 _ENVS = {
     "origami_mj/MiuraReservoir-v0": "origami_mj.envs.miura_reservoir:MiuraReservoirEnv",
+    "origami_mj/KreslingCrawler-v0": "origami_mj.envs.kresling_crawler:KreslingCrawlerEnv",
 }
 
 for _id, _entry in _ENVS.items():

@@ -72,3 +72,38 @@ def test_render_gives_frames_of_the_requested_size():
     frame = e.render()
     assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
     e.close()
+
+
+CRAWLER = "origami_mj.envs:origami_mj/KreslingCrawler-v0"
+
+
+def test_crawler_env_check_and_a_triangle_wave_moves_it_forward():
+    env = gym.make(CRAWLER, episode_seconds=9.0)
+    check_env(env.unwrapped, skip_render_check=True)
+    obs, info = env.reset(seed=0)
+    x0 = info["head_x"]
+    total, k = 0.0, 0
+    lo, hi, T = 0.040, 0.088, 4.0
+    while True:
+        t = k * env.unwrapped.dt
+        ph = (t / T) % 1.0
+        a = lo + (hi - lo) * (2 * ph if ph < 0.5 else 2 - 2 * ph)
+        obs, r, term, trunc, info = env.step([a])
+        total += r
+        k += 1
+        if term or trunc:
+            break
+    assert not term
+    assert info["head_x"] - x0 > 0.03  # two cycles: several centimetres forward
+    assert total > 0
+    env.close()
+
+
+def test_crawler_env_is_deterministic():
+    env = gym.make(CRAWLER, episode_seconds=1.0)
+    outs = []
+    for _ in range(2):
+        env.reset(seed=5)
+        outs.append([env.step([0.06])[0] for _ in range(10)])
+    np.testing.assert_array_equal(np.array(outs[0]), np.array(outs[1]))
+    env.close()

@@ -106,6 +106,13 @@ class SliderCrankBistable:
                 "closable: |l1 - l4 - l2 cos(theta02)| < l3 (Eq. 4.2)")
         require(self.contracted_length > 0, "links", links,
                 "a positive contracted length L0 = l2 sin(theta02) + l3 sin(theta03)")
+        # cached constants (the hot path of the equilibrium-path search)
+        object.__setattr__(self, "_t03", self.theta03)
+        object.__setattr__(self, "_br", self._branch())
+        lo, hi = self.length_range
+        w = self.wall * (hi - lo)
+        object.__setattr__(self, "_ab", (lo + w, hi - w))
+        object.__setattr__(self, "_kw", self._wall_k(lo + w, hi - w))
 
     @classmethod
     def from_design(cls, L0: float, L1: float, l1: float, l4: float, theta02: float,
@@ -154,9 +161,7 @@ class SliderCrankBistable:
         return lo, hi
 
     def _inner(self):
-        lo, hi = self.length_range
-        w = self.wall * (hi - lo)
-        return lo + w, hi - w
+        return self._ab
 
     def angles(self, length):
         """(theta2, theta3) solving Eqs. 4.4-4.5 at L (m), rad; L in ``length_range``."""
@@ -165,10 +170,10 @@ class SliderCrankBistable:
         d = self.offset
         rho = np.hypot(L, d)
         c = (rho ** 2 + l2 ** 2 - l3 ** 2) / (2 * l2 * rho)
-        sgn, off = self._branch()
+        sgn, off = self._br
         t2 = np.arctan2(L, d) + sgn * np.arccos(np.clip(c, -1.0, 1.0)) + off
         t3 = np.arctan2(L - l2 * np.sin(t2), d - l2 * np.cos(t2))
-        t3 = t3 + 2 * np.pi * np.round((self.theta03 - t3) / (2 * np.pi))
+        t3 = t3 + 2 * np.pi * np.round((self._t03 - t3) / (2 * np.pi))
         return t2, t3
 
     def _branch(self):
@@ -193,7 +198,7 @@ class SliderCrankBistable:
         dt2 = np.sin(t3) / (l2 * s)
         dt3 = -np.sin(t2) / (l3 * s)
         mu2 = t2 - self.theta02
-        mu3 = -(t3 - self.theta03)
+        mu3 = -(t3 - self._t03)
         e = 0.5 * self.k2 * mu2 ** 2 + 0.5 * self.k3 * mu3 ** 2
         g = self.k2 * mu2 * dt2 - self.k3 * mu3 * dt3
         return e, g
@@ -204,7 +209,7 @@ class SliderCrankBistable:
         a, b = self._inner()
         Lc = np.clip(L, a, b)
         e, g = self._core(Lc)
-        k = self._wall_k(a, b)
+        k = self._kw
         dL = L - Lc
         out = e + g * dL + 0.5 * k * dL ** 2
         return out if out.ndim else float(out)
@@ -215,7 +220,7 @@ class SliderCrankBistable:
         a, b = self._inner()
         Lc = np.clip(L, a, b)
         _, g = self._core(Lc)
-        out = g + self._wall_k(a, b) * (L - Lc)
+        out = g + self._kw * (L - Lc)
         return out if out.ndim else float(out)
 
     def energy_curvature(self, length):

@@ -1,0 +1,49 @@
+"""The reservoir example scripts run end to end in --smoke mode and write their outputs."""
+
+import importlib.util
+import json
+import os
+
+import pytest
+
+HERE = os.path.join(os.path.dirname(__file__), "..", "examples")
+
+
+def load(name):
+    spec = importlib.util.spec_from_file_location(name, os.path.join(HERE, f"{name}.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_emulation_example_smoke(tmp_path, capsys):
+    summary = load("reservoir_emulation").main(["--smoke", "--json", "--out", str(tmp_path)])
+    printed = json.loads(capsys.readouterr().out)
+    assert printed["emulation"]["results"].keys() == {"tau=0", "tau=20"}
+    for res in summary["emulation"]["results"].values():
+        for name in ("2nd_order", "10th_order", "volterra"):
+            assert 0 < res[name]["nmse_test"] < 1.0
+    v = printed["vanderpol"]
+    assert (v["mse"] is None) == (v["diverged"] is not None)
+    for f in ("emulation.png", "vanderpol.png", "summary.json"):
+        assert os.path.getsize(tmp_path / f) > 1000
+
+
+def test_pattern_generation_example_smoke(tmp_path):
+    mod = load("reservoir_pattern_generation")
+    summary = mod.main(["--smoke", "--tasks", "vanderpol", "lissajous", "--json",
+                        "--out", str(tmp_path)])
+    for task in ("vanderpol", "lissajous"):
+        entry = summary["tasks"][task]
+        assert len(entry["designs"]) == 1
+        assert entry["dissertation_best_mse"] == mod.DISSERTATION_MSE[task]
+        if entry["best_mse"] is not None:
+            assert os.path.getsize(tmp_path / f"{task}.png") > 1000
+    assert (tmp_path / "pattern_summary.json").exists()
+
+
+def test_pattern_task_names_are_checked():
+    from origami_mj.reservoir.tasks import pattern_target
+
+    with pytest.raises(ValueError, match="name"):
+        pattern_target("duffing", [0.0, 1.0])
