@@ -82,3 +82,31 @@ def test_past_the_stable_step_fails_loudly(integrator, dt):
     with pytest.raises(DivergenceError):
         sim.reset()
         sim.run(np.ones((2000, 1)))
+
+
+def test_kresling_snap_through_at_fast_actuation_agrees_with_a_finer_step():
+    from origami_mj.mjcf.kresling_module import KreslingModuleSpec
+    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+    runs = {}
+    for dt in (2e-4, 5e-5):
+        c = KreslingCrawler(KreslingModuleSpec(timestep=dt), cycle_period=0.8)
+        rec = c.run(cycles=2, record_every=int(round(1e-3 / dt)))
+        assert np.all(np.isfinite(rec.lengths))
+        runs[dt] = rec
+    a, b = runs[2e-4], runs[5e-5]
+    n = min(len(a.time), len(b.time))
+    assert np.abs(a.lengths[:n] - b.lengths[:n]).max() < 1e-3  # m, through the snaps
+    # at 0.8 s per cycle the command is nearly as fast as a snap: detect at 2x its rate
+    g = gait_analysis(a, jump_rate=2.0)
+    assert len(g["snap_throughs"]) >= 3
+    assert all(gait > 0.02 for gait in g["gait_lengths"])
+
+
+def test_long_crawler_run_stays_periodic():
+    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+    g = gait_analysis(KreslingCrawler().run(cycles=6, record_every=100))
+    gaits = np.array(g["gait_lengths"])
+    assert len(gaits) == 6 and np.all(gaits > 0.02)
+    assert np.ptp(gaits[1:]) < 0.002  # m: the limit cycle repeats

@@ -191,7 +191,25 @@ class SliderCrankBistable:
                 best = (err, sgn, 2 * math.pi * k)
         return best[1], best[2]
 
+    def _core_scalar(self, L):
+        l1, l2, l3, l4 = self.links
+        d = l1 - l4
+        rho = math.hypot(L, d)
+        c = (rho * rho + l2 * l2 - l3 * l3) / (2 * l2 * rho)
+        sgn, off = self._br
+        t2 = math.atan2(L, d) + sgn * math.acos(max(-1.0, min(1.0, c))) + off
+        t3 = math.atan2(L - l2 * math.sin(t2), d - l2 * math.cos(t2))
+        t3 += 2 * math.pi * round((self._t03 - t3) / (2 * math.pi))
+        s = math.sin(t3 - t2)
+        dt2 = math.sin(t3) / (l2 * s)
+        dt3 = -math.sin(t2) / (l3 * s)
+        mu2, mu3 = t2 - self.theta02, -(t3 - self._t03)
+        return (0.5 * self.k2 * mu2 * mu2 + 0.5 * self.k3 * mu3 * mu3,
+                self.k2 * mu2 * dt2 - self.k3 * mu3 * dt3)
+
     def _core(self, L):
+        if np.ndim(L) == 0:
+            return self._core_scalar(float(L))
         t2, t3 = self.angles(L)
         l1, l2, l3, l4 = self.links
         s = np.sin(t3 - t2)
@@ -205,6 +223,12 @@ class SliderCrankBistable:
 
     def energy(self, length):
         """E(L), J (Eq. 4.9), continued by a stiff C1 wall next to the stops."""
+        if isinstance(length, float):
+            a, b = self._ab
+            Lc = min(max(length, a), b)
+            e, g = self._core_scalar(Lc)
+            dL = length - Lc
+            return e + g * dL + 0.5 * self._kw * dL * dL
         L = np.asarray(length, dtype=float)
         a, b = self._inner()
         Lc = np.clip(L, a, b)
@@ -216,6 +240,10 @@ class SliderCrankBistable:
 
     def energy_gradient(self, length):
         """dE/dL, N (the axial force the mechanism carries)."""
+        if isinstance(length, float):
+            a, b = self._ab
+            Lc = min(max(length, a), b)
+            return self._core_scalar(Lc)[1] + self._kw * (length - Lc)
         L = np.asarray(length, dtype=float)
         a, b = self._inner()
         Lc = np.clip(L, a, b)
@@ -474,7 +502,7 @@ class BidirectionalCycles:
     switch_interval: tuple = (float("nan"), float("nan"))
 
 
-def bidirectional_cycles(paths: ModulePaths, min_jump: float = 2e-3) -> BidirectionalCycles:
+def bidirectional_cycles(paths: ModulePaths, min_jump: float = 3e-3) -> BidirectionalCycles:
     """Identify Figure 4.2's four jumps and two cycles in the module sweeps.
 
     Valid when each sweep has exactly two jumps (segment moves > ``min_jump`` m) with the
