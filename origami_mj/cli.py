@@ -140,9 +140,16 @@ def cmd_demo(args) -> int:
               f" in {sim['wall_seconds']:.2f} s: {sim['real_time_factor']:.1f}x real time")
         print(f"crease excursion: max {summary['max_crease_excursion_rad']:.4f} rad, "
               f"mean {summary['mean_crease_excursion_rad']:.4f} rad")
+        kc = summary["kresling_crawler"]
+        print(f"Kresling crawler (one actuator): {kc['snap_throughs']} snap-throughs in "
+              f"{kc['cycles']:g} cycles, {kc['displacement_m'] * 1e3:.1f} mm forward "
+              f"({', '.join(f'{g * 1e3:.1f}' for g in kc['gait_lengths_m'])} mm per cycle), "
+              f"{kc['real_time_factor']:.1f}x real time")
         for k, v in summary["outputs"].items():
             if isinstance(v, str):
                 print(f"wrote {k}: {v}")
+        if "video" in kc:
+            print(f"wrote crawler video: {kc['video']}")
     return 0
 
 

@@ -1,9 +1,11 @@
 """The main job: build the Table 5.1 reservoir sheet, settle it, drive it, write results.
 
 Steps: 9 x 9 Miura sheet -> static settle under gravity (Newton) -> the settled shape
-becomes the stress-free rest state and gravity is off from then on (Appendix C.1) -> drive the input creases with the emulation
-input u(t) for ``seconds`` (RK4, 0.5 ms, through mujoco.rollout) -> mp4 of the motion,
-PNG of input and crease angles, ``summary.json`` and a printed summary.
+becomes the stress-free rest state and gravity is off from then on (Appendix C.1) -> drive
+the input creases with the emulation input u(t) for ``seconds`` (RK4, 0.5 ms, through
+mujoco.rollout) -> mp4 of the motion, PNG of input and crease angles; then the
+one-actuator Kresling crawler crawls three cycles in its pipe (mp4 and gait numbers);
+``summary.json`` and a printed summary.
 """
 
 from __future__ import annotations
@@ -100,7 +102,31 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
         summary["outputs"]["video"] = video_path
         summary["outputs"]["video_wall_seconds"] = time.perf_counter() - t0
 
+    summary["kresling_crawler"] = _crawler_demo(out_dir, video)
+
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     summary["outputs"]["summary"] = os.path.join(out_dir, "summary.json")
     return summary
+
+
+def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
+    """The one-actuator Kresling crawler in its pipe: gait numbers and a video."""
+    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+    crawler = KreslingCrawler()
+    rec = crawler.run(cycles=cycles, record_every=25)
+    g = gait_analysis(rec)
+    out = {"cycles": cycles, "displacement_m": g["displacement"],
+           "gait_lengths_m": g["gait_lengths"], "mean_speed_m_s": g["mean_speed"],
+           "snap_throughs": len(g["snap_throughs"]), "real_time_factor": g["real_time_factor"]}
+    if video:
+        from origami_mj.rendering.video import write_model_video
+
+        dt = rec.time[1] - rec.time[0]
+        stride = max(1, int(round(1.0 / (30.0 * dt))))
+        path = os.path.join(out_dir, "kresling_crawler.mp4")
+        write_model_video(path, crawler.model, rec.qpos[::stride], fps=1.0 / (stride * dt),
+                          track_body="ring1", distance=0.35, azimuth=120.0, elevation=-25.0)
+        out["video"] = path
+    return out
