@@ -114,7 +114,17 @@ def main():
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
     with open(os.path.join(HERE, "results", "kresling_fidelity.json"), "w") as f:
         json.dump(res, f, indent=2)
-    print(json.dumps(res, indent=2))
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        b = res["barrier_J"]
+        print(f"barrier: truss {b['truss_eq_3_10'] * 1e3:.3f} mJ, reduced {b['reduced_mujoco'] * 1e3:.3f} mJ, "
+              f"lattice {b['lattice'] * 1e3:.3f} mJ")
+        d = res["max_path_deviation_J"]
+        print(f"max deviation along the path: reduced {d['reduced']:.1e} J, "
+              f"lattice {d['lattice_converged_points']:.1e} J")
+        for k, v in res["cost_per_simulated_second_s"].items():
+            print(f"cost per simulated second, {k}: {v:.3f} s")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ from gymnasium import spaces
 
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
-from origami_mj.reservoir.sheet import baseline_pattern, emulation_input
+from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.simulation.simulator import DivergenceError
 
 # name -> (number of fed-back outputs, target function of time (T,) -> (T, k), has input)

@@ -192,6 +192,52 @@ def cmd_robot(args) -> int:
     return 0
 
 
+def cmd_record(args) -> int:
+    if os.environ.get("MUJOCO_GL") != "osmesa" and not os.environ.get("_ORIGAMI_NO_FALLBACK"):
+        try:
+            return _record(args)
+        except Exception as exc:  # noqa: BLE001 - any backend failure falls back
+            from origami_mj.rendering.video import RenderError
+
+            if not isinstance(exc, RenderError):
+                raise
+            print(f"EGL failed ({exc}); retrying with OSMesa", file=sys.stderr)
+            env = dict(os.environ, MUJOCO_GL="osmesa", PYOPENGL_PLATFORM="osmesa",
+                       _ORIGAMI_NO_FALLBACK="1")
+            return subprocess.call([sys.executable, "-m", "origami_mj.cli", *sys.argv[1:]],
+                                   env=env)
+    return _record(args)
+
+
+def _record(args) -> int:
+    import ast
+
+    from origami_mj.rendering.record import record
+
+    kwargs = {}
+    for item in args.env_kwarg or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ValueError(f"--env-kwarg {item!r} is invalid: must be KEY=VALUE")
+        try:
+            kwargs[key] = ast.literal_eval(value)
+        except (ValueError, SyntaxError):
+            kwargs[key] = value
+    if args.width:
+        kwargs["width"] = args.width
+    if args.height:
+        kwargs["height"] = args.height
+    out = record(args.env_id, args.policy, args.out, steps=args.steps, seconds=args.seconds,
+                 fps=args.fps, seed=args.seed, **kwargs)
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(f"wrote {out['path']}: {out['frames']} frames of {out['frame_shape'][1]}x"
+              f"{out['frame_shape'][0]} at {out['fps']:g} fps, {out['steps']} steps, "
+              f"{out['episodes']} episode(s), total reward {out['total_reward']:.4g}")
+    return 0
+
+
 def cmd_viewer_plugin(args) -> int:
     from origami_mj.mjcf.plugin import install_into_mujoco_plugin_dir
 
@@ -245,6 +291,21 @@ def main(argv=None) -> int:
     pb.add_argument("--video", help="write an mp4 of the run here")
     pb.add_argument("--json", action="store_true")
     pb.set_defaults(func=cmd_robot)
+
+    pc = sub.add_parser("record", help="write an mp4 of an environment driven by a policy")
+    pc.add_argument("env_id", help="e.g. origami_mj/KreslingCrawler-v0 (or KreslingCrawler-v0)")
+    pc.add_argument("--policy", default="random", choices=["random", "zero", "mid", "teacher"])
+    pc.add_argument("--steps", type=int, help="env steps (default: one episode)")
+    pc.add_argument("--seconds", type=float, help="simulated seconds instead of --steps")
+    pc.add_argument("--fps", type=float, help="frame rate aimed at (default: the env's)")
+    pc.add_argument("--width", type=int)
+    pc.add_argument("--height", type=int)
+    pc.add_argument("--seed", type=int, default=0)
+    pc.add_argument("--env-kwarg", "-k", action="append", metavar="KEY=VALUE",
+                    help="constructor argument of the env, repeatable (e.g. -k rows=5)")
+    pc.add_argument("--out", default="out/record.mp4")
+    pc.add_argument("--json", action="store_true")
+    pc.set_defaults(func=cmd_record)
 
     pv = sub.add_parser("viewer-plugin", help="make `python -m mujoco.viewer` load the plugin")
     pv.set_defaults(func=cmd_viewer_plugin)

@@ -1,7 +1,5 @@
 """Static settle against the long dynamic settle; the appendix-to-SI unit map."""
 
-import math
-
 import numpy as np
 import pytest
 
