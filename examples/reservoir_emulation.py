@@ -19,7 +19,12 @@ import sys
 import numpy as np
 
 import origami_mj  # noqa: F401  (registers the MuJoCo plugin)
-from origami_mj.reservoir.experiments import EMULATION_NAMES, public, run_emulation, run_pattern
+from origami_mj.reservoir.experiments import (
+    EMULATION_NAMES,
+    public,
+    run_emulation,
+    run_pattern,
+)
 from origami_mj.reservoir.sheet import baseline_pattern
 
 
@@ -93,6 +98,9 @@ def main(argv=None):
     ap.add_argument("--json", action="store_true", help="print the results as JSON")
     ap.add_argument("--smoke", action="store_true", help="5x5 sheet, 30 s: runs in seconds")
     ap.add_argument("--no-pattern", action="store_true", help="skip the Van der Pol closed loop")
+    ap.add_argument("--actuated-sensors", action="store_true",
+                    help="also run the emulation with the input creases as the only sensors "
+                         "(5.3.1's N_s = N_a comparison)")
     args = ap.parse_args(argv)
     n = 5 if args.smoke else 9
     seconds = 30.0 if args.smoke else args.seconds
@@ -102,6 +110,9 @@ def main(argv=None):
     emu = run_emulation(pattern, seconds=seconds, seed=args.seed)
     plot_emulation(emu, os.path.join(args.out, "emulation.png"))
     summary = {"sheet": f"{n}x{n}", "emulation": public(emu)}
+    if args.actuated_sensors:
+        summary["emulation_actuated_sensors"] = public(
+            run_emulation(pattern, seconds=seconds, seed=args.seed, sensors="actuated"))
     if not args.no_pattern:
         train_s = max(seconds, 30.0)
         vdp = run_pattern("vanderpol", pattern, seed=args.seed, train_seconds=train_s,
@@ -122,6 +133,10 @@ def main(argv=None):
         cells = ", ".join(f"{name} MSE {res[name]['mse_test']:.3g} NMSE {res[name]['nmse_test']:.3g}"
                           for name in EMULATION_NAMES)
         print(f"  emulation {key}: {cells}")
+    if "emulation_actuated_sensors" in summary:
+        for key, res in summary["emulation_actuated_sensors"]["results"].items():
+            cells = ", ".join(f"{name} NMSE {res[name]['nmse_test']:.3g}" for name in EMULATION_NAMES)
+            print(f"  emulation, input creases as the only sensors, {key}: {cells}")
     if "vanderpol" in summary:
         v = summary["vanderpol"]
         status = f"MSE(10 s) {v['mse']:.3g}" if v["mse"] is not None else "DIVERGED"

@@ -21,12 +21,12 @@ import sys
 import numpy as np
 
 import origami_mj  # noqa: F401
-from origami_mj.reservoir.experiments import public, run_pattern
+from origami_mj.reservoir.experiments import public, run_modulation, run_pattern
 from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.reservoir.tasks import PATTERN_TASKS
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reservoir_emulation import plot_pattern  # noqa: E402
+from reservoir_emulation import plot_pattern
 
 DISSERTATION_MSE = {"quadratic": 3.28e-7, "vanderpol": 2.03e-5, "lissajous": 5.5e-4}
 
@@ -40,6 +40,8 @@ def main(argv=None):
     ap.add_argument("--out", default="out/reservoir")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--smoke", action="store_true", help="5x5 sheet, one design, 40 s")
+    ap.add_argument("--modulation", action="store_true",
+                    help="also run the output-modulation task of 5.3.3 (500 s training)")
     args = ap.parse_args(argv)
     n = 5 if args.smoke else 9
     seconds = 40.0 if args.smoke else args.seconds
@@ -75,6 +77,21 @@ def main(argv=None):
             print(f"{task:10s} best MSE {entry['best_mse']} (seed {entry['best_seed']}), median "
                   f"{entry['median_mse']:.3g}, recovered {entry['recovered']}/{designs}; "
                   f"dissertation best of 72: {DISSERTATION_MSE[task]:.3g}", flush=True)
+    if args.modulation:
+        mods = [run_modulation(pattern, seed=seed, train_seconds=5 * seconds,
+                               closed_seconds=seconds) for seed in range(designs)]
+        ok = [r["mse"] for r in mods if r["mse"] is not None]
+        summary["tasks"]["modulation"] = {"designs": [public(r) for r in mods],
+                                          "best_mse": min(ok) if ok else None,
+                                          "median_mse": float(np.median([
+                                              r["mse"] if r["mse"] is not None else np.inf
+                                              for r in mods])),
+                                          "dissertation_best_mse": 3.8e-4}
+        if not args.json:
+            for r in mods:
+                status = f"{r['mse']:.3g}" if r["mse"] is not None else "diverged"
+                print(f"modulation seed {r['seed']}: closed-loop MSE(10 s) {status}, "
+                      f"wall {r['wall_seconds']:.1f} s; dissertation best: 3.8e-4", flush=True)
     with open(os.path.join(args.out, "pattern_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     if args.json:

@@ -160,7 +160,7 @@ def cmd_robot(args) -> int:
 
     t0 = time.perf_counter()
     crawler = KreslingCrawler(cycle_period=args.cycle_period)
-    rec = crawler.run(cycles=args.cycles, record_every=25)
+    rec = crawler.run(cycles=args.cycles)
     g = gait_analysis(rec)
     out = {
         "robot": args.name,

@@ -115,7 +115,7 @@ def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
     from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
 
     crawler = KreslingCrawler()
-    rec = crawler.run(cycles=cycles, record_every=25)
+    rec = crawler.run(cycles=cycles)
     g = gait_analysis(rec)
     out = {"cycles": cycles, "displacement_m": g["displacement"],
            "gait_lengths_m": g["gait_lengths"], "mean_speed_m_s": g["mean_speed"],

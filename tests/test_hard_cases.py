@@ -106,7 +106,7 @@ def test_kresling_snap_through_at_fast_actuation_agrees_with_a_finer_step():
 def test_long_crawler_run_stays_periodic():
     from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
 
-    g = gait_analysis(KreslingCrawler().run(cycles=6, record_every=100))
+    g = gait_analysis(KreslingCrawler().run(cycles=6))
     gaits = np.array(g["gait_lengths"])
     assert len(gaits) == 6 and np.all(gaits > 0.02)
     assert np.ptp(gaits[1:]) < 0.002  # m: the limit cycle repeats

@@ -17,7 +17,7 @@ def emulation():
     """A 5x5 sheet (Table 5.1 material) driven by the emulation input for 30 s."""
     res = OrigamiReservoir(baseline_pattern(5, 5), seed=0, input_gain=10.0)
     t = sample_times(30.0)
-    u, Z = emulation_targets(t)
+    _u, Z = emulation_targets(t)
     states = res.teacher_forced(inputs=emulation_input, n_samples=len(t))
     return res, t, Z, states
 
@@ -33,7 +33,7 @@ def vdp():
 
 
 def test_emulation_beats_a_bias_only_readout_on_held_out_data(emulation):
-    res, t, Z, states = emulation
+    res, _t, Z, states = emulation
     out = res.train(Z, washout=10.0, train=15.0, states=states)
     test = out.test
     assert test.stop - test.start == 500
@@ -59,7 +59,7 @@ def test_teacher_forcing_is_identical_for_identical_seeds():
     z = van_der_pol(sample_times(3.0))
     runs = [OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=s, input_fraction=0.1)
             for s in (3, 3, 4)]
-    sin = lambda tt: np.sin(2 * np.pi * tt)  # noqa: E731
+    sin = lambda tt: np.sin(2 * np.pi * tt)
     a, b, c = (r.teacher_forced(z, inputs=sin) for r in runs)
     np.testing.assert_array_equal(a, b)
     np.testing.assert_array_equal(runs[0].feedback_creases[1], runs[1].feedback_creases[1])
@@ -108,13 +108,13 @@ def test_feedback_weights_keep_rest_angles_in_range_for_any_output():
 
 
 def test_teacher_forcing_reproduces_the_target_on_training_data(vdp):
-    res, z, train = vdp
+    _res, z, train = vdp
     assert np.all(train.mse_train < 1e-2 * np.var(z, axis=0))
     assert np.all(train.nmse_test < 1e-2)
 
 
 def test_closed_loop_reproduces_the_van_der_pol_period(vdp):
-    res, z, train = vdp
+    res, z, _train = vdp
     cl = res.closed_loop(30.0)
     x = cl.outputs[:, 0]
     up = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
@@ -131,7 +131,7 @@ def test_closed_loop_reproduces_the_van_der_pol_period(vdp):
 
 
 def test_a_diverging_closed_loop_raises_instead_of_returning_numbers(vdp):
-    res, z, train = vdp
+    res, _z, _train = vdp
     good = res.readout
     bad = LinearReadout()
     bad.weights = good.weights * 1e4
@@ -159,3 +159,13 @@ def test_closed_loop_requires_training():
         res.closed_loop(1.0)
     with pytest.raises(ValueError, match="targets"):
         res.teacher_forced()
+
+
+def test_closed_loop_recovers_the_limit_cycle_from_total_rest(vdp):
+    res, z, _train = vdp
+    end = res.sim.get_state()
+    rc = res.closed_loop(40.0, from_rest=True)
+    np.testing.assert_allclose(rc.states[0], res.rest_angles[res.sensors], atol=1e-9)
+    np.testing.assert_allclose(np.ptp(rc.outputs[-1000:], axis=0), np.ptp(z[-1000:], axis=0),
+                               rtol=0.1)
+    res.sim.set_state(end)

@@ -3,8 +3,14 @@
 import numpy as np
 import pytest
 
-from origami_mj.reservoir.readout import (LinearReadout, combined_mse, mse, multiplex, nmse,
-                                          with_bias)
+from origami_mj.reservoir.readout import (
+    LinearReadout,
+    combined_mse,
+    mse,
+    multiplex,
+    nmse,
+    with_bias,
+)
 
 
 def synthetic(rng, T=400, n=12, k=3):
@@ -62,7 +68,7 @@ def test_noise_is_uniform_of_the_given_amplitude_and_reproducible(rng):
 
 
 def test_washout_discards_leading_rows(rng):
-    X, W, b, Z = synthetic(rng)
+    X, W, _b, Z = synthetic(rng)
     Zbad = Z.copy()
     Zbad[:50] += 100.0                                    # a transient the fit must ignore
     ro = LinearReadout(noise=0.0, washout=50).fit(X, Zbad)

@@ -122,7 +122,15 @@ def gait_sweep(lambda_I_values, lambda_II_values, L0_values, path: str, *, n_sid
         from tqdm import tqdm
         it = tqdm(pending, desc="gait sweep", unit="pt", initial=len(todo) - len(pending),
                   total=len(todo))
+    if os.path.exists(path) and os.path.getsize(path) > 0:
+        with open(path, "rb") as fh:
+            fh.seek(-1, os.SEEK_END)
+            torn = fh.read(1) != b"\n"
+    else:
+        torn = False
     with open(path, "a") as fh:
+        if torn:
+            fh.write("\n")  # end a line torn by an interruption before appending
         for (a, b, c), k in it:
             rec = gait_point(a, b, c, n_sides=n_sides, side_length=side_length,
                              n_increments=n_increments)

@@ -79,7 +79,7 @@ class KreslingModuleSpec:
     actuator_kp: float = 3000.0
     actuator_damping: float = 30.0
     gravity: tuple | None = (0.0, 0.0, -9.81)
-    timestep: float = 2e-4
+    timestep: float = 5e-4  # implicitfast; gait within 0.15 mm of RK4 at 25 us (BENCHMARKS.md)
     geometry: list = field(default_factory=list, repr=False)
 
     def __post_init__(self):

@@ -10,6 +10,17 @@ from .readout import LinearReadout, combined_mse, mse, multiplex, nmse
 from .reservoir import ClosedLoopResult, OrigamiReservoir, TrainResult, feedback_weight
 from .sheet import baseline_pattern, baseline_scene, emulation_input
 
-__all__ = ["baseline_pattern", "baseline_scene", "emulation_input", "LinearReadout", "mse",
-           "nmse", "combined_mse", "multiplex", "OrigamiReservoir", "TrainResult",
-           "ClosedLoopResult", "feedback_weight"]
+__all__ = [
+           "ClosedLoopResult",
+           "LinearReadout",
+           "OrigamiReservoir",
+           "TrainResult",
+           "baseline_pattern",
+           "baseline_scene",
+           "combined_mse",
+           "emulation_input",
+           "feedback_weight",
+           "mse",
+           "multiplex",
+           "nmse",
+]

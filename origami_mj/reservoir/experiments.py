@@ -130,3 +130,47 @@ def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
 def public(result: dict) -> dict:
     """``result`` without its (array) time series, for JSON."""
     return {k: v for k, v in result.items() if not k.startswith("_")}
+
+
+def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
+                   washout: float = 30.0, train: float | None = None,
+                   closed_seconds: float = 100.0, material: str = "appendix",
+                   timestep: float | None = 0.002, input_weight: float = 0.5,
+                   ridge: float = 0.0, **reservoir_kwargs) -> dict:
+    """Output modulation (5.3.3): the quadratic limit cycle with C.2's epsilon(t).
+
+    15 % input creases driven by u = 0.5 epsilon(t) (C.2's ``xin``), two feedback groups;
+    teacher forcing for ``train_seconds`` (C.2: 500 s, washout 30 s, fit up to 2/3 of the
+    run), closed loop continued from the end of training with the input still running;
+    ``mse`` over its first 10 s against the modulated ODE restarted from the first output.
+    """
+    from .tasks import modulation_epsilon, quadratic_limit_cycle
+
+    t0 = time.perf_counter()
+    pattern = baseline_pattern() if pattern is None else pattern
+    res = OrigamiReservoir(pattern, n_feedback=2, seed=seed, input_fraction=0.15,
+                           input_weight=input_weight, material=material, timestep=timestep,
+                           **reservoir_kwargs)
+    dt = res.sample_period
+    t = sample_times(train_seconds, dt)
+    z = quadratic_limit_cycle(t, epsilon=modulation_epsilon)
+    u = lambda tt: 0.5 * modulation_epsilon(tt)
+    train = (2.0 / 3.0) * train_seconds - washout if train is None else train
+    tr = res.train(z, inputs=u, washout=washout, train=train, ridge=ridge)
+    out = {"task": "modulation", "seed": seed, "material": material, "train": tr.summary(),
+           "mse": None, "mse_per_output": None, "diverged": None}
+    t_end = float(res.sim.time)
+    try:
+        cl = res.closed_loop(closed_seconds, inputs=lambda tt: u(tt + t_end))
+        eps_shift = lambda tt: modulation_epsilon(tt + t_end)
+        ref = quadratic_limit_cycle(cl.time - cl.time[0], x0=cl.outputs[0], epsilon=eps_shift)
+        m = min(len(cl.time), int(round(10.0 / dt)))
+        out["mse_per_output"] = mse(ref[:m], cl.outputs[:m]).tolist()
+        out["mse"] = combined_mse(ref[:m], cl.outputs[:m])
+        out["mse_whole_run"] = combined_mse(ref, cl.outputs)
+        out["_series"] = {"closed_time": cl.time, "closed_output": cl.outputs,
+                          "closed_reference": ref}
+    except DivergenceError as exc:
+        out["diverged"] = str(exc)
+    out["wall_seconds"] = time.perf_counter() - t0
+    return out

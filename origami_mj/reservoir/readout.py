@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["LinearReadout", "mse", "nmse", "combined_mse", "multiplex", "with_bias"]
+__all__ = ["LinearReadout", "combined_mse", "mse", "multiplex", "nmse", "with_bias"]
 
 
 def _as_2d(a, name: str) -> np.ndarray:
@@ -122,7 +122,7 @@ class LinearReadout:
             return states.copy()
         return states + self.rng.uniform(-self.noise, self.noise, size=states.shape)
 
-    def fit(self, states, targets) -> "LinearReadout":
+    def fit(self, states, targets) -> LinearReadout:
         """Fit W_out on rows ``washout:`` of (states + noise, targets)."""
         states = _as_2d(states, "states")
         targets = _as_2d(targets, "targets")

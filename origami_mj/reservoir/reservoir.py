@@ -32,14 +32,17 @@ from origami_mj.mjcf.presets import EULER_FAMILY, apply_preset, input_sampling
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.patterns.miura import appendix_fixed_axes
 from origami_mj.simulation.settle import rest_pattern, settle
+from origami_mj.simulation.simulator import (
+    DivergenceError,
+    LatticeSimulation,
+    controls_from_function,
+)
 from origami_mj.units import appendix_scene_kwargs
-from origami_mj.simulation.simulator import (DivergenceError, LatticeSimulation,
-                                             controls_from_function)
 
 from .readout import LinearReadout, combined_mse, mse, multiplex, nmse
 from .sheet import baseline_pattern
 
-__all__ = ["OrigamiReservoir", "TrainResult", "ClosedLoopResult", "feedback_weight"]
+__all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight"]
 
 TWO_PI = 2.0 * math.pi
 

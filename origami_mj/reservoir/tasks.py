@@ -36,9 +36,19 @@ from scipy.integrate import solve_ivp
 
 from .sheet import emulation_input
 
-__all__ = ["second_order_system", "tenth_order_system", "volterra_series", "emulation_targets",
-           "quadratic_limit_cycle", "van_der_pol", "lissajous", "modulation_epsilon",
-           "sample_times", "pattern_target", "PATTERN_TASKS"]
+__all__ = [
+    "PATTERN_TASKS",
+    "emulation_targets",
+    "lissajous",
+    "modulation_epsilon",
+    "pattern_target",
+    "quadratic_limit_cycle",
+    "sample_times",
+    "second_order_system",
+    "tenth_order_system",
+    "van_der_pol",
+    "volterra_series",
+]
 
 _RTOL = 1e-11
 _ATOL = 1e-11
@@ -104,7 +114,7 @@ def tenth_order_system(u, variant: str = "table") -> np.ndarray:
             hist = sum(zz(j - i) for i in range(1, 11))
             z[j + 1] = 0.3 * zz(j - 1) + 0.05 * zz(j - 1) * hist + 1.5 * uu(j - 10) * uu(j - 1) + 0.1
         else:
-            hist = sum(zz(j - i) for i in range(0, 10))
+            hist = sum(zz(j - i) for i in range(10))
             z[j + 1] = 0.3 * z[j] + 0.05 * z[j] * hist + 1.5 * uu(j - 9) * u[j] + 0.1
     if not np.all(np.isfinite(z)):
         raise ValueError("the 10th-order system diverged for this input: reduce |u|")
@@ -190,7 +200,7 @@ def quadratic_limit_cycle(t, x0=(0.5, 0.5), epsilon=1.0) -> np.ndarray:
         eps = epsilon
     else:
         _finite_positive("epsilon", epsilon)
-        eps = lambda _t: epsilon  # noqa: E731
+        eps = lambda _t: epsilon
 
     def rhs(tt, x):
         r2 = x[0] ** 2 + x[1] ** 2

@@ -88,10 +88,16 @@ class KreslingCrawler:
         tri = lo + (hi - lo) * np.where(ph < 0.5, 2 * ph, 2 - 2 * ph)
         return np.where(t < ramp, start, tri)
 
-    def run(self, cycles: float = 3.0, record_every: int = 50) -> CrawlerRecord:
-        """Run ``cycles`` actuation cycles (plus the initial ramp) from the initial state."""
+    def run(self, cycles: float = 3.0, record_every: int | None = None) -> CrawlerRecord:
+        """Run ``cycles`` actuation cycles (plus the initial ramp) from the initial state.
+
+        ``record_every`` steps per recorded row (default: every 2 ms of simulated time,
+        fine enough to resolve a snap-through).
+        """
         require(cycles > 0, "cycles", cycles, "> 0")
         m, d = self.model, self.data
+        if record_every is None:
+            record_every = max(1, int(round(2e-3 / m.opt.timestep)))
         mujoco.mj_resetData(m, d)
         mujoco.mj_forward(m, d)
         dt = m.opt.timestep

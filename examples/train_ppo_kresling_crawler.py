@@ -1,0 +1,185 @@
+"""PPO (Stable-Baselines3) on ``origami_mj/KreslingCrawler-v0``: learn to crawl with one length.
+
+    .venv/bin/pip install -e ".[rl]"        # stable-baselines3 and a CPU torch
+    .venv/bin/python examples/train_ppo_kresling_crawler.py                 # 200k steps
+    .venv/bin/python examples/train_ppo_kresling_crawler.py --smoke --json  # seconds, for CI
+    .venv/bin/python examples/train_ppo_kresling_crawler.py --n-envs 4 --total-timesteps 1e6
+
+The agent commands the crawler's total length (the env's one action); the reward is the
+head's forward speed minus a cost on fast length changes. Training runs ``--n-envs``
+environments in subprocesses (``SubprocVecEnv``), the action rescaled to [-1, 1]
+(``RescaleAction``) and the observation normalised with running statistics
+(``VecNormalize``, saved next to the model). ``CheckpointCallback`` writes
+``checkpoints/`` and ``EvalCallback`` evaluates the deterministic policy every
+``--eval-freq`` steps (``best_model.zip``, ``evaluations.npz``). At the end the final
+policy is evaluated against the random policy and recorded to ``ppo_crawler.mp4`` through
+:func:`origami_mj.rendering.record.record`. Everything goes to ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+ENV_ID = "origami_mj.envs:origami_mj/KreslingCrawler-v0"
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--smoke", action="store_true",
+                   help="a few hundred steps, 2 envs, 1 s episodes: runs in seconds (CI)")
+    p.add_argument("--out", default="out/train_ppo_kresling_crawler")
+    p.add_argument("--n-envs", type=int, default=2, help="SubprocVecEnv workers")
+    p.add_argument("--total-timesteps", type=float, default=200_000)
+    p.add_argument("--n-steps", type=int, default=512, help="PPO rollout steps per env")
+    p.add_argument("--batch-size", type=int, default=64)
+    p.add_argument("--episode-seconds", type=float, default=8.0)
+    p.add_argument("--eval-freq", type=int, default=10_000, help="total env steps between evals")
+    p.add_argument("--eval-episodes", type=int, default=3)
+    p.add_argument("--checkpoint-freq", type=int, default=50_000, help="total env steps")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--no-video", action="store_true")
+    p.add_argument("--video-size", default="480x360", help="WIDTHxHEIGHT of the final video")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    args = p.parse_args(argv)
+    if args.smoke:
+        args.n_envs = 2
+        args.total_timesteps = 128
+        args.n_steps = 32
+        args.batch_size = 32
+        args.episode_seconds = 1.0
+        args.eval_freq = 64
+        args.eval_episodes = 1
+        args.checkpoint_freq = 64
+        args.video_size = "160x120"
+    args.total_timesteps = int(args.total_timesteps)
+    return args
+
+
+def rescaled(env):
+    from gymnasium.wrappers import RescaleAction
+
+    return RescaleAction(env, min_action=-1.0, max_action=1.0)
+
+
+def mean_random_return(venv, episodes: int, seed: int) -> float:
+    """Mean episode return of uniform random actions on a 1-env VecEnv."""
+    venv.action_space.seed(seed)
+    venv.seed(seed)
+    venv.reset()
+    returns = []
+    while len(returns) < episodes:
+        _, _, done, info = venv.step(np.array([venv.action_space.sample()]))
+        if done[0]:
+            returns.append(float(info[0]["episode"]["r"]))  # the Monitor's episode return
+    return float(np.mean(returns))
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    t0 = time.perf_counter()
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.evaluation import evaluate_policy
+    from stable_baselines3.common.vec_env import (DummyVecEnv, SubprocVecEnv, VecNormalize,
+                                                  sync_envs_normalization)
+
+    torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
+    os.makedirs(args.out, exist_ok=True)
+    env_kwargs = {"episode_seconds": args.episode_seconds}
+
+    train_env = make_vec_env(ENV_ID, n_envs=args.n_envs, seed=args.seed,
+                             vec_env_cls=SubprocVecEnv, env_kwargs=env_kwargs,
+                             wrapper_class=rescaled)
+    train_env = VecNormalize(train_env, norm_obs=True, norm_reward=True, clip_obs=10.0)
+    eval_env = make_vec_env(ENV_ID, n_envs=1, seed=args.seed + 1000, vec_env_cls=DummyVecEnv,
+                            env_kwargs=env_kwargs, wrapper_class=rescaled)
+    eval_env = VecNormalize(eval_env, training=False, norm_obs=True, norm_reward=False,
+                            clip_obs=10.0)
+    per_env = lambda total: max(1, total // args.n_envs)  # noqa: E731 - callbacks count calls
+    checkpoints = CheckpointCallback(save_freq=per_env(args.checkpoint_freq),
+                                     save_path=os.path.join(args.out, "checkpoints"),
+                                     name_prefix="ppo_crawler", save_vecnormalize=True)
+    evaluation = EvalCallback(eval_env, n_eval_episodes=args.eval_episodes,
+                              eval_freq=per_env(args.eval_freq), deterministic=True,
+                              best_model_save_path=args.out, log_path=args.out, verbose=0)
+    model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
+                n_epochs=1 if args.smoke else 10, gamma=0.99, learning_rate=3e-4,
+                seed=args.seed, device="cpu", verbose=0)
+    t_train = time.perf_counter()
+    model.learn(total_timesteps=args.total_timesteps, callback=[checkpoints, evaluation])
+    train_seconds = time.perf_counter() - t_train
+    model_path = os.path.join(args.out, "ppo_crawler.zip")
+    norm_path = os.path.join(args.out, "vecnormalize.pkl")
+    model.save(model_path)
+    train_env.save(norm_path)
+    sync_envs_normalization(train_env, eval_env)
+    train_env.close()
+
+    mean_r, std_r = evaluate_policy(model, eval_env, n_eval_episodes=args.eval_episodes,
+                                    deterministic=True)
+    random_r = mean_random_return(eval_env.venv, args.eval_episodes, args.seed)
+    eval_env.close()
+
+    summary = {
+        "env": ENV_ID.split(":")[-1],
+        "total_timesteps": int(model.num_timesteps),
+        "n_envs": args.n_envs,
+        "episode_seconds": args.episode_seconds,
+        "final_eval_mean_reward": float(mean_r),
+        "final_eval_std_reward": float(std_r),
+        "random_policy_mean_reward": random_r,
+        "best_eval_mean_reward": float(evaluation.best_mean_reward),
+        "eval_history": {"timesteps": [int(t) for t in evaluation.evaluations_timesteps],
+                         "mean_reward": [float(np.mean(r)) for r in
+                                         evaluation.evaluations_results]},
+        "train_seconds": train_seconds,
+        "steps_per_second": model.num_timesteps / max(train_seconds, 1e-9),
+        "model": model_path,
+        "vecnormalize": norm_path,
+        "checkpoints": sorted(os.listdir(os.path.join(args.out, "checkpoints")))
+        if os.path.isdir(os.path.join(args.out, "checkpoints")) else [],
+    }
+
+    if not args.no_video:
+        import gymnasium as gym
+
+        from origami_mj.rendering.record import record
+
+        w, h = (int(v) for v in args.video_size.lower().split("x"))
+        norm = VecNormalize.load(norm_path, DummyVecEnv([lambda: rescaled(
+            gym.make(ENV_ID, **env_kwargs))]))
+        env = rescaled(gym.make(ENV_ID, render_mode="rgb_array", width=w, height=h,
+                                **env_kwargs))
+        policy = lambda obs: model.predict(norm.normalize_obs(obs), deterministic=True)[0]  # noqa: E731
+        rec = record(env, policy, os.path.join(args.out, "ppo_crawler.mp4"), seed=args.seed)
+        env.close()
+        norm.close()
+        summary["video"] = {k: rec[k] for k in ("path", "frames", "steps", "total_reward")}
+
+    summary["wall_seconds"] = time.perf_counter() - t0
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"PPO on {summary['env']}: {summary['total_timesteps']} steps in "
+              f"{train_seconds:.1f} s ({summary['steps_per_second']:.0f} steps/s, "
+              f"{args.n_envs} envs)")
+        print(f"final eval return {mean_r:.4g} +- {std_r:.2g} over {args.eval_episodes} "
+              f"episodes (random policy: {random_r:.4g}; best eval {summary['best_eval_mean_reward']:.4g})")
+        print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.npz"
+              f"{', ppo_crawler.mp4' if not args.no_video else ''}, summary.json)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

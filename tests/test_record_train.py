@@ -1,0 +1,122 @@
+"""record() of the envs with each built-in policy, SB3's env checker, the training smokes."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESERVOIR = "origami_mj/MiuraReservoir-v0"
+CRAWLER = "origami_mj/KreslingCrawler-v0"
+SMALL = {RESERVOIR: dict(rows=5, cols=5, episode_seconds=0.05),
+         CRAWLER: dict(episode_seconds=0.4)}
+
+
+def _gl():
+    from test_batch_cli_render import _gl_available
+    return _gl_available()
+
+
+needs_gl = pytest.mark.skipif(not _gl(), reason="no OpenGL (run ./run test for set-up)")
+
+
+def _read_frames(path):
+    import imageio.v2 as imageio
+
+    with imageio.get_reader(path) as reader:
+        return [f for f in reader]
+
+
+@needs_gl
+@pytest.mark.parametrize("env_id", [RESERVOIR, CRAWLER])
+@pytest.mark.parametrize("policy", ["random", "zero", "mid", "teacher"])
+def test_record_writes_frames_of_the_requested_size(tmp_path, env_id, policy):
+    from origami_mj.rendering.record import record
+
+    path = str(tmp_path / "v.mp4")
+    if policy == "teacher" and env_id == CRAWLER:
+        with pytest.raises(ValueError, match="target"):
+            record(env_id, policy, path, steps=3, width=96, height=64, **SMALL[env_id])
+        return
+    out = record(env_id, policy, path, steps=12, width=96, height=64, **SMALL[env_id])
+    frames = _read_frames(path)
+    assert out["path"] == path and out["steps"] == 12
+    assert len(frames) == out["frames"] >= 2
+    assert all(f.shape == (64, 96, 3) for f in frames)
+    assert out["frame_shape"] == [64, 96, 3]
+    assert np.isfinite(out["total_reward"])
+    assert out["episodes"] >= 2  # the short episode ended and was reset within 12 steps
+    if policy == "teacher":
+        assert out["total_reward"] == pytest.approx(0.0, abs=1e-20)
+
+
+@needs_gl
+def test_record_is_seeded_and_takes_env_objects_and_callables(tmp_path):
+    import gymnasium as gym
+
+    from origami_mj.rendering.record import record
+
+    a = record(CRAWLER, "random", str(tmp_path / "a.mp4"), steps=5, seed=3,
+               width=64, height=48, **SMALL[CRAWLER])
+    b = record(CRAWLER, "random", str(tmp_path / "b.mp4"), steps=5, seed=3,
+               width=64, height=48, **SMALL[CRAWLER])
+    assert a["total_reward"] == b["total_reward"]
+    env = gym.make("origami_mj.envs:" + CRAWLER, render_mode="rgb_array", width=64,
+                   height=48, **SMALL[CRAWLER])
+    out = record(env, lambda obs: np.array([0.05]), str(tmp_path / "c.mp4"), seconds=0.2)
+    assert out["steps"] == 5 and out["episodes"] == 1
+    env.close()
+    with pytest.raises(ValueError, match="render_mode"):
+        record(gym.make("origami_mj.envs:" + CRAWLER), "mid", str(tmp_path / "d.mp4"), steps=1)
+    with pytest.raises(ValueError, match="policy"):
+        record(CRAWLER, "juggle", str(tmp_path / "e.mp4"), steps=1)
+
+
+@needs_gl
+def test_record_cli_writes_the_video_and_json(tmp_path):
+    out = tmp_path / "x.mp4"
+    p = subprocess.run([sys.executable, "-m", "origami_mj.cli", "record", CRAWLER,
+                        "--policy", "random", "--steps", "6", "--out", str(out), "--seed", "2",
+                        "--width", "64", "--height", "48", "-k", "episode_seconds=1.0",
+                        "--json"], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert p.returncode == 0, p.stderr
+    summary = json.loads(p.stdout)
+    assert summary["frames"] == 7 and summary["frame_shape"] == [48, 64, 3]
+    assert os.path.getsize(out) > 0
+
+
+@pytest.mark.parametrize("env_id", [RESERVOIR, CRAWLER])
+def test_sb3_check_env_passes(env_id):
+    pytest.importorskip("stable_baselines3")
+    import gymnasium as gym
+    from stable_baselines3.common.env_checker import check_env
+
+    env = gym.make("origami_mj.envs:" + env_id, **SMALL[env_id])
+    check_env(env.unwrapped, warn=False)
+    env.close()
+
+
+def _smoke(script, tmp_path, timeout=300):
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "examples", script), "--smoke",
+                        "--json", "--out", str(tmp_path / "out")],
+                       capture_output=True, text=True, timeout=timeout, cwd=ROOT)
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
+    return json.loads(p.stdout)
+
+
+def test_train_reservoir_env_smoke(tmp_path):
+    s = _smoke("train_reservoir_env.py", tmp_path)
+    assert s["n_closed_loop"] > 0 and np.isfinite(s["closed_loop_mse_combined"])
+    assert max(s["mse_train"]) < 0.05  # teacher-forced fit is good even on the 5x5 sheet
+
+
+@needs_gl
+def test_train_ppo_kresling_crawler_smoke(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    s = _smoke("train_ppo_kresling_crawler.py", tmp_path)
+    assert s["total_timesteps"] >= 128 and np.isfinite(s["final_eval_mean_reward"])
+    assert s["checkpoints"] and s["eval_history"]["timesteps"]
+    assert os.path.exists(s["model"]) and s["video"]["frames"] > 1
