@@ -104,7 +104,9 @@ def main(argv=None) -> int:
                             env_kwargs=env_kwargs, wrapper_class=rescaled)
     eval_env = VecNormalize(eval_env, training=False, norm_obs=True, norm_reward=False,
                             clip_obs=10.0)
-    per_env = lambda total: max(1, total // args.n_envs)  # noqa: E731 - callbacks count calls
+    def per_env(total):  # the callbacks count calls, one call = n_envs steps
+        return max(1, total // args.n_envs)
+
     checkpoints = CheckpointCallback(save_freq=per_env(args.checkpoint_freq),
                                      save_path=os.path.join(args.out, "checkpoints"),
                                      name_prefix="ppo_crawler", save_vecnormalize=True)
@@ -159,7 +161,9 @@ def main(argv=None) -> int:
             gym.make(ENV_ID, **env_kwargs))]))
         env = rescaled(gym.make(ENV_ID, render_mode="rgb_array", width=w, height=h,
                                 **env_kwargs))
-        policy = lambda obs: model.predict(norm.normalize_obs(obs), deterministic=True)[0]  # noqa: E731
+        def policy(obs):
+            return model.predict(norm.normalize_obs(obs), deterministic=True)[0]
+
         rec = record(env, policy, os.path.join(args.out, "ppo_crawler.mp4"), seed=args.seed)
         env.close()
         norm.close()

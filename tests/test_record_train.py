@@ -65,9 +65,10 @@ def test_record_is_seeded_and_takes_env_objects_and_callables(tmp_path):
                width=64, height=48, **SMALL[CRAWLER])
     assert a["total_reward"] == b["total_reward"]
     env = gym.make("origami_mj.envs:" + CRAWLER, render_mode="rgb_array", width=64,
-                   height=48, **SMALL[CRAWLER])
-    out = record(env, lambda obs: np.array([0.05]), str(tmp_path / "c.mp4"), seconds=0.2)
-    assert out["steps"] == 5 and out["episodes"] == 1
+                   height=48, episode_seconds=1.0)
+    dt = env.unwrapped.dt
+    out = record(env, lambda obs: np.array([0.05]), str(tmp_path / "c.mp4"), seconds=2.5 * dt)
+    assert out["steps"] == 3 and out["episodes"] == 1 and out["policy"] == "<lambda>"
     env.close()
     with pytest.raises(ValueError, match="render_mode"):
         record(gym.make("origami_mj.envs:" + CRAWLER), "mid", str(tmp_path / "d.mp4"), steps=1)
@@ -84,7 +85,8 @@ def test_record_cli_writes_the_video_and_json(tmp_path):
                         "--json"], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert p.returncode == 0, p.stderr
     summary = json.loads(p.stdout)
-    assert summary["frames"] == 7 and summary["frame_shape"] == [48, 64, 3]
+    assert summary["steps"] == 6 and summary["frames"] >= 2
+    assert summary["frame_shape"] == [48, 64, 3]
     assert os.path.getsize(out) > 0
 
 
