@@ -44,7 +44,7 @@ class KreslingCrawlerEnv(gym.Env):
 
     ## Arguments
     spec: a :class:`KreslingModuleSpec` (default: Table 3.1 module in a 47.5 mm pipe).
-    frame_skip: simulator steps per env step (0.2 ms each by default).
+    frame_skip: simulator steps per env step (0.5 ms each by default: 40 ms per env step).
     episode_seconds, min_length, max_length (m), forward_reward_weight,
     ctrl_cost_weight, reset_noise_scale (m, on the tail position),
     default_camera_config, render_mode ('rgb_array'), width, height.
@@ -52,7 +52,7 @@ class KreslingCrawlerEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
 
-    def __init__(self, spec: KreslingModuleSpec | None = None, frame_skip: int = 200,
+    def __init__(self, spec: KreslingModuleSpec | None = None, frame_skip: int = 80,
                  episode_seconds: float = 20.0, min_length: float = 0.035,
                  max_length: float = 0.095, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, reset_noise_scale: float = 0.0,

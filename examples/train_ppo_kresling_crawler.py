@@ -36,6 +36,8 @@ def parse_args(argv=None):
                    help="a few hundred steps, 2 envs, 1 s episodes: runs in seconds (CI)")
     p.add_argument("--out", default="out/train_ppo_kresling_crawler")
     p.add_argument("--n-envs", type=int, default=2, help="SubprocVecEnv workers")
+    p.add_argument("--start-method", default="forkserver", choices=["forkserver", "spawn", "fork"],
+                   help="how SubprocVecEnv starts its workers")
     p.add_argument("--total-timesteps", type=float, default=200_000)
     p.add_argument("--n-steps", type=int, default=512, help="PPO rollout steps per env")
     p.add_argument("--batch-size", type=int, default=64)
@@ -98,7 +100,8 @@ def main(argv=None) -> int:
 
     train_env = make_vec_env(ENV_ID, n_envs=args.n_envs, seed=args.seed,
                              vec_env_cls=SubprocVecEnv, env_kwargs=env_kwargs,
-                             wrapper_class=rescaled)
+                             wrapper_class=rescaled,
+                             vec_env_kwargs={"start_method": args.start_method})
     train_env = VecNormalize(train_env, norm_obs=True, norm_reward=True, clip_obs=10.0)
     eval_env = make_vec_env(ENV_ID, n_envs=1, seed=args.seed + 1000, vec_env_cls=DummyVecEnv,
                             env_kwargs=env_kwargs, wrapper_class=rescaled)
@@ -179,7 +182,8 @@ def main(argv=None) -> int:
               f"{train_seconds:.1f} s ({summary['steps_per_second']:.0f} steps/s, "
               f"{args.n_envs} envs)")
         print(f"final eval return {mean_r:.4g} +- {std_r:.2g} over {args.eval_episodes} "
-              f"episodes (random policy: {random_r:.4g}; best eval {summary['best_eval_mean_reward']:.4g})")
+              f"episodes (random policy: {random_r:.4g}; "
+              f"best eval {summary['best_eval_mean_reward']:.4g})")
         print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.npz"
               f"{', ppo_crawler.mp4' if not args.no_video else ''}, summary.json)")
     return 0
