@@ -169,3 +169,25 @@ def test_closed_loop_recovers_the_limit_cycle_from_total_rest(vdp):
     np.testing.assert_allclose(np.ptp(rc.outputs[-1000:], axis=0), np.ptp(z[-1000:], axis=0),
                                rtol=0.1)
     res.sim.set_state(end)
+
+
+def test_closed_loop_equals_teacher_forcing_with_its_own_outputs(vdp):
+    """The closed loop is the open loop driven by z*: same states, to rounding."""
+    res, _z, _train = vdp
+    end = res.sim.get_state()
+    cl = res.closed_loop(5.0, from_rest=True)
+    states = res.teacher_forced(cl.outputs)
+    np.testing.assert_allclose(states, cl.states, rtol=0, atol=1e-12)
+    res.sim.set_state(end)
+
+
+@pytest.mark.parametrize("preset", ["fast", "balanced"])
+def test_closed_loop_consistency_for_both_integrator_paths(preset):
+    res = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=2, input_fraction=0.1,
+                           preset=preset)
+    z = van_der_pol(sample_times(6.0))
+    sin = lambda tt: np.sin(2 * np.pi * tt)
+    res.train(z, inputs=sin, washout=1.0, train=5.0)
+    cl = res.closed_loop(1.0, from_rest=True, inputs=lambda tt: np.zeros_like(tt))
+    np.testing.assert_allclose(res.teacher_forced(cl.outputs, inputs=np.zeros(len(cl.time))),
+                               cl.states, rtol=0, atol=1e-12)

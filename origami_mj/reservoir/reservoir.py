@@ -15,8 +15,11 @@ sample period in both phases: in teacher forcing the group gets the target z(t_j
 
 Teacher forcing runs through ``mujoco.rollout`` (``LatticeSimulation.run``) in chunks; the
 closed loop is one Python iteration per sample period (``mj_step1`` / ``mj_step2`` split
-for the Euler family so the sensors are read at the sample instant, otherwise a step
-block and ``mj_forward``).
+for the Euler family so the sensors are read at the sample instant, with ``mj_passive``
+redone after the new ctrl is set, because the plugin's rest angles phi0 + W tanh(ctrl)
+are passive forces that ``mj_step1`` evaluated with the old ctrl; otherwise a block of
+steps and ``mj_forward``). The closed loop is therefore exactly the open loop driven by
+its own outputs (tested to 1e-12 rad).
 """
 
 from __future__ import annotations
@@ -487,6 +490,10 @@ class OrigamiReservoir:
             if u is not None:
                 d.ctrl[ic] = u[j]
             if split:
+                # the plugin's passive forces (rest angles phi0 + W tanh(ctrl)) were
+                # evaluated by mj_step1 with the previous ctrl: redo them with the new one
+                # so this step sees z*(t_j), as the teacher forcing's first step sees z(t_j)
+                mujoco.mj_passive(m, d)
                 mujoco.mj_step2(m, d)
                 if k > 1:
                     mujoco.mj_step(m, d, k - 1)
