@@ -66,8 +66,14 @@ class MiuraReservoirEnv(gym.Env):
     ## Arguments
     task: one of ``TASKS`` ('van_der_pol', 'quadratic_limit_cycle', 'lissajous').
     rows, cols, a, b, sector_deg, fold_deg: the Miura pattern (m, degrees).
-    layout_seed: seed of the random choice of feedback creases (a design, not an episode).
-    preset: 'fast' (Euler 0.4 ms) or 'balanced' (RK4 0.5 ms).
+    layout_seed: seed of the random choice of feedback creases (and of the appendix
+        material's random crease stiffness): a design, not an episode.
+    material: 'appendix' (default: the dissertation code's numbers mapped to SI with the
+        same dynamics, whose sub-hertz folding modes make the closed loop work) or
+        'table' (Table 5.1 read literally in SI, ~30x faster modes: the sheet then
+        follows its feedback quasi-statically and the closed loop does not hold a cycle).
+    preset: 'fast' (Euler) or 'balanced' (RK4); timestep overrides the preset's step
+        (default: 2 ms for the appendix material, the preset's for 'table').
     sample_period: s per env step (a multiple of the preset's timestep).
     frame_skip: optional alias: integrator steps per env step (overrides sample_period).
     episode_seconds: truncation time, s.
@@ -80,7 +86,8 @@ class MiuraReservoirEnv(gym.Env):
 
     def __init__(self, task: str = "van_der_pol", rows: int = 9, cols: int = 9,
                  a: float = 0.016, b: float = 0.010, sector_deg: float = 50.0,
-                 fold_deg: float = 60.0, layout_seed: int = 0, preset: str = "fast",
+                 fold_deg: float = 60.0, layout_seed: int = 0, material: str = "appendix",
+                 preset: str = "fast", timestep: float | None = None,
                  sample_period: float = 0.01, frame_skip: int | None = None,
                  episode_seconds: float = 20.0, reset_noise_scale: float = 0.0,
                  feedback_margin: float = 0.2, default_camera_config: dict | None = None,
@@ -102,15 +109,17 @@ class MiuraReservoirEnv(gym.Env):
                              fold_angle=math.radians(fold_deg)))
         n_out, self._target_fn, _ = TASKS[task]
         self.task = task
+        if timestep is None and material == "appendix":
+            timestep = 2e-3  # stable to ~16 ms for this material (Euler)
         if frame_skip is not None:
             from origami_mj.mjcf.presets import PRESETS
 
             if int(frame_skip) != frame_skip or frame_skip < 1:
                 raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
-            sample_period = frame_skip * PRESETS[preset]["timestep"]
+            sample_period = frame_skip * (timestep or PRESETS[preset]["timestep"])
         self.reservoir = OrigamiReservoir(pattern, n_feedback=n_out, seed=layout_seed,
-                                          input_creases=[], preset=preset,
-                                          sample_period=sample_period,
+                                          input_creases=[], preset=preset, timestep=timestep,
+                                          material=material, sample_period=sample_period,
                                           feedback_margin=feedback_margin)
         self.sample_period = self.reservoir.sample_period
         self.frame_skip = self.reservoir.steps_per_sample
