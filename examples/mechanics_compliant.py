@@ -5,8 +5,10 @@
 Writes compliant_energy.png (Figure 4.2(a): E_I(l_I) of the nested tristable and
 E_II(l_II) of the bistable) and compliant_paths.png (Figure 4.2(b): the stretch and
 compress equilibrium paths over the module energy landscape, jumps dashed) for the
-printed Table 4.1 (K2 = 0: two jumps only) and for the four-jump design with the K2 of
-TABLE_4_1_FOUR_JUMP; prints a summary (or, with --json, the numbers, lengths in m).
+printed Table 4.1 (K2 = 0: two jumps, one cycle) and for the two nearest designs of
+CYCLE_DESIGNS (Cycle-1 forward, Cycle-2 backward); the closed cycles found by reversing
+the actuator after each jump are listed with their gait lengths. Prints a summary (or,
+with --json, the numbers, lengths in m).
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from origami_mj.mechanics.compliant import (  # noqa: E402
-    TABLE_4_1_FOUR_JUMP, bidirectional_cycles, module_paths, table_4_1_module)
+    CYCLE_DESIGNS, bidirectional_cycles, module_paths, reversal_cycles, table_4_1_module)
 
 
 def _summary(mod, cyc):
@@ -97,26 +99,31 @@ def main(argv=None):
         raise ValueError(f"increments={args.increments!r} is invalid: must be >= 2")
     os.makedirs(args.out, exist_ok=True)
     designs = {"Table 4.1 (K2 = 0)": table_4_1_module()}
-    if TABLE_4_1_FOUR_JUMP:
-        designs["four-jump K2"] = table_4_1_module(**TABLE_4_1_FOUR_JUMP)
+    params = {"Table 4.1 (K2 = 0)": {"k2": [0.0, 0.0, 0.0], "k3_scale": [1.0, 1.0, 1.0]}}
+    for name, kw in CYCLE_DESIGNS.items():
+        designs[name] = table_4_1_module(**kw)
+        params[name] = {k: list(v) for k, v in kw.items()}
     results, out = {}, {}
     for name, mod in designs.items():
         P = module_paths(mod, args.increments)
         cyc = bidirectional_cycles(P)
         results[name] = (mod, P, cyc)
         out[name] = _summary(mod, cyc)
+        out[name]["parameters"] = params[name]
+        out[name]["cycles"] = [
+            {"direction": c.direction, "gait_length": c.gait_length,
+             "stretch_jump": c.stretch_jump, "compress_jump": c.compress_jump}
+            for c in reversal_cycles(mod, P, args.increments)]
     plot_energy(os.path.join(args.out, "compliant_energy.png"), designs)
     plot_paths(os.path.join(args.out, "compliant_paths.png"), results)
-    out["four_jump_parameters"] = {k: list(v) for k, v in TABLE_4_1_FOUR_JUMP.items()}
     if args.json:
         print(json.dumps(out, indent=1, default=float))
     else:
         for name, s in out.items():
-            if name == "four_jump_parameters":
-                continue
-            print(f"{name}: {s['reason']}; {len(s['stretch_jumps'])} + {len(s['compress_jumps'])} "
-                  f"jumps; forward gait {s['forward_gait_length'] * 1e3:.1f} mm, backward "
-                  f"{s['backward_gait_length'] * 1e3:.1f} mm")
+            cyc = ", ".join(f"{c['direction']} gait {c['gait_length'] * 1e3:.1f} mm"
+                            for c in s["cycles"]) or "none"
+            print(f"{name}: {len(s['stretch_jumps'])} + {len(s['compress_jumps'])} jumps; "
+                  f"cycles: {cyc}")
         print(f"plots in {args.out}")
 
 

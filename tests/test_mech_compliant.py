@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from origami_mj.mechanics.compliant import (
-    TABLE_4_1, TABLE_4_1_FOUR_JUMP, NestedTristable, SliderCrankBistable, bidirectional_cycles,
+    TABLE_4_1, NestedTristable, SliderCrankBistable, bidirectional_cycles,
     module_paths, table_4_1_module)
 from origami_mj.mechanics.equilibrium_path import Segment, trace_path
 
@@ -146,11 +146,19 @@ def test_invalid_inputs():
         SliderCrankBistable.from_design(0.05, 0.04, 0.02, 0.02, 4.19, 1.1)
     with pytest.raises(ValueError, match="k2"):
         table_4_1_module(k2=(0.0, -1.0, 0.0))
+    from origami_mj.mechanics.compliant import design_search, reversal_cycle
+    with pytest.raises(ValueError, match="candidates"):
+        design_search([])
+    mod = table_4_1_module()
+    with pytest.raises(ValueError, match="first"):
+        reversal_cycle(mod, [0.02, 0.02, 0.06], 0.1, "sideways")
+    with pytest.raises(ValueError, match="state"):
+        reversal_cycle(mod, [0.02, 0.02, 0.06], 0.2)
 
 
 @pytest.fixture(scope="module")
 def printed_paths():
-    return module_paths(table_4_1_module(), 120)
+    return module_paths(table_4_1_module(), 80)
 
 
 def test_printed_table_gives_two_jumps_only(printed_paths):
@@ -166,3 +174,22 @@ def test_printed_table_gives_two_jumps_only(printed_paths):
     assert len(cyc.stretch_jumps) == 1 and len(cyc.compress_jumps) == 1
     up = cyc.stretch_jumps[0]
     assert up["after"][0] < up["before"][0] and up["after"][1] > up["before"][1]
+
+
+def test_printed_table_has_one_unidirectional_cycle(printed_paths):
+    from origami_mj.mechanics.compliant import reversal_cycle
+    dn = printed_paths.compress
+    L = printed_paths.compress_lengths
+    j = [k for k in dn.jumps if np.abs(L[k] - L[k - 1]).max() > 3e-3][0]
+    cyc = reversal_cycle(table_4_1_module(), dn.lengths[j], dn.total_length[j], "stretch", 80)
+    assert cyc.closed
+    # reversing at the jumps repeats the two jumps of the full sweeps (the only ones)
+    bc = bidirectional_cycles(printed_paths)
+    dlt = abs(printed_paths.stretch.total_length[1] - printed_paths.stretch.total_length[0])
+    assert cyc.stretch_jump["total_length"] == pytest.approx(
+        bc.stretch_jumps[0]["total_length"], abs=2.01 * dlt)
+    assert cyc.compress_jump["total_length"] == pytest.approx(
+        bc.compress_jumps[0]["total_length"], abs=2.01 * dlt)
+    # the stretching jump shortens Segment I: a single cycle, in the "backward" sense
+    assert cyc.direction == "backward"
+    assert cyc.gait_length == pytest.approx(0.062, abs=0.002)  # 62 mm with this model

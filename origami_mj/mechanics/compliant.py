@@ -41,11 +41,36 @@ closure l2 cos(theta02) + l3 cos(theta03) = l1 - l4 = 0 holds to the printed pre
 (32 cos 4.19 + 70 cos 1.34 = +0.02 mm, 20 cos 4.19 + 40 cos 1.32 = -0.03 mm,
 20 cos 4.19 + 76 cos 1.44 = -0.05 mm); theta03 is therefore recomputed from the closure
 (1.3407, 1.3187, 1.4391 rad against the printed 1.34, 1.32, 1.44). The stiffnesses K_t = 200,
-K_tb = 100, K_b = 1100 are printed without units; we read them as the compliant-hinge
-stiffness K3 in N mm/rad (stored as N m/rad). K2 is not printed; with K2 = 0 the module
-has only two jumps (see :func:`bidirectional_cycles` and the tests), so
-:data:`TABLE_4_1_FOUR_JUMP` adds the K2 values found by :func:`design_search`.
-Equilibrium paths depend only on the stiffness ratios.
+K_tb = 100, K_b = 1100 are printed without units;
+we read them as the compliant-hinge stiffness K3 in N mm/rad (stored as N m/rad). K2 is
+not printed (0 here). Equilibrium paths depend only on the stiffness ratios.
+
+**What the printed table gives** (K2 = 0): one jump while stretching (l_t = 172 mm:
+Segment I 98.9 -> 79.5 mm, Segment II 72.4 -> 92.6 mm) and one while compressing
+(l_t = 110 mm: I 43.8 -> 51.0, II 66.8 -> 58.9), i.e. *one* actuation cycle of gait 62 mm
+whose stretching jump shortens Segment I (the "backward" sense), not the four jumps and
+two cycles of Figure 4.2. Segment I's first force peak (0.93 N) lies below Segment II's
+(1.07 N), so Segment I, not II, yields first on stretching, contrary to Figure 4.2.
+
+**Design search** (:func:`design_search`, :data:`CYCLE_DESIGNS`, 120 increments): halving
+Segment II's K3 (K_b = 550) makes it yield first; then with K2 = 0 the module has the
+backward Cycle-2 (h -> c -> d -> e -> g -> h: stretch jump d -> e at 176 mm, I 95.6 -> 82.4,
+II 79.6 -> 93.6; compress jump g -> h at 151 mm, I 80.5 -> 93.5, II 71.3 -> 57.5; gait
+25 mm), and with K2_II = 0.6 K2c (K2c = 2 E_barrier / mu2(L1)^2 of the bistable, i.e.
+K2_II = 1.36e-3 N m/rad) the forward Cycle-1 (j -> b -> c -> h -> i -> j: b -> c at 152 mm,
+I 61.5 -> 94.3, II 89.6 -> 57.5; i -> j at 112 mm, I 53.4 -> 42.5, II 59.2 -> 69.4; gait
+40 mm): each with exactly the jump pattern Figure 4.2 describes. In the neighbourhood
+searched (K3 scales 0.4-1.25 and K2 from 0 to 0.9 K2c for each mechanism, about 120
+designs) no single parameter set had both cycles at once, consistent with the text's
+remark that the viable design space is "very narrow".
+
+The inner pair's symmetric split (a = l_I / 2) is often a saddle that a symmetric
+minimiser never leaves; ``trace_path(escape_saddles=True)`` steps off it (an
+imperfection), which is what makes one inner mechanism snap before the other.
+
+Cycles are found by :func:`reversal_cycle` (reverse the actuator right after every jump
+until the jumps repeat), which is how Cycle-1 and Cycle-2 are run; switching between
+them is reversing the actuator between l_t(h) and l_t(c) (Section 4.4).
 
 Units: lengths m, angles rad, stiffness N m/rad, energy J, force N.
 """
@@ -63,8 +88,9 @@ from ..patterns.pattern import require
 from .equilibrium_path import EquilibriumPath, Segment, trace_path
 
 __all__ = ["SliderCrankBistable", "NestedTristable", "DrivingModule", "TABLE_4_1",
-           "TABLE_4_1_FOUR_JUMP", "table_4_1_module", "module_paths",
-           "BidirectionalCycles", "bidirectional_cycles", "design_search"]
+           "CYCLE_DESIGNS", "table_4_1_module", "module_paths",
+           "BidirectionalCycles", "bidirectional_cycles", "design_search", "ReversalCycle",
+           "reversal_cycle", "reversal_cycles"]
 
 _MM = 1e-3
 
@@ -407,10 +433,15 @@ TABLE_4_1 = {
     "bistable": _row((20, 20, 76, 20), (4.19, 1.44), 1100),
 }
 
-#: K2 (N m/rad) for the three mechanisms (outer, inner, bistable) that give the four jumps
-#: of Figure 4.2 with Table 4.1's geometry and K3; found by :func:`design_search`
-#: (filled in below the function).
-TABLE_4_1_FOUR_JUMP: dict = {}
+#: K2c of the Table 4.1 bistable (N m/rad): 2 x its energy barrier / mu2(L1)^2 at K3 = 1.1.
+_K2C_BISTABLE = 0.004533474826257737
+
+#: The nearest designs found (see the module docstring): keyword arguments of
+#: :func:`table_4_1_module`. Only Segment II is changed: K3 halved, and K2 added.
+CYCLE_DESIGNS = {
+    "cycle_2_backward": {"k2": (0.0, 0.0, 0.0), "k3_scale": (1.0, 1.0, 0.5)},
+    "cycle_1_forward": {"k2": (0.0, 0.0, 0.6 * _K2C_BISTABLE * 0.5), "k3_scale": (1.0, 1.0, 0.5)},
+}
 
 
 def table_4_1_module(k2=(0.0, 0.0, 0.0), k3_scale=(1.0, 1.0, 1.0)) -> DrivingModule:
@@ -550,29 +581,134 @@ def bidirectional_cycles(paths: ModulePaths, min_jump: float = 3e-3) -> Bidirect
     return res
 
 
-def design_search(k2_grid=None, n_increments: int = 240, progress: bool = False):
-    """Small search over K2 (outer, inner, bistable) for the four jumps of Figure 4.2.
+def design_search(candidates, n_increments: int = 120, progress: bool = False) -> list:
+    """Small design search around Table 4.1 for a bidirectional module.
 
-    Returns a list of dicts {'k2': (..), 'valid', 'reason', 'jumps': (n_up, n_down),
-    'forward_gait', 'backward_gait'} for every grid point, in grid order; the caller picks
-    the valid one nearest to Table 4.1 (K2 = 0). ``k2_grid`` is a list of (K2_outer,
-    K2_inner, K2_bistable) tuples in N m/rad.
+    ``candidates``: list of dicts {'k2': (K2_outer, K2_inner, K2_bistable) N m/rad,
+    'k3_scale': (3 factors on the printed K3)}. For each, returns a dict with the inputs,
+    ``jumps`` (stretch, compress) counts, ``figure_4_2`` (the strict four-jump labelling
+    of :func:`bidirectional_cycles` holds), ``cycles`` [(direction, gait m), ...] from
+    :func:`reversal_cycles` and ``bidirectional`` (a forward and a backward cycle exist).
     """
-    if k2_grid is None:
-        vals = [0.0, 0.005, 0.01, 0.02, 0.04]
-        k2_grid = list(itertools.product(vals, vals, vals))
-    out = []
-    it = k2_grid
+    require(len(candidates) > 0, "candidates", candidates, "a non-empty list")
+    it = candidates
     if progress:
         from tqdm import tqdm
-        it = tqdm(k2_grid, desc="K2 search")
-    for k2 in it:
-        try:
-            cyc = bidirectional_cycles(module_paths(table_4_1_module(k2), n_increments))
-            out.append({"k2": tuple(k2), "valid": cyc.valid, "reason": cyc.reason,
-                        "jumps": (len(cyc.stretch_jumps), len(cyc.compress_jumps)),
-                        "forward_gait": cyc.forward_gait, "backward_gait": cyc.backward_gait})
-        except ValueError as exc:
-            out.append({"k2": tuple(k2), "valid": False, "reason": str(exc), "jumps": (0, 0),
-                        "forward_gait": float("nan"), "backward_gait": float("nan")})
+        it = tqdm(candidates, desc="compliant design search")
+    out = []
+    for c in it:
+        k2 = tuple(c.get("k2", (0.0, 0.0, 0.0)))
+        sc = tuple(c.get("k3_scale", (1.0, 1.0, 1.0)))
+        mod = table_4_1_module(k2, sc)
+        P = module_paths(mod, n_increments)
+        bc = bidirectional_cycles(P)
+        cyc = reversal_cycles(mod, P, n_increments)
+        dirs = {x.direction for x in cyc}
+        out.append({"k2": k2, "k3_scale": sc,
+                    "jumps": (len(bc.stretch_jumps), len(bc.compress_jumps)),
+                    "figure_4_2": bc.valid, "reason": bc.reason,
+                    "cycles": [(x.direction, x.gait_length) for x in cyc],
+                    "bidirectional": dirs == {"forward", "backward"}})
+    return out
+
+
+@dataclass
+class ReversalCycle:
+    """A limit cycle of reversing the actuator right after each jump.
+
+    Start at a state on the path, stretch until the first jump, compress until the first
+    jump, and repeat; ``closed`` when the jumps repeat (same l_t within one increment and
+    the same landing states within ``tol``). ``stretch_jump`` / ``compress_jump`` are
+    dicts like :func:`bidirectional_cycles`' jumps (lengths (l_I, l_II), m). The gait
+    length is l_t(stretch jump) - l_t(compress jump) (m); ``direction`` is "forward" when
+    the stretching jump extends Segment I (as in Cycle-1 and Chapter 3), else "backward".
+    """
+
+    closed: bool
+    stretch_jump: dict
+    compress_jump: dict
+    gait_length: float
+    direction: str
+    iterations: int
+
+
+def _first_jump(segs, coup, x0, lt0, lt1, dlt, jump_move, min_size):
+    n = max(2, int(math.ceil(abs(lt1 - lt0) / dlt)))
+    grid = np.linspace(lt0, lt1, n + 1)
+    p = trace_path(segs, grid, x0, coupling=coup,
+                   jump_factor=max(2.0, jump_move / abs(grid[1] - grid[0])))
+    L = np.c_[p.lengths[:, 0] + p.lengths[:, 1], p.lengths[:, 2]]
+    for j in p.jumps:
+        if np.max(np.abs(L[j] - L[j - 1])) > min_size:
+            return {"index": int(j), "total_length": float(grid[j]),
+                    "before": tuple(float(v) for v in L[j - 1]),
+                    "after": tuple(float(v) for v in L[j]), "state": p.lengths[j].copy()}
+    return None
+
+
+def reversal_cycle(module: DrivingModule, state, total_length: float, first: str = "stretch",
+                   n_increments: int = 240, jump_move: float = 1e-3, min_jump: float = 3e-3,
+                   max_iter: int = 4, tol: float = 1e-3) -> ReversalCycle:
+    """Reverse the actuator after every jump, from element lengths ``state`` at ``total_length``.
+
+    ``state`` is (a, l_I - a, l_II) (the inner split, m); ``first`` is the first sweep
+    direction. The increment is (l_t,max - l_t,min) / n_increments of the module.
+    """
+    require(first in ("stretch", "compress"), "first", first, "'stretch' or 'compress'")
+    segs, coup = module.elements()
+    st_I, st_II = module.tristable.stable_states(), module.bistable.stable_lengths()
+    lt_min = st_I[0][0] + st_II[0]
+    lt_max = st_I[-1][0] + st_II[-1]
+    dlt = (lt_max - lt_min) / n_increments
+    x, lt = np.asarray(state, dtype=float), float(total_length)
+    require(x.shape == (3,) and abs(x.sum() - lt) < 1e-9, "state", state,
+            f"(a, l_I - a, l_II) summing to total_length = {lt}")
+    order = ["stretch", "compress"] if first == "stretch" else ["compress", "stretch"]
+    hist = []
+    for it in range(2 * max_iter):
+        d = order[it % 2]
+        end = lt_max if d == "stretch" else lt_min
+        jmp = _first_jump(segs, coup, x, lt, end, dlt, jump_move, min_jump)
+        if jmp is None:
+            return ReversalCycle(False, {}, {}, float("nan"), "", it)
+        jmp["direction"] = d
+        hist.append(jmp)
+        x, lt = jmp["state"], jmp["total_length"]
+        if len(hist) >= 4:
+            a, b = hist[-1], hist[-3]
+            if (abs(a["total_length"] - b["total_length"]) <= 1.01 * dlt
+                    and np.max(np.abs(np.subtract(a["after"], b["after"]))) < tol):
+                s = hist[-1] if hist[-1]["direction"] == "stretch" else hist[-2]
+                c = hist[-2] if s is hist[-1] else hist[-1]
+                clean = lambda j: {k: v for k, v in j.items() if k != "state"}
+                gait = s["total_length"] - c["total_length"]
+                direction = "forward" if s["after"][0] > s["before"][0] else "backward"
+                return ReversalCycle(gait > 0, clean(s), clean(c), float(gait), direction, it + 1)
+    return ReversalCycle(False, {}, {}, float("nan"), "", 2 * max_iter)
+
+
+def reversal_cycles(module: DrivingModule, paths: ModulePaths | None = None,
+                    n_increments: int = 240, **kw) -> list:
+    """Every distinct closed :class:`ReversalCycle` seeded at a jump landing of the sweeps.
+
+    A jump reached while stretching seeds a cycle that compresses first, one reached
+    while compressing a cycle that stretches first. A module is *bidirectional* when it
+    has a forward and a backward cycle (Figure 4.2's Cycle-1 and Cycle-2).
+    """
+    if paths is None:
+        paths = module_paths(module, n_increments)
+    seeds = []
+    for p, first in ((paths.stretch, "compress"), (paths.compress, "stretch")):
+        L = np.c_[p.lengths[:, 0] + p.lengths[:, 1], p.lengths[:, 2]]
+        for j in p.jumps:
+            if np.max(np.abs(L[j] - L[j - 1])) > kw.get("min_jump", 3e-3):
+                seeds.append((p.lengths[j].copy(), float(p.total_length[j]), first))
+    out = []
+    for x, lt, first in seeds:
+        cyc = reversal_cycle(module, x, lt, first, n_increments, **kw)
+        if cyc.closed and not any(
+                abs(cyc.stretch_jump["total_length"] - o.stretch_jump["total_length"]) < 2e-3
+                and abs(cyc.compress_jump["total_length"] - o.compress_jump["total_length"]) < 2e-3
+                for o in out):
+            out.append(cyc)
     return out

@@ -101,9 +101,12 @@ def as_segment(obj, margin: float = 1e-9) -> Segment:
     w = hi - lo
     states = obj.stable_lengths
     require(len(states) == 2, "segment", obj, "a bistable segment (two stable lengths)")
+    blo, bhi = lo + margin * w, hi - margin * w
+    # a stable state on the end of the range (e.g. lambda = 1: l_min = L0) is kept inside
+    clamp = lambda v: min(max(float(v), blo), bhi)
     return Segment(energy=lambda l, o=obj: float(o.energy(l)),
-                   bounds=(lo + margin * w, hi - margin * w),
-                   contracted=float(states[0]), extended=float(states[1]),
+                   bounds=(blo, bhi),
+                   contracted=clamp(states[0]), extended=clamp(states[1]),
                    gradient=lambda l, o=obj: float(o.energy_gradient(l)),
                    curvature=(lambda l, o=obj: float(o.energy_curvature(l)))
                    if hasattr(obj, "energy_curvature") else None)
@@ -245,9 +248,33 @@ def _descend(prob: _Problem, x0, lt, max_step, gtol, max_iter=200000):
     return x
 
 
+def _escape_saddle(prob: _Problem, x, lt, step, gtol):
+    """A lower minimum next to a saddle x (None if x is stable or on a bound)."""
+    l = prob.full(x, lt)
+    span = prob.hi - prob.lo
+    if np.any(l <= prob.lo + 1e-7 * span) or np.any(l >= prob.hi - 1e-7 * span):
+        return None
+    w, V = np.linalg.eigh(prob.hessian(l))
+    if not w[0] < -1e-6 * max(float(np.abs(w).max()), 1e-300):
+        return None
+    e0 = prob.energy(x, lt)
+    best = None
+    for sgn in (1.0, -1.0):
+        xt = prob.clip(x + sgn * step * V[:, 0], lt)
+        et = prob.energy(xt, lt)
+        if et < e0 and (best is None or et < best[0]):
+            best = (et, xt)
+    if best is None:
+        return None
+    xd = _descend(prob, best[1], lt, max_step=step, gtol=gtol * 1e3)
+    xn, _ = _local_min(prob, xd, lt, gtol)
+    return xn
+
+
 def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
                gtol: float = 1e-10, kkt_tol: float = 1e-5,
-               direction: str | None = None, coupling=None) -> EquilibriumPath:
+               direction: str | None = None, coupling=None,
+               escape_saddles: bool = True) -> EquilibriumPath:
     """Follow local minima of E_t along the sequence ``total_lengths`` (m).
 
     Args:
@@ -264,6 +291,11 @@ def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
             several serial elements): an object with ``energy(l)``, ``gradient(l)`` (n,)
             and ``hessian(l)`` (n, n). E_t = sum E_i(l_i) + coupling.energy(l); the
             recorded ``force`` and ``force_imbalance`` then use dE_t/dl_i.
+        escape_saddles: when an increment's minimiser ends on a saddle (a negative
+            eigenvalue of the reduced Hessian, e.g. a symmetric state of identical
+            elements, which symmetric iterations never leave), step along the unstable
+            eigenvector (the side of lower energy), run gradient flow and re-polish;
+            a large move is recorded as a jump (an imperfection-triggered snap).
     """
     segs = [as_segment(s) for s in segments]
     require(len(segs) >= 2, "segments", len(segs), "at least 2 segments")
@@ -294,6 +326,17 @@ def trace_path(segments, total_lengths, start, *, jump_factor: float = 20.0,
                 moved = np.max(np.abs(np.append(xn - x, (lt[j] - xn.sum()) - (lt[j - 1] - x.sum()))))
                 if moved > jump_factor * dlt:
                     jumps.append(j)
+        if escape_saddles:
+            xs = _escape_saddle(prob, xn, lt[j], max(abs(lt[j] - lt[j - 1]) if j else 0.0,
+                                                     1e-4 * float((prob.hi - prob.lo).max())),
+                                gtol)
+            if xs is not None:
+                xn = xs
+                if j > 0:
+                    dlt = abs(lt[j] - lt[j - 1])
+                    moved = np.max(np.abs(np.append(xn - x, (lt[j] - xn.sum()) - (lt[j - 1] - x.sum()))))
+                    if moved > jump_factor * dlt and (not jumps or jumps[-1] != j):
+                        jumps.append(j)
         x = xn
         L[j] = prob.full(x, lt[j])
     energy = np.array([prob.total_energy(row) for row in L])
