@@ -60,7 +60,7 @@ II 79.6 -> 93.6; compress jump g -> h at 151 mm, I 80.5 -> 93.5, II 71.3 -> 57.5
 K2_II = 1.36e-3 N m/rad) the forward Cycle-1 (j -> b -> c -> h -> i -> j: b -> c at 152 mm,
 I 61.5 -> 94.3, II 89.6 -> 57.5; i -> j at 112 mm, I 53.4 -> 42.5, II 59.2 -> 69.4; gait
 40 mm): each with exactly the jump pattern Figure 4.2 describes. In the neighbourhood
-searched (K3 scales 0.4-1.25 and K2 from 0 to 0.9 K2c for each mechanism, about 120
+searched (K3 scales 0.4-1.25 and K2 from 0 to 0.9 K2c for each mechanism, about 70
 designs) no single parameter set had both cycles at once, consistent with the text's
 remark that the viable design space is "very narrow".
 
