@@ -23,8 +23,9 @@ references in :data:`QS_CYCLES`. :func:`cycle_ranges` gives both ranges for a de
 
 Measured (T = 8 s per cycle, 0.5 ms step, cycles 2-3; the first starts from state (0, 0)):
 Cycle-1 design +39.7 mm/cycle (quasi-static 40.1 mm), Cycle-2 design -34.0 mm/cycle
-(quasi-static 30.5 mm; the wave passes each jump by 2.5 mm), jumps within 1 mm of the
-quasi-static total lengths; about 14x real time.
+(quasi-static 25.5 mm; the wave passes each jump by 2.5 mm and the dynamic jumps land
+further, at 178.6 / 149.9 mm against the quasi-static 176.3 / 150.8 mm); forward jumps
+within 1 mm of the quasi-static total lengths; about 14-20x real time.
 
 :meth:`CompliantCrawler.run` steps through ``mujoco.rollout`` and returns a
 :class:`CompliantRecord`: the shared
@@ -83,8 +84,8 @@ STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 QS_CYCLES = {
     "forward": {"design": "cycle_1_forward", "stretch_jump": 0.15180, "compress_jump": 0.11172,
                 "gait": 0.04008},
-    "backward": {"design": "cycle_2_backward", "stretch_jump": 0.18139,
-                 "compress_jump": 0.15089, "gait": 0.03051},
+    "backward": {"design": "cycle_2_backward", "stretch_jump": 0.17630,
+                 "compress_jump": 0.15084, "gait": 0.02546},
 }
 
 
