@@ -159,8 +159,18 @@ def cmd_robot(args) -> int:
     from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
 
     t0 = time.perf_counter()
-    crawler = KreslingCrawler(cycle_period=args.cycle_period)
-    rec = crawler.run(cycles=args.cycles)
+    if args.cycle_period is None:
+        args.cycle_period = 4.0 if args.name == "kresling-crawler" else 8.0
+    if args.name == "kresling-crawler":
+        crawler = KreslingCrawler(cycle_period=args.cycle_period)
+        rec = crawler.run(cycles=args.cycles)
+        track = ("ring1", 0.35)
+    else:
+        from origami_mj.robots.compliant_crawler import design_crawler
+
+        crawler = design_crawler(args.direction, cycle_period=args.cycle_period)
+        rec = crawler.run(cycles=args.cycles).record
+        track = (None, None)
     g = gait_analysis(rec)
     out = {
         "robot": args.name,
@@ -181,8 +191,8 @@ def cmd_robot(args) -> int:
         dt = rec.time[1] - rec.time[0]
         stride = max(1, int(round(1.0 / (30.0 * dt))))
         qpos = rec.qpos[::stride]
-        write_model_video(args.video, m, qpos, fps=1.0 / (stride * dt), track_body="ring1",
-                          distance=0.35, azimuth=120.0, elevation=-25.0)
+        write_model_video(args.video, m, qpos, fps=1.0 / (stride * dt), track_body=track[0],
+                          distance=track[1], azimuth=120.0, elevation=-25.0)
         out["video"] = args.video
     if args.json:
         print(json.dumps(out, indent=2))
@@ -285,9 +295,12 @@ def main(argv=None) -> int:
     pd.set_defaults(func=cmd_demo)
 
     pb = sub.add_parser("robot", help="simulate a robot and report its gait")
-    pb.add_argument("name", choices=["kresling-crawler"])
+    pb.add_argument("name", choices=["kresling-crawler", "compliant-crawler"])
     pb.add_argument("--cycles", type=float, default=3.0)
-    pb.add_argument("--cycle-period", type=float, default=4.0, help="s per actuation cycle")
+    pb.add_argument("--cycle-period", type=float, default=None,
+                    help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
+    pb.add_argument("--direction", choices=["forward", "backward"], default="forward",
+                    help="compliant crawler: the Cycle-1 (forward) or Cycle-2 (backward) design")
     pb.add_argument("--video", help="write an mp4 of the run here")
     pb.add_argument("--json", action="store_true")
     pb.set_defaults(func=cmd_robot)

@@ -183,3 +183,16 @@ def test_frictionless_crawler_does_not_advance():
     # centre of mass drifts ~2 mm per cycle even so (soft-contact artefact), against a
     # gait of ~40 mm with friction.
     assert abs(g["gait_lengths"][1]) < 0.15 * QS_CYCLES["forward"]["gait"]
+
+
+def test_robot_cli_runs_the_compliant_crawler_backward():
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "origami_mj.cli", "robot", "compliant-crawler",
+                          "--direction", "backward", "--cycles", "2", "--json"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout)
+    assert res["gait_lengths"][-1] < -0.01  # the Cycle-2 design crawls backward
