@@ -8,8 +8,9 @@ works without importing anything first.
 |---|---|
 | ``origami_mj/MiuraReservoir-v0`` | the Table 5.1 Miura reservoir, feedback creases tracking a target |
 | ``origami_mj/KreslingCrawler-v0`` | the one-actuator multistable Kresling crawler in a pipe |
+| ``origami_mj/CompliantCrawler-v0`` | the one-actuator compliant bidirectional crawler (Chapter 4) |
 
-The compliant crawler, Miura crawler and quadruped environments arrive with their scenes.
+The Miura crawler and quadruped environments arrive with their scenes.
 """
 
 from gymnasium.envs.registration import register, registry
@@ -17,6 +18,7 @@ from gymnasium.envs.registration import register, registry
 _ENVS = {
     "origami_mj/MiuraReservoir-v0": "origami_mj.envs.miura_reservoir:MiuraReservoirEnv",
     "origami_mj/KreslingCrawler-v0": "origami_mj.envs.kresling_crawler:KreslingCrawlerEnv",
+    "origami_mj/CompliantCrawler-v0": "origami_mj.envs.compliant_crawler:CompliantCrawlerEnv",
 }
 
 for _id, _entry in _ENVS.items():

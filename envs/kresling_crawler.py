@@ -21,7 +21,7 @@ class KreslingCrawlerEnv(gym.Env):
     """Crawl forward in a pipe by commanding one total length.
 
     ## Action space
-    ``Box(min_length, max_length, (1,), float64)``: the commanded total length of the
+    The command is reached by a linear ramp over each env step. ``Box(min_length, max_length, (1,), float64)``: the commanded total length of the
     driving module, m (a position actuator tracks it).
 
     ## Observation space
@@ -113,12 +113,19 @@ class KreslingCrawlerEnv(gym.Env):
         self._prev_action = self.initial_length
         return self._obs(), {"head_x": self._head_x(), "tail_x": float(self.data.qpos[self._tail])}
 
+    def _ramp_to(self, target: float, start: float) -> None:
+        """The actuator moves linearly from the previous to the new command over the env
+        step (a motor of finite speed): a staircase command would jerk the anchors."""
+        n = self.frame_skip
+        for i in range(n):
+            self.data.ctrl[0] = start + (target - start) * (i + 0.5) / n
+            mujoco.mj_step(self.model, self.data)
+
     def step(self, action):
         a = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0],
                           self.action_space.low[0], self.action_space.high[0]))
         head0 = self._head_x()
-        self.data.ctrl[0] = a - self.initial_length
-        mujoco.mj_step(self.model, self.data, self.frame_skip)
+        self._ramp_to(a - self.initial_length, self._prev_action - self.initial_length)
         info = {}
         bad = [w for w in self.data.warning[:3] if w.number]
         terminated = bool(bad) or not np.all(np.isfinite(self.data.qpos))

@@ -107,3 +107,27 @@ def test_crawler_env_is_deterministic():
         outs.append([env.step([0.06])[0] for _ in range(10)])
     np.testing.assert_array_equal(np.array(outs[0]), np.array(outs[1]))
     env.close()
+
+
+COMPLIANT = "origami_mj.envs:origami_mj/CompliantCrawler-v0"
+
+
+@pytest.mark.parametrize("design,sign", [("forward", 1), ("backward", -1)])
+def test_compliant_crawler_env_moves_in_its_designs_direction(design, sign):
+    env = gym.make(COMPLIANT, design=design, episode_seconds=26.0)
+    check_env(env.unwrapped, skip_render_check=True)
+    c = env.unwrapped.crawler
+    obs, info = env.reset(seed=0)
+    positions, k = [], 0
+    while True:
+        t = k * env.unwrapped.dt
+        obs, r, term, trunc, info = env.step([float(c.commanded_length(t))])
+        positions.append(info["head_x"])
+        k += 1
+        if term or trunc:
+            break
+    assert not term
+    T, ramp = c.cycle_period, 0.25 * c.cycle_period
+    i1, i2 = (int(round((ramp + n * T) / env.unwrapped.dt)) - 1 for n in (1, 3))
+    assert sign * (positions[i2] - positions[i1]) > 0.04  # two steady cycles
+    env.close()
