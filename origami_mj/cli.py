@@ -69,10 +69,14 @@ def cmd_export(args) -> int:
     return 0
 
 
-def cmd_render(args) -> int:
+def _with_gl_fallback(run, args) -> int:
+    """Run a rendering command; if EGL cannot make a context, re-run it under OSMesa.
+
+    MuJoCo picks its GL backend at import, so the retry is a fresh process.
+    """
     if os.environ.get("MUJOCO_GL") != "osmesa" and not os.environ.get("_ORIGAMI_NO_FALLBACK"):
         try:
-            return _render(args)
+            return run(args)
         except Exception as exc:  # noqa: BLE001 - any backend failure falls back
             from origami_mj.rendering.video import RenderError
 
@@ -83,7 +87,11 @@ def cmd_render(args) -> int:
                        _ORIGAMI_NO_FALLBACK="1")
             return subprocess.call([sys.executable, "-m", "origami_mj.cli", *sys.argv[1:]],
                                    env=env)
-    return _render(args)
+    return run(args)
+
+
+def cmd_render(args) -> int:
+    return _with_gl_fallback(_render, args)
 
 
 def _render(args) -> int:
@@ -203,20 +211,7 @@ def cmd_robot(args) -> int:
 
 
 def cmd_record(args) -> int:
-    if os.environ.get("MUJOCO_GL") != "osmesa" and not os.environ.get("_ORIGAMI_NO_FALLBACK"):
-        try:
-            return _record(args)
-        except Exception as exc:  # noqa: BLE001 - any backend failure falls back
-            from origami_mj.rendering.video import RenderError
-
-            if not isinstance(exc, RenderError):
-                raise
-            print(f"EGL failed ({exc}); retrying with OSMesa", file=sys.stderr)
-            env = dict(os.environ, MUJOCO_GL="osmesa", PYOPENGL_PLATFORM="osmesa",
-                       _ORIGAMI_NO_FALLBACK="1")
-            return subprocess.call([sys.executable, "-m", "origami_mj.cli", *sys.argv[1:]],
-                                   env=env)
-    return _record(args)
+    return _with_gl_fallback(_record, args)
 
 
 def _record(args) -> int:
