@@ -77,7 +77,6 @@ Units: lengths m, angles rad, stiffness N m/rad, energy J, force N.
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, field
 

@@ -32,7 +32,12 @@ supports' reactions are R = K dx - P D^T on the fixed DOFs; the block force F is
 axial force the module exerts on the fixture at the right end, F = -sum_right R_x =
 sum over the right end nodes of (P D - K dx)_x: the cap pressure plus the truss forces
 onto the end nodes. F > 0 means the blocked module pushes outward (the extension type
-wants to extend); the left fixture gets the opposite force (global equilibrium, tested).
+wants to extend); the left fixture is pushed by -F (global equilibrium, tested).
+
+Non-uniform deformation (Figure 2.7): the tube is mirror-symmetric about its mid-length
+and the model is linear, so the computed pattern is symmetric: the two end cells extend
+and the middle cell(s) contract (``cell_strain``); the one-end-contracts, other-end-extends
+pattern of Figure 2.7 needs an asymmetry this model does not have.
 B = F / (P A0) (Eq. 2.4), A0 = 2 a^2 sin(theta0) sin(gamma) sqrt(1 - sin^2 theta0 sin^2 gamma).
 The model is linear, so F is proportional to P and B does not depend on P; scaling every
 stiffness by the same factor changes dx but not F, so only stiffness *ratios* matter.
@@ -346,7 +351,7 @@ class BlockForceModel:
         """Eq. 2.5 with the end nodes held longitudinally; see the module docstring.
 
         Returns dict: ``F`` (N, > 0 pushes the fixtures apart), ``B`` (Eq. 2.4), ``F_left``
-        (x force on the left fixture, = -F), ``dx`` (N, 3) displacements (m),
+        (x reaction of the left fixture on the module, = F by global equilibrium), ``dx`` (N, 3) displacements (m),
         ``cell_strain`` (length change of each unit cell / its rest length),
         ``nonuniformity`` (max |cell_strain|), ``bar_force`` (N), ``pattern``, ``K``, ``D``,
         ``constraint_reactions`` (reactions at the three transverse rigid-body constraints,

@@ -38,7 +38,6 @@ is the slow stretch-and-compress sweep of the module held at its tail (no ground
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 import mujoco
@@ -60,7 +59,7 @@ from origami_mj.mjcf.compliant_module import (
 )
 from origami_mj.patterns.pattern import require
 
-from .kresling_crawler import CrawlerRecord, gait_analysis
+from .kresling_crawler import CrawlerRecord, gait_analysis, rollout_command
 
 __all__ = [
     "QS_CYCLES",
@@ -178,22 +177,8 @@ class CompliantCrawler:
         """Run ``cycles`` actuation cycles (plus the initial ramp) from the initial state."""
         require(cycles > 0, "cycles", cycles, "> 0")
         m, d = self.model, self.data
-        if record_every is None:
-            record_every = max(1, int(round(2e-3 / m.opt.timestep)))
-        mujoco.mj_resetData(m, d)
-        mujoco.mj_forward(m, d)
-        dt = m.opt.timestep
-        nstep = int(round((0.25 + cycles) * self.cycle_period / dt))
-        t_mid = (np.arange(nstep) + 0.5) * dt
-        ctrl = (self.commanded_length(t_mid) - self.initial_length)[:, None]
-        state0 = np.empty(mujoco.mj_stateSize(m, STATE))
-        mujoco.mj_getState(m, d, state0, STATE)
-        t0 = time.perf_counter()
-        state, sensors = rollout.rollout(m, d, state0[None], ctrl[None])
-        wall = time.perf_counter() - t0
-        state, sensors = state[0, ::record_every], sensors[0, ::record_every]
-        if not np.all(np.isfinite(state)):
-            raise RuntimeError("the crawler simulation diverged: reduce spec.timestep")
+        state, sensors, wall = rollout_command(m, d, self.commanded_length, self.initial_length,
+                                               (0.25 + cycles) * self.cycle_period, record_every)
         q = state[:, 1:1 + m.nq]
         L0 = self._L0
         a = L0["inner1"] + q[:, self._adr["inner1_length"]]

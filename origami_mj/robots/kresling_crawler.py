@@ -96,25 +96,9 @@ class KreslingCrawler:
         """
         require(cycles > 0, "cycles", cycles, "> 0")
         m, d = self.model, self.data
-        if record_every is None:
-            record_every = max(1, int(round(2e-3 / m.opt.timestep)))
-        mujoco.mj_resetData(m, d)
-        mujoco.mj_forward(m, d)
-        dt = m.opt.timestep
         t_end = 0.25 * self.cycle_period + cycles * self.cycle_period
-        nstep = int(round(t_end / dt))
-        # ctrl is the offset of the total-length tendon from its initial value; sampled
-        # at each step's midpoint (implicitfast holds it over the step)
-        t_mid = (np.arange(nstep) + 0.5) * dt
-        ctrl = (self.commanded_length(t_mid) - self.initial_length)[:, None]
-        state0 = np.empty(mujoco.mj_stateSize(m, STATE))
-        mujoco.mj_getState(m, d, state0, STATE)
-        t0 = time.perf_counter()
-        state, sensors = rollout.rollout(m, d, state0[None], ctrl[None])
-        wall = time.perf_counter() - t0
-        state, sensors = state[0, ::record_every], sensors[0, ::record_every]
-        if not np.all(np.isfinite(state)) or any(w.number for w in d.warning[:3]):
-            raise RuntimeError("the crawler simulation diverged: reduce spec.timestep")
+        state, sensors, wall = rollout_command(m, d, self.commanded_length, self.initial_length,
+                                               t_end, record_every)
         qpos = state[:, 1:1 + m.nq]
         lengths = np.column_stack([self.spec.lengths()[k] + qpos[:, self._seg[k]]
                                    for k in range(2)])
@@ -126,6 +110,35 @@ class KreslingCrawler:
             tail_force=sensors[:, self._touch_tail].sum(axis=1),
             head_force=sensors[:, self._touch_head].sum(axis=1),
             wall_seconds=wall, cycle_period=self.cycle_period, qpos=qpos)
+
+
+def rollout_command(model, data, command, initial_length: float, t_end: float,
+                    record_every: int | None = None):
+    """Run a length-commanded robot from reset through ``mujoco.rollout``.
+
+    ``command(t)`` is the total length (m); the actuator's ctrl is its offset from
+    ``initial_length``, sampled at each step's midpoint (held over the step). Returns the
+    recorded states, sensor data (every ``record_every`` steps; default every 2 ms) and
+    the wall time. Raises RuntimeError if the run diverged.
+    """
+    m, d = model, data
+    if record_every is None:
+        record_every = max(1, int(round(2e-3 / m.opt.timestep)))
+    mujoco.mj_resetData(m, d)
+    mujoco.mj_forward(m, d)
+    dt = m.opt.timestep
+    nstep = int(round(t_end / dt))
+    t_mid = (np.arange(nstep) + 0.5) * dt
+    ctrl = (command(t_mid) - initial_length)[:, None]
+    state0 = np.empty(mujoco.mj_stateSize(m, STATE))
+    mujoco.mj_getState(m, d, state0, STATE)
+    t0 = time.perf_counter()
+    state, sensors = rollout.rollout(m, d, state0[None], ctrl[None])
+    wall = time.perf_counter() - t0
+    state, sensors = state[0, ::record_every], sensors[0, ::record_every]
+    if not np.all(np.isfinite(state)) or any(w.number for w in d.warning[:3]):
+        raise RuntimeError("the crawler simulation diverged: reduce the model's timestep")
+    return state, sensors, wall
 
 
 def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
