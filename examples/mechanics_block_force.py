@@ -21,12 +21,12 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from origami_mj.mechanics.fluidic_block_force import BlockForceModel, block_force_map  # noqa: E402
+from origami_mj.mechanics.fluidic_block_force import BlockForceModel, block_force_map
 
 GAMMAS = (40.0, 50.0, 60.0, 70.0, 80.0)
 THETAS = np.arange(48.0, 89.0, 2.0)
@@ -65,8 +65,8 @@ def plot_deformed(path, pressure):
         p = r["pattern"]
         scale = 0.15 * m.a / max(np.max(np.abs(r["dx"])), 1e-30)
         ax = fig.add_subplot(1, 3, k + 1, projection="3d")
-        for x, style in ((p.nodes, dict(color="0.7", lw=0.6)),
-                         (p.nodes + scale * r["dx"], dict(color="C3", lw=1.0))):
+        for x, style in ((p.nodes, {"color": "0.7", "lw": 0.6}),
+                         (p.nodes + scale * r["dx"], {"color": "C3", "lw": 1.0})):
             for i, j in p.bars:
                 ax.plot(*x[[i, j]].T * 1e3, **style)
         ax.set_title(f"theta0 = {t:.0f} deg, x{scale:.0f}\ncell strain "

@@ -6,8 +6,16 @@ import numpy as np
 import pytest
 
 from origami_mj.mechanics.fluidic_block_force import (
-    BlockForceModel, appendix_a_stiffness, compatibility_matrix, crease_jacobian,
-    enclosed_volume, miura_tube, rigid_folding_block_force, stiffness_matrix, volume_gradient)
+    BlockForceModel,
+    appendix_a_stiffness,
+    compatibility_matrix,
+    crease_jacobian,
+    enclosed_volume,
+    miura_tube,
+    rigid_folding_block_force,
+    stiffness_matrix,
+    volume_gradient,
+)
 from origami_mj.mechanics.fluidic_free_stroke import crease_angles
 from origami_mj.mechanics.lattice import dihedral_angles
 from origami_mj.mechanics.miura_kinematics import tube_module

@@ -68,9 +68,20 @@ from ..patterns.pattern import FACET, FOLD, CreasePattern, build_topology, requi
 from .lattice import dihedral_gradients
 from .miura_kinematics import tube_module, tube_module_derivatives
 
-__all__ = ["miura_tube", "tube_cap_faces", "compatibility_matrix", "crease_jacobian",
-           "enclosed_volume", "volume_gradient", "appendix_a_stiffness", "stiffness_matrix",
-           "BlockForceModel", "block_force", "rigid_folding_block_force", "block_force_map"]
+__all__ = [
+    "BlockForceModel",
+    "appendix_a_stiffness",
+    "block_force",
+    "block_force_map",
+    "compatibility_matrix",
+    "crease_jacobian",
+    "enclosed_volume",
+    "miura_tube",
+    "rigid_folding_block_force",
+    "stiffness_matrix",
+    "tube_cap_faces",
+    "volume_gradient",
+]
 
 
 def _check_design(a, b, sector_angle, fold_angle, n_cells):

@@ -59,7 +59,8 @@ class Scene:
         fixed_axes: {'x'|'y'|'z': node indices} whose coordinate is held (no joint).
         actuation: the actuated crease groups, one control channel each.
         sensors: hinge indices whose angles are MuJoCo sensor data (None: no sensor).
-        draw_facets: add a physics-free flex that draws the facets as shaded surfaces.
+        draw_facets: add a physics-free flex that draws the facets as shaded surfaces (off by
+            default: it costs ~17 % of a step; renderers build a drawing twin by themselves).
     Numerics:
         timestep: s. integrator: one of INTEGRATORS.
     """
@@ -79,7 +80,7 @@ class Scene:
     fixed_axes: dict = field(default_factory=dict)
     actuation: list = field(default_factory=list)
     sensors: np.ndarray | None = None
-    draw_facets: bool = True
+    draw_facets: bool = False
     timestep: float = 5e-4
     integrator: str = "RK4"
 
