@@ -52,7 +52,7 @@ def test_cycle_measures_on_known_signals():
     ref = y
     e, s = shifted_mse(y[137:1137], ref, 500)
     assert s == 137 and e == pytest.approx(0.0, abs=1e-24)
-    z, amp, period = reference_cycle("vanderpol", dt)
+    _z, amp, period = reference_cycle("vanderpol", dt)
     assert period == pytest.approx(6.663, abs=0.02)
     np.testing.assert_allclose(amp, np.ptp(van_der_pol(sample_times(200.0))[-5000:], axis=0),
                                rtol=1e-3)
@@ -147,3 +147,20 @@ def test_invalid_long_run_parameters_are_named(all_sensors):
         long_run(res, 50.0, window=5.0)
     with pytest.raises(ValueError, match="sensors"):
         pattern_reservoir(baseline_pattern(3, 3), sensors="none")
+
+
+def test_example_smoke(tmp_path):
+    import importlib.util
+    import json
+
+    path = os.path.join(os.path.dirname(__file__), "..", "examples", "reservoir_robustness.py")
+    spec = importlib.util.spec_from_file_location("reservoir_robustness", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    summary = mod.main(["--smoke", "--json", "--out", str(tmp_path)])
+    assert summary["long_run"].keys() == {"vanderpol"}
+    assert summary["failure"].keys() == {"all", "feedback"}
+    assert summary["long_run"]["vanderpol"]["finite"]
+    assert os.path.getsize(tmp_path / "robustness.png") > 1000
+    text = (tmp_path / "robustness_summary.json").read_text()
+    assert "NaN" not in text and json.loads(text) == summary

@@ -4,6 +4,7 @@
 * :mod:`.readout`: the linear readout (Eqs. 5.15-5.17), MSE / NMSE, multiplexing.
 * :mod:`.tasks`: target generators (Table 5.2, Eqs. 5.18-5.20).
 * :mod:`.reservoir`: :class:`OrigamiReservoir` (teacher forcing, training, closed loop).
+* :mod:`.robustness`: recovery from rest, long runs, the 5.3.2 sensor/actuator failure test.
 """
 
 from .readout import LinearReadout, combined_mse, mse, multiplex, nmse

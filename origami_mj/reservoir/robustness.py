@@ -31,6 +31,7 @@ sensor fails); the output the readout *would* give on the true crease angles is 
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -170,6 +171,12 @@ def reference_cycle(task: str, sample_period: float = 0.01, seconds: float = 100
     ``task`` as :func:`pattern_target`, integrated for ``warmup + seconds`` and the first
     ``warmup`` s dropped (the ODEs start off the cycle).
     """
+    z, amp, period = _cycle(str(task), float(sample_period), float(seconds), float(warmup))
+    return z.copy(), amp.copy(), period
+
+
+@functools.lru_cache(maxsize=16)
+def _cycle(task, sample_period, seconds, warmup):
     t = sample_times(warmup + seconds, sample_period)
     z = pattern_target(task, t)[int(round(warmup / sample_period)):]
     amp, period = cycle_stats(z, sample_period)
@@ -194,9 +201,13 @@ def shifted_mse(output, reference, max_shift: int):
     return float(best), int(arg)
 
 
-def _cycle_reference(task, dt, rows, period_samples):
-    z, amp, period = reference_cycle(task, dt, seconds=(rows + period_samples + 10) * dt)
-    return z, amp, period
+def _cycle_reference(task, dt, rows):
+    """The target cycle with enough rows for ``rows`` samples and shifts up to a period."""
+    _, _, period = reference_cycle(task, dt)
+    P = int(math.ceil(period / dt))
+    seconds = 100.0 * max(1, math.ceil((rows + P + 10) * dt / 100.0))
+    z, amp, period = reference_cycle(task, dt, seconds=seconds)
+    return z, amp, period, P
 
 
 # -- long run from rest ---------------------------------------------------------------------
@@ -218,6 +229,8 @@ class LongRunResult:
     info: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
+        """JSON-able numbers; ``*_min`` / ``*_max`` / ``*_range`` skip the first window
+        (the transient from rest)."""
         ratio = self.amplitude / self.target_amplitude
         on = ~np.isnan(self.period)
         return {
@@ -237,6 +250,7 @@ class LongRunResult:
             "mse_shifted_last": float(self.mse_shifted[-1]),
             "mse_shifted_max_after_recovery": self.info.get("mse_shifted_max_after_recovery"),
             "recovery_time_s": self.info.get("recovery_time_s"),
+            "drift_from_s": self.info.get("drift_from_s"),
             "amplitude_drift": self.info.get("amplitude_drift"),
             "period_drift": self.info.get("period_drift"),
             "finite": bool(np.all(np.isfinite(self.outputs))),
@@ -260,8 +274,10 @@ def long_run(reservoir, seconds: float = 1000.0, task: str = "vanderpol",
     the target's. ``recovered_at``: start of the first window after which every window is
     on the cycle (None if the last one is not); ``stays_on_cycle``: that happened and the
     run has at least two windows after it. ``info['recovery_time_s']``: the same at
-    one-period resolution on the amplitudes alone. Drifts (in ``info``): last minus first
-    on-cycle window, relative to the target's amplitude / period. Raises
+    one-period resolution on the amplitudes alone. Drifts (in ``info``): last window minus
+    the first on-cycle window that starts after ``recovery_time_s`` (``drift_from_s``),
+    relative to the target's amplitude / period; ``mse_shifted_max_after_recovery`` over
+    the same windows. Raises
     :class:`DivergenceError` if the loop blows up. ``keep_every`` thins the stored outputs.
     """
     if not np.isfinite(seconds) or seconds <= 0:
@@ -278,8 +294,7 @@ def long_run(reservoir, seconds: float = 1000.0, task: str = "vanderpol",
     if n < nw:
         raise ValueError(f"seconds={seconds!r} is invalid: shorter than one window ({window:g} s)")
     times, out, _s, _f, _st = _closed_loop(reservoir, n, from_rest=from_rest, keep_states=False)
-    P = int(math.ceil(target_period / dt))
-    ref, _, _ = _cycle_reference(task, dt, nw, P)
+    ref, _, _, P = _cycle_reference(task, dt, nw)
     starts = np.arange(0, n - nw + 1, nw)
     amps, pers, errs = [], [], []
     for s in starts:
@@ -306,9 +321,16 @@ def long_run(reservoir, seconds: float = 1000.0, task: str = "vanderpol",
             i -= 1
         info["recovery_time_s"] = float(i * P * dt)
     if rec is not None:
-        info["amplitude_drift"] = ((amps[-1] - amps[rec]) / target_amp).tolist()
-        info["period_drift"] = float((pers[-1] - pers[rec]) / target_period)
-        info["mse_shifted_max_after_recovery"] = float(errs[rec:].max())
+        # drifts from the first window that starts after the transient (if any is left)
+        base = rec
+        if info["recovery_time_s"] is not None:
+            later = np.flatnonzero((starts >= rec * nw) & (starts * dt >= info["recovery_time_s"]))
+            if len(later):
+                base = int(later[0])
+        info["drift_from_s"] = float(starts[base] * dt)
+        info["amplitude_drift"] = ((amps[-1] - amps[base]) / target_amp).tolist()
+        info["period_drift"] = float((pers[-1] - pers[base]) / target_period)
+        info["mse_shifted_max_after_recovery"] = float(errs[base:].max())
     t0 = times[0]
     return LongRunResult(time=(times - t0)[::keep_every], outputs=out[::keep_every],
                          window_start=starts * dt, amplitude=amps, period=pers,
@@ -382,9 +404,8 @@ def failure_test(reservoir, seconds_before: float = 20.0, failure_seconds: float
     ref = pattern_target(task, times if task == "lissajous" else times - times[0],
                          x0=out[0])
     _, target_amp, target_period = reference_cycle(task, dt)
-    P = int(math.ceil(target_period / dt))
     phases = {"before": slice(0, nb), "during": slice(nb, nb + nf), "after": slice(nb + nf, n)}
-    cyc, _, _ = _cycle_reference(task, dt, max(nb, nf, na), P)
+    cyc, _, _, P = _cycle_reference(task, dt, max(nb, nf, na))
     metrics = {"task": task, "sensors": sensors, "seconds_before": nb * dt,
                "failure_seconds": nf * dt, "seconds_after": na * dt,
                "n_sensors": int(len(reservoir.sensors)),
