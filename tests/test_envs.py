@@ -131,3 +131,11 @@ def test_compliant_crawler_env_moves_in_its_designs_direction(design, sign):
     i1, i2 = (int(round((ramp + n * T) / env.unwrapped.dt)) - 1 for n in (1, 3))
     assert sign * (positions[i2] - positions[i1]) > 0.04  # two steady cycles
     env.close()
+
+
+@pytest.mark.parametrize("env_id,kwargs", [(ENV, SMALL), (CRAWLER, {}), (COMPLIANT, {})])
+def test_stable_baselines3_env_checker_passes(env_id, kwargs):
+    sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")
+    env = gym.make(env_id, **kwargs)
+    sb3_checker.check_env(env.unwrapped, warn=False)
+    env.close()
