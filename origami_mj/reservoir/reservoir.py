@@ -439,28 +439,62 @@ class OrigamiReservoir:
             raise RuntimeError("the reservoir is not trained: call train() first")
         if not np.isfinite(seconds) or seconds <= 0:
             raise ValueError(f"seconds={seconds!r} is invalid: must be > 0 and finite")
+        if from_rest:
+            self.sim.reset()
+        n = int(round(seconds / self.sample_period))
+        times, outputs, _, _, states = self.run_closed_loop(
+            n, inputs=inputs, max_output=max_output, check_every=check_every)
+        return ClosedLoopResult(time=times, outputs=outputs, states=states)
+
+    def run_closed_loop(self, n: int, inputs=None, fail=None, failed_sensors=None,
+                        max_output: float = 1e3, check_every: int = 100,
+                        keep_states: bool = True):
+        """``n`` closed-loop samples from the current state; the engine of :meth:`closed_loop`.
+
+        ``fail`` (n,) bool marks samples of a sensor/actuator outage (Section 5.3.2): the
+        readout then sees zeros on ``failed_sensors`` (default: every sensor; with
+        multiplexing, in the delayed copies too) and the feedback creases get z = 0.
+        Returns (times, outputs, shadow, fed, states): the outputs z*(t_j) the readout
+        produced, ``shadow`` the readout on the true angles, ``fed`` the feedback applied
+        over [t_j, t_j + T_s), and the true sensor angles (None unless ``keep_states``).
+
+        Stepping: for the Euler family ``mj_step1`` (sensors at t_j), the readout, the new
+        ctrl, ``mj_passive`` redone (the plugin's rest angles phi0 + W tanh(ctrl) were
+        evaluated with the previous ctrl), ``mj_step2`` and k - 1 more steps; otherwise a
+        block of k steps and ``mj_forward``.
+        """
+        if self.readout is None:
+            raise RuntimeError("the reservoir is not trained: call train() first")
         sim = self.sim
         m, d = sim.model, sim.data
-        if from_rest:
-            sim.reset()
-        n = int(round(seconds / self.sample_period))
         k = self.steps_per_sample
         W = self.readout.weights
         w0, w1 = W[0], W[1:]
         nfb = self.n_feedback
         fb = self._fb_channels
         ic = self._input_channel
-        sensor = slice(0, len(self.sensors))
+        ns = len(self.sensors)
+        tau = getattr(self, "tau", 0)
+        if w1.shape[0] != ns * (tau + 1):
+            raise ValueError("the readout does not match the reservoir's sensors")
+        fail = np.zeros(n, dtype=bool) if fail is None else np.asarray(fail, dtype=bool)
+        if fail.shape != (n,):
+            raise ValueError(f"fail has shape {fail.shape}: must be ({n},)")
+        keep = np.ones(ns)
+        if failed_sensors is None:
+            keep[:] = 0.0
+        else:
+            keep[np.asarray(failed_sensors, dtype=int)] = 0.0
         t_start = float(d.time)
         times = t_start + np.arange(n) * self.sample_period
         u = None
         if ic is not None and inputs is not None:
             u = self.input_gain * np.asarray(inputs(times - t_start), dtype=float).ravel()
-        ns = len(self.sensors)
-        tau = getattr(self, "tau", 0)
-        states = np.empty((n, ns))
         outputs = np.empty((n, W.shape[1]))
-        buf = None  # delayed states for multiplexing: [phi(j), phi(j-1), ..., phi(j-tau)]
+        shadow = np.empty((n, W.shape[1]))
+        fed = np.empty((n, nfb))
+        states = np.empty((n, ns)) if keep_states else None
+        buf = sbuf = None  # delayed states [phi(j), ..., phi(j-tau)]: as seen / true
         split = self._scene.integrator in EULER_FAMILY
         if not split:
             mujoco.mj_forward(m, d)
@@ -468,30 +502,32 @@ class OrigamiReservoir:
         for j in range(n):
             if split:
                 mujoco.mj_step1(m, d)
-            phi = d.sensordata[sensor]
+            phi = d.sensordata[:ns].copy()
+            seen = phi * keep if fail[j] else phi
             if tau:
                 if buf is None:
-                    buf = np.tile(phi, tau + 1)
+                    buf, sbuf = np.tile(seen, tau + 1), np.tile(phi, tau + 1)
                 else:
-                    buf[ns:] = buf[:-ns]
-                    buf[:ns] = phi
-                z = w0 + buf @ w1
+                    buf[ns:], sbuf[ns:] = buf[:-ns], sbuf[:-ns]
+                    buf[:ns], sbuf[:ns] = seen, phi
+                z, zs = w0 + buf @ w1, w0 + sbuf @ w1
             else:
-                z = w0 + phi @ w1
-            states[j] = phi
-            outputs[j] = z
+                z, zs = w0 + seen @ w1, w0 + phi @ w1
+            outputs[j], shadow[j] = z, zs
+            if states is not None:
+                states[j] = phi
             if not (np.all(np.isfinite(z)) and np.all(np.abs(z) <= max_output)):
                 sim.set_state(good)
                 raise DivergenceError(
                     f"closed loop diverged at t = {times[j]:.6g} s: output {z.tolist()} "
                     f"left |z| <= {max_output:g}", float(times[j]), None)
+            zf = np.zeros(nfb) if fail[j] else z[:nfb]
+            fed[j] = zf
             if nfb:
-                d.ctrl[fb] = z[:nfb]
+                d.ctrl[fb] = zf
             if u is not None:
                 d.ctrl[ic] = u[j]
             if split:
-                # the plugin's passive forces (rest angles phi0 + W tanh(ctrl)) were
-                # evaluated by mj_step1 with the previous ctrl: redo them with the new one
                 # so this step sees z*(t_j), as the teacher forcing's first step sees z(t_j)
                 mujoco.mj_passive(m, d)
                 mujoco.mj_step2(m, d)
@@ -505,4 +541,4 @@ class OrigamiReservoir:
                 good = sim.get_state()
         if split:
             mujoco.mj_forward(m, d)
-        return ClosedLoopResult(time=times, outputs=outputs, states=states)
+        return times, outputs, shadow, fed, states

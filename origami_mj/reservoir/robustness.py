@@ -15,14 +15,10 @@
   (N_s = N, every fold crease a sensor) and ``sensors='feedback'`` (N_s = N_a = 0.3 N,
   the feedback creases only), trained on a pattern task.
 
-The closed loop here is written against :class:`OrigamiReservoir`'s public pieces (``sim``,
-``readout.weights``, ``sample_period``, ``steps_per_sample``, ``sensors``, ``_fb_channels``)
-and steps exactly as :meth:`OrigamiReservoir.closed_loop` does (``mj_step1``, readout,
-new ctrl, ``mj_passive`` redone, ``mj_step2`` and ``k - 1`` more steps for the Euler
-family; a block of steps and ``mj_forward`` otherwise), so with no failure it reproduces
-``closed_loop`` to rounding (tested). The only difference is a per-sample failure mask:
-on a failed sample the readout's input (the sensor vector, and the delayed copies of it
-when the readout multiplexes) is zeroed on the failed sensors, and the feedback ctrl is 0.
+The closed loop is :meth:`OrigamiReservoir.run_closed_loop`, the same engine as
+:meth:`OrigamiReservoir.closed_loop`, given a per-sample failure mask: on a failed sample
+the readout's input (the sensor vector, and the delayed copies of it when the readout
+multiplexes) is zeroed on the failed sensors, and the feedback ctrl is 0.
 
 During a failure the readout's output is w0 + (zeroed sensors) W (the bias alone when every
 sensor fails); the output the readout *would* give on the true crease angles is kept as
@@ -35,11 +31,8 @@ import functools
 import math
 from dataclasses import dataclass, field
 
-import mujoco
 import numpy as np
 
-from origami_mj.mjcf.presets import EULER_FAMILY
-from origami_mj.simulation.simulator import DivergenceError
 
 from .readout import combined_mse
 from .tasks import pattern_target, sample_times
@@ -57,79 +50,11 @@ def _closed_loop(res, n: int, fail=None, failed_sensors=None, from_rest: bool = 
     (on the zeroed sensors when failed), shadow the readout on the true angles, fed the
     feedback values applied over [t_j, t_j + T_s), states the true angles (or None).
     """
-    if res.readout is None:
-        raise RuntimeError("the reservoir is not trained: call train() first")
-    sim = res.sim
-    m, d = sim.model, sim.data
     if from_rest:
-        sim.reset()
-    k = res.steps_per_sample
-    W = res.readout.weights
-    w0, w1 = W[0], W[1:]
-    nfb = res.n_feedback
-    fb = res._fb_channels
-    ns = len(res.sensors)
-    tau = getattr(res, "tau", 0)
-    if w1.shape[0] != ns * (tau + 1):
-        raise ValueError("the readout does not match the reservoir's sensors")
-    fail = np.zeros(n, dtype=bool) if fail is None else np.asarray(fail, dtype=bool)
-    zero = np.zeros(ns, dtype=bool)
-    if failed_sensors is None:
-        zero[:] = True
-    else:
-        zero[np.asarray(failed_sensors, dtype=int)] = True
-    keep = ~zero
-    t_start = float(d.time)
-    times = t_start + np.arange(n) * res.sample_period
-    outputs = np.empty((n, W.shape[1]))
-    shadow = np.empty((n, W.shape[1]))
-    fed = np.empty((n, nfb))
-    states = np.empty((n, ns)) if keep_states else None
-    buf = sbuf = None   # delayed (as seen by the readout) / true states when multiplexing
-    split = res.scene.integrator in EULER_FAMILY
-    if not split:
-        mujoco.mj_forward(m, d)
-    good = sim.get_state()
-    for j in range(n):
-        if split:
-            mujoco.mj_step1(m, d)
-        phi = d.sensordata[:ns].copy()
-        seen = phi * keep if fail[j] else phi
-        if tau:
-            if buf is None:
-                buf, sbuf = np.tile(seen, tau + 1), np.tile(phi, tau + 1)
-            else:
-                buf[ns:], sbuf[ns:] = buf[:-ns], sbuf[:-ns]
-                buf[:ns], sbuf[:ns] = seen, phi
-            z, zs = w0 + buf @ w1, w0 + sbuf @ w1
-        else:
-            z, zs = w0 + seen @ w1, w0 + phi @ w1
-        outputs[j], shadow[j] = z, zs
-        if states is not None:
-            states[j] = phi
-        if not (np.all(np.isfinite(z)) and np.all(np.abs(z) <= max_output)):
-            sim.set_state(good)
-            raise DivergenceError(
-                f"closed loop diverged at t = {times[j]:.6g} s: output {z.tolist()} "
-                f"left |z| <= {max_output:g}", float(times[j]), None)
-        zf = np.zeros(nfb) if fail[j] else z[:nfb]
-        fed[j] = zf
-        if nfb:
-            d.ctrl[fb] = zf
-        if split:
-            mujoco.mj_passive(m, d)  # the plugin's rest angles with the new ctrl (as closed_loop)
-            mujoco.mj_step2(m, d)
-            if k > 1:
-                mujoco.mj_step(m, d, k - 1)
-        else:
-            mujoco.mj_step(m, d, k)
-            mujoco.mj_forward(m, d)
-        if (j + 1) % check_every == 0:
-            sim._check(good)
-            good = sim.get_state()
-    if split:
-        mujoco.mj_forward(m, d)
-    return times, outputs, shadow, fed, states
+        res.sim.reset()
+    return res.run_closed_loop(n, fail=fail, failed_sensors=failed_sensors,
+                               max_output=max_output, check_every=check_every,
+                               keep_states=keep_states)
 
 
 # -- limit-cycle measures ---------------------------------------------------------------------
