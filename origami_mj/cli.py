@@ -69,6 +69,14 @@ def cmd_export(args) -> int:
     return 0
 
 
+def cmd_export_all(args) -> int:
+    from origami_mj.default_models import write_default_models
+
+    for path in write_default_models(args.out):
+        print(path)
+    return 0
+
+
 def _with_gl_fallback(run, args) -> int:
     """Run a rendering command; if EGL cannot make a context, re-run it under OSMesa.
 
@@ -269,6 +277,9 @@ def main(argv=None) -> int:
     pem.add_argument("--seed", type=int, default=0)
     pem.add_argument("--out", default="assets/miura_9x9.xml")
     pem.set_defaults(func=cmd_export)
+    pea = pe_sub.add_parser("all", help="every default model, into a folder")
+    pea.add_argument("--out", default="assets")
+    pea.set_defaults(func=cmd_export_all)
 
     pr = sub.add_parser("render", help="simulate and render to mp4 (headless)")
     pr.add_argument("kind", nargs="?", choices=["miura"], default="miura")

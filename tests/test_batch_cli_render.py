@@ -83,17 +83,18 @@ def test_headless_render_gives_frames_of_the_requested_size(tmp_path):
     assert os.path.getsize(path) > 1000
 
 
-def test_shipped_default_model_matches_the_generator():
-    """assets/miura_9x9.xml is `origami-mj export miura` output (regenerate with that)."""
-    from origami_mj.cli import _default_scene
-    from origami_mj.mjcf.builder import mjcf_xml
-    from origami_mj.reservoir.sheet import baseline_pattern
+def test_shipped_default_models_match_their_generators():
+    """assets/*.xml are `origami-mj export all` output (regenerate with that command)."""
+    from origami_mj.default_models import default_models
 
-    path = os.path.join(os.path.dirname(__file__), "..", "assets", "miura_9x9.xml")
-    with open(path) as f:
-        shipped = f.read()
-    p = baseline_pattern()
-    assert shipped == mjcf_xml(p, _default_scene(p, 0), draw_facets=True)
+    folder = os.path.join(os.path.dirname(__file__), "..", "assets")
+    for name, xml in default_models().items():
+        with open(os.path.join(folder, name)) as f:
+            assert f.read() == xml, f"assets/{name} is stale: run origami-mj export all"
+        model = mujoco.MjModel.from_xml_string(xml)
+        data = mujoco.MjData(model)
+        mujoco.mj_step(model, data, 5)
+        assert np.all(np.isfinite(data.qpos))
 
 
 def test_mujoco_batch_records_crease_sensors_bit_identically():
