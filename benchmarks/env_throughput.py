@@ -1,0 +1,73 @@
+"""Environment step throughput and its overhead over the bare simulation.
+
+    .venv/bin/python benchmarks/env_throughput.py [--json]
+
+For each env: env steps per second with a fixed action (one process), and the same
+simulated time stepped with plain ``mujoco.mj_step`` on the env's model, so the ratio is
+the Python/Gymnasium overhead. Writes benchmarks/results/env_throughput.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+
+import origami_mj  # noqa: F401
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ENVS = {
+    "origami_mj/KreslingCrawler-v0": {},
+    "origami_mj/CompliantCrawler-v0": {},
+    "origami_mj/MiuraReservoir-v0": {},
+}
+
+
+def measure(env_id, kwargs, steps=200):
+    env = gym.make("origami_mj.envs:" + env_id, **kwargs)
+    u = env.unwrapped
+    env.reset(seed=0)
+    a = 0.5 * (env.action_space.low + env.action_space.high)
+    if not np.all(np.isfinite(a)):
+        a = np.zeros(env.action_space.shape)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        env.step(a)
+    wall_env = time.perf_counter() - t0
+    model = u.model if hasattr(u, "model") else u.sim.model
+    data = mujoco.MjData(model)
+    substeps = getattr(u, "frame_skip", None)
+    dt_env = u.dt if hasattr(u, "dt") else u.sample_period
+    n = int(round(steps * dt_env / model.opt.timestep))
+    t0 = time.perf_counter()
+    mujoco.mj_step(model, data, n)
+    wall_sim = time.perf_counter() - t0
+    env.close()
+    return {"env_steps_per_s": steps / wall_env, "simulated_s_per_env_step": dt_env,
+            "real_time_factor": steps * dt_env / wall_env,
+            "overhead_vs_mj_step": wall_env / wall_sim, "substeps": substeps or n // steps}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    res = {k: measure(k, v) for k, v in ENVS.items()}
+    os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
+    with open(os.path.join(HERE, "results", "env_throughput.json"), "w") as f:
+        json.dump(res, f, indent=2)
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        for k, r in res.items():
+            print(f"{k:34s} {r['env_steps_per_s']:8.1f} steps/s  {r['real_time_factor']:6.1f}x real time  "
+                  f"overhead x{r['overhead_vs_mj_step']:.2f} over mj_step")
+
+
+if __name__ == "__main__":
+    main()
