@@ -251,6 +251,24 @@ def _record(args) -> int:
     return 0
 
 
+def cmd_reservoir(args) -> int:
+    from origami_mj.reservoir.experiments import public, run_pattern
+    from origami_mj.patterns.miura import miura_ori
+
+    pattern = None if (args.rows, args.cols) == (9, 9) else miura_ori(
+        args.cols, args.rows, a=0.016, b=0.010, sector_angle=math.radians(50.0),
+        fold_angle=math.radians(60.0))
+    res = public(run_pattern(args.task, pattern=pattern, seed=args.seed,
+                             train_seconds=args.train_seconds,
+                             closed_seconds=args.closed_seconds, material=args.material))
+    if args.json:
+        print(json.dumps(res, indent=2, default=float))
+    else:
+        for k, v in res.items():
+            print(f"{k:>22}: {v}")
+    return 0
+
+
 def cmd_viewer_plugin(args) -> int:
     from origami_mj.mjcf.plugin import install_into_mujoco_plugin_dir
 
@@ -325,6 +343,17 @@ def main(argv=None) -> int:
     pc.add_argument("--out", default="out/record.mp4")
     pc.add_argument("--json", action="store_true")
     pc.set_defaults(func=cmd_record)
+
+    pq = sub.add_parser("reservoir", help="train the origami reservoir on a pattern task, closed loop")
+    pq.add_argument("--task", default="vanderpol", choices=["vanderpol", "quadratic", "lissajous"])
+    pq.add_argument("--rows", type=int, default=9)
+    pq.add_argument("--cols", type=int, default=9)
+    pq.add_argument("--seed", type=int, default=0)
+    pq.add_argument("--train-seconds", type=float, default=100.0)
+    pq.add_argument("--closed-seconds", type=float, default=100.0)
+    pq.add_argument("--material", default="appendix", choices=["appendix", "table"])
+    pq.add_argument("--json", action="store_true")
+    pq.set_defaults(func=cmd_reservoir)
 
     pv = sub.add_parser("viewer-plugin", help="make `python -m mujoco.viewer` load the plugin")
     pv.set_defaults(func=cmd_viewer_plugin)

@@ -47,3 +47,18 @@ def test_pattern_task_names_are_checked():
 
     with pytest.raises(ValueError, match="name"):
         pattern_target("duffing", [0.0, 1.0])
+
+
+def test_reservoir_cli_reports_closed_loop_mse_as_json():
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "origami_mj.cli", "reservoir", "--task", "vanderpol",
+                          "--rows", "5", "--cols", "5", "--train-seconds", "70",
+                          "--closed-seconds", "10", "--json"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout)
+    assert res["task"] == "vanderpol" and "train" in res
+    assert ("mse" in res and res["mse"] >= 0) or "diverged" in res
