@@ -161,7 +161,6 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
         lines += _pipe(spec)
     indent = "    "
     closers = []
-    x = 0.0
     for k in range(n_seg + 1):
         if k == 0:
             lines.append(f'{indent}<body name="ring0" pos="0 0 0">')
@@ -196,7 +195,6 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
             lines += _anchor(spec, k, indent + "  ")
         closers.append(f"{indent}</body>")
         indent += "  "
-        x += 0
     lines += list(reversed(closers))
     lines.append('  </worldbody>')
     lines.append('  <tendon>')
