@@ -358,6 +358,11 @@ def main(argv=None) -> int:
     pv = sub.add_parser("viewer-plugin", help="make `python -m mujoco.viewer` load the plugin")
     pv.set_defaults(func=cmd_viewer_plugin)
 
+    # the quasi-static commands (kresling, cycle, figures) live beside the mechanics
+    from origami_mj.cli_mechanics import register as register_mechanics
+
+    register_mechanics(sub)
+
     args = parser.parse_args(argv)
     try:
         return args.func(args)

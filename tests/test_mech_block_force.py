@@ -157,3 +157,93 @@ def test_bad_stiffness_input(tube):
         appendix_a_stiffness(tube, 0.05, 0.01, G)
     with pytest.raises(ValueError, match="bar_stiffness"):
         stiffness_matrix(tube, np.ones(3), np.ones(tube.n_hinges))
+
+
+# ---- Appendix A crease stiffness (Eqs. A.1-A.4, Table A.1) -------------------------------
+
+from origami_mj.mechanics.fluidic_block_force import (  # noqa: E402
+    APPENDIX_A_E, TABLE_A_1, appendix_a_crease_stiffness, appendix_a_modulus,
+    appendix_a_moment_per_length, deformation_pattern)
+from origami_mj.mechanics.fluidic_free_stroke import crease_torsional_stiffness  # noqa: E402
+
+
+def test_appendix_a_modulus_from_table_a1_is_one_material():
+    # Eq. A.4 by hand for gamma = 60 deg: l_d = sqrt(a^2 + b^2 - a b) (cos 60 = 1/2)
+    l_d = math.sqrt(A * A + B * B - A * B)
+    e_hand = 139.8 * A / (10 * 0.004 ** 3 / (12 * (1 - 0.45 ** 2)) * (l_d / 0.004) ** (1 / 3))
+    assert APPENDIX_A_E == pytest.approx(e_hand, rel=1e-12)
+    assert 33e6 < APPENDIX_A_E < 34.5e6
+    # the gamma = 20 deg column (k^f / a = 103.3) must give the same material
+    e20 = appendix_a_modulus(sector_angle=math.radians(20.0), kf_per_a=103.3)
+    assert e20 == pytest.approx(APPENDIX_A_E, rel=1e-2)
+    # and the truss model's k_f with that E is Table A.1's k^f / a x a
+    st = appendix_a_stiffness(miura_tube(3, A, B, G, T), A, B, G)
+    assert st["k_f"] / A == pytest.approx(139.8, rel=1e-9)
+
+
+def test_crease_stiffness_hand_calculation_and_table_a1():
+    E, d, w, t = APPENDIX_A_E, 1e-3, 4e-3, 4e-3
+    # Eq. A.2-A.3 integral by hand (per unit crease length, cantilever = the groove):
+    # int_0^w 12 dx / (E (d + (t - d) x / w)^3) = 6 w (d + t) / (E d^2 t^2)
+    c = 6 * w * (d + t) / (E * d * d * t * t)
+    assert appendix_a_crease_stiffness(G, T, linear=True) == pytest.approx(1 / c, rel=1e-12)
+    assert 1 / c == pytest.approx(4.5, abs=0.05)  # Table A.1, theta0 = 1 deg (phi0 ~ 0)
+    m = appendix_a_moment_per_length()
+    for (g, t0), row in TABLE_A_1.items():
+        gr, tr = math.radians(g), math.radians(t0)
+        # phi0 = pi - phi_3(theta0), the straight crease's rest fold from flat
+        q = math.cos(tr) / math.sqrt(1 - math.sin(tr) ** 2 * math.sin(gr) ** 2)
+        phi0 = math.pi - 2 * math.asin(q)
+        k_hand = 1.0 / (c + phi0 / m)  # Eqs. A.1-A.2: k = M / (M C + phi0), per length
+        k = appendix_a_crease_stiffness(gr, tr)
+        assert k == pytest.approx(k_hand, rel=1e-12)
+        assert k == pytest.approx(row["kc_per_a"], abs=0.051)  # the printed table, 1 decimal
+        # the free-stroke module's Eq. A.1-A.2 implementation agrees (crease of length 1 m)
+        assert crease_torsional_stiffness(E, 1.0, d, w, t, w, moment=m, rest_angle=phi0) == \
+            pytest.approx(k, rel=1e-12)
+    # k falls as the tube is folded further (the appendix: k depends on theta0)
+    ks = [appendix_a_crease_stiffness(G, math.radians(x)) for x in (10, 40, 70, 85)]
+    assert all(k1 > k2 for k1, k2 in zip(ks, ks[1:]))
+
+
+def test_block_force_default_crease_stiffness_is_appendix_a():
+    m = BlockForceModel()  # Table 2.1 parametric design, theta0 = 78 deg
+    st = m.stiffness()
+    want = appendix_a_crease_stiffness(m.sector_angle, m.rest_fold_angle)
+    assert st["k_crease_per_length"] == pytest.approx(want, rel=1e-9)
+    assert want == pytest.approx(3.9, abs=0.06)  # Table A.1, gamma = 60 deg, theta0 = 77.9 deg
+    p = m.pattern()
+    straight = p.groups["straight_creases"][0]
+    assert st["hinge"][straight] == pytest.approx(want * A, rel=1e-9)
+    # an explicit value still overrides
+    assert BlockForceModel(k_crease_per_length=3.9).stiffness()["k_crease_per_length"] == 3.9
+    with pytest.raises(ValueError, match="moment_per_length"):
+        appendix_a_crease_stiffness(G, T, moment_per_length=-1.0)
+    with pytest.raises(ValueError, match="rest_fold_angle"):
+        appendix_a_crease_stiffness(G, 2.0)
+
+
+# ---- Figure 2.7: non-uniform deformation ----------------------------------------------
+
+def test_fig_2_7_nonuniform_deformation_grows_with_rest_fold_angle():
+    low = deformation_pattern(math.radians(55.0))
+    high = deformation_pattern(math.radians(78.0))
+    for r in (low, high):
+        # blocked: the total length is held, so the cells' length changes sum to zero
+        assert abs(np.sum(r["cell_length"]) - 3 * tube_module(
+            A, B, math.radians(70.0), r["rest_fold_angle"], 1)["length"]) < 1e-12
+        # some cells contract and others extend (and, by the tube's mirror symmetry, the
+        # two end cells deform alike)
+        assert r["contracting"].size and r["extending"].size
+        assert r["cell_strain"][0] == pytest.approx(r["cell_strain"][-1], rel=1e-6)
+        # rigid folding: a longer cell is less folded (L falls with theta)
+        th0 = r["rest_fold_angle"]
+        assert np.all(r["cell_fold_angle"][r["extending"]] < th0)
+        assert np.all(r["cell_fold_angle"][r["contracting"]] > th0)
+        np.testing.assert_allclose(r["nodes_deformed"][:4, 0], r["nodes_rest"][:4, 0])
+    # "a higher resting folding angle shows a stronger nonuniform deformation"
+    assert high["nonuniformity"] > 3.0 * low["nonuniformity"]
+    sweep = [deformation_pattern(math.radians(t))["nonuniformity"] for t in (50, 60, 70, 78)]
+    assert all(x < y for x, y in zip(sweep, sweep[1:]))
+    with pytest.raises(ValueError, match="pressure"):
+        deformation_pattern(math.radians(70.0), pressure=0.0)

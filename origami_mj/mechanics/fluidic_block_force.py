@@ -34,24 +34,30 @@ sum over the right end nodes of (P D - K dx)_x: the cap pressure plus the truss 
 onto the end nodes. F > 0 means the blocked module pushes outward (the extension type
 wants to extend); the left fixture is pushed by -F (global equilibrium, tested).
 
-Non-uniform deformation (Figure 2.7): the tube is mirror-symmetric about its mid-length
-and the model is linear, so the computed pattern is symmetric: the two end cells extend
-and the middle cell(s) contract (``cell_strain``); the one-end-contracts, other-end-extends
-pattern of Figure 2.7 needs an asymmetry this model does not have.
+Non-uniform deformation (Figure 2.7), :func:`deformation_pattern`: the blocked ends hold
+the tube's total length, so a uniform response would leave every unit cell at theta0;
+any change of the cells' lengths (and so of their fold angles, by inverting L(theta) of
+Eq. 2.1 cell by cell) is non-uniform deformation. The tube is mirror-symmetric about its
+mid-length and the model is linear, so the computed pattern is symmetric: the two end
+cells extend and the middle cell(s) contract; the one-end-contracts, other-end-extends
+pattern drawn in Figure 2.7 needs an asymmetry this model does not have.
 B = F / (P A0) (Eq. 2.4), A0 = 2 a^2 sin(theta0) sin(gamma) sqrt(1 - sin^2 theta0 sin^2 gamma).
 The model is linear, so F is proportional to P and B does not depend on P; scaling every
 stiffness by the same factor changes dx but not F, so only stiffness *ratios* matter.
 
 Stiffness parameters (Appendix A), :func:`appendix_a_stiffness`:
-  * crease torsion (A.1): k_c = k' x crease length, k' per unit length in N/rad, default
-    3.9 N/rad (the reading of Table A.1 used by the free-stroke module);
+  * crease torsion (A.1, Eqs. A.1-A.3): k_c = k' x crease length, k' per unit length in
+    N/rad, by default computed from Eqs. A.1-A.3 at the design's rest fold angle
+    (:func:`appendix_a_crease_stiffness`, about 3.9 N/rad at theta0 = 78 deg);
   * facet bending (A.2, Eq. A.4): k_f = SF E t_f^3 / (12 (1 - nu^2)) (l_d / t_f)^(1/3),
     N m/rad, on the hinge along each facet's diagonal;
   * facet stretching (A.3, Eqs. A.5-A.7): each facet adds E A_k / l_k to its two a bars,
     two b bars and its diagonal (A_a, A_b, A_d of Eq. A.6); a crease bar shared by two
     facets gets both contributions.
-The dog-bone modulus E is not in the OCR'd text; the default E = 30 MPa with SF = 10 puts
-k_f / (k' a) near Table A.1's ratio (139.8 / 3.9) for the 31 mm / 25 mm parametric design.
+The dog-bone modulus E is not printed; :func:`appendix_a_modulus` reads it back from Table
+A.1's k^f / a through Eq. A.4 (SF = 10, t_f = 4 mm, nu = 0.45): E = 33.7 MPa from the
+gamma = 60 deg column and 33.8 MPa from the gamma = 20 deg one (the same E, which is how
+the reading is checked). That E is the default (``APPENDIX_A_E``).
 
 Units: SI (m, Pa, N, N/m, N m/rad).
 """
@@ -72,7 +78,13 @@ __all__ = [
     "BlockForceModel",
     "appendix_a_stiffness",
     "block_force",
+    "APPENDIX_A_E",
+    "TABLE_A_1",
+    "appendix_a_crease_stiffness",
+    "appendix_a_modulus",
+    "appendix_a_moment_per_length",
     "block_force_map",
+    "deformation_pattern",
     "compatibility_matrix",
     "crease_jacobian",
     "enclosed_volume",
@@ -250,17 +262,139 @@ def _facet_quads(pattern: CreasePattern):
     return quads
 
 
+TABLE_A_1 = {
+    (20.0, 77.9): {"kc_per_a": 3.9, "kf_per_a": 103.3},
+    (20.0, 88.0): {"kc_per_a": 3.8, "kf_per_a": 103.3},
+    (60.0, 1.0): {"kc_per_a": 4.5, "kf_per_a": 139.8},
+    (60.0, 77.9): {"kc_per_a": 3.9, "kf_per_a": 139.8},
+}
+"""Table A.1 (a = 31 mm, b = 25 mm), keyed (gamma deg, theta0 deg): k^c / a and k^f / a.
+
+Read as N/rad (k in N m/rad divided by the straight-crease length a in m); the k^s rows
+(1.4e-3, 8.5e-3) are not used (their normalisation is not recoverable from the OCR)."""
+
+
+def appendix_a_modulus(a: float = 0.031, b: float = 0.025,
+                       sector_angle: float = math.radians(60.0), kf_per_a: float = 139.8,
+                       t_f: float = 0.004, nu: float = 0.45, sf: float = 10.0) -> float:
+    """Facet modulus E (Pa) from Table A.1's k^f / a by inverting Eq. A.4.
+
+    k_f = SF E t_f^3 / (12 (1 - nu^2)) (l_d / t_f)^(1/3), l_d of Eq. A.7, k_f = kf_per_a x a.
+    The dog-bone test data (Appendix A's Figure 4) are not in the text, so E is read back
+    from the table; the gamma = 20 and 60 deg columns give the same E (33.8 / 33.7 MPa).
+    """
+    for name, v in (("a", a), ("b", b), ("kf_per_a", kf_per_a), ("t_f", t_f), ("sf", sf)):
+        require(math.isfinite(v) and v > 0, name, v, "a positive value (SI units)")
+    require(math.isfinite(nu) and 0 <= nu < 0.5, "nu", nu, "a Poisson's ratio in [0, 0.5)")
+    l_d = math.sqrt(a * a + b * b - 2 * a * b * math.cos(sector_angle))
+    return kf_per_a * a / (sf * t_f ** 3 / (12 * (1 - nu * nu)) * (l_d / t_f) ** (1.0 / 3.0))
+
+
+APPENDIX_A_E = appendix_a_modulus()
+"""E = 33.7 MPa (Pa): Table A.1's gamma = 60 deg k^f / a through Eq. A.4."""
+
+# Table 2.1, parametric-study column: crease thickness t_c1 = 1 mm (d_i of Eq. A.3),
+# groove width w_c1 = 4 mm (w_i), facet thickness t_f = 4 mm (t_i)
+_GROOVE = {"d": 1e-3, "w": 4e-3, "t": 4e-3}
+
+
+def _straight_rest_fold(sector_angle, rest_fold_angle):
+    """pi - phi_3(theta0): how far the straight (a) crease is folded from flat, rad."""
+    from .fluidic_free_stroke import crease_angles
+
+    return float(math.pi - crease_angles(sector_angle, rest_fold_angle)[2])
+
+
+def appendix_a_moment_per_length(E: float | None = None, d: float = _GROOVE["d"],
+                                 w: float = _GROOVE["w"], t: float = _GROOVE["t"],
+                                 span: float | None = None) -> float:
+    """The applied moment per unit crease length m = M / l of Eqs. A.1-A.2, N m/m.
+
+    The text does not print M ("chosen such that it creates crease deformations of the
+    same order as seen in finite element simulations"); it is solved here from Table A.1's
+    gamma = 20 deg, theta0 = 88 deg entry (k^c / a = 3.8 N/rad), the most folded one:
+    m = phi0 / (1 / k' - c'), c' = l C of :func:`crease_compliance`. About 76 N m/m
+    (M = 2.35 N m on a 31 mm crease). The other three Table A.1 entries are then
+    predictions (3.87, 4.49, 3.95 against the printed 3.9, 4.5, 3.9; tested).
+    """
+    from .fluidic_free_stroke import crease_compliance
+
+    E = APPENDIX_A_E if E is None else E
+    span = w if span is None else span
+    c = crease_compliance(E, 1.0, d, w, t, span)
+    phi0 = _straight_rest_fold(math.radians(20.0), math.radians(88.0))
+    k = TABLE_A_1[(20.0, 88.0)]["kc_per_a"]
+    require(1.0 / k > c, "E", E, "a modulus for which the groove alone is stiffer than Table A.1's k^c")
+    return phi0 / (1.0 / k - c)
+
+
+def appendix_a_crease_stiffness(sector_angle: float, rest_fold_angle: float, *,
+                                E: float | None = None, d: float = _GROOVE["d"],
+                                w: float = _GROOVE["w"], t: float = _GROOVE["t"],
+                                span: float | None = None,
+                                moment_per_length: float | None = None,
+                                linear: bool = False) -> float:
+    """Crease torsional stiffness per unit crease length k' = k_c / l of Eqs. A.1-A.3, N/rad.
+
+    Appendix A.1 as printed:
+        k_c = M / phi(w)                                              (A.1)
+        phi(w) = int_0^b M / (E I(x)) dx + phi0                       (A.2)
+        I(x) = l (d + (t - d) x / w)^3 / 12 on [0, w], l t^3 / 12 on [w, b]   (A.3)
+    so k_c = M / (M C + phi0) with C = int dx / (E I) (closed form in
+    :func:`origami_mj.mechanics.fluidic_free_stroke.crease_compliance`); per unit length,
+    with m = M / l and c' = l C, k' = 1 / (c' + phi0 / m).
+
+    Reading of the OCR-damaged parts (stated, tested against Table A.1):
+      * Eq. A.3's two cases are run together in the OCR; read as above (a V-groove whose
+        thickness grows linearly from d at the crease line to t at x = w, then uniform).
+      * d, w, t are Table 2.1's parametric-study t_c1 = 1 mm, w_c1 = 4 mm, t_f = 4 mm; the
+        cantilever length b_i (``span``, not printed) is taken as w, the groove only.
+      * phi0, "the resting crease dihedral angle", enters as the rest fold of the
+        straight crease measured from flat, pi - phi_3(theta0) (0 for a flat sheet) -
+        the only reading under which k falls as theta0 grows, as the table does.
+      * E: :data:`APPENDIX_A_E` (Table A.1's k_f via Eq. A.4); M (per length): not
+        printed, :func:`appendix_a_moment_per_length` (fitted to one table entry).
+    ``linear=True`` drops phi0 (k' = 1 / c', 4.49 N/rad): the theta0 -> 0 limit, which
+    is Table A.1's theta0 = 1 deg entry (4.5).
+    """
+    from .fluidic_free_stroke import crease_compliance
+
+    require(math.isfinite(sector_angle) and 0 < sector_angle < math.pi / 2, "sector_angle",
+            sector_angle, "in (0, pi/2) rad")
+    require(math.isfinite(rest_fold_angle) and 0 <= rest_fold_angle <= math.pi / 2,
+            "rest_fold_angle", rest_fold_angle, "in [0, pi/2] rad")
+    E = APPENDIX_A_E if E is None else E
+    span = w if span is None else span
+    c = crease_compliance(E, 1.0, d, w, t, span)
+    if linear:
+        return 1.0 / c
+    m = appendix_a_moment_per_length(E, d, w, t, span) if moment_per_length is None \
+        else moment_per_length
+    require(math.isfinite(m) and m > 0, "moment_per_length", m, "a positive moment per length, N")
+    return 1.0 / (c + _straight_rest_fold(sector_angle, rest_fold_angle) / m)
+
+
+def _tube_rest_fold_angle(pattern, a, sector_angle):
+    """theta0 of a :func:`miura_tube` pattern from its middle-row height H = a sin(g) sin(t)."""
+    return math.asin(min(1.0, abs(float(pattern.nodes[1, 2])) / (a * math.sin(sector_angle))))
+
+
 def appendix_a_stiffness(pattern: CreasePattern, a: float, b: float, sector_angle: float,
-                         E: float = 30e6, nu: float = 0.45, t_f: float = 0.004,
-                         sf: float = 10.0, k_crease_per_length: float = 3.9) -> dict:
+                         E: float = APPENDIX_A_E, nu: float = 0.45, t_f: float = 0.004,
+                         sf: float = 10.0, k_crease_per_length: float | None = None) -> dict:
     """Lambda_s (per bar, N/m) and Lambda_b (per hinge, N m/rad) of Appendix A.
 
+    ``k_crease_per_length`` None: :func:`appendix_a_crease_stiffness` (Eqs. A.1-A.3) at the
+    pattern's rest fold angle (read from its geometry) with this E.
     Returns dict with ``bar`` (nb,), ``hinge`` (nh,) and the per-facet values ``k_a``,
     ``k_b``, ``k_d`` (N/m), ``k_f`` (N m/rad) and ``l_d`` (m).
     """
     for name, v in (("E", E), ("t_f", t_f), ("sf", sf), ("a", a), ("b", b)):
         require(math.isfinite(v) and v > 0, name, v, "a positive value (SI units)")
     require(math.isfinite(nu) and 0 <= nu < 0.5, "nu", nu, "a Poisson's ratio in [0, 0.5)")
+    if k_crease_per_length is None:
+        k_crease_per_length = appendix_a_crease_stiffness(
+            sector_angle, _tube_rest_fold_angle(pattern, a, sector_angle), E=E)
     require(math.isfinite(k_crease_per_length) and k_crease_per_length >= 0,
             "k_crease_per_length", k_crease_per_length, ">= 0 N/rad")
     s = 1.0 - nu * nu
@@ -282,7 +416,7 @@ def appendix_a_stiffness(pattern: CreasePattern, a: float, b: float, sector_angl
     lengths = pattern.bar_lengths()[pattern.hinge_bar]
     hinge = np.where(pattern.hinge_kind == FOLD, k_crease_per_length * lengths, k_f)
     return {"bar": bar, "hinge": hinge, "k_a": k_a, "k_b": k_b, "k_d": k_d, "k_f": k_f,
-            "l_d": l_d}
+            "l_d": l_d, "k_crease_per_length": float(k_crease_per_length)}
 
 
 def stiffness_matrix(pattern: CreasePattern, bar_stiffness, hinge_stiffness, x=None) -> np.ndarray:
@@ -316,9 +450,12 @@ class BlockForceModel:
     Args:
         a, b: crease lengths, m; sector_angle gamma and rest_fold_angle theta0, rad.
         n_cells: unit cells along the tube.
-        E: facet modulus, Pa (assumed, see module docstring); nu: Poisson's ratio (0.45).
+        E: facet modulus, Pa (default :data:`APPENDIX_A_E`, from Table A.1 via Eq. A.4);
+            nu: Poisson's ratio (0.45).
         t_f: facet thickness, m (Table 2.1: 4 mm); sf: Eq. A.4's scaling factor SF.
-        k_crease_per_length: crease torsional stiffness per length, N/rad.
+        k_crease_per_length: crease torsional stiffness per length, N/rad; None (default):
+            Eqs. A.1-A.3 at this design's sector and rest fold angle
+            (:func:`appendix_a_crease_stiffness`).
         stiffness_scale: multiplies the facet stretching and bending stiffnesses (not the
             creases); a large value approaches the rigid-facet limit.
     """
@@ -328,11 +465,11 @@ class BlockForceModel:
     sector_angle: float = math.radians(60.0)
     rest_fold_angle: float = math.radians(78.0)
     n_cells: int = 3
-    E: float = 30e6
+    E: float = APPENDIX_A_E
     nu: float = 0.45
     t_f: float = 0.004
     sf: float = 10.0
-    k_crease_per_length: float = 3.9
+    k_crease_per_length: float | None = None
     stiffness_scale: float = 1.0
 
     def __post_init__(self):
@@ -418,3 +555,67 @@ def block_force_map(sector_angles, rest_fold_angles, pressure: float = 34.5e3, *
                                                     m.rest_fold_angle, m.n_cells)
     return {"sector_angle": g, "rest_fold_angle": t, "B": bmap, "nonuniformity": nonu,
             "B_rigid": rigid}
+
+
+def _cell_fold_angle(model, length):
+    """Fold angle (rad) at which one rigid unit cell of ``model`` has x-length ``length`` (m).
+
+    Inverts Eq. 2.1's L(theta) (n = 1), which falls monotonically from 2 b sin(gamma) at
+    theta = 0 to 0 at pi/2; lengths outside that range are clipped to its ends."""
+    from scipy import optimize
+
+    f = lambda t: float(tube_module(model.a, model.b, model.sector_angle, t, 1)["length"]) - length
+    lo, hi = 0.0, math.pi / 2
+    if f(lo) <= 0:
+        return lo
+    if f(hi) >= 0:
+        return hi
+    return float(optimize.brentq(f, lo, hi, xtol=1e-15))
+
+
+def deformation_pattern(rest_fold_angle: float, sector_angle: float = math.radians(70.0),
+                        pressure: float = 34.5e3, **design) -> dict:
+    """Figure 2.7: deformed shape and unit-cell fold angles of the blocked tube.
+
+    Section 2.4.2 of the text: "The truss-frame model predicts that the fluidic origami
+    with higher resting folding angle theta0 deforms non-uniformly, that is, unit cells at
+    one end of the fluidic origami module contract in the length L direction, while the
+    cells at the opposite end elongate significantly (Figure 2.7). This is because at
+    higher folding angles, the fluidic origami is close to be fully folded; its creases
+    and facets are oriented in a way that can easily accommodate the non-uniform
+    deformations." and the caption: "fluidic origami module with a higher resting folding
+    angle theta0 shows a stronger nonuniform deformation, by which some unit cells
+    contract in their length direction and other cells extend significantly".
+
+    The block-force load case of :meth:`BlockForceModel.solve` (end nodes held along x,
+    internal pressure P, Pa; defaults the Figure 2.7 modules: gamma = 70 deg and Table 2.1's
+    parametric a, b, n = 3). With the ends blocked the total length cannot change, so a
+    uniform deformation would leave every cell at theta0: the spread of the cells'
+    length changes is the non-uniformity.
+
+    Returns dict: ``nodes_rest``, ``nodes_deformed`` (N, 3) m (linear: rest + dx);
+    ``cell_length`` (n,) m and ``cell_strain`` (n,) (length change / rest length of each
+    unit cell, from the mean x of its bounding node columns); ``cell_fold_angle`` (n,) rad,
+    the rigid-folding fold angle with that cell length (Eq. 2.1 inverted); ``nonuniformity``
+    = max - min of ``cell_strain``; ``fold_angle_spread`` = max - min of
+    ``cell_fold_angle``, rad; ``contracting`` / ``extending`` (cell indices); ``B``, ``F``.
+    """
+    model = BlockForceModel(sector_angle=sector_angle, rest_fold_angle=rest_fold_angle,
+                            **design)
+    require(math.isfinite(pressure) and pressure > 0, "pressure", pressure, "a positive pressure in Pa")
+    r = model.solve(pressure)
+    p = r["pattern"]
+    x = p.nodes + r["dx"]
+    col_x = x[:, 0].reshape(-1, 4).mean(axis=1)
+    cell_len = col_x[2::2] - col_x[:-2:2]
+    rest_len = float(tube_module(model.a, model.b, model.sector_angle, model.rest_fold_angle,
+                                 1)["length"])
+    strain = cell_len / rest_len - 1.0
+    theta = np.array([_cell_fold_angle(model, float(v)) for v in cell_len])
+    tol = 1e-3 * max(float(np.max(np.abs(strain))), 1e-300)
+    return {"nodes_rest": p.nodes.copy(), "nodes_deformed": x, "cell_length": cell_len,
+            "cell_strain": strain, "cell_fold_angle": theta,
+            "nonuniformity": float(np.ptp(strain)), "fold_angle_spread": float(np.ptp(theta)),
+            "contracting": np.flatnonzero(strain < -tol), "extending": np.flatnonzero(strain > tol),
+            "B": r["B"], "F": r["F"], "pattern": p, "rest_fold_angle": float(rest_fold_angle),
+            "sector_angle": float(sector_angle), "pressure": float(pressure)}

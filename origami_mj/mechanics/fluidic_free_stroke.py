@@ -21,7 +21,13 @@ get zero stiffness, as Appendix A.1 models ideal end caps.
 
 Crease stiffness k_i = k' x (crease length), k' per unit length in N m/rad per m (= N/rad).
 Appendix A's Table A.1 lists k^c / a = 3.8-4.5 for TPU designs; it does not print the
-units, and the defaults here read them as k' = 3.9 N/rad (an assumption, stated).
+units, and the defaults here read them as k' = 3.9 N/rad. Eqs. A.1-A.3 themselves, with
+Table 2.1's groove data and the modulus read back from Table A.1's k^f, are evaluated by
+:func:`origami_mj.mechanics.fluidic_block_force.appendix_a_crease_stiffness` (3.9 N/rad at
+gamma = 60 deg, theta0 = 78 deg; 4.5 N/rad towards theta0 = 0). The free-stroke default
+stays 3.9 N/rad: the appendix says the moment M of Eq. A.1 is larger in the free-stroke
+analysis than in the block-force one and prints neither, so the block-force calibration
+of M does not carry over.
 
 Free stroke (Section 2.3): S = X / X0 - 1 with X = L for the extension type (theta0 > 45
 deg) and X = W for the contraction type (theta0 < 45 deg). Pressure drives theta towards
