@@ -103,12 +103,15 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     p = params or lattice_parameters(pattern, scene)
     draw = scene.draw_facets if draw_facets is None else draw_facets
     n = pattern.n_nodes
+    anchors = [] if scene.anchors is None else [int(a) for a in np.ravel(scene.anchors)]
+    node_contact = scene.contact and scene.contact_geometry == "nodes"
+    flex_contact = scene.contact and scene.contact_geometry == "flex"
     flags = {
         "contact": scene.contact,
-        "constraint": scene.contact,
+        "constraint": scene.contact or bool(anchors),
         "gravity": scene.gravity is not None,
         "sensor": scene.sensors is not None and len(scene.sensors) > 0,
-        "equality": False,
+        "equality": bool(anchors),
         "frictionloss": False,
         "limit": False,
         "actuation": False,  # actuators are control channels with zero gain
@@ -157,16 +160,33 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
                 axis = " ".join("1" if t == c else "0" for t in range(3))
                 lines.append(f'      <joint name="node{a}_{AXES[c]}" type="slide" axis="{axis}"/>')
         lines.append(f'      <inertial pos="0 0 0" mass="{float(p.masses[a])!r}" diaginertia="1e-9 1e-9 1e-9"/>')
+        if node_contact:
+            # point contact: collides with the ground only (contype 2 vs conaffinity 2)
+            lines.append(f'      <geom name="foot{a}" type="sphere" size="{float(scene.node_radius)!r}" '
+                         f'contype="2" conaffinity="0" condim="{1 if scene.friction == 0 else 3}" mass="0" group="3" '
+                         f'friction="{float(scene.friction)!r} 0.005 0.0001"/>')
+        if a in anchors:
+            lines.append(f'      <site name="grip{a}" pos="0 0 0" size="{float(scene.node_radius)!r}" group="4"/>')
         lines.append('    </body>')
     lines.append(f'    <light pos="{_numbers(pattern.nodes.mean(axis=0) + [0, 0, 4 * ext])}" '
                  'dir="0 0 -1" directional="true"/>')
     if scene.contact:
-        lines.append(f'    <geom name="ground" type="plane" size="0 0 1" '
+        # nodes mode: the ground collides with the feet (contype 2) and with flex (1)
+        ground_collide = 'contype="1" conaffinity="3" ' if node_contact else ''
+        lines.append(f'    <geom name="ground" type="plane" size="0 0 1" {ground_collide}'
                      f'pos="0 0 {float(scene.ground_height)!r}" friction="{float(scene.friction)!r} 0.005 0.0001" '
                      'rgba="0.8 0.8 0.8 1"/>')
+    for a in anchors:
+        # the world end of an anchor; a controller moves it to where the node grips
+        lines.append(f'    <site name="ground{a}" pos="{_numbers(pattern.nodes[a])}" size="0.0005" group="4"/>')
     lines.append('  </worldbody>')
-    if draw or scene.contact:
-        collide = 'contype="1" conaffinity="1"' if scene.contact else 'contype="0" conaffinity="0"'
+    if anchors:
+        lines.append('  <equality>')
+        for a in anchors:
+            lines.append(f'    <connect name="anchor{a}" site1="grip{a}" site2="ground{a}" active="false"/>')
+        lines.append('  </equality>')
+    if draw or flex_contact:
+        collide = 'contype="1" conaffinity="1"' if flex_contact else 'contype="0" conaffinity="0"'
         bodies = " ".join(f"node{a}" for a in range(n))
         lines += [
             '  <deformable>',

@@ -55,7 +55,16 @@ class Scene:
             appendix code).
     Effects:
         gravity: None (off) or the acceleration vector, m/s^2.
-        contact: a ground plane at z = ``ground_height`` and facet (flex) collision.
+        contact: a ground plane at z = ``ground_height`` and collision with it.
+        contact_geometry: what touches the ground: 'flex' (the facets, a triangle mesh;
+            exact but ~4x a step) or 'nodes' (a sphere of ``node_radius`` m per vertex,
+            the point contact of the dissertation's robots, cheap).
+        friction: sliding friction coefficient of the ground contact (0: frictionless,
+            normal force only, MuJoCo condim 1).
+        anchors: node indices that can be pinned to the ground (None: no anchors). Each
+            is a site-based ``connect`` equality between the node and a world site,
+            compiled inactive; a controller switches it with ``data.eq_active`` and
+            moves the world site (``model.site_pos``) to where the node grips.
         fixed_axes: {'x'|'y'|'z': node indices} whose coordinate is held (no joint).
         actuation: the actuated crease groups, one control channel each.
         sensors: hinge indices whose angles are MuJoCo sensor data (None: no sensor).
@@ -77,6 +86,9 @@ class Scene:
     contact: bool = False
     ground_height: float = 0.0
     friction: float = 1.0
+    contact_geometry: str = "flex"
+    node_radius: float = 1e-3
+    anchors: np.ndarray | None = None
     fixed_axes: dict = field(default_factory=dict)
     actuation: list = field(default_factory=list)
     sensors: np.ndarray | None = None
@@ -106,7 +118,17 @@ class Scene:
         nonneg("actuated_k", self.actuated_k)
         nonneg("damping_ratio", self.damping_ratio)
         positive("timestep", self.timestep)
-        positive("friction", self.friction)
+        nonneg("friction", self.friction)
+        positive("node_radius", self.node_radius)
+        if self.contact_geometry not in ("flex", "nodes"):
+            raise ValueError(f"contact_geometry={self.contact_geometry!r} is invalid: "
+                             "must be 'flex' or 'nodes'")
+        if self.anchors is not None:
+            idx = np.asarray(self.anchors, dtype=int)
+            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_nodes):
+                raise ValueError(f"anchors has a node outside [0, {pattern.n_nodes - 1}]")
+            if len(set(idx.tolist())) != idx.size:
+                raise ValueError("anchors lists a node twice")
         mass = np.asarray(self.node_mass, dtype=float)
         if mass.ndim and mass.shape != (pattern.n_nodes,):
             raise ValueError(
