@@ -9,6 +9,10 @@
   closed-loop output, MSE per output over the first 10 s, combined by the 2-norm. Also a
   closed-loop run from total rest (``recovered``: the last quarter's peak-to-peak
   amplitude within ``recover_tol`` of the target's, in both outputs).
+* :func:`run_modulation` (5.3.3): the quadratic limit cycle modulated by epsilon(t)
+  through 15 % input creases, in closed loop; the amplitude envelope follows epsilon.
+* :func:`run_hybrid` (5.3.4, Fig. 5.6): the modulation task plus a readout-only output
+  that senses (emulates) the input from the crease angles while the loop runs.
 """
 
 from __future__ import annotations
@@ -132,45 +136,129 @@ def public(result: dict) -> dict:
     return {k: v for k, v in result.items() if not k.startswith("_")}
 
 
+def amplitude_envelope(y, dt: float, window: float = 5.0) -> np.ndarray:
+    """Running peak-to-peak amplitude of ``y`` (T,) or (T, k) over a centred ``window`` s.
+
+    ``window`` should cover about one period of the oscillation (the quadratic limit cycle's
+    is ~4.4 s); near the ends the window is truncated. Same shape as ``y``.
+    """
+    y = np.asarray(y, dtype=float)
+    if not np.isfinite(dt) or dt <= 0:
+        raise ValueError(f"dt={dt!r} is invalid: must be > 0 and finite")
+    if not np.isfinite(window) or window < dt:
+        raise ValueError(f"window={window!r} is invalid: must be >= dt = {dt:g} s")
+    one = y.ndim == 1
+    y2 = y[:, None] if one else y
+    half = max(1, int(round(0.5 * window / dt)))
+    T = len(y2)
+    out = np.empty_like(y2)
+    for j in range(T):
+        seg = y2[max(0, j - half):min(T, j + half + 1)]
+        out[j] = seg.max(axis=0) - seg.min(axis=0)
+    return out[:, 0] if one else out
+
+
+def _corr(a, b) -> float | None:
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if np.std(a) == 0 or np.std(b) == 0:
+        return None
+    return float(np.corrcoef(a, b)[0, 1])
+
+
 def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
                    washout: float = 30.0, train: float | None = None,
                    closed_seconds: float = 100.0, material: str = "appendix",
                    timestep: float | None = 0.002, input_weight: float = 0.5,
-                   ridge: float = 0.0, **reservoir_kwargs) -> dict:
+                   ridge: float = 0.0, epsilon=None, input_scale: float = 0.5,
+                   sense_input: bool = False, envelope_window: float = 5.0,
+                   **reservoir_kwargs) -> dict:
     """Output modulation (5.3.3): the quadratic limit cycle with C.2's epsilon(t).
 
-    15 % input creases driven by u = 0.5 epsilon(t) (C.2's ``xin``), two feedback groups;
-    teacher forcing for ``train_seconds`` (C.2: 500 s, washout 30 s, fit up to 2/3 of the
-    run), closed loop continued from the end of training with the input still running;
-    ``mse`` over its first 10 s against the modulated ODE restarted from the first output.
+    15 % input creases driven by u = ``input_scale`` epsilon(t) (C.2's ``xin = 0.5 eps``),
+    two feedback groups; teacher forcing for ``train_seconds`` (C.2: 500 s, washout 30 s,
+    fit up to 2/3 of the run), closed loop continued from the end of training with the
+    input still running; ``mse`` over its first 10 s against the modulated ODE restarted
+    from the first output. ``epsilon``: a function of time (s), default
+    :func:`~.tasks.modulation_epsilon` (:func:`~.tasks.switching_epsilon` switches faster,
+    for short runs).
+
+    ``sense_input`` (the hybrid task of 5.3.4, :func:`run_hybrid`): one more readout-only
+    output trained on the input u(t) itself, i.e. the reservoir senses the unknown input
+    (open-loop emulation) while it generates the modulated cycle in closed loop.
+
+    Also reported: the amplitude envelopes (running peak-to-peak over ``envelope_window``
+    s) of the closed-loop outputs, their correlation with the reference's envelopes and
+    with epsilon(t) (the quadratic cycle shrinks as epsilon grows, so negative).
     """
     from .tasks import modulation_epsilon, quadratic_limit_cycle
 
     t0 = time.perf_counter()
+    eps = modulation_epsilon if epsilon is None else epsilon
+    if not callable(eps):
+        raise ValueError(f"epsilon={epsilon!r} is invalid: must be a function of time (s)")
+    if not np.isfinite(input_scale) or input_scale == 0:
+        raise ValueError(f"input_scale={input_scale!r} is invalid: must be finite and non-zero")
     pattern = baseline_pattern() if pattern is None else pattern
     res = OrigamiReservoir(pattern, n_feedback=2, seed=seed, input_fraction=0.15,
                            input_weight=input_weight, material=material, timestep=timestep,
                            **reservoir_kwargs)
     dt = res.sample_period
     t = sample_times(train_seconds, dt)
-    z = quadratic_limit_cycle(t, epsilon=modulation_epsilon)
-    u = lambda tt: 0.5 * modulation_epsilon(tt)
+    z = quadratic_limit_cycle(t, epsilon=eps)
+
+    def u(tt):
+        return input_scale * np.asarray(eps(tt), dtype=float)
+
+    targets = np.column_stack([z, u(t)]) if sense_input else z
     train = (2.0 / 3.0) * train_seconds - washout if train is None else train
-    tr = res.train(z, inputs=u, washout=washout, train=train, ridge=ridge)
-    out = {"task": "modulation", "seed": seed, "material": material, "train": tr.summary(),
-           "mse": None, "mse_per_output": None, "diverged": None}
+    tr = res.train(targets, inputs=u, washout=washout, train=train, ridge=ridge)
+    out = {"task": "hybrid" if sense_input else "modulation", "seed": seed,
+           "material": material, "sample_period_s": dt, "sensors": len(res.sensors),
+           "input_creases": len(res.input_creases),
+           "feedback_creases": [len(g) for g in res.feedback_creases],
+           "train": tr.summary(), "mse": None, "mse_per_output": None, "diverged": None}
     t_end = float(res.sim.time)
     try:
         cl = res.closed_loop(closed_seconds, inputs=lambda tt: u(tt + t_end))
-        eps_shift = lambda tt: modulation_epsilon(tt + t_end)
-        ref = quadratic_limit_cycle(cl.time - cl.time[0], x0=cl.outputs[0], epsilon=eps_shift)
+        eps_shift = lambda tt: eps(tt + t_end)
+        zc = cl.outputs[:, :2]
+        ref = quadratic_limit_cycle(cl.time - cl.time[0], x0=zc[0], epsilon=eps_shift)
         m = min(len(cl.time), int(round(10.0 / dt)))
-        out["mse_per_output"] = mse(ref[:m], cl.outputs[:m]).tolist()
-        out["mse"] = combined_mse(ref[:m], cl.outputs[:m])
-        out["mse_whole_run"] = combined_mse(ref, cl.outputs)
-        out["_series"] = {"closed_time": cl.time, "closed_output": cl.outputs,
-                          "closed_reference": ref}
+        out["mse_per_output"] = mse(ref[:m], zc[:m]).tolist()
+        out["mse"] = combined_mse(ref[:m], zc[:m])
+        out["mse_whole_run"] = combined_mse(ref, zc)
+        env = amplitude_envelope(zc, dt, envelope_window)
+        env_ref = amplitude_envelope(ref, dt, envelope_window)
+        e = np.asarray(eps(cl.time), dtype=float)
+        out["envelope_corr_reference"] = [_corr(env[:, i], env_ref[:, i]) for i in range(2)]
+        out["envelope_corr_epsilon"] = [_corr(env[:, i], e) for i in range(2)]
+        series = {"closed_time": cl.time, "closed_output": zc, "closed_reference": ref,
+                  "epsilon": e, "envelope": env, "envelope_reference": env_ref}
+        if sense_input:
+            uc = u(cl.time)
+            sensed = cl.outputs[:, 2]
+            u_train_mean = float(np.mean(targets[tr.train, 2]))
+            out["sensed_input"] = {
+                "mse_closed_loop": float(np.mean((sensed - uc) ** 2)),
+                "mse_constant_predictor": float(np.mean((u_train_mean - uc) ** 2)),
+                "mse_zero_predictor": float(np.mean(uc ** 2)),
+                "mse_teacher_forcing_test": float(tr.mse_test[2]),
+                "corr_closed_loop": _corr(sensed, uc)}
+            series.update(sensed_input=sensed, input=uc)
+        out["_series"] = series
     except DivergenceError as exc:
         out["diverged"] = str(exc)
     out["wall_seconds"] = time.perf_counter() - t0
     return out
+
+
+def run_hybrid(pattern=None, seed: int = 0, **kwargs) -> dict:
+    """The hybrid task of 5.3.4 (Fig. 5.6): output modulation plus emulation of the input.
+
+    :func:`run_modulation` with ``sense_input=True``: the two fed-back outputs generate the
+    quadratic limit cycle modulated by epsilon(t) in closed loop, and a third, readout-only
+    output (not fed back) reproduces the input u(t) = 0.5 epsilon(t) from the crease angles.
+    ``result['sensed_input']`` compares its closed-loop MSE with a constant predictor (the
+    training mean of u) and the zero predictor.
+    """
+    return run_modulation(pattern, seed=seed, sense_input=True, **kwargs)

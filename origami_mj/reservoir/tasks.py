@@ -45,6 +45,7 @@ __all__ = [
     "quadratic_limit_cycle",
     "sample_times",
     "second_order_system",
+    "switching_epsilon",
     "tenth_order_system",
     "van_der_pol",
     "volterra_series",
@@ -249,6 +250,19 @@ def modulation_epsilon(t, f1: float = 2.11e-3, f2: float = 3.73e-3, f3: float = 
     return (0.5 * (0.1 * s1 * s2 + 2) * sq(t * np.pi / 80)
             + 0.2 * (0.2 * s1 * s3 + 2) * sq(t * np.pi / 150)
             + 0.1 * (0.1 * s2 * s3 + 2) * sq(t * np.pi / 200) + 2)
+
+
+def switching_epsilon(t, period: float = 40.0, low: float = 1.0, high: float = 3.0):
+    """A square-wave epsilon(t): ``high`` for the first half of each ``period`` s, else ``low``.
+
+    A faster stand-in for :func:`modulation_epsilon` (whose levels switch every 80 s or
+    more) for short modulation runs; both levels must be > 0 (Eq. 5.18 needs eps > 0).
+    """
+    _finite_positive("period", period)
+    _finite_positive("low", low)
+    _finite_positive("high", high)
+    t = np.asarray(t, dtype=float)
+    return np.where(np.mod(t, period) < 0.5 * period, float(high), float(low))
 
 
 PATTERN_TASKS = ("quadratic", "vanderpol", "lissajous")

@@ -1,0 +1,97 @@
+"""Section 5.5 design studies: how the origami's physical design sets its computing power.
+
+    .venv/bin/python examples/reservoir_design_study.py --study feedback --designs 72
+    .venv/bin/python examples/reservoir_design_study.py --study mass --base-seed 17 --workers 12
+    .venv/bin/python examples/reservoir_design_study.py --study geometry --designs 300 --task vanderpol
+    .venv/bin/python examples/reservoir_design_study.py --study fraction --designs 192
+    .venv/bin/python examples/reservoir_design_study.py --study feedback --smoke --json
+
+Studies (``origami_mj.reservoir.studies``): ``feedback`` (random feedback crease
+distributions, Fig. 5.8 "FB"), ``mass`` / ``stiffness`` / ``perturbation`` (Table 5.4's
+random nodal masses, crease stiffness, correlated vertex perturbation on the base design
+``--base-seed``, the best of the feedback study; "M", "K_f", "V"), ``geometry`` (a/b x
+sector angle at fold angles 50/60/70 deg, Fig. 5.9) and ``fraction`` (feedback fractions
+0.2-0.5 with N_s = N and N_s = N_a, Fig. 5.10). Each design is trained on ``--task``
+(teacher forcing for ``--train-seconds``, closed loop for ``--closed-seconds``; C.2's
+closed-loop MSE of the first 10 s) on ``--workers`` local processes (or Ray with
+``--backend ray``). Every finished design is appended to ``OUT/results.jsonl`` at once
+with its wall time; rerunning the same command resumes (designs already in the file are
+skipped). Writes ``OUT/study.png`` and ``OUT/summary.json``. ``--smoke``: 3 designs of a
+5x5 sheet, 30 s of training - a run of seconds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+import origami_mj  # noqa: F401
+from origami_mj.reservoir.studies import (
+    STUDIES,
+    make_designs,
+    plot_study,
+    run_study,
+    summarize,
+)
+
+
+def main(argv=None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--study", choices=STUDIES, default="feedback")
+    p.add_argument("--designs", type=int, default=72, help="number of designs (72 in 5.5.1)")
+    p.add_argument("--task", default="quadratic",
+                   choices=("quadratic", "vanderpol", "lissajous", "emulation"))
+    p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
+    p.add_argument("--out", default=None, help="output folder (default out/study_<study>)")
+    p.add_argument("--rows", type=int, default=9)
+    p.add_argument("--cols", type=int, default=9)
+    p.add_argument("--base-seed", type=int, default=0,
+                   help="reservoir seed of the base design (mass/stiffness/perturbation/geometry)")
+    p.add_argument("--train-seconds", type=float, default=100.0)
+    p.add_argument("--closed-seconds", type=float, default=20.0)
+    p.add_argument("--chi-fraction", type=float, default=0.4,
+                   help="vertex perturbation chi / a (Table 5.4: 0.4)")
+    p.add_argument("--smoke", action="store_true", help="3 designs, 5x5 sheet, 30 s: seconds")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    a = p.parse_args(argv)
+    fields = dict(train_seconds=a.train_seconds, closed_seconds=a.closed_seconds)
+    rows, cols, n = a.rows, a.cols, a.designs
+    if a.smoke:
+        rows = cols = 5
+        n = 3 if a.study != "geometry" else 12
+        fields = dict(train_seconds=30.0, washout=5.0, train=20.0, closed_seconds=10.0)
+    out = a.out or os.path.join("out", f"study_{a.study}" + ("_smoke" if a.smoke else ""))
+    os.makedirs(out, exist_ok=True)
+    designs = make_designs(a.study, n, task=a.task, rows=rows, cols=cols,
+                           base_seed=a.base_seed, chi_fraction=a.chi_fraction, **fields)
+    if a.smoke and a.study == "geometry":
+        designs = designs[::4]
+    t0 = time.perf_counter()
+    results_path = os.path.join(out, "results.jsonl")
+    records = run_study(designs, results_path, workers=a.workers, backend=a.backend,
+                        progress=not a.no_progress)
+    figure = plot_study(records, os.path.join(out, "study.png"))
+    summary = {"study": a.study, "task": a.task, "designs": len(designs),
+               "results": results_path, "figure": figure,
+               "wall_seconds": time.perf_counter() - t0,
+               "summary": summarize(records)[a.study],
+               "per_design": [{"id": r["id"], "mse": r["mse"], "failed": r["failed"],
+                               "wall_seconds": r["wall_seconds"]} for r in records]}
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    if a.json:
+        print(json.dumps(summary, indent=1))
+    else:
+        s = summary["summary"]
+        print(f"{a.study}: {s['designs']} designs, {s['failed']} failed, MSE mean "
+              f"{s['mse_mean']}, best {s['best_id']} ({s['mse_min']}); "
+              f"{s['wall_seconds_mean']:.2f} s per design; figure {figure}")
+    return summary
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,462 @@
+"""Design studies of Section 5.5: which physical design makes a good origami reservoir.
+
+A *design* is a plain dict (JSON-serialisable) naming the sheet (rows, cols, Miura a, b,
+sector and fold angles), the crease choice (reservoir seed, feedback fraction, sensors),
+the material draws and the task; :func:`evaluate_design` builds it, trains it and returns
+one result dict (C.2's closed-loop MSE of the first 10 s for the limit cycles, or the
+test MSE of the emulation task), with its wall time. :func:`make_designs` gives the
+studies of the dissertation:
+
+* ``feedback`` (Fig. 5.8, "FB"): random feedback crease distributions, one per seed
+  (72 in the text), uniform Table 5.4 base material.
+* ``mass`` ("M"): the base design (``base_seed``'s creases) with every nodal mass drawn
+  from U[1, 50] g (Table 5.4), one draw per design.
+* ``stiffness`` ("K_f"): fold-crease stiffness k_b drawn per crease from U[0.005, 0.5]
+  (Table 5.4, appendix units; x 1e-3 in SI, :mod:`origami_mj.units`).
+* ``perturbation`` ("V"): vertex perturbation of Table 5.4 (Liu et al.): every node
+  coordinate gets a zero-mean Gaussian perturbation correlated between nodes,
+  cov(d_i, d_j) = chi^2 exp(-|N_i - N_j| / l), |N_i - N_j| the nodes' distance in the
+  folded reference state; Table 5.4: chi = 0.4 a, l = 4 a. (Reading: the table prints
+  sigma = chi exp(-|N_i - N_j| / l); chi is taken as the standard deviation, so that
+  sigma is the correlation-weighted covariance; ``chi_fraction`` scales it.)
+* ``geometry`` (Fig. 5.9): a grid of crease-length ratio a/b and sector angle gamma at
+  fold angles 50, 60 and 70 deg (a fixed).
+* ``fraction`` (Fig. 5.10): feedback fractions 0.2, 0.3, 0.4, 0.5 with random crease
+  distributions, all folds as sensors (N_s = N) and the feedback creases only
+  (N_s = N_a), the same distributions in both.
+
+The base material is the appendix's in SI (the closed loop works with it only, see
+:class:`~.reservoir.OrigamiReservoir`) with Table 5.4's base values: 10 g nodes (C.1's
+0.01 kg; Table 5.4 prints 7 g, the SI reading of Table 5.1) and uniform k_b = 0.2525.
+
+:func:`run_study` evaluates designs in parallel (``concurrent.futures`` processes on the
+local cores, or Ray when installed and asked for), appends each finished design as one
+JSON line to the results file at once, and on a restart skips the designs already in the
+file (matched by a hash of the whole design dict), so an interrupted study resumes.
+:func:`plot_study` draws the figures (PNG) from a results file.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import replace
+
+import numpy as np
+
+__all__ = ["STUDIES", "design_key", "evaluate_design", "load_results", "make_designs",
+           "perturb_vertices", "plot_study", "run_study", "summarize"]
+
+STUDIES = ("feedback", "mass", "stiffness", "perturbation", "geometry", "fraction")
+LABELS = {"feedback": "FB", "mass": "M", "stiffness": "K_f", "perturbation": "V"}
+BASE_MASS = 0.01                 # kg per node (C.1)
+MASS_RANGE = (1e-3, 50e-3)       # kg (Table 5.4)
+BASE_KB = 0.2525                 # appendix units (Table 5.4), x 1e-3 in SI
+KB_RANGE = (0.005, 0.5)          # appendix units (Table 5.4)
+FRACTIONS = (0.2, 0.3, 0.4, 0.5)
+FOLD_ANGLES = (50.0, 60.0, 70.0)
+
+
+# -- designs --------------------------------------------------------------------------------
+def _base(task, rows, cols, **kw) -> dict:
+    d = {"task": task, "rows": int(rows), "cols": int(cols), "a": 0.016, "b": 0.010,
+         "sector_deg": 50.0, "fold_deg": 60.0, "reservoir_seed": 0, "design_seed": None,
+         "feedback_fraction": 0.30, "sensors": "all", "mass": "base", "stiffness": "base",
+         "perturbation": None, "train_seconds": 100.0, "washout": 15.0, "train": 51.0,
+         "closed_seconds": 20.0, "timestep": 0.002}
+    unknown = set(kw) - set(d)
+    if unknown:
+        raise ValueError(f"design fields {sorted(unknown)} are invalid: must be among {sorted(d)}")
+    d.update(kw)
+    return d
+
+
+def make_designs(study: str, n_designs: int = 72, task: str = "quadratic", rows: int = 9,
+                 cols: int = 9, base_seed: int = 0, chi_fraction: float = 0.4,
+                 length_fraction: float = 4.0, **fields) -> list[dict]:
+    """The designs of one Section 5.5 study (see the module docstring).
+
+    Args:
+        study: one of :data:`STUDIES`.
+        n_designs: designs to make (72 in the text). ``geometry``: a k x k grid of
+            (a/b, gamma) per fold angle with k = max(2, round(sqrt(n / 3))), i.e. about
+            ``n_designs`` in all (the text: 100 per fold angle, k = 10). ``fraction``:
+            ceil(n / 8) distributions per fraction and sensor choice (the text: 24).
+        task: 'quadratic', 'vanderpol', 'lissajous' or 'emulation'.
+        base_seed: the reservoir seed (feedback creases) of the base design used by the
+            mass, stiffness and perturbation studies (the best of the ``feedback`` study).
+        chi_fraction, length_fraction: the perturbation's chi / a and l / a.
+        **fields: overrides of any design field (train_seconds, closed_seconds, ...).
+    """
+    if study not in STUDIES:
+        raise ValueError(f"study={study!r} is invalid: must be one of {STUDIES}")
+    if int(n_designs) != n_designs or n_designs < 1:
+        raise ValueError(f"n_designs={n_designs!r} is invalid: must be an integer >= 1")
+    n = int(n_designs)
+    designs = []
+
+    def add(**kw):
+        d = _base(task, rows, cols, **{**fields, **kw})
+        d["study"] = study
+        d["id"] = f"{study}-{len(designs):03d}"
+        designs.append(d)
+
+    if study == "feedback":
+        for i in range(n):
+            add(reservoir_seed=i)
+    elif study in ("mass", "stiffness"):
+        for i in range(n):
+            add(reservoir_seed=base_seed, design_seed=i + 1, **{study: "random"})
+    elif study == "perturbation":
+        for i in range(n):
+            add(reservoir_seed=base_seed, design_seed=i + 1,
+                perturbation={"chi_fraction": float(chi_fraction),
+                              "length_fraction": float(length_fraction)})
+    elif study == "geometry":
+        k = max(2, int(round(math.sqrt(n / 3))))
+        for fold in FOLD_ANGLES:
+            for ratio in np.linspace(1.0, 3.0, k):
+                for gamma in np.linspace(30.0, 75.0, k):
+                    a = fields.get("a", 0.016)
+                    add(reservoir_seed=base_seed, a=a, b=float(a / ratio),
+                        sector_deg=float(gamma), fold_deg=fold)
+    elif study == "fraction":
+        per = max(1, math.ceil(n / (2 * len(FRACTIONS))))
+        for frac in FRACTIONS:
+            for sensors in ("all", "actuated"):
+                for i in range(per):
+                    add(reservoir_seed=i, feedback_fraction=frac, sensors=sensors)
+    return designs
+
+
+def design_key(design: dict) -> str:
+    """A stable hash of the whole design dict: a result is reused only for the same design."""
+    blob = json.dumps(design, sort_keys=True, default=float)
+    return hashlib.sha1(blob.encode()).hexdigest()[:16]
+
+
+# -- evaluation -----------------------------------------------------------------------------
+def perturb_vertices(pattern, rng: np.random.Generator, chi: float, length: float):
+    """``pattern`` with every node coordinate moved by a correlated Gaussian field.
+
+    cov(d_i^x, d_j^x) = chi^2 exp(-|N_i - N_j| / length) for each of x, y, z
+    independently (chi, length in m; distances in the reference state).
+    """
+    if not np.isfinite(chi) or chi < 0:
+        raise ValueError(f"chi={chi!r} is invalid: must be >= 0 and finite (m)")
+    if not np.isfinite(length) or length <= 0:
+        raise ValueError(f"length={length!r} is invalid: must be > 0 and finite (m)")
+    x = np.asarray(pattern.nodes, dtype=float)
+    dist = np.linalg.norm(x[:, None] - x[None], axis=-1)
+    cov = chi ** 2 * np.exp(-dist / length)
+    L = np.linalg.cholesky(cov + 1e-12 * max(chi ** 2, 1e-30) * np.eye(len(x)))
+    d = L @ rng.standard_normal((len(x), 3))
+    out = replace(pattern, nodes=x + d, name=pattern.name + "_perturbed")
+    out.validate()
+    return out
+
+
+def _build(design: dict):
+    from origami_mj.patterns import miura_ori
+
+    pattern = miura_ori(design["rows"], design["cols"], a=design["a"], b=design["b"],
+                        sector_angle=math.radians(design["sector_deg"]),
+                        fold_angle=math.radians(design["fold_deg"]))
+    rng = np.random.default_rng(design["design_seed"])
+    kw = {}
+    if design["mass"] == "random":
+        kw["node_mass"] = rng.uniform(*MASS_RANGE, pattern.n_nodes)
+    elif design["mass"] != "base":
+        raise ValueError(f"mass={design['mass']!r} is invalid: must be 'base' or 'random'")
+    nfold = len(pattern.groups["fold"])
+    if design["stiffness"] == "random":
+        kw["crease_k"] = rng.uniform(*KB_RANGE, nfold) * 1e-3
+    elif design["stiffness"] == "base":
+        kw["crease_k"] = BASE_KB * 1e-3
+    else:
+        raise ValueError(f"stiffness={design['stiffness']!r} is invalid: must be 'base' or "
+                         "'random'")
+    if design["perturbation"]:
+        p = design["perturbation"]
+        pattern = perturb_vertices(pattern, rng, p["chi_fraction"] * design["a"],
+                                   p["length_fraction"] * design["a"])
+    return pattern, kw
+
+
+def evaluate_design(design: dict) -> dict:
+    """Build, train and score one design; never raises for a failed design.
+
+    Returns {'key', 'id', 'study', 'design', 'mse', 'failed', 'diverged', 'error',
+    'wall_seconds', ...}: ``mse`` is C.2's closed-loop MSE (pattern tasks) or the
+    combined test MSE (emulation); ``failed`` when the loop diverged or the design could
+    not be built/settled (``error`` then says why).
+    """
+    import origami_mj  # noqa: F401  (registers the plugin in a worker process)
+
+    from .experiments import public, run_emulation, run_pattern
+
+    t0 = time.perf_counter()
+    rec = {"key": design_key(design), "id": design.get("id"), "study": design.get("study"),
+           "design": design, "mse": None, "mse_per_output": None, "failed": True,
+           "diverged": None, "error": None}
+    try:
+        pattern, kw = _build(design)
+        if design["task"] == "emulation":
+            out = run_emulation(pattern, seconds=design["train_seconds"],
+                                seed=design["reservoir_seed"], taus=(0,),
+                                feedback_fraction=design["feedback_fraction"], **kw)
+            rec["mse"] = out["results"]["tau=0"]["mse_test_combined"]
+            rec["failed"] = not bool(np.isfinite(rec["mse"]))
+        else:
+            out = run_pattern(design["task"], pattern, seed=design["reservoir_seed"],
+                              train_seconds=design["train_seconds"],
+                              washout=design["washout"], train=design["train"],
+                              closed_seconds=design["closed_seconds"], rest_seconds=0,
+                              timestep=design["timestep"],
+                              feedback_fraction=design["feedback_fraction"],
+                              sensors=design["sensors"], **kw)
+            rec.update(mse=out["mse"], mse_per_output=out["mse_per_output"],
+                       diverged=out["diverged"], failed=out["mse"] is None,
+                       train_nmse=out["train"]["nmse_test"],
+                       feedback_creases=out["feedback_creases"])
+        rec["sensors"] = public(out).get("sensors")
+    except Exception as exc:  # a design that cannot be built or settled is a failed design
+        rec["error"] = f"{type(exc).__name__}: {exc}"
+    rec["wall_seconds"] = time.perf_counter() - t0
+    return rec
+
+
+# -- running --------------------------------------------------------------------------------
+def load_results(path) -> dict:
+    """{key: record} from a JSON-lines results file (missing file: empty).
+
+    A truncated last line (the study was killed while writing) is dropped from the file,
+    so appending goes on cleanly.
+    """
+    if not os.path.exists(path):
+        return {}
+    with open(path, "rb") as f:
+        data = f.read()
+    out, good_end, pos = {}, 0, 0
+    for line in data.splitlines(keepends=True):
+        pos += len(line)
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            if line.strip() and pos == len(data):
+                break  # a partial final line
+            continue
+        if line.endswith(b"\n"):
+            out[rec["key"]] = rec
+            good_end = pos
+    if good_end != len(data):
+        with open(path, "r+b") as f:
+            f.truncate(good_end)
+    return out
+
+
+def _ray_results(designs, workers):
+    import ray
+
+    if not ray.is_initialized():
+        ray.init(num_cpus=workers, include_dashboard=False, ignore_reinit_error=True,
+                 log_to_driver=False)
+    remote = ray.remote(evaluate_design)
+    pending = [remote.remote(d) for d in designs]
+    while pending:
+        ready, pending = ray.wait(pending, num_returns=1)
+        yield ray.get(ready[0])
+
+
+def _results(designs, workers, backend):
+    if backend == "serial" or (backend == "process" and workers == 1):
+        for d in designs:
+            yield evaluate_design(d)
+    elif backend == "process":
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            futures = [pool.submit(evaluate_design, d) for d in designs]
+            for fut in as_completed(futures):
+                yield fut.result()
+    elif backend == "ray":
+        yield from _ray_results(designs, workers)
+    else:
+        raise ValueError(f"backend={backend!r} is invalid: must be 'process', 'ray' or 'serial'")
+
+
+def run_study(designs, results_path, workers: int | None = None, backend: str = "process",
+              progress: bool = True) -> list[dict]:
+    """Evaluate every design not yet in ``results_path``; return all records in design order.
+
+    Each finished design is appended to the JSON-lines file immediately (flushed and
+    synced), so a killed study loses at most the designs in flight; a rerun with the same
+    designs computes only the missing ones. ``workers``: processes (default: the local
+    cores); ``backend``: 'process' (``concurrent.futures``), 'ray' (needs ``ray``) or
+    'serial'.
+    """
+    from tqdm.auto import tqdm
+
+    designs = list(designs)
+    keys = [design_key(d) for d in designs]
+    if len(set(keys)) != len(keys):
+        raise ValueError("designs has duplicates: every design must differ")
+    workers = (os.cpu_count() or 1) if workers is None else int(workers)
+    if workers < 1:
+        raise ValueError(f"workers={workers!r} is invalid: must be >= 1")
+    if backend == "ray":
+        import ray  # noqa: F401  (fail early, before any work, when Ray is missing)
+    os.makedirs(os.path.dirname(os.path.abspath(results_path)), exist_ok=True)
+    done = load_results(results_path)
+    todo = [d for d, k in zip(designs, keys) if k not in done]
+    with open(results_path, "a") as f, tqdm(total=len(designs), initial=len(designs) - len(todo),
+                                            desc="designs", disable=not progress) as bar:
+        for rec in _results(todo, workers, backend):
+            f.write(json.dumps(_json_safe(rec)) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+            done[rec["key"]] = rec
+            bar.update(1)
+            bar.set_postfix_str(f"{rec['id']}: {rec['wall_seconds']:.1f} s")
+    return [done[k] for k in keys]
+
+
+def _json_safe(x):
+    if isinstance(x, dict):
+        return {k: _json_safe(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_json_safe(v) for v in x]
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def _records(results) -> list[dict]:
+    if isinstance(results, (str, os.PathLike)):
+        with open(results) as f:
+            return [json.loads(line) for line in f if line.strip().endswith("}")]
+    return list(results)
+
+
+def summarize(results) -> dict:
+    """Per study: designs, failures, MSE mean / std / min / max, the best design, wall time."""
+    recs = _records(results)
+    out = {}
+    for study in sorted({r["study"] for r in recs}):
+        rs = [r for r in recs if r["study"] == study]
+        ok = [r for r in rs if not r["failed"] and r["mse"] is not None]
+        m = np.array([r["mse"] for r in ok], dtype=float)
+        w = np.array([r["wall_seconds"] for r in rs], dtype=float)
+        best = min(ok, key=lambda r: r["mse"]) if ok else None
+        out[study] = {
+            "designs": len(rs), "failed": len(rs) - len(ok),
+            "mse_mean": float(m.mean()) if len(m) else None,
+            "mse_std": float(m.std()) if len(m) else None,
+            "mse_min": float(m.min()) if len(m) else None,
+            "mse_max": float(m.max()) if len(m) else None,
+            "best_id": best["id"] if best else None,
+            "best_reservoir_seed": best["design"]["reservoir_seed"] if best else None,
+            "wall_seconds_mean": float(w.mean()), "wall_seconds_total": float(w.sum())}
+    return out
+
+
+# -- figures --------------------------------------------------------------------------------
+def plot_study(results, path) -> str:
+    """The Section 5.5 figures from a results file (or records) as one PNG at ``path``.
+
+    FB / M / K_f / V (Fig. 5.8): mean MSE (bar), mean +- std (circles) and the extremes
+    (horizontal bars), log scale, failures counted. Geometry (Fig. 5.9): log10 MSE over
+    (a/b, gamma) per fold angle, failed designs white. Fraction (Fig. 5.10): mean MSE
+    (+- std) against the feedback fraction for N_s = N and N_s = N_a.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    recs = _records(results)
+    if not recs:
+        raise ValueError("results is empty: nothing to plot")
+    studies = {r["study"] for r in recs}
+    bars = [s for s in ("feedback", "mass", "stiffness", "perturbation") if s in studies]
+    panels = ([("bars", None)] if bars else []) + \
+        [("geometry", f) for f in FOLD_ANGLES
+         if any(r["study"] == "geometry" and r["design"]["fold_deg"] == f for r in recs)] + \
+        ([("fraction", None)] if "fraction" in studies else [])
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.8 * len(panels), 4.0), squeeze=False)
+    task = recs[0]["design"]["task"]
+    for ax, (kind, arg) in zip(axes[0], panels):
+        if kind == "bars":
+            ticks = []
+            for i, s in enumerate(bars):
+                rs = [r for r in recs if r["study"] == s]
+                m = np.array([r["mse"] for r in rs if not r["failed"]], dtype=float)
+                nf = len(rs) - len(m)
+                if len(m):
+                    mu, sd = m.mean(), m.std()
+                    ax.bar(i, mu, color="C0", alpha=0.6)
+                    ax.plot([i, i], [max(mu - sd, m.min()), mu + sd], "o", color="k", ms=4)
+                    ax.hlines([m.min(), m.max()], i - 0.3, i + 0.3, colors="k", lw=1)
+                    ax.plot(np.full(len(m), i) + np.linspace(-0.2, 0.2, len(m)), m, ".",
+                            color="C1", ms=3)
+                ticks.append(f"{LABELS[s]}\n{len(m)} ok, {nf} failed")
+            ax.set_yscale("log")
+            ax.set_xticks(range(len(bars)), ticks)
+            ax.set_ylabel("closed-loop MSE" if task != "emulation" else "test MSE")
+            ax.set_title(f"{task}: designs (Fig. 5.8)", fontsize=9)
+        elif kind == "geometry":
+            rs = [r for r in recs if r["study"] == "geometry" and r["design"]["fold_deg"] == arg]
+            ratios = sorted({round(r["design"]["a"] / r["design"]["b"], 9) for r in rs})
+            gammas = sorted({r["design"]["sector_deg"] for r in rs})
+            grid = np.full((len(ratios), len(gammas)), np.nan)
+            for r in rs:
+                if not r["failed"]:
+                    i = ratios.index(round(r["design"]["a"] / r["design"]["b"], 9))
+                    grid[i, gammas.index(r["design"]["sector_deg"])] = np.log10(r["mse"])
+            im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis_r",
+                           extent=_extent(gammas, ratios))
+            fig.colorbar(im, ax=ax, label="log10 MSE")
+            ax.set_xlabel("sector angle gamma (deg)")
+            ax.set_ylabel("a / b")
+            ax.set_title(f"{task}: fold angle {arg:g} deg (Fig. 5.9; white: failed)",
+                         fontsize=9)
+        else:
+            for sensors, style in (("all", "o-"), ("actuated", "s--")):
+                xs, mu, sd, nf = [], [], [], []
+                for frac in FRACTIONS:
+                    rs = [r for r in recs if r["study"] == "fraction"
+                          and r["design"]["sensors"] == sensors
+                          and r["design"]["feedback_fraction"] == frac]
+                    if not rs:
+                        continue
+                    m = np.array([r["mse"] for r in rs if not r["failed"]], dtype=float)
+                    xs.append(frac)
+                    mu.append(m.mean() if len(m) else np.nan)
+                    sd.append(m.std() if len(m) else np.nan)
+                    nf.append(len(rs) - len(m))
+                label = "N_s = N" if sensors == "all" else "N_s = N_a"
+                ax.errorbar(xs, mu, yerr=sd, fmt=style, capsize=3,
+                            label=f"{label} (failed: {sum(nf)})")
+            ax.set_yscale("log")
+            ax.set_xlabel("feedback creases N_a / N")
+            ax.set_ylabel("closed-loop MSE")
+            ax.legend(fontsize=7)
+            ax.set_title(f"{task}: actuator / sensor fraction (Fig. 5.10)", fontsize=9)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return str(path)
+
+
+def _extent(xs, ys):
+    def edges(v):
+        if len(v) == 1:
+            return v[0] - 0.5, v[0] + 0.5
+        h = 0.5 * (v[1] - v[0])
+        return v[0] - h, v[-1] + h
+    return (*edges(xs), *edges(ys))
