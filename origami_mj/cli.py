@@ -5,6 +5,8 @@
     origami-mj render miura --seconds 2 --out out/miura.mp4
     origami-mj render --xml assets/miura_9x9.xml --seconds 1 --out out/file.mp4
     origami-mj demo [--out out/demo] [--seconds 4] [--json]
+    origami-mj robot crawler --seconds 60 --json          # reservoir-driven Miura crawler
+    origami-mj robot quadruped --gait trot --seconds 20 --video out/trot.mp4
     origami-mj viewer-plugin     # link the plugin into mujoco's folder for mujoco.viewer
 
 Lengths are metres, angles degrees where the flag says ``-deg``.
@@ -169,9 +171,51 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def _ground_robot(args) -> int:
+    """The reservoir-driven robots of Section 5.6 (Miura crawler, quadruped)."""
+    import time
+
+    t0 = time.perf_counter()
+    common = dict(seed=args.seed, contact=not args.no_contact)
+    if args.name == "crawler":
+        from origami_mj.robots.miura_crawler import MiuraCrawler
+
+        robot = MiuraCrawler(anchors=not args.no_anchors, **common)
+        train = 100.0 if args.train_seconds is None else args.train_seconds
+        seconds = 60.0 if args.seconds is None else args.seconds
+        record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
+        out, tr, cl = robot.experiment(train_seconds=train, closed_seconds=seconds,
+                                       record_every=record)
+    else:
+        from origami_mj.robots.quadruped import OrigamiQuadruped
+
+        robot = OrigamiQuadruped(gait=args.gait, **common)
+        train = 120.0 if args.train_seconds is None else args.train_seconds
+        seconds = 20.0 if args.seconds is None else args.seconds
+        record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
+        out, tr, cl = robot.experiment(train_seconds=train, closed_seconds=seconds,
+                                       record_every=record, switch_to=args.switch_to,
+                                       push=args.push)
+    if args.video:
+        from origami_mj.rendering.video import write_video
+
+        frames = np.concatenate([tr.qpos, cl.qpos]) if args.video_all else cl.qpos
+        write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period))
+        out["video"] = args.video
+    out["wall_seconds"] = time.perf_counter() - t0
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        for k, v in out.items():
+            print(f"{k:>22}: {v}")
+    return 0
+
+
 def cmd_robot(args) -> int:
     import time
 
+    if args.name in ("crawler", "quadruped"):
+        return _with_gl_fallback(_ground_robot, args) if args.video else _ground_robot(args)
     from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
 
     t0 = time.perf_counter()
@@ -319,7 +363,26 @@ def main(argv=None) -> int:
     pd.set_defaults(func=cmd_demo)
 
     pb = sub.add_parser("robot", help="simulate a robot and report its gait")
-    pb.add_argument("name", choices=["kresling-crawler", "compliant-crawler"])
+    pb.add_argument("name", choices=["kresling-crawler", "compliant-crawler", "crawler",
+                                     "quadruped"],
+                    help="crawler: the reservoir-driven Miura crawler (5.6.1); quadruped: "
+                         "the arc-Miura quadruped (5.6.2)")
+    pb.add_argument("--gait", choices=["walk", "trot", "bound"], default="trot",
+                    help="quadruped: the gait its reservoir is trained for (Eqs 5.21-5.23)")
+    pb.add_argument("--seconds", type=float, default=None,
+                    help="crawler/quadruped: closed-loop seconds (default 60 / 20)")
+    pb.add_argument("--train-seconds", type=float, default=None,
+                    help="crawler/quadruped: teacher-forcing seconds (default 100 / 120)")
+    pb.add_argument("--seed", type=int, default=0)
+    pb.add_argument("--no-contact", action="store_true",
+                    help="crawler/quadruped: no ground (measures what contact costs)")
+    pb.add_argument("--no-anchors", action="store_true", help="crawler: friction only")
+    pb.add_argument("--switch-to", choices=["walk", "trot", "bound"], default=None,
+                    help="quadruped: switch readout to this gait halfway through the closed loop")
+    pb.add_argument("--push", type=float, default=0.0,
+                    help="quadruped: a lateral push of this many N s at a third of the closed loop")
+    pb.add_argument("--video-all", action="store_true",
+                    help="crawler/quadruped: the video shows the training too")
     pb.add_argument("--cycles", type=float, default=3.0)
     pb.add_argument("--cycle-period", type=float, default=None,
                     help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")

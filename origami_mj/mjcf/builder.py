@@ -183,7 +183,7 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     if anchors:
         lines.append('  <equality>')
         for a in anchors:
-            lines.append(f'    <connect name="anchor{a}" site1="grip{a}" site2="ground{a}" active="false"/>')
+            lines.append(f'    <connect name="anchor{a}" site1="grip{a}" site2="ground{a}" active="false" solref="{2 * float(scene.timestep)!r} 1"/>')
         lines.append('  </equality>')
     if draw or flex_contact:
         collide = 'contype="1" conaffinity="1"' if flex_contact else 'contype="0" conaffinity="0"'

@@ -1,0 +1,102 @@
+"""The reservoir-driven Miura crawler (Section 5.6.1) on the ground: short runs."""
+
+import math
+
+import numpy as np
+import pytest
+
+from origami_mj.patterns.miura_crawler import anchor_creases, miura_crawler
+from origami_mj.robots.miura_crawler import MiuraCrawler
+from origami_mj.robots.reservoir_robot import phase_lags
+
+
+@pytest.fixture(scope="module")
+def trained():
+    """A crawler trained for 40 s (15 s washout) and run 10 s in closed loop."""
+    robot = MiuraCrawler(seed=0)
+    report, tr, cl = robot.experiment(train_seconds=40.0, closed_seconds=10.0)
+    return robot, report, tr, cl
+
+
+def _grip_intervals(anchored):
+    """(anchor, start, stop) sample intervals during which an anchor grips."""
+    out = []
+    for a in range(anchored.shape[1]):
+        col = np.r_[False, anchored[:, a], False].astype(int)
+        d = np.diff(col)
+        for s, e in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)):
+            out.append((a, s, e))
+    return out
+
+
+def test_pattern_layout():
+    p = miura_crawler()
+    assert p.summary()["nodes"] == 63  # two 3 x 9 strips and the 9-vertex ridge
+    assert len(p.node_sets["left_strip"]) == len(p.node_sets["right_strip"]) == 27
+    phi = p.fold_angles()
+    for s in range(4):  # each segment's top creases fold alike
+        seg = phi[p.groups[f"segment{s}"]]
+        assert len(seg) == 4 and np.ptp(seg) < 1e-12
+    nodes, creases = anchor_creases(p)
+    assert len(nodes) == 18  # strip vertices of the three interior bottom rows
+    assert np.allclose(p.nodes[nodes, 2], p.nodes[:, 2].min())  # they are on the ground
+
+
+def test_anchored_vertices_do_not_slide(trained):
+    robot, report, tr, cl = trained
+    intervals = _grip_intervals(tr.anchored)
+    assert len(intervals) > 50  # the anchors switch, over and over
+    slide = max(np.linalg.norm(tr.anchor_pos[s:e, a] - tr.anchor_pos[s, a], axis=1).max()
+                for a, s, e in intervals)
+    # the body moves ~1 mm/s; a gripping vertex stays within microns of where it gripped
+    assert slide < 1e-5, slide
+    # and free vertices do move: the anchors are not simply always on
+    assert 0.1 < tr.anchored.mean() < 0.9
+
+
+def test_vertices_never_pass_through_the_ground(trained):
+    robot, report, tr, cl = trained
+    r = robot.scene.node_radius
+    assert min(tr.min_height.min(), cl.min_height.min()) > 0.9 * r
+
+
+def test_closed_loop_generates_the_wave_and_crawls_forward(trained):
+    robot, report, tr, cl = trained
+    assert report["mse"] < 3.9e-4  # the text's closed-loop MSE
+    assert report["displacement"] > 5e-3  # > 5 mm forward in 10 s of closed loop
+    # the commands to the four groups keep the pi/2 ladder: the peristaltic wave
+    assert np.allclose(np.angle(np.exp(1j * (np.array(report["command_phase_lags"]) -
+                                             report["phase_lags_expected"]))), 0, atol=0.05)
+    # the creases follow in the same order (coupling shifts them, by < 0.5 rad)
+    err = np.angle(np.exp(1j * (np.array(report["phase_lags"]) - report["phase_lags_expected"])))
+    assert np.all(np.abs(err) < 0.5), err
+
+
+def test_without_anchors_or_friction_the_centre_of_mass_stays():
+    """No horizontal external force, no net motion: the gait needs the anchors' grip."""
+    free = MiuraCrawler(anchors=False, friction=0.0, seed=0)
+    rec = free.run(1500, targets=free.targets(np.arange(1500) * free.sample_period))
+    gripping = MiuraCrawler(anchors=True, seed=0)
+    rec2 = gripping.run(1500, targets=gripping.targets(np.arange(1500) * gripping.sample_period))
+    dy_free = rec.com[-1, 1] - rec.com[0, 1]
+    dy_grip = rec2.com[-1, 1] - rec2.com[0, 1]
+    assert dy_grip > 0.01  # > 10 mm in 15 s with anchors
+    assert abs(dy_free) < 0.02 * dy_grip, (dy_free, dy_grip)
+
+
+def test_phase_lags_measure_a_known_delay():
+    dt, f = 0.01, 0.5
+    t = np.arange(2000) * dt
+    x = np.column_stack([np.sin(2 * math.pi * f * t), np.sin(2 * math.pi * f * t - 0.7),
+                         np.sin(2 * math.pi * f * t + 2.0)])
+    assert np.allclose(phase_lags(x, dt, f), [0.0, 0.7, -2.0], atol=1e-6)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"frequency": 0.0}, "frequency"), ({"ridge_stiffness": -1.0}, "ridge_stiffness"),
+    ({"rows": 8}, "rows"), ({"rows": 7}, "rows"), ({"material": "steel"}, "material"),
+    ({"grip_at": -0.1, "release_at": 0.0}, "release_at"),
+])
+def test_bad_input(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        MiuraCrawler(**kwargs)
