@@ -9,8 +9,7 @@ works without importing anything first.
 | ``origami_mj/MiuraReservoir-v0`` | the Table 5.1 Miura reservoir, feedback creases tracking a target |
 | ``origami_mj/KreslingCrawler-v0`` | the one-actuator multistable Kresling crawler in a pipe |
 | ``origami_mj/CompliantCrawler-v0`` | the one-actuator compliant bidirectional crawler (Chapter 4) |
-
-The Miura crawler and quadruped environments arrive with their scenes.
+| ``origami_mj/MiuraCrawler-v0`` | the reservoir Miura crawler on the ground (5.6.1), feedback signals as actions |
 """
 
 from gymnasium.envs.registration import register, registry
@@ -19,6 +18,7 @@ _ENVS = {
     "origami_mj/MiuraReservoir-v0": "origami_mj.envs.miura_reservoir:MiuraReservoirEnv",
     "origami_mj/KreslingCrawler-v0": "origami_mj.envs.kresling_crawler:KreslingCrawlerEnv",
     "origami_mj/CompliantCrawler-v0": "origami_mj.envs.compliant_crawler:CompliantCrawlerEnv",
+    "origami_mj/MiuraCrawler-v0": "origami_mj.envs.miura_crawler:MiuraCrawlerEnv",
 }
 
 for _id, _entry in _ENVS.items():

@@ -345,6 +345,26 @@ class ReservoirRobot:
                         qpos=np.array(qpos).reshape(len(qpos), m.nq), qpos_time=np.array(qtime),
                         wall_seconds=time.perf_counter() - t0)
 
+    def advance(self, z, n: int = 1) -> np.ndarray:
+        """Hold the channel signals ``z`` for ``n`` sample periods (anchors switched every
+        period); returns the sensor angles at the last period's start. No divergence
+        check: callers check ``data.warning`` / finiteness (the environments do)."""
+        m, d = self.model, self.data
+        k = self.steps_per_sample
+        ns = len(self.sensors)
+        z = np.asarray(z, dtype=float).reshape(-1)
+        phi = None
+        for _ in range(int(n)):
+            mujoco.mj_step1(m, d)
+            phi = d.sensordata[:ns].copy()
+            d.ctrl[:self.n_channels] = z
+            self._update_anchors(phi)
+            mujoco.mj_passive(m, d)
+            mujoco.mj_step2(m, d)
+            if k > 1:
+                mujoco.mj_step(m, d, k - 1)
+        return phi
+
     def train(self, target_fn, seconds: float = 100.0, washout: float = 15.0,
               noise: float = 1e-3, ridge: float = 0.0, record_every: int = 0) -> RobotRun:
         """Teacher forcing for ``seconds`` from the current state, then fit the readout.

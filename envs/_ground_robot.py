@@ -1,0 +1,173 @@
+"""What the reservoir-driven ground robots' environments share (Miura crawler, quadruped).
+
+A subclass builds ``self.robot`` (a :class:`~origami_mj.robots.reservoir_robot.
+ReservoirRobot`) and sets ``self.travel_axis`` (0 = x, 1 = y). One env step holds the
+action (the feedback signals z, one per channel) for ``frame_skip`` sample periods of the
+robot (10 ms each; anchors switch every period). Reward: forward speed of the centre of
+mass minus ``ctrl_cost_weight * |a|^2``. Termination: the body flips (its mean facet
+normal turns below the horizontal) or the simulation diverges (a MuJoCo numerical
+warning, a non-finite state, a bar strained past ``max_strain``); ``info["terminated_by"]``
+says which.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+_BAD_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
+                 mujoco.mjtWarning.mjWARN_BADQPOS)
+
+
+class GroundRobotEnv(gym.Env):
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
+    travel_axis = 0
+
+    def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
+               ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
+               camera_config):
+        if int(frame_skip) != frame_skip or frame_skip < 1:
+            raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
+        if not (np.isfinite(episode_seconds) and episode_seconds > 0):
+            raise ValueError(f"episode_seconds={episode_seconds!r} is invalid: must be > 0")
+        if not (np.isfinite(action_limit) and action_limit > 0):
+            raise ValueError(f"action_limit={action_limit!r} is invalid: must be > 0")
+        if not (np.isfinite(reset_noise_scale) and reset_noise_scale >= 0):
+            raise ValueError(f"reset_noise_scale={reset_noise_scale!r} is invalid: must be >= 0 m")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
+                             f"{self.metadata['render_modes']}")
+        r = self.robot
+        self.frame_skip = int(frame_skip)
+        self.dt = self.frame_skip * r.sample_period
+        self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
+        self.n_steps = int(round(episode_seconds / self.dt))
+        self.forward_reward_weight = float(forward_reward_weight)
+        self.ctrl_cost_weight = float(ctrl_cost_weight)
+        self.reset_noise_scale = float(reset_noise_scale)
+        self.max_strain = float(max_strain)
+        n = r.n_channels
+        self.action_space = spaces.Box(-float(action_limit), float(action_limit), (n,),
+                                       dtype=np.float64)
+        self.obs_dim = len(r.sensors) + 3 + len(r._anchor_state) + 1
+        self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
+        self.render_mode = render_mode
+        self.width, self.height = int(width), int(height)
+        self.camera_config = dict(camera_config or {})
+        self._renderer = None
+        self._viewer = None
+        self._k = 0
+        self._rest = r.rest_angles[r.sensors]
+        faces = r.pattern.faces
+        self._faces = faces
+        self._up0 = np.sign(self._normal_z(r.sim.node_positions())) or 1.0
+        self._free = r.built.node_qpos_address() >= 0
+
+    def _normal_z(self, x) -> float:
+        f = self._faces
+        n = np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]).sum(axis=0)
+        return float(n[2] / (np.linalg.norm(n) + 1e-300))
+
+    def _obs(self, phi=None) -> np.ndarray:
+        r = self.robot
+        if phi is None:
+            mujoco.mj_forward(r.model, r.data)
+            phi = r.data.sensordata[:len(r.sensors)]
+        v = r._masses @ r.sim.node_velocities() / r._masses.sum()
+        x = r.sim.node_positions()
+        return np.concatenate([np.asarray(phi) - self._rest, v,
+                               r._anchor_state.astype(float),
+                               [self._up0 * self._normal_z(x)]]).astype(np.float64)
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        r = self.robot
+        r.reset()
+        if self.reset_noise_scale > 0:
+            d = r.data
+            idx = r.built.node_qpos_address()[self._free]
+            d.qpos[idx] += self.np_random.uniform(-self.reset_noise_scale,
+                                                  self.reset_noise_scale, len(idx))
+            # keep the lowest vertex on, not in, the ground
+            z = r.sim.node_positions()[:, 2]
+            lift = r.scene.node_radius - z.min()
+            zadr = r.built.node_qpos_address()[:, 2]
+            d.qpos[zadr[zadr >= 0]] += max(0.0, lift)
+        mujoco.mj_forward(r.model, r.data)
+        self._k = 0
+        return self._obs(), {"com": r.com().tolist()}
+
+    def _diverged(self) -> str | None:
+        r = self.robot
+        d = r.data
+        if any(d.warning[w].number for w in _BAD_WARNINGS):
+            return "MuJoCo numerical warning (the state blew up); reduce the timestep"
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+            return "non-finite state; reduce the timestep"
+        if r.sim._max_strain(d.qpos) > self.max_strain:
+            return f"a bar is strained past {self.max_strain:g}: the lattice blew up"
+        return None
+
+    def step(self, action):
+        r = self.robot
+        a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1),
+                    self.action_space.low, self.action_space.high)
+        c0 = r.com()
+        phi = r.advance(a, self.frame_skip)
+        info = {}
+        why = self._diverged()
+        terminated = why is not None
+        if terminated:
+            info["terminated_by"] = "diverged"
+            info["diverged"] = why
+            obs = np.zeros(self.obs_dim)
+            forward = 0.0
+        else:
+            c1 = r.com()
+            forward = self.forward_reward_weight * (c1[self.travel_axis] - c0[self.travel_axis]) / self.dt
+            obs = self._obs()
+            if obs[-1] < 0:
+                terminated = True
+                info["terminated_by"] = "flipped"
+            info["com"] = c1.tolist()
+        ctrl = -self.ctrl_cost_weight * float(a @ a)
+        self._k += 1
+        truncated = self._k >= self.n_steps and not terminated
+        info.update({"reward_forward": forward, "reward_ctrl": ctrl,
+                     "anchored": int(r._anchor_state.sum())})
+        if self.render_mode == "human":
+            self.render()
+        return obs, forward + ctrl, terminated, truncated, info
+
+    def render(self):
+        if self.render_mode is None:
+            return None
+        r = self.robot
+        if self.render_mode == "human":
+            import os
+
+            import mujoco.viewer
+
+            if self._viewer is None:
+                if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+                    raise RuntimeError("render_mode='human' needs a display (DISPLAY is "
+                                       "unset); use render_mode='rgb_array' headless")
+                self._viewer = mujoco.viewer.launch_passive(r.model, r.data)
+            self._viewer.sync()
+            return None
+        from origami_mj.rendering.video import FrameRenderer
+
+        if self._renderer is None:
+            self._renderer = FrameRenderer(r.built, self.width, self.height,
+                                           **self.camera_config)
+        return self._renderer.render_qpos(r.data.qpos)  # camera tracks the body's centre
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None

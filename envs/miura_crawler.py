@@ -1,0 +1,70 @@
+"""``origami_mj/MiuraCrawler-v0``: the reservoir Miura crawler of Section 5.6.1, on the ground.
+
+The robot is :class:`origami_mj.robots.miura_crawler.MiuraCrawler`: two 3 x 9 Miura strips
+joined by a stiff ridge, four feedback groups driven by two signals (front and back in
+antiphase), anchors on the bottom creases that grip while folded. The agent plays the
+part of the readout: its action is what the closed loop would feed back.
+"""
+
+from __future__ import annotations
+
+from origami_mj.envs._ground_robot import GroundRobotEnv
+from origami_mj.robots.miura_crawler import MiuraCrawler
+
+
+class MiuraCrawlerEnv(GroundRobotEnv):
+    """Crawl forward (+y) by folding the feedback crease groups.
+
+    ## Action space
+    ``Box(-action_limit, action_limit, (2,), float64)``: the feedback signals z of the two
+    channels (dimensionless; the creases' rest angles become phi0 +- W tanh(z), W in rad,
+    + on the rear half, - on the front half). Held for ``frame_skip`` periods of 10 ms.
+    Teacher forcing is ``action = crawler.targets(t)`` (two sines pi/2 apart).
+
+    ## Observation space
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (82 + 3 + 18 + 1 = 104 by default):
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. N_s-1 | fold-crease angles minus their rest angles (the reservoir state) | rad |
+    | N_s .. N_s+2 | centre-of-mass velocity | m/s |
+    | next N_a | anchor states (1 gripping) | - |
+    | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+
+    ## Rewards
+    ``reward = forward_reward_weight * v_y - ctrl_cost_weight * |a|^2``, with ``v_y`` the
+    centre of mass's mean speed over the step along +y; in ``info`` as ``reward_forward``,
+    ``reward_ctrl``, with ``com`` (m) and ``anchored`` (count).
+
+    ## Episode end
+    Truncated after ``episode_seconds``; terminated when the body flips
+    (``info["terminated_by"] = "flipped"``) or diverges (``"diverged"``, with the reason
+    in ``info["diverged"]``).
+
+    ## Arguments
+    frequency, ridge_stiffness, anchors, grip_at, release_at, friction, rows,
+    strip_columns, pattern_kwargs, material, seed, timestep, sample_period: the robot's
+    (see :class:`MiuraCrawler`). frame_skip (sample periods per step), episode_seconds,
+    action_limit, forward_reward_weight (s/m: 1000 makes 1 mm/s worth 1 per step),
+    ctrl_cost_weight, reset_noise_scale (m, uniform on every vertex coordinate),
+    max_strain, default_camera_config (FrameRenderer kwargs: azimuth, elevation, zoom),
+    render_mode ('rgb_array' headless, 'human' with a display), width, height.
+    """
+
+    travel_axis = 1
+
+    def __init__(self, frame_skip: int = 5, episode_seconds: float = 20.0,
+                 action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
+                 ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
+                 max_strain: float = 0.5, default_camera_config: dict | None = None,
+                 render_mode: str | None = None, width: int = 480, height: int = 360,
+                 **crawler_kwargs):
+        self.robot = MiuraCrawler(**crawler_kwargs)
+        self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
+                    ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
+                    height, {"azimuth": 30.0, "elevation": -30.0,
+                             **(default_camera_config or {})})
+
+    def teacher_action(self):
+        """The target signals at the current time (teacher forcing)."""
+        return self.robot.targets([self.robot.data.time])[0]

@@ -1,0 +1,83 @@
+"""The ground-robot environments: MiuraCrawler-v0 (and OrigamiQuadruped-v0 when present)."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from stable_baselines3.common import env_checker as sb3_checker
+
+import origami_mj.envs  # noqa: F401
+
+IDS = ["origami_mj/MiuraCrawler-v0", "origami_mj/OrigamiQuadruped-v0"]
+
+
+def _ids():
+    return [i for i in IDS if i in gym.registry]
+
+
+@pytest.mark.parametrize("env_id", _ids())
+def test_checkers_pass(env_id):
+    env = gym.make(env_id, episode_seconds=1.0)
+    check_env(env.unwrapped, skip_render_check=True)
+    sb3_checker.check_env(env.unwrapped, warn=False)
+    env.close()
+
+
+@pytest.mark.parametrize("env_id", _ids())
+def test_same_seed_same_rollout(env_id):
+    def rollout():
+        env = gym.make(env_id, episode_seconds=1.0, reset_noise_scale=1e-4)
+        obs, _ = env.reset(seed=3)
+        env.action_space.seed(3)
+        out = [obs]
+        for _ in range(10):
+            obs, r, *_ = env.step(env.action_space.sample())
+            out.append(np.r_[obs, r])
+        env.close()
+        return np.concatenate(out)
+
+    assert np.array_equal(rollout(), rollout())
+
+
+@pytest.mark.parametrize("env_id", _ids())
+def test_render_headless(env_id):
+    env = gym.make(env_id, render_mode="rgb_array", width=96, height=64, episode_seconds=1.0)
+    env.reset(seed=0)
+    env.step(env.action_space.sample())
+    frame = env.render()
+    assert frame.shape == (64, 96, 3) and frame.dtype == np.uint8
+    assert frame.std() > 1.0  # not a blank frame
+    env.close()
+
+
+def test_crawler_teacher_signals_beat_random():
+    """The reservoir's target gait, fed as actions, crawls; random signals do not."""
+    env = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=10.0)
+    u = env.unwrapped
+    env.reset(seed=0)
+    teacher = sum(env.step(u.teacher_action())[1] for _ in range(100))
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    random = sum(env.step(env.action_space.sample())[1] for _ in range(100))
+    assert teacher > 50.0 and teacher > 5 * abs(random), (teacher, random)
+    env.close()
+
+
+def test_divergence_ends_the_episode_with_a_reason():
+    env = gym.make("origami_mj/MiuraCrawler-v0", timestep=0.05, sample_period=0.05,
+                   episode_seconds=20.0)
+    env.reset(seed=0)
+    for _ in range(400):
+        obs, r, terminated, truncated, info = env.step(env.action_space.high)
+        if terminated:
+            break
+    assert terminated and info["terminated_by"] == "diverged" and info["diverged"]
+    assert np.all(np.isfinite(obs)) and np.isfinite(r)
+    env.close()
+
+
+def test_bad_kwargs():
+    with pytest.raises(ValueError, match="frame_skip"):
+        gym.make("origami_mj/MiuraCrawler-v0", frame_skip=0)
+    with pytest.raises(ValueError, match="render_mode"):
+        gym.make("origami_mj/MiuraCrawler-v0", render_mode="movie")
