@@ -74,6 +74,8 @@ class AnchorSet:
     ``nodes[i]`` grips when the mean excess fold of ``creases[i]`` (|phi - pi| minus
     its rest value, rad; positive = more folded) exceeds ``grip_at`` and the vertex is
     within ``max_gap`` m of touching the ground; it releases below ``release_at``.
+    With ``signs`` (one +1/-1 list per node, like ``creases``) the excess is instead the
+    signed mean of s (phi - phi0): for groups that mix mountain and valley creases.
     """
 
     nodes: np.ndarray
@@ -81,6 +83,11 @@ class AnchorSet:
     grip_at: float = 0.01
     release_at: float = 0.0
     max_gap: float = 5e-4
+    signs: list | None = None
+    on_rate: bool = False
+    """True: grip on the fold *rate* (rad/s: while the crease is folding, the other reading
+    of the text's "attached when the associated origami crease folds") instead of the
+    fold state; ``grip_at`` / ``release_at`` are then rates."""
 
     def validate(self, pattern) -> None:
         if len(self.nodes) != len(self.creases):
@@ -217,12 +224,18 @@ class ReservoirRobot:
         if self.anchors is not None:
             na = len(self.anchors.nodes)
             self._anchor_avg = np.zeros((na, len(self.sensors)))
+            signed = self.anchors.signs is not None
             for i, cs in enumerate(self.anchors.creases):
-                for c in np.ravel(cs):
+                cs = np.ravel(cs)
+                sg = np.ravel(self.anchors.signs[i]) if signed else np.ones(len(cs))
+                for c, sgn in zip(cs, sg):
                     if int(c) not in sidx:
                         raise ValueError(f"anchor crease {int(c)} is not a sensor crease")
-                    self._anchor_avg[i, sidx[int(c)]] = 1.0 / len(np.ravel(cs))
-            self._anchor_rest = self._anchor_avg @ np.abs(rest[self.sensors] - math.pi)
+                    self._anchor_avg[i, sidx[int(c)]] = sgn / len(cs)
+            self._anchor_signed = signed
+            rest_s = rest[self.sensors]
+            self._anchor_ref = rest_s if signed else np.abs(rest_s - math.pi)
+            self._anchor_rest = self._anchor_avg @ self._anchor_ref
             m = self.model
             self._eq = np.array([m.equality(f"anchor{a}").id for a in self.anchors.nodes])
             self._gsite = np.array([m.site(f"ground{a}").id for a in self.anchors.nodes])
@@ -240,14 +253,18 @@ class ReservoirRobot:
         return self._masses @ x / self._masses.sum()
 
     def anchor_excess_fold(self, phi) -> np.ndarray:
-        """Per anchor: mean |phi - pi| of its creases minus the rest value, rad."""
-        return self._anchor_avg @ np.abs(np.asarray(phi) - math.pi) - self._anchor_rest
+        """Per anchor: mean |phi - pi| of its creases minus the rest value (or the signed
+        mean change, see :class:`AnchorSet`), rad."""
+        phi = np.asarray(phi)
+        val = phi if self._anchor_signed else np.abs(phi - math.pi)
+        return self._anchor_avg @ val - self._anchor_rest
 
     def reset(self) -> None:
         self.sim.reset()
         if self.anchors is not None:
             self.data.eq_active[self._eq] = 0
         self._anchor_state[:] = False
+        self._prev_excess = None
 
     # -- the loop -------------------------------------------------------------------------
     def _update_anchors(self, phi, x=None) -> None:
@@ -255,6 +272,10 @@ class ReservoirRobot:
         if a is None:
             return
         excess = self.anchor_excess_fold(phi)
+        if a.on_rate:
+            prev = getattr(self, "_prev_excess", None)
+            self._prev_excess = excess
+            excess = np.zeros_like(excess) if prev is None else (excess - prev) / self.sample_period
         x = (self.sim.node_positions() if x is None else x)[a.nodes]
         gap = x[:, 2] - self.scene.ground_height - self.scene.node_radius
         was = self._anchor_state

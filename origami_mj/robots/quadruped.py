@@ -1,0 +1,207 @@
+"""The reservoir-driven arc-Miura quadruped of Section 5.6.2, on the ground in MuJoCo.
+
+Four mirror-symmetric arc-Miura legs on a Miura body with a bridge
+(:func:`~origami_mj.patterns.quadruped.arc_miura_quadruped`). Each leg has its own
+feedback group (one channel, one readout output); the reservoir is trained by teacher
+forcing on the gait signals of Eqs. 5.21-5.23 at f = 1 Hz (the text: 120 s of training),
+then runs in closed loop. Legs: 1 front-left, 2 front-right, 3 rear-left, 4 rear-right
+(front = +x, the travel direction).
+
+    walk   x = sin(wt), sin(wt + 3pi/2), sin(wt + pi), sin(wt + pi/2)     (5.21)
+    trot   x = sin(wt), sin(wt + pi),    sin(wt + pi), sin(wt)            (5.22)
+    bound  x = sin(wt), sin(wt + pi),    sin(wt),      sin(wt + pi)       (5.23)
+
+Ground: every vertex has point contact with friction; the feet (the lowest vertices of
+each leg) are anchors that grip while their leg's feedback creases are folded beyond
+rest (stance) and let go as they unfold (swing), the crawler's ideal anchors moved to
+the feet. Gait switching swaps the readout weights mid-run; a push is a horizontal force
+pulse on every vertex.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from origami_mj.reservoir.readout import mse
+
+from .reservoir_robot import AnchorSet, FeedbackChannel, ReservoirRobot, RobotRun, phase_lags
+
+__all__ = ["GAITS", "OrigamiQuadruped", "gait_signals"]
+
+GAITS = {
+    "walk": (0.0, 1.5 * math.pi, math.pi, 0.5 * math.pi),
+    "trot": (0.0, math.pi, math.pi, 0.0),
+    "bound": (0.0, math.pi, 0.0, math.pi),
+}
+"""Phase offsets of legs 1-4 in Eqs. 5.21-5.23 (rad): x_k = sin(2 pi f t + offset_k)."""
+
+
+def gait_signals(gait: str, t, frequency: float = 1.0) -> np.ndarray:
+    """(T, 4) leg signals of ``gait`` at times ``t`` (s)."""
+    if gait not in GAITS:
+        raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
+    t = np.asarray(t, dtype=float)
+    w = 2.0 * math.pi * frequency
+    return np.column_stack([np.sin(w * t + p) for p in GAITS[gait]])
+
+
+def expected_lags(gait: str) -> np.ndarray:
+    """Lags of legs 2-4 behind leg 1 in ``gait`` (rad in (-pi, pi], positive = trails)."""
+    return np.angle(np.exp(-1j * np.array(GAITS[gait][1:])))
+
+
+class OrigamiQuadruped(ReservoirRobot):
+    """The Section 5.6.2 quadruped.
+
+    Args:
+        gait: 'walk', 'trot' or 'bound' (the signals :meth:`targets` returns).
+        frequency: Hz (the text fixes 1 Hz).
+        anchors: False leaves the feet to friction alone.
+        grip_at, release_at: the feet anchors' fold thresholds, rad beyond rest.
+        friction: ground friction of the vertices.
+        pattern_kwargs: :func:`arc_miura_quadruped` arguments.
+        **robot_kwargs: see :class:`ReservoirRobot` (material, seed, timestep, ...).
+    """
+
+    travel_axis = 0  # +x
+
+    def __init__(self, gait: str = "trot", frequency: float = 1.0, anchors: bool = True,
+                 grip_at: float = 0.05, release_at: float = -0.05, friction: float = 0.05,
+                 stance_sign: float = -1.0, feedback_weights=None, on_rate: bool = True,
+                 pattern_kwargs: dict | None = None, **robot_kwargs):
+        from origami_mj.patterns.quadruped import arc_miura_quadruped
+
+        if gait not in GAITS:
+            raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
+        if not (np.isfinite(frequency) and frequency > 0):
+            raise ValueError(f"frequency={frequency!r} is invalid: must be > 0 Hz")
+        self.gait = gait
+        self.frequency = float(frequency)
+        p = arc_miura_quadruped(**(pattern_kwargs or {}))
+        g = p.groups
+        channels = [FeedbackChannel(f"leg{k}", np.asarray(g[f"leg{k}_feedback"], dtype=int))
+                    for k in range(1, 5)]
+        if stance_sign not in (1.0, -1.0, 1, -1):
+            raise ValueError(f"stance_sign={stance_sign!r} is invalid: must be +1 or -1")
+        anchor_set = None
+        if anchors:
+            nodes, creases = [], []
+            signs = []
+            for k in range(1, 5):
+                # front legs (1, 2) mirror the rear legs (3, 4): the same fold moves their
+                # feet the opposite way, so a rate-based stance flips sign front to back
+                leg_sign = float(stance_sign) * (1.0 if (k <= 2 or not on_rate) else -1.0)
+                for v in p.node_sets[f"feet_leg{k}"]:
+                    nodes.append(int(v))
+                    creases.append(list(map(int, g[f"leg{k}_feedback"])))
+                    signs.append([leg_sign] * len(creases[-1]))
+            # a leg's feedback creases mix mountains and valleys: the stance is the half
+            # cycle in which they turn (signed) the way a positive signal drives them
+            anchor_set = AnchorSet(np.array(nodes), creases, grip_at=grip_at,
+                                   release_at=release_at, signs=signs, on_rate=on_rate)
+        super().__init__(p, channels, anchors=anchor_set, friction=friction,
+                         feedback_weights=feedback_weights, **robot_kwargs)
+        self._leg_sensors = [np.searchsorted(self.sensors, g[f"leg{k}_feedback"])
+                             for k in range(1, 5)]
+
+    def targets(self, t, gait: str | None = None) -> np.ndarray:
+        return gait_signals(gait or self.gait, t, self.frequency)
+
+    def leg_folds(self, states) -> np.ndarray:
+        """(T, 4) mean crease-angle change of each leg's feedback creases, rad."""
+        states = np.asarray(states)
+        return np.column_stack([(states[:, i] - self.rest_angles[self.sensors[i]]).mean(axis=1)
+                                for i in self._leg_sensors])
+
+    def _lags(self, run: RobotRun, start: int = 0, stop: int | None = None) -> dict:
+        sl = slice(start, stop)
+        dt, f = self.sample_period, self.frequency
+        return {"phase_lags": phase_lags(self.leg_folds(run.states[sl]), dt, f)[1:].tolist(),
+                "command_phase_lags": phase_lags(run.outputs[sl], dt, f)[1:].tolist()}
+
+    def push(self, impulse: float, at: float, duration: float = 0.1, axis: int = 1):
+        """A force callback for :meth:`run`: ``impulse`` N s along ``axis`` spread over every
+        vertex during [at, at + duration) s (times counted from the run's start)."""
+        n = self.pattern.n_nodes
+        bodies = np.arange(1, n + 1)
+        per_node = impulse / duration / n
+        state = {"t0": None}
+
+        def force(t, robot):
+            if state["t0"] is None:
+                state["t0"] = t
+            on = at <= t - state["t0"] < at + duration
+            robot.data.xfrc_applied[bodies, axis] = per_node if on else 0.0
+        return force
+
+    def experiment(self, train_seconds: float = 120.0, washout: float = 15.0,
+                   closed_seconds: float = 20.0, record_every: int = 0,
+                   switch_to: str | None = None, push: float = 0.0,
+                   settle_seconds: float = 3.0) -> tuple[dict, RobotRun, RobotRun]:
+        """Train on the gait, run the closed loop; returns (report, train run, closed run).
+
+        ``switch_to``: also train a readout for that gait (teacher forcing, before the
+        main gait's, so the run starts in the main gait) and swap it in halfway through
+        the closed loop. ``push``: a lateral impulse (N s) a third of the way through.
+        Lags are measured after ``settle_seconds`` of each phase (rad, legs 2-4 behind
+        leg 1, positive = trails; ``phase_lags`` on the legs' creases, ``command_*`` on
+        the fed-back signals).
+        """
+        t0 = time.perf_counter()
+        readouts = {}
+        if switch_to is not None and switch_to != self.gait:
+            self.train(lambda t: self.targets(t, switch_to), seconds=train_seconds,
+                       washout=washout)
+            readouts[switch_to] = self.readout.weights.copy()
+        tr = self.train(self.targets, seconds=train_seconds, washout=washout,
+                        record_every=record_every)
+        n = int(round(closed_seconds / self.sample_period))
+        switch = None
+        if readouts:
+            switch = {n // 2: readouts[switch_to]}
+        force = self.push(push, closed_seconds / 3.0) if push else None
+        cl = self.run(n, closed_loop=True, record_every=record_every, force=force,
+                      switch=switch)
+        self.data.xfrc_applied[:] = 0.0
+        wall = time.perf_counter() - t0
+        nw = tr.extra["washout_samples"]
+        ns = int(round(settle_seconds / self.sample_period))
+        end_main = n // 2 if switch else n
+        ref = self.targets(cl.time)
+        ax = self.travel_axis
+        report = {
+            "robot": "quadruped",
+            "gait": self.gait,
+            "frequency": self.frequency,
+            "train_seconds": train_seconds,
+            "closed_seconds": closed_seconds,
+            "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
+            "mse": float(np.mean(mse(ref[:end_main], cl.outputs[:end_main]))),
+            "displacement": float(cl.com[-1, ax] - cl.com[0, ax]),
+            "lateral_displacement": float(cl.com[-1, 1 - ax] - cl.com[0, 1 - ax]),
+            "train_displacement": float(tr.com[-1, ax] - tr.com[0, ax]),
+            "mean_speed": float((cl.com[-1, ax] - cl.com[0, ax]) / closed_seconds),
+            **self._lags(cl, min(ns, end_main - 1), end_main),
+            "phase_lags_expected": expected_lags(self.gait).tolist(),
+            "anchored_fraction": float(cl.anchored.mean()) if cl.anchored.size else 0.0,
+            "min_height": float(min(tr.min_height.min(), cl.min_height.min())),
+        }
+        if switch:
+            lag2 = self._lags(cl, n // 2 + ns, n)
+            ref2 = self.targets(cl.time, switch_to)
+            report["switched_to"] = {
+                "gait": switch_to, "at": float(cl.time[n // 2] - cl.time[0]),
+                "mse": float(np.mean(mse(ref2[n // 2 + ns:], cl.outputs[n // 2 + ns:]))),
+                **lag2, "phase_lags_expected": expected_lags(switch_to).tolist()}
+        if push:
+            after = int(round(closed_seconds / 3.0 / self.sample_period)) + ns
+            report["push"] = {"impulse": push, "at": closed_seconds / 3.0,
+                              "max_lateral_speed": None,
+                              **self._lags(cl, after, end_main)}
+        report["wall_seconds"] = wall
+        sim_s = train_seconds * (1 + len(readouts)) + closed_seconds
+        report["real_time_factor"] = sim_s / wall
+        return report, tr, cl
