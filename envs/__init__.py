@@ -10,6 +10,7 @@ works without importing anything first.
 | ``origami_mj/KreslingCrawler-v0`` | the one-actuator multistable Kresling crawler in a pipe |
 | ``origami_mj/CompliantCrawler-v0`` | the one-actuator compliant bidirectional crawler (Chapter 4) |
 | ``origami_mj/MiuraCrawler-v0`` | the reservoir Miura crawler on the ground (5.6.1), feedback signals as actions |
+| ``origami_mj/OrigamiQuadruped-v0`` | the arc-Miura quadruped on the ground (5.6.2), four leg signals as actions |
 """
 
 from gymnasium.envs.registration import register, registry
@@ -19,6 +20,7 @@ _ENVS = {
     "origami_mj/KreslingCrawler-v0": "origami_mj.envs.kresling_crawler:KreslingCrawlerEnv",
     "origami_mj/CompliantCrawler-v0": "origami_mj.envs.compliant_crawler:CompliantCrawlerEnv",
     "origami_mj/MiuraCrawler-v0": "origami_mj.envs.miura_crawler:MiuraCrawlerEnv",
+    "origami_mj/OrigamiQuadruped-v0": "origami_mj.envs.quadruped:OrigamiQuadrupedEnv",
 }
 
 for _id, _entry in _ENVS.items():

@@ -81,3 +81,18 @@ def test_bad_kwargs():
         gym.make("origami_mj/MiuraCrawler-v0", frame_skip=0)
     with pytest.raises(ValueError, match="render_mode"):
         gym.make("origami_mj/MiuraCrawler-v0", render_mode="movie")
+
+
+def test_quadruped_teacher_gait_moves_the_body():
+    env = gym.make("origami_mj/OrigamiQuadruped-v0", episode_seconds=10.0)
+    u = env.unwrapped
+    env.reset(seed=0)
+    x = []
+    for _ in range(100):
+        obs, r, term, trunc, info = env.step(u.teacher_action())
+        x.append(info["com"])
+        assert not term
+    x = np.array(x)
+    assert np.ptp(x[:, 2]) > 1e-4  # the body bobs: the legs lift and lower it
+    assert info["anchored"] >= 0 and np.all(np.isfinite(obs))
+    env.close()

@@ -26,6 +26,7 @@ import time
 import numpy as np
 
 from origami_mj.reservoir.readout import mse
+from origami_mj.reservoir.robustness import shifted_mse
 
 from .reservoir_robot import AnchorSet, FeedbackChannel, ReservoirRobot, RobotRun, phase_lags
 
@@ -140,12 +141,13 @@ class OrigamiQuadruped(ReservoirRobot):
     def experiment(self, train_seconds: float = 120.0, washout: float = 15.0,
                    closed_seconds: float = 20.0, record_every: int = 0,
                    switch_to: str | None = None, push: float = 0.0,
-                   settle_seconds: float = 3.0) -> tuple[dict, RobotRun, RobotRun]:
+                   settle_seconds: float = 3.0, switch_seconds: float = 2.0,
+                   noise: float = 1e-3) -> tuple[dict, RobotRun, RobotRun]:
         """Train on the gait, run the closed loop; returns (report, train run, closed run).
 
         ``switch_to``: also train a readout for that gait (teacher forcing, before the
         main gait's, so the run starts in the main gait) and swap it in halfway through
-        the closed loop. ``push``: a lateral impulse (N s) a third of the way through.
+        the closed loop, blended over ``switch_seconds``. ``push``: a lateral impulse (N s) a third of the way through.
         Lags are measured after ``settle_seconds`` of each phase (rad, legs 2-4 behind
         leg 1, positive = trails; ``phase_lags`` on the legs' creases, ``command_*`` on
         the fed-back signals).
@@ -154,14 +156,18 @@ class OrigamiQuadruped(ReservoirRobot):
         readouts = {}
         if switch_to is not None and switch_to != self.gait:
             self.train(lambda t: self.targets(t, switch_to), seconds=train_seconds,
-                       washout=washout)
+                       washout=washout, noise=noise)
             readouts[switch_to] = self.readout.weights.copy()
         tr = self.train(self.targets, seconds=train_seconds, washout=washout,
-                        record_every=record_every)
+                        record_every=record_every, noise=noise)
         n = int(round(closed_seconds / self.sample_period))
         switch = None
         if readouts:
-            switch = {n // 2: readouts[switch_to]}
+            # blend the readouts over ``switch_seconds``: an abrupt swap from one limit
+            # cycle's readout to another's can fall onto a small, wrong cycle
+            Wa, Wb = self.readout.weights.copy(), readouts[switch_to]
+            nr = max(1, int(round(switch_seconds / self.sample_period)))
+            switch = {n // 2 + i: Wa + (Wb - Wa) * (i + 1) / nr for i in range(nr)}
         force = self.push(push, closed_seconds / 3.0) if push else None
         cl = self.run(n, closed_loop=True, record_every=record_every, force=force,
                       switch=switch)
@@ -189,17 +195,30 @@ class OrigamiQuadruped(ReservoirRobot):
             "anchored_fraction": float(cl.anchored.mean()) if cl.anchored.size else 0.0,
             "min_height": float(min(tr.min_height.min(), cl.min_height.min())),
         }
+        period = int(round(1.0 / (self.frequency * self.sample_period)))
+
+        def aligned_mse(gait, start, stop):
+            # a switch or a push shifts the oscillation's phase: compare shapes over the
+            # best shift within one period (the text's limit-cycle recovery)
+            t = cl.time[start:stop]
+            ref_long = self.targets(np.r_[t, t[-1] + np.arange(1, period + 1) * self.sample_period], gait)
+            return shifted_mse(cl.outputs[start:stop], ref_long, period)[0]  # C.2 combined
+
         if switch:
-            lag2 = self._lags(cl, n // 2 + ns, n)
-            ref2 = self.targets(cl.time, switch_to)
+            ns2 = ns + int(round(switch_seconds / self.sample_period))
+            lag2 = self._lags(cl, n // 2 + ns2, n)
             report["switched_to"] = {
                 "gait": switch_to, "at": float(cl.time[n // 2] - cl.time[0]),
-                "mse": float(np.mean(mse(ref2[n // 2 + ns:], cl.outputs[n // 2 + ns:]))),
+                "mse_phase_aligned": aligned_mse(switch_to, n // 2 + ns2, n),
+                "amplitude": np.ptp(cl.outputs[n // 2 + ns2:], axis=0).tolist(),
                 **lag2, "phase_lags_expected": expected_lags(switch_to).tolist()}
         if push:
-            after = int(round(closed_seconds / 3.0 / self.sample_period)) + ns
+            k0 = int(round(closed_seconds / 3.0 / self.sample_period))
+            after = k0 + ns
+            lat = cl.com[k0:after, 1 - ax] - cl.com[k0, 1 - ax]
             report["push"] = {"impulse": push, "at": closed_seconds / 3.0,
-                              "max_lateral_speed": None,
+                              "lateral_shift": float(lat[np.argmax(np.abs(lat))]),
+                              "mse_phase_aligned": aligned_mse(self.gait, after, end_main),
                               **self._lags(cl, after, end_main)}
         report["wall_seconds"] = wall
         sim_s = train_seconds * (1 + len(readouts)) + closed_seconds

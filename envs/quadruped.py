@@ -1,0 +1,68 @@
+"""``origami_mj/OrigamiQuadruped-v0``: the arc-Miura quadruped of Section 5.6.2 on the ground.
+
+The robot is :class:`origami_mj.robots.quadruped.OrigamiQuadruped`: four mirror-symmetric
+4 x 7 arc-Miura legs on a Miura body with a bridge, one feedback crease group per leg, feet
+anchored while their leg's creases fold one way (stance). The agent commands the four leg
+signals, the part the reservoir's readout plays in closed loop.
+"""
+
+from __future__ import annotations
+
+from origami_mj.envs._ground_robot import GroundRobotEnv
+from origami_mj.robots.quadruped import OrigamiQuadruped
+
+
+class OrigamiQuadrupedEnv(GroundRobotEnv):
+    """Walk forward (+x) by driving the four legs' feedback creases.
+
+    ## Action space
+    ``Box(-action_limit, action_limit, (4,), float64)``: the signals z of legs 1-4
+    (1 front-left, 2 front-right, 3 rear-left, 4 rear-right); each leg's feedback creases
+    get rest angles phi0 + W tanh(z) (W in rad). Held for ``frame_skip`` periods of 10 ms.
+    ``teacher_action()`` returns the gait signals of Eqs. 5.21-5.23 at the current time.
+
+    ## Observation space
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (253 + 3 + 16 + 1 = 273 by default):
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. N_s-1 | fold-crease angles minus their rest angles | rad |
+    | N_s .. N_s+2 | centre-of-mass velocity | m/s |
+    | next N_a | foot anchor states (1 gripping) | - |
+    | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+
+    ## Rewards
+    ``reward = forward_reward_weight * v_x - ctrl_cost_weight * |a|^2`` (``v_x``: the centre
+    of mass's mean speed over the step along +x); terms in ``info`` as ``reward_forward``,
+    ``reward_ctrl``, with ``com`` (m) and ``anchored`` (feet gripping).
+
+    ## Episode end
+    Truncated after ``episode_seconds``; terminated when the body flips
+    (``info["terminated_by"] = "flipped"``) or the simulation diverges (``"diverged"``).
+
+    ## Arguments
+    gait (for ``teacher_action``), frequency, anchors, grip_at, release_at, friction,
+    stance_sign, on_rate, feedback_weights, pattern_kwargs, material, seed, timestep,
+    sample_period: the robot's (see :class:`OrigamiQuadruped`). frame_skip (sample periods
+    per step), episode_seconds, action_limit, forward_reward_weight (s/m),
+    ctrl_cost_weight, reset_noise_scale (m), max_strain, default_camera_config
+    (FrameRenderer kwargs), render_mode ('rgb_array' headless, 'human'), width, height.
+    """
+
+    travel_axis = 0
+
+    def __init__(self, frame_skip: int = 5, episode_seconds: float = 20.0,
+                 action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
+                 ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
+                 max_strain: float = 0.5, default_camera_config: dict | None = None,
+                 render_mode: str | None = None, width: int = 480, height: int = 360,
+                 **quadruped_kwargs):
+        self.robot = OrigamiQuadruped(**quadruped_kwargs)
+        self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
+                    ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
+                    height, {"azimuth": 150.0, "elevation": -20.0,
+                             **(default_camera_config or {})})
+
+    def teacher_action(self):
+        """The gait signals at the current time (teacher forcing)."""
+        return self.robot.targets([self.robot.data.time])[0]

@@ -1,0 +1,87 @@
+"""The reservoir-driven arc-Miura quadruped (Section 5.6.2) on the ground: short runs."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from origami_mj.robots.quadruped import GAITS, OrigamiQuadruped, expected_lags, gait_signals
+
+
+def _wrapped(a, b):
+    return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b)))))
+
+
+@pytest.fixture(scope="module")
+def trot():
+    robot = OrigamiQuadruped(gait="trot", seed=0)
+    report, tr, cl = robot.experiment(train_seconds=40.0, closed_seconds=10.0)
+    return robot, report, tr, cl
+
+
+def test_gait_signals_are_eqs_5_21_to_5_23():
+    t = np.array([0.0, 0.25])
+    walk = gait_signals("walk", t)
+    assert np.allclose(walk[0], [0, -1, 0, 1])  # sin(0), sin(3pi/2), sin(pi), sin(pi/2)
+    assert np.allclose(gait_signals("trot", t)[1], [1, -1, -1, 1])
+    assert np.allclose(gait_signals("bound", t)[1], [1, -1, 1, -1])
+    assert np.allclose(expected_lags("walk"), [np.pi / 2, np.pi, -np.pi / 2]) or \
+        np.allclose(_wrapped(expected_lags("walk"), [np.pi / 2, np.pi, -np.pi / 2]), 0)
+
+
+def test_trained_trot_keeps_the_phase_order(trot):
+    robot, report, tr, cl = trot
+    exp = report["phase_lags_expected"]
+    # the closed loop's leg signals and the legs' creases both keep Eq. 5.22's pattern
+    assert np.all(_wrapped(report["command_phase_lags"], exp) < 0.05)
+    assert np.all(_wrapped(report["phase_lags"], exp) < 0.2), report["phase_lags"]
+    assert report["mse"] < 0.05
+    # every leg really moves, as far in closed loop as under teacher forcing
+    amp_cl = np.ptp(robot.leg_folds(cl.states), axis=0)
+    amp_tf = np.ptp(robot.leg_folds(tr.states[-len(cl.states):]), axis=0)
+    assert np.all(amp_cl > 0.1) and np.all(np.abs(amp_cl / amp_tf - 1) < 0.1), (amp_cl, amp_tf)
+
+
+def test_body_moves_and_nodes_stay_above_ground(trot):
+    robot, report, tr, cl = trot
+    assert np.ptp(cl.com[:, 2]) > 1e-4  # the body bobs with the gait
+    assert min(tr.min_height.min(), cl.min_height.min()) > 0.9 * robot.scene.node_radius
+    assert 0.0 < report["anchored_fraction"] < 1.0  # feet grip and let go
+
+
+def test_feet_impact_is_stable_and_converges_with_the_step():
+    """The body thrown onto its feet at 5 cm/s (gaits move at mm/s): finite, no warnings,
+    no tunnelling, kinetic energy dissipated, and the same motion at half the step."""
+    def drop(dt):
+        robot = OrigamiQuadruped(gait="trot", timestep=dt, sample_period=0.01, anchors=False)
+        d, m = robot.data, robot.model
+        adr = robot.built.node_qpos_address()
+        zadr = adr[:, 2][adr[:, 2] >= 0]
+        d.qpos[zadr] += 0.001  # 1 mm above the ground
+        d.qvel[zadr] = -0.05
+        mujoco.mj_forward(m, d)
+        ke0 = 0.5 * robot._masses.sum() * 0.05 ** 2
+        rec = robot.run(40, targets=np.zeros((40, 4)))  # 0.4 s: fall, impact, rebound
+        assert not any(d.warning[w].number for w in range(len(d.warning)))
+        v = robot.sim.node_velocities()
+        ke = 0.5 * float(robot._masses @ (v ** 2).sum(axis=1))
+        return rec, ke0, ke
+
+    (coarse, ke0, ke), (fine, _, _) = drop(0.002), drop(0.001)
+    assert np.all(np.isfinite(coarse.com))
+    # soft contact: the 0.5 mm feet sink < 0.3 mm at impact, their centres never pass
+    assert coarse.min_height.min() > 0.2 * 5e-4
+    assert ke < 0.5 * ke0  # contact and lattice damping dissipate the impact
+    assert np.max(np.abs(coarse.com - fine.com)) < 1e-4  # the impact is resolved
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"gait": "gallop"}, "gait"), ({"frequency": -1.0}, "frequency"),
+    ({"stance_sign": 0.5}, "stance_sign"),
+])
+def test_bad_input(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        OrigamiQuadruped(**kwargs)
+
+
+def test_every_gait_is_defined():
+    assert set(GAITS) == {"walk", "trot", "bound"}
