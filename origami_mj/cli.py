@@ -168,6 +168,14 @@ def cmd_demo(args) -> int:
                 print(f"wrote {k}: {v}")
         if "video" in kc:
             print(f"wrote crawler video: {kc['video']}")
+        qt = summary["quadruped_trot"]
+        lags = ", ".join(f"{v:+.2f}" for v in qt["phase_lags"])
+        print(f"quadruped trot (reservoir closed loop, {qt['closed_seconds']:g} s after "
+              f"{qt['train_seconds']:g} s of training): MSE {qt['mse']:.2e}, leg lags "
+              f"{lags} rad (Eq. 5.22: pi, pi, 0), body {qt['displacement'] * 1e3:+.2f} mm, "
+              f"{qt['real_time_factor']:.1f}x real time")
+        if "video" in qt:
+            print(f"wrote quadruped video: {qt['video']}")
     return 0
 
 
@@ -200,7 +208,10 @@ def _ground_robot(args) -> int:
         from origami_mj.rendering.video import write_video
 
         frames = np.concatenate([tr.qpos, cl.qpos]) if args.video_all else cl.qpos
-        write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period))
+        view = ({"azimuth": 60.0, "elevation": -35.0} if args.name == "crawler"
+                else {"azimuth": 125.0, "elevation": -12.0, "zoom": 1.3})
+        write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period),
+                    **view)
         out["video"] = args.video
     out["wall_seconds"] = time.perf_counter() - t0
     if args.json:

@@ -4,8 +4,9 @@ Steps: 9 x 9 Miura sheet -> static settle under gravity (Newton) -> the settled 
 becomes the stress-free rest state and gravity is off from then on (Appendix C.1) -> drive
 the input creases with the emulation input u(t) for ``seconds`` (RK4, 0.5 ms, through
 mujoco.rollout) -> mp4 of the motion, PNG of input and crease angles; then the
-one-actuator Kresling crawler crawls three cycles in its pipe (mp4 and gait numbers);
-``summary.json`` and a printed summary.
+one-actuator Kresling crawler crawls three cycles in its pipe (mp4 and gait numbers); then
+the arc-Miura quadruped's reservoir is trained on the trot (Eq. 5.22) and trots in closed
+loop on the ground (mp4, phase lags, displacement); ``summary.json`` and a printed summary.
 """
 
 from __future__ import annotations
@@ -103,6 +104,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
         summary["outputs"]["video_wall_seconds"] = time.perf_counter() - t0
 
     summary["kresling_crawler"] = _crawler_demo(out_dir, video)
+    summary["quadruped_trot"] = _trot_demo(out_dir, video)
 
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
@@ -128,5 +130,28 @@ def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
         path = os.path.join(out_dir, "kresling_crawler.mp4")
         write_model_video(path, crawler.model, rec.qpos[::stride], fps=1.0 / (stride * dt),
                           track_body="ring1", distance=0.35, azimuth=120.0, elevation=-25.0)
+        out["video"] = path
+    return out
+
+
+def _trot_demo(out_dir: str, video: bool, train_seconds: float = 120.0,
+               closed_seconds: float = 8.0) -> dict:
+    """The reservoir quadruped: teacher-forced trot, then the closed loop trots by itself."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    robot = OrigamiQuadruped(gait="trot")
+    record = 3 if video else 0  # every 30 ms: a 33 fps video
+    report, tr, cl = robot.experiment(train_seconds=train_seconds,
+                                      closed_seconds=closed_seconds, record_every=record)
+    keys = ("mse", "mse_phase_aligned", "displacement", "mean_speed", "phase_lags", "command_phase_lags",
+            "phase_lags_expected", "anchored_fraction", "real_time_factor")
+    out = {k: report[k] for k in keys}
+    out.update(train_seconds=train_seconds, closed_seconds=closed_seconds)
+    if video:
+        from origami_mj.rendering.video import write_video
+
+        path = os.path.join(out_dir, "quadruped_trot.mp4")
+        write_video(path, robot.built, cl.qpos, fps=1.0 / (record * robot.sample_period),
+                    width=480, height=360, azimuth=125.0, elevation=-12.0, zoom=1.3)
         out["video"] = path
     return out

@@ -80,8 +80,12 @@ class FrameRenderer:
 
 
 def write_video(path: str, built, qpos_frames: np.ndarray, fps: float = 30.0,
-                width: int = 640, height: int = 480, progress: bool = False) -> str:
-    """Render ``qpos_frames`` (T, nq) of ``built`` to an H.264 mp4 at ``path``."""
+                width: int = 640, height: int = 480, progress: bool = False,
+                **camera) -> str:
+    """Render ``qpos_frames`` (T, nq) of ``built`` to an H.264 mp4 at ``path``.
+
+    ``camera``: :class:`FrameRenderer`'s azimuth, elevation (deg) and zoom; the camera
+    follows the nodes' centroid."""
     import imageio.v2 as imageio
 
     frames = np.asarray(qpos_frames, dtype=float)
@@ -93,7 +97,7 @@ def write_video(path: str, built, qpos_frames: np.ndarray, fps: float = 30.0,
         from tqdm import tqdm
 
         iterator = tqdm(frames, desc="render", unit="frame")
-    with FrameRenderer(built, width, height) as fr, imageio.get_writer(
+    with FrameRenderer(built, width, height, **camera) as fr, imageio.get_writer(
             path, fps=fps, codec="libx264", quality=7, macro_block_size=8) as writer:
         for q in iterator:
             writer.append_data(fr.render_qpos(q))

@@ -25,7 +25,14 @@ import numpy as np
 from origami_mj.patterns.miura_crawler import anchor_creases, miura_crawler
 from origami_mj.reservoir.readout import mse
 
-from .reservoir_robot import AnchorSet, FeedbackChannel, ReservoirRobot, RobotRun, phase_lags
+from .reservoir_robot import (
+    AnchorSet,
+    FeedbackChannel,
+    ReservoirRobot,
+    RobotRun,
+    phase_aligned_mse,
+    phase_lags,
+)
 
 __all__ = ["MiuraCrawler"]
 
@@ -125,7 +132,7 @@ class MiuraCrawler(ReservoirRobot):
         """Train, then closed loop; returns (report, training run, closed-loop run).
 
         Report (SI): ``mse`` closed-loop output against the reference signals continued
-        in time (no phase alignment) over the whole closed loop; ``mse_first_10s``;
+        in time (no phase alignment) over the whole closed loop; ``mse_first_10s``; ``mse_phase_aligned`` (at the best time shift within a period);
         ``train_mse``; ``displacement`` (m, centre of mass along +y over the closed loop),
         ``mean_speed`` (m/s); ``phase_lags`` (rad, of segments 1.. against segment 0,
         measured on their feedback creases' angles; positive = trails segment 0) and
@@ -149,6 +156,8 @@ class MiuraCrawler(ReservoirRobot):
             "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
             "mse": float(np.mean(mse(ref, cl.outputs))),
             "mse_first_10s": float(np.mean(mse(ref[:n10], cl.outputs[:n10]))),
+            "mse_phase_aligned": phase_aligned_mse(cl.outputs, cl.time, self.targets,
+                                                   self.frequency, self.sample_period),
             "displacement": float(cl.com[-1, ax] - cl.com[0, ax]),
             "train_displacement": float(tr.com[-1, ax] - tr.com[0, ax]),
             "mean_speed": float((cl.com[-1, ax] - cl.com[0, ax]) / closed_seconds),

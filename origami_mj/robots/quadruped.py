@@ -28,7 +28,14 @@ import numpy as np
 from origami_mj.reservoir.readout import mse
 from origami_mj.reservoir.robustness import shifted_mse
 
-from .reservoir_robot import AnchorSet, FeedbackChannel, ReservoirRobot, RobotRun, phase_lags
+from .reservoir_robot import (
+    AnchorSet,
+    FeedbackChannel,
+    ReservoirRobot,
+    RobotRun,
+    phase_aligned_mse,
+    phase_lags,
+)
 
 __all__ = ["GAITS", "OrigamiQuadruped", "gait_signals"]
 
@@ -186,6 +193,9 @@ class OrigamiQuadruped(ReservoirRobot):
             "closed_seconds": closed_seconds,
             "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
             "mse": float(np.mean(mse(ref[:end_main], cl.outputs[:end_main]))),
+            "mse_phase_aligned": phase_aligned_mse(cl.outputs[:end_main], cl.time[:end_main],
+                                                   self.targets, self.frequency,
+                                                   self.sample_period),
             "displacement": float(cl.com[-1, ax] - cl.com[0, ax]),
             "lateral_displacement": float(cl.com[-1, 1 - ax] - cl.com[0, 1 - ax]),
             "train_displacement": float(tr.com[-1, ax] - tr.com[0, ax]),

@@ -137,6 +137,21 @@ def phase_lags(signals: np.ndarray, dt: float, frequency: float) -> np.ndarray:
     return np.angle(np.exp(1j * lag))
 
 
+def phase_aligned_mse(outputs, times, target_fn, frequency: float, dt: float) -> float:
+    """Mean over outputs of the MSE against ``target_fn`` shifted by the best time lag
+    within one period: the limit cycle's shape error without its phase drift."""
+    from origami_mj.reservoir.robustness import shifted_mse
+
+    period = int(round(1.0 / (frequency * dt)))
+    t = np.asarray(times)
+    ref = target_fn(np.r_[t, t[-1] + np.arange(1, period + 1) * dt])
+    y = np.asarray(outputs)
+    # shifted_mse returns C.2's combined (2-norm) MSE; its square over k outputs, / k,
+    # is not the mean; recompute the mean MSE at the best shift instead
+    _, s = shifted_mse(y, ref, period)
+    return float(np.mean((y - ref[s:s + len(y)]) ** 2))
+
+
 class ReservoirRobot:
     """A crease pattern on the ground with feedback channels, sensors and anchors.
 
