@@ -13,7 +13,9 @@ environments in subprocesses (``SubprocVecEnv``), the action rescaled to [-1, 1]
 ``checkpoints/`` and ``EvalCallback`` evaluates the deterministic policy every
 ``--eval-freq`` steps (``best_model.zip``, ``evaluations.npz``). At the end the final
 policy is evaluated against the random policy and recorded to ``ppo_crawler.mp4`` through
-:func:`origami_mj.rendering.record.record`. Everything goes to ``--out``.
+:func:`origami_mj.rendering.record.record`, and the learning curve is plotted
+(``learning_curve.png``). Everything goes to ``--out``. ``train_ppo_quadruped.py`` runs
+the same on ``OrigamiQuadruped-v0``.
 """
 
 from __future__ import annotations
@@ -27,6 +29,28 @@ import time
 import numpy as np
 
 ENV_ID = "origami_mj.envs:origami_mj/KreslingCrawler-v0"
+
+
+def plot_curve(summary: dict, path: str) -> str:
+    """The learning curve: evaluation return vs steps, the random policy as a line."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    h = summary["eval_history"]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(h["timesteps"], h["mean_reward"], "o-", label="PPO (deterministic eval)")
+    ax.axhline(summary["random_policy_mean_reward"], color="gray", ls="--",
+               label="random policy")
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("mean episode return")
+    ax.set_title(summary["env"])
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
 
 
 def parse_args(argv=None):
@@ -83,8 +107,12 @@ def mean_random_return(venv, episodes: int, seed: int) -> float:
     return float(np.mean(returns))
 
 
-def main(argv=None) -> int:
+def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
+         default_out: str = "out/train_ppo_kresling_crawler") -> int:
     args = parse_args(argv)
+    if args.out == "out/train_ppo_kresling_crawler":
+        args.out = default_out
+    ENV_ID = env_id  # noqa: N806 (the env this run trains on)
     t0 = time.perf_counter()
     import torch
     from stable_baselines3 import PPO
@@ -112,7 +140,7 @@ def main(argv=None) -> int:
 
     checkpoints = CheckpointCallback(save_freq=per_env(args.checkpoint_freq),
                                      save_path=os.path.join(args.out, "checkpoints"),
-                                     name_prefix="ppo_crawler", save_vecnormalize=True)
+                                     name_prefix=name, save_vecnormalize=True)
     evaluation = EvalCallback(eval_env, n_eval_episodes=args.eval_episodes,
                               eval_freq=per_env(args.eval_freq), deterministic=True,
                               best_model_save_path=args.out, log_path=args.out, verbose=0)
@@ -122,7 +150,7 @@ def main(argv=None) -> int:
     t_train = time.perf_counter()
     model.learn(total_timesteps=args.total_timesteps, callback=[checkpoints, evaluation])
     train_seconds = time.perf_counter() - t_train
-    model_path = os.path.join(args.out, "ppo_crawler.zip")
+    model_path = os.path.join(args.out, f"{name}.zip")
     norm_path = os.path.join(args.out, "vecnormalize.pkl")
     model.save(model_path)
     train_env.save(norm_path)
@@ -167,11 +195,12 @@ def main(argv=None) -> int:
         def policy(obs):
             return model.predict(norm.normalize_obs(obs), deterministic=True)[0]
 
-        rec = record(env, policy, os.path.join(args.out, "ppo_crawler.mp4"), seed=args.seed)
+        rec = record(env, policy, os.path.join(args.out, f"{name}.mp4"), seed=args.seed)
         env.close()
         norm.close()
         summary["video"] = {k: rec[k] for k in ("path", "frames", "steps", "total_reward")}
 
+    summary["curve"] = plot_curve(summary, os.path.join(args.out, "learning_curve.png"))
     summary["wall_seconds"] = time.perf_counter() - t0
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
@@ -185,7 +214,8 @@ def main(argv=None) -> int:
               f"episodes (random policy: {random_r:.4g}; "
               f"best eval {summary['best_eval_mean_reward']:.4g})")
         print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.npz"
-              f"{', ppo_crawler.mp4' if not args.no_video else ''}, summary.json)")
+              f"{f', {name}.mp4' if not args.no_video else ''}, learning_curve.png, "
+              "summary.json)")
     return 0
 
 

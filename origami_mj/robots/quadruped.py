@@ -154,11 +154,20 @@ class OrigamiQuadruped(ReservoirRobot):
 
         ``switch_to``: also train a readout for that gait (teacher forcing, before the
         main gait's, so the run starts in the main gait) and swap it in halfway through
-        the closed loop, blended over ``switch_seconds``. ``push``: a lateral impulse (N s) a third of the way through.
+        the closed loop, blended over ``switch_seconds``. ``push``: a lateral impulse (N s) a
+        third of the way through the main gait's part.
         Lags are measured after ``settle_seconds`` of each phase (rad, legs 2-4 behind
         leg 1, positive = trails; ``phase_lags`` on the legs' creases, ``command_*`` on
         the fed-back signals).
         """
+        need = settle_seconds + 2.0 / self.frequency + (switch_seconds if switch_to else 0.0)
+        if switch_to is not None and switch_to not in GAITS:
+            raise ValueError(f"switch_to={switch_to!r} is invalid: must be one of {tuple(GAITS)}")
+        parts = (2 if switch_to else 1) * (1.5 if push else 1)
+        if closed_seconds < parts * need:
+            raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
+                             f"{parts * need:g} s for the lags to be measured after each "
+                             "settle (switch/push windows included)")
         t0 = time.perf_counter()
         readouts = {}
         if switch_to is not None and switch_to != self.gait:
@@ -175,7 +184,8 @@ class OrigamiQuadruped(ReservoirRobot):
             Wa, Wb = self.readout.weights.copy(), readouts[switch_to]
             nr = max(1, int(round(switch_seconds / self.sample_period)))
             switch = {n // 2 + i: Wa + (Wb - Wa) * (i + 1) / nr for i in range(nr)}
-        force = self.push(push, closed_seconds / 3.0) if push else None
+        main_seconds = closed_seconds / 2 if switch else closed_seconds
+        force = self.push(push, main_seconds / 3.0) if push else None
         cl = self.run(n, closed_loop=True, record_every=record_every, force=force,
                       switch=switch)
         self.data.xfrc_applied[:] = 0.0
@@ -223,10 +233,10 @@ class OrigamiQuadruped(ReservoirRobot):
                 "amplitude": np.ptp(cl.outputs[n // 2 + ns2:], axis=0).tolist(),
                 **lag2, "phase_lags_expected": expected_lags(switch_to).tolist()}
         if push:
-            k0 = int(round(closed_seconds / 3.0 / self.sample_period))
+            k0 = int(round(main_seconds / 3.0 / self.sample_period))
             after = k0 + ns
             lat = cl.com[k0:after, 1 - ax] - cl.com[k0, 1 - ax]
-            report["push"] = {"impulse": push, "at": closed_seconds / 3.0,
+            report["push"] = {"impulse": push, "at": main_seconds / 3.0,
                               "lateral_shift": float(lat[np.argmax(np.abs(lat))]),
                               "mse_phase_aligned": aligned_mse(self.gait, after, end_main),
                               **self._lags(cl, after, end_main)}

@@ -1,0 +1,31 @@
+"""PPO (Stable-Baselines3) on ``origami_mj/OrigamiQuadruped-v0``: learn the four leg signals.
+
+    .venv/bin/python examples/train_ppo_quadruped.py --total-timesteps 20000 --episode-seconds 8
+    .venv/bin/python examples/train_ppo_quadruped.py --smoke --json     # seconds, for CI
+
+The agent replaces the reservoir's readout: it commands the four legs' feedback signals
+(``RescaleAction`` to [-1, 1]); the reward is the body's forward speed (x) minus an
+actuation cost. Same machinery as ``train_ppo_kresling_crawler.py`` (``SubprocVecEnv``,
+``VecNormalize``, checkpoints, evaluation callback, final video, ``learning_curve.png``
+with the random policy's return as a line, ``summary.json``), all in ``--out``.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+from train_ppo_kresling_crawler import main as _main  # noqa: E402
+
+ENV_ID = "origami_mj.envs:origami_mj/OrigamiQuadruped-v0"
+
+
+def main(argv=None) -> int:
+    return _main(argv, env_id=ENV_ID, name="ppo_quadruped",
+                 default_out="out/train_ppo_quadruped")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
