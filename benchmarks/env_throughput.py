@@ -25,6 +25,8 @@ ENVS = {
     "origami_mj/KreslingCrawler-v0": {},
     "origami_mj/CompliantCrawler-v0": {},
     "origami_mj/MiuraReservoir-v0": {},
+    "origami_mj/MiuraCrawler-v0": {},
+    "origami_mj/OrigamiQuadruped-v0": {},
 }
 
 
@@ -39,7 +41,10 @@ def measure(env_id, kwargs, steps=200):
     for _ in range(steps):
         env.step(a)
     wall_env = time.perf_counter() - t0
-    model = u.model if hasattr(u, "model") else u.sim.model
+    if hasattr(u, "robot"):  # the ground robots: their ReservoirRobot's model
+        model = u.robot.model
+    else:
+        model = u.model if hasattr(u, "model") else u.sim.model
     data = mujoco.MjData(model)
     substeps = getattr(u, "frame_skip", None)
     dt_env = u.dt if hasattr(u, "dt") else u.sample_period
