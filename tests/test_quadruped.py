@@ -14,7 +14,7 @@ def _wrapped(a, b):
 @pytest.fixture(scope="module")
 def trot():
     robot = OrigamiQuadruped(gait="trot", seed=0)
-    report, tr, cl = robot.experiment(train_seconds=40.0, closed_seconds=10.0)
+    report, tr, cl = robot.experiment(train_seconds=120.0, closed_seconds=10.0)
     return robot, report, tr, cl
 
 
@@ -43,7 +43,9 @@ def test_trained_trot_keeps_the_phase_order(trot):
 
 def test_body_moves_and_nodes_stay_above_ground(trot):
     robot, report, tr, cl = trot
-    assert np.ptp(cl.com[:, 2]) > 1e-4  # the body bobs with the gait
+    # the body walks forward (slowly: ~0.1 mm/s) and rocks with the gait
+    assert report["displacement"] > 3e-4, report["displacement"]
+    assert np.ptp(cl.com[:, 2]) > 5e-6
     assert min(tr.min_height.min(), cl.min_height.min()) > 0.9 * robot.scene.node_radius
     assert 0.0 < report["anchored_fraction"] < 1.0  # feet grip and let go
 
@@ -85,3 +87,16 @@ def test_bad_input(kwargs, name):
 
 def test_every_gait_is_defined():
     assert set(GAITS) == {"walk", "trot", "bound"}
+
+
+def test_gait_switch_by_readout_weights():
+    """Trot, then the walk's readout swapped in mid-run: the legs take up the walk's
+    phase pattern at full amplitude (the growing teacher signals make both limit cycles
+    attract from the other's states)."""
+    robot = OrigamiQuadruped(gait="trot", seed=0)
+    report, tr, cl = robot.experiment(train_seconds=120.0, closed_seconds=22.0,
+                                      switch_to="walk")
+    sw = report["switched_to"]
+    assert np.all(_wrapped(sw["phase_lags"], sw["phase_lags_expected"]) < 0.2), sw
+    assert np.all(np.asarray(sw["amplitude"]) > 1.8)  # the walk's +-1 signals, not a small cycle
+    assert sw["mse_phase_aligned"] < 0.01

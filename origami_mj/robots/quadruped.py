@@ -145,12 +145,31 @@ class OrigamiQuadruped(ReservoirRobot):
             robot.data.xfrc_applied[bodies, axis] = per_node if on else 0.0
         return force
 
-    def experiment(self, train_seconds: float = 120.0, washout: float = 15.0,
+    def growing_targets(self, gait: str | None = None, ramp_seconds: float = 40.0):
+        """Teacher signals whose amplitude grows linearly from 5 % to 100 % over
+        ``ramp_seconds`` from the start of the run (times counted from its first sample).
+
+        Trained on full-amplitude signals only, the closed loop's limit cycle is not
+        self-exciting: started from rest or from another gait's states (a readout switch)
+        it settles on a small cycle at ~5 % amplitude (measured). Teaching the growth
+        makes the rest state unstable and the gait's cycle the attractor.
+        """
+        def f(t):
+            t = np.asarray(t, dtype=float)
+            env = np.clip((t - t[0]) / ramp_seconds, 0.05, 1.0) if ramp_seconds > 0 else 1.0
+            return self.targets(t, gait) * np.atleast_1d(env)[:, None]
+        return f
+
+    def experiment(self, train_seconds: float = 120.0, washout: float = 1.0,
                    closed_seconds: float = 20.0, record_every: int = 0,
                    switch_to: str | None = None, push: float = 0.0,
                    settle_seconds: float = 3.0, switch_seconds: float = 2.0,
-                   noise: float = 1e-3) -> tuple[dict, RobotRun, RobotRun]:
+                   noise: float = 1e-3, ramp_seconds: float = 40.0) -> tuple[dict, RobotRun, RobotRun]:
         """Train on the gait, run the closed loop; returns (report, train run, closed run).
+
+        Training starts from rest with :meth:`growing_targets` (``ramp_seconds``; 0 gives
+        the text's constant-amplitude teacher signals) and a ``washout`` of 1 s, so the
+        readout also learns the growth of the oscillation.
 
         ``switch_to``: also train a readout for that gait (teacher forcing, before the
         main gait's, so the run starts in the main gait) and swap it in halfway through
@@ -171,11 +190,13 @@ class OrigamiQuadruped(ReservoirRobot):
         t0 = time.perf_counter()
         readouts = {}
         if switch_to is not None and switch_to != self.gait:
-            self.train(lambda t: self.targets(t, switch_to), seconds=train_seconds,
+            self.reset()
+            self.train(self.growing_targets(switch_to, ramp_seconds), seconds=train_seconds,
                        washout=washout, noise=noise)
             readouts[switch_to] = self.readout.weights.copy()
-        tr = self.train(self.targets, seconds=train_seconds, washout=washout,
-                        record_every=record_every, noise=noise)
+        self.reset()
+        tr = self.train(self.growing_targets(None, ramp_seconds), seconds=train_seconds,
+                        washout=washout, record_every=record_every, noise=noise)
         n = int(round(closed_seconds / self.sample_period))
         switch = None
         if readouts:
