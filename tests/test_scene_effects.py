@@ -54,3 +54,33 @@ def test_ground_contact_holds_a_falling_sheet():
         lowest[c] = sim.node_positions()[:, 2].min()
     assert ground - 2e-3 < lowest[True] < ground + 1e-3
     assert lowest[False] < ground - 0.5
+
+
+def test_ground_robot_scenes_compile_only_their_effects():
+    """Point contact: a sphere per vertex and the plane, no flex; anchors are the only
+    equalities, compiled inactive; no ground means no geoms, no equalities, contact off."""
+    from origami_mj.robots.miura_crawler import MiuraCrawler
+
+    r = MiuraCrawler()
+    m, d = r.model, r.data
+    n = r.pattern.n_nodes
+    assert m.nflex == 0 and m.ngeom == n + 1 and m.neq == len(r.anchors.nodes)
+    assert not np.any(d.eq_active) and not np.any(m.eq_active0)
+    assert not m.opt.disableflags & D.mjDSBL_EQUALITY
+    assert not m.opt.disableflags & D.mjDSBL_CONTACT
+    # vertices collide with the ground only, never with each other
+    feet = [m.geom(f"foot{a}").id for a in range(n)]
+    assert np.all(m.geom_conaffinity[feet] == 0)
+    bare = MiuraCrawler(contact=False)
+    mb = bare.model
+    assert mb.ngeom == 0 and mb.neq == 0 and mb.opt.disableflags & D.mjDSBL_CONTACT
+    assert mb.opt.disableflags & D.mjDSBL_EQUALITY
+    free = MiuraCrawler(anchors=False)
+    assert free.model.neq == 0 and free.model.opt.disableflags & D.mjDSBL_EQUALITY
+
+
+def test_frictionless_ground_is_condim_1():
+    from origami_mj.robots.miura_crawler import MiuraCrawler
+
+    m = MiuraCrawler(friction=0.0, anchors=False).model
+    assert np.all(m.geom_condim[[m.geom(f"foot{a}").id for a in range(3)]] == 1)
