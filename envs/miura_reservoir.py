@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 import gymnasium as gym
+import mujoco
 import numpy as np
 from gymnasium import spaces
 
@@ -174,7 +175,11 @@ class MiuraReservoirEnv(gym.Env):
         return self._obs(), tracking, terminated, truncated, info
 
     def _obs(self) -> np.ndarray:
-        return self.sim.crease_angles()[self._sensor_idx].astype(np.float64)
+        # the plugin's sensor (continuous angles, computed in C at the POS stage) after a
+        # forward pass: the same numbers as sim.crease_angles()[sensors], ~4x cheaper
+        m, d = self.sim.model, self.sim.data
+        mujoco.mj_forward(m, d)
+        return d.sensordata[:len(self._sensor_idx)].astype(np.float64)
 
     def render(self):
         if self.render_mode is None:

@@ -96,3 +96,13 @@ def test_quadruped_teacher_gait_moves_the_body():
     assert np.ptp(x[:, 2]) > 1e-4  # the body bobs: the legs lift and lower it
     assert info["anchored"] >= 0 and np.all(np.isfinite(obs))
     env.close()
+
+
+def test_reservoir_env_observation_is_the_crease_angles():
+    env = gym.make("origami_mj/MiuraReservoir-v0", rows=5, cols=5, episode_seconds=1.0)
+    u = env.unwrapped
+    env.reset(seed=0)
+    for _ in range(5):
+        obs, *_ = env.step(env.action_space.sample())
+    assert np.allclose(obs, u.sim.crease_angles()[u._sensor_idx], atol=1e-12, rtol=0)
+    env.close()
