@@ -5,6 +5,7 @@
     origami-mj render miura --seconds 2 --out out/miura.mp4
     origami-mj render --xml assets/miura_9x9.xml --seconds 1 --out out/file.mp4
     origami-mj demo [--out out/demo] [--seconds 4] [--json]
+    origami-mj crawl kresling --cycles 3 --period 4 --json   # one-actuator crawlers (Ch. 3-4)
     origami-mj robot crawler --seconds 60 --json          # reservoir-driven Miura crawler
     origami-mj robot quadruped --gait trot --seconds 20 --video out/trot.mp4
     origami-mj viewer-plugin     # link the plugin into mujoco's folder for mujoco.viewer
@@ -222,6 +223,14 @@ def _ground_robot(args) -> int:
     return 0
 
 
+def cmd_crawl(args) -> int:
+    """``origami-mj crawl {kresling,compliant}``: the multistable one-actuator crawlers."""
+    args.name = {"kresling": "kresling-crawler", "compliant": "compliant-crawler"}[args.kind]
+    args.cycle_period = args.period
+    args.full_events = True
+    return cmd_robot(args)
+
+
 def cmd_robot(args) -> int:
     import time
 
@@ -250,7 +259,11 @@ def cmd_robot(args) -> int:
         "mean_speed": g["mean_speed"],
         "gait_lengths": g["gait_lengths"],
         "snap_throughs": len(g["snap_throughs"]),
-        "anchor_switches": [s["to"] for s in g["anchor_switches"]],
+        "anchor_switches": ([{"time": s["time"], "to": s["to"]} for s in g["anchor_switches"]]
+                            if getattr(args, "full_events", False)
+                            else [s["to"] for s in g["anchor_switches"]]),
+        "jumps": [{"time": e["time"], "total_length": e["total_length"]}
+                  for e in g["snap_throughs"]],
         "tail_backslip": g["tail_backslip"],
         "real_time_factor": g["real_time_factor"],
         "wall_seconds": time.perf_counter() - t0,
@@ -402,6 +415,17 @@ def main(argv=None) -> int:
     pb.add_argument("--video", help="write an mp4 of the run here")
     pb.add_argument("--json", action="store_true")
     pb.set_defaults(func=cmd_robot)
+
+    pk = sub.add_parser("crawl", help="a one-actuator multistable crawler: gait, jumps, anchors")
+    pk.add_argument("kind", choices=["kresling", "compliant"])
+    pk.add_argument("--cycles", type=float, default=3.0)
+    pk.add_argument("--period", type=float, default=None,
+                    help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
+    pk.add_argument("--direction", choices=["forward", "backward"], default="forward",
+                    help="compliant: the Cycle-1 (forward) or Cycle-2 (backward) design")
+    pk.add_argument("--video", help="write an mp4 of the run here")
+    pk.add_argument("--json", action="store_true")
+    pk.set_defaults(func=cmd_crawl)
 
     pc = sub.add_parser("record", help="write an mp4 of an environment driven by a policy")
     pc.add_argument("env_id", help="e.g. origami_mj/KreslingCrawler-v0 (or KreslingCrawler-v0)")

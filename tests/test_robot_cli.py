@@ -34,3 +34,12 @@ def test_bad_gait_is_a_clean_error(capsys):
 
     with pytest.raises(SystemExit):
         main(["robot", "quadruped", "--gait", "gallop"])
+
+
+def test_crawl_kresling_json(capsys):
+    assert main(["crawl", "kresling", "--cycles", "1", "--period", "4", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["gait_lengths"]) == 1 and out["gait_lengths"][0] > 0.02
+    assert out["jumps"] and all({"time", "total_length"} <= set(j) for j in out["jumps"])
+    assert out["anchor_switches"] and "time" in out["anchor_switches"][0]
+    assert out["wall_seconds"] > 0 and out["mean_speed"] > 0
