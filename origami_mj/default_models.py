@@ -19,6 +19,8 @@ def default_models() -> dict[str, str]:
     from origami_mj.mjcf.kresling_module import KreslingModuleSpec, kresling_module_xml
     from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
     from origami_mj.robots.compliant_crawler import design_crawler
+    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.quadruped import OrigamiQuadruped
 
     p = baseline_pattern()
     sheet = baseline_scene(p, np.random.default_rng(0), gravity=False, draw_facets=True)
@@ -27,7 +29,16 @@ def default_models() -> dict[str, str]:
         "kresling_crawler.xml": kresling_module_xml(KreslingModuleSpec()),
         "compliant_crawler_forward.xml": design_crawler("forward").xml,
         "compliant_crawler_backward.xml": design_crawler("backward").xml,
+        # the Section 5.6 ground robots at rest on the plane (anchors compiled inactive)
+        "miura_crawler.xml": _drawn(MiuraCrawler()),
+        "quadruped.xml": _drawn(OrigamiQuadruped()),
     }
+
+
+def _drawn(robot) -> str:
+    from origami_mj.mjcf.builder import mjcf_xml
+
+    return mjcf_xml(robot.pattern, robot.scene, draw_facets=True)
 
 
 def write_default_models(folder: str = "assets") -> list[str]:
