@@ -134,7 +134,10 @@ def test_ray_backend_when_installed(tmp_path):
     pytest.importorskip("ray")
     designs = make_designs("feedback", 2, **TINY)
     out = run_study(designs, tmp_path / "ray.jsonl", workers=2, backend="ray", progress=False)
-    assert [r["mse"] for r in out] == [evaluate_design(d)["mse"] for d in designs]
+    # Ray workers run BLAS single-threaded (OMP_NUM_THREADS=1): the pseudo-inverse sums in
+    # another order, so the MSEs agree to ~1e-10, not bit for bit
+    np.testing.assert_allclose([r["mse"] for r in out],
+                               [evaluate_design(d)["mse"] for d in designs], rtol=1e-8)
 
 
 def test_failed_designs_are_recorded_not_raised():
