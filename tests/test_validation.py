@@ -18,7 +18,7 @@ from conftest import driven_scene, sheet
     (dict(hinge_law="x"), "hinge_law"), (dict(gravity=(0, 0)), "gravity"),
     (dict(node_mass=np.ones(3)), "node_mass"), (dict(crease_k=np.ones(3)), "crease_k"),
     (dict(fixed_axes={"w": [0]}), "fixed_axes"), (dict(fixed_axes={"x": [99]}), "fixed_axes"),
-    (dict(sensors=[1000]), "sensors"), (dict(friction=0.0), "friction"),
+    (dict(sensors=[1000]), "sensors"), (dict(friction=-0.1), "friction"), (dict(node_radius=0.0), "node_radius"), (dict(contact_geometry="mesh"), "contact_geometry"), (dict(anchors=[1, 1]), "anchors"),
 ])
 def test_invalid_scene_parameters_name_themselves(kwargs, name):
     p = sheet(3, 3)
