@@ -100,3 +100,12 @@ def test_phase_lags_measure_a_known_delay():
 def test_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=name):
         MiuraCrawler(**kwargs)
+
+
+def test_presets_set_the_timestep():
+    from origami_mj.robots.reservoir_robot import ROBOT_PRESETS
+
+    for name, dt in ROBOT_PRESETS.items():
+        assert MiuraCrawler(preset=name).model.opt.timestep == dt
+    with pytest.raises(ValueError, match="preset"):
+        MiuraCrawler(preset="ludicrous")

@@ -46,7 +46,14 @@ from origami_mj.reservoir.reservoir import feedback_weight
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation
 from origami_mj.units import appendix_scene_kwargs
 
-__all__ = ["AnchorSet", "FeedbackChannel", "ReservoirRobot", "RobotRun", "phase_lags"]
+__all__ = ["ROBOT_PRESETS", "AnchorSet", "FeedbackChannel", "ReservoirRobot", "RobotRun",
+           "phase_lags"]
+
+ROBOT_PRESETS = {"fast": 0.005, "balanced": 0.002, "reference": 0.0005}
+"""Named accuracy presets of the ground robots: semi-implicit Euler timestep, s. Measured
+on the Miura crawler (``benchmarks/ground_robots.py``, 10 s teacher forcing against
+0.5 ms): 'fast' 25x real time, displacement within 0.7 %, crease angles within 1.4e-2
+rad; 'balanced' (the default) 14x, 0.3 %, 6.6e-3 rad; 'reference' ~4x."""
 
 
 @dataclass
@@ -172,6 +179,8 @@ class ReservoirRobot:
             off, used to measure what contact costs.
         timestep, sample_period: s (semi-implicit Euler; the appendix material is stable
             to several ms, 2 ms is 5x inside that).
+        preset: 'fast', 'balanced' or 'reference' (:data:`ROBOT_PRESETS`) overrides
+            ``timestep``.
         **scene_kwargs: other Scene fields.
     """
 
@@ -179,7 +188,12 @@ class ReservoirRobot:
                  material: str = "appendix", seed: int = 0, feedback_weights=None,
                  gravity=None, friction: float = 0.5, node_radius: float = 5e-4,
                  contact: bool = True, timestep: float = 0.002, sample_period: float = 0.01,
-                 weight_margin: float = 0.2, **scene_kwargs):
+                 weight_margin: float = 0.2, preset: str | None = None, **scene_kwargs):
+        if preset is not None:
+            if preset not in ROBOT_PRESETS:
+                raise ValueError(f"preset={preset!r} is invalid: must be one of "
+                                 f"{tuple(ROBOT_PRESETS)} or None")
+            timestep = ROBOT_PRESETS[preset]
         self.seed = int(seed)
         rng = np.random.default_rng(self.seed)
         self.channels = list(channels)
