@@ -215,11 +215,17 @@ def _ground_robot(args) -> int:
                     **view)
         out["video"] = args.video
     out["wall_seconds"] = time.perf_counter() - t0
-    if args.json:
+    return _report(out, args.json)
+
+
+def _report(out: dict, as_json: bool) -> int:
+    """Print a command's numbers: JSON, or one aligned ``key: value`` line each."""
+    if as_json:
         print(json.dumps(out, indent=2))
     else:
+        width = max(len(k) for k in out)
         for k, v in out.items():
-            print(f"{k:>22}: {v}")
+            print(f"{k:>{width}}: {v}")
     return 0
 
 
@@ -278,12 +284,7 @@ def cmd_robot(args) -> int:
         write_model_video(args.video, m, qpos, fps=1.0 / (stride * dt), track_body=track[0],
                           distance=track[1], azimuth=120.0, elevation=-25.0)
         out["video"] = args.video
-    if args.json:
-        print(json.dumps(out, indent=2))
-    else:
-        for k, v in out.items():
-            print(f"{k:>16}: {v}")
-    return 0
+    return _report(out, args.json)
 
 
 def cmd_record(args) -> int:
