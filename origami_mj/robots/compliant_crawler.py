@@ -14,12 +14,21 @@ jumps by ``margin`` (:func:`cycle_range`):
 The snap-throughs, the inner split of Segment I (which of B-1 / B-2 is contracted) and
 which anchor carries the robot emerge from the simulation; nothing is scripted.
 
-Designs. The mechanics model (:data:`~origami_mj.mechanics.compliant.CYCLE_DESIGNS`)
-found no single parameter set near Table 4.1 with both cycles; its two nearest designs
+Designs. With Table 4.1's geometry the mechanics model
+(:data:`~origami_mj.mechanics.compliant.CYCLE_DESIGNS`) found no single stiffness set
+with both cycles (the later geometry search did: see below); its two nearest designs
 (Segment II's K3 halved; K2_II = 0 for Cycle-2, K2_II = 0.6 K2c for Cycle-1) each have
 one. :func:`design_crawler` builds the crawler of either, with the quasi-static
 references in :data:`QS_CYCLES`. :func:`cycle_ranges` gives both ranges for a design whose
-:class:`BidirectionalCycles` is valid (four jumps), should one be found.
+:class:`BidirectionalCycles` is valid (four jumps; for the design below use
+``bidirectional_cycles(..., require_interleave=False)``).
+
+ONE design with both cycles (``design_crawler(direction, design="bidirectional")``,
+:data:`~origami_mj.mechanics.compliant.BIDIRECTIONAL_DESIGN`, anchors
+:data:`BIDIRECTIONAL_CUTOFFS`): the same MuJoCo robot driven through Cycle-1's range
+(94.0-133.3 mm) crawls +28.2 mm/cycle and through Cycle-2's (135.6-161.1 mm)
+-14.0 mm/cycle (T = 8 s, cycles 2-3; quasi-static gaits 34.3 and 20.5 mm). The anchor
+cut-offs trade the two: (30, 30, 67) mm gives +35.9 / -12.1, (34, 34, 58) mm +17.3 / -20.1.
 
 Measured (T = 8 s per cycle, 0.5 ms step, cycles 2-3; the first starts from state (0, 0)):
 Cycle-1 design +39.7 mm/cycle (quasi-static 40.1 mm), Cycle-2 design -34.0 mm/cycle
@@ -48,6 +57,7 @@ from origami_mj.mechanics.compliant import (
     CYCLE_DESIGNS,
     BidirectionalCycles,
     DrivingModule,
+    bidirectional_module,
     module_paths,
     reversal_cycles,
     table_4_1_module,
@@ -62,6 +72,8 @@ from origami_mj.patterns.pattern import require
 from .kresling_crawler import CrawlerRecord, gait_analysis, rollout_command
 
 __all__ = [
+    "BIDIRECTIONAL_CUTOFFS",
+    "QS_BIDIRECTIONAL",
     "QS_CYCLES",
     "CompliantCrawler",
     "CompliantRecord",
@@ -86,6 +98,24 @@ QS_CYCLES = {
     "backward": {"design": "cycle_2_backward", "stretch_jump": 0.17630,
                  "compress_jump": 0.15084, "gait": 0.02546},
 }
+
+
+#: Quasi-static cycles of the ONE bidirectional design
+#: :data:`~origami_mj.mechanics.compliant.BIDIRECTIONAL_DESIGN` (``reversal_cycles`` on
+#: ``module_paths(bidirectional_module(), 160)``), as :data:`QS_CYCLES`.
+QS_BIDIRECTIONAL = {
+    "forward": {"design": "bidirectional", "stretch_jump": 0.13080, "compress_jump": 0.09648,
+                "gait": 0.03432},
+    "backward": {"design": "bidirectional", "stretch_jump": 0.15862,
+                 "compress_jump": 0.13811, "gait": 0.02051},
+}
+
+
+#: Anchor cut-offs (B-1, B-2, Segment II), m, of the bidirectional design's crawler (its
+#: inner mechanisms are shorter than Table 4.1's: stable 15 / 44 mm against 21 / 56 mm).
+#: Picked from a small grid (B-1/B-2 28-38 mm, Segment II 58-70 mm; 8 s cycles): larger
+#: Segment II cut-offs favour Cycle-1, smaller ones Cycle-2; this one keeps both.
+BIDIRECTIONAL_CUTOFFS = (0.032, 0.032, 0.065)
 
 
 def quasi_static_cycle(module: DrivingModule, direction: str, n_increments: int = 160):
@@ -114,11 +144,34 @@ def cycle_ranges(cyc: BidirectionalCycles, margin: float = 2.5e-3) -> dict:
             "backward": cycle_range(lt["e"], lt["h"], margin)}
 
 
-def design_crawler(direction: str, cycle_period: float = 8.0, **spec_kw) -> CompliantCrawler:
-    """The crawler of :data:`CYCLE_DESIGNS` for ``direction`` driven through its cycle."""
+def design_crawler(direction: str, cycle_period: float = 8.0, design=None,
+                   **spec_kw) -> CompliantCrawler:
+    """The crawler driven through the ``direction`` cycle of a design.
+
+    ``design`` None: the :data:`CYCLE_DESIGNS` design of that direction (one design per
+    direction, references :data:`QS_CYCLES`); ``"bidirectional"``: the ONE design
+    :data:`~origami_mj.mechanics.compliant.BIDIRECTIONAL_DESIGN` with both cycles
+    (references :data:`QS_BIDIRECTIONAL`), the same module for either direction, only
+    the actuator's length range differs; or a :class:`DrivingModule` (its cycle is found
+    by :func:`quasi_static_cycle`, about a minute).
+    """
     require(direction in QS_CYCLES, "direction", direction, "'forward' or 'backward'")
-    ref = QS_CYCLES[direction]
-    mod = table_4_1_module(**CYCLE_DESIGNS[ref["design"]])
+    if design is None:
+        ref = QS_CYCLES[direction]
+        mod = table_4_1_module(**CYCLE_DESIGNS[ref["design"]])
+    elif isinstance(design, str):
+        require(design == "bidirectional", "design", design,
+                "None, 'bidirectional' or a DrivingModule")
+        ref = QS_BIDIRECTIONAL[direction]
+        mod = bidirectional_module()
+        spec_kw.setdefault("cutoffs", BIDIRECTIONAL_CUTOFFS)
+    else:
+        require(isinstance(design, DrivingModule), "design", design,
+                "None, 'bidirectional' or a DrivingModule")
+        mod = design
+        c = quasi_static_cycle(mod, direction)
+        ref = {"stretch_jump": c.stretch_jump["total_length"],
+               "compress_jump": c.compress_jump["total_length"]}
     spec = CompliantModuleSpec(module=mod, ground=True, **spec_kw)
     lo, hi = cycle_range(ref["stretch_jump"], ref["compress_jump"])
     return CompliantCrawler(spec, lo, hi, cycle_period)
