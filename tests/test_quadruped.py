@@ -46,7 +46,10 @@ def test_body_moves_and_nodes_stay_above_ground(trot):
     # the body walks forward (slowly: ~0.1 mm/s) and rocks with the gait
     assert report["displacement"] > 3e-4, report["displacement"]
     assert np.ptp(cl.com[:, 2]) > 5e-6
-    assert min(tr.min_height.min(), cl.min_height.min()) > 0.9 * robot.scene.node_radius
+    # soft contact: the 0.5 mm vertex spheres sink < 0.1 mm under the stepping feet
+    assert min(tr.min_height.min(), cl.min_height.min()) > 0.8 * robot.scene.node_radius
+    # and it walks: centimetres in 10 s (the feet stroke ~2 mm at 1 Hz, anchors grip)
+    assert report["displacement"] > 0.02
     assert 0.0 < report["anchored_fraction"] < 1.0  # feet grip and let go
 
 

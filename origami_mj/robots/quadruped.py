@@ -78,7 +78,8 @@ class OrigamiQuadruped(ReservoirRobot):
 
     def __init__(self, gait: str = "trot", frequency: float = 1.0, anchors: bool = True,
                  grip_at: float = 0.05, release_at: float = -0.05, friction: float = 0.05,
-                 stance_sign: float = -1.0, feedback_weights=None, on_rate: bool = True,
+                 stance_sign: float = 1.0, feedback_weights=0.5, on_rate: bool = True,
+                 leg_creases: str = "fold",
                  pattern_kwargs: dict | None = None, **robot_kwargs):
         from origami_mj.patterns.quadruped import arc_miura_quadruped
 
@@ -90,8 +91,22 @@ class OrigamiQuadruped(ReservoirRobot):
         self.frequency = float(frequency)
         p = arc_miura_quadruped(**(pattern_kwargs or {}))
         g = p.groups
-        channels = [FeedbackChannel(f"leg{k}", np.asarray(g[f"leg{k}_feedback"], dtype=int))
-                    for k in range(1, 5)]
+        if leg_creases not in ("hip", "fold"):
+            raise ValueError(f"leg_creases={leg_creases!r} is invalid: must be 'hip' or 'fold'")
+        phi0 = p.fold_angles()
+        fb, signs = {}, {}
+        for k in range(1, 5):
+            if leg_creases == "hip":
+                fb[k] = np.asarray(g[f"leg{k}_feedback"], dtype=int)
+                signs[k] = np.ones(len(fb[k]))
+            else:
+                # every folded crease of the leg, signed so that a positive signal folds
+                # the whole arc-Miura further (mountains up, valleys down): its rigid mode
+                allk = np.asarray(g[f"leg{k}_all"], dtype=int)
+                fb[k] = allk[np.abs(phi0[allk] - np.pi) > 0.05]
+                signs[k] = np.sign(phi0[fb[k]] - np.pi)
+        self._fb = fb
+        channels = [FeedbackChannel(f"leg{k}", fb[k], signs[k]) for k in range(1, 5)]
         if stance_sign not in (1.0, -1.0, 1, -1):
             raise ValueError(f"stance_sign={stance_sign!r} is invalid: must be +1 or -1")
         anchor_set = None
@@ -104,16 +119,21 @@ class OrigamiQuadruped(ReservoirRobot):
                 leg_sign = float(stance_sign) * (1.0 if (k <= 2 or not on_rate) else -1.0)
                 for v in p.node_sets[f"feet_leg{k}"]:
                     nodes.append(int(v))
-                    creases.append(list(map(int, g[f"leg{k}_feedback"])))
-                    signs.append([leg_sign] * len(creases[-1]))
+                    creases.append(list(map(int, fb[k])))
+                    signs.append((leg_sign * self._fb_signs(k, leg_creases, phi0)).tolist())
             # a leg's feedback creases mix mountains and valleys: the stance is the half
             # cycle in which they turn (signed) the way a positive signal drives them
             anchor_set = AnchorSet(np.array(nodes), creases, grip_at=grip_at,
                                    release_at=release_at, signs=signs, on_rate=on_rate)
         super().__init__(p, channels, anchors=anchor_set, friction=friction,
                          feedback_weights=feedback_weights, **robot_kwargs)
-        self._leg_sensors = [np.searchsorted(self.sensors, g[f"leg{k}_feedback"])
-                             for k in range(1, 5)]
+        self._leg_sensors = [np.searchsorted(self.sensors, fb[k]) for k in range(1, 5)]
+        self._leg_signs = [self._fb_signs(k, leg_creases, phi0) for k in range(1, 5)]
+
+    def _fb_signs(self, k, leg_creases, phi0):
+        if leg_creases == "hip":
+            return np.ones(len(self._fb[k]))
+        return np.sign(phi0[self._fb[k]] - np.pi)
 
     def targets(self, t, gait: str | None = None) -> np.ndarray:
         return gait_signals(gait or self.gait, t, self.frequency)
@@ -121,8 +141,8 @@ class OrigamiQuadruped(ReservoirRobot):
     def leg_folds(self, states) -> np.ndarray:
         """(T, 4) mean crease-angle change of each leg's feedback creases, rad."""
         states = np.asarray(states)
-        return np.column_stack([(states[:, i] - self.rest_angles[self.sensors[i]]).mean(axis=1)
-                                for i in self._leg_sensors])
+        return np.column_stack([((states[:, i] - self.rest_angles[self.sensors[i]]) * sg).mean(axis=1)
+                                for i, sg in zip(self._leg_sensors, self._leg_signs)])
 
     def _lags(self, run: RobotRun, start: int = 0, stop: int | None = None) -> dict:
         sl = slice(start, stop)
