@@ -254,7 +254,8 @@ def cmd_robot(args) -> int:
     else:
         from origami_mj.robots.compliant_crawler import design_crawler
 
-        crawler = design_crawler(args.direction, cycle_period=args.cycle_period)
+        design = "bidirectional" if getattr(args, "design", "per-direction") == "bidirectional" else None
+        crawler = design_crawler(args.direction, cycle_period=args.cycle_period, design=design)
         rec = crawler.run(cycles=args.cycles).record
         track = (None, None)
     g = gait_analysis(rec)
@@ -424,6 +425,10 @@ def main(argv=None) -> int:
                     help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
     pk.add_argument("--direction", choices=["forward", "backward"], default="forward",
                     help="compliant: the Cycle-1 (forward) or Cycle-2 (backward) design")
+    pk.add_argument("--design", choices=["per-direction", "bidirectional"], default="per-direction",
+                    help="compliant: one design per direction (Cycle-1 / Cycle-2 references), "
+                         "or the ONE bidirectional design, whose direction is set by the "
+                         "length range swept")
     pk.add_argument("--video", help="write an mp4 of the run here")
     pk.add_argument("--json", action="store_true")
     pk.set_defaults(func=cmd_crawl)
