@@ -67,19 +67,35 @@ class OrigamiQuadruped(ReservoirRobot):
     Args:
         gait: 'walk', 'trot' or 'bound' (the signals :meth:`targets` returns).
         frequency: Hz (the text fixes 1 Hz).
-        anchors: False leaves the feet to friction alone.
-        grip_at, release_at: the feet anchors' fold thresholds, rad beyond rest.
+        anchors: True adds foot anchors (connect equalities switched on the legs' fold
+            rate). Off by default: pinning the feet while the body sways drags the legs
+            down and the robot sinks (centre of mass to 30-60 % of its height at
+            ``stiffness_scale`` 10; it holds at 30); on friction alone it stands.
+        stiffness_scale: hinge stiffness over the appendix material's. 10 by default: at
+            1 the arc-Miura legs cannot carry the body under the material's own gravity
+            and it sinks to the ground within a minute even unactuated (measured).
+        timestep: s (1 ms: the 10x stiffer hinges' modes are ~3x faster).
+        grip_at, release_at: the feet anchors' fold thresholds (rad/s with ``on_rate``).
         friction: ground friction of the vertices.
+        stance_sign: which sense of a leg's fold rate is the stance (the feet grip).
+        feedback_weights: W (rad) per leg (0.5); None: C.2's cap (2.3 rad for the hip creases, which buckles the legs).
+        on_rate: the feet grip on the legs' fold rate (True) or fold state.
+        leg_creases: 'hip' (default): the 5 straight creases where each leg joins the
+            body. 'fold': all 38 folded creases of the leg, signed to drive the
+            arc-Miura's rigid folding mode; its feet stroke 4x further, but with W >= 0.25
+            rad the legs buckle at full amplitude and the robot sinks onto the ground
+            (centre of mass 25 -> 6 mm) and shuffles flat; W = 0.15 stands but barely moves.
         pattern_kwargs: :func:`arc_miura_quadruped` arguments.
         **robot_kwargs: see :class:`ReservoirRobot` (material, seed, timestep, ...).
     """
 
     travel_axis = 0  # +x
 
-    def __init__(self, gait: str = "trot", frequency: float = 1.0, anchors: bool = True,
+    def __init__(self, gait: str = "trot", frequency: float = 1.0, anchors: bool = False,
                  grip_at: float = 0.05, release_at: float = -0.05, friction: float = 0.05,
-                 stance_sign: float = 1.0, feedback_weights=0.5, on_rate: bool = True,
-                 leg_creases: str = "fold",
+                 stance_sign: float = -1.0, feedback_weights=0.5, on_rate: bool = True,
+                 leg_creases: str = "hip", stiffness_scale: float = 10.0,
+                 timestep: float = 0.001,
                  pattern_kwargs: dict | None = None, **robot_kwargs):
         from origami_mj.patterns.quadruped import arc_miura_quadruped
 
@@ -126,7 +142,8 @@ class OrigamiQuadruped(ReservoirRobot):
             anchor_set = AnchorSet(np.array(nodes), creases, grip_at=grip_at,
                                    release_at=release_at, signs=signs, on_rate=on_rate)
         super().__init__(p, channels, anchors=anchor_set, friction=friction,
-                         feedback_weights=feedback_weights, **robot_kwargs)
+                         feedback_weights=feedback_weights, stiffness_scale=stiffness_scale,
+                         timestep=timestep, **robot_kwargs)
         self._leg_sensors = [np.searchsorted(self.sensors, fb[k]) for k in range(1, 5)]
         self._leg_signs = [self._fb_signs(k, leg_creases, phi0) for k in range(1, 5)]
 

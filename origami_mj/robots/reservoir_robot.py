@@ -181,6 +181,9 @@ class ReservoirRobot:
             to several ms, 2 ms is 5x inside that).
         preset: 'fast', 'balanced' or 'reference' (:data:`ROBOT_PRESETS`) overrides
             ``timestep``.
+        stiffness_scale: multiplies every hinge stiffness of the appendix material (a
+            standing robot may need it: see :class:`~origami_mj.robots.quadruped.
+            OrigamiQuadruped`).
         **scene_kwargs: other Scene fields.
     """
 
@@ -188,7 +191,8 @@ class ReservoirRobot:
                  material: str = "appendix", seed: int = 0, feedback_weights=None,
                  gravity=None, friction: float = 0.5, node_radius: float = 5e-4,
                  contact: bool = True, timestep: float = 0.002, sample_period: float = 0.01,
-                 weight_margin: float = 0.2, preset: str | None = None, **scene_kwargs):
+                 weight_margin: float = 0.2, preset: str | None = None,
+                 stiffness_scale: float = 1.0, **scene_kwargs):
         if preset is not None:
             if preset not in ROBOT_PRESETS:
                 raise ValueError(f"preset={preset!r} is invalid: must be one of "
@@ -200,8 +204,15 @@ class ReservoirRobot:
         if not self.channels:
             raise ValueError("channels is empty: a robot needs at least one feedback channel")
         folds = np.flatnonzero(pattern.hinge_kind == 0)
+        if not (np.isfinite(stiffness_scale) and stiffness_scale > 0):
+            raise ValueError(f"stiffness_scale={stiffness_scale!r} is invalid: must be > 0")
         if material == "appendix":
             kw = appendix_scene_kwargs(rng.uniform(0.005, 0.5, len(folds)))
+            if stiffness_scale != 1.0:
+                # every hinge (fold, facet, actuated) stiffer by the same factor
+                kw["crease_k"] = [c * stiffness_scale for c in kw["crease_k"]]
+                kw["facet_k"] *= stiffness_scale
+                kw["actuated_k"] *= stiffness_scale
         elif material == "table":
             kw = {"gravity": EARTH_GRAVITY}
         else:
