@@ -340,7 +340,6 @@ class ReservoirRobot:
             switch: optional {sample index: readout weights} swapped in during the run
                 (gait switching).
         """
-        k = self.steps_per_sample
         nch = self.n_channels
         if closed_loop and self.readout is None:
             raise RuntimeError("the robot is not trained: call train() first")
@@ -386,16 +385,11 @@ class ReservoirRobot:
                                       f"{z.tolist()} left |z| <= {max_output:g}",
                                       float(times[j]), None)
             outputs[j] = z
-            d.ctrl[:nch] = z
-            self._update_anchors(phi, x)
-            anchored[j] = self._anchor_state
             if record_every and j % record_every == 0:
                 qpos.append(d.qpos.copy())
                 qtime.append(times[j])
-            mujoco.mj_passive(m, d)  # the rest angles changed with ctrl
-            mujoco.mj_step2(m, d)
-            if k > 1:
-                mujoco.mj_step(m, d, k - 1)
+            self._finish_sample(z, phi, x)
+            anchored[j] = self._anchor_state
             if (j + 1) % check_every == 0:
                 sim._check(good)
                 good = sim.get_state()
@@ -411,20 +405,26 @@ class ReservoirRobot:
         period); returns the sensor angles at the last period's start. No divergence
         check: callers check ``data.warning`` / finiteness (the environments do)."""
         m, d = self.model, self.data
-        k = self.steps_per_sample
         ns = len(self.sensors)
         z = np.asarray(z, dtype=float).reshape(-1)
         phi = None
         for _ in range(int(n)):
             mujoco.mj_step1(m, d)
             phi = d.sensordata[:ns].copy()
-            d.ctrl[:self.n_channels] = z
-            self._update_anchors(phi)
-            mujoco.mj_passive(m, d)
-            mujoco.mj_step2(m, d)
-            if k > 1:
-                mujoco.mj_step(m, d, k - 1)
+            self._finish_sample(z, phi)
         return phi
+
+    def _finish_sample(self, z, phi, x=None) -> None:
+        """The rest of a sample period after ``mj_step1``: the new controls, the anchors,
+        ``mj_passive`` redone (the plugin's rest angles changed with ctrl), ``mj_step2``
+        and the period's remaining steps."""
+        m, d = self.model, self.data
+        d.ctrl[:self.n_channels] = z
+        self._update_anchors(phi, x)
+        mujoco.mj_passive(m, d)
+        mujoco.mj_step2(m, d)
+        if self.steps_per_sample > 1:
+            mujoco.mj_step(m, d, self.steps_per_sample - 1)
 
     def train(self, target_fn, seconds: float = 100.0, washout: float = 15.0,
               noise: float = 1e-3, ridge: float = 0.0, record_every: int = 0) -> RobotRun:
