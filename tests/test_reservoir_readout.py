@@ -114,3 +114,21 @@ def test_predict_before_fit_and_wrong_width(rng):
     ro = LinearReadout(noise=0).fit(X, Z)
     with pytest.raises(ValueError, match="columns"):
         ro.predict(X[:, :3])
+
+
+def test_washout_split_and_test_scores():
+    import pytest
+
+    from origami_mj.reservoir.readout import test_scores, washout_split
+
+    tr, te = washout_split(1000, 0.01, washout=1.5, train=5.0)
+    assert (tr.start, tr.stop, te.start, te.stop) == (150, 650, 650, 1000)
+    tr, te = washout_split(1000, 0.01, washout=1.5, train=None)
+    assert tr == slice(150, 1000) and te.stop == te.start
+    with pytest.raises(ValueError, match="do not fit"):
+        washout_split(100, 0.01, washout=0.5, train=1.0)
+    z = np.arange(20.0).reshape(10, 2)
+    m, nm, comb = test_scores(z, z + 0.1, slice(5, 10))
+    assert np.allclose(m, 0.01) and np.isclose(comb, np.linalg.norm(m))
+    m, nm, comb = test_scores(z, z, slice(10, 10))
+    assert np.all(np.isnan(m)) and np.isnan(comb)

@@ -30,7 +30,7 @@ import numpy as np
 
 from origami_mj.simulation.simulator import DivergenceError
 
-from .readout import LinearReadout, combined_mse, mse, nmse
+from .readout import LinearReadout, combined_mse, mse, test_scores, washout_split
 from .reservoir import ClosedLoopResult, TrainResult
 from .tasks import PATTERN_TASKS, emulation_targets, pattern_target, sample_times
 
@@ -164,22 +164,12 @@ class EchoStateNetwork:
         if states is None:
             states = self.teacher_forced(targets, inputs)
         T = len(targets)
-        n_wash = int(round(washout / self.sample_period))
-        n_train = T - n_wash if train is None else int(round(train / self.sample_period))
-        if n_wash < 0 or n_train <= 0 or n_wash + n_train > T:
-            raise ValueError(f"washout={washout!r} s and train={train!r} s do not fit in "
-                             f"{T * self.sample_period:g} s of samples")
-        tr, te = slice(n_wash, n_wash + n_train), slice(n_wash + n_train, T)
+        tr, te = washout_split(T, self.sample_period, washout, train)
         readout = LinearReadout(ridge=self.ridge, noise=self.noise, rng=self._noise_rng)
         readout.fit(states[tr], targets[tr])
         self.readout = readout
         out = readout.predict(states)
-        if te.stop > te.start:
-            mse_te, nmse_te = mse(targets[te], out[te]), nmse(targets[te], out[te])
-            comb = combined_mse(targets[te], out[te])
-        else:
-            mse_te = nmse_te = np.full(targets.shape[1], np.nan)
-            comb = float("nan")
+        mse_te, nmse_te, comb = test_scores(targets, out, te)
         return TrainResult(time=np.arange(T) * self.sample_period, states=states,
                            targets=targets, outputs=out, train=tr, test=te,
                            mse_train=mse(targets[tr], out[tr]), mse_test=mse_te,

@@ -18,7 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["LinearReadout", "combined_mse", "mse", "multiplex", "nmse", "with_bias"]
+__all__ = ["LinearReadout", "combined_mse", "mse", "multiplex", "nmse", "test_scores",
+           "washout_split", "with_bias"]
 
 
 def _as_2d(a, name: str) -> np.ndarray:
@@ -75,6 +76,28 @@ def nmse(target, output) -> np.ndarray:
 def combined_mse(target, output) -> float:
     """One number for several outputs: the 2-norm over the individual MSEs (C.2)."""
     return float(np.linalg.norm(mse(target, output)))
+
+
+def washout_split(n_samples: int, sample_period: float, washout: float,
+                  train: float | None) -> tuple[slice, slice]:
+    """(fit, test) row slices of a teacher-forced run: ``washout`` s discarded, the next
+    ``train`` s fitted (None: all the rest, nothing held out), the remainder tested."""
+    n_wash = int(round(washout / sample_period))
+    n_train = n_samples - n_wash if train is None else int(round(train / sample_period))
+    if n_wash < 0 or n_train <= 0 or n_wash + n_train > n_samples:
+        raise ValueError(f"washout={washout!r} s and train={train!r} s do not fit in "
+                         f"{n_samples * sample_period:g} s of samples")
+    return slice(n_wash, n_wash + n_train), slice(n_wash + n_train, n_samples)
+
+
+def test_scores(target, output, test: slice) -> tuple[np.ndarray, np.ndarray, float]:
+    """(MSE, NMSE per output, combined MSE) on the ``test`` rows; NaN when it is empty."""
+    target, output = _as_2d(target, "target"), _as_2d(output, "output")
+    if test.stop <= test.start:
+        nan = np.full(target.shape[1], np.nan)
+        return nan, nan.copy(), float("nan")
+    t, o = target[test], output[test]
+    return mse(t, o), nmse(t, o), combined_mse(t, o)
 
 
 class LinearReadout:

@@ -42,7 +42,7 @@ from origami_mj.simulation.simulator import (
 )
 from origami_mj.units import appendix_scene_kwargs
 
-from .readout import LinearReadout, combined_mse, mse, multiplex, nmse
+from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
 from .sheet import baseline_pattern
 
 __all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight"]
@@ -396,13 +396,7 @@ class OrigamiReservoir:
         if states is None:
             states = self.teacher_forced(targets, inputs)
         T = len(targets)
-        n_wash = int(round(washout / self.sample_period))
-        n_train = T - n_wash if train is None else int(round(train / self.sample_period))
-        if n_wash < 0 or n_train <= 0 or n_wash + n_train > T:
-            raise ValueError(f"washout={washout!r} s and train={train!r} s do not fit in "
-                             f"{T * self.sample_period:g} s of samples")
-        tr = slice(n_wash, n_wash + n_train)
-        te = slice(n_wash + n_train, T)
+        tr, te = washout_split(T, self.sample_period, washout, train)
         readout = LinearReadout(ridge=ridge, noise=noise, washout=0,
                                 rng=self.seed if rng is None else rng)
         features = multiplex(states, tau)
@@ -411,13 +405,7 @@ class OrigamiReservoir:
         self.tau = int(tau)
         outputs = readout.predict(features)
         mse_tr = mse(targets[tr], outputs[tr])
-        if te.stop > te.start:
-            mse_te = mse(targets[te], outputs[te])
-            nmse_te = nmse(targets[te], outputs[te])
-            comb = combined_mse(targets[te], outputs[te])
-        else:
-            mse_te = nmse_te = np.full(targets.shape[1], np.nan)
-            comb = float("nan")
+        mse_te, nmse_te, comb = test_scores(targets, outputs, te)
         self._last_training_state = self.sim.get_state()
         return TrainResult(time=np.arange(T) * self.sample_period, states=states,
                            targets=targets, outputs=outputs, train=tr, test=te,
