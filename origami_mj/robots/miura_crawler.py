@@ -83,28 +83,14 @@ class MiuraCrawler(ReservoirRobot):
             nodes, creases = anchor_creases(p)
             anchor_set = AnchorSet(nodes, creases, grip_at=grip_at, release_at=release_at)
         self.n_segments = n_seg
-        super().__init__(p, channels, anchors=anchor_set, friction=friction, **robot_kwargs)
         # the ridge: stiffer fold creases (scaled after the material's random draw)
-        ridge = np.asarray(g["ridge"], dtype=int)
-        self._stiffen(ridge, ridge_stiffness)
+        folds = np.flatnonzero(p.hinge_kind == 0)
+        crease_scale = np.ones(len(folds))
+        crease_scale[np.searchsorted(folds, g["ridge"])] = ridge_stiffness
+        super().__init__(p, channels, anchors=anchor_set, friction=friction,
+                         crease_scale=crease_scale, **robot_kwargs)
         self._segment_sensors = [np.searchsorted(self.sensors, g[f"segment{s}"])
                                  for s in range(n_seg)]
-
-    def _stiffen(self, hinges, factor) -> None:
-        """Scale the stiffness of ``hinges`` by ``factor`` (rebuilds the model)."""
-        from origami_mj.mjcf.builder import build
-        from origami_mj.simulation.simulator import LatticeSimulation
-
-        folds = np.flatnonzero(self.pattern.hinge_kind == 0)
-        ck = np.broadcast_to(np.asarray(self.scene.crease_k, dtype=float), (len(folds),)).copy()
-        ck[np.searchsorted(folds, hinges)] *= factor
-        self.scene = self.scene.replace(crease_k=ck)
-        self.built = build(self.pattern, self.scene)
-        self.sim = LatticeSimulation(self.built)
-        self.model, self.data = self.sim.model, self.sim.data
-        if self.anchors is not None:
-            self._eq = np.array([self.model.equality(f"anchor{a}").id for a in self.anchors.nodes])
-            self._gsite = np.array([self.model.site(f"ground{a}").id for a in self.anchors.nodes])
 
     def targets(self, t) -> np.ndarray:
         """The harmonic signals: signal c = sin(2 pi f t + c pi/2), shape (T, channels)."""

@@ -184,6 +184,8 @@ class ReservoirRobot:
         stiffness_scale: multiplies every hinge stiffness of the appendix material (a
             standing robot may need it: see :class:`~origami_mj.robots.quadruped.
             OrigamiQuadruped`).
+        crease_scale: a factor on the fold creases' stiffness, scalar or one per fold
+            crease in pattern order (applied last, e.g. the crawler's stiff ridge).
         **scene_kwargs: other Scene fields.
     """
 
@@ -192,7 +194,7 @@ class ReservoirRobot:
                  gravity=None, friction: float = 0.5, node_radius: float = 5e-4,
                  contact: bool = True, timestep: float = 0.002, sample_period: float = 0.01,
                  weight_margin: float = 0.2, preset: str | None = None,
-                 stiffness_scale: float = 1.0, **scene_kwargs):
+                 stiffness_scale: float = 1.0, crease_scale=1.0, **scene_kwargs):
         if preset is not None:
             if preset not in ROBOT_PRESETS:
                 raise ValueError(f"preset={preset!r} is invalid: must be one of "
@@ -221,6 +223,14 @@ class ReservoirRobot:
         if gravity is not None:
             kw["gravity"] = tuple(float(g) for g in gravity)
         kw.update(scene_kwargs)
+        scale = np.broadcast_to(np.asarray(crease_scale, dtype=float), (len(folds),))
+        if not (np.all(np.isfinite(scale)) and np.all(scale > 0)):
+            raise ValueError(f"crease_scale={crease_scale!r} is invalid: must be > 0, scalar "
+                             f"or one per fold crease ({len(folds)})")
+        if np.any(scale != 1.0):
+            ck = np.broadcast_to(np.asarray(kw.get("crease_k", Scene.crease_k), dtype=float),
+                                 (len(folds),))
+            kw["crease_k"] = ck * scale
         # lift the pattern so its lowest vertex's sphere touches the ground at z = 0
         lifted = pattern.nodes.copy()
         lifted[:, 2] += node_radius - lifted[:, 2].min()
