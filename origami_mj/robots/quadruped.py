@@ -26,7 +26,6 @@ import time
 import numpy as np
 
 from origami_mj.reservoir.readout import mse
-from origami_mj.reservoir.robustness import shifted_mse
 
 from .reservoir_robot import (
     AnchorSet,
@@ -273,14 +272,12 @@ class OrigamiQuadruped(ReservoirRobot):
             "anchored_fraction": float(cl.anchored.mean()) if cl.anchored.size else 0.0,
             "min_height": float(min(tr.min_height.min(), cl.min_height.min())),
         }
-        period = int(round(1.0 / (self.frequency * self.sample_period)))
-
         def aligned_mse(gait, start, stop):
             # a switch or a push shifts the oscillation's phase: compare shapes over the
-            # best shift within one period (the text's limit-cycle recovery)
-            t = cl.time[start:stop]
-            ref_long = self.targets(np.r_[t, t[-1] + np.arange(1, period + 1) * self.sample_period], gait)
-            return shifted_mse(cl.outputs[start:stop], ref_long, period)[0]  # C.2 combined
+            # best shift within one period, the same measure as the main report's
+            return phase_aligned_mse(cl.outputs[start:stop], cl.time[start:stop],
+                                     lambda t: self.targets(t, gait), self.frequency,
+                                     self.sample_period)
 
         if switch:
             ns2 = ns + int(round(switch_seconds / self.sample_period))
