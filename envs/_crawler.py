@@ -11,6 +11,8 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.simulation import numerical_warnings
+
 
 class OneActuatorCrawlerEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
@@ -75,7 +77,7 @@ class OneActuatorCrawlerEnv(gym.Env):
         head0 = self._head_x()
         self._ramp_to(a - self.initial_length, self._prev - self.initial_length)
         info = {}
-        terminated = bool(any(w.number for w in self.data.warning[:3])
+        terminated = bool(numerical_warnings(self.data)
                           or not np.all(np.isfinite(self.data.qpos)))
         if terminated:
             info["diverged"] = "non-finite state or MuJoCo numerical warning; reduce the timestep"
@@ -92,14 +94,22 @@ class OneActuatorCrawlerEnv(gym.Env):
         if self.render_mode != "rgb_array":
             return None
         if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.model, self.height, self.width)
+            # a scene may draw from a twin with the same qpos layout (drawing-only parts)
+            self._render_model = getattr(self, "render_model", None) or self.model
+            self._render_data = (self.data if self._render_model is self.model
+                                 else mujoco.MjData(self._render_model))
+            self._renderer = mujoco.Renderer(self._render_model, self.height, self.width)
             self._camera = mujoco.MjvCamera()
-            mujoco.mjv_defaultFreeCamera(self.model, self._camera)
+            mujoco.mjv_defaultFreeCamera(self._render_model, self._camera)
             for k, v in self.camera_config.items():
                 setattr(self._camera, k, v)
+        rm, rd = self._render_model, self._render_data
+        if rd is not self.data:
+            rd.qpos[:] = self.data.qpos
+            mujoco.mj_kinematics(rm, rd)
         if self.track_body:
-            self._camera.lookat[:] = self.data.xpos[self.model.body(self.track_body).id]
-        self._renderer.update_scene(self.data, camera=self._camera)
+            self._camera.lookat[:] = rd.xpos[rm.body(self.track_body).id]
+        self._renderer.update_scene(rd, camera=self._camera)
         return self._renderer.render().copy()
 
     def close(self):

@@ -17,8 +17,8 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-_BAD_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
-                 mujoco.mjtWarning.mjWARN_BADQPOS)
+from origami_mj.simulation import numerical_warnings
+
 
 
 class GroundRobotEnv(gym.Env):
@@ -102,7 +102,7 @@ class GroundRobotEnv(gym.Env):
     def _diverged(self) -> str | None:
         r = self.robot
         d = r.data
-        if any(d.warning[w].number for w in _BAD_WARNINGS):
+        if numerical_warnings(d):
             return "MuJoCo numerical warning (the state blew up); reduce the timestep"
         if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
             return "non-finite state; reduce the timestep"

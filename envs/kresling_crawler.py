@@ -9,6 +9,8 @@ robot anchors is the mechanics' business.
 
 from __future__ import annotations
 
+import dataclasses
+
 import mujoco
 import numpy as np
 
@@ -60,6 +62,9 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                  width: int = 480, height: int = 360):
         self.spec_module = spec or KreslingModuleSpec()
         self.model, _ = build_kresling_module(self.spec_module)
+        if render_mode is not None:  # every crease and the pipe wall, for the pictures
+            self.render_model, _ = build_kresling_module(
+                dataclasses.replace(self.spec_module, drawing=True))
         self.data = mujoco.MjData(self.model)
         self.initial_length = float(sum(self.spec_module.lengths()))
         self.reset_noise_scale = float(reset_noise_scale)

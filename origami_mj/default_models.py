@@ -26,7 +26,7 @@ def default_models() -> dict[str, str]:
     sheet = baseline_scene(p, np.random.default_rng(0), gravity=False, draw_facets=True)
     return {
         "miura_9x9.xml": mjcf_xml(p, sheet, draw_facets=True),
-        "kresling_crawler.xml": kresling_module_xml(KreslingModuleSpec()),
+        "kresling_crawler.xml": kresling_module_xml(KreslingModuleSpec(drawing=True)),
         "compliant_crawler_forward.xml": design_crawler("forward").xml,
         "compliant_crawler_backward.xml": design_crawler("backward").xml,
         # the Section 5.6 ground robots at rest on the plane (anchors compiled inactive)

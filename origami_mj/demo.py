@@ -128,7 +128,7 @@ def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
         dt = rec.time[1] - rec.time[0]
         stride = max(1, int(round(1.0 / (30.0 * dt))))
         path = os.path.join(out_dir, "kresling_crawler.mp4")
-        write_model_video(path, crawler.model, rec.qpos[::stride], fps=1.0 / (stride * dt),
+        write_model_video(path, crawler.drawing_model(), rec.qpos[::stride], fps=1.0 / (stride * dt),
                           track_body="ring1", distance=0.35, azimuth=120.0, elevation=-25.0)
         out["video"] = path
     return out

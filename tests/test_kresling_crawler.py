@@ -19,7 +19,7 @@ def module(**kw):
 
 @pytest.mark.parametrize("states", [(0, 1), (1, 0), (0, 0), (1, 1)])
 def test_both_stable_states_hold_without_load(states):
-    spec, m = module(states=states)
+    spec, m = module(states=states, drawing=True)  # drawing: every crease compiled
     d = mujoco.MjData(m)
     d.qvel[:] = 0
     mujoco.mj_step(m, d, 5000)
@@ -91,7 +91,9 @@ def test_snap_throughs_emerge_and_match_the_quasi_static_jumps(crawl):
 def test_anchoring_switches_and_the_robot_moves_forward(crawl):
     _, rec, g = crawl
     order = [s["to"] for s in g["anchor_switches"] if s["to"] != "none"]
-    assert order[:3] == ["head", "tail", "head"]
+    # an end may touch, lift and touch again around its switch: count the alternation
+    alternation = [a for i, a in enumerate(order) if i == 0 or a != order[i - 1]]
+    assert alternation[:3] == ["head", "tail", "head"]
     assert len(g["gait_lengths"]) == 2
     for gait in g["gait_lengths"]:
         assert 0.02 < gait < 0.05  # m per cycle (quasi-static prediction ~0.034)
@@ -134,3 +136,82 @@ def test_full_lattice_fidelity_agrees_on_stable_states_and_barrier():
     assert all(ok for _, ok in path)
     assert path[0][0] < 1e-12  # the contracted stable state is stress-free
     assert path[-1][0] == pytest.approx(K * barrier, rel=0.01)
+
+
+def test_drawing_model_has_the_same_dynamics():
+    """One mountain spring of N k_m (and one valley equality) carries a segment exactly:
+    the drawing model with all N creases of each kind runs the same trajectory."""
+    import dataclasses
+    from mujoco import rollout
+
+    c = KreslingCrawler()
+    drawn = c.drawing_model()
+    assert drawn.nq == c.model.nq and drawn.ntendon > c.model.ntendon
+    assert drawn.ngeom > c.model.ngeom  # the pipe wall, drawn
+    ctrl = (c.commanded_length((np.arange(3000) + 0.5) * c.model.opt.timestep) - c.initial_length)
+    out = []
+    for m in (c.model, drawn):
+        d = mujoco.MjData(m)
+        s0 = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+        mujoco.mj_getState(m, d, s0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        out.append(rollout.rollout(m, d, s0[None], ctrl[None, :, None])[0][0])
+    assert np.abs(out[0] - out[1]).max() < 1e-9
+    assert dataclasses.replace(c.spec, drawing=True) != c.spec
+
+
+def test_tangent_plane_contact_is_the_cylinder_wall():
+    """A swivel-mounted pad meets the wall plane at its angle exactly at the pipe radius."""
+    spec = KreslingModuleSpec(gravity=None)
+    m, _ = build_kresling_module(spec)
+    d = mujoco.MjData(m)
+    # contract Segment I to 5 mm below its cut-off: its pads must press 0.05 * 5 mm in
+    seg = m.joint("seg0_length").qposadr[0]
+    d.qpos[seg] = spec.cutoff_lengths[0] - 0.005 - spec.lengths()[0]
+    for j in range(spec.n_pads):
+        d.qpos[m.joint(f"pad0_{j}").qposadr[0]] = -spec.anchor_slope * d.qpos[seg]
+    mujoco.mj_forward(m, d)
+    for j in range(spec.n_pads):
+        pad = d.geom_xpos[m.geom(f"pad0_{j}").id]
+        r_out = np.hypot(pad[1], pad[2]) + spec.pad_radius
+        hits = [d.contact[i].dist for i in range(d.ncon)
+                if m.geom(f"pad0_{j}").id in (d.contact[i].geom1, d.contact[i].geom2)]
+        assert len(hits) == 1
+        assert hits[0] == pytest.approx(spec.pipe_radius - r_out, abs=1e-12)
+        assert hits[0] == pytest.approx(-spec.anchor_slope * 0.005, rel=1e-9)
+
+
+def test_frictionless_pads_do_not_advance():
+    c = KreslingCrawler(KreslingModuleSpec(friction=0.0), preset="fast")
+    g = gait_analysis(c.run(cycles=2))
+    # head travel per cycle (same phase of the command), against ~0.038 m with friction;
+    # the first cycle still carries the start-up transient of the snap states
+    assert abs(g["gait_lengths"][0]) < 0.005
+    assert abs(g["gait_lengths"][1]) < 1e-5
+    assert len(g["snap_throughs"]) >= 2  # the module still snaps
+
+
+def test_swivel_and_facet_anchors_agree_on_the_cycle():
+    """The two anchor mounts (fidelity levels) snap at the same lengths and crawl alike."""
+    res = {}
+    for mount in ("swivel", "facet"):
+        g = gait_analysis(KreslingCrawler(KreslingModuleSpec(anchor_mount=mount),
+                                          preset="fast").run(cycles=2))
+        big = [e for e in g["snap_throughs"] if max(abs(x) for x in e["segment_change"]) > 0.015]
+        res[mount] = (sorted(e["module_length"] for e in big), g["gait_lengths"])
+    assert len(res["swivel"][0]) == len(res["facet"][0]) == 4
+    # within 5 % of the 48 mm stroke (the tolerance issue 5 sets against quasi-statics);
+    # the facet anchors' twist friction delays the compress jump by ~1.7 mm
+    np.testing.assert_allclose(res["swivel"][0], res["facet"][0], atol=0.05 * 0.048)  # m
+    np.testing.assert_allclose(res["swivel"][1], res["facet"][1], rtol=0.1)
+
+
+def test_presets_and_divergence_are_reported():
+    with pytest.raises(ValueError, match="preset"):
+        KreslingCrawler(preset="quick")
+    with pytest.raises(ValueError, match="anchor_mount"):
+        KreslingModuleSpec(anchor_mount="glued")
+    from origami_mj.simulation import DivergenceError
+
+    # far past the stable step: the run must fail loudly, not auto-reset and go on
+    with pytest.raises(DivergenceError, match="diverged"):
+        KreslingCrawler(KreslingModuleSpec(timestep=2e-2)).run(cycles=1)

@@ -14,6 +14,7 @@ changing length much faster than the commanded total), which anchor holds the pi
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
@@ -23,8 +24,19 @@ from mujoco import rollout
 
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
 from origami_mj.patterns.pattern import require
+from origami_mj.simulation.simulator import DivergenceError, numerical_warnings
+
+from .slip import holding_anchor, switch_slips
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+#: Accuracy presets of the crawler scene, measured by ``benchmarks/crawler_accuracy.py``
+#: (two cycles of the default scenario against RK4 at 25 us; BENCHMARKS.md has the table).
+KRESLING_CRAWLER_PRESETS = {
+    "fast": {"integrator": "implicitfast", "timestep": 2e-3},
+    "balanced": {"integrator": "implicitfast", "timestep": 5e-4},
+    "reference": {"integrator": "RK4", "timestep": 1e-4},
+}
 
 
 @dataclass
@@ -41,6 +53,7 @@ class CrawlerRecord:
     wall_seconds: float
     cycle_period: float
     qpos: np.ndarray | None = None  # (T, nq) for replay / video
+    cpu_seconds: float | None = None  # CPU time of the simulation (immune to other jobs)
 
 
 class KreslingCrawler:
@@ -51,11 +64,19 @@ class KreslingCrawler:
             anchors, 20 g rings).
         min_length, max_length: the triangle wave's range of the total length, m.
         cycle_period: s per actuation cycle (Table 3.3: 6.7 s for the prototype).
+        preset: "fast", "balanced" or "reference" (:data:`KRESLING_CRAWLER_PRESETS`):
+            sets the spec's integrator and timestep; None keeps the spec's.
     """
 
     def __init__(self, spec: KreslingModuleSpec | None = None, min_length: float = 0.040,
-                 max_length: float = 0.088, cycle_period: float = 4.0):
+                 max_length: float = 0.088, cycle_period: float = 4.0,
+                 preset: str | None = None):
         self.spec = spec or KreslingModuleSpec()
+        if preset is not None:
+            require(preset in KRESLING_CRAWLER_PRESETS, "preset", preset,
+                    f"one of {tuple(KRESLING_CRAWLER_PRESETS)}")
+            self.spec = dataclasses.replace(self.spec, **KRESLING_CRAWLER_PRESETS[preset])
+        self.preset = preset
         require(self.spec.pipe_radius is not None, "spec.pipe_radius", None,
                 "a pipe radius (the crawler needs the pipe)")
         require(0 < min_length < max_length, "min_length", min_length,
@@ -75,6 +96,11 @@ class KreslingCrawler:
         self._touch_tail = slice(adr, adr + pads)
         adr = m.sensor(f"pad{self.spec.n_segments}_0").adr[0]
         self._touch_head = slice(adr, adr + pads)
+
+    def drawing_model(self) -> mujoco.MjModel:
+        """The same crawler with every crease and the pipe wall compiled for pictures
+        (``spec.drawing``): same qpos layout, so a run's ``qpos`` replays on it."""
+        return build_kresling_module(dataclasses.replace(self.spec, drawing=True))[0]
 
     def commanded_length(self, t: np.ndarray) -> np.ndarray:
         """Total length command, m: from the initial length down to ``min_length``, then a
@@ -97,8 +123,9 @@ class KreslingCrawler:
         require(cycles > 0, "cycles", cycles, "> 0")
         m, d = self.model, self.data
         t_end = 0.25 * self.cycle_period + cycles * self.cycle_period
+        timing = {}
         state, sensors, wall = rollout_command(m, d, self.commanded_length, self.initial_length,
-                                               t_end, record_every)
+                                               t_end, record_every, timing)
         qpos = state[:, 1:1 + m.nq]
         lengths = np.column_stack([self.spec.lengths()[k] + qpos[:, self._seg[k]]
                                    for k in range(2)])
@@ -109,17 +136,20 @@ class KreslingCrawler:
             tail_x=tail, head_x=tail + lengths.sum(axis=1),
             tail_force=sensors[:, self._touch_tail].sum(axis=1),
             head_force=sensors[:, self._touch_head].sum(axis=1),
-            wall_seconds=wall, cycle_period=self.cycle_period, qpos=qpos)
+            wall_seconds=wall, cycle_period=self.cycle_period, qpos=qpos,
+            cpu_seconds=timing["cpu"])
 
 
 def rollout_command(model, data, command, initial_length: float, t_end: float,
-                    record_every: int | None = None):
+                    record_every: int | None = None, timing: dict | None = None):
     """Run a length-commanded robot from reset through ``mujoco.rollout``.
 
     ``command(t)`` is the total length (m); the actuator's ctrl is its offset from
     ``initial_length``, sampled at each step's midpoint (held over the step). Returns the
     recorded states, sensor data (every ``record_every`` steps; default every 2 ms) and
-    the wall time. Raises RuntimeError if the run diverged.
+    the wall time; ``timing``, if given, also receives ``wall`` and ``cpu`` (s: the
+    simulation's CPU time, the cost on one core even when other jobs share it).
+    Raises DivergenceError (a RuntimeError) if the run diverged.
     """
     m, d = model, data
     if record_every is None:
@@ -132,12 +162,22 @@ def rollout_command(model, data, command, initial_length: float, t_end: float,
     ctrl = (command(t_mid) - initial_length)[:, None]
     state0 = np.empty(mujoco.mj_stateSize(m, STATE))
     mujoco.mj_getState(m, d, state0, STATE)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     state, sensors = rollout.rollout(m, d, state0[None], ctrl[None])
-    wall = time.perf_counter() - t0
-    state, sensors = state[0, ::record_every], sensors[0, ::record_every]
-    if not np.all(np.isfinite(state)) or any(w.number for w in d.warning[:3]):
-        raise RuntimeError("the crawler simulation diverged: reduce the model's timestep")
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    if timing is not None:
+        timing.update(wall=wall, cpu=cpu)
+    state, sensors = state[0], sensors[0]
+    # an instability warning means MuJoCo reset the data mid-run (time jumps back)
+    warned = numerical_warnings(d)
+    if warned or not np.all(np.isfinite(state)) or np.any(np.diff(state[:, 0]) <= 0):
+        where = np.flatnonzero(np.diff(state[:, 0]) <= 0)
+        t_bad = float(state[where[0], 0]) if where.size else float("nan")
+        raise DivergenceError(
+            f"the crawler simulation diverged at t = {t_bad:.4g} s "
+            f"({', '.join(warned) or 'non-finite state'}) at timestep {dt:.3g} s: "
+            "reduce the timestep", time=t_bad, crease=None)
+    state, sensors = state[::record_every], sensors[::record_every]
     return state, sensors, wall
 
 
@@ -145,8 +185,14 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
     """Snap-throughs, anchor switches and displacement per cycle of a crawler run.
 
     A snap-through is a sample where a segment's length changes more than ``jump_rate``
-    times faster than the commanded total length. The anchoring segment is the one whose
-    pads press on the pipe harder.
+    times faster than the commanded total length; each event gives the commanded
+    ``total_length`` (the actuator's input) and the measured ``module_length`` (the sum of
+    the segment lengths, what the quasi-static path's jump lengths are) at its start, m.
+    The anchoring segment is the one whose pads press on the pipe harder.
+    ``switch_slips`` (:func:`origami_mj.robots.slip.switch_slips`, windows of T/8) is the
+    wrong-way travel of the end that should hold around each switch of the holding end,
+    ``slip_per_cycle`` their sum per cycle (m), ``unanchored_fraction`` the share of the
+    run in which neither anchor touches the pipe.
     """
     dt = np.diff(rec.time)
     rate_cmd = np.abs(np.diff(rec.commanded_length)) / dt
@@ -162,6 +208,7 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
             e += 1
         events.append({"time": float(rec.time[s]),
                        "total_length": float(rec.commanded_length[s]),
+                       "module_length": float(rec.lengths[s].sum()),
                        "segment_change": (rec.lengths[e + 1] - rec.lengths[s]).tolist()})
     anchored = np.where(rec.tail_force > rec.head_force, "tail", "head")
     anchored = np.where(np.maximum(rec.tail_force, rec.head_force) > 1e-6, anchored, "none")
@@ -176,6 +223,11 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
         i1 = int(np.argmin(np.abs(rec.time - (ramp + (c + 1) * T))))
         per_cycle.append(float(rec.head_x[i1] - rec.head_x[i0]))
     duration = rec.time[-1] - rec.time[0]
+    # slip of the holding end around each switch of the holder (tail, head or none)
+    forces = np.column_stack([rec.tail_force, rec.head_force])
+    holder = holding_anchor(forces, floor=1e-3, time=rec.time, min_dwell=min(0.1, T / 20))
+    slips = switch_slips(rec.time, np.column_stack([rec.tail_x, rec.head_x]), holder,
+                         pre=T / 8, post=T / 8, names=("tail", "head"), forces=forces)
     tail_steps = np.diff(rec.tail_x)
     return {
         "snap_throughs": events,
@@ -184,6 +236,12 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
         "displacement": float(rec.head_x[-1] - rec.head_x[0]),
         "tail_progress": float(tail_steps[tail_steps > 0].sum()),
         "tail_backslip": float(-tail_steps[tail_steps < 0].sum()),
+        "switch_slips": slips,
+        "slip_per_cycle": float(sum(x["slip"] for x in slips) / max(1, len(per_cycle))),
+        # time with neither anchor on the wall: the module then moves without a footing
+        "unanchored_fraction": float(np.mean(holder < 0)),
         "mean_speed": float((rec.head_x[-1] - rec.head_x[0]) / duration),
         "real_time_factor": float(duration / rec.wall_seconds),
+        "cpu_real_time_factor": (float(duration / rec.cpu_seconds)
+                                 if rec.cpu_seconds else None),
     }

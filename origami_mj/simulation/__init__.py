@@ -2,8 +2,9 @@
 
 from .batch import initial_state, rollout_many
 from .settle import dynamic_settle, rest_pattern, settle
-from .simulator import DivergenceError, LatticeSimulation, Recording, controls_from_function
+from .simulator import (BAD_WARNINGS, DivergenceError, LatticeSimulation, Recording,
+                        controls_from_function, numerical_warnings)
 
-__all__ = ["DivergenceError", "LatticeSimulation", "Recording", "controls_from_function",
+__all__ = ["BAD_WARNINGS", "DivergenceError", "LatticeSimulation", "Recording", "controls_from_function",
            "dynamic_settle",
-           "initial_state", "rest_pattern", "rollout_many", "settle"]
+           "initial_state", "numerical_warnings", "rest_pattern", "rollout_many", "settle"]

@@ -20,8 +20,16 @@ import numpy as np
 
 from origami_mj.mjcf.builder import BuiltModel, build
 
-_BAD = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
-        mujoco.mjtWarning.mjWARN_BADQVEL)
+#: MuJoCo's numerical-instability warnings. After one of them ``mj_step`` silently resets
+#: the data (the auto-reset), so a finite state does not prove a healthy run.
+BAD_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
+                mujoco.mjtWarning.mjWARN_BADQVEL)
+_BAD = BAD_WARNINGS
+
+
+def numerical_warnings(data: mujoco.MjData) -> list[str]:
+    """Names of the instability warnings ``data`` has raised since its last reset."""
+    return [mujoco.mjtWarning(w).name for w in BAD_WARNINGS if data.warning[w].number > 0]
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
