@@ -1,6 +1,6 @@
 <mujoco model="compliant_module">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.0005" integrator="implicitfast" gravity="0.0 0.0 -9.81">
+  <option timestep="0.0005" integrator="implicitfast" gravity="0.0 0.0 -9.81" noslip_iterations="20">
     <flag contact="enable" energy="enable"/>
   </option>
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>

@@ -48,7 +48,10 @@ def run(integrator, dt, mount="swivel", cycles=2, repeats=2):
 
 
 def compare(rec, out, ref_rec, ref) -> dict:
-    n = min(len(rec.time), len(ref_rec.time))
+    # both runs on the reference's sample times (their records start one step in)
+    t = ref_rec.time[ref_rec.time <= rec.time[-1]]
+    n = len(t)
+    lengths = np.column_stack([np.interp(t, rec.time, rec.lengths[:, k]) for k in range(2)])
     ok = (len(out["stretch_jump"]) == len(ref["stretch_jump"])
           and len(out["compress_jump"]) == len(ref["compress_jump"]))
     jump_err = None
@@ -59,23 +62,23 @@ def compare(rec, out, ref_rec, ref) -> dict:
         "gait_m": out["gait"],
         "gait_error_m": float(np.max(np.abs(np.subtract(out["gait"], ref["gait"])))),
         "jump_location_error_m": jump_err,
-        "max_segment_length_error_m": float(np.abs(rec.lengths[:n] - ref_rec.lengths[:n]).max()),
-        # away from the snaps: a snap one step early or late makes the plain maximum
+        "max_segment_length_error_m": float(np.abs(lengths - ref_rec.lengths[:n]).max()),
+        # away from the snaps: a snap a few ms early or late makes the plain maximum
         # the whole jump, whatever the accuracy elsewhere
         "segment_length_error_between_snaps_m": float(
-            np.abs(rec.lengths[:n] - ref_rec.lengths[:n])[_between_snaps(ref_rec, n)].max()),
+            np.abs(lengths - ref_rec.lengths[:n])[_between_snaps(t, (ref_rec, rec))].max()),
         "wall_per_sim_s": out["wall_per_sim_s"],
         "real_time_factor": 1.0 / out["wall_per_sim_s"],
         "cpu_real_time_factor": 1.0 / out["cpu_per_sim_s"],
     }
 
 
-def _between_snaps(ref_rec, n, window=0.1):
-    """Samples farther than ``window`` s from every snap-through of the reference."""
-    t = ref_rec.time[:n]
-    keep = np.ones(n, dtype=bool)
-    for e in gait_analysis(ref_rec)["snap_throughs"]:
-        keep &= np.abs(t - e["time"]) > window
+def _between_snaps(t, recs, window=0.1):
+    """Samples of ``t`` farther than ``window`` s from every snap-through of the runs."""
+    keep = np.ones(len(t), dtype=bool)
+    for r in recs:
+        for e in gait_analysis(r)["snap_throughs"]:
+            keep &= np.abs(t - e["time"]) > window
     return keep
 
 

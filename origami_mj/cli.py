@@ -248,16 +248,20 @@ def cmd_robot(args) -> int:
     if args.cycle_period is None:
         args.cycle_period = 4.0 if args.name == "kresling-crawler" else 8.0
     if args.name == "kresling-crawler":
-        crawler = KreslingCrawler(cycle_period=args.cycle_period)
+        crawler = KreslingCrawler(cycle_period=args.cycle_period,
+                                  preset=getattr(args, "preset", None))
         rec = crawler.run(cycles=args.cycles)
         track = ("ring1", 0.35)
     else:
-        from origami_mj.robots.compliant_crawler import design_crawler
+        from origami_mj.robots.compliant_crawler import compliant_analysis, design_crawler
 
         design = "bidirectional" if getattr(args, "design", "per-direction") == "bidirectional" else None
-        crawler = design_crawler(args.direction, cycle_period=args.cycle_period, design=design)
-        rec = crawler.run(cycles=args.cycles).record
+        crawler = design_crawler(args.direction, cycle_period=args.cycle_period, design=design,
+                                 preset=getattr(args, "preset", None))
+        res = crawler.run(cycles=args.cycles)
+        rec = res.record
         track = (None, None)
+        compliant = compliant_analysis(res)
     g = gait_analysis(rec)
     out = {
         "robot": args.name,
@@ -275,10 +279,24 @@ def cmd_robot(args) -> int:
         "real_time_factor": g["real_time_factor"],
         "wall_seconds": time.perf_counter() - t0,
     }
+    if args.name == "kresling-crawler":
+        out["preset"] = getattr(args, "preset", None)
+        out["cpu_real_time_factor"] = g["cpu_real_time_factor"]
+        out["switch_slips"] = [{k: s[k] for k in ("time", "from", "anchor", "slip", "net")}
+                               for s in g["switch_slips"]]
+        out["slip_per_cycle"] = g["slip_per_cycle"]
+        out["unanchored_fraction"] = g["unanchored_fraction"]
+    if args.name == "compliant-crawler":
+        # slip of the pad that should hold, around each switch of the holding pad
+        out["preset"] = getattr(args, "preset", None)
+        out["switch_slips"] = [{"time": s["time"], "from": s["from"], "anchor": s["anchor"],
+                                "slip": s["slip"], "net": s["net"]}
+                               for s in compliant["switch_slips"]]
+        out["slip_per_cycle"] = compliant["slip_per_cycle"]
     if args.video:
         from origami_mj.rendering.video import write_model_video
 
-        m = crawler.model
+        m = crawler.drawing_model() if args.name == "kresling-crawler" else crawler.model
         dt = rec.time[1] - rec.time[0]
         stride = max(1, int(round(1.0 / (30.0 * dt))))
         qpos = rec.qpos[::stride]
@@ -429,6 +447,10 @@ def main(argv=None) -> int:
                     help="compliant: one design per direction (Cycle-1 / Cycle-2 references), "
                          "or the ONE bidirectional design, whose direction is set by the "
                          "length range swept")
+    pk.add_argument("--preset", choices=["fast", "balanced", "reference"], default=None,
+                    help="accuracy preset (integrator + timestep; Kresling: "
+                         "KRESLING_CRAWLER_PRESETS, compliant: ACCURACY_PRESETS); default "
+                         "the model's own (= balanced)")
     pk.add_argument("--video", help="write an mp4 of the run here")
     pk.add_argument("--json", action="store_true")
     pk.set_defaults(func=cmd_crawl)

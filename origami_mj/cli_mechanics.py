@@ -107,7 +107,16 @@ def cmd_kresling(args) -> int:
 
 def cmd_cycle(args) -> int:
     segs = [parse_segment(s) for s in (args.segment or [])]
-    _print(cycle_summary(segs, args.increments), args.json)
+    out = cycle_summary(segs, args.increments)
+    if args.plot:
+        from origami_mj.mechanics.figures import fig_actuation_cycle
+
+        if len(segs) != 2:
+            raise ValueError(f"--plot with {len(segs)} segments is invalid: the Figure 3.3(b) "
+                             "plot is of a two-segment module")
+        fig_actuation_cycle(args.plot, segments=segs)
+        out["plot"] = args.plot
+    _print(out, args.json)
     return 0
 
 
@@ -137,6 +146,7 @@ def register(sub) -> None:
     pc.add_argument("--segment", action="append", metavar="N,P,LAMBDA,L0",
                     help="one segment (sides, side length m, angle ratio, L0 m); repeat, >= 2")
     pc.add_argument("--increments", type=int, default=400, help="total-length increments per sweep")
+    pc.add_argument("--plot", metavar="PNG", help="write the Figure 3.3(b) actuation-cycle plot here")
     pc.add_argument("--json", action="store_true")
     pc.set_defaults(func=cmd_cycle)
 

@@ -196,3 +196,85 @@ def test_robot_cli_runs_the_compliant_crawler_backward():
     assert out.returncode == 0, out.stderr
     res = json.loads(out.stdout)
     assert res["gait_lengths"][-1] < -0.01  # the Cycle-2 design crawls backward
+
+
+# ---- accuracy presets, slip at the anchor switches, jumps per cycle ----------------------
+
+def test_accuracy_presets():
+    from origami_mj.robots.compliant_crawler import ACCURACY_PRESETS
+
+    default = design_crawler("forward", design="bidirectional")
+    balanced = design_crawler("forward", design="bidirectional", preset="balanced")
+    # the default model is the balanced preset, MJCF unchanged (implicitfast, 0.5 ms)
+    assert balanced.xml == default.xml
+    assert 'timestep="0.0005" integrator="implicitfast"' in default.xml
+    for name, cfg in ACCURACY_PRESETS.items():
+        cr = design_crawler("backward", design="bidirectional", preset=name)
+        assert cr.model.opt.timestep == cfg["timestep"]
+        want = getattr(mujoco.mjtIntegrator, f"mjINT_{cfg['integrator'].upper()}")
+        assert cr.model.opt.integrator == want and cr.preset == name
+    with pytest.raises(ValueError, match="preset"):
+        design_crawler("forward", design="bidirectional", preset="accurate")
+    with pytest.raises(ValueError, match="preset"):
+        CompliantCrawler(CompliantModuleSpec(ground=True), 0.12, 0.15, preset="slow")
+    with pytest.raises(ValueError, match="integrator"):
+        CompliantModuleSpec(integrator="semi-implicit")
+    with pytest.raises(ValueError, match="direction"):
+        CompliantCrawler(CompliantModuleSpec(ground=True), 0.12, 0.15, direction="up")
+
+
+def test_compliant_analysis_slips_and_jumps():
+    from origami_mj.robots.compliant_crawler import QS_BIDIRECTIONAL, compliant_analysis
+
+    cr = design_crawler("forward", cycle_period=8.0, design="bidirectional", preset="fast")
+    res = cr.run(2)
+    g = compliant_analysis(res)
+    assert g["direction"] == "forward" and res.qvel.shape == (len(res.record.time), cr.model.nv)
+    # the holding pad changes B1 -> II at the stretching jump and II -> B2/B1 at the
+    # compressing one; every switch reports a non-negative slip
+    anchors = {s["anchor"] for s in g["switch_slips"]}
+    assert {"B1", "II"} <= anchors
+    assert all(s["slip"] >= 0 and s["window"][0] <= s["time"] <= s["window"][1]
+               for s in g["switch_slips"])
+    # a few mm per cycle (measured 6.3 mm at this preset), well under the 28 mm gait
+    assert 0 < g["slip_per_cycle"] < 0.5 * g["gait_lengths"][1]
+    ref = QS_BIDIRECTIONAL["forward"]
+    (s,), (c,) = g["jumps"]["stretch"], g["jumps"]["compress"]  # cycle 2
+    assert s["total_length"] == pytest.approx(ref["stretch_jump"], abs=2e-3)
+    assert c["total_length"] == pytest.approx(ref["compress_jump"], abs=2e-3)
+    assert s["segment_change"][0] > 0.02 and c["segment_change"][0] < -0.01
+
+
+def test_diverged_run_raises():
+    # Euler at 1 ms blows up on this model (bad QACC; MuJoCo resets the data and rewinds
+    # the time, which the rollout alone does not report)
+    cr = design_crawler("forward", design="bidirectional", integrator="Euler", timestep=1e-3)
+    with pytest.raises(RuntimeError, match="diverged"):
+        cr.run(0.5)
+
+
+def test_crawl_cli_reports_switch_slips():
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "origami_mj.cli", "crawl", "compliant",
+                          "--design", "bidirectional", "--direction", "forward", "--cycles", "1",
+                          "--period", "4", "--preset", "fast", "--json"],
+                         capture_output=True, text=True, timeout=300, check=False)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout)
+    assert res["preset"] == "fast" and len(res["switch_slips"]) >= 2
+    assert {"time", "anchor", "slip"} <= set(res["switch_slips"][0])
+    assert res["slip_per_cycle"] >= 0
+
+
+def test_noslip_option():
+    m, xml = build_compliant_module(CompliantModuleSpec(ground=True))  # the default: 20
+    assert m.opt.noslip_iterations == 20 and 'noslip_iterations="20"' in xml
+    assert "noslip" not in build_compliant_module(CompliantModuleSpec(ground=True,
+                                                                      noslip_iterations=0))[1]
+    with pytest.raises(ValueError, match="noslip_iterations"):
+        CompliantModuleSpec(noslip_iterations=-1)
+    with pytest.raises(ValueError, match="noslip_iterations"):
+        CompliantModuleSpec(noslip_iterations=2.5)

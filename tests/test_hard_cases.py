@@ -110,3 +110,20 @@ def test_long_crawler_run_stays_periodic():
     gaits = np.array(g["gait_lengths"])
     assert len(gaits) == 6 and np.all(gaits > 0.02)
     assert np.ptp(gaits[1:]) < 0.002  # m: the limit cycle repeats
+
+
+def test_kresling_crawler_hundred_cycles_at_the_fast_preset_stays_on_its_limit_cycle():
+    """A long run (100 cycles, 400 s) at the fast preset: no warning, no drift, and the
+    gait agrees with the balanced (4x finer) step."""
+    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+    rec = KreslingCrawler(preset="fast").run(cycles=100)  # raises DivergenceError on trouble
+    g = gait_analysis(rec)
+    gaits = np.array(g["gait_lengths"])
+    assert len(gaits) == 100 and np.all(np.isfinite(rec.qpos))
+    assert np.ptp(gaits[2:]) < 1e-4  # m: cycle after cycle the same, no drift
+    # speeds stay physical: nothing faster than the snap-throughs (~1 m/s)
+    v = np.abs(np.diff(rec.lengths, axis=0)) / np.diff(rec.time)[:, None]
+    assert v.max() < 2.0
+    fine = gait_analysis(KreslingCrawler(preset="balanced").run(cycles=3))["gait_lengths"]
+    assert gaits[-1] == pytest.approx(fine[-1], rel=0.03)

@@ -215,3 +215,14 @@ def test_presets_and_divergence_are_reported():
     # far past the stable step: the run must fail loudly, not auto-reset and go on
     with pytest.raises(DivergenceError, match="diverged"):
         KreslingCrawler(KreslingModuleSpec(timestep=2e-2)).run(cycles=1)
+
+
+def test_gravity_cannot_act_on_the_centred_crawler():
+    """The rings are held on the pipe axis by their joints (a frictionless centring) and
+    the pads hang on their deployment springs with gravity compensated: the weight goes
+    into the joints, so the motion with and without gravity is the same (to rounding)."""
+    runs = []
+    for g in ((0.0, 0.0, -9.81), None):
+        rec = KreslingCrawler(KreslingModuleSpec(gravity=g), preset="fast").run(cycles=1)
+        runs.append(np.column_stack([rec.lengths, rec.tail_x]))
+    assert np.abs(runs[0] - runs[1]).max() < 1e-12

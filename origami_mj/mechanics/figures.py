@@ -208,12 +208,14 @@ def fig_kresling_bistability(path, quick=False) -> dict:
     return out
 
 
-def fig_actuation_cycle(path, quick=False) -> dict:
-    """Fig. 3.3(b): Table 3.1 module, segment lengths along the stretch and compress sweeps."""
+def fig_actuation_cycle(path, quick=False, segments=None) -> dict:
+    """Fig. 3.3(b): segment lengths along the stretch and compress sweeps, with the cycle's
+    points b, c, d, d*, f, g; ``segments`` default: the Table 3.1 module."""
     from .equilibrium_path import actuation_cycle, stretch_and_compress
     from .kresling_energy import TABLE_3_1
 
-    up, down = stretch_and_compress([TABLE_3_1["I"], TABLE_3_1["II"]], 120 if quick else 800)
+    segments = [TABLE_3_1["I"], TABLE_3_1["II"]] if segments is None else list(segments)
+    up, down = stretch_and_compress(segments, 120 if quick else 800)
     cyc = actuation_cycle(up, down)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharex=True)
     for ax, k, name in ((axes[0], 0, "Segment I"), (axes[1], 1, "Segment II")):
@@ -225,7 +227,7 @@ def fig_actuation_cycle(path, quick=False) -> dict:
         ax.set_xlabel("total length l_t (mm)")
         ax.set_ylabel(f"{name} length (mm)")
     axes[0].legend(loc="lower right")
-    fig.suptitle(f"Table 3.1 module: gait length {cyc.gait_length * 1e3:.1f} mm "
+    fig.suptitle(f"Two-segment module: gait length {cyc.gait_length * 1e3:.1f} mm "
                  f"({'valid' if cyc.valid else cyc.reason})")
     fig.tight_layout()
     _save(fig, path)

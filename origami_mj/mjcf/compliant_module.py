@@ -68,6 +68,7 @@ from origami_mj.patterns.pattern import require
 from .builder import _compile_quietly
 
 __all__ = [
+    "INTEGRATORS",
     "CompliantModuleSpec",
     "build_compliant_module",
     "compliant_module_xml",
@@ -76,6 +77,9 @@ __all__ = [
 ]
 
 ELEMENTS = ("inner1", "inner2", "segII")
+
+#: MJCF integrator names accepted by :class:`CompliantModuleSpec`.
+INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
 
 
 def default_module() -> DrivingModule:
@@ -102,7 +106,15 @@ class CompliantModuleSpec:
     friction: pad-ground sliding friction.
     actuator_kp (N/m), actuator_damping (N s/m): the total-length position actuator.
     gravity: m/s^2.
-    timestep: s (implicitfast).
+    timestep: s.
+    integrator: MuJoCo integrator name, one of :data:`INTEGRATORS` (default
+        "implicitfast"; see :data:`origami_mj.robots.compliant_crawler.ACCURACY_PRESETS`
+        for measured error and speed of each).
+    noslip_iterations: MuJoCo's noslip post-processing iterations (default 20; 0: off).
+        MuJoCo's soft static friction lets a loaded pad creep: without noslip the
+        crawler loses 4.5-11 mm of its gait per cycle to it, more at slower actuation
+        (``benchmarks/compliant_rate.py``); 20 iterations remove most of it for ~20 %
+        more time a step.
     """
 
     module: DrivingModule = field(default_factory=default_module)
@@ -125,6 +137,8 @@ class CompliantModuleSpec:
     gravity: tuple = (0.0, 0.0, -9.81)
     timestep: float = 5e-4
     solref_connect: tuple = (0.002, 1.0)
+    integrator: str = "implicitfast"
+    noslip_iterations: int = 20
 
     def __post_init__(self):
         require(isinstance(self.module, DrivingModule), "module", self.module, "a DrivingModule")
@@ -139,6 +153,11 @@ class CompliantModuleSpec:
                      "skid_depth", "timestep", "actuator_kp"):
             v = getattr(self, name)
             require(math.isfinite(v) and v > 0, name, v, "> 0 and finite")
+        require(self.integrator in INTEGRATORS, "integrator", self.integrator,
+                f"one of {INTEGRATORS}")
+        require(isinstance(self.noslip_iterations, (int, np.integer))
+                and 0 <= self.noslip_iterations <= 1000, "noslip_iterations",
+                self.noslip_iterations, "an integer in [0, 1000]")
         require(math.isfinite(self.friction) and self.friction >= 0, "friction", self.friction,
                 ">= 0")
         require(self.actuator_damping >= 0, "actuator_damping", self.actuator_damping, ">= 0")
@@ -262,7 +281,9 @@ def compliant_module_xml(spec: CompliantModuleSpec) -> str:
     lines = [
         '<mujoco model="compliant_module">',
         '  <compiler angle="radian" autolimits="true"/>',
-        f'  <option timestep="{spec.timestep!r}" integrator="implicitfast" gravity="{_f(g)}">',
+        f'  <option timestep="{spec.timestep!r}" integrator="{spec.integrator}" gravity="{_f(g)}"'
+        + (f' noslip_iterations="{int(spec.noslip_iterations)}"' if spec.noslip_iterations else '')
+        + '>',
         f'    <flag contact="{"enable" if crawler else "disable"}" energy="enable"/>',
         '  </option>',
         '  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>',

@@ -184,7 +184,8 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
         # elliptic: the pads' friction is a true Coulomb cone (3 rows a contact, not 4)
         f'  <option timestep="{spec.timestep!r}" integrator="{spec.integrator}" cone="elliptic" '
         f'gravity="{_f(g_vec)}">',
-        f'    <flag contact="{"enable" if crawler else "disable"}" '
+        # island="disable": the crawler is one constraint island, discovering it costs ~8 %
+        f'    <flag island="disable" contact="{"enable" if crawler else "disable"}" '
         f'gravity="{"enable" if spec.gravity is not None else "disable"}"/>',
         '  </option>',
         '  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>',

@@ -26,27 +26,37 @@ references in :data:`QS_CYCLES`. :func:`cycle_ranges` gives both ranges for a de
 ONE design with both cycles (``design_crawler(direction, design="bidirectional")``,
 :data:`~origami_mj.mechanics.compliant.BIDIRECTIONAL_DESIGN`, anchors
 :data:`BIDIRECTIONAL_CUTOFFS`): the same MuJoCo robot driven through Cycle-1's range
-(94.0-133.3 mm) crawls +28.2 mm/cycle and through Cycle-2's (135.6-161.1 mm)
--14.0 mm/cycle (T = 8 s, cycles 2-3; quasi-static gaits 34.3 and 20.5 mm). The anchor
-cut-offs trade the two: (30, 30, 67) mm gives +35.9 / -12.1, (34, 34, 58) mm +17.3 / -20.1.
+(92.5-134.8 mm) crawls +36.2 mm/cycle and through Cycle-2's (134.1-162.6 mm)
+-35.8 mm/cycle (T = 8 s, cycles 2-3; quasi-static gaits +34.3 and -20.5 mm).
 
-Measured (T = 8 s per cycle, 0.5 ms step, cycles 2-3; the first starts from state (0, 0)):
-Cycle-1 design +39.7 mm/cycle (quasi-static 40.1 mm), Cycle-2 design -34.0 mm/cycle
-(quasi-static 25.5 mm; the wave passes each jump by 2.5 mm and the dynamic jumps land
-further, at 178.6 / 149.9 mm against the quasi-static 176.3 / 150.8 mm); forward jumps
-within 1 mm of the quasi-static total lengths; about 14-20x real time.
+Measured (T = 8 s per cycle, 0.5 ms step, 20 noslip iterations, cycles 2-3; the first
+starts from state (0, 0)): Cycle-1 design +40.9 mm/cycle (quasi-static 40.1 mm), Cycle-2
+design -35.2 mm/cycle (quasi-static 25.5 mm); the wave passes each jump by 4 mm; forward
+jumps within 1 mm of the quasi-static total lengths; about 15x real time.
 
 :meth:`CompliantCrawler.run` steps through ``mujoco.rollout`` and returns a
 :class:`CompliantRecord`: the shared
 :class:`~origami_mj.robots.kresling_crawler.CrawlerRecord` (``lengths`` = (Segment I,
 Segment II), tail force = B-1 + B-2 pads, head force = Segment II pad) plus the inner
 lengths and per-anchor pad forces; :func:`~origami_mj.robots.kresling_crawler.gait_analysis`
-gives the snap-throughs, anchor switches and head displacement per cycle. :func:`sweep`
-is the slow stretch-and-compress sweep of the module held at its tail (no ground).
+gives the snap-throughs, anchor switches and head displacement per cycle;
+:func:`compliant_analysis` adds the slip of the holding pads at each anchor switch
+(:mod:`origami_mj.robots.slip`) and the jump of each half cycle (:func:`cycle_jumps`).
+``preset`` ("fast", "balanced", "reference": :data:`ACCURACY_PRESETS`) picks integrator
+and timestep by measured error and speed. :func:`sweep` is the slow stretch-and-compress
+sweep of the module held at its tail (no ground).
+
+Rate (``benchmarks/compliant_rate.py``): with a 2.5 mm margin the bidirectional design's
+Cycle-2 range gave no snap-through at T <= 8 s (the command turned before the module
+escaped and the robot moved back by the Segment II pad holding for part of the cycle);
+hence the 4 mm margin. Without noslip, friction creep cost the forward gait 4.5-11 mm
+per cycle, more at slower actuation.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -70,13 +80,17 @@ from origami_mj.mjcf.compliant_module import (
 from origami_mj.patterns.pattern import require
 
 from .kresling_crawler import CrawlerRecord, gait_analysis, rollout_command
+from .slip import holding_anchor, switch_slips
 
 __all__ = [
+    "ACCURACY_PRESETS",
     "BIDIRECTIONAL_CUTOFFS",
     "QS_BIDIRECTIONAL",
     "QS_CYCLES",
     "CompliantCrawler",
     "CompliantRecord",
+    "compliant_analysis",
+    "cycle_jumps",
     "cycle_range",
     "cycle_ranges",
     "design_crawler",
@@ -86,6 +100,29 @@ __all__ = [
 ]
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+#: Named accuracy presets: MJCF integrator and timestep (s) of the crawler model.
+#: ``preset=None`` keeps the spec's own, whose defaults are "balanced". Measured by
+#: ``benchmarks/compliant_accuracy.py`` (bidirectional design, 8 s cycles, 2 cycles,
+#: errors against RK4 at 25 us, which is converged to ~0.015 mm against RK4 at 50 us;
+#: worst of forward / backward; real time on a shared 2-core CPU, read as ratios):
+#:
+#: * "fast": implicitfast 1 ms: gait error 0.69 mm (2.5 % of the 28 mm gait), jump
+#:   location 0.04 mm, pad positions 1.35 mm; 25-38x real time. 2 ms runs at 42-79x but
+#:   moves the jumps by 0.43 mm and the pads by 3 mm; Euler and RK4 diverge at 1 ms.
+#: * "balanced" (the default model): implicitfast 0.5 ms: gait 0.36 mm (1.3 %), jumps
+#:   0.02 mm, pads 0.65 mm; 14-19x. (Euler 0.5 ms is stable but lands backward runs on
+#:   another branch: 37 mm gait error; Euler 0.2 ms is 30x more accurate at 5-8x.)
+#: * "reference": Euler 0.1 ms: gait 0.008 mm, jumps 0.003 mm, pads 0.022 mm; 2.6-3.7x.
+#:   More accurate in the worst case than RK4 at 0.1 ms (pads 0.072 mm, 0.7-1x)
+#:   and than implicitfast at 0.1 ms (0.13 mm; it drops cross-body damping terms). Why
+#:   RK4 gains nothing here was not isolated (the soft constraints and contacts are
+#:   the suspects).
+ACCURACY_PRESETS = {
+    "fast": {"integrator": "implicitfast", "timestep": 1e-3},
+    "balanced": {"integrator": "implicitfast", "timestep": 5e-4},
+    "reference": {"integrator": "Euler", "timestep": 1e-4},
+}
 
 
 #: Quasi-static reference cycles of the two designs of
@@ -128,15 +165,19 @@ def quasi_static_cycle(module: DrivingModule, direction: str, n_increments: int 
     return max(cycles, key=lambda c: c.gait_length)
 
 
-def cycle_range(stretch_jump: float, compress_jump: float, margin: float = 2.5e-3) -> tuple:
-    """Triangle-wave range (min, max), m: ``margin`` past each jump of the cycle."""
+def cycle_range(stretch_jump: float, compress_jump: float, margin: float = 4e-3) -> tuple:
+    """Triangle-wave range (min, max), m: ``margin`` past each jump of the cycle.
+
+    4 mm: at 8 s per cycle the bidirectional design's d -> e escape needs more than
+    2.5 mm past the quasi-static jump, or the command turns before the module snaps and
+    there is no Cycle-2 at all (``benchmarks/compliant_rate.py``)."""
     require(margin > 0, "margin", margin, "> 0 m")
     require(compress_jump < stretch_jump, "compress_jump", compress_jump,
             f"< stretch_jump = {stretch_jump} m (a cycle with positive gait)")
     return compress_jump - margin, stretch_jump + margin
 
 
-def cycle_ranges(cyc: BidirectionalCycles, margin: float = 2.5e-3) -> dict:
+def cycle_ranges(cyc: BidirectionalCycles, margin: float = 4e-3) -> dict:
     """Cycle-1 ('forward': j..c) and Cycle-2 ('backward': h..e) ranges of a four-jump design."""
     require(cyc.valid, "cyc", cyc.reason, "a valid four-jump BidirectionalCycles")
     lt = {k: v["total_length"] for k, v in cyc.points.items()}
@@ -145,7 +186,7 @@ def cycle_ranges(cyc: BidirectionalCycles, margin: float = 2.5e-3) -> dict:
 
 
 def design_crawler(direction: str, cycle_period: float = 8.0, design=None,
-                   **spec_kw) -> CompliantCrawler:
+                   preset: str | None = None, **spec_kw) -> CompliantCrawler:
     """The crawler driven through the ``direction`` cycle of a design.
 
     ``design`` None: the :data:`CYCLE_DESIGNS` design of that direction (one design per
@@ -153,9 +194,12 @@ def design_crawler(direction: str, cycle_period: float = 8.0, design=None,
     :data:`~origami_mj.mechanics.compliant.BIDIRECTIONAL_DESIGN` with both cycles
     (references :data:`QS_BIDIRECTIONAL`), the same module for either direction, only
     the actuator's length range differs; or a :class:`DrivingModule` (its cycle is found
-    by :func:`quasi_static_cycle`, about a minute).
+    by :func:`quasi_static_cycle`, about a minute). ``preset``: a name of
+    :data:`ACCURACY_PRESETS` (integrator and timestep), None for the spec's own.
     """
     require(direction in QS_CYCLES, "direction", direction, "'forward' or 'backward'")
+    require(preset is None or preset in ACCURACY_PRESETS, "preset", preset,
+            f"None or one of {tuple(ACCURACY_PRESETS)}")
     if design is None:
         ref = QS_CYCLES[direction]
         mod = table_4_1_module(**CYCLE_DESIGNS[ref["design"]])
@@ -174,7 +218,7 @@ def design_crawler(direction: str, cycle_period: float = 8.0, design=None,
                "compress_jump": c.compress_jump["total_length"]}
     spec = CompliantModuleSpec(module=mod, ground=True, **spec_kw)
     lo, hi = cycle_range(ref["stretch_jump"], ref["compress_jump"])
-    return CompliantCrawler(spec, lo, hi, cycle_period)
+    return CompliantCrawler(spec, lo, hi, cycle_period, preset=preset, direction=direction)
 
 
 @dataclass
@@ -184,6 +228,14 @@ class CompliantRecord:
     record: CrawlerRecord
     inner_lengths: np.ndarray   # (T, 2) B-1, B-2 lengths, m
     pad_forces: np.ndarray      # (T, 3) normal force on the B-1, B-2, Segment II pads, N
+    qvel: np.ndarray | None = None  # (T, nv) joint velocities, m/s and rad/s
+    direction: str | None = None    # 'forward' / 'backward' when the crawler knows it
+
+    @property
+    def anchor_x(self) -> np.ndarray:
+        """(T, 3) x of the B-1 (tail part), B-2 (part mid) and Segment II (head) pads, m."""
+        r = self.record
+        return np.column_stack([r.tail_x, r.tail_x + self.inner_lengths[:, 0], r.head_x])
 
 
 class CompliantCrawler:
@@ -193,15 +245,30 @@ class CompliantCrawler:
         spec: module/crawler parameters (``ground`` is forced on).
         min_length, max_length: the triangle wave's total-length range, m.
         cycle_period: s per actuation cycle.
+        preset: a name of :data:`ACCURACY_PRESETS` ("fast", "balanced", "reference"): it
+            replaces the spec's integrator and timestep; None keeps the spec's (whose
+            defaults are "balanced").
+        direction: 'forward' / 'backward' (which way the range should drive the robot:
+            :func:`compliant_analysis` measures slip against it); None: unknown, the
+            analysis takes the sign of the displacement.
     """
 
     def __init__(self, spec: CompliantModuleSpec, min_length: float, max_length: float,
-                 cycle_period: float = 4.0):
+                 cycle_period: float = 4.0, preset: str | None = None,
+                 direction: str | None = None):
         require(isinstance(spec, CompliantModuleSpec), "spec", spec, "a CompliantModuleSpec")
         require(spec.ground, "spec.ground", spec.ground, "True (the crawler needs the ground)")
         require(0 < min_length < max_length, "min_length", min_length,
                 f"in (0, max_length={max_length})")
-        require(cycle_period > 0, "cycle_period", cycle_period, "> 0 s")
+        require(math.isfinite(cycle_period) and cycle_period > 0, "cycle_period",
+                cycle_period, "> 0 s and finite")
+        require(preset is None or preset in ACCURACY_PRESETS, "preset", preset,
+                f"None or one of {tuple(ACCURACY_PRESETS)}")
+        require(direction in (None, "forward", "backward"), "direction", direction,
+                "None, 'forward' or 'backward'")
+        if preset is not None:
+            spec = dataclasses.replace(spec, **ACCURACY_PRESETS[preset])
+        self.preset, self.direction = preset, direction
         self.spec = spec
         self.min_length, self.max_length = float(min_length), float(max_length)
         self.cycle_period = float(cycle_period)
@@ -230,8 +297,10 @@ class CompliantCrawler:
         """Run ``cycles`` actuation cycles (plus the initial ramp) from the initial state."""
         require(cycles > 0, "cycles", cycles, "> 0")
         m, d = self.model, self.data
+        timing = {}
         state, sensors, wall = rollout_command(m, d, self.commanded_length, self.initial_length,
-                                               (0.25 + cycles) * self.cycle_period, record_every)
+                                               (0.25 + cycles) * self.cycle_period, record_every,
+                                               timing)  # raises DivergenceError on a blow-up
         q = state[:, 1:1 + m.nq]
         L0 = self._L0
         a = L0["inner1"] + q[:, self._adr["inner1_length"]]
@@ -239,13 +308,109 @@ class CompliantCrawler:
         lII = L0["segII"] + q[:, self._adr["segII_length"]]
         tail = q[:, self._adr["root_x"]]
         pads = sensors[:, self._touch]
+        qvel = state[:, 1 + m.nq:1 + m.nq + m.nv]
         t = state[:, 0]
         rec = CrawlerRecord(
             time=t, commanded_length=self.commanded_length(t),
             lengths=np.column_stack([lI, lII]), tail_x=tail, head_x=tail + lI + lII,
             tail_force=pads[:, 0] + pads[:, 1], head_force=pads[:, 2],
-            wall_seconds=wall, cycle_period=self.cycle_period, qpos=q)
-        return CompliantRecord(rec, np.column_stack([a, lI - a]), pads)
+            wall_seconds=wall, cycle_period=self.cycle_period, qpos=q,
+            cpu_seconds=timing.get("cpu"))
+        return CompliantRecord(rec, np.column_stack([a, lI - a]), pads, qvel, self.direction)
+
+
+def cycle_jumps(res: CompliantRecord, skip_first: bool = True, jump_rate: float = 5.0,
+                min_jump: float = 3e-3, gap: float = 0.01) -> dict:
+    """The stretching and compressing jump of each cycle.
+
+    In each half cycle, a snap is a run of samples where Segment I changes length faster
+    than ``jump_rate`` x the commanded total-length rate (runs closer than ``gap`` s
+    merged); the run that moves Segment I most is the half cycle's jump if it moves it by
+    at least ``min_jump`` m (in the compressing half, only runs moving it the other way
+    than the cycle's stretching jump). At short periods the command becomes as fast as
+    the snap and no jump passes the rate test: the half cycle then reports None. Returns {'stretch', 'compress'}: lists, one entry per cycle
+    (cycle 1 left out when ``skip_first``: it starts from state (0, 0)), each None (no
+    jump: the module followed the command continuously) or {'time' (s, the onset),
+    'commanded' (m, the commanded total length there), 'total_length' (m, the actual
+    l_I + l_II there: compare with the quasi-static jump), 'segment_change' ([dl_I, dl_II]
+    over the run, m), 'duration' (s)}.
+    """
+    r = res.record
+    T, ramp = r.cycle_period, 0.25 * r.cycle_period
+    t, lI = r.time, r.lengths[:, 0]
+    tot = r.lengths.sum(axis=1)
+    n = int(round((t[-1] - ramp) / T))
+    dt = np.diff(t)
+    v_cmd = 2 * abs(np.max(r.commanded_length) - np.min(r.commanded_length)) / T
+    fast = np.abs(np.diff(lI)) / dt > jump_rate * v_cmd
+    out = {"stretch": [], "compress": []}
+    for c in range(1 if skip_first else 0, n):
+        sign = 0.0  # the compressing jump must undo the stretching one: opposite dl_I
+        for key, (a, b) in (("stretch", (0.0, 0.5)), ("compress", (0.5, 1.0))):
+            sel = np.flatnonzero((t[:-1] >= ramp + (c + a) * T) & (t[:-1] < ramp + (c + b) * T))
+            idx = sel[fast[sel]]
+            best = None
+            if len(idx):
+                runs = np.split(idx, np.flatnonzero(np.diff(t[idx]) > gap) + 1)
+                for g in runs:
+                    i0, i1 = int(g[0]), int(g[-1]) + 1
+                    d = r.lengths[i1] - r.lengths[i0]
+                    # (a stretching snap still running when the command turns would
+                    # otherwise pass for the compressing jump at fast actuation)
+                    if (abs(d[0]) >= min_jump and sign * d[0] <= 0
+                            and (best is None or abs(d[0]) > abs(best[2][0]))):
+                        best = (i0, i1, d)
+            if best is not None and key == "stretch":
+                sign = float(np.sign(best[2][0]))
+            if best is None:
+                out[key].append(None)
+                continue
+            i0, i1, d = best
+            out[key].append({"time": float(t[i0]), "commanded": float(r.commanded_length[i0]),
+                             "total_length": float(tot[i0]), "segment_change": d.tolist(),
+                             "duration": float(t[i1] - t[i0])})
+    return out
+
+
+def compliant_analysis(res: CompliantRecord, direction: str | None = None,
+                       window: float | None = None, floor: float = 1e-3,
+                       min_dwell: float | None = None) -> dict:
+    """:func:`gait_analysis` of the run plus the compliant crawler's own outcome.
+
+    Adds ``switch_slips`` (:func:`~origami_mj.robots.slip.switch_slips`: for each switch of
+    the holding pad (B1, B2, II or none), the wrong-direction travel of the pads that
+    should hold (force-weighted over the touching pads: B-1 and B-2 often share the load),
+    over ``window`` s before the switch for the old holder and after it for the new one;
+    default window T/8, each side clipped half-way to the neighbouring switches),
+    ``slip_per_cycle`` (m, the slips summed and divided by the number of cycles),
+    ``jumps`` (:func:`cycle_jumps`) and ``direction``.
+
+    Args:
+        direction: 'forward' / 'backward'; default the run's, else the displacement's sign.
+        floor: N, contact force below which a pad is not holding.
+        min_dwell: s, holds shorter than this are merged (default min(0.1 s, T/20): the
+            B-1/B-2 pads share the load after a jump and swap the larger force every few
+            ms, which is not a switch).
+    """
+    r = res.record
+    T = r.cycle_period
+    g = gait_analysis(r)
+    direction = direction or res.direction or ("forward" if g["displacement"] >= 0
+                                               else "backward")
+    require(direction in ("forward", "backward"), "direction", direction,
+            "'forward' or 'backward'")
+    window = T / 8 if window is None else window
+    require(math.isfinite(window) and window > 0, "window", window, "> 0 s and finite")
+    min_dwell = min(0.1, T / 20) if min_dwell is None else min_dwell
+    holder = holding_anchor(res.pad_forces, floor=floor, time=r.time, min_dwell=min_dwell)
+    sign = 1.0 if direction == "forward" else -1.0
+    slips = switch_slips(r.time, res.anchor_x, holder, direction=sign, pre=window,
+                         post=window, names=("B1", "B2", "II"), forces=res.pad_forces)
+    n = max(1, len(g["gait_lengths"]))
+    g.update({"direction": direction, "switch_slips": slips,
+              "slip_per_cycle": float(sum(s["slip"] for s in slips) / n),
+              "jumps": cycle_jumps(res)})
+    return g
 
 
 def sweep(spec: CompliantModuleSpec, duration: float = 8.0, lengths=None,

@@ -49,6 +49,8 @@ from origami_mj.units import appendix_scene_kwargs
 __all__ = ["ROBOT_PRESETS", "AnchorSet", "FeedbackChannel", "ReservoirRobot", "RobotRun",
            "phase_lags"]
 
+SPLIT_STEP_INTEGRATORS = ("Euler", "implicitfast", "implicit")
+
 ROBOT_PRESETS = {"fast": 0.005, "balanced": 0.002, "reference": 0.0005}
 """Named accuracy presets of the ground robots: semi-implicit Euler timestep, s. Measured
 on the Miura crawler (``benchmarks/ground_robots.py``, 10 s teacher forcing against
@@ -179,6 +181,8 @@ class ReservoirRobot:
             off, used to measure what contact costs.
         timestep, sample_period: s (semi-implicit Euler; the appendix material is stable
             to several ms, 2 ms is 5x inside that).
+        integrator: 'Euler' (default), 'implicitfast' or 'implicit' (RK4 cannot split a
+            step around the per-sample control).
         preset: 'fast', 'balanced' or 'reference' (:data:`ROBOT_PRESETS`) overrides
             ``timestep``.
         stiffness_scale: multiplies every hinge stiffness of the appendix material (a
@@ -194,12 +198,18 @@ class ReservoirRobot:
                  gravity=None, friction: float = 0.5, node_radius: float = 5e-4,
                  contact: bool = True, timestep: float = 0.002, sample_period: float = 0.01,
                  weight_margin: float = 0.2, preset: str | None = None,
-                 stiffness_scale: float = 1.0, crease_scale=1.0, **scene_kwargs):
+                 stiffness_scale: float = 1.0, crease_scale=1.0, integrator: str = "Euler",
+                 **scene_kwargs):
         if preset is not None:
             if preset not in ROBOT_PRESETS:
                 raise ValueError(f"preset={preset!r} is invalid: must be one of "
                                  f"{tuple(ROBOT_PRESETS)} or None")
             timestep = ROBOT_PRESETS[preset]
+        # the per-sample loop splits a step (mj_step1 | control | mj_step2), which MuJoCo
+        # offers for the Euler family only
+        if integrator not in SPLIT_STEP_INTEGRATORS:
+            raise ValueError(f"integrator={integrator!r} is invalid: must be one of "
+                             f"{SPLIT_STEP_INTEGRATORS} (the robot loop splits each step)")
         self.seed = int(seed)
         rng = np.random.default_rng(self.seed)
         self.channels = list(channels)
@@ -256,7 +266,7 @@ class ReservoirRobot:
         scene = Scene(contact=contact, contact_geometry="nodes", node_radius=node_radius,
                       friction=friction, actuation=actuation, sensors=self.sensors,
                       anchors=None if self.anchors is None else self.anchors.nodes,
-                      integrator="Euler", timestep=float(timestep), **kw)
+                      integrator=integrator, timestep=float(timestep), **kw)
         scene.validate(self.pattern)
         self.scene = scene
         k = sample_period / timestep
