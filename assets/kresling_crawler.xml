@@ -1,7 +1,7 @@
 <mujoco model="kresling_module">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.0005" integrator="implicitfast" cone="elliptic" gravity="0.0 0.0 -9.81">
-    <flag contact="enable" gravity="enable"/>
+    <flag island="disable" contact="enable" gravity="enable"/>
   </option>
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>
   <default>

@@ -117,7 +117,7 @@ def main():
     args = ap.parse_args()
     ref_rec, ref = run(*REF, repeats=1)
     cases = [("RK4", 5e-5, "swivel")]  # the reference's own convergence
-    grid = {"implicitfast": (3e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4), "Euler": (1e-3, 5e-4, 2e-4),
+    grid = {"implicitfast": (3e-3, 2.5e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4), "Euler": (1e-3, 5e-4, 2e-4),
             "RK4": (1e-3, 5e-4, 2e-4, 1e-4)}
     if args.quick:
         grid = {"implicitfast": (2e-3, 5e-4)}
