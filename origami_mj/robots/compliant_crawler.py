@@ -104,20 +104,18 @@ STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 #: Named accuracy presets: MJCF integrator and timestep (s) of the crawler model.
 #: ``preset=None`` keeps the spec's own, whose defaults are "balanced". Measured by
 #: ``benchmarks/compliant_accuracy.py`` (bidirectional design, 8 s cycles, 2 cycles,
-#: errors against RK4 at 25 us, which is converged to ~0.015 mm against RK4 at 50 us;
-#: worst of forward / backward; real time on a shared 2-core CPU, read as ratios):
+#: 20 noslip iterations, errors against RK4 at 25 us, which RK4 at 50 us matches to
+#: 0.024 mm of gait; worst of forward / backward; real time on a shared 2-core CPU):
 #:
-#: * "fast": implicitfast 1 ms: gait error 0.69 mm (2.5 % of the 28 mm gait), jump
-#:   location 0.04 mm, pad positions 1.35 mm; 25-38x real time. 2 ms runs at 42-79x but
-#:   moves the jumps by 0.43 mm and the pads by 3 mm; Euler and RK4 diverge at 1 ms.
-#: * "balanced" (the default model): implicitfast 0.5 ms: gait 0.36 mm (1.3 %), jumps
-#:   0.02 mm, pads 0.65 mm; 14-19x. (Euler 0.5 ms is stable but lands backward runs on
-#:   another branch: 37 mm gait error; Euler 0.2 ms is 30x more accurate at 5-8x.)
-#: * "reference": Euler 0.1 ms: gait 0.008 mm, jumps 0.003 mm, pads 0.022 mm; 2.6-3.7x.
-#:   More accurate in the worst case than RK4 at 0.1 ms (pads 0.072 mm, 0.7-1x)
-#:   and than implicitfast at 0.1 ms (0.13 mm; it drops cross-body damping terms). Why
-#:   RK4 gains nothing here was not isolated (the soft constraints and contacts are
-#:   the suspects).
+#: * "fast": implicitfast 1 ms: gait error 0.39 mm (1.1 % of the 36 mm gait), jump
+#:   location 0.04 mm, pad positions 0.72 mm; ~32x real time. 2 ms runs at ~64x but
+#:   moves the jumps by 0.42 mm and the pads by 5 mm; Euler and RK4 diverge at 1 ms.
+#: * "balanced" (the default model): implicitfast 0.5 ms: gait 0.35 mm, jumps 0.02 mm,
+#:   pads 0.76 mm; ~16x. (Euler 0.5 ms is stable but lands backward runs on another
+#:   branch: 51 mm gait error.)
+#: * "reference": Euler 0.1 ms: gait 0.036 mm, jumps 0.003 mm, pads 0.11 mm; ~3.2x.
+#:   More accurate than RK4 at 0.1 ms (gait 0.19 mm) at 4x its speed: with noslip and
+#:   soft contacts RK4 gains little here.
 ACCURACY_PRESETS = {
     "fast": {"integrator": "implicitfast", "timestep": 1e-3},
     "balanced": {"integrator": "implicitfast", "timestep": 5e-4},
