@@ -191,16 +191,21 @@ def test_frictionless_pads_do_not_advance():
 
 
 def test_swivel_and_facet_anchors_agree_on_the_cycle():
-    """The two anchor mounts (fidelity levels) snap at the same lengths and crawl alike."""
+    """The two anchor mounts (fidelity levels) start their snaps at the same lengths and
+    crawl alike. (With facet-mounted pads the anchored ring's twist meets friction, and the
+    compressing snap runs in two stages instead of one.)"""
     res = {}
     for mount in ("swivel", "facet"):
         g = gait_analysis(KreslingCrawler(KreslingModuleSpec(anchor_mount=mount),
-                                          preset="fast").run(cycles=2))
-        big = [e for e in g["snap_throughs"] if max(abs(x) for x in e["segment_change"]) > 0.015]
-        res[mount] = (sorted(e["module_length"] for e in big), g["gait_lengths"])
-    assert len(res["swivel"][0]) == len(res["facet"][0]) == 4
-    # within 5 % of the 48 mm stroke (the tolerance issue 5 sets against quasi-statics);
-    # the facet anchors' twist friction delays the compress jump by ~1.7 mm
+                                          preset="balanced").run(cycles=2))
+        onsets = []
+        for c in range(2):  # per cycle: onset of the stretching and compressing snaps
+            t0 = 1.0 + 4.0 * c  # the ramp is a quarter of the 4 s period
+            ev = [e for e in g["snap_throughs"] if t0 <= e["time"] < t0 + 4.0]
+            onsets.append(next(e["module_length"] for e in ev if e["segment_change"][0] > 0.01))
+            onsets.append(next(e["module_length"] for e in ev if e["module_length"] < 0.06))
+        res[mount] = (onsets, g["gait_lengths"])
+    # within 5 % of the 48 mm stroke (the tolerance issue 5 sets against quasi-statics)
     np.testing.assert_allclose(res["swivel"][0], res["facet"][0], atol=0.05 * 0.048)  # m
     np.testing.assert_allclose(res["swivel"][1], res["facet"][1], rtol=0.1)
 
