@@ -25,25 +25,16 @@ import numpy as np
 from tqdm import tqdm
 
 import origami_mj  # noqa: F401
-from origami_mj.mechanics.equilibrium_path import Segment, actuation_cycle, as_segment, stretch_and_compress
-from origami_mj.mechanics.kresling_energy import KreslingSegment
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec
-from origami_mj.patterns.kresling import TABLE_3_1_SEGMENTS
-from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis, quasi_static_cycle
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "results")
 
 
-def quasi_static(floor: float = 0.8) -> dict:
+def quasi_static() -> dict:
     """Jump locations and gait of the Appendix B path for the crawler's module, m."""
-    segs = []
-    for p in TABLE_3_1_SEGMENTS:
-        s = KreslingSegment(p["n_sides"], p["side_length"], p["lambda_ratio"], p["contracted_length"])
-        a = as_segment(s)
-        segs.append(Segment(a.energy, (max(a.bounds[0], floor * s.stable_lengths[0]), a.bounds[1]),
-                            a.contracted, a.extended, a.gradient, a.curvature))
-    cyc = actuation_cycle(*stretch_and_compress(segs, n_increments=300))
+    cyc = quasi_static_cycle()
     return {"stretch_jump": cyc.points["c"]["total_length"],
             "compress_jump": cyc.points["f"]["total_length"], "gait": cyc.gait_length}
 

@@ -4,11 +4,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.mechanics.equilibrium_path import Segment, actuation_cycle, as_segment, stretch_and_compress
 from origami_mj.mechanics.kresling_energy import KreslingSegment
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
 from origami_mj.patterns.kresling import TABLE_3_1_SEGMENTS
-from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis, quasi_static_cycle
 
 
 def module(**kw):
@@ -59,17 +58,6 @@ def crawl():
     c = KreslingCrawler()
     rec = c.run(cycles=2)
     return c, rec, gait_analysis(rec)
-
-
-def quasi_static_cycle(floor=0.8):
-    segs = []
-    for p in TABLE_3_1_SEGMENTS:
-        s = KreslingSegment(p["n_sides"], p["side_length"], p["lambda_ratio"], p["contracted_length"])
-        a = as_segment(s)
-        segs.append(Segment(a.energy, (max(a.bounds[0], floor * s.stable_lengths[0]), a.bounds[1]),
-                            a.contracted, a.extended, a.gradient, a.curvature))
-    st, co = stretch_and_compress(segs, n_increments=300)
-    return actuation_cycle(st, co)
 
 
 def test_snap_throughs_emerge_and_match_the_quasi_static_jumps(crawl):

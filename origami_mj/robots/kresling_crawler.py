@@ -140,6 +140,26 @@ class KreslingCrawler:
             cpu_seconds=timing["cpu"])
 
 
+def quasi_static_cycle(spec: KreslingModuleSpec | None = None, n_increments: int = 300):
+    """Appendix B's actuation cycle (:class:`~origami_mj.mechanics.equilibrium_path.
+    ActuationCycle`) of the crawler's module, each segment floored at
+    ``spec.length_floor`` x its contracted length as the MuJoCo model is: the quasi-static
+    prediction the crawler's jumps and gait are compared with."""
+    from origami_mj.mechanics.equilibrium_path import (Segment, actuation_cycle, as_segment,
+                                                       stretch_and_compress)
+    from origami_mj.mechanics.kresling_energy import KreslingSegment
+
+    spec = spec or KreslingModuleSpec()
+    segs = []
+    for p in spec.segments:
+        s = KreslingSegment(p["n_sides"], p["side_length"], p["lambda_ratio"], p["contracted_length"])
+        a = as_segment(s)
+        floor = spec.length_floor * s.stable_lengths[0]
+        segs.append(Segment(a.energy, (max(a.bounds[0], floor), a.bounds[1]), a.contracted,
+                            a.extended, a.gradient, a.curvature))
+    return actuation_cycle(*stretch_and_compress(segs, n_increments=n_increments))
+
+
 def rollout_command(model, data, command, initial_length: float, t_end: float,
                     record_every: int | None = None, timing: dict | None = None):
     """Run a length-commanded robot from reset through ``mujoco.rollout``.
