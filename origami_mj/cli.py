@@ -286,6 +286,7 @@ def cmd_robot(args) -> int:
                                for s in g["switch_slips"]]
         out["slip_per_cycle"] = g["slip_per_cycle"]
         out["unanchored_fraction"] = g["unanchored_fraction"]
+        out["cycle_problem"] = g["cycle_problem"]
     if args.name == "compliant-crawler":
         # slip of the pad that should hold, around each switch of the holding pad
         out["preset"] = getattr(args, "preset", None)

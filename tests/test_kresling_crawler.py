@@ -219,3 +219,32 @@ def test_gravity_cannot_act_on_the_centred_crawler():
         rec = KreslingCrawler(KreslingModuleSpec(gravity=g), preset="fast").run(cycles=1)
         runs.append(np.column_stack([rec.lengths, rec.tail_x]))
     assert np.abs(runs[0] - runs[1]).max() < 1e-12
+
+
+@pytest.mark.parametrize("k", [0, 1])
+def test_a_segment_settles_into_the_nearer_well_from_a_perturbed_start(k):
+    """Each segment alone (bottom ring held, no pipe) released from rest on its valley-
+    constrained path, a third of the way from either stable state to the barrier's peak,
+    returns to that stable length."""
+    spec, m = module(stiffness=10.0)
+    p = TABLE_3_1_SEGMENTS[k]
+    seg = KreslingSegment(p["n_sides"], p["side_length"], p["lambda_ratio"], p["contracted_length"])
+    lo, hi = seg.stable_lengths
+    peak, _ = seg.energy_barrier()
+    l_init, tw_init = spec.lengths()[k], spec.twists()[k]
+    for start, well in ((lo + (peak - lo) / 3, lo), (hi - (hi - peak) / 3, hi)):
+        d = mujoco.MjData(m)
+        d.qpos[m.joint(f"seg{k}_length").qposadr[0]] = start - l_init
+        d.qpos[m.joint(f"seg{k}_twist").qposadr[0]] = spec.chirality[k] * float(seg.alpha_of_length(start)) - tw_init
+        mujoco.mj_step(m, d, int(round(2.0 / m.opt.timestep)))
+        length = l_init + d.qpos[m.joint(f"seg{k}_length").qposadr[0]]
+        assert length == pytest.approx(well, abs=2e-4), (start, well)
+
+
+def test_a_range_short_of_the_jump_is_reported_not_hidden():
+    g = gait_analysis(KreslingCrawler(max_length=0.070, preset="fast").run(cycles=3))
+    assert g["cycle_problem"] and "stretching" in g["cycle_problem"]
+    assert gait_analysis(KreslingCrawler(preset="fast").run(cycles=3))["cycle_problem"] is None
+    seg = TABLE_3_1_SEGMENTS[0]
+    with pytest.raises(ValueError, match="identical"):
+        KreslingCrawler(KreslingModuleSpec(segments=(seg, seg), states=(0, 1)))

@@ -82,6 +82,11 @@ class KreslingCrawler:
         require(0 < min_length < max_length, "min_length", min_length,
                 f"in (0, max_length={max_length})")
         require(cycle_period > 0, "cycle_period", cycle_period, "> 0 s")
+        # Section 3.4.3: two identical segments snap together, not in turn: no cycle
+        require(len({tuple(sorted(seg.items())) for seg in self.spec.segments}) > 1,
+                "spec.segments", self.spec.segments,
+                "two different segments (identical ones, lambda_I = lambda_II, make no "
+                "actuation cycle)")
         self.min_length, self.max_length = float(min_length), float(max_length)
         self.cycle_period = float(cycle_period)
         self.model, self.xml = build_kresling_module(self.spec)
@@ -138,6 +143,24 @@ class KreslingCrawler:
             head_force=sensors[:, self._touch_head].sum(axis=1),
             wall_seconds=wall, cycle_period=self.cycle_period, qpos=qpos,
             cpu_seconds=timing["cpu"])
+
+
+def _cycle_problem(events, time, period, n_cycles, min_change=0.01):
+    """Why the snaps of the cycles after the first are not one stretch and one compress
+    jump per cycle (segment I changing by more than ``min_change`` m), or None."""
+    if n_cycles < 2:
+        return None
+    ramp = 0.25 * period
+    for c in range(1, n_cycles):
+        t0, t1 = ramp + c * period, ramp + (c + 1) * period
+        ev = [e for e in events if t0 <= e["time"] < t1 and abs(e["segment_change"][0]) > min_change]
+        up = sum(e["segment_change"][0] > 0 for e in ev)
+        down = len(ev) - up
+        if up == 0 or down == 0:
+            kind = "stretching" if up == 0 else "compressing"
+            return (f"cycle {c + 1} has no {kind} snap-through: the length range does not reach "
+                    "the module's jump, or the design has none (no actuation cycle)")
+    return None
 
 
 def quasi_static_cycle(spec: KreslingModuleSpec | None = None, n_increments: int = 300):
@@ -212,7 +235,8 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
     ``switch_slips`` (:func:`origami_mj.robots.slip.switch_slips`, windows of T/8) is the
     wrong-way travel of the end that should hold around each switch of the holding end,
     ``slip_per_cycle`` their sum per cycle (m), ``unanchored_fraction`` the share of the
-    run in which neither anchor touches the pipe.
+    run in which neither anchor touches the pipe. ``cycle_problem`` is None when every
+    cycle after the first has a stretching and a compressing snap, else the reason.
     """
     dt = np.diff(rec.time)
     rate_cmd = np.abs(np.diff(rec.commanded_length)) / dt
@@ -243,6 +267,7 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
         i1 = int(np.argmin(np.abs(rec.time - (ramp + (c + 1) * T))))
         per_cycle.append(float(rec.head_x[i1] - rec.head_x[i0]))
     duration = rec.time[-1] - rec.time[0]
+    problem = _cycle_problem(events, rec.time, T, n_cycles)
     # slip of the holding end around each switch of the holder (tail, head or none)
     forces = np.column_stack([rec.tail_force, rec.head_force])
     holder = holding_anchor(forces, floor=1e-3, time=rec.time, min_dwell=min(0.1, T / 20))
@@ -260,6 +285,8 @@ def gait_analysis(rec: CrawlerRecord, jump_rate: float = 5.0) -> dict:
         "slip_per_cycle": float(sum(x["slip"] for x in slips) / max(1, len(per_cycle))),
         # time with neither anchor on the wall: the module then moves without a footing
         "unanchored_fraction": float(np.mean(holder < 0)),
+        # None, or why the run is not the two-jump actuation cycle (reported, not hidden)
+        "cycle_problem": problem,
         "mean_speed": float((rec.head_x[-1] - rec.head_x[0]) / duration),
         "real_time_factor": float(duration / rec.wall_seconds),
         "cpu_real_time_factor": (float(duration / rec.cpu_seconds)
