@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from origami_mj.mjcf import build
-from origami_mj.simulation import DivergenceError, LatticeSimulation
+from origami_mj.simulation import DivergenceError, LatticeSimulation, numerical_warnings
 
 from conftest import driven_scene, sheet
 
@@ -35,7 +35,18 @@ def test_nearly_flat_and_nearly_folded_sheets_under_actuation(fold_deg):
     sim, rec = agree_with_finer_step(p, scene, 0.4, tol=1e-3)
     e = sim.energy()
     assert np.isfinite(e["total"]) and e["total"] < 1.0
-    assert sim.data.warning[0].number == 0
+    assert numerical_warnings(sim.data) == []
+
+
+def test_large_actuation_weight_stays_finite_and_converged():
+    """Weight 1.5 rad on the input creases, driven at +-2: rest angles swing +-3 rad at
+    5 Hz; still no MuJoCo warning, bounded energy, and the 4x finer step
+    agrees to 5e-3 rad."""
+    p = sheet(5, 5, fold_deg=60.0)
+    scene = driven_scene(p, weight=1.5, timestep=2.5e-4)
+    sim, rec = agree_with_finer_step(p, scene, 0.4, tol=5e-3)
+    assert numerical_warnings(sim.data) == []
+    assert np.isfinite(sim.energy()["total"]) and sim.energy()["total"] < 1.0
 
 
 def test_creases_driven_through_zero_and_two_pi_stay_continuous():
