@@ -225,7 +225,7 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
         for seg in range(n_seg):
             lines.append(f'      <joint joint="seg{seg}_length" coef="1"/>')
         lines.append('    </fixed>')
-        if spec.anchor_mount == "swivel":
+        if swivel:
             for seg in range(n_seg):
                 # the segment's relative twist, for its (internal) twist damping
                 lines.append(f'    <fixed name="twist{seg}" damping="{_twist_damping(spec, seg + 1)!r}">')
@@ -240,9 +240,9 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
                 for j in range(spec.n_pads):
                     # critically damped against the pad's mass, so that the spring is
                     # no stability limit of the step (damping is implicit in implicitfast)
-                    c = 2.0 * math.sqrt(spec.anchor_stiffness * spec.pad_mass)
+                    damping = 2.0 * math.sqrt(spec.anchor_stiffness * spec.pad_mass)
                     lines.append(f'    <fixed name="deploy{k}_{j}" stiffness="{spec.anchor_stiffness!r}" '
-                                 f'damping="{c!r}" springlength="0">')
+                                 f'damping="{damping!r}" springlength="0">')
                     lines.append(f'      <joint joint="pad{k}_{j}" coef="1"/>'
                                  f'<joint joint="seg{seg}_length" coef="{spec.anchor_slope!r}"/>')
                     lines.append('    </fixed>')
