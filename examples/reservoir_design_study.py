@@ -4,6 +4,7 @@
     .venv/bin/python examples/reservoir_design_study.py --study mass --base-seed 17 --workers 12
     .venv/bin/python examples/reservoir_design_study.py --study geometry --designs 300 --task vanderpol
     .venv/bin/python examples/reservoir_design_study.py --study fraction --designs 192
+    .venv/bin/python examples/reservoir_design_study.py --task modulation --workers 1
     .venv/bin/python examples/reservoir_design_study.py --study feedback --smoke --json
 
 Studies (``origami_mj.reservoir.studies``): ``feedback`` (random feedback crease
@@ -12,11 +13,15 @@ random nodal masses, crease stiffness, correlated vertex perturbation on the bas
 ``--base-seed``, the best of the feedback study; "M", "K_f", "V"), ``geometry`` (a/b x
 sector angle at fold angles 50/60/70 deg, Fig. 5.9) and ``fraction`` (feedback fractions
 0.2-0.5 with N_s = N and N_s = N_a, Fig. 5.10). Each design is trained on ``--task``
-(teacher forcing for ``--train-seconds``, closed loop for ``--closed-seconds``; C.2's
-closed-loop MSE of the first 10 s) on ``--workers`` local processes (or Ray with
+(teacher forcing for ``--train-seconds``, default 100 s, 500 s for ``modulation`` as in
+C.2; closed loop for ``--closed-seconds``; C.2's closed-loop MSE of the first 10 s, Eq.
+5.17) on ``--workers`` local processes (or Ray with
 ``--backend ray``). Every finished design is appended to ``OUT/results.jsonl`` at once
 with its wall time; rerunning the same command resumes (designs already in the file are
-skipped). Writes ``OUT/study.png`` and ``OUT/summary.json``. ``--smoke``: 3 designs of a
+skipped). Writes ``OUT/study.png`` and ``OUT/summary.json``. Levers: ``--ridge``
+(readout lambda; 0 = Eq. 5.15's pseudo-inverse), ``--noise`` (training-state noise, the
+text's 1e-3 rad), ``--preset`` / ``--timestep`` (integrator: 'fast' = Euler, 'balanced' =
+RK4, with the step in s; default Euler 2 ms). ``--smoke``: 3 designs of a
 5x5 sheet, 30 s of training - a run of seconds.
 """
 
@@ -30,6 +35,7 @@ import time
 import origami_mj  # noqa: F401
 from origami_mj.reservoir.studies import (
     STUDIES,
+    TASKS,
     make_designs,
     plot_study,
     run_study,
@@ -41,8 +47,7 @@ def main(argv=None) -> dict:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--study", choices=STUDIES, default="feedback")
     p.add_argument("--designs", type=int, default=72, help="number of designs (72 in 5.5.1)")
-    p.add_argument("--task", default="quadratic",
-                   choices=("quadratic", "vanderpol", "lissajous", "emulation"))
+    p.add_argument("--task", default="quadratic", choices=TASKS)
     p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
     p.add_argument("--out", default=None, help="output folder (default out/study_<study>)")
@@ -50,20 +55,35 @@ def main(argv=None) -> dict:
     p.add_argument("--cols", type=int, default=9)
     p.add_argument("--base-seed", type=int, default=0,
                    help="reservoir seed of the base design (mass/stiffness/perturbation/geometry)")
-    p.add_argument("--train-seconds", type=float, default=100.0)
+    p.add_argument("--train-seconds", type=float, default=None,
+                   help="teacher forcing, s (default: 100; modulation: C.2's 500)")
+    p.add_argument("--washout", type=float, default=None,
+                   help="s discarded (default: 15; modulation: 30)")
+    p.add_argument("--train", type=float, default=None,
+                   help="s fitted after the washout (default: 51; modulation: up to 2/3)")
     p.add_argument("--closed-seconds", type=float, default=20.0)
+    p.add_argument("--ridge", type=float, default=None, help="readout ridge lambda (default 0)")
+    p.add_argument("--noise", type=float, default=None,
+                   help="training-state noise amplitude, rad (default: the text's 1e-3)")
+    p.add_argument("--preset", choices=("fast", "balanced", "reference"), default=None,
+                   help="integrator: fast = Euler (default), balanced/reference = RK4")
+    p.add_argument("--timestep", type=float, default=None,
+                   help="integrator step, s (default 0.002)")
     p.add_argument("--chi-fraction", type=float, default=0.4,
                    help="vertex perturbation chi / a (Table 5.4: 0.4)")
     p.add_argument("--smoke", action="store_true", help="3 designs, 5x5 sheet, 30 s: seconds")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     a = p.parse_args(argv)
-    fields = dict(train_seconds=a.train_seconds, closed_seconds=a.closed_seconds)
+    fields = {"closed_seconds": a.closed_seconds}
+    for name in ("train_seconds", "washout", "train", "ridge", "noise", "preset", "timestep"):
+        if getattr(a, name) is not None:
+            fields[name] = getattr(a, name)
     rows, cols, n = a.rows, a.cols, a.designs
     if a.smoke:
         rows = cols = 5
         n = 3 if a.study != "geometry" else 12
-        fields = dict(train_seconds=30.0, washout=5.0, train=20.0, closed_seconds=10.0)
+        fields.update(train_seconds=30.0, washout=5.0, train=20.0, closed_seconds=10.0)
     out = a.out or os.path.join("out", f"study_{a.study}" + ("_smoke" if a.smoke else ""))
     os.makedirs(out, exist_ok=True)
     designs = make_designs(a.study, n, task=a.task, rows=rows, cols=cols,
@@ -88,7 +108,8 @@ def main(argv=None) -> dict:
     else:
         s = summary["summary"]
         print(f"{a.study}: {s['designs']} designs, {s['failed']} failed, MSE mean "
-              f"{s['mse_mean']}, best {s['best_id']} ({s['mse_min']}); "
+              f"{s['mse_mean']}, median {s['mse_median']}, best {s['best_id']} "
+              f"({s['mse_min']}); "
               f"{s['wall_seconds_mean']:.2f} s per design; figure {figure}")
     return summary
 

@@ -78,8 +78,12 @@ def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
                 train_seconds: float = 100.0, washout: float = 15.0, train: float = 51.0,
                 closed_seconds: float = 100.0, rest_seconds: float | None = None,
                 material: str = "appendix", timestep: float | None = 0.002,
-                ridge: float = 0.0, recover_tol: float = 0.1, **reservoir_kwargs) -> dict:
+                ridge: float = 0.0, recover_tol: float = 0.1, noise: float = 1e-3,
+                **reservoir_kwargs) -> dict:
     """Pattern generation in closed loop; ``mse`` is the closed-loop MSE of the first 10 s.
+
+    ``ridge`` / ``noise``: the readout's lambda and training-state noise amplitude (rad;
+    the text's 1e-3), see :class:`~.readout.LinearReadout`.
 
     A diverging closed loop gives ``mse = None`` and ``diverged`` = the message.
     ``material='appendix'`` (default) is C.1/C.2's material (see :class:`OrigamiReservoir`);
@@ -95,7 +99,7 @@ def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
     dt = res.sample_period
     t = sample_times(train_seconds, dt)
     z = pattern_target(name, t)
-    tr = res.train(z, washout=washout, train=train, ridge=ridge)
+    tr = res.train(z, washout=washout, train=train, ridge=ridge, noise=noise)
     out = {"task": name, "seed": seed, "material": material, "sample_period_s": dt,
            "feedback_creases": [len(g) for g in res.feedback_creases],
            "feedback_weights": res.feedback_weights.tolist(), "sensors": len(res.sensors),
@@ -171,7 +175,7 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
                    timestep: float | None = 0.002, input_weight: float = 0.5,
                    ridge: float = 0.0, epsilon=None, input_scale: float = 0.5,
                    sense_input: bool = False, envelope_window: float = 5.0,
-                   **reservoir_kwargs) -> dict:
+                   noise: float = 1e-3, **reservoir_kwargs) -> dict:
     """Output modulation (5.3.3): the quadratic limit cycle with C.2's epsilon(t).
 
     15 % input creases driven by u = ``input_scale`` epsilon(t) (C.2's ``xin = 0.5 eps``),
@@ -185,6 +189,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
     ``sense_input`` (the hybrid task of 5.3.4, :func:`run_hybrid`): one more readout-only
     output trained on the input u(t) itself, i.e. the reservoir senses the unknown input
     (open-loop emulation) while it generates the modulated cycle in closed loop.
+
+    ``noise``: the readout's training-state noise amplitude (rad, the text's 1e-3).
 
     Also reported: the amplitude envelopes (running peak-to-peak over ``envelope_window``
     s) of the closed-loop outputs, their correlation with the reference's envelopes and
@@ -211,7 +217,7 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
 
     targets = np.column_stack([z, u(t)]) if sense_input else z
     train = (2.0 / 3.0) * train_seconds - washout if train is None else train
-    tr = res.train(targets, inputs=u, washout=washout, train=train, ridge=ridge)
+    tr = res.train(targets, inputs=u, washout=washout, train=train, ridge=ridge, noise=noise)
     out = {"task": "hybrid" if sense_input else "modulation", "seed": seed,
            "material": material, "sample_period_s": dt, "sensors": len(res.sensors),
            "input_creases": len(res.input_creases),

@@ -3,9 +3,18 @@
 A *design* is a plain dict (JSON-serialisable) naming the sheet (rows, cols, Miura a, b,
 sector and fold angles), the crease choice (reservoir seed, feedback fraction, sensors),
 the material draws and the task; :func:`evaluate_design` builds it, trains it and returns
-one result dict (C.2's closed-loop MSE of the first 10 s for the limit cycles, or the
-test MSE of the emulation task), with its wall time. :func:`make_designs` gives the
-studies of the dissertation:
+one result dict (C.2's closed-loop MSE of the first 10 s, Eq. 5.17 per output combined by
+the 2-norm, for the limit cycles and the output modulation; the test MSE of the emulation
+task), with its wall time. Tasks (:data:`TASKS`): 'quadratic', 'vanderpol', 'lissajous'
+(5.3.2, Eqs. 5.18-5.20: 100 s teacher forcing, 15 s washout, 51 s fit), 'modulation'
+(5.3.3: the quadratic cycle modulated by C.2's epsilon(t) through 15 % input creases; C.2's
+500 s of teacher forcing, 30 s washout, fit up to 2/3 of the run, closed loop with the
+input running) and 'emulation' (5.3.1). Optional design fields (absent from a design at
+their defaults, so older results files keep their keys): ``ridge`` (the readout's lambda,
+0 = Eq. 5.15's pseudo-inverse), ``noise`` (the training-state noise amplitude, the text's
+1e-3 rad), ``preset`` (the integrator: 'fast' = Euler, 'balanced' = RK4; ``timestep``
+overrides its step) and ``sample_period`` (s between states / feedback updates).
+:func:`make_designs` gives the studies of the dissertation:
 
 * ``feedback`` (Fig. 5.8, "FB"): random feedback crease distributions, one per seed
   (72 in the text), uniform Table 5.4 base material.
@@ -48,10 +57,16 @@ from dataclasses import replace
 
 import numpy as np
 
-__all__ = ["STUDIES", "design_key", "evaluate_design", "load_results", "make_designs",
+__all__ = ["STUDIES", "TASKS", "design_key", "evaluate_design", "load_results", "make_designs",
            "perturb_vertices", "plot_study", "run_study", "summarize"]
 
 STUDIES = ("feedback", "mass", "stiffness", "perturbation", "geometry", "fraction")
+TASKS = ("quadratic", "vanderpol", "lissajous", "modulation", "emulation")
+# per-task defaults of the training fields (C.2's modulation run: 500 s, washout 30 s, fit
+# up to 2/3 of the run, i.e. train=None)
+TASK_DEFAULTS = {"modulation": {"train_seconds": 500.0, "washout": 30.0, "train": None}}
+# optional design fields and their defaults: stored in a design only when they differ
+OPTIONAL = {"ridge": 0.0, "noise": 1e-3, "preset": "fast", "sample_period": 0.01}
 LABELS = {"feedback": "FB", "mass": "M", "stiffness": "K_f", "perturbation": "V"}
 BASE_MASS = 0.01                 # kg per node (C.1)
 MASS_RANGE = (1e-3, 50e-3)       # kg (Table 5.4)
@@ -68,10 +83,15 @@ def _base(task, rows, cols, **kw) -> dict:
          "feedback_fraction": 0.30, "sensors": "all", "mass": "base", "stiffness": "base",
          "perturbation": None, "train_seconds": 100.0, "washout": 15.0, "train": 51.0,
          "closed_seconds": 20.0, "timestep": 0.002}
-    unknown = set(kw) - set(d)
+    d.update(TASK_DEFAULTS.get(task, {}))
+    unknown = set(kw) - set(d) - set(OPTIONAL)
     if unknown:
-        raise ValueError(f"design fields {sorted(unknown)} are invalid: must be among {sorted(d)}")
+        raise ValueError(f"design fields {sorted(unknown)} are invalid: must be among "
+                         f"{sorted(set(d) | set(OPTIONAL))}")
     d.update(kw)
+    for name, default in OPTIONAL.items():
+        if name in d and d[name] == default:
+            del d[name]  # a default is not stored: the design (and its key) is unchanged
     return d
 
 
@@ -86,7 +106,7 @@ def make_designs(study: str, n_designs: int = 72, task: str = "quadratic", rows:
             (a/b, gamma) per fold angle with k = max(2, round(sqrt(n / 3))), i.e. about
             ``n_designs`` in all (the text: 100 per fold angle, k = 10). ``fraction``:
             ceil(n / 8) distributions per fraction and sensor choice (the text: 24).
-        task: 'quadratic', 'vanderpol', 'lissajous' or 'emulation'.
+        task: one of :data:`TASKS` ('modulation' defaults to C.2's 500 s of training).
         base_seed: the reservoir seed (feedback creases) of the base design used by the
             mass, stiffness and perturbation studies (the best of the ``feedback`` study).
         chi_fraction, length_fraction: the perturbation's chi / a and l / a.
@@ -94,6 +114,8 @@ def make_designs(study: str, n_designs: int = 72, task: str = "quadratic", rows:
     """
     if study not in STUDIES:
         raise ValueError(f"study={study!r} is invalid: must be one of {STUDIES}")
+    if task not in TASKS:
+        raise ValueError(f"task={task!r} is invalid: must be one of {TASKS}")
     if int(n_designs) != n_designs or n_designs < 1:
         raise ValueError(f"n_designs={n_designs!r} is invalid: must be an integer >= 1")
     n = int(n_designs)
@@ -191,13 +213,15 @@ def evaluate_design(design: dict) -> dict:
     """Build, train and score one design; never raises for a failed design.
 
     Returns {'key', 'id', 'study', 'design', 'mse', 'failed', 'diverged', 'error',
-    'wall_seconds', ...}: ``mse`` is C.2's closed-loop MSE (pattern tasks) or the
-    combined test MSE (emulation); ``failed`` when the loop diverged or the design could
-    not be built/settled (``error`` then says why).
+    'wall_seconds', ...}: ``mse`` is C.2's closed-loop MSE over the first 10 s of the
+    closed loop (Eq. 5.17 per output, combined by the 2-norm; pattern and modulation
+    tasks; ``mse_seconds`` says the window) or the combined test MSE (emulation);
+    ``failed`` when the loop diverged or the design could not be built/settled (``error``
+    then says why).
     """
     import origami_mj  # noqa: F401  (registers the plugin in a worker process)
 
-    from .experiments import public, run_emulation, run_pattern
+    from .experiments import public, run_emulation, run_modulation, run_pattern
 
     t0 = time.perf_counter()
     rec = {"key": design_key(design), "id": design.get("id"), "study": design.get("study"),
@@ -205,21 +229,31 @@ def evaluate_design(design: dict) -> dict:
            "diverged": None, "error": None}
     try:
         pattern, kw = _build(design)
-        if design["task"] == "emulation":
+        opt = {**OPTIONAL, **{k: design[k] for k in OPTIONAL if k in design}}
+        kw.update(preset=opt["preset"], sample_period=opt["sample_period"])
+        task = design["task"]
+        if task == "emulation":
             out = run_emulation(pattern, seconds=design["train_seconds"],
                                 seed=design["reservoir_seed"], taus=(0,),
-                                feedback_fraction=design["feedback_fraction"], **kw)
+                                feedback_fraction=design["feedback_fraction"],
+                                ridge=opt["ridge"], **kw)
             rec["mse"] = out["results"]["tau=0"]["mse_test_combined"]
             rec["failed"] = not bool(np.isfinite(rec["mse"]))
         else:
-            out = run_pattern(design["task"], pattern, seed=design["reservoir_seed"],
-                              train_seconds=design["train_seconds"],
-                              washout=design["washout"], train=design["train"],
-                              closed_seconds=design["closed_seconds"], rest_seconds=0,
-                              timestep=design["timestep"],
-                              feedback_fraction=design["feedback_fraction"],
-                              sensors=design["sensors"], **kw)
+            common = dict(seed=design["reservoir_seed"], train_seconds=design["train_seconds"],
+                          washout=design["washout"], train=design["train"],
+                          closed_seconds=design["closed_seconds"],
+                          timestep=design["timestep"], ridge=opt["ridge"],
+                          noise=opt["noise"], feedback_fraction=design["feedback_fraction"],
+                          sensors=design["sensors"], **kw)
+            if task == "modulation":
+                out = run_modulation(pattern, **common)
+                rec.update(input_creases=out["input_creases"],
+                           envelope_corr_epsilon=out.get("envelope_corr_epsilon"))
+            else:
+                out = run_pattern(task, pattern, rest_seconds=0, **common)
             rec.update(mse=out["mse"], mse_per_output=out["mse_per_output"],
+                       mse_seconds=min(10.0, design["closed_seconds"]),
                        diverged=out["diverged"], failed=out["mse"] is None,
                        train_nmse=out["train"]["nmse_test"],
                        feedback_creases=out["feedback_creases"])
@@ -343,7 +377,8 @@ def _records(results) -> list[dict]:
 
 
 def summarize(results) -> dict:
-    """Per study: designs, failures, MSE mean / std / min / max, the best design, wall time."""
+    """Per study: designs, failures, MSE mean / std / min / median / max, the best design,
+    wall time (median over the designs that did not fail; ``failed`` counts the others)."""
     recs = _records(results)
     out = {}
     for study in sorted({r["study"] for r in recs}):
@@ -357,6 +392,7 @@ def summarize(results) -> dict:
             "mse_mean": float(m.mean()) if len(m) else None,
             "mse_std": float(m.std()) if len(m) else None,
             "mse_min": float(m.min()) if len(m) else None,
+            "mse_median": float(np.median(m)) if len(m) else None,
             "mse_max": float(m.max()) if len(m) else None,
             "best_id": best["id"] if best else None,
             "best_reservoir_seed": best["design"]["reservoir_seed"] if best else None,
