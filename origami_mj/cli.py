@@ -252,6 +252,7 @@ def cmd_robot(args) -> int:
                                   preset=getattr(args, "preset", None))
         rec = crawler.run(cycles=args.cycles)
         track = ("ring1", 0.35)
+        g = gait_analysis(rec)
     else:
         from origami_mj.robots.compliant_crawler import compliant_analysis, design_crawler
 
@@ -261,8 +262,7 @@ def cmd_robot(args) -> int:
         res = crawler.run(cycles=args.cycles)
         rec = res.record
         track = (None, None)
-        compliant = compliant_analysis(res)
-    g = gait_analysis(rec)
+        g = compliant_analysis(res)  # gait_analysis of the run plus the pads' own slips
     out = {
         "robot": args.name,
         "cycles": args.cycles,
@@ -279,21 +279,15 @@ def cmd_robot(args) -> int:
         "real_time_factor": g["real_time_factor"],
         "wall_seconds": time.perf_counter() - t0,
     }
+    # slip of the anchor that should hold, around each switch of the holding anchor
+    out["preset"] = getattr(args, "preset", None)
+    out["switch_slips"] = [{k: s[k] for k in ("time", "from", "anchor", "slip", "net")}
+                           for s in g["switch_slips"]]
+    out["slip_per_cycle"] = g["slip_per_cycle"]
     if args.name == "kresling-crawler":
-        out["preset"] = getattr(args, "preset", None)
         out["cpu_real_time_factor"] = g["cpu_real_time_factor"]
-        out["switch_slips"] = [{k: s[k] for k in ("time", "from", "anchor", "slip", "net")}
-                               for s in g["switch_slips"]]
-        out["slip_per_cycle"] = g["slip_per_cycle"]
         out["unanchored_fraction"] = g["unanchored_fraction"]
         out["cycle_problem"] = g["cycle_problem"]
-    if args.name == "compliant-crawler":
-        # slip of the pad that should hold, around each switch of the holding pad
-        out["preset"] = getattr(args, "preset", None)
-        out["switch_slips"] = [{"time": s["time"], "from": s["from"], "anchor": s["anchor"],
-                                "slip": s["slip"], "net": s["net"]}
-                               for s in compliant["switch_slips"]]
-        out["slip_per_cycle"] = compliant["slip_per_cycle"]
     if args.video:
         from origami_mj.rendering.video import write_model_video
 
