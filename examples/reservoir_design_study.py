@@ -21,7 +21,8 @@ with its wall time; rerunning the same command resumes (designs already in the f
 skipped). Writes ``OUT/study.png`` and ``OUT/summary.json``. Levers: ``--ridge``
 (readout lambda; 0 = Eq. 5.15's pseudo-inverse), ``--noise`` (training-state noise, the
 text's 1e-3 rad), ``--preset`` / ``--timestep`` (integrator: 'fast' = Euler, 'balanced' =
-RK4, with the step in s; default Euler 2 ms). ``--smoke``: 3 designs of a
+RK4, with the step in s; default Euler 2 ms), ``--feedback-in-range`` (the capped
+feedback weight instead of C.2's mean). ``--smoke``: 3 designs of a
 5x5 sheet, 30 s of training - a run of seconds.
 """
 
@@ -69,6 +70,9 @@ def main(argv=None) -> dict:
                    help="integrator: fast = Euler (default), balanced/reference = RK4")
     p.add_argument("--timestep", type=float, default=None,
                    help="integrator step, s (default 0.002)")
+    p.add_argument("--feedback-in-range", action="store_true",
+                   help="cap the feedback weights so every rest angle stays in range "
+                        "(not C.2's rule; the default is C.2's mean weight)")
     p.add_argument("--chi-fraction", type=float, default=0.4,
                    help="vertex perturbation chi / a (Table 5.4: 0.4)")
     p.add_argument("--smoke", action="store_true", help="3 designs, 5x5 sheet, 30 s: seconds")
@@ -79,6 +83,8 @@ def main(argv=None) -> dict:
     for name in ("train_seconds", "washout", "train", "ridge", "noise", "preset", "timestep"):
         if getattr(a, name) is not None:
             fields[name] = getattr(a, name)
+    if a.feedback_in_range:
+        fields["feedback_in_range"] = True
     rows, cols, n = a.rows, a.cols, a.designs
     if a.smoke:
         rows = cols = 5

@@ -25,6 +25,7 @@ from origami_mj.reservoir.experiments import (
     run_emulation,
     run_pattern,
 )
+from origami_mj.reservoir.figures import plot_pattern_run
 from origami_mj.reservoir.sheet import baseline_pattern
 
 
@@ -51,39 +52,6 @@ def plot_emulation(result, path):
         ax.legend(fontsize=7, loc="upper right")
     axes[-1].set_xlabel("time (s), test segment")
     axes[0].set_title(f"Emulation, {result['material']} material, seed {result['seed']}")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def plot_pattern(result, path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    s = result["_series"]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    if "closed_time" in s:
-        tc = s["closed_time"]
-        n = min(len(tc), int(round(20 / result["sample_period_s"])))
-        axes[0].plot(tc[:n], s["closed_reference"][:n], "k--")
-        axes[0].plot(tc[:n], s["closed_output"][:n])
-        axes[0].set_title(f"closed loop after training (MSE 10 s {result['mse']:.3g})")
-        axes[1].plot(*s["closed_reference"].T, "k--", label="target")
-        axes[1].plot(*s["closed_output"].T, lw=0.8, label="closed loop")
-    else:
-        axes[0].set_title("closed loop diverged")
-    if "rest_time" in s:
-        axes[2].plot(s["rest_time"], s["rest_output"])
-        axes[2].set_title(f"closed loop from total rest (recovered: {result['recovered']})")
-        axes[1].plot(*s["rest_output"][len(s['rest_output']) // 2:].T, lw=0.8, label="from rest")
-    axes[1].set_xlabel("x1")
-    axes[1].set_ylabel("x2")
-    axes[1].legend(fontsize=7)
-    axes[0].set_xlabel("time (s)")
-    axes[2].set_xlabel("time (s)")
-    fig.suptitle(f"{result['task']}, {result['material']} material, seed {result['seed']}")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -118,7 +86,7 @@ def main(argv=None):
         vdp = run_pattern("vanderpol", pattern, seed=args.seed, train_seconds=train_s,
                           washout=min(15.0, 0.15 * train_s), train=min(51.0, 0.6 * train_s),
                           closed_seconds=seconds)
-        plot_pattern(vdp, os.path.join(args.out, "vanderpol.png"))
+        plot_pattern_run(vdp, os.path.join(args.out, "vanderpol.png"))
         summary["vanderpol"] = public(vdp)
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)

@@ -22,11 +22,10 @@ import numpy as np
 
 import origami_mj  # noqa: F401
 from origami_mj.reservoir.experiments import public, run_modulation, run_pattern
+from origami_mj.reservoir.figures import plot_pattern_run
 from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.reservoir.tasks import PATTERN_TASKS
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reservoir_emulation import plot_pattern
 
 DISSERTATION_MSE = {"quadratic": 3.28e-7, "vanderpol": 2.03e-5, "lissajous": 5.5e-4}
 
@@ -72,7 +71,7 @@ def main(argv=None):
                  "dissertation_best_mse": DISSERTATION_MSE[task]}
         summary["tasks"][task] = entry
         if best:
-            plot_pattern(best, os.path.join(args.out, f"{task}.png"))
+            plot_pattern_run(best, os.path.join(args.out, f"{task}.png"))
         if not args.json:
             print(f"{task:10s} best MSE {entry['best_mse']} (seed {entry['best_seed']}), median "
                   f"{entry['median_mse']:.3g}, recovered {entry['recovered']}/{designs}; "

@@ -169,6 +169,11 @@ def cmd_demo(args) -> int:
                 print(f"wrote {k}: {v}")
         if "video" in kc:
             print(f"wrote crawler video: {kc['video']}")
+        vp = summary["vanderpol_closed_loop"]
+        mse = f"{vp['mse']:.2e}" if vp["mse"] is not None else f"diverged ({vp['diverged']})"
+        print(f"Van der Pol in closed loop (seed {vp['seed']}): MSE of the first 10 s {mse} "
+              f"(the dissertation's best: {vp['dissertation_best_mse']:.2e}), recovered from "
+              f"rest: {vp['recovered']}, {vp['wall_seconds']:.1f} s; wrote {vp['phase_portrait']}")
         qt = summary["quadruped_trot"]
         lags = ", ".join(f"{v:+.2f}" for v in qt["phase_lags"])
         print(f"quadruped trot (reservoir closed loop, {qt['closed_seconds']:g} s after "

@@ -5,8 +5,11 @@ becomes the stress-free rest state and gravity is off from then on (Appendix C.1
 the input creases with the emulation input u(t) for ``seconds`` (RK4, 0.5 ms, through
 mujoco.rollout) -> mp4 of the motion, PNG of input and crease angles; then the
 one-actuator Kresling crawler crawls three cycles in its pipe (mp4 and gait numbers); then
-the arc-Miura quadruped's reservoir is trained on the trot (Eq. 5.22) and trots in closed
-loop on the ground (mp4, phase lags, displacement); ``summary.json`` and a printed summary.
+the 9 x 9 sheet generates the Van der Pol limit cycle in closed loop (5.3.2: 100 s of teacher
+forcing, 100 s of closed loop, 100 s from total rest; phase-portrait PNG, MSE of the first
+10 s); then the arc-Miura quadruped's reservoir is trained on the trot (Eq. 5.22) and trots
+in closed loop on the ground (mp4, phase lags, displacement); ``summary.json`` and a
+printed summary.
 """
 
 from __future__ import annotations
@@ -104,6 +107,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
         summary["outputs"]["video_wall_seconds"] = time.perf_counter() - t0
 
     summary["kresling_crawler"] = _crawler_demo(out_dir, video)
+    summary["vanderpol_closed_loop"] = _vanderpol_demo(out_dir)
     summary["quadruped_trot"] = _trot_demo(out_dir, video)
 
     with open(os.path.join(out_dir, "summary.json"), "w") as f:
@@ -131,6 +135,27 @@ def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
         write_model_video(path, crawler.drawing_model(), rec.qpos[::stride], fps=1.0 / (stride * dt),
                           track_body="ring1", distance=0.35, azimuth=120.0, elevation=-25.0)
         out["video"] = path
+    return out
+
+
+# the best of BENCHMARKS.md's 72 seeded feedback-crease designs for Van der Pol
+VANDERPOL_DEMO_SEED = 14
+
+
+def _vanderpol_demo(out_dir: str, seed: int = VANDERPOL_DEMO_SEED) -> dict:
+    """Pattern generation (5.3.2): the sheet's readout fed back generates Van der Pol."""
+    from origami_mj.reservoir.experiments import run_pattern
+    from origami_mj.reservoir.figures import plot_pattern_run
+
+    result = run_pattern("vanderpol", seed=seed, closed_seconds=100.0, rest_seconds=100.0)
+    keys = ("task", "seed", "mse", "mse_per_output", "diverged", "recovered",
+            "rest_amplitude_ratio", "feedback_creases", "feedback_weights", "sensors",
+            "wall_seconds")
+    out = {k: result.get(k) for k in keys}
+    out["dissertation_best_mse"] = 2.03e-5
+    out["train_nmse_test"] = result["train"]["nmse_test"]
+    out["phase_portrait"] = plot_pattern_run(
+        result, os.path.join(out_dir, "vanderpol_phase_portrait.png"))
     return out
 
 

@@ -62,3 +62,15 @@ def test_reservoir_cli_reports_closed_loop_mse_as_json():
     res = json.loads(out.stdout)
     assert res["task"] == "vanderpol" and "train" in res
     assert ("mse" in res and res["mse"] >= 0) or "diverged" in res
+
+
+def test_demo_van_der_pol_closed_loop_meets_the_dissertation(tmp_path):
+    # the demo's design (the best of the 72-design study) at full size: the closed loop
+    # beats the text's 2.03e-5 over the first 10 s and recovers the cycle from rest
+    from origami_mj.demo import _vanderpol_demo
+
+    out = _vanderpol_demo(str(tmp_path))
+    assert out["diverged"] is None
+    assert out["mse"] < out["dissertation_best_mse"] == 2.03e-5
+    assert out["recovered"] is True
+    assert os.path.getsize(out["phase_portrait"]) > 10000

@@ -84,27 +84,42 @@ def test_crease_selection_is_disjoint_and_sized_as_table_5_1():
     assert set(act.sensors.tolist()) == set().union(*groups)
 
 
-def test_feedback_weights_keep_rest_angles_in_range_for_any_output():
-    res = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=0, input_fraction=0)
-    # C.2's rule for Van der Pol's range would take the mean weight; it is capped
+def test_feedback_weight_is_c2_mean_and_the_cap_keeps_rest_angles_in_range():
+    # C.2's rule by hand: each crease's weight takes it to the margin at the target's
+    # extreme, the group uses the mean
+    angles = np.array([1.047, 1.464, 4.82, 5.236])
+    c2 = np.mean([(0.2 - 1.047) / np.tanh(-2.7), (0.2 - 1.464) / np.tanh(-2.7),
+                  (2 * np.pi - 0.2 - 4.82) / np.tanh(2.7), (2 * np.pi - 0.2 - 5.236) / np.tanh(2.7)])
+    assert feedback_weight(angles, (-2.7, 2.7)) == pytest.approx(c2)
+    # the mean sends the creases at 60 and 300 deg past the margin at the extremes ...
+    rest = angles + c2 * np.tanh(np.where(angles < np.pi, -2.7, 2.7))
+    assert rest[0] < 0.2 and rest[3] > 2 * np.pi - 0.2
+    # ... and on average exactly to it (the mean of the signed distances is zero)
+    dist = np.where(angles < np.pi, rest - 0.2, 2 * np.pi - 0.2 - rest)
+    assert abs(dist.sum()) < 1e-9
+    cap = feedback_weight(angles, margin=0.2)
+    assert cap == pytest.approx(1.047 - 0.2) and c2 > cap
+    assert feedback_weight(angles, (-2.7, 2.7), keep_in_range=True) == pytest.approx(cap)
+    assert feedback_weight(angles, (-30, 30), margin=0.0, keep_in_range=True) <= 1.047
+    assert feedback_weight(angles, (-1e-3, 1e-3)) < np.pi  # Scene's |W| < pi
+    with pytest.raises(ValueError, match="margin"):
+        feedback_weight(angles, margin=1.2)
+    with pytest.raises(ValueError, match="z_range"):
+        feedback_weight(angles, (1.0, -1.0))
+    # a reservoir with the cap keeps every rest angle in range for any output
+    res = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=0, input_fraction=0,
+                           feedback_in_range=True)
     w = res.set_feedback_weights(z_range=[(-2.0, 2.0), (-2.7, 2.7)])
     assert np.all(w > 0)
     for z in [(-1e6, 1e6), (1e6, -1e6), (50.0, -50.0), (0.0, 0.0), (-3.0, 3.0)]:
         phi = res.actuated_rest_angles(z)
         assert np.all(phi > 0) and np.all(phi < 2 * np.pi), z
-    # the pure rule: C.2's mean exceeds the cap for creases at 60 deg and 300 deg
-    angles = np.array([1.047, 1.464, 4.82, 5.236])
-    cap = feedback_weight(angles, margin=0.2)
-    assert cap == pytest.approx(1.047 - 0.2)
-    c2 = np.mean([(0.2 - 1.047) / np.tanh(-2.7), (0.2 - 1.464) / np.tanh(-2.7),
-                  (2 * np.pi - 0.2 - 4.82) / np.tanh(2.7), (2 * np.pi - 0.2 - 5.236) / np.tanh(2.7)])
-    assert c2 > cap
-    assert feedback_weight(angles, (-2.7, 2.7)) == pytest.approx(cap)
-    assert feedback_weight(angles, (-30, 30), margin=0.0) <= 1.047
-    with pytest.raises(ValueError, match="margin"):
-        feedback_weight(angles, margin=1.2)
-    with pytest.raises(ValueError, match="z_range"):
-        feedback_weight(angles, (1.0, -1.0))
+    # without it the weights are C.2's group means, larger than the capped ones
+    free = OrigamiReservoir(baseline_pattern(5, 5), n_feedback=2, seed=0, input_fraction=0)
+    w2 = free.set_feedback_weights(z_range=[(-2.0, 2.0), (-2.7, 2.7)])
+    for g, r, wg in zip(free.feedback_creases, [(-2.0, 2.0), (-2.7, 2.7)], w2):
+        assert wg == pytest.approx(feedback_weight(free.rest_angles[g], r))
+    assert np.all(w2 > w)
 
 
 def test_teacher_forcing_reproduces_the_target_on_training_data(vdp):

@@ -50,16 +50,25 @@ __all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weig
 TWO_PI = 2.0 * math.pi
 
 
-def feedback_weight(rest_angles, z_range=None, margin: float = 0.2) -> float:
+def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
+                    keep_in_range: bool = False) -> float:
     """One feedback weight W_fb (rad, > 0) for a group of creases with these rest angles.
 
     Appendix C.2's rule, given the target's range (zmin, zmax): a crease whose rest angle
     phi0 is above pi gets w = (2 pi - margin - phi0) / tanh(zmax) (it reaches 2 pi - margin
     at z = zmax), one below pi gets w = (margin - phi0) / tanh(zmin), and the group uses
-    the mean. That mean can push some crease out of (0, 2 pi) for |z| beyond the target's
-    range, so the weight is capped at min over the group of min(phi0, 2 pi - phi0) - margin:
-    since |tanh| < 1, every rest angle phi0 + W tanh(z) then stays within
-    [margin, 2 pi - margin] for every z. Without ``z_range`` the cap itself is returned.
+    the mean. The mean keeps the *average* crease within [margin, 2 pi - margin] over the
+    target's range; creases whose phi0 is nearer 0 or 2 pi than average go further (on the
+    9x9 baseline sheet at 60 deg, to about -0.06 rad and 2 pi + 0.08 rad at the target's
+    extremes). The lattice plugin measures unwrapped crease angles, so a rest angle just
+    past 0 or 2 pi is a strong push to fold flat, not a discontinuity.
+
+    ``keep_in_range=True`` caps the weight at min over the group of
+    min(phi0, 2 pi - phi0) - margin, so every rest angle phi0 + W tanh(z) stays within
+    [margin, 2 pi - margin] for every z. That is not C.2's rule, and it costs the closed
+    loop: on the baseline sheet it cuts the weight from ~1.5 to 0.86 rad and raises the
+    quadratic limit cycle's MSE about 5x (BENCHMARKS.md). Without ``z_range`` the cap is
+    returned either way. The weight is always below pi (Scene's limit on |W|).
     """
     phi0 = np.asarray(rest_angles, dtype=float).ravel()
     if phi0.size == 0:
@@ -86,7 +95,7 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2) -> float:
             w.append((margin - p) / math.tanh(zmin))
     if not w:
         return cap
-    return float(min(np.mean(w), cap))
+    return float(min(np.mean(w), cap if keep_in_range else math.pi - 1e-9))
 
 
 @dataclass
@@ -140,6 +149,9 @@ class OrigamiReservoir:
         feedback_weights: None (C.2's rule fitted to the targets at the first teacher
             forcing, see :func:`feedback_weight`), a number, or one per group (rad).
         feedback_margin: the margin of :func:`feedback_weight`, rad.
+        feedback_in_range: cap the rule's weight so that no rest angle leaves
+            [margin, 2 pi - margin] for any output (``keep_in_range`` of
+            :func:`feedback_weight`; off by default, as C.2).
         preset: integrator preset ('fast' = Euler 0.4 ms, 'balanced' = RK4 0.5 ms).
         sample_period: s between recorded states / feedback updates (multiple of the step).
         timestep: overrides the preset's step, s (the appendix material is stable up to
@@ -160,6 +172,7 @@ class OrigamiReservoir:
                  input_fraction: float = 0.15, feedback_fraction: float = 0.30,
                  input_weight: float = 0.5, input_gain: float = 1.0,
                  feedback_weights=None, feedback_margin: float = 0.2,
+                 feedback_in_range: bool = False,
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
                  fixed_axes=None, **scene_kwargs):
@@ -214,6 +227,7 @@ class OrigamiReservoir:
             raise ValueError("sensors is empty: the reservoir needs sensor creases")
         self.input_weight = float(input_weight)
         self.feedback_margin = float(feedback_margin)
+        self.feedback_in_range = bool(feedback_in_range)
 
         actuation = []
         if len(self.input_creases):
@@ -274,7 +288,8 @@ class OrigamiReservoir:
             ranges = [None] * n if z_range is None else list(z_range)
             if len(ranges) != n:
                 raise ValueError(f"z_range has {len(ranges)} entries: one per group ({n})")
-            w = [feedback_weight(self.rest_angles[g], r, self.feedback_margin)
+            w = [feedback_weight(self.rest_angles[g], r, self.feedback_margin,
+                                 self.feedback_in_range)
                  for g, r in zip(self.feedback_creases, ranges)]
         else:
             w = np.broadcast_to(np.asarray(weights, dtype=float), (n,)).tolist()

@@ -13,7 +13,9 @@ input running) and 'emulation' (5.3.1). Optional design fields (absent from a de
 their defaults, so older results files keep their keys): ``ridge`` (the readout's lambda,
 0 = Eq. 5.15's pseudo-inverse), ``noise`` (the training-state noise amplitude, the text's
 1e-3 rad), ``preset`` (the integrator: 'fast' = Euler, 'balanced' = RK4; ``timestep``
-overrides its step) and ``sample_period`` (s between states / feedback updates).
+overrides its step), ``sample_period`` (s between states / feedback updates) and
+``feedback_in_range`` (cap the feedback weights so no rest angle leaves its range: not C.2's
+rule, see :func:`~.reservoir.feedback_weight`; results before 2026-12-13 were made with it).
 :func:`make_designs` gives the studies of the dissertation:
 
 * ``feedback`` (Fig. 5.8, "FB"): random feedback crease distributions, one per seed
@@ -66,7 +68,8 @@ TASKS = ("quadratic", "vanderpol", "lissajous", "modulation", "emulation")
 # up to 2/3 of the run, i.e. train=None)
 TASK_DEFAULTS = {"modulation": {"train_seconds": 500.0, "washout": 30.0, "train": None}}
 # optional design fields and their defaults: stored in a design only when they differ
-OPTIONAL = {"ridge": 0.0, "noise": 1e-3, "preset": "fast", "sample_period": 0.01}
+OPTIONAL = {"ridge": 0.0, "noise": 1e-3, "preset": "fast", "sample_period": 0.01,
+            "feedback_in_range": False}
 LABELS = {"feedback": "FB", "mass": "M", "stiffness": "K_f", "perturbation": "V"}
 BASE_MASS = 0.01                 # kg per node (C.1)
 MASS_RANGE = (1e-3, 50e-3)       # kg (Table 5.4)
@@ -230,7 +233,8 @@ def evaluate_design(design: dict) -> dict:
     try:
         pattern, kw = _build(design)
         opt = {**OPTIONAL, **{k: design[k] for k in OPTIONAL if k in design}}
-        kw.update(preset=opt["preset"], sample_period=opt["sample_period"])
+        kw.update(preset=opt["preset"], sample_period=opt["sample_period"],
+                  feedback_in_range=bool(opt["feedback_in_range"]))
         task = design["task"]
         if task == "emulation":
             out = run_emulation(pattern, seconds=design["train_seconds"],
