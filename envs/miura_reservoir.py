@@ -67,8 +67,7 @@ class MiuraReservoirEnv(gym.Env):
     ## Arguments
     task: one of ``TASKS`` ('van_der_pol', 'quadratic_limit_cycle', 'lissajous').
     rows, cols, a, b, sector_deg, fold_deg: the Miura pattern (m, degrees).
-    layout_seed: seed of the random choice of feedback creases (and of the appendix
-        material's random crease stiffness): a design, not an episode.
+    layout_seed: seed of the random choice of feedback creases: a design, not an episode.
     material: 'appendix' (default: the dissertation code's numbers mapped to SI with the
         same dynamics, whose sub-hertz folding modes make the closed loop work) or
         'table' (Table 5.1 read literally in SI, ~30x faster modes: the sheet then

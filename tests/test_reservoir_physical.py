@@ -206,3 +206,32 @@ def test_closed_loop_consistency_for_both_integrator_paths(preset):
     cl = res.closed_loop(1.0, from_rest=True, inputs=lambda tt: np.zeros_like(tt))
     np.testing.assert_allclose(res.teacher_forced(cl.outputs, inputs=np.zeros(len(cl.time))),
                                cl.states, rtol=0, atol=1e-12)
+
+
+def test_appendix_crease_stiffness_is_table_5_1_uniform_unless_a_range_is_drawn():
+    from origami_mj.mjcf.builder import lattice_parameters
+
+    pat = baseline_pattern(5, 5)
+    kw = dict(n_feedback=2, seed=3, input_fraction=0, material="appendix")
+    uniform = OrigamiReservoir(pat, **kw)
+    p = lattice_parameters(uniform.pattern, uniform.scene)
+    folds = np.asarray(uniform.pattern.groups["fold"])
+    passive = np.setdiff1d(folds, np.concatenate(uniform.feedback_creases))
+    # Table 5.1: k_b = 0.2525 (appendix units = 1e-3 N/rad in SI), actuated creases 1
+    np.testing.assert_allclose(p.hinge_k[passive], 0.2525e-3)
+    np.testing.assert_allclose(p.hinge_k[np.concatenate(uniform.feedback_creases)], 1e-3)
+    drawn = OrigamiReservoir(pat, crease_k_range=(0.005, 0.5), **kw)
+    k = lattice_parameters(drawn.pattern, drawn.scene).hinge_k[passive]
+    assert np.all((k >= 0.005e-3) & (k <= 0.5e-3)) and np.std(k) > 0.05e-3
+    again = OrigamiReservoir(pat, crease_k_range=(0.005, 0.5), **kw)
+    np.testing.assert_array_equal(
+        lattice_parameters(again.pattern, again.scene).hinge_k, lattice_parameters(
+            drawn.pattern, drawn.scene).hinge_k)
+    # the crease choice does not depend on the stiffness draw
+    for a, b in zip(uniform.feedback_creases, drawn.feedback_creases):
+        np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="crease_k_range"):
+        OrigamiReservoir(pat, crease_k_range=(0.5, 0.005), **kw)
+    with pytest.raises(ValueError, match="crease_k_range"):
+        OrigamiReservoir(pat, n_feedback=2, seed=3, input_fraction=0, material="table",
+                         crease_k_range=(0.005, 0.5))

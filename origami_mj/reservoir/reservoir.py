@@ -98,6 +98,14 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
     return float(min(np.mean(w), cap if keep_in_range else math.pi - 1e-9))
 
 
+def _k_range(k_range) -> tuple[float, float]:
+    lo, hi = (float(v) for v in k_range)
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo <= hi):
+        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be (lo, hi) with "
+                         "0 < lo <= hi, appendix units")
+    return lo, hi
+
+
 @dataclass
 class TrainResult:
     """Teacher-forced training of a readout (SI units, angles in rad)."""
@@ -158,11 +166,15 @@ class OrigamiReservoir:
             ~16 ms with Euler; 2 ms is a good choice for it).
         material: 'table' (Table 5.1 read in SI, the library default: 7 g nodes,
             EA = 100 N, Earth gravity) or 'appendix' (C.1/C.2's numbers with the same
-            dynamics in SI, :func:`origami_mj.units.appendix_scene_kwargs`, with C.1's
-            random crease stiffness drawn from the seed). The appendix sheet is 1000x
+            dynamics in SI, :func:`origami_mj.units.appendix_scene_kwargs`; fold creases
+            k_b = 0.2525, Table 5.1's and Table 5.4's base value, unless
+            ``crease_k_range``). The appendix sheet is 1000x
             softer for about the same mass, so its folding modes are ~30x slower (a
             fraction of a hertz, the limit cycles' time scale) - which is what makes the
             closed loop work; the SI reading is quasi-static at that scale.
+        crease_k_range: None (uniform k_b, above) or (lo, hi) in appendix units: every
+            fold crease's k_b drawn from U[lo, hi] with the seed, as C.1's code does with
+            (0.005, 0.5) (Table 5.4's "K_f" variation). 'appendix' material only.
         fixed_axes: boundary conditions (default: Appendix C.1's).
         **scene_kwargs: other :class:`~origami_mj.mjcf.scene.Scene` fields (material).
     """
@@ -175,7 +187,7 @@ class OrigamiReservoir:
                  feedback_in_range: bool = False,
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
-                 fixed_axes=None, **scene_kwargs):
+                 crease_k_range=None, fixed_axes=None, **scene_kwargs):
         self.pattern0 = baseline_pattern() if pattern is None else pattern
         self.seed = int(seed)
         rng = np.random.default_rng(self.seed)
@@ -240,11 +252,15 @@ class OrigamiReservoir:
         if material == "table":
             kwargs = {"gravity": EARTH_GRAVITY}
         elif material == "appendix":
-            # C.1/C.2's numbers in SI with the same dynamics (origami_mj.units), with its
-            # random crease stiffness k_b ~ U[0.005, 0.5] (appendix units) per fold crease
-            kwargs = appendix_scene_kwargs(rng.uniform(0.005, 0.5, len(folds)))
+            # C.1/C.2's numbers in SI with the same dynamics (origami_mj.units)
+            kwargs = appendix_scene_kwargs(None if crease_k_range is None else
+                                           rng.uniform(*_k_range(crease_k_range), len(folds)))
         else:
             raise ValueError(f"material={material!r} is invalid: must be 'table' or 'appendix'")
+        if crease_k_range is not None and material != "appendix":
+            raise ValueError(f"crease_k_range={crease_k_range!r} is invalid with "
+                             f"material={material!r}: only the 'appendix' material draws it")
+        self.crease_k_range = None if crease_k_range is None else _k_range(crease_k_range)
         self.material = material
         kwargs.update(scene_kwargs)
         scene = Scene(fixed_axes=fixed, actuation=actuation, sensors=self.sensors,

@@ -77,7 +77,7 @@ class OrigamiQuadruped(ReservoirRobot):
         grip_at, release_at: the feet anchors' fold thresholds (rad/s with ``on_rate``).
         friction: ground friction of the vertices.
         stance_sign: which sense of a leg's fold rate is the stance (the feet grip).
-        feedback_weights: W (rad) per leg (0.5); None: C.2's cap (2.3 rad for the hip creases, which buckles the legs).
+        feedback_weights: W (rad) per leg (0.5); None: the in-range cap of :func:`~origami_mj.reservoir.feedback_weight` (2.3 rad for the hip creases, which buckles the legs).
         on_rate: the feet grip on the legs' fold rate (True) or fold state.
         leg_creases: 'hip' (default): the 5 straight creases where each leg joins the
             body. 'fold': all 38 folded creases of the leg, signed to drive the

@@ -173,7 +173,9 @@ class ReservoirRobot:
         material: 'appendix' (default, see the module docstring) or 'table' (Table 5.1 in
             SI with Earth gravity).
         seed: seeds C.1's random crease stiffness and the readout noise.
-        feedback_weights: W (rad) per channel; None: C.2's rule for targets in [-1, 1].
+        feedback_weights: W (rad) per channel; None: the in-range cap of
+            :func:`~origami_mj.reservoir.feedback_weight` (the largest W that keeps every
+            rest angle in [margin, 2 pi - margin] for any output).
         gravity: override the material's gravity vector (m/s^2).
         friction: ground friction coefficient of the free vertices.
         node_radius: radius of the contact sphere of each vertex, m.
