@@ -340,15 +340,34 @@ def _record(args) -> int:
 
 
 def cmd_reservoir(args) -> int:
-    from origami_mj.reservoir.experiments import public, run_pattern
+    """Train and run one reservoir task; prints ``task``, ``mse``, ``recovered``, ``wall_seconds``.
+
+    ``mse``: closed-loop MSE over the first 10 s (pattern, modulation and hybrid tasks,
+    C.2's definition; None if the loop diverged, with ``diverged`` saying why) or the test
+    MSE per target (emulation). ``recovered``: the closed loop from total rest reaches the
+    cycle (pattern tasks; modulation/hybrid: the envelope follows the target's).
+    """
+    from origami_mj.reservoir.experiments import (
+        EMULATION_NAMES, public, run_emulation, run_hybrid, run_modulation, run_pattern)
     from origami_mj.patterns.miura import miura_ori
 
     pattern = None if (args.rows, args.cols) == (9, 9) else miura_ori(
         args.cols, args.rows, a=0.016, b=0.010, sector_angle=math.radians(50.0),
         fold_angle=math.radians(60.0))
-    res = public(run_pattern(args.task, pattern=pattern, seed=args.seed,
-                             train_seconds=args.train_seconds,
-                             closed_seconds=args.closed_seconds, material=args.material))
+    material = {} if args.material is None else {"material": args.material}
+    train = {} if args.train_seconds is None else {"train_seconds": args.train_seconds}
+    if args.task == "emulation":
+        seconds = train.get("train_seconds", 100.0)
+        res = public(run_emulation(pattern, seconds=seconds, seed=args.seed, **material))
+        res["mse"] = {name: res["results"]["tau=0"][name]["mse_test"] for name in EMULATION_NAMES}
+        res["recovered"] = None
+    elif args.task in ("modulation", "hybrid"):
+        run = run_hybrid if args.task == "hybrid" else run_modulation
+        res = public(run(pattern, seed=args.seed, closed_seconds=args.closed_seconds,
+                         rest_seconds=args.closed_seconds, **train, **material))
+    else:
+        res = public(run_pattern(args.task, pattern=pattern, seed=args.seed,
+                                 closed_seconds=args.closed_seconds, **train, **material))
     if args.json:
         print(json.dumps(res, indent=2, default=float))
     else:
@@ -470,14 +489,20 @@ def main(argv=None) -> int:
     pc.add_argument("--json", action="store_true")
     pc.set_defaults(func=cmd_record)
 
-    pq = sub.add_parser("reservoir", help="train the origami reservoir on a pattern task, closed loop")
-    pq.add_argument("--task", default="vanderpol", choices=["vanderpol", "quadratic", "lissajous"])
+    pq = sub.add_parser("reservoir", help="train the origami reservoir on a task (Section 5.3)")
+    pq.add_argument("--task", default="vanderpol",
+                    choices=["emulation", "quadratic", "vanderpol", "lissajous", "modulation",
+                             "hybrid"])
     pq.add_argument("--rows", type=int, default=9)
     pq.add_argument("--cols", type=int, default=9)
     pq.add_argument("--seed", type=int, default=0)
-    pq.add_argument("--train-seconds", type=float, default=100.0)
-    pq.add_argument("--closed-seconds", type=float, default=100.0)
-    pq.add_argument("--material", default="appendix", choices=["appendix", "table"])
+    pq.add_argument("--train-seconds", type=float, default=None,
+                    help="teacher forcing, s (default: 100; modulation/hybrid: C.2's 500; "
+                         "emulation: the whole run)")
+    pq.add_argument("--closed-seconds", type=float, default=100.0,
+                    help="closed loop after training and from rest, s")
+    pq.add_argument("--material", default=None, choices=["appendix", "table"],
+                    help="default: the task's (appendix for closed loops, table for emulation)")
     pq.add_argument("--json", action="store_true")
     pq.set_defaults(func=cmd_reservoir)
 

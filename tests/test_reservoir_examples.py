@@ -74,3 +74,26 @@ def test_demo_van_der_pol_closed_loop_meets_the_dissertation(tmp_path):
     assert out["mse"] < out["dissertation_best_mse"] == 2.03e-5
     assert out["recovered"] is True
     assert os.path.getsize(out["phase_portrait"]) > 10000
+
+
+@pytest.mark.parametrize("task", ["emulation", "modulation", "hybrid"])
+def test_reservoir_cli_runs_every_task(task):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "origami_mj.cli", "reservoir", "--task", task,
+                          "--rows", "5", "--cols", "5", "--train-seconds", "60",
+                          "--closed-seconds", "10", "--json"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout)
+    assert res["task"] == task and res["wall_seconds"] > 0 and "recovered" in res
+    if task == "emulation":
+        assert set(res["mse"]) == {"2nd_order", "10th_order", "volterra"}
+        assert all(v > 0 for v in res["mse"].values()) and res["recovered"] is None
+    else:
+        assert (res["mse"] is None) == (res["diverged"] is not None)
+        assert isinstance(res["recovered"], bool)
+        assert len(res["rest_envelope_ratio"]) == 2
+    if task == "hybrid":
+        assert res["sensed_input"]["mse_closed_loop"] >= 0

@@ -175,7 +175,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
                    timestep: float | None = 0.002, input_weight: float = 0.5,
                    ridge: float = 0.0, epsilon=None, input_scale: float = 0.5,
                    sense_input: bool = False, envelope_window: float = 5.0,
-                   noise: float = 1e-3, **reservoir_kwargs) -> dict:
+                   noise: float = 1e-3, rest_seconds: float = 0.0,
+                   recover_tol: float = 0.1, **reservoir_kwargs) -> dict:
     """Output modulation (5.3.3): the quadratic limit cycle with C.2's epsilon(t).
 
     15 % input creases driven by u = ``input_scale`` epsilon(t) (C.2's ``xin = 0.5 eps``),
@@ -191,6 +192,12 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
     (open-loop emulation) while it generates the modulated cycle in closed loop.
 
     ``noise``: the readout's training-state noise amplitude (rad, the text's 1e-3).
+
+    ``rest_seconds`` > 0 adds the recovery test of Fig. 5.5(d): the closed loop from total
+    rest with epsilon(t) running from t = 0, against the training target (the same epsilon
+    from the same start); ``recovered`` when, over the last quarter, the median ratio of
+    the outputs' amplitude envelopes to the target's is within ``recover_tol`` of 1 for
+    both outputs (``rest_envelope_ratio``). Off (None) by default.
 
     Also reported: the amplitude envelopes (running peak-to-peak over ``envelope_window``
     s) of the closed-loop outputs, their correlation with the reference's envelopes and
@@ -222,7 +229,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
            "material": material, "sample_period_s": dt, "sensors": len(res.sensors),
            "input_creases": len(res.input_creases),
            "feedback_creases": [len(g) for g in res.feedback_creases],
-           "train": tr.summary(), "mse": None, "mse_per_output": None, "diverged": None}
+           "train": tr.summary(), "mse": None, "mse_per_output": None, "diverged": None,
+           "recovered": None}
     t_end = float(res.sim.time)
     try:
         cl = res.closed_loop(closed_seconds, inputs=lambda tt: u(tt + t_end))
@@ -254,6 +262,21 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
         out["_series"] = series
     except DivergenceError as exc:
         out["diverged"] = str(exc)
+    if rest_seconds and rest_seconds > 0:
+        try:
+            rc = res.closed_loop(rest_seconds, from_rest=True, inputs=u)
+            zr = rc.outputs[:, :2]
+            zt = quadratic_limit_cycle(rc.time, epsilon=eps)  # the training target's start
+            q = max(1, len(rc.time) // 4)
+            ratio = np.median(amplitude_envelope(zr, dt, envelope_window)[-q:]
+                              / amplitude_envelope(zt, dt, envelope_window)[-q:], axis=0)
+            out["rest_envelope_ratio"] = ratio.tolist()
+            out["recovered"] = bool(np.all(np.abs(ratio - 1) < recover_tol))
+            if "_series" in out:
+                out["_series"].update(rest_time=rc.time, rest_output=zr, rest_target=zt)
+        except DivergenceError as exc:
+            out["recovered"] = False
+            out["rest_diverged"] = str(exc)
     out["wall_seconds"] = time.perf_counter() - t0
     return out
 
