@@ -73,6 +73,9 @@ def main(argv=None) -> dict:
     p.add_argument("--feedback-in-range", action="store_true",
                    help="cap the feedback weights so every rest angle stays in range "
                         "(not C.2's rule; the default is C.2's mean weight)")
+    p.add_argument("--rest-seconds", type=float, default=None,
+                   help="also run each design's closed loop from total rest for this long, s, "
+                        "and count the designs that recover the cycle (default: off)")
     p.add_argument("--chi-fraction", type=float, default=0.4,
                    help="vertex perturbation chi / a (Table 5.4: 0.4)")
     p.add_argument("--smoke", action="store_true", help="3 designs, 5x5 sheet, 30 s: seconds")
@@ -80,7 +83,8 @@ def main(argv=None) -> dict:
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     a = p.parse_args(argv)
     fields = {"closed_seconds": a.closed_seconds}
-    for name in ("train_seconds", "washout", "train", "ridge", "noise", "preset", "timestep"):
+    for name in ("train_seconds", "washout", "train", "ridge", "noise", "preset", "timestep",
+                 "rest_seconds"):
         if getattr(a, name) is not None:
             fields[name] = getattr(a, name)
     if a.feedback_in_range:
@@ -116,7 +120,9 @@ def main(argv=None) -> dict:
         print(f"{a.study}: {s['designs']} designs, {s['failed']} failed, MSE mean "
               f"{s['mse_mean']}, median {s['mse_median']}, best {s['best_id']} "
               f"({s['mse_min']}); "
-              f"{s['wall_seconds_mean']:.2f} s per design; figure {figure}")
+              f"{s['wall_seconds_mean']:.2f} s per design; figure {figure}"
+              + (f"; recovered from rest: {s['recovered']} of {s['recovery_tested']}"
+                 if "recovered" in s else ""))
     return summary
 
 

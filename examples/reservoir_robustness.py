@@ -4,9 +4,10 @@
     .venv/bin/python examples/reservoir_robustness.py --seconds 200 --json
     .venv/bin/python examples/reservoir_robustness.py --smoke
 
-For each ``--tasks`` pattern (quadratic limit cycle, Van der Pol, Lissajous), a two-group
-feedback reservoir (appendix material, 2 ms steps, all fold creases as sensors) is
-trained (100 s of teacher forcing, washout 15 s, fit on 51 s) and run in closed loop from
+For each ``--tasks`` pattern (quadratic limit cycle, Van der Pol, Lissajous), the best of the
+72 seeded feedback-crease designs of ``BENCHMARKS.md`` (``BEST_SEEDS``; ``--seed`` picks one
+seed for every task instead), a two-group feedback reservoir (appendix material, 2 ms
+steps, all fold creases as sensors) is trained (100 s of teacher forcing, washout 15 s, fit on 51 s) and run in closed loop from
 total rest for ``--seconds`` (the dissertation: > 1000 s): per-window amplitude / period /
 phase-aligned MSE, whether it reaches the cycle and stays on it. Then the failure test of
 Fig. 5.4(e) on Van der Pol, with all creases as sensors (N_s = N) and with the feedback
@@ -33,6 +34,9 @@ from origami_mj.reservoir.robustness import (
 from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.reservoir.tasks import PATTERN_TASKS
 from origami_mj.simulation.simulator import DivergenceError
+
+# the best of the 72-design feedback studies (benchmarks/results/study_feedback*)
+BEST_SEEDS = {"quadratic": 54, "vanderpol": 14, "lissajous": 41}
 
 
 def _json_safe(x):
@@ -110,7 +114,8 @@ def main(argv=None):
     ap.add_argument("--seconds", type=float, default=1000.0,
                     help="simulated seconds of each closed loop from rest")
     ap.add_argument("--tasks", nargs="+", default=list(PATTERN_TASKS), choices=PATTERN_TASKS)
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--seed", type=int, default=None,
+                    help="reservoir seed for every task (default: BEST_SEEDS per task)")
     ap.add_argument("--after", type=float, default=60.0, help="s of closed loop after the failure")
     ap.add_argument("--out", default="out/reservoir")
     ap.add_argument("--json", action="store_true", help="print the summary as JSON")
@@ -123,11 +128,12 @@ def main(argv=None):
     train_s, wash, fit = (40.0, 10.0, 25.0) if args.smoke else (100.0, 15.0, 51.0)
     pattern = baseline_pattern(n, n)
     os.makedirs(args.out, exist_ok=True)
-    summary = {"sheet": f"{n}x{n}", "seed": args.seed, "seconds": seconds,
+    seeds = {t: BEST_SEEDS[t] if args.seed is None else args.seed for t in PATTERN_TASKS}
+    summary = {"sheet": f"{n}x{n}", "seeds": seeds, "seconds": seconds,
                "long_run": {}, "failure": {}}
     runs, failures, dt = {}, {}, 0.01
     for task in tasks:
-        res, tr = pattern_reservoir(pattern, task, sensors="all", seed=args.seed,
+        res, tr = pattern_reservoir(pattern, task, sensors="all", seed=seeds[task],
                                     train_seconds=train_s, washout=wash, train=fit)
         dt = res.sample_period
         try:
@@ -145,7 +151,8 @@ def main(argv=None):
                   f"{entry.get('amplitude_ratio_last')}, period ratio "
                   f"{entry.get('period_ratio_last')}", flush=True)
     for sensors, label in (("all", "N_s = N"), ("feedback", "N_s = 0.3 N")):
-        res, _tr = pattern_reservoir(pattern, "vanderpol", sensors=sensors, seed=args.seed,
+        res, _tr = pattern_reservoir(pattern, "vanderpol", sensors=sensors,
+                                     seed=seeds["vanderpol"],
                                      train_seconds=train_s, washout=wash, train=fit)
         try:
             f = failure_test(res, 20.0, 10.0, 30.0 if args.smoke else args.after,

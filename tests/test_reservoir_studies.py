@@ -199,3 +199,15 @@ def test_design_study_example_smoke_writes_results_figure_and_resumes(tmp_path, 
     assert [r["wall_seconds"] for r in again["per_design"]] == \
         [r["wall_seconds"] for r in s["per_design"]]
     assert len((tmp_path / "results.jsonl").read_text().splitlines()) == 3
+
+
+def test_rest_seconds_adds_the_recovery_test_and_keeps_default_designs_unchanged():
+    (d,) = make_designs("feedback", 1, **TINY)
+    (r,) = make_designs("feedback", 1, rest_seconds=10.0, **TINY)
+    assert "rest_seconds" not in d and r["rest_seconds"] == 10.0  # defaults are not stored
+    assert design_key(d) != design_key(r)
+    a, b = evaluate_design(d), evaluate_design(r)
+    assert a["recovered"] is None and isinstance(b["recovered"], bool)
+    assert a["mse"] == b["mse"]  # the from-rest run comes after the scored closed loop
+    s = summarize([a, b])["feedback"]
+    assert s["recovery_tested"] == 1 and s["recovered"] == int(b["recovered"])

@@ -15,7 +15,9 @@ their defaults, so older results files keep their keys): ``ridge`` (the readout'
 1e-3 rad), ``preset`` (the integrator: 'fast' = Euler, 'balanced' = RK4; ``timestep``
 overrides its step), ``sample_period`` (s between states / feedback updates) and
 ``feedback_in_range`` (cap the feedback weights so no rest angle leaves its range: not C.2's
-rule, see :func:`~.reservoir.feedback_weight`; results before 2026-12-13 were made with it).
+rule, see :func:`~.reservoir.feedback_weight`; results before 2026-12-13 were made with it)
+and ``rest_seconds`` (> 0: also the closed loop from total rest for that long, and the
+record's ``recovered``, see :func:`~.experiments.run_pattern` / ``run_modulation``).
 :func:`make_designs` gives the studies of the dissertation:
 
 * ``feedback`` (Fig. 5.8, "FB"): random feedback crease distributions, one per seed
@@ -69,7 +71,7 @@ TASKS = ("quadratic", "vanderpol", "lissajous", "modulation", "emulation")
 TASK_DEFAULTS = {"modulation": {"train_seconds": 500.0, "washout": 30.0, "train": None}}
 # optional design fields and their defaults: stored in a design only when they differ
 OPTIONAL = {"ridge": 0.0, "noise": 1e-3, "preset": "fast", "sample_period": 0.01,
-            "feedback_in_range": False}
+            "feedback_in_range": False, "rest_seconds": 0.0}
 LABELS = {"feedback": "FB", "mass": "M", "stiffness": "K_f", "perturbation": "V"}
 BASE_MASS = 0.01                 # kg per node (C.1)
 MASS_RANGE = (1e-3, 50e-3)       # kg (Table 5.4)
@@ -251,15 +253,15 @@ def evaluate_design(design: dict) -> dict:
                           noise=opt["noise"], feedback_fraction=design["feedback_fraction"],
                           sensors=design["sensors"], **kw)
             if task == "modulation":
-                out = run_modulation(pattern, **common)
+                out = run_modulation(pattern, rest_seconds=opt["rest_seconds"], **common)
                 rec.update(input_creases=out["input_creases"],
                            envelope_corr_epsilon=out.get("envelope_corr_epsilon"))
             else:
-                out = run_pattern(task, pattern, rest_seconds=0, **common)
+                out = run_pattern(task, pattern, rest_seconds=opt["rest_seconds"], **common)
             rec.update(mse=out["mse"], mse_per_output=out["mse_per_output"],
                        mse_seconds=min(10.0, design["closed_seconds"]),
                        diverged=out["diverged"], failed=out["mse"] is None,
-                       train_nmse=out["train"]["nmse_test"],
+                       train_nmse=out["train"]["nmse_test"], recovered=out.get("recovered"),
                        feedback_creases=out["feedback_creases"])
         rec["sensors"] = public(out).get("sensors")
     except Exception as exc:  # a design that cannot be built or settled is a failed design
@@ -401,6 +403,10 @@ def summarize(results) -> dict:
             "best_id": best["id"] if best else None,
             "best_reservoir_seed": best["design"]["reservoir_seed"] if best else None,
             "wall_seconds_mean": float(w.mean()), "wall_seconds_total": float(w.sum())}
+        tested = [r for r in rs if r.get("recovered") is not None]
+        if tested:  # designs run from total rest (rest_seconds > 0)
+            out[study]["recovered"] = sum(bool(r["recovered"]) for r in tested)
+            out[study]["recovery_tested"] = len(tested)
     return out
 
 
