@@ -38,8 +38,10 @@ class MiuraReservoirEnv(gym.Env):
 
     ## Action space
     ``Box(-5, 5, (n_outputs,), float64)``: the signal z sent to each feedback crease group
-    (its rest angles become phi0 + W_fb tanh(z)). W_fb is fixed at construction so the
-    actuated rest angles stay in (0, 2 pi) over the target's range (Appendix C.2's rule).
+    (its rest angles become phi0 + W_fb tanh(z)). W_fb is fixed at construction by
+    Appendix C.2's rule: the group's mean of the weights that take each crease to within
+    ``feedback_margin`` of 0 or 2 pi at the target's extreme
+    (:func:`origami_mj.reservoir.feedback_weight`).
 
     | index | meaning | unit |
     |---|---|---|

@@ -463,8 +463,12 @@ def plot_study(results, path) -> str:
                 if not r["failed"]:
                     i = ratios.index(round(r["design"]["a"] / r["design"]["b"], 9))
                     grid[i, gammas.index(r["design"]["sector_deg"])] = np.log10(r["mse"])
+            # one colour scale for every fold angle, so the panels compare
+            geo = [np.log10(r["mse"]) for r in recs if r["study"] == "geometry"
+                   and not r["failed"] and r["mse"]]
             im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis_r",
-                           extent=_extent(gammas, ratios))
+                           extent=_extent(gammas, ratios),
+                           vmin=min(geo, default=None), vmax=max(geo, default=None))
             fig.colorbar(im, ax=ax, label="log10 MSE")
             ax.set_xlabel("sector angle gamma (deg)")
             ax.set_ylabel("a / b")
