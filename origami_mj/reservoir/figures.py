@@ -23,8 +23,12 @@ def plot_pattern_run(result: dict, path: str, seconds: float = 20.0) -> str:
     if "closed_time" in s:
         tc = s["closed_time"]
         n = min(len(tc), int(round(seconds / result["sample_period_s"])))
+        out = s["closed_output"][:n]
+        for i in range(out.shape[1]):
+            axes[0].plot(tc[:n], out[:, i], color=f"C{i}", label=f"x{i + 1} closed loop")
         axes[0].plot(tc[:n], s["closed_reference"][:n], "k--", lw=1.0)
-        axes[0].plot(tc[:n], s["closed_output"][:n])
+        axes[0].plot([], [], "k--", lw=1.0, label="target")
+        axes[0].legend(fontsize=7, loc="upper right")
         axes[0].set_title(f"closed loop after training (MSE 10 s {result['mse']:.3g})")
         axes[1].plot(*s["closed_reference"].T, "k--", label="target")
         axes[1].plot(*s["closed_output"].T, lw=0.8, label="closed loop")
