@@ -7,9 +7,10 @@
 For each ``--tasks`` pattern (quadratic limit cycle, Van der Pol, Lissajous), the best of the
 72 seeded feedback-crease designs of ``BENCHMARKS.md`` (``BEST_SEEDS``; ``--seed`` picks one
 seed for every task instead), a two-group feedback reservoir (appendix material, 2 ms
-steps, all fold creases as sensors) is trained (100 s of teacher forcing, washout 15 s, fit on 51 s) and run in closed loop from
-total rest for ``--seconds`` (the dissertation: > 1000 s): per-window amplitude / period /
-phase-aligned MSE, whether it reaches the cycle and stays on it. Then the failure test of
+steps, all fold creases as sensors) is trained (100 s of teacher forcing, washout 15 s,
+fit on 51 s) and run in closed loop from total rest for ``--seconds`` (the dissertation:
+> 1000 s): per-window amplitude / period / phase-aligned MSE, whether it reaches the cycle
+and stays on it. Then the failure test of
 Fig. 5.4(e) on Van der Pol, with all creases as sensors (N_s = N) and with the feedback
 creases only (N_s = 0.3 N): 20 s of closed loop, 10 s with every feedback signal and
 sensor at zero, ``--after`` s of closed loop. Writes ``robustness.png`` and

@@ -197,7 +197,7 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
     rest with epsilon(t) running from t = 0, against the training target (the same epsilon
     from the same start); ``recovered`` when, over the last quarter, the median ratio of
     the outputs' amplitude envelopes to the target's is within ``recover_tol`` of 1 for
-    both outputs (``rest_envelope_ratio``). Off (None) by default.
+    both outputs (``rest_envelope_ratio``). Off (0) by default; ``recovered`` is then None.
 
     Also reported: the amplitude envelopes (running peak-to-peak over ``envelope_window``
     s) of the closed-loop outputs, their correlation with the reference's envelopes and

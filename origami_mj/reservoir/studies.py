@@ -435,6 +435,9 @@ def plot_study(results, path) -> str:
         ([("fraction", None)] if "fraction" in studies else [])
     fig, axes = plt.subplots(1, len(panels), figsize=(4.8 * len(panels), 4.0), squeeze=False)
     task = recs[0]["design"]["task"]
+    # one colour scale for every fold angle, so the geometry panels compare
+    geo = [np.log10(r["mse"]) for r in recs if r["study"] == "geometry"
+           and not r["failed"] and r["mse"]]
     for ax, (kind, arg) in zip(axes[0], panels):
         if kind == "bars":
             ticks = []
@@ -463,9 +466,6 @@ def plot_study(results, path) -> str:
                 if not r["failed"]:
                     i = ratios.index(round(r["design"]["a"] / r["design"]["b"], 9))
                     grid[i, gammas.index(r["design"]["sector_deg"])] = np.log10(r["mse"])
-            # one colour scale for every fold angle, so the panels compare
-            geo = [np.log10(r["mse"]) for r in recs if r["study"] == "geometry"
-                   and not r["failed"] and r["mse"]]
             im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis_r",
                            extent=_extent(gammas, ratios),
                            vmin=min(geo, default=None), vmax=max(geo, default=None))
