@@ -33,11 +33,9 @@ from origami_mj.reservoir.robustness import (
     reference_cycle,
 )
 from origami_mj.reservoir.sheet import baseline_pattern
+from origami_mj.reservoir.studies import BEST_SEEDS
 from origami_mj.reservoir.tasks import PATTERN_TASKS
 from origami_mj.simulation.simulator import DivergenceError
-
-# the best of the 72-design feedback studies (benchmarks/results/study_feedback*)
-BEST_SEEDS = {"quadratic": 54, "vanderpol": 14, "lissajous": 41}
 
 
 def _json_safe(x):

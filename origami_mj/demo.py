@@ -138,14 +138,16 @@ def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
     return out
 
 
-# the best of BENCHMARKS.md's 72 seeded feedback-crease designs for Van der Pol
-VANDERPOL_DEMO_SEED = 14
+def _vanderpol_demo(out_dir: str, seed: int | None = None) -> dict:
+    """Pattern generation (5.3.2): the sheet's readout fed back generates Van der Pol.
 
-
-def _vanderpol_demo(out_dir: str, seed: int = VANDERPOL_DEMO_SEED) -> dict:
-    """Pattern generation (5.3.2): the sheet's readout fed back generates Van der Pol."""
+    ``seed``: the reservoir design (default: the best of the 72-design study, BEST_SEEDS).
+    """
     from origami_mj.reservoir.experiments import run_pattern
     from origami_mj.reservoir.figures import plot_pattern_run
+    from origami_mj.reservoir.studies import BEST_SEEDS
+
+    seed = BEST_SEEDS["vanderpol"] if seed is None else seed
 
     result = run_pattern("vanderpol", seed=seed, closed_seconds=100.0, rest_seconds=100.0)
     keys = ("task", "seed", "mse", "mse_per_output", "diverged", "recovered",

@@ -211,3 +211,17 @@ def test_rest_seconds_adds_the_recovery_test_and_keeps_default_designs_unchanged
     assert a["mse"] == b["mse"]  # the from-rest run comes after the scored closed loop
     s = summarize([a, b])["feedback"]
     assert s["recovery_tested"] == 1 and s["recovered"] == int(b["recovered"])
+
+
+def test_best_seeds_are_the_committed_studies_best_designs():
+    import os
+
+    root = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "results")
+    folders = {"quadratic": "study_feedback", "vanderpol": "study_feedback_vanderpol",
+               "lissajous": "study_feedback_lissajous", "modulation": "study_feedback_modulation"}
+    for task, folder in folders.items():
+        recs = list(load_results(os.path.join(root, folder, "results.jsonl")).values())
+        assert len(recs) == 72 and all(r["design"]["task"] == task for r in recs)
+        assert not any(r["design"].get("feedback_in_range") for r in recs)
+        s = summarize(recs)["feedback"]
+        assert s["best_reservoir_seed"] == studies.BEST_SEEDS[task], task

@@ -61,8 +61,8 @@ from dataclasses import replace
 
 import numpy as np
 
-__all__ = ["STUDIES", "TASKS", "design_key", "evaluate_design", "load_results", "make_designs",
-           "perturb_vertices", "plot_study", "run_study", "summarize"]
+__all__ = ["BEST_SEEDS", "STUDIES", "TASKS", "design_key", "evaluate_design", "load_results",
+           "make_designs", "perturb_vertices", "plot_study", "run_study", "summarize"]
 
 STUDIES = ("feedback", "mass", "stiffness", "perturbation", "geometry", "fraction")
 TASKS = ("quadratic", "vanderpol", "lissajous", "modulation", "emulation")
@@ -79,6 +79,9 @@ BASE_KB = 0.2525                 # appendix units (Table 5.4), x 1e-3 in SI
 KB_RANGE = (0.005, 0.5)          # appendix units (Table 5.4)
 FRACTIONS = (0.2, 0.3, 0.4, 0.5)
 FOLD_ANGLES = (50.0, 60.0, 70.0)
+# reservoir seed of the best of the 72-design feedback studies per task, with C.2's feedback
+# weight (benchmarks/results/study_feedback*, BENCHMARKS.md)
+BEST_SEEDS = {"quadratic": 54, "vanderpol": 14, "lissajous": 41, "modulation": 45}
 
 
 # -- designs --------------------------------------------------------------------------------
