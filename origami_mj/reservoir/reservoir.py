@@ -249,18 +249,19 @@ class OrigamiReservoir:
         self._input_channel = 0 if len(self.input_creases) else None
         self._fb_channels = np.arange(len(groups)) + (1 if len(self.input_creases) else 0)
         fixed = appendix_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
+        k_range = None if crease_k_range is None else _k_range(crease_k_range)
         if material == "table":
             kwargs = {"gravity": EARTH_GRAVITY}
         elif material == "appendix":
             # C.1/C.2's numbers in SI with the same dynamics (origami_mj.units)
-            kwargs = appendix_scene_kwargs(None if crease_k_range is None else
-                                           rng.uniform(*_k_range(crease_k_range), len(folds)))
+            kwargs = appendix_scene_kwargs(None if k_range is None else
+                                           rng.uniform(*k_range, len(folds)))
         else:
             raise ValueError(f"material={material!r} is invalid: must be 'table' or 'appendix'")
-        if crease_k_range is not None and material != "appendix":
+        if k_range is not None and material != "appendix":
             raise ValueError(f"crease_k_range={crease_k_range!r} is invalid with "
                              f"material={material!r}: only the 'appendix' material draws it")
-        self.crease_k_range = None if crease_k_range is None else _k_range(crease_k_range)
+        self.crease_k_range = k_range
         self.material = material
         kwargs.update(scene_kwargs)
         scene = Scene(fixed_axes=fixed, actuation=actuation, sensors=self.sensors,
