@@ -173,7 +173,11 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     if scene.contact:
         # nodes mode: the ground collides with the feet (contype 2) and with flex (1)
         ground_collide = 'contype="1" conaffinity="3" ' if node_contact else ''
+        # MuJoCo gives a contact the larger condim of its two geoms: the ground must say
+        # condim 1 too, or a frictionless scene gets 3-D contacts (measured: they pass
+        # horizontal force at friction 0 and a gait then travels on a frictionless floor)
         lines.append(f'    <geom name="ground" type="plane" size="0 0 1" {ground_collide}'
+                     f'condim="{1 if scene.friction == 0 else 3}" '
                      f'pos="0 0 {float(scene.ground_height)!r}" friction="{float(scene.friction)!r} 0.005 0.0001" '
                      'rgba="0.8 0.8 0.8 1"/>')
     for a in anchors:
@@ -193,7 +197,7 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
             f'    <flex name="facets" dim="2" body="{bodies}" element="{_numbers(pattern.faces)}" '
             'rgba="0.95 0.8 0.45 1" radius="0.0005">',
             '      <edge stiffness="0" damping="0"/>',
-            f'      <contact {collide} selfcollide="none" '
+            f'      <contact {collide} selfcollide="none" condim="{1 if scene.friction == 0 else 3}" '
             f'friction="{float(scene.friction)!r} 0.005 0.0001"/>',
             '    </flex>',
             '  </deformable>',
