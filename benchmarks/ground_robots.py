@@ -37,7 +37,9 @@ def _robot(name, **kw):
         return MiuraCrawler(**kw)
     from origami_mj.robots.quadruped import OrigamiQuadruped
 
-    return OrigamiQuadruped(gait="trot", **kw)
+    # the text's design (appendix material, 1 ms): the walking design's cost is in
+    # benchmarks/quadruped_walking.py
+    return OrigamiQuadruped(gait="trot", design="text", friction=0.05, **kw)
 
 
 def _teacher(robot, seconds):

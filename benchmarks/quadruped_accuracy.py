@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/quadruped_accuracy.py [--seconds 10] [--json]
 
-Fixed scenario: the default `OrigamiQuadruped` (trot, hip creases, 10x hinges, feet on
+Fixed scenario: `OrigamiQuadruped(design="text", friction=0.05)` (trot, hip creases, 10x hinges, feet on
 friction, contact with every vertex) teacher-forced from rest by the trot signals for
 ``--seconds``. Each run is compared with the reference (semi-implicit Euler at 0.125 ms;
 its own convergence is the 0.25 ms row): the largest sensor crease-angle error, the
@@ -32,7 +32,7 @@ REF = ("Euler", 1.25e-4)
 
 
 def run(integrator: str, dt: float, seconds: float):
-    robot = OrigamiQuadruped(timestep=dt, integrator=integrator)
+    robot = OrigamiQuadruped(design="text", friction=0.05, timestep=dt, integrator=integrator)
     n = int(round(seconds / robot.sample_period))
     z = robot.targets(np.arange(n) * robot.sample_period)
     t0, c0 = time.perf_counter(), time.process_time()

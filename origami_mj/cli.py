@@ -178,8 +178,10 @@ def cmd_demo(args) -> int:
         lags = ", ".join(f"{v:+.2f}" for v in qt["phase_lags"])
         print(f"quadruped trot (reservoir closed loop, {qt['closed_seconds']:g} s after "
               f"{qt['train_seconds']:g} s of training): MSE {qt['mse']:.2e}, leg lags "
-              f"{lags} rad (Eq. 5.22: pi, pi, 0), body {qt['displacement'] * 1e3:+.2f} mm, "
-              f"{qt['real_time_factor']:.1f}x real time")
+              f"{lags} rad (Eq. 5.22: pi, pi, 0), walked {qt['displacement'] * 1e3:+.1f} mm "
+              f"({qt['speed_body_lengths_per_s']:.2f} body lengths/s, heading "
+              f"{qt['heading_change_deg']:+.1f} deg) on friction, "
+              f"{qt['real_time_factor']:.2f}x real time")
         if "video" in qt:
             print(f"wrote quadruped video: {qt['video']}")
     return 0
@@ -190,6 +192,13 @@ def _ground_robot(args) -> int:
     import time
 
     t0 = time.perf_counter()
+    for name in ("seconds", "train_seconds"):
+        val = getattr(args, name)
+        if val is not None and not (math.isfinite(val) and val > 0):
+            raise ValueError(f"--{name.replace('_', '-')}={val!r} is invalid: must be > 0 s "
+                             "and finite")
+    if args.friction is not None and not (math.isfinite(args.friction) and args.friction >= 0):
+        raise ValueError(f"--friction={args.friction!r} is invalid: must be >= 0 and finite")
     common = dict(seed=args.seed, contact=not args.no_contact)
     if args.name == "crawler":
         from origami_mj.robots.miura_crawler import MiuraCrawler
@@ -203,12 +212,19 @@ def _ground_robot(args) -> int:
     else:
         from origami_mj.robots.quadruped import OrigamiQuadruped
 
-        robot = OrigamiQuadruped(gait=args.gait, **common)
-        train = 120.0 if args.train_seconds is None else args.train_seconds
-        seconds = 20.0 if args.seconds is None else args.seconds
+        qkw = {} if args.friction is None else {"friction": args.friction}
+        if args.preset is not None:
+            qkw["preset"] = args.preset
+        robot = OrigamiQuadruped(gait=args.gait, design=args.design, **qkw, **common)
+        train = robot.train_seconds if args.train_seconds is None else args.train_seconds
+        switch = args.switch_to or []
+        # long enough for each part's lags to settle (and the push's third, if any)
+        need = (1 + len(switch)) * (5.0 + 2.0 / robot.frequency + (2.0 if switch else 0.0)) \
+            * (1.5 if args.push else 1.0)
+        seconds = max(20.0, need) if args.seconds is None else args.seconds
         record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
         out, tr, cl = robot.experiment(train_seconds=train, closed_seconds=seconds,
-                                       record_every=record, switch_to=args.switch_to,
+                                       record_every=record, switch_to=switch or None,
                                        push=args.push)
     if args.video:
         from origami_mj.rendering.video import write_video
@@ -440,8 +456,19 @@ def main(argv=None) -> int:
     pb.add_argument("--no-contact", action="store_true",
                     help="crawler/quadruped: no ground (measures what contact costs)")
     pb.add_argument("--no-anchors", action="store_true", help="crawler: friction only")
-    pb.add_argument("--switch-to", choices=["walk", "trot", "bound"], default=None,
-                    help="quadruped: switch readout to this gait halfway through the closed loop")
+    pb.add_argument("--switch-to", choices=["walk", "trot", "bound"], nargs="+", default=None,
+                    help="quadruped: then switch the readout to these gaits in turn (the "
+                         "closed loop split into equal parts), e.g. --gait trot --switch-to "
+                         "walk bound")
+    pb.add_argument("--design", choices=["walking", "text"], default="walking",
+                    help="quadruped: 'walking' (two feedback groups per leg, paper-light, "
+                         "walks on friction) or 'text' (Section 5.6.2's one group per leg)")
+    pb.add_argument("--friction", type=float, default=None,
+                    help="crawler/quadruped: Coulomb friction of the ground (quadruped "
+                         "default 0.4, paper/card on wood or plastic)")
+    pb.add_argument("--preset", choices=["fast", "balanced", "reference"], default=None,
+                    help="crawler/quadruped: accuracy preset (timestep); quadruped walking "
+                         "design: fast 0.125 ms (converged), reference 0.05 ms")
     pb.add_argument("--push", type=float, default=0.0,
                     help="quadruped: a lateral push of this many N s at a third of the closed loop")
     pb.add_argument("--video-all", action="store_true",

@@ -161,17 +161,21 @@ def _vanderpol_demo(out_dir: str, seed: int | None = None) -> dict:
     return out
 
 
-def _trot_demo(out_dir: str, video: bool, train_seconds: float = 120.0,
+def _trot_demo(out_dir: str, video: bool, train_seconds: float | None = None,
                closed_seconds: float = 8.0) -> dict:
-    """The reservoir quadruped: teacher-forced trot, then the closed loop trots by itself."""
+    """The reservoir quadruped: teacher-forced trot, then the closed loop walks by itself
+    on friction (the walking design's default training time)."""
     from origami_mj.robots.quadruped import OrigamiQuadruped
 
     robot = OrigamiQuadruped(gait="trot")
+    train_seconds = robot.train_seconds if train_seconds is None else train_seconds
     record = 3 if video else 0  # every 30 ms: a 33 fps video
     report, tr, cl = robot.experiment(train_seconds=train_seconds,
                                       closed_seconds=closed_seconds, record_every=record)
-    keys = ("mse", "mse_phase_aligned", "displacement", "mean_speed", "phase_lags", "command_phase_lags",
-            "phase_lags_expected", "anchored_fraction", "real_time_factor")
+    keys = ("mse", "mse_phase_aligned", "displacement", "mean_speed", "body_length",
+            "speed_body_lengths_per_s", "heading_change_deg", "phase_lags",
+            "command_phase_lags", "phase_lags_expected", "anchored_fraction",
+            "real_time_factor")
     out = {k: report[k] for k in keys}
     out.update(train_seconds=train_seconds, closed_seconds=closed_seconds)
     if video:

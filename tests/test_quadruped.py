@@ -1,10 +1,21 @@
-"""The reservoir-driven arc-Miura quadruped (Section 5.6.2) on the ground: short runs."""
+"""The reservoir-driven arc-Miura quadruped (Section 5.6.2) on the ground: short runs.
+
+The 'text' design (one feedback group per leg, the appendix material) is checked for the
+phase patterns of Eqs. 5.21-5.23; the 'walking' design (two groups per leg in quadrature,
+paper-light under Earth's gravity) for travel on friction."""
 
 import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.robots.quadruped import GAITS, OrigamiQuadruped, expected_lags, gait_signals
+from origami_mj.robots.quadruped import (
+    DESIGNS,
+    GAITS,
+    OrigamiQuadruped,
+    expected_lags,
+    gait_signals,
+    lift_signals,
+)
 
 
 def _wrapped(a, b):
@@ -13,7 +24,8 @@ def _wrapped(a, b):
 
 @pytest.fixture(scope="module")
 def trot():
-    robot = OrigamiQuadruped(gait="trot", seed=0)
+    # the text's design on the slippery floor its earlier numbers were measured on
+    robot = OrigamiQuadruped(gait="trot", design="text", friction=0.05, seed=0)
     report, tr, cl = robot.experiment(train_seconds=120.0, closed_seconds=10.0)
     return robot, report, tr, cl
 
@@ -58,7 +70,8 @@ def test_feet_impact_is_stable_and_converges_with_the_step():
     """The body thrown onto its feet at 5 cm/s (gaits move at mm/s): finite, no warnings,
     no tunnelling, kinetic energy dissipated, and the same motion at half the step."""
     def drop(dt):
-        robot = OrigamiQuadruped(gait="trot", timestep=dt, sample_period=0.01, anchors=False)
+        robot = OrigamiQuadruped(gait="trot", design="text", timestep=dt, sample_period=0.01,
+                                 anchors=False)
         d, m = robot.data, robot.model
         adr = robot.built.node_qpos_address()
         zadr = adr[:, 2][adr[:, 2] >= 0]
@@ -82,7 +95,13 @@ def test_feet_impact_is_stable_and_converges_with_the_step():
 
 @pytest.mark.parametrize("kwargs, name", [
     ({"gait": "gallop"}, "gait"), ({"frequency": -1.0}, "frequency"),
-    ({"stance_sign": 0.5}, "stance_sign"),
+    ({"frequency": float("nan")}, "frequency"), ({"stance_sign": 0.5}, "stance_sign"),
+    ({"design": "fast"}, "design"), ({"friction": -0.1}, "friction"),
+    ({"friction": float("inf")}, "friction"), ({"lift_weight": 0.0}, "lift_weight"),
+    ({"lift_phase": float("nan")}, "lift_phase"),
+    ({"design": "text", "lift_weight": 0.5}, "lift_weight"),
+    ({"feedback_weights": "cap"}, "cap"), ({"feedback_weights": [1.0, 2.0]}, "feedback_weights"),
+    ({"preset": "slow"}, "preset"), ({"leg_creases": "knee"}, "leg_creases"),
 ])
 def test_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=name):
@@ -97,10 +116,89 @@ def test_gait_switch_by_readout_weights():
     """Trot, then the walk's readout swapped in mid-run: the legs take up the walk's
     phase pattern at full amplitude (the growing teacher signals make both limit cycles
     attract from the other's states)."""
-    robot = OrigamiQuadruped(gait="trot", seed=0)
+    robot = OrigamiQuadruped(gait="trot", design="text", friction=0.05, seed=0)
     report, tr, cl = robot.experiment(train_seconds=120.0, closed_seconds=22.0,
                                       switch_to="walk")
     sw = report["switched_to"]
     assert np.all(_wrapped(sw["phase_lags"], sw["phase_lags_expected"]) < 0.2), sw
     assert np.all(np.asarray(sw["amplitude"]) > 1.8)  # the walk's +-1 signals, not a small cycle
     assert sw["mse_phase_aligned"] < 0.01
+
+
+def test_lift_signals_shift_the_swing_signals_front_and_back():
+    t = np.linspace(0.0, 2.0, 201)
+    swing = gait_signals("trot", t, 1.5)
+    lift = lift_signals("trot", t, 1.5, 0.25 * np.pi)
+    w = 2 * np.pi * 1.5
+    # a front leg's lift trails its swing by lift_phase, a rear leg's leads it
+    assert np.allclose(lift[:, 0], np.sin(w * t - 0.25 * np.pi))
+    assert np.allclose(lift[:, 3], np.sin(w * t + 0.25 * np.pi))
+    assert np.allclose(swing, gait_signals("trot", t, 1.5))
+    robot = OrigamiQuadruped(gait="walk", preset="fast")
+    assert robot.n_channels == 8 and robot.targets(t).shape == (len(t), 8)
+    assert np.allclose(robot.targets(t)[:, 4:], lift_signals("walk", t, 1.5, robot.lift_phase))
+
+
+def _teacher_forced(robot, seconds):
+    robot.reset()
+    n = int(round(seconds / robot.sample_period))
+    run, headings, body = robot._tracked_run(n, targets=robot.targets(np.arange(n) * robot.sample_period))
+    return run, headings, body
+
+
+def test_walking_trot_advances_on_friction_and_not_on_a_frictionless_floor():
+    """Teacher-forced trot, 3 s: on friction 0.4 the body walks forward, upright and
+    straight; on friction 0 no horizontal force reaches it and its centre of mass stays."""
+    robot = OrigamiQuadruped(gait="trot", preset="fast")
+    run, headings, body = _teacher_forced(robot, 3.0)
+    dx = run.com[-1, 0] - run.com[0, 0]
+    assert dx > 0.05 * robot.body_length * 3.0, dx  # > 0.05 body lengths/s from rest
+    assert body.min() > 0.5e-3  # the body never nears the ground
+    assert np.degrees(np.abs(headings - headings[0]).max()) < 10.0
+    assert abs(run.com[-1, 1] - run.com[0, 1]) < 0.2 * dx
+    free = OrigamiQuadruped(gait="trot", preset="fast", friction=0.0)
+    run0, _, body0 = _teacher_forced(free, 3.0)
+    # momentum: no friction, no horizontal external force (the lattice forces are internal)
+    assert np.abs(run0.com[:, :2] - run0.com[0, :2]).max() < 1e-6
+    assert body0.min() > 0.5e-3
+
+
+def test_walking_lift_phase_sets_the_direction():
+    """The lift group half a cycle later (lift_phase + pi) lifts each foot while it
+    pushes back instead of while it swings forward: the robot walks the other way."""
+    ahead = OrigamiQuadruped(gait="trot", preset="fast")
+    back = OrigamiQuadruped(gait="trot", preset="fast", lift_phase=ahead.lift_phase + np.pi)
+    dx = [(r.com[-1, 0] - r.com[0, 0]) for r in (_teacher_forced(ahead, 2.0)[0],
+                                                   _teacher_forced(back, 2.0)[0])]
+    assert dx[0] > 2e-3 and dx[1] < -2e-3, dx
+
+
+@pytest.fixture(scope="module")
+def walking_trot():
+    robot = OrigamiQuadruped(gait="trot", seed=0, preset="fast")
+    report, tr, cl = robot.experiment(closed_seconds=8.0, window_seconds=4.0)
+    return robot, report, tr, cl
+
+
+def test_walking_closed_loop_walks_in_the_trot(walking_trot):
+    robot, report, tr, cl = walking_trot
+    assert report["design"] == "walking" and report["train_seconds"] == DESIGNS["walking"]["train_seconds"]
+    assert report["mse_phase_aligned"] < 0.01, report["mse_phase_aligned"]
+    assert np.all(_wrapped(report["command_phase_lags"], report["phase_lags_expected"]) < 0.05)
+    assert np.all(_wrapped(report["phase_lags"], report["phase_lags_expected"]) < 0.3)
+    assert report["speed_body_lengths_per_s"] >= 0.1, report["speed_body_lengths_per_s"]
+    assert abs(report["heading_change_deg"]) < 10.0
+    assert not report["body_touched_ground"] and report["body_min_height"] > 0.5e-3
+    assert report["anchored_fraction"] == 0.0
+    assert report["body_length"] == pytest.approx(np.ptp(robot.pattern.nodes[:, 0]))
+
+
+def test_windows_cover_the_closed_loop(walking_trot):
+    robot, report, tr, cl = walking_trot
+    w = report["mse_windows"]
+    assert len(w) == 2 and w[0]["start"] == 0.0 and w[-1]["stop"] == pytest.approx(8.0)
+    for win in w:
+        assert win["mse_phase_aligned"] <= win["mse"] + 1e-12
+        assert len(win["lag_errors"]) == 3
+    # no window more than twice the first: the loop holds
+    assert max(x["mse_phase_aligned"] for x in w) <= 2 * w[0]["mse_phase_aligned"] + 1e-4

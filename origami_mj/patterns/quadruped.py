@@ -262,6 +262,19 @@ def arc_miura_quadruped(
         idx = np.flatnonzero(fb)
         groups[f"leg{k}_feedback"] = idx[np.argsort(np.abs(row[ends[idx, 0]]
                                                             - (nrows - 1) / 2))]
+        # the leg's creases by leg column (0 = tip .. n_x - 1 = crest, front legs
+        # mirrored): 'zigzag{c}' lie in column c, 'straight{c}' join columns c and c + 1
+        lc = col if k >= 3 else n_cols - 1 - col
+        lce = lc[ends]
+        in_rows = np.isin(row[ends], list(rows_k)).all(axis=1)
+        for c in range(n_x):
+            zz = (kind == FOLD) & in_leg & (lce[:, 0] == c) & (lce[:, 1] == c)
+            if zz.any():
+                groups[f"leg{k}_zigzag{c}"] = np.flatnonzero(zz)
+            if c < n_x - 1:
+                st = (kind == FOLD) & in_rows & (lce.min(axis=1) == c) & (lce.max(axis=1) == c + 1) \
+                    & (row[ends[:, 0]] == row[ends[:, 1]])
+                groups[f"leg{k}_straight{c}"] = np.flatnonzero(st)
         feet = mine[nodes[mine, 2] <= 1e-9]
         node_sets[f"feet_leg{k}"] = feet
         feet_all.append(feet)

@@ -1,21 +1,42 @@
-"""The reservoir-driven arc-Miura quadruped of Section 5.6.2, on the ground in MuJoCo.
+"""The reservoir-driven arc-Miura quadruped of Section 5.6.2, walking on the ground in MuJoCo.
 
 Four mirror-symmetric arc-Miura legs on a Miura body with a bridge
-(:func:`~origami_mj.patterns.quadruped.arc_miura_quadruped`). Each leg has its own
-feedback group (one channel, one readout output); the reservoir is trained by teacher
-forcing on the gait signals of Eqs. 5.21-5.23 at f = 1 Hz (the text: 120 s of training),
-then runs in closed loop. Legs: 1 front-left, 2 front-right, 3 rear-left, 4 rear-right
+(:func:`~origami_mj.patterns.quadruped.arc_miura_quadruped`). The reservoir is trained by
+teacher forcing on the gait signals of Eqs. 5.21-5.23 (the text: 120 s of training), then
+runs in closed loop. Legs: 1 front-left, 2 front-right, 3 rear-left, 4 rear-right
 (front = +x, the travel direction).
 
     walk   x = sin(wt), sin(wt + 3pi/2), sin(wt + pi), sin(wt + pi/2)     (5.21)
     trot   x = sin(wt), sin(wt + pi),    sin(wt + pi), sin(wt)            (5.22)
     bound  x = sin(wt), sin(wt + pi),    sin(wt),      sin(wt + pi)       (5.23)
 
-Ground: every vertex has point contact with friction; the feet (the lowest vertices of
-each leg) are anchors that grip while their leg's feedback creases are folded beyond
-rest (stance) and let go as they unfold (swing), the crawler's ideal anchors moved to
-the feet. Gait switching swaps the readout weights mid-run; a push is a horizontal force
-pulse on every vertex.
+Two designs (``design=``):
+
+* ``'walking'`` (default): each leg has two feedback groups in quadrature. The *swing*
+  group is the text's: the 5 straight creases where the leg joins the body; folding them
+  swings the foot along x (+-1.9 mm per 0.3 rad, measured). The *lift* group is the
+  straight creases at the leg's tip plus the zig-zag creases of its middle column
+  (``leg{k}_straight0`` + ``leg{k}_zigzag2``): folding them curls the arc and raises
+  the foot (+1.1 mm per 0.3 rad with 0.2 mm along x). The lift signal is phase-shifted
+  from the swing signal (``lift_phase``), so each foot is lighter while it swings
+  forward than while it pushes back: the feet trace loops, and the robot walks on
+  Coulomb friction alone. 1.5 Hz, W = 1.0 rad (swing), 0.5 rad (lift).
+  Its vertices weigh 10 mg (1.8 g in all, a card robot of this size) under Earth's
+  gravity. The weight m g, and so the standing height, equal the appendix material's
+  (10 g under 9.81e-3 m/s^2), but the ground's grip does not: friction can accelerate a
+  body by at most mu g, 3.9 m/s^2 here against 3.9 mm/s^2 with the appendix's numbers, where
+  the feet's 0.2 m/s^2 strokes make every floor ice (measured: that robot slides, spins
+  and collapses within a minute). Earth's gravity on the same height makes the dynamics
+  sqrt(1000) ~ 32x faster, so the step is 0.125 ms (0.25 ms diverges; 0.2 ms runs but
+  its gait is not converged: 0.125 and 0.05 ms agree to 0.1 mm over 3 s).
+* ``'text'``: one group per leg (the swing group) at 1 Hz, W = 0.5 rad, on the appendix
+  material, as in Section 5.6.2: its feet move back and forth along one path and the body
+  rocks in place (+2 mm in 20 s).
+
+Ground: every vertex has sphere-plane point contact with Coulomb friction (0.4 by
+default: paper or card on wood, laminate or plastic; 0.3-0.6 covers such pairs). The
+text's ideal foot anchors remain an option (``anchors=True``). Gait switching blends the
+readout weights mid-run; a push is a horizontal force pulse on every vertex.
 """
 
 from __future__ import annotations
@@ -25,9 +46,11 @@ import time
 
 import numpy as np
 
+from origami_mj.mjcf.scene import EARTH_GRAVITY
 from origami_mj.reservoir.readout import mse
 
 from .reservoir_robot import (
+    ROBOT_PRESETS,
     AnchorSet,
     FeedbackChannel,
     ReservoirRobot,
@@ -36,7 +59,7 @@ from .reservoir_robot import (
     phase_lags,
 )
 
-__all__ = ["GAITS", "OrigamiQuadruped", "gait_signals"]
+__all__ = ["DESIGNS", "GAITS", "OrigamiQuadruped", "gait_signals", "lift_signals"]
 
 GAITS = {
     "walk": (0.0, 1.5 * math.pi, math.pi, 0.5 * math.pi),
@@ -55,6 +78,42 @@ def gait_signals(gait: str, t, frequency: float = 1.0) -> np.ndarray:
     return np.column_stack([np.sin(w * t + p) for p in GAITS[gait]])
 
 
+def lift_signals(gait: str, t, frequency: float = 1.0,
+                 lift_phase: float = -0.5 * math.pi) -> np.ndarray:
+    """(T, 4) lift-group signals of legs 1-4: each leg's swing signal shifted by
+    ``-lift_phase`` (front legs 1, 2) or ``+lift_phase`` (rear legs 3, 4), rad. The shift
+    flips front to back because the rear legs are the front legs mirrored in x: the same
+    swing signal moves their feet the other way along x."""
+    if gait not in GAITS:
+        raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
+    t = np.asarray(t, dtype=float)
+    w = 2.0 * math.pi * frequency
+    return np.column_stack([np.sin(w * t + p + (-1.0 if k < 2 else 1.0) * lift_phase)
+                            for k, p in enumerate(GAITS[gait])])
+
+
+PAPER_NODE_MASS = 1e-5
+"""kg per vertex of the walking design (10 mg; 1.8 g for the 180 vertices: the weight of a
+card robot of this size, ~0.014 m^2 of 130 g/m^2 card)."""
+
+DESIGNS = {
+    "walking": {"leg_creases": "swing_lift", "frequency": 1.5, "feedback_weights": 1.0,
+                "lift_weight": 0.5, "lift_phase": 0.25 * math.pi,
+                "node_mass": PAPER_NODE_MASS, "gravity": EARTH_GRAVITY,
+                "presets": {"fast": 1.25e-4, "balanced": 1e-4, "reference": 5e-5},
+                "timestep": 1.25e-4, "train_seconds": 20.0},
+    "text": {"leg_creases": "hip", "frequency": 1.0, "feedback_weights": 0.5,
+             "lift_weight": None, "lift_phase": None, "node_mass": None, "gravity": None,
+             "presets": ROBOT_PRESETS, "timestep": 1e-3, "train_seconds": 120.0},
+}
+"""The quadruped's designs: feedback crease groups per leg, gait frequency (Hz), feedback
+weights W (rad) of the swing and lift groups, the lift signal's phase (rad), the vertex
+mass (kg; None: the appendix material's 10 g) and gravity (m/s^2; None: the appendix's),
+the timestep (s) and its presets, and the teacher-forcing time (s) the CLI uses. See the
+module docstring; the levers' contributions are measured in BENCHMARKS.md ("Quadruped
+walking")."""
+
+
 def expected_lags(gait: str) -> np.ndarray:
     """Lags of legs 2-4 behind leg 1 in ``gait`` (rad in (-pi, pi], positive = trails)."""
     return np.angle(np.exp(-1j * np.array(GAITS[gait][1:])))
@@ -65,69 +124,145 @@ class OrigamiQuadruped(ReservoirRobot):
 
     Args:
         gait: 'walk', 'trot' or 'bound' (the signals :meth:`targets` returns).
-        frequency: Hz (the text fixes 1 Hz).
-        anchors: True adds foot anchors (connect equalities switched on the legs' fold
-            rate). Off by default: pinning the feet while the body sways drags the legs
-            down and the robot sinks (centre of mass to 30-60 % of its height at
-            ``stiffness_scale`` 10; it holds at 30); on friction alone it stands.
+        design: 'walking' (default) or 'text', the defaults of :data:`DESIGNS` for the
+            five arguments below that are left None.
+        frequency: gait frequency, Hz (walking 1.5, text 1).
+        leg_creases: the feedback creases of each leg. 'swing_lift': the swing group (the
+            5 straight creases where the leg joins the body) and the lift group (tip
+            straight creases + middle-column zig-zag creases), two channels per leg.
+            'hip': the swing group alone (the text's one channel per leg). 'fold': all 38
+            folded creases of the leg, signed to drive the arc-Miura's rigid folding mode;
+            its feet stroke 4x further, but with W >= 0.25 rad the legs buckle at full
+            amplitude and the robot sinks onto the ground (centre of mass 25 -> 6 mm).
+        feedback_weights: W (rad) of the legs' swing (or only) groups, scalar or one per
+            leg; 'cap': the in-range cap of :func:`~origami_mj.reservoir.feedback_weight`
+            (2.3 rad for the hip creases, which buckles the legs).
+        lift_weight: W (rad) of the lift groups ('swing_lift' only).
+        lift_phase: rad; the lift signal of a front leg is its swing signal shifted by
+            ``-lift_phase``, of a rear leg by ``+lift_phase`` (:func:`lift_signals`);
+            -pi/2 (quadrature) walks forward, +pi/2 backward.
+        friction: Coulomb coefficient of the vertices on the ground (0.4: paper or card on
+            wood or plastic), >= 0.
+        anchors: True adds the text's ideal foot anchors (connect equalities switched on
+            the legs' fold rate). Off by default: the robot walks on friction.
         stiffness_scale: hinge stiffness over the appendix material's. 10 by default: at
             1 the arc-Miura legs cannot carry the body under the material's own gravity
             and it sinks to the ground within a minute even unactuated (measured).
         timestep: s (1 ms: the 10x stiffer hinges' modes are ~3x faster).
-        grip_at, release_at: the feet anchors' fold thresholds (rad/s with ``on_rate``).
-        friction: ground friction of the vertices.
-        stance_sign: which sense of a leg's fold rate is the stance (the feet grip).
-        feedback_weights: W (rad) per leg (0.5); None: the in-range cap of :func:`~origami_mj.reservoir.feedback_weight` (2.3 rad for the hip creases, which buckles the legs).
-        on_rate: the feet grip on the legs' fold rate (True) or fold state.
-        leg_creases: 'hip' (default): the 5 straight creases where each leg joins the
-            body. 'fold': all 38 folded creases of the leg, signed to drive the
-            arc-Miura's rigid folding mode; its feet stroke 4x further, but with W >= 0.25
-            rad the legs buckle at full amplitude and the robot sinks onto the ground
-            (centre of mass 25 -> 6 mm) and shuffles flat; W = 0.15 stands but barely moves.
+        grip_at, release_at, stance_sign, on_rate: the foot anchors' switching (with
+            ``anchors``): fold-rate thresholds (rad/s with ``on_rate``), the stance sense.
         pattern_kwargs: :func:`arc_miura_quadruped` arguments.
-        **robot_kwargs: see :class:`ReservoirRobot` (material, seed, timestep, ...).
+        **robot_kwargs: see :class:`ReservoirRobot` (material, seed, preset, ...).
     """
 
     travel_axis = 0  # +x
 
-    def __init__(self, gait: str = "trot", frequency: float = 1.0, anchors: bool = False,
-                 grip_at: float = 0.05, release_at: float = -0.05, friction: float = 0.05,
-                 stance_sign: float = -1.0, feedback_weights=0.5, on_rate: bool = True,
-                 leg_creases: str = "hip", stiffness_scale: float = 10.0,
-                 timestep: float = 0.001,
+    def __init__(self, gait: str = "trot", design: str = "walking", frequency=None,
+                 leg_creases=None, feedback_weights=None, lift_weight=None, lift_phase=None,
+                 friction: float = 0.4, anchors: bool = False,
+                 grip_at: float = 0.05, release_at: float = -0.05,
+                 stance_sign: float = -1.0, on_rate: bool = True,
+                 stiffness_scale: float = 10.0, timestep=None, preset: str | None = None,
                  pattern_kwargs: dict | None = None, **robot_kwargs):
         from origami_mj.patterns.quadruped import arc_miura_quadruped
 
         if gait not in GAITS:
             raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
-        if not (np.isfinite(frequency) and frequency > 0):
-            raise ValueError(f"frequency={frequency!r} is invalid: must be > 0 Hz")
+        if design not in DESIGNS:
+            raise ValueError(f"design={design!r} is invalid: must be one of {tuple(DESIGNS)}")
+        dflt = DESIGNS[design]
+        frequency = dflt["frequency"] if frequency is None else frequency
+        leg_creases = dflt["leg_creases"] if leg_creases is None else leg_creases
+        feedback_weights = dflt["feedback_weights"] if feedback_weights is None else feedback_weights
+        if not (isinstance(frequency, (int, float, np.floating)) and np.isfinite(frequency)
+                and frequency > 0):
+            raise ValueError(f"frequency={frequency!r} is invalid: must be > 0 Hz and finite")
+        if leg_creases not in ("hip", "fold", "swing_lift"):
+            raise ValueError(f"leg_creases={leg_creases!r} is invalid: must be 'swing_lift', "
+                             "'hip' or 'fold'")
+        if not (isinstance(friction, (int, float, np.floating)) and np.isfinite(friction)
+                and friction >= 0):
+            raise ValueError(f"friction={friction!r} is invalid: must be >= 0 and finite")
+        if preset is not None:
+            if preset not in dflt["presets"]:
+                raise ValueError(f"preset={preset!r} is invalid: must be one of "
+                                 f"{tuple(dflt['presets'])} or None")
+            timestep = dflt["presets"][preset]
+        timestep = dflt["timestep"] if timestep is None else timestep
+        for key in ("node_mass", "gravity"):
+            if dflt[key] is not None:
+                robot_kwargs.setdefault(key, dflt[key])
+        self.train_seconds = dflt["train_seconds"]
+        """Teacher-forcing time (s) the design is trained for by default (the CLI's)."""
         self.gait = gait
+        self.design = design
         self.frequency = float(frequency)
+        self.leg_creases = leg_creases
+        two = leg_creases == "swing_lift"
+        if two:
+            walking = DESIGNS["walking"]  # a 'text' robot given two groups gets its values
+            if lift_weight is None:
+                lift_weight = dflt["lift_weight"] or walking["lift_weight"]
+            if lift_phase is None:
+                lift_phase = walking["lift_phase"] if dflt["lift_phase"] is None else dflt["lift_phase"]
+            for name, val in (("lift_weight", lift_weight), ("lift_phase", lift_phase)):
+                if not (isinstance(val, (int, float, np.floating)) and np.isfinite(val)):
+                    raise ValueError(f"{name}={val!r} is invalid: must be a finite number (rad)")
+            if lift_weight <= 0:
+                raise ValueError(f"lift_weight={lift_weight!r} is invalid: must be > 0 rad")
+        elif lift_weight is not None or lift_phase is not None:
+            raise ValueError(f"lift_weight/lift_phase need leg_creases='swing_lift' "
+                             f"(got leg_creases={leg_creases!r})")
+        self.lift_weight = None if not two else float(lift_weight)
+        self.lift_phase = None if not two else float(lift_phase)
         p = arc_miura_quadruped(**(pattern_kwargs or {}))
         g = p.groups
-        if leg_creases not in ("hip", "fold"):
-            raise ValueError(f"leg_creases={leg_creases!r} is invalid: must be 'hip' or 'fold'")
         phi0 = p.fold_angles()
         fb, signs = {}, {}
         for k in range(1, 5):
             if leg_creases == "hip":
                 fb[k] = np.asarray(g[f"leg{k}_feedback"], dtype=int)
                 signs[k] = np.ones(len(fb[k]))
+            elif leg_creases == "swing_lift":
+                # signed to fold further (mountains up, valleys down) for a positive signal
+                fb[k] = np.asarray(g[f"leg{k}_feedback"], dtype=int)
+                signs[k] = np.sign(phi0[fb[k]] - np.pi)
             else:
                 # every folded crease of the leg, signed so that a positive signal folds
                 # the whole arc-Miura further (mountains up, valleys down): its rigid mode
                 allk = np.asarray(g[f"leg{k}_all"], dtype=int)
                 fb[k] = allk[np.abs(phi0[allk] - np.pi) > 0.05]
                 signs[k] = np.sign(phi0[fb[k]] - np.pi)
-        self._fb = fb
+        self._fb, self._fb_sign = fb, signs
         channels = [FeedbackChannel(f"leg{k}", fb[k], signs[k]) for k in range(1, 5)]
+        if two:
+            self._lift = {k: np.concatenate([g[f"leg{k}_straight0"], g[f"leg{k}_zigzag2"]])
+                          .astype(int) for k in range(1, 5)}
+            channels += [FeedbackChannel(f"leg{k}_lift", self._lift[k],
+                                         np.sign(phi0[self._lift[k]] - np.pi))
+                         for k in range(1, 5)]
+        if isinstance(feedback_weights, str):
+            if feedback_weights != "cap":
+                raise ValueError(f"feedback_weights={feedback_weights!r} is invalid: must be "
+                                 "rad (scalar or one per leg) or 'cap'")
+            if two:
+                raise ValueError("feedback_weights='cap' is for the one-group designs "
+                                 "('hip', 'fold')")
+            weights = None
+        else:
+            w = np.asarray(feedback_weights, dtype=float)
+            if w.ndim > 1 or w.size not in (1, 4) or not np.all(np.isfinite(w)) or np.any(w <= 0):
+                raise ValueError(f"feedback_weights={feedback_weights!r} is invalid: must be "
+                                 "> 0 rad, scalar or one per leg")
+            weights = np.broadcast_to(w, (4,)).tolist()
+            if two:
+                weights += [self.lift_weight] * 4
         if stance_sign not in (1.0, -1.0, 1, -1):
             raise ValueError(f"stance_sign={stance_sign!r} is invalid: must be +1 or -1")
         anchor_set = None
         if anchors:
             nodes, creases = [], []
-            signs = []
+            asigns = []
             for k in range(1, 5):
                 # front legs (1, 2) mirror the rear legs (3, 4): the same fold moves their
                 # feet the opposite way, so a rate-based stance flips sign front to back
@@ -135,24 +270,47 @@ class OrigamiQuadruped(ReservoirRobot):
                 for v in p.node_sets[f"feet_leg{k}"]:
                     nodes.append(int(v))
                     creases.append(list(map(int, fb[k])))
-                    signs.append((leg_sign * self._fb_signs(k, leg_creases, phi0)).tolist())
+                    asigns.append((leg_sign * signs[k]).tolist())
             # a leg's feedback creases mix mountains and valleys: the stance is the half
             # cycle in which they turn (signed) the way a positive signal drives them
             anchor_set = AnchorSet(np.array(nodes), creases, grip_at=grip_at,
-                                   release_at=release_at, signs=signs, on_rate=on_rate)
+                                   release_at=release_at, signs=asigns, on_rate=on_rate)
         super().__init__(p, channels, anchors=anchor_set, friction=friction,
-                         feedback_weights=feedback_weights, stiffness_scale=stiffness_scale,
+                         feedback_weights=weights, stiffness_scale=stiffness_scale,
                          timestep=timestep, **robot_kwargs)
         self._leg_sensors = [np.searchsorted(self.sensors, fb[k]) for k in range(1, 5)]
-        self._leg_signs = [self._fb_signs(k, leg_creases, phi0) for k in range(1, 5)]
-
-    def _fb_signs(self, k, leg_creases, phi0):
-        if leg_creases == "hip":
-            return np.ones(len(self._fb[k]))
-        return np.sign(phi0[self._fb[k]] - np.pi)
+        self._leg_signs = [signs[k] for k in range(1, 5)]
+        x = self.pattern.nodes
+        feet = self.pattern.node_sets["feet"]
+        self.body_nodes = np.setdiff1d(np.arange(self.pattern.n_nodes), feet)
+        body = self.pattern.node_sets["body"]
+        self._front = body[x[body, 0] > 0]
+        self._rear = body[x[body, 0] < 0]
+        self.body_length = float(np.ptp(x[:, self.travel_axis]))
+        """Extent of the robot along its travel axis, m (34 mm at the defaults)."""
 
     def targets(self, t, gait: str | None = None) -> np.ndarray:
-        return gait_signals(gait or self.gait, t, self.frequency)
+        """(T, channels) teacher signals at times ``t`` (s): Eqs. 5.21-5.23 for the legs'
+        swing groups, then (design 'swing_lift') :func:`lift_signals` for the lift groups."""
+        gait = gait or self.gait
+        x = gait_signals(gait, t, self.frequency)
+        if self.lift_phase is None:
+            return x
+        return np.hstack([x, lift_signals(gait, t, self.frequency, self.lift_phase)])
+
+    def heading(self, positions=None) -> float:
+        """Yaw of the body's travel direction seen from above, rad (counter-clockwise =
+        left positive, 0 = +x): the direction from the rear body nodes' centroid to the
+        front ones'."""
+        x = self.sim.node_positions() if positions is None else np.asarray(positions)
+        d = x[self._front].mean(axis=0) - x[self._rear].mean(axis=0)
+        return float(math.atan2(d[1], d[0]))
+
+    def body_height(self, positions=None) -> float:
+        """Lowest non-foot vertex's sphere bottom above the ground, m (< 0: it touches)."""
+        x = self.sim.node_positions() if positions is None else np.asarray(positions)
+        return float(x[self.body_nodes, 2].min() - self.scene.ground_height
+                     - self.scene.node_radius)
 
     def leg_folds(self, states) -> np.ndarray:
         """(T, 4) mean crease-angle change of each leg's feedback creases, rad."""
@@ -164,7 +322,7 @@ class OrigamiQuadruped(ReservoirRobot):
         sl = slice(start, stop)
         dt, f = self.sample_period, self.frequency
         return {"phase_lags": phase_lags(self.leg_folds(run.states[sl]), dt, f)[1:].tolist(),
-                "command_phase_lags": phase_lags(run.outputs[sl], dt, f)[1:].tolist()}
+                "command_phase_lags": phase_lags(run.outputs[sl, :4], dt, f)[1:].tolist()}
 
     def push(self, impulse: float, at: float, duration: float = 0.1, axis: int = 1):
         """A force callback for :meth:`run`: ``impulse`` N s along ``axis`` spread over every
@@ -196,66 +354,146 @@ class OrigamiQuadruped(ReservoirRobot):
             return self.targets(t, gait) * np.atleast_1d(env)[:, None]
         return f
 
-    def experiment(self, train_seconds: float = 120.0, washout: float = 1.0,
+    def _finish_sample(self, z, phi, x=None) -> None:
+        super()._finish_sample(z, phi, x)
+        if self._track is not None:
+            # after the sample's steps: the heading and the body's clearance it ended with
+            xs = self.sim.node_positions()
+            self._track.append((self.heading(xs), self.body_height(xs)))
+
+    _track = None
+
+    def _tracked_run(self, n, **kw):
+        """:meth:`run` that also returns (n,) headings (rad, unwrapped) and body heights (m)
+        at the end of each sample."""
+        self._track = []
+        try:
+            run = self.run(n, **kw)
+        finally:
+            track, self._track = np.array(self._track).reshape(-1, 2), None
+        return run, np.unwrap(track[:, 0]), track[:, 1]
+
+    def lag_errors(self, run: RobotRun, start: int = 0, stop: int | None = None,
+                   gait: str | None = None) -> np.ndarray:
+        """|wrapped| difference between the legs' crease lags in samples [start, stop) and
+        the gait's (legs 2-4 behind leg 1, rad)."""
+        lags = phase_lags(self.leg_folds(run.states[start:stop]), self.sample_period,
+                          self.frequency)[1:]
+        return np.abs(np.angle(np.exp(1j * (lags - expected_lags(gait or self.gait)))))
+
+    def windows(self, run: RobotRun, window_seconds: float = 60.0, start: int = 0,
+                stop: int | None = None, gait: str | None = None) -> list[dict]:
+        """Closed-loop accuracy in consecutive windows of ``window_seconds`` (the last, if
+        shorter than half a window, joins the one before): the MSE against the gait's
+        signals, the phase-aligned MSE (best shift within a period) and the legs' lag
+        errors (rad), each window with its start and stop time (s from the run's start)."""
+        if not (np.isfinite(window_seconds) and window_seconds > 0):
+            raise ValueError(f"window_seconds={window_seconds!r} is invalid: must be > 0 s")
+        stop = len(run.time) if stop is None else stop
+        nwin = max(1, int(round(window_seconds / self.sample_period)))
+        edges = list(range(start, stop, nwin)) + [stop]
+        if len(edges) > 2 and edges[-1] - edges[-2] < nwin / 2:
+            edges.pop(-2)
+        ref = self.targets(run.time, gait)
+        out = []
+        for a, b in zip(edges[:-1], edges[1:]):
+            out.append({
+                "start": float(run.time[a] - run.time[0]),
+                "stop": float(run.time[b - 1] - run.time[0] + self.sample_period),
+                "mse": float(np.mean(mse(ref[a:b], run.outputs[a:b]))),
+                "mse_phase_aligned": phase_aligned_mse(
+                    run.outputs[a:b], run.time[a:b], lambda t: self.targets(t, gait),
+                    self.frequency, self.sample_period),
+                "lag_errors": self.lag_errors(run, a, b, gait).tolist(),
+            })
+        return out
+
+    def experiment(self, train_seconds=None, washout: float = 1.0,
                    closed_seconds: float = 20.0, record_every: int = 0,
-                   switch_to: str | None = None, push: float = 0.0,
+                   switch_to=None, push: float = 0.0,
                    settle_seconds: float = 3.0, switch_seconds: float = 2.0,
-                   noise: float = 1e-3, ramp_seconds: float = 40.0) -> tuple[dict, RobotRun, RobotRun]:
+                   noise: float = 1e-3, ramp_seconds=None,
+                   window_seconds: float = 60.0) -> tuple[dict, RobotRun, RobotRun]:
         """Train on the gait, run the closed loop; returns (report, train run, closed run).
 
-        Training starts from rest with :meth:`growing_targets` (``ramp_seconds``; 0 gives
-        the text's constant-amplitude teacher signals) and a ``washout`` of 1 s, so the
-        readout also learns the growth of the oscillation.
+        Training (``train_seconds``, default the design's: 20 s walking, 120 s text)
+        starts from rest with :meth:`growing_targets` (``ramp_seconds``, default a third
+        of the training up to 40 s; 0 gives the text's constant-amplitude teacher signals)
+        and a ``washout`` of 1 s, so the readout also learns the growth of the oscillation.
 
-        ``switch_to``: also train a readout for that gait (teacher forcing, before the
-        main gait's, so the run starts in the main gait) and swap it in halfway through
-        the closed loop, blended over ``switch_seconds``. ``push``: a lateral impulse (N s) a
-        third of the way through the main gait's part.
-        Lags are measured after ``settle_seconds`` of each phase (rad, legs 2-4 behind
+        ``switch_to``: a gait or a list of gaits. A readout is trained for each (teacher
+        forcing, before the main gait's, so the run starts in the main gait); the closed
+        loop is split into equal parts, the main gait's first, and each next readout is
+        blended in over ``switch_seconds`` at the start of its part. ``push``: a lateral
+        impulse (N s, +y) a third of the way through the main gait's part.
+        Lags are measured after ``settle_seconds`` of each part (rad, legs 2-4 behind
         leg 1, positive = trails; ``phase_lags`` on the legs' creases, ``command_*`` on
-        the fed-back signals).
+        the fed-back signals). ``mse_windows``: :meth:`windows` of
+        min(``window_seconds``, the main part) over the main part.
         """
-        need = settle_seconds + 2.0 / self.frequency + (switch_seconds if switch_to else 0.0)
-        if switch_to is not None and switch_to not in GAITS:
-            raise ValueError(f"switch_to={switch_to!r} is invalid: must be one of {tuple(GAITS)}")
-        parts = (2 if switch_to else 1) * (1.5 if push else 1)
-        if closed_seconds < parts * need:
+        train_seconds = self.train_seconds if train_seconds is None else train_seconds
+        for name, val in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
+            if not (isinstance(val, (int, float, np.floating)) and np.isfinite(val) and val > 0):
+                raise ValueError(f"{name}={val!r} is invalid: must be > 0 s and finite")
+        ramp_seconds = min(40.0, train_seconds / 3.0) if ramp_seconds is None else ramp_seconds
+        if not (np.isfinite(push) and push >= 0):
+            raise ValueError(f"push={push!r} is invalid: must be >= 0 N s and finite")
+        later = [] if switch_to is None else (
+            [switch_to] if isinstance(switch_to, str) else list(switch_to))
+        for gname in later:
+            if gname not in GAITS:
+                raise ValueError(f"switch_to={switch_to!r} is invalid: each gait must be one "
+                                 f"of {tuple(GAITS)}")
+        sequence = [self.gait] + later
+        n_parts = len(sequence)
+        need = settle_seconds + 2.0 / self.frequency + (switch_seconds if later else 0.0)
+        need *= 1.5 if push else 1.0
+        if closed_seconds < n_parts * need:
             raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
-                             f"{parts * need:g} s for the lags to be measured after each "
+                             f"{n_parts * need:g} s for the lags to be measured after each "
                              "settle (switch/push windows included)")
         t0 = time.perf_counter()
         readouts = {}
-        if switch_to is not None and switch_to != self.gait:
-            self.reset()
-            self.train(self.growing_targets(switch_to, ramp_seconds), seconds=train_seconds,
-                       washout=washout, noise=noise)
-            readouts[switch_to] = self.readout.weights.copy()
+        for gname in dict.fromkeys(later):
+            if gname != self.gait:
+                self.reset()
+                self.train(self.growing_targets(gname, ramp_seconds), seconds=train_seconds,
+                           washout=washout, noise=noise)
+                readouts[gname] = self.readout.weights.copy()
         self.reset()
         tr = self.train(self.growing_targets(None, ramp_seconds), seconds=train_seconds,
                         washout=washout, record_every=record_every, noise=noise)
+        readouts[self.gait] = self.readout.weights.copy()
         n = int(round(closed_seconds / self.sample_period))
-        switch = None
-        if readouts:
+        bounds = [round(i * n / n_parts) for i in range(n_parts + 1)]
+        switch = {}
+        nr = max(1, int(round(switch_seconds / self.sample_period)))
+        for i in range(1, n_parts):
             # blend the readouts over ``switch_seconds``: an abrupt swap from one limit
             # cycle's readout to another's can fall onto a small, wrong cycle
-            Wa, Wb = self.readout.weights.copy(), readouts[switch_to]
-            nr = max(1, int(round(switch_seconds / self.sample_period)))
-            switch = {n // 2 + i: Wa + (Wb - Wa) * (i + 1) / nr for i in range(nr)}
-        main_seconds = closed_seconds / 2 if switch else closed_seconds
+            Wa, Wb = readouts[sequence[i - 1]], readouts[sequence[i]]
+            switch.update({bounds[i] + j: Wa + (Wb - Wa) * (j + 1) / nr for j in range(nr)})
+        main_seconds = bounds[1] * self.sample_period
         force = self.push(push, main_seconds / 3.0) if push else None
-        cl = self.run(n, closed_loop=True, record_every=record_every, force=force,
-                      switch=switch)
+        h0 = self.heading()
+        cl, headings, body_h = self._tracked_run(n, closed_loop=True, record_every=record_every,
+                                                 force=force, switch=switch or None)
+        headings = np.unwrap(np.r_[h0, headings])
         self.data.xfrc_applied[:] = 0.0
         wall = time.perf_counter() - t0
         nw = tr.extra["washout_samples"]
         ns = int(round(settle_seconds / self.sample_period))
-        end_main = n // 2 if switch else n
+        end_main = bounds[1]
         ref = self.targets(cl.time)
         ax = self.travel_axis
+        disp = float(cl.com[-1, ax] - cl.com[0, ax])
+        speed = disp / closed_seconds
         report = {
             "robot": "quadruped",
+            "design": self.design,
             "gait": self.gait,
             "frequency": self.frequency,
+            "friction": float(self.scene.friction),
             "train_seconds": train_seconds,
             "closed_seconds": closed_seconds,
             "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
@@ -263,15 +501,23 @@ class OrigamiQuadruped(ReservoirRobot):
             "mse_phase_aligned": phase_aligned_mse(cl.outputs[:end_main], cl.time[:end_main],
                                                    self.targets, self.frequency,
                                                    self.sample_period),
-            "displacement": float(cl.com[-1, ax] - cl.com[0, ax]),
+            "displacement": disp,
             "lateral_displacement": float(cl.com[-1, 1 - ax] - cl.com[0, 1 - ax]),
             "train_displacement": float(tr.com[-1, ax] - tr.com[0, ax]),
-            "mean_speed": float((cl.com[-1, ax] - cl.com[0, ax]) / closed_seconds),
+            "mean_speed": speed,
+            "body_length": self.body_length,
+            "speed_body_lengths_per_s": speed / self.body_length,
+            "heading_change_deg": float(np.degrees(headings[-1] - headings[0])),
+            "max_heading_change_deg": float(np.degrees(np.max(np.abs(headings - headings[0])))),
             **self._lags(cl, min(ns, end_main - 1), end_main),
             "phase_lags_expected": expected_lags(self.gait).tolist(),
             "anchored_fraction": float(cl.anchored.mean()) if cl.anchored.size else 0.0,
             "min_height": float(min(tr.min_height.min(), cl.min_height.min())),
+            "body_min_height": float(body_h.min()),
+            "body_touched_ground": bool(body_h.min() <= 0.0),
+            "mse_windows": self.windows(cl, min(window_seconds, main_seconds), 0, end_main),
         }
+
         def aligned_mse(gait, start, stop):
             # a switch or a push shifts the oscillation's phase: compare shapes over the
             # best shift within one period, the same measure as the main report's
@@ -279,23 +525,38 @@ class OrigamiQuadruped(ReservoirRobot):
                                      lambda t: self.targets(t, gait), self.frequency,
                                      self.sample_period)
 
-        if switch:
-            ns2 = ns + int(round(switch_seconds / self.sample_period))
-            lag2 = self._lags(cl, n // 2 + ns2, n)
-            report["switched_to"] = {
-                "gait": switch_to, "at": float(cl.time[n // 2] - cl.time[0]),
-                "mse_phase_aligned": aligned_mse(switch_to, n // 2 + ns2, n),
-                "amplitude": np.ptp(cl.outputs[n // 2 + ns2:], axis=0).tolist(),
-                **lag2, "phase_lags_expected": expected_lags(switch_to).tolist()}
+        if later:
+            parts = []
+            for i, gname in enumerate(sequence):
+                a, b = bounds[i], bounds[i + 1]
+                a_set = a + ns + (nr if i else 0)
+                seconds = (b - a) * self.sample_period
+                d_part = float(cl.com[b - 1, ax] - cl.com[a, ax])
+                parts.append({
+                    "gait": gname, "at": float(cl.time[a] - cl.time[0]), "seconds": seconds,
+                    "displacement": d_part,
+                    "speed_body_lengths_per_s": d_part / seconds / self.body_length,
+                    "heading_change_deg": float(np.degrees(headings[b] - headings[a])),
+                    "mse_phase_aligned": aligned_mse(gname, a_set, b),
+                    "amplitude": np.ptp(cl.outputs[a_set:b, :4], axis=0).tolist(),
+                    **self._lags(cl, a_set, b),
+                    "phase_lags_expected": expected_lags(gname).tolist()})
+            report["parts"] = parts
+            report["switched_to"] = {k: v for k, v in parts[1].items()
+                                     if k not in ("seconds", "displacement",
+                                                  "speed_body_lengths_per_s")}
         if push:
             k0 = int(round(main_seconds / 3.0 / self.sample_period))
             after = k0 + ns
             lat = cl.com[k0:after, 1 - ax] - cl.com[k0, 1 - ax]
+            v_after = (cl.com[end_main - 1, ax] - cl.com[after, ax]) / \
+                max(self.sample_period, (end_main - 1 - after) * self.sample_period)
             report["push"] = {"impulse": push, "at": main_seconds / 3.0,
                               "lateral_shift": float(lat[np.argmax(np.abs(lat))]),
                               "mse_phase_aligned": aligned_mse(self.gait, after, end_main),
+                              "speed_after_body_lengths_per_s": float(v_after / self.body_length),
                               **self._lags(cl, after, end_main)}
         report["wall_seconds"] = wall
-        sim_s = train_seconds * (1 + len(readouts)) + closed_seconds
+        sim_s = train_seconds * len(readouts) + closed_seconds
         report["real_time_factor"] = sim_s / wall
         return report, tr, cl
