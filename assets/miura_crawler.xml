@@ -481,7 +481,7 @@
       <geom name="foot62" type="sphere" size="0.0005" contype="2" conaffinity="0" condim="3" mass="0" group="3" friction="0.05 0.005 0.0001"/>
     </body>
     <light pos="0.015356668125637442 0.03660476368540779 0.3014903330623743" dir="0 0 -1" directional="true"/>
-    <geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="3" pos="0 0 0.0" friction="0.05 0.005 0.0001" rgba="0.8 0.8 0.8 1"/>
+    <geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="3" condim="3" pos="0 0 0.0" friction="0.05 0.005 0.0001" rgba="0.8 0.8 0.8 1"/>
     <site name="ground6" pos="0 0.016461556905513285 0.0005" size="0.0005" group="4"/>
     <site name="ground7" pos="0.0051188893752124815 0.025052073279069463 0.0005" size="0.0005" group="4"/>
     <site name="ground8" pos="0.010237778750424963 0.016461556905513285 0.0005" size="0.0005" group="4"/>
@@ -524,7 +524,7 @@
   <deformable>
     <flex name="facets" dim="2" body="node0 node1 node2 node3 node4 node5 node6 node7 node8 node9 node10 node11 node12 node13 node14 node15 node16 node17 node18 node19 node20 node21 node22 node23 node24 node25 node26 node27 node28 node29 node30 node31 node32 node33 node34 node35 node36 node37 node38 node39 node40 node41 node42 node43 node44 node45 node46 node47 node48 node49 node50 node51 node52 node53 node54 node55 node56 node57 node58 node59 node60 node61 node62" element="0 1 4 0 4 3 3 4 7 3 7 6 6 7 23 6 23 21 21 23 24 21 24 22 22 24 37 22 37 35 35 37 38 35 38 36 36 38 51 36 51 49 49 51 52 49 52 50 1 2 4 2 5 4 4 5 7 5 8 7 7 8 23 8 25 23 23 25 24 25 26 24 24 26 37 26 39 37 37 39 38 39 40 38 38 40 51 40 53 51 51 53 52 53 54 52 2 9 13 2 13 5 5 13 17 5 17 8 8 17 27 8 27 25 25 27 31 25 31 26 26 31 41 26 41 39 39 41 45 39 45 40 40 45 55 40 55 53 53 55 59 53 59 54 9 11 13 11 15 13 13 15 17 15 19 17 17 19 27 19 29 27 27 29 31 29 33 31 31 33 41 33 43 41 41 43 45 43 47 45 45 47 55 47 57 55 55 57 59 57 61 59 11 10 14 11 14 15 15 14 18 15 18 19 19 18 28 19 28 29 29 28 32 29 32 33 33 32 42 33 42 43 43 42 46 43 46 47 47 46 56 47 56 57 57 56 60 57 60 61 10 12 14 12 16 14 14 16 18 16 20 18 18 20 28 20 30 28 28 30 32 30 34 32 32 34 42 34 44 42 42 44 46 44 48 46 46 48 56 48 58 56 56 58 60 58 62 60" rgba="0.95 0.8 0.45 1" radius="0.0005">
       <edge stiffness="0" damping="0"/>
-      <contact contype="0" conaffinity="0" selfcollide="none" friction="0.05 0.005 0.0001"/>
+      <contact contype="0" conaffinity="0" selfcollide="none" condim="3" friction="0.05 0.005 0.0001"/>
     </flex>
   </deformable>
   <actuator>
