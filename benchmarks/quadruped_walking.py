@@ -127,6 +127,54 @@ def closed_row(label, gait, seconds, switch=None, push=0.0) -> dict:
     return rep
 
 
+def markdown(mode, rows) -> str:
+    """The BENCHMARKS.md table of ``rows`` (as measured; nothing is run)."""
+    if mode == "ablation":
+        out = ["| lever (walking design, trot, unless stated) | mm/s | body lengths/s | heading "
+               "change | body clearance (min) | CoM low / start | step | real time |",
+               "|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            out.append(f"| {r['label']} | {r['speed_mm_per_s']:+.2f} | "
+                       f"{r['speed_body_lengths_per_s']:+.3f} | {r['heading_change_deg']:+.1f} deg | "
+                       f"{r['body_min_height_mm']:.2f} mm | {r['com_min_over_start']:.2f} | "
+                       f"{1e3 * r['timestep']:g} ms | {r['real_time_factor']:.2f}x |")
+        return "\n".join(out)
+    out = ["| run | closed loop | mm/s | body lengths/s | heading change (max excursion) | "
+           "phase-aligned MSE | leg lag errors (rad) | body clearance | real time |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    from origami_mj.robots.quadruped import expected_lags
+
+    for r in rows:
+        err = np.abs(np.angle(np.exp(1j * (np.asarray(r["phase_lags"])
+                                           - np.asarray(r["phase_lags_expected"])))))
+        out.append(f"| {r['label']} | {r['closed_seconds']:g} s | {1e3 * r['mean_speed']:+.2f} | "
+                   f"{r['speed_body_lengths_per_s']:+.3f} | {r['heading_change_deg']:+.1f} deg "
+                   f"({r['max_heading_change_deg']:.1f}) | {r['mse_phase_aligned']:.1e} | "
+                   f"{', '.join(f'{e:.2f}' for e in err)} | {1e3 * r['body_min_height']:.2f} mm | "
+                   f"{r['real_time_factor']:.2f}x |")
+        for part in r.get("parts", [])[1:]:
+            perr = np.abs(np.angle(np.exp(1j * (np.asarray(part["phase_lags"])
+                                                - expected_lags(part["gait"])))))
+            out.append(f"| ... then {part['gait']} (from {part['at']:.0f} s) | {part['seconds']:.0f} s | "
+                       f"{1e3 * part['displacement'] / part['seconds']:+.2f} | "
+                       f"{part['speed_body_lengths_per_s']:+.3f} | {part['heading_change_deg']:+.1f} deg | "
+                       f"{part['mse_phase_aligned']:.1e} | {', '.join(f'{e:.2f}' for e in perr)} | | |")
+        if "push" in r:
+            p = r["push"]
+            out.append(f"| ... after the push ({p['impulse']:g} N s at {p['at']:.1f} s, "
+                       f"{1e3 * p['lateral_shift']:+.1f} mm sideways) | | | "
+                       f"{p['speed_after_body_lengths_per_s']:+.3f} | | {p['mse_phase_aligned']:.1e} | | | |")
+        if mode == "long":
+            out.append("")
+            out.append("| window | MSE | phase-aligned MSE | leg lag errors (rad) |")
+            out.append("|---|---|---|---|")
+            for w in r["mse_windows"]:
+                out.append(f"| {w['start']:.0f}-{w['stop']:.0f} s | {w['mse']:.2e} | "
+                           f"{w['mse_phase_aligned']:.2e} | "
+                           f"{', '.join(f'{e:.3f}' for e in w['lag_errors'])} |")
+    return "\n".join(out)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("mode", choices=["ablation", "gaits", "long"])
@@ -134,10 +182,15 @@ def main(argv=None) -> int:
                     help="ablation: teacher-forced s per row (6); gaits: closed-loop s (20); "
                          "long: closed-loop s (600)")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print the BENCHMARKS.md table of the rows measured so far (runs nothing)")
     args = ap.parse_args(argv)
     os.makedirs(RESULTS, exist_ok=True)
     path = os.path.join(RESULTS, f"quadruped_walking_{args.mode}.jsonl")
     done = _done(path)
+    if args.markdown:
+        print(markdown(args.mode, list(done.values())))
+        return 0
     from tqdm import tqdm
 
     if args.mode == "ablation":

@@ -160,7 +160,9 @@ def test_walking_trot_advances_on_friction_and_not_on_a_frictionless_floor():
     run0, _, body0 = _teacher_forced(free, 3.0)
     # momentum: no friction, no horizontal external force (the lattice forces are internal)
     assert np.abs(run0.com[:, :2] - run0.com[0, :2]).max() < 1e-6
-    assert body0.min() > 0.5e-3
+    # (and with nothing to hold the feet, they splay and the body sinks: friction is
+    # what keeps this robot standing as well as what moves it)
+    assert body0.min() < body.min()
 
 
 def test_walking_lift_phase_sets_the_direction():
@@ -202,3 +204,14 @@ def test_windows_cover_the_closed_loop(walking_trot):
         assert len(win["lag_errors"]) == 3
     # no window more than twice the first: the loop holds
     assert max(x["mse_phase_aligned"] for x in w) <= 2 * w[0]["mse_phase_aligned"] + 1e-4
+
+
+def test_heading_is_the_yaw_of_the_travel_direction():
+    robot = OrigamiQuadruped(design="text")
+    x = robot.sim.node_positions()
+    assert robot.heading(x) == pytest.approx(0.0, abs=1e-12)
+    for yaw in (0.3, -1.0, 2.5):  # counter-clockwise (left) positive
+        c, s = np.cos(yaw), np.sin(yaw)
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        assert robot.heading(x @ rot.T + [0.01, -0.02, 0.0]) == pytest.approx(yaw, abs=1e-12)
+    assert robot.body_height(x) > 1e-3  # standing: the body well above its feet

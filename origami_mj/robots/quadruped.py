@@ -284,8 +284,10 @@ class OrigamiQuadruped(ReservoirRobot):
         feet = self.pattern.node_sets["feet"]
         self.body_nodes = np.setdiff1d(np.arange(self.pattern.n_nodes), feet)
         body = self.pattern.node_sets["body"]
-        self._front = body[x[body, 0] > 0]
-        self._rear = body[x[body, 0] < 0]
+        # the body's left and right blocks, ~80 mm apart across the travel direction: a
+        # long baseline, so the legs' shear of the body barely tilts the heading
+        self._left = body[x[body, 1] > 0]
+        self._right = body[x[body, 1] < 0]
         self.body_length = float(np.ptp(x[:, self.travel_axis]))
         """Extent of the robot along its travel axis, m (34 mm at the defaults)."""
 
@@ -300,11 +302,11 @@ class OrigamiQuadruped(ReservoirRobot):
 
     def heading(self, positions=None) -> float:
         """Yaw of the body's travel direction seen from above, rad (counter-clockwise =
-        left positive, 0 = +x): the direction from the rear body nodes' centroid to the
-        front ones'."""
+        left positive, 0 = +x): the direction from the right body block's centroid to the
+        left one's, turned by -90 deg."""
         x = self.sim.node_positions() if positions is None else np.asarray(positions)
-        d = x[self._front].mean(axis=0) - x[self._rear].mean(axis=0)
-        return float(math.atan2(d[1], d[0]))
+        d = x[self._left].mean(axis=0) - x[self._right].mean(axis=0)
+        return float(math.atan2(-d[0], d[1]))
 
     def body_height(self, positions=None) -> float:
         """Lowest non-foot vertex's sphere bottom above the ground, m (< 0: it touches)."""
