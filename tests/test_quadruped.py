@@ -33,11 +33,13 @@ def trot():
 def test_gait_signals_are_eqs_5_21_to_5_23():
     t = np.array([0.0, 0.25])
     walk = gait_signals("walk", t)
-    assert np.allclose(walk[0], [0, -1, 0, 1])  # sin(0), sin(3pi/2), sin(pi), sin(pi/2)
-    assert np.allclose(gait_signals("trot", t)[1], [1, -1, -1, 1])
-    assert np.allclose(gait_signals("bound", t)[1], [1, -1, 1, -1])
-    assert np.allclose(expected_lags("walk"), [np.pi / 2, np.pi, -np.pi / 2]) or \
-        np.allclose(_wrapped(expected_lags("walk"), [np.pi / 2, np.pi, -np.pi / 2]), 0)
+    # our legs FL, FR, RL, RR carry the text's x_1, x_3, x_2, x_4 (TEXT_LEG_ORDER):
+    # x_1 = sin(0), x_3 = sin(pi), x_2 = sin(3pi/2), x_4 = sin(pi/2)
+    assert np.allclose(walk[0], [0, 0, -1, 1])
+    assert np.allclose(gait_signals("trot", t)[1], [1, -1, -1, 1])   # diagonal pairs
+    assert np.allclose(gait_signals("bound", t)[1], [1, 1, -1, -1])  # front pair, rear pair
+    # the lateral-sequence walk: FL, RL, FR, RR a quarter cycle apart
+    assert np.allclose(_wrapped(expected_lags("walk"), [np.pi, np.pi / 2, 1.5 * np.pi]), 0)
 
 
 def test_trained_trot_keeps_the_phase_order(trot):

@@ -44,8 +44,9 @@ default 3 gives 4 body node columns.
 Node order: leg1, leg2, leg3, leg4 (the legs' own nodes, crest column excluded, in
 (column, row) order from the tip), then the body strip (column-major, rows
 bottom-up, bridge rows included). Legs: leg1 front-left, leg2 front-right,
-leg3 rear-left, leg4 rear-right (front = +x, left = +y), so the bound gait (Eq. 5.23)
-pairs the front legs 1 & 2 and the trot (Eq. 5.22) the diagonal legs 1 & 4.
+leg3 rear-left, leg4 rear-right (front = +x, left = +y). The gaits' signals map onto them
+by :data:`origami_mj.robots.quadruped.TEXT_LEG_ORDER` (the trot pairs the diagonal legs 1 &
+4, the bound the front legs 1 & 2).
 """
 
 from __future__ import annotations

@@ -4,7 +4,8 @@ Four mirror-symmetric arc-Miura legs on a Miura body with a bridge
 (:func:`~origami_mj.patterns.quadruped.arc_miura_quadruped`). The reservoir is trained by
 teacher forcing on the gait signals of Eqs. 5.21-5.23 (the text: 120 s of training), then
 runs in closed loop. Legs: 1 front-left, 2 front-right, 3 rear-left, 4 rear-right
-(front = +x, the travel direction).
+(front = +x, the travel direction). The text's signals, x_1..x_4 on legs FL, RL, FR, RR
+(:data:`TEXT_LEG_ORDER`):
 
     walk   x = sin(wt), sin(wt + 3pi/2), sin(wt + pi), sin(wt + pi/2)     (5.21)
     trot   x = sin(wt), sin(wt + pi),    sin(wt + pi), sin(wt)            (5.22)
@@ -59,14 +60,25 @@ from .reservoir_robot import (
     phase_lags,
 )
 
-__all__ = ["DESIGNS", "GAITS", "OrigamiQuadruped", "gait_signals", "lift_signals"]
+__all__ = ["DESIGNS", "GAITS", "TEXT_LEG_ORDER", "OrigamiQuadruped", "gait_signals", "lift_signals"]
 
-GAITS = {
-    "walk": (0.0, 1.5 * math.pi, math.pi, 0.5 * math.pi),
-    "trot": (0.0, math.pi, math.pi, 0.0),
-    "bound": (0.0, math.pi, 0.0, math.pi),
+TEXT_LEG_ORDER = (1, 3, 2, 4)
+"""Which of our legs (1 FL, 2 FR, 3 RL, 4 RR) carries the text's x_1 .. x_4. The text does
+not number its legs. Reading x_1..x_4 as front-left, rear-left, front-right, rear-right is
+the one order in which Eq. 5.22 is a trot (diagonal pairs in phase) *and* Eq. 5.23 a bound
+(front pair, then rear pair); Eq. 5.21 is then the lateral-sequence walk (FL, RL, FR, RR a
+quarter cycle apart). Read as FL, FR, RL, RR (before 2026-12-17 here) Eq. 5.23 is a pace:
+left pair against right pair, which yaws the walking robot ~40 deg in 20 s."""
+
+_TEXT_OFFSETS = {
+    "walk": (0.0, 1.5 * math.pi, math.pi, 0.5 * math.pi),   # Eq. 5.21
+    "trot": (0.0, math.pi, math.pi, 0.0),                   # Eq. 5.22
+    "bound": (0.0, math.pi, 0.0, math.pi),                  # Eq. 5.23
 }
-"""Phase offsets of legs 1-4 in Eqs. 5.21-5.23 (rad): x_k = sin(2 pi f t + offset_k)."""
+GAITS = {g: tuple(off[TEXT_LEG_ORDER.index(k)] for k in (1, 2, 3, 4))
+         for g, off in _TEXT_OFFSETS.items()}
+"""Phase offsets of our legs 1-4 (FL, FR, RL, RR) in Eqs. 5.21-5.23 (rad):
+x_k = sin(2 pi f t + offset_k), the text's x_j mapped by :data:`TEXT_LEG_ORDER`."""
 
 
 def gait_signals(gait: str, t, frequency: float = 1.0) -> np.ndarray:
@@ -101,15 +113,20 @@ DESIGNS = {
                 "lift_weight": 0.5, "lift_phase": 0.25 * math.pi,
                 "node_mass": PAPER_NODE_MASS, "gravity": EARTH_GRAVITY,
                 "presets": {"fast": 1.25e-4, "balanced": 1e-4, "reference": 5e-5},
+                "crease_k_range": None,
                 "timestep": 1.25e-4, "train_seconds": 20.0},
     "text": {"leg_creases": "hip", "frequency": 1.0, "feedback_weights": 0.5,
              "lift_weight": None, "lift_phase": None, "node_mass": None, "gravity": None,
-             "presets": ROBOT_PRESETS, "timestep": 1e-3, "train_seconds": 120.0},
+             "presets": ROBOT_PRESETS, "timestep": 1e-3, "train_seconds": 120.0,
+             "crease_k_range": (0.005, 0.5)},
 }
 """The quadruped's designs: feedback crease groups per leg, gait frequency (Hz), feedback
 weights W (rad) of the swing and lift groups, the lift signal's phase (rad), the vertex
 mass (kg; None: the appendix material's 10 g) and gravity (m/s^2; None: the appendix's),
-the timestep (s) and its presets, and the teacher-forcing time (s) the CLI uses. See the
+the timestep (s) and its presets, the teacher-forcing time (s) the CLI uses, and the
+fold creases' stiffness draw (None: Table 5.1's uniform k_b, so the robot is mirror
+symmetric left/right and a symmetric gait walks straight; C.1's random draw turned the
+walking bound by -36 deg in 20 s). See the
 module docstring; the levers' contributions are measured in BENCHMARKS.md ("Quadruped
 walking")."""
 
@@ -192,6 +209,7 @@ class OrigamiQuadruped(ReservoirRobot):
         for key in ("node_mass", "gravity"):
             if dflt[key] is not None:
                 robot_kwargs.setdefault(key, dflt[key])
+        robot_kwargs.setdefault("crease_k_range", dflt["crease_k_range"])
         self.train_seconds = dflt["train_seconds"]
         """Teacher-forcing time (s) the design is trained for by default (the CLI's)."""
         self.gait = gait

@@ -58,6 +58,22 @@ on the Miura crawler (``benchmarks/ground_robots.py``, 10 s teacher forcing agai
 rad; 'balanced' (the default) 14x, 0.3 %, 6.6e-3 rad; 'reference' ~4x."""
 
 
+TABLE_CREASE_K = 0.2525
+"""Table 5.1's uniform fold-crease stiffness k_b, appendix units (the mean of C.1's range)."""
+
+
+def _k_range(k_range) -> tuple[float, float]:
+    try:
+        lo, hi = (float(v) for v in k_range)
+    except (TypeError, ValueError):
+        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be None or (lo, hi) "
+                         "with 0 <= lo <= hi, finite") from None
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi):
+        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be None or (lo, hi) "
+                         "with 0 <= lo <= hi, finite")
+    return lo, hi
+
+
 @dataclass
 class FeedbackChannel:
     """One fed-back signal and the creases it drives (``signs`` +1/-1 per crease)."""
@@ -172,6 +188,10 @@ class ReservoirRobot:
         sensors: hinge indices read by the readout (default: every fold crease).
         material: 'appendix' (default, see the module docstring) or 'table' (Table 5.1 in
             SI with Earth gravity).
+        crease_k_range: the appendix material's fold-crease stiffness: (lo, hi) in appendix
+            units draws each crease from U(lo, hi) with ``seed`` (C.1's (0.005, 0.5), the
+            default), None gives every crease Table 5.1's uniform k_b = 0.2525 (a robot
+            whose left and right halves are mirror images then is too).
         seed: seeds C.1's random crease stiffness and the readout noise.
         feedback_weights: W (rad) per channel; None: the in-range cap of
             :func:`~origami_mj.reservoir.feedback_weight` (the largest W that keeps every
@@ -201,7 +221,7 @@ class ReservoirRobot:
                  contact: bool = True, timestep: float = 0.002, sample_period: float = 0.01,
                  weight_margin: float = 0.2, preset: str | None = None,
                  stiffness_scale: float = 1.0, crease_scale=1.0, integrator: str = "Euler",
-                 **scene_kwargs):
+                 crease_k_range=(0.005, 0.5), **scene_kwargs):
         if preset is not None:
             if preset not in ROBOT_PRESETS:
                 raise ValueError(f"preset={preset!r} is invalid: must be one of "
@@ -221,7 +241,11 @@ class ReservoirRobot:
         if not (np.isfinite(stiffness_scale) and stiffness_scale > 0):
             raise ValueError(f"stiffness_scale={stiffness_scale!r} is invalid: must be > 0")
         if material == "appendix":
-            kw = appendix_scene_kwargs(rng.uniform(0.005, 0.5, len(folds)))
+            if crease_k_range is None:
+                kw = appendix_scene_kwargs([TABLE_CREASE_K] * len(folds))
+            else:
+                lo, hi = _k_range(crease_k_range)
+                kw = appendix_scene_kwargs(rng.uniform(lo, hi, len(folds)))
             if stiffness_scale != 1.0:
                 # every hinge (fold, facet, actuated) stiffer by the same factor
                 kw["crease_k"] = [c * stiffness_scale for c in kw["crease_k"]]
