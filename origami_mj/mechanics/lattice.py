@@ -124,8 +124,8 @@ class LatticeModel:
         axis = x[self.hinges[:, 2]] - x[self.hinges[:, 1]]
         return self.hinge_k * np.linalg.norm(axis, axis=1)
 
-    def energy(self, x, rest_angles=None, reference=None) -> dict:
-        """Potential energies (J): bars, hinges, gravity and their total."""
+    def element_energies(self, x, rest_angles=None, reference=None):
+        """(nb,) bar and (nh,) hinge strain energies, J (what :meth:`energy` sums)."""
         x = np.asarray(x, dtype=float)
         l, _ = self.bar_lengths(x)
         l0, ea = self.bar_rest, self.bar_ea
@@ -136,6 +136,12 @@ class LatticeModel:
         rest = self.hinge_rest if rest_angles is None else rest_angles
         phi = dihedral_angles(x, self.hinges, reference if reference is not None else rest)
         e_hinge = 0.5 * self.hinge_stiffness(x) * (phi - rest) ** 2
+        return e_bar, e_hinge
+
+    def energy(self, x, rest_angles=None, reference=None) -> dict:
+        """Potential energies (J): bars, hinges, gravity and their total."""
+        x = np.asarray(x, dtype=float)
+        e_bar, e_hinge = self.element_energies(x, rest_angles, reference)
         e_grav = -float(np.sum(self.masses * (x @ self.gravity)))
         out = {"bars": float(e_bar.sum()), "hinges": float(e_hinge.sum()), "gravity": e_grav}
         out["total"] = out["bars"] + out["hinges"] + out["gravity"]

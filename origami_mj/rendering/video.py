@@ -19,31 +19,109 @@ import os
 import mujoco
 import numpy as np
 
+from .creases import PAPER_RGBA, CreaseLines, FacetEnergy, bar_roles, check_color_by, colormap_rgb
+from .framing import check_size, fit_distance
+from .style import RenderStyle, style_xml
+from .writers import FrameWriter, write_png
+
 
 class RenderError(RuntimeError):
     """No OpenGL context could be created (see the module docstring for backends)."""
 
 
-def _render_model(built):
-    from origami_mj.mjcf.builder import build
+def _twin_xml(built, style: RenderStyle, color_by: str) -> str:
+    """MJCF of the drawing twin: ``built`` with its facet flex, coloured for ``color_by``
+    and with ``style``'s floor, sky and lights. Same bodies and joints as ``built``."""
+    import xml.etree.ElementTree as ET
 
-    if built.model.nflex:
-        return built.model
-    return build(built.pattern, built.scene, draw_facets=True).model
+    from origami_mj.mjcf.builder import mjcf_xml
+
+    root = ET.fromstring(mjcf_xml(built.pattern, built.scene, built.params, draw_facets=True))
+    flex = root.find("deformable/flex")
+    if color_by == "role":
+        flex.set("rgba", " ".join(f"{c:g}" for c in PAPER_RGBA))
+    elif color_by == "strain":
+        # one texture coordinate per facet; the texture is a colormap along u
+        nf = len(built.pattern.faces)
+        flex.set("material", "_strain")
+        flex.set("texcoord", " ".join(f"{(i + 0.5) / nf:.6g} 0.5" for i in range(nf)))
+        flex.set("elemtexcoord", " ".join(f"{i} {i} {i}" for i in range(nf)))
+        flex.attrib.pop("rgba", None)
+        asset = root.find("asset")
+        if asset is None:
+            asset = ET.SubElement(root, "asset")
+        ET.SubElement(asset, "texture", {"name": "_cmap", "type": "2d", "builtin": "flat",
+                                         "width": str(_TEXELS * nf), "height": "2",
+                                         "rgb1": "1 1 1"})
+        ET.SubElement(asset, "material", {"name": "_strain", "texture": "_cmap"})
+    nodes = built.pattern.nodes
+    ext = float(np.ptp(nodes, axis=0).max())
+    floor_z = None
+    if not built.scene.contact:  # a visual floor a little below the sheet
+        floor_z = float(nodes[:, 2].min() - 0.25 * ext)
+    return style_xml(ET.tostring(root, encoding="unicode"), style, nodes.mean(axis=0), ext,
+                     floor_z)
+
+
+_TEXELS = 4
+"""Texels per facet in the strain texture: a facet's texture coordinate falls in the
+middle of its own texels, so texture filtering never mixes two facets' colours."""
 
 
 class FrameRenderer:
-    """Renders node states of a built model; use as a context manager (frees GL)."""
+    """Renders node states of a built model; use as a context manager (frees GL).
+
+    Frames come from a drawing twin (the same bodies and joints plus the facet flex,
+    floor, sky and lights of ``style``): the simulation's model is never changed.
+
+    Args:
+        built: the :class:`~origami_mj.mjcf.builder.BuiltModel` whose states are drawn.
+        width, height: pixels (integers in [1, 8192]).
+        azimuth, elevation: camera direction, deg.
+        zoom: > 1 moves the camera closer than the fitted distance.
+        style: a :class:`RenderStyle` (default: floor and sky, no shadows, no AA);
+            :data:`~origami_mj.rendering.style.PLAIN` is the old black background.
+        color_by: 'role' (creases coloured by role, see
+            :mod:`~origami_mj.rendering.creases`), 'strain' (facets coloured by their
+            elastic energy, viridis, sqrt scale) or 'none' (one colour, flex edges).
+        fill: fraction of the half-frame the model reaches on the first frame; the
+            camera keeps that distance and follows the nodes' bounding-box centre.
+        strain_scale: energy (J) at the top of the colour scale; None: each frame's
+            largest facet energy.
+    """
 
     def __init__(self, built, width: int = 640, height: int = 480,
-                 azimuth: float = 60.0, elevation: float = -35.0, zoom: float = 1.0):
+                 azimuth: float = 60.0, elevation: float = -35.0, zoom: float = 1.0,
+                 style: RenderStyle | None = None, color_by: str = "role",
+                 fill: float = 0.85, strain_scale: float | None = None):
+        check_size(width, height)
+        check_color_by(color_by)
+        if not (np.isfinite(zoom) and zoom > 0):
+            raise ValueError(f"zoom={zoom!r} is invalid: must be > 0 and finite")
+        if strain_scale is not None and not (np.isfinite(strain_scale) and strain_scale > 0):
+            raise ValueError(f"strain_scale={strain_scale!r} is invalid: must be > 0 J")
         self.built = built
-        self.model = _render_model(built)
+        self.style = RenderStyle() if style is None else style
+        self.color_by = color_by
+        self.width, self.height = int(width), int(height)
+        from origami_mj.mjcf.builder import _compile_quietly
+
+        self.model = _compile_quietly(_twin_xml(built, self.style, color_by))
+        if self.model.nq != built.model.nq:
+            raise RuntimeError("the drawing twin's qpos layout differs from the model's")
         self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, width)
         self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, height)
+        self._cmap = None
+        if color_by == "strain":
+            tid = self.model.texture("_cmap").id
+            adr, nc = self.model.tex_adr[tid], self.model.tex_nchannel[tid]
+            self._cmap = (tid, adr, nc)
+            self._energy = FacetEnergy(built)
+            self.strain_scale = strain_scale
         self.data = mujoco.MjData(self.model)
         try:
-            self.renderer = mujoco.Renderer(self.model, height=height, width=width)
+            self.renderer = mujoco.Renderer(self.model, height=height, width=width,
+                                            max_geom=10000)
         except Exception as exc:  # backend-specific errors
             raise RenderError(
                 f"cannot create an OpenGL context with MUJOCO_GL="
@@ -51,22 +129,60 @@ class FrameRenderer:
                 "libraries (the README's set-up does) or set MUJOCO_GL=osmesa") from exc
         self.option = mujoco.MjvOption()
         self.option.flags[mujoco.mjtVisFlag.mjVIS_FLEXFACE] = True
-        self.option.flags[mujoco.mjtVisFlag.mjVIS_FLEXEDGE] = True
+        self.option.flags[mujoco.mjtVisFlag.mjVIS_FLEXEDGE] = color_by == "none"
         self.option.flags[mujoco.mjtVisFlag.mjVIS_FLEXVERT] = False
+        ext = float(np.ptp(built.pattern.nodes, axis=0).max())
+        self.lines = None
+        if color_by != "none":
+            roles = bar_roles(built.pattern, built.scene)
+            radius = max(0.004 * ext, 1.4 * float(self.model.flex_radius[0]))
+            self.lines = CreaseLines(built.pattern, roles, radius,
+                                     rgba=(0.2, 0.2, 0.22, 1.0) if color_by == "strain" else None)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
         self.camera.azimuth = azimuth
         self.camera.elevation = elevation
-        ext = float(np.ptp(built.pattern.nodes, axis=0).max())
-        self.camera.distance = 1.9 * ext / zoom
+        self.zoom = float(zoom)
+        self.fill = float(fill)
+        self.camera.distance = 1.9 * ext / zoom  # refitted on the first frame
+        self._fitted = False
 
-    def render_qpos(self, qpos: np.ndarray) -> np.ndarray:
-        """(height, width, 3) uint8 frame of the state ``qpos``."""
+    def node_positions(self) -> np.ndarray:
+        """(n, 3) node positions of the last drawn state, m."""
+        n = self.built.pattern.n_nodes
+        return self.data.xpos[1:1 + n]
+
+    def _set_colors(self, x, ctrl) -> None:
+        tid, adr, nc = self._cmap
+        e = self._energy(x, ctrl)
+        top = self.strain_scale or float(e.max())
+        level = np.sqrt(np.clip(e / top, 0.0, 1.0)) if top > 0 else np.zeros_like(e)
+        # facet i owns texels [4 i, 4 i + 4) of the texture (see _TEXELS)
+        rgb = colormap_rgb(256)[np.round(level * 255).astype(int)]
+        tex = np.full((2, _TEXELS * len(e), nc), 255, dtype=np.uint8)
+        tex[..., :3] = np.repeat(rgb, _TEXELS, axis=0)[None]
+        self.model.tex_data[adr:adr + tex.size] = tex.ravel()
+        mujoco.mjr_uploadTexture(self.model, self.renderer._mjr_context, tid)
+
+    def render_qpos(self, qpos: np.ndarray, ctrl=None) -> np.ndarray:
+        """(height, width, 3) uint8 frame of the state ``qpos`` (``ctrl``: the controls,
+        for the actuated rest angles in strain colouring)."""
         self.data.qpos[:] = qpos
         mujoco.mj_forward(self.model, self.data)  # a render before forward is black
-        nodes = self.built.pattern.nodes.copy()
-        self.camera.lookat[:] = self.data.xpos[1:1 + len(nodes)].mean(axis=0)
+        x = self.node_positions()
+        lo, hi = x.min(axis=0), x.max(axis=0)
+        self.camera.lookat[:] = (lo + hi) / 2
+        if not self._fitted:
+            d = fit_distance(x, self.camera.lookat, self.camera.azimuth,
+                             self.camera.elevation, float(self.model.vis.global_.fovy),
+                             self.width / self.height, self.fill)
+            self.camera.distance = d / self.zoom
+            self._fitted = True
+        if self._cmap is not None:
+            self._set_colors(x, ctrl)
         self.renderer.update_scene(self.data, camera=self.camera, scene_option=self.option)
+        if self.lines is not None:
+            self.lines.add_to(self.renderer.scene, x)
         return self.renderer.render().copy()
 
     def close(self) -> None:
@@ -81,42 +197,74 @@ class FrameRenderer:
 
 def write_video(path: str, built, qpos_frames: np.ndarray, fps: float = 30.0,
                 width: int = 640, height: int = 480, progress: bool = False,
-                **camera) -> str:
-    """Render ``qpos_frames`` (T, nq) of ``built`` to an H.264 mp4 at ``path``.
+                ctrl_frames=None, overlay=None, **renderer) -> str:
+    """Render ``qpos_frames`` (T, nq) of ``built`` to ``path`` (.mp4, or .gif: a loop).
 
-    ``camera``: :class:`FrameRenderer`'s azimuth, elevation (deg) and zoom; the camera
-    follows the nodes' centroid."""
-    import imageio.v2 as imageio
-
+    Args:
+        fps: frames per second of the file (> 0).
+        ctrl_frames: (T, nu) controls of each frame (strain colouring's rest angles).
+        overlay: an :class:`~origami_mj.rendering.overlay.Overlay` (time stamp, plot).
+        renderer: :class:`FrameRenderer` keywords (azimuth, elevation, zoom, style,
+            color_by, fill, strain_scale); the camera follows the nodes.
+    """
+    check_size(width, height, fps)
     frames = np.asarray(qpos_frames, dtype=float)
-    if frames.ndim != 2 or frames.shape[1] != built.model.nq:
-        raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {built.model.nq})")
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    iterator = frames
+    if frames.ndim != 2 or frames.shape[1] != built.model.nq or len(frames) == 0:
+        raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {built.model.nq})"
+                         " with T >= 1")
+    if renderer.get("color_by") == "strain" and renderer.get("strain_scale") is None:
+        renderer["strain_scale"] = strain_scale(built, frames, ctrl_frames)
+    iterator = enumerate(frames)
     if progress:
         from tqdm import tqdm
 
-        iterator = tqdm(frames, desc="render", unit="frame")
-    with FrameRenderer(built, width, height, **camera) as fr, imageio.get_writer(
-            path, fps=fps, codec="libx264", quality=7, macro_block_size=8) as writer:
-        for q in iterator:
-            writer.append_data(fr.render_qpos(q))
+        iterator = tqdm(iterator, total=len(frames), desc="render", unit="frame")
+    with FrameRenderer(built, width, height, **renderer) as fr, FrameWriter(path, fps) as w:
+        for k, q in iterator:
+            img = fr.render_qpos(q, None if ctrl_frames is None else ctrl_frames[k])
+            w.append(img if overlay is None else overlay.apply(k, img))
     return path
+
+
+def strain_scale(built, qpos_frames, ctrl_frames=None, q: float = 99.0) -> float:
+    """A colour scale for a whole video: the ``q``-th percentile of the facet energies
+    over the frames, J (1e-12 when they are all zero)."""
+    energy = FacetEnergy(built)
+    adr = built.node_qpos_address()
+    ref = built.pattern.nodes
+    es = []
+    for k, qp in enumerate(np.asarray(qpos_frames, dtype=float)):
+        x = ref + np.where(adr >= 0, qp[np.maximum(adr, 0)], 0.0)
+        es.append(energy(x, None if ctrl_frames is None else ctrl_frames[k]))
+    top = float(np.percentile(np.concatenate(es), q))
+    return top if top > 0 else 1e-12
+
+
+def render_still(path: str, built, qpos, width: int = 640, height: int = 480, ctrl=None,
+                 overlay=None, frame_index: int = 0, **renderer) -> str:
+    """One frame of the state ``qpos`` as a PNG at ``path`` (keywords as write_video's)."""
+    check_size(width, height)
+    with FrameRenderer(built, width, height, **renderer) as fr:
+        img = fr.render_qpos(np.asarray(qpos, dtype=float), ctrl)
+    if overlay is not None:
+        img = overlay.apply(frame_index, img)
+    return write_png(path, img)
 
 
 def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
                       fps: float = 30.0, width: int = 640, height: int = 480,
                       lookat=None, distance: float | None = None, azimuth: float = 90.0,
-                      elevation: float = -20.0, track_body: str | None = None) -> str:
-    """Render qpos frames of any model with a free camera to mp4 (headless).
+                      elevation: float = -20.0, track_body: str | None = None,
+                      overlay=None) -> str:
+    """Render qpos frames of any model with a free camera to .mp4 or .gif (headless).
 
     ``track_body`` keeps that body at the centre of the view; otherwise the camera looks
     at ``lookat`` (default: the model's centre) from ``distance`` (default: 1.5 extents).
+    For a floor and sky, compile the model from :func:`~origami_mj.rendering.style.
+    style_xml` of its MJCF first.
     """
-    import imageio.v2 as imageio
-
+    check_size(width, height, fps)
     frames = np.asarray(qpos_frames, dtype=float)
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
     model.vis.global_.offheight = max(model.vis.global_.offheight, height)
     data = mujoco.MjData(model)
@@ -133,15 +281,15 @@ def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
         cam.lookat[:] = lookat
     body = model.body(track_body).id if track_body else None
     try:
-        with imageio.get_writer(path, fps=fps, codec="libx264", quality=7,
-                                macro_block_size=8) as writer:
-            for q in frames:
+        with FrameWriter(path, fps) as writer:
+            for k, q in enumerate(frames):
                 data.qpos[:] = q
                 mujoco.mj_forward(model, data)
                 if body is not None:
                     cam.lookat[:] = data.xpos[body]
                 renderer.update_scene(data, camera=cam)
-                writer.append_data(renderer.render())
+                img = renderer.render()
+                writer.append(img if overlay is None else overlay.apply(k, img))
     finally:
         renderer.close()
     return path
