@@ -125,6 +125,9 @@ def _render(args) -> int:
         write_model_video(args.out, model, np.array(frames), fps=args.fps)
         print(args.out)
         return 0
+    from origami_mj.rendering.options import view_kwargs
+
+    view = view_kwargs(args)  # validates --width, --height, --fps, --camera first
     pattern = _miura(args)
     scene = _default_scene(pattern, args.seed)
     built: BuiltModel = build(pattern, scene)
@@ -134,8 +137,57 @@ def _render(args) -> int:
     u = 2.0 * np.sin(2 * np.pi * args.freq * t)
     rec = sim.run(u[:, None], record_qpos=True)
     stride = max(1, int(round(1.0 / (args.fps * dt))))
-    write_video(args.out, built, rec.qpos[::stride], fps=1.0 / (stride * dt))
+    idx = np.arange(0, len(t), stride)
+    overlay = _render_overlay(args, built, t, u, rec, idx)
+    if args.out.lower().endswith(".png"):  # a still of the last frame
+        from origami_mj.rendering.video import render_still
+
+        k = idx[-1]
+        if overlay is not None:
+            overlay.times = t[k:k + 1]
+        render_still(args.out, built, rec.qpos[k], args.width, args.height,
+                     ctrl=u[k:k + 1], overlay=overlay, **view)
+    else:
+        write_video(args.out, built, rec.qpos[idx], fps=1.0 / (stride * dt),
+                    width=args.width, height=args.height, ctrl_frames=u[idx, None],
+                    overlay=overlay, **view)
     print(args.out)
+    return 0
+
+
+def _render_overlay(args, built, t, u, rec, idx):
+    """``--overlay``: a time stamp, and with 'plot' the input creases' angle changes."""
+    if args.overlay == "none":
+        return None
+    from origami_mj.rendering.overlay import Overlay, PlotPanel
+
+    panel = None
+    if args.overlay == "plot":
+        inputs = built.scene.actuation[0].hinges[:3]
+        col = {int(h): i for i, h in enumerate(built.scene.sensors)}
+        rest = built.params.hinge_rest
+        curves = [(f"crease {int(h)}", np.degrees(rec.crease_angles[:, col[int(h)]] - rest[h]))
+                  for h in inputs]
+        curves.append(("10 x input u", 10 * u, {"ls": "--", "color": "0.4"}))
+        panel = PlotPanel(t, curves, width=max(1, args.width // 2), height=args.height,
+                          ylabel="input crease change (deg)")
+    return Overlay(times=t[idx], panel=panel)
+
+
+def cmd_gallery(args) -> int:
+    return _with_gl_fallback(_gallery, args)
+
+
+def _gallery(args) -> int:
+    from origami_mj.rendering.gallery import make_gallery
+
+    records = make_gallery(args.out, small=args.small, only=args.only)
+    if args.json:
+        print(json.dumps(records, indent=2))
+    else:
+        for r in records:
+            print(f"wrote {r['file']}: {r['frames']} frame(s), {r['bytes'] / 1e6:.2f} MB, "
+                  f"model fills {100 * r['model_fraction']:.0f} % of the first frame")
     return 0
 
 
@@ -414,8 +466,21 @@ def main(argv=None) -> int:
     pr.add_argument("--freq", type=float, default=2.0, help="input frequency, Hz")
     pr.add_argument("--fps", type=float, default=30.0)
     pr.add_argument("--seed", type=int, default=0)
-    pr.add_argument("--out", default="out/render.mp4")
+    pr.add_argument("--out", default="out/render.mp4", help=".mp4, .gif (a loop) or .png "
+                    "(a still of the last frame)")
+    from origami_mj.rendering.options import add_view_args
+
+    add_view_args(pr, fps=False)
     pr.set_defaults(func=cmd_render)
+
+    pg = sub.add_parser("gallery", help="the README's pictures (PNG stills, GIF loops)")
+    pg.add_argument("--out", default="docs")
+    pg.add_argument("--only", action="append", metavar="NAME",
+                    help="one picture (repeatable): reservoir_roles, reservoir_strain, "
+                         "quadruped_trot, miura_crawler")
+    pg.add_argument("--small", action="store_true", help="tiny frames and runs (tests)")
+    pg.add_argument("--json", action="store_true")
+    pg.set_defaults(func=cmd_gallery)
 
     pd = sub.add_parser("demo", help="the main job: reservoir sheet, settle, drive, outputs")
     pd.add_argument("--out", default="out/demo")

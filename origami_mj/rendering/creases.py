@@ -98,6 +98,7 @@ class CreaseLines:
             i, j = self.bars[b]
             mujoco.mjv_connector(g, cap, self.width[b], x[i], x[j])
             g.emission = 0.25  # lines keep their colour on the shaded side
+            g.segid = scene.ngeom  # segmentation rendering identifies geoms by it
             scene.ngeom += 1
             added += 1
         return added

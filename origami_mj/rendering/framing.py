@@ -48,6 +48,34 @@ def fit_distance(points, lookat, azimuth: float, elevation: float, fovy_deg: flo
     return float(max(need.max(), 1e-6))
 
 
+def fit_view(points, azimuth: float, elevation: float, fovy_deg: float, aspect: float,
+             fill: float = 0.9, iterations: int = 3):
+    """(lookat, distance): the camera aims where the points' projection is centred in
+    the frame and stands as close as :func:`fit_distance` allows."""
+    x = np.asarray(points, dtype=float).reshape(-1, 3)
+    lookat = (x.min(axis=0) + x.max(axis=0)) / 2
+    f, r, u = camera_axes(azimuth, elevation)
+    d = fit_distance(x, lookat, azimuth, elevation, fovy_deg, aspect, fill)
+    for _ in range(iterations):
+        v = x - (lookat - d * f)
+        depth = v @ f
+        sx, sy = (v @ r) / depth, (v @ u) / depth
+        # move the aim by the projection's off-centre, then fit again
+        lookat = lookat + d * ((sx.max() + sx.min()) / 2 * r + (sy.max() + sy.min()) / 2 * u)
+        d = fit_distance(x, lookat, azimuth, elevation, fovy_deg, aspect, fill)
+    return lookat, d
+
+
+def auto_azimuth(points, offset: float = 0.0) -> float:
+    """Azimuth (deg) that shows the points' longest horizontal axis across the frame,
+    turned by ``offset`` deg (-90: looking along that axis)."""
+    xy = np.asarray(points, dtype=float)[:, :2]
+    xy = xy - xy.mean(axis=0)
+    w, vecs = np.linalg.eigh(xy.T @ xy)
+    long = vecs[:, np.argmax(w)]
+    return float(np.degrees(np.arctan2(long[1], long[0])) + 90.0 + offset)
+
+
 def parse_camera(camera: str) -> tuple[float, float]:
     """A preset name (:data:`CAMERA_PRESETS`) or ``'AZ,EL'`` in degrees -> (az, el)."""
     if camera in CAMERA_PRESETS:

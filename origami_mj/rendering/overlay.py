@@ -12,6 +12,7 @@ moving artists are redrawn per frame (matplotlib's blitting), so a panel costs a
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -68,7 +69,9 @@ class PlotPanel:
         # the legend is static: it shows the live artists' styles
         ax.legend(handles=[ln for ln, _ in self.live], fontsize=small - 1, loc="upper left",
                   framealpha=0.8)
-        fig.tight_layout(pad=0.4)
+        with warnings.catch_warnings():  # tiny test panels cannot fit every label
+            warnings.simplefilter("ignore")
+            fig.tight_layout(pad=0.4)
         self.ax, self.fig = ax, fig
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(fig.bbox)

@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from .creases import PAPER_RGBA, CreaseLines, FacetEnergy, bar_roles, check_color_by, colormap_rgb
-from .framing import check_size, fit_distance
+from .framing import auto_azimuth, check_size, fit_view
 from .style import RenderStyle, style_xml
 from .writers import FrameWriter, write_png
 
@@ -38,6 +38,11 @@ def _twin_xml(built, style: RenderStyle, color_by: str) -> str:
 
     root = ET.fromstring(mjcf_xml(built.pattern, built.scene, built.params, draw_facets=True))
     flex = root.find("deformable/flex")
+    nodes = built.pattern.nodes
+    ext = float(np.ptp(nodes, axis=0).max())
+    if color_by != "none":
+        # a thin sheet, so that crease lines on both of its sides show (drawing only)
+        flex.set("radius", f"{min(float(flex.get('radius', 0.005)), 0.0015 * ext):.6g}")
     if color_by == "role":
         flex.set("rgba", " ".join(f"{c:g}" for c in PAPER_RGBA))
     elif color_by == "strain":
@@ -54,8 +59,6 @@ def _twin_xml(built, style: RenderStyle, color_by: str) -> str:
                                          "width": str(_TEXELS * nf), "height": "2",
                                          "rgb1": "1 1 1"})
         ET.SubElement(asset, "material", {"name": "_strain", "texture": "_cmap"})
-    nodes = built.pattern.nodes
-    ext = float(np.ptp(nodes, axis=0).max())
     floor_z = None
     if not built.scene.contact:  # a visual floor a little below the sheet
         floor_z = float(nodes[:, 2].min() - 0.25 * ext)
@@ -63,6 +66,8 @@ def _twin_xml(built, style: RenderStyle, color_by: str) -> str:
                      floor_z)
 
 
+STRAIN_DECADES = 3.0
+"""Strain colouring spans this many decades of energy below the top of the scale."""
 _TEXELS = 4
 """Texels per facet in the strain texture: a facet's texture coordinate falls in the
 middle of its own texels, so texture filtering never mixes two facets' colours."""
@@ -77,23 +82,27 @@ class FrameRenderer:
     Args:
         built: the :class:`~origami_mj.mjcf.builder.BuiltModel` whose states are drawn.
         width, height: pixels (integers in [1, 8192]).
-        azimuth, elevation: camera direction, deg.
+        azimuth, elevation: camera direction, deg; azimuth None: of 30, 60 and 90 deg
+            off the model's longest horizontal axis, the one whose first frame shows
+            the most model.
         zoom: > 1 moves the camera closer than the fitted distance.
         style: a :class:`RenderStyle` (default: floor and sky, no shadows, no AA);
             :data:`~origami_mj.rendering.style.PLAIN` is the old black background.
         color_by: 'role' (creases coloured by role, see
             :mod:`~origami_mj.rendering.creases`), 'strain' (facets coloured by their
-            elastic energy, viridis, sqrt scale) or 'none' (one colour, flex edges).
-        fill: fraction of the half-frame the model reaches on the first frame; the
-            camera keeps that distance and follows the nodes' bounding-box centre.
+            elastic energy, viridis, log scale over
+            :data:`STRAIN_DECADES` decades) or 'none' (one colour, flex edges).
+        fill: fraction of the half-frame the model reaches on the first frame (the
+            view is centred on the model's projection); the camera keeps that distance
+            and follows the nodes' bounding box (a tracking camera).
         strain_scale: energy (J) at the top of the colour scale; None: each frame's
             largest facet energy.
     """
 
     def __init__(self, built, width: int = 640, height: int = 480,
-                 azimuth: float = 60.0, elevation: float = -35.0, zoom: float = 1.0,
+                 azimuth: float | None = None, elevation: float = -35.0, zoom: float = 1.0,
                  style: RenderStyle | None = None, color_by: str = "role",
-                 fill: float = 0.85, strain_scale: float | None = None):
+                 fill: float = 0.9, strain_scale: float | None = None):
         check_size(width, height)
         check_color_by(color_by)
         if not (np.isfinite(zoom) and zoom > 0):
@@ -135,12 +144,12 @@ class FrameRenderer:
         self.lines = None
         if color_by != "none":
             roles = bar_roles(built.pattern, built.scene)
-            radius = max(0.004 * ext, 1.4 * float(self.model.flex_radius[0]))
+            radius = max(0.0035 * ext, 2.0 * float(self.model.flex_radius[0]))
             self.lines = CreaseLines(built.pattern, roles, radius,
                                      rgba=(0.2, 0.2, 0.22, 1.0) if color_by == "strain" else None)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.camera.azimuth = azimuth
+        self.camera.azimuth = np.nan if azimuth is None else float(azimuth)
         self.camera.elevation = elevation
         self.zoom = float(zoom)
         self.fill = float(fill)
@@ -156,7 +165,10 @@ class FrameRenderer:
         tid, adr, nc = self._cmap
         e = self._energy(x, ctrl)
         top = self.strain_scale or float(e.max())
-        level = np.sqrt(np.clip(e / top, 0.0, 1.0)) if top > 0 else np.zeros_like(e)
+        # log scale: facet energies in one frame span two to three decades
+        ratio = np.clip(e / top, 10.0 ** -STRAIN_DECADES, 1.0) if top > 0 else None
+        level = (np.zeros_like(e) if ratio is None
+                 else 1.0 + np.log10(ratio) / STRAIN_DECADES)
         # facet i owns texels [4 i, 4 i + 4) of the texture (see _TEXELS)
         rgb = colormap_rgb(256)[np.round(level * 255).astype(int)]
         tex = np.full((2, _TEXELS * len(e), nc), 255, dtype=np.uint8)
@@ -171,19 +183,71 @@ class FrameRenderer:
         mujoco.mj_forward(self.model, self.data)  # a render before forward is black
         x = self.node_positions()
         lo, hi = x.min(axis=0), x.max(axis=0)
-        self.camera.lookat[:] = (lo + hi) / 2
         if not self._fitted:
-            d = fit_distance(x, self.camera.lookat, self.camera.azimuth,
-                             self.camera.elevation, float(self.model.vis.global_.fovy),
-                             self.width / self.height, self.fill)
-            self.camera.distance = d / self.zoom
-            self._fitted = True
+            self._fit(x)
+        # tracking: the aim keeps its place relative to the nodes' bounding box
+        self.camera.lookat[:] = (lo + hi) / 2 + self._offset
         if self._cmap is not None:
             self._set_colors(x, ctrl)
         self.renderer.update_scene(self.data, camera=self.camera, scene_option=self.option)
         if self.lines is not None:
             self.lines.add_to(self.renderer.scene, x)
         return self.renderer.render().copy()
+
+    def _fit(self, x) -> None:
+        """Aim and distance for the nodes ``x``; an automatic azimuth is the candidate
+        (30, 60 or 90 deg off the longest horizontal axis) whose frame shows the most
+        model (segmentation-measured)."""
+        lo, hi = x.min(axis=0), x.max(axis=0)
+        if self.camera.azimuth == self.camera.azimuth:  # given (not nan)
+            candidates = [float(self.camera.azimuth)]
+        else:
+            base = auto_azimuth(x, offset=-90.0)  # along the longest axis
+            candidates = [base + a for a in (30.0, 60.0, 90.0)]
+        best = None
+        for az in candidates:
+            self.camera.azimuth = az
+            lookat, d = fit_view(x, az, self.camera.elevation,
+                                 float(self.model.vis.global_.fovy),
+                                 self.width / self.height, self.fill)
+            self._offset = lookat - (lo + hi) / 2
+            self.camera.lookat[:] = lookat
+            self.camera.distance = d / self.zoom
+            if len(candidates) == 1:
+                break
+            score = self._fraction()
+            if best is None or score > best[0]:
+                best = (score, az, self._offset.copy(), self.camera.distance)
+        if best is not None:
+            _, self.camera.azimuth, self._offset, self.camera.distance = best
+        self._fitted = True
+
+    def _fraction(self) -> float:
+        r = self.renderer
+        r.enable_segmentation_rendering()
+        try:
+            r.update_scene(self.data, camera=self.camera, scene_option=self.option)
+            if self.lines is not None:
+                self.lines.add_to(r.scene, self.node_positions())
+            seg = r.render()
+        finally:
+            r.disable_segmentation_rendering()
+        objid, objtype = seg[..., 0], seg[..., 1]
+        background = objid == -1
+        floor = np.zeros_like(background)
+        for name in ("_floor", "ground"):
+            try:
+                gid = self.model.geom(name).id
+            except KeyError:
+                continue
+            floor |= (objtype == int(mujoco.mjtObj.mjOBJ_GEOM)) & (objid == gid)
+        return float(np.mean(~(background | floor)))
+
+    def model_fraction(self, qpos: np.ndarray) -> float:
+        """Fraction of the frame's pixels that show the model at ``qpos`` (not the floor,
+        not the sky), from MuJoCo's segmentation rendering."""
+        self.render_qpos(qpos)
+        return self._fraction()
 
     def close(self) -> None:
         self.renderer.close()
