@@ -186,8 +186,9 @@ def _gallery(args) -> int:
         print(json.dumps(records, indent=2))
     else:
         for r in records:
-            print(f"wrote {r['file']}: {r['frames']} frame(s), {r['bytes'] / 1e6:.2f} MB, "
-                  f"model fills {100 * r['model_fraction']:.0f} % of the first frame")
+            fill = ("" if r["model_fraction"] is None else
+                    f", model fills {100 * r['model_fraction']:.0f} % of the first frame")
+            print(f"wrote {r['file']}: {r['frames']} frame(s), {r['bytes'] / 1e6:.2f} MB{fill}")
     return 0
 
 
@@ -348,7 +349,9 @@ def cmd_robot(args) -> int:
     if args.video:
         from origami_mj.rendering.video import write_model_video
 
-        m = crawler.drawing_model() if args.name == "kresling-crawler" else crawler.model
+        from origami_mj.rendering.style import crawler_twin
+
+        m = crawler_twin(crawler)  # floor, sky and lights on a drawing twin
         dt = rec.time[1] - rec.time[0]
         stride = max(1, int(round(1.0 / (30.0 * dt))))
         qpos = rec.qpos[::stride]

@@ -198,5 +198,5 @@ def test_gallery_small_mode_writes_its_files(tmp_path):
         assert os.path.getsize(r["file"]) == r["bytes"] > 100
         assert r["bytes"] < 2e6
         assert r["command"].startswith("origami-mj gallery --out")
-        assert r["model_fraction"] >= 1 / 3
+        assert r["model_fraction"] is None or r["model_fraction"] >= 1 / 3
     assert not [f for f in os.listdir(out) if f.startswith(".tmp-")]

@@ -9,7 +9,8 @@ checker floor of 10 mm squares. Runs are open loop or teacher-forced (no readout
 trained here: the pictures show the mechanics, not a trained controller); each caption
 says which. :func:`make_gallery` returns one record per picture: ``file``, ``caption``,
 ``command``, ``bytes``, ``frames`` and ``model_fraction`` (the share of the first
-frame's pixels that show the model, measured by segmentation rendering).
+frame's pixels that show the model, measured by segmentation rendering; None for the
+Kresling crawler, drawn through a generic MuJoCo model with its pipe).
 """
 
 from __future__ import annotations
@@ -26,7 +27,8 @@ from .video import FrameRenderer, strain_scale
 from .writers import FrameWriter, write_png
 
 GRID_M = 0.01
-ITEMS = ("reservoir_roles", "reservoir_strain", "quadruped_trot", "miura_crawler")
+ITEMS = ("reservoir_roles", "reservoir_strain", "quadruped_trot", "miura_crawler",
+         "kresling_crawler")
 
 
 def _sizes(small: bool, still: bool):
@@ -197,8 +199,43 @@ def miura_crawler(out: str, small: bool = False) -> dict:
                        "centre of mass. Floor squares 10 mm."}
 
 
+def kresling_crawler(out: str, small: bool = False) -> dict:
+    from origami_mj.robots.kresling_crawler import KreslingCrawler
+
+    from .style import crawler_twin
+    from .video import write_model_video
+
+    crawler = KreslingCrawler()
+    rec = crawler.run(cycles=0.05 if small else 1.0)
+    style = RenderStyle(grid=GRID_M, shadows=not small, samples=0 if small else 4)
+    model = crawler_twin(crawler, style)
+    fps = 10.0 if small else 8.0
+    dt = rec.time[1] - rec.time[0]
+    stride = max(1, int(round(1.0 / (fps * dt))))
+    start = 0 if small else int(np.searchsorted(rec.time, 0.25 * crawler.cycle_period))
+    idx = np.arange(start, len(rec.time), stride)[: 3 if small else None]
+    w, h, pw = _sizes(small, False)
+    t = rec.time[idx]
+    panel = PlotPanel(t, [("total length", rec.lengths[idx].sum(axis=1) * 1e3),
+                          ("commanded", rec.commanded_length[idx] * 1e3, {"ls": "--"}),
+                          ("tail ring travel", (rec.tail_x[idx] - rec.tail_x[0]) * 1e3,
+                           {"ls": ":"})],
+                      width=pw, height=h, ylabel="mm", title="one actuation cycle")
+    path = os.path.join(out, "kresling_crawler.gif")
+    write_model_video(path, model, rec.qpos[idx], fps=fps, width=w, height=h,
+                      track_body="ring1", distance=0.2, azimuth=120.0, elevation=-20.0,
+                      overlay=Overlay(times=t, panel=panel))
+    return {"file": path, "frames": len(idx), "model_fraction": None,
+            "caption": "The one-actuator Kresling crawler (Chapter 3, Table 3.1 module) in "
+                       "its 47.5 mm pipe over one 4 s actuation cycle after the ramp: "
+                       "mountain creases red, valley creases blue, anchor pads green; the "
+                       "camera tracks the middle ring. Right: the module's total length "
+                       "against the command, and the tail ring's travel. Floor squares "
+                       "10 mm."}
+
+
 MAKERS = {f.__name__: f for f in (reservoir_roles, reservoir_strain, quadruped_trot,
-                                  miura_crawler)}
+                                  miura_crawler, kresling_crawler)}
 
 
 def make_gallery(out: str = "docs", small: bool = False, only=None) -> list[dict]:

@@ -146,3 +146,34 @@ def style_xml(xml: str, style: RenderStyle, center, extent: float,
         "diffuse": "0.55 0.55 0.55", "specular": "0.1 0.1 0.1",
         "castshadow": "true" if style.shadows else "false"})
     return ET.tostring(root, encoding="unicode")
+
+
+def styled_model(xml: str, style: RenderStyle, floor_z: float | None = None):
+    """Compile ``xml`` with ``style`` added: a drawing twin of any MJCF model (same qpos
+    layout). The key light and floor are placed from the model's own ``stat`` centre
+    and extent; ``floor_z`` (m) overrides the floor height."""
+    from origami_mj.mjcf.builder import _compile_quietly
+
+    plain = _compile_quietly(xml)
+    center, extent = np.array(plain.stat.center), float(plain.stat.extent)
+    twin = _compile_quietly(style_xml(xml, style, center, extent, floor_z))
+    if twin.nq != plain.nq:
+        raise RuntimeError("the styled twin's qpos layout differs from the model's")
+    return twin
+
+
+def crawler_twin(crawler, style: RenderStyle | None = None):
+    """Styled drawing twin of a one-actuator crawler: the Kresling crawler with every
+    crease and the pipe (floor just under the pipe), or the compliant crawler (its
+    ground gets the checker floor). Same qpos layout as ``crawler.model``."""
+    import dataclasses
+
+    style = RenderStyle() if style is None else style
+    spec = crawler.spec
+    if hasattr(spec, "pipe_radius"):  # the Kresling module
+        from origami_mj.mjcf.kresling_module import build_kresling_module
+
+        _, xml = build_kresling_module(dataclasses.replace(spec, drawing=True))
+        floor = None if spec.pipe_radius is None else -spec.pipe_radius - 0.004
+        return styled_model(xml, style, floor_z=floor)
+    return styled_model(crawler.xml, style)

@@ -315,15 +315,27 @@ def render_still(path: str, built, qpos, width: int = 640, height: int = 480, ct
     return write_png(path, img)
 
 
+def _visible_points(model, data) -> np.ndarray:
+    """Centres +- bounding radius along x, y, z of the drawn, non-plane geoms, m."""
+    keep = ((model.geom_type != int(mujoco.mjtGeom.mjGEOM_PLANE))
+            & (model.geom_rgba[:, 3] > 0) & (model.geom_group < 3))
+    if not np.any(keep):
+        return data.xpos[1:]
+    c, r = data.geom_xpos[keep], model.geom_rbound[keep][:, None]
+    return np.concatenate([c + r * e for e in np.vstack([np.eye(3), -np.eye(3)])])
+
+
 def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
                       fps: float = 30.0, width: int = 640, height: int = 480,
                       lookat=None, distance: float | None = None, azimuth: float = 90.0,
                       elevation: float = -20.0, track_body: str | None = None,
-                      overlay=None) -> str:
+                      overlay=None, fill: float = 0.9) -> str:
     """Render qpos frames of any model with a free camera to .mp4 or .gif (headless).
 
     ``track_body`` keeps that body at the centre of the view; otherwise the camera looks
-    at ``lookat`` (default: the model's centre) from ``distance`` (default: 1.5 extents).
+    at ``lookat`` or, unset, follows the visible geoms (a tracking camera). An unset
+    ``distance`` is fitted on the first frame so that every visible geom's bounding
+    sphere lies within ``fill`` of the half-frame (:func:`fit_view`; planes excluded).
     For a floor and sky, compile the model from :func:`~origami_mj.rendering.style.
     style_xml` of its MJCF first.
     """
@@ -349,6 +361,18 @@ def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
             for k, q in enumerate(frames):
                 data.qpos[:] = q
                 mujoco.mj_forward(model, data)
+                follow = lookat is None and body is None
+                if follow or (k == 0 and distance is None):
+                    pts = _visible_points(model, data)
+                    box = (pts.min(axis=0) + pts.max(axis=0)) / 2
+                if k == 0 and (distance is None or follow):
+                    look, d = fit_view(pts, azimuth, elevation,
+                                       float(model.vis.global_.fovy), width / height, fill)
+                    offset = look - box
+                    if distance is None:
+                        cam.distance = d
+                if follow:  # tracking: the aim keeps its place relative to the geoms
+                    cam.lookat[:] = box + offset
                 if body is not None:
                     cam.lookat[:] = data.xpos[body]
                 renderer.update_scene(data, camera=cam)
