@@ -267,8 +267,7 @@ def _ground_robot(args) -> int:
         from origami_mj.rendering.video import write_video
 
         frames = np.concatenate([tr.qpos, cl.qpos]) if args.video_all else cl.qpos
-        view = ({"azimuth": 60.0, "elevation": -35.0} if args.name == "crawler"
-                else {"azimuth": 125.0, "elevation": -12.0, "zoom": 1.3})
+        view = {"elevation": -35.0 if args.name == "crawler" else -25.0}  # fitted, tracking
         write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period),
                     **view)
         out["video"] = args.video

@@ -179,6 +179,6 @@ def _trot_demo(out_dir: str, video: bool, train_seconds: float = 120.0,
 
         path = os.path.join(out_dir, "quadruped_trot.mp4")
         write_video(path, robot.built, cl.qpos, fps=1.0 / (record * robot.sample_period),
-                    width=480, height=360, azimuth=125.0, elevation=-12.0, zoom=1.3)
+                    width=480, height=360, elevation=-25.0)  # fitted, tracking camera
         out["video"] = path
     return out
