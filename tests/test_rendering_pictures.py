@@ -200,3 +200,21 @@ def test_gallery_small_mode_writes_its_files(tmp_path):
         assert r["command"].startswith("origami-mj gallery --out")
         assert r["model_fraction"] is None or r["model_fraction"] >= 1 / 3
     assert not [f for f in os.listdir(out) if f.startswith(".tmp-")]
+
+
+def test_readme_gallery_pictures_exist_are_small_and_name_their_command():
+    import re
+
+    root = os.path.join(os.path.dirname(__file__), "..")
+    with open(os.path.join(root, "README.md")) as f:
+        text = f.read()
+    gallery = text[text.index("## Gallery"):text.index("## Using it")]
+    pictures = re.findall(r"!\[[^\]]*\]\((docs/[\w.]+)\)\n\n\*`([^`]*)`", gallery)
+    from origami_mj.rendering.gallery import ITEMS
+
+    assert len(pictures) >= 4
+    assert sorted(os.path.basename(p).split(".")[0] for p, _ in pictures) == sorted(ITEMS)
+    for path, command in pictures:
+        name = os.path.basename(path).split(".")[0]
+        assert os.path.getsize(os.path.join(root, path)) < 2e6
+        assert command == f"origami-mj gallery --out docs --only {name}"

@@ -6,10 +6,13 @@ present (Mesa's software EGL works without a GPU). For OSMesa set ``MUJOCO_GL=os
 before starting Python; the ``origami-mj render`` command falls back to it by itself
 (it re-runs in a fresh process when an EGL context cannot be created).
 
-Facets are drawn by the model's physics-free flex as shaded surfaces with the crease
-lines on top; a simulation model built without it (``draw_facets=False``, the fast
-choice) is rendered through a twin model with the flex, which has the same qpos layout.
-The camera frames the pattern and follows its centroid.
+Frames come from a *drawing twin*: the model's MJCF recompiled with the physics-free
+facet flex, a checker floor, a sky and lights (:mod:`~origami_mj.rendering.style`), with
+crease lines coloured by role or facets by strain energy
+(:mod:`~origami_mj.rendering.creases`). It has the same qpos layout as the simulated
+model, which is never changed, so rendering costs the simulation nothing. The camera is
+fitted to the model on the first frame and follows it (:mod:`~origami_mj.rendering.
+framing`).
 """
 
 from __future__ import annotations
