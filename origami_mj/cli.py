@@ -243,6 +243,7 @@ def _ground_robot(args) -> int:
     import time
 
     t0 = time.perf_counter()
+    view = _robot_view(args)  # bad picture options fail before the long run
     common = dict(seed=args.seed, contact=not args.no_contact)
     if args.name == "crawler":
         from origami_mj.robots.miura_crawler import MiuraCrawler
@@ -267,12 +268,30 @@ def _ground_robot(args) -> int:
         from origami_mj.rendering.video import write_video
 
         frames = np.concatenate([tr.qpos, cl.qpos]) if args.video_all else cl.qpos
-        view = {"elevation": -35.0 if args.name == "crawler" else -25.0}  # fitted, tracking
+        times = np.concatenate([tr.qpos_time, cl.qpos_time]) if args.video_all else cl.qpos_time
+        overlay = None
+        if args.overlay != "none":
+            from origami_mj.rendering.overlay import Overlay
+            from origami_mj.rendering.panels import robot_panel
+
+            panel = (robot_panel(robot, cl, max(1, args.width // 2), args.height)
+                     if args.overlay == "plot" else None)
+            overlay = Overlay(times=times, panel=panel)
         write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period),
-                    **view)
+                    width=args.width, height=args.height, overlay=overlay, **view)
         out["video"] = args.video
     out["wall_seconds"] = time.perf_counter() - t0
     return _report(out, args.json)
+
+
+def _robot_view(args) -> dict:
+    """FrameRenderer keywords of ``robot ... --video`` (fitted, tracking camera)."""
+    from origami_mj.rendering.options import view_kwargs
+
+    view = view_kwargs(args)
+    if args.camera == "auto":
+        view["elevation"] = -35.0 if args.name == "crawler" else -25.0
+    return view
 
 
 def _report(out: dict, as_json: bool) -> int:
@@ -355,7 +374,8 @@ def cmd_robot(args) -> int:
         stride = max(1, int(round(1.0 / (30.0 * dt))))
         qpos = rec.qpos[::stride]
         write_model_video(args.video, m, qpos, fps=1.0 / (stride * dt), track_body=track[0],
-                          distance=track[1], azimuth=120.0, elevation=-25.0)
+                          distance=track[1], azimuth=120.0, elevation=-25.0,
+                          width=getattr(args, "width", 640), height=getattr(args, "height", 480))
         out["video"] = args.video
     return _report(out, args.json)
 
@@ -518,7 +538,10 @@ def main(argv=None) -> int:
                     help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
     pb.add_argument("--direction", choices=["forward", "backward"], default="forward",
                     help="compliant crawler: the Cycle-1 (forward) or Cycle-2 (backward) design")
-    pb.add_argument("--video", help="write an mp4 of the run here")
+    pb.add_argument("--video", help="write an mp4 (or .gif) of the run here")
+    from origami_mj.rendering.options import add_view_args
+
+    add_view_args(pb, fps=False)  # crawler/quadruped videos (width/height: all robots)
     pb.add_argument("--json", action="store_true")
     pb.set_defaults(func=cmd_robot)
 

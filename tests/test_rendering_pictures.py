@@ -218,3 +218,28 @@ def test_readme_gallery_pictures_exist_are_small_and_name_their_command():
         name = os.path.basename(path).split(".")[0]
         assert os.path.getsize(os.path.join(root, path)) < 2e6
         assert command == f"origami-mj gallery --out docs --only {name}"
+
+
+@pytest.mark.parametrize("args", [["--width", "0"], ["--camera", "up"]])
+def test_robot_video_options_fail_before_the_run(tmp_path, args):
+    from origami_mj.cli import main
+
+    out = tmp_path / "q.mp4"
+    assert main(["robot", "quadruped", "--video", str(out), *args]) == 2
+    assert not out.exists()
+
+
+def test_robot_panels_plot_the_right_quantities():
+    """The quadruped's panel plots leg creases against targets, the crawler's its travel."""
+    from origami_mj.rendering.panels import robot_panel
+    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    for robot, labels in ((OrigamiQuadruped(seed=0), ["leg 1 crease", "its target",
+                                                        "leg 2 crease", "its target"]),
+                          (MiuraCrawler(seed=0), ["centre of mass"])):
+        n = 5
+        t = np.arange(n) * robot.sample_period
+        run = robot.run(n, targets=robot.targets(t))
+        panel = robot_panel(robot, run, 60, 48)
+        assert [ln.get_label() for ln, _ in panel.live] == labels

@@ -21,6 +21,7 @@ import os
 import numpy as np
 
 from .overlay import Overlay, PlotPanel
+from .panels import robot_panel
 from .style import RenderStyle
 from .creases import FacetEnergy
 from .video import FrameRenderer, strain_scale
@@ -157,19 +158,8 @@ def quadruped_trot(out: str, small: bool = False) -> dict:
     robot = OrigamiQuadruped(gait="trot", seed=0)
     run, qpos, qt, fps = _robot_loop(robot, 0.2 if small else 4.0, 0.1 if small else 2.0,
                                      10.0 if small else 15.0, small)
-    sel = (run.time >= qt[0] - 1e-12) & (run.time <= qt[-1] + 1e-12)
-    curves = []
-    for leg, color in ((0, "#d62728"), (1, "#1f5fd6")):
-        ch = robot.channels[leg]
-        hinge = int(ch.hinges[0])
-        col = int(np.flatnonzero(robot.sensors == hinge)[0])
-        rest = robot.rest_angles[hinge] + ch.sign_array()[0] * robot.feedback_weights[leg] \
-            * np.tanh(run.outputs[sel, leg])
-        curves += [(f"leg {leg + 1} crease", np.degrees(run.states[sel, col]), {"color": color}),
-                   ("its target", np.degrees(rest), {"color": color, "ls": "--"})]
     w, h, pw = _sizes(small, False)
-    panel = PlotPanel(run.time[sel], curves, width=pw, height=h, ylabel="angle (deg)",
-                      title="trot: legs 1 and 2")
+    panel = robot_panel(robot, run, pw, h, qt[0], qt[-1])
     path = os.path.join(out, "quadruped_trot.gif")
     frames, frac = _draw(path, robot.built, qpos, qt, fps, panel, small, elevation=-25.0)
     return {"file": path, "frames": frames, "model_fraction": frac,
@@ -185,11 +175,8 @@ def miura_crawler(out: str, small: bool = False) -> dict:
     robot = MiuraCrawler(seed=0)
     run, qpos, qt, fps = _robot_loop(robot, 0.2 if small else 2.0, 0.1 if small else 6.0,
                                      10.0 if small else 5.0, small)
-    sel = (run.time >= qt[0] - 1e-12) & (run.time <= qt[-1] + 1e-12)
-    y = (run.com[sel, robot.travel_axis] - run.com[0, robot.travel_axis]) * 1e3
     w, h, pw = _sizes(small, False)
-    panel = PlotPanel(run.time[sel], [("centre of mass", y)], width=pw, height=h,
-                      ylabel="travel along +y (mm)", title="crawling")
+    panel = robot_panel(robot, run, pw, h, qt[0], qt[-1])
     path = os.path.join(out, "miura_crawler.gif")
     frames, frac = _draw(path, robot.built, qpos, qt, fps, panel, small)
     return {"file": path, "frames": frames, "model_fraction": frac,
