@@ -112,6 +112,9 @@ def _render(args) -> int:
     from origami_mj.rendering.video import write_video
     from origami_mj.simulation.simulator import LatticeSimulation
 
+    from origami_mj.rendering.options import view_kwargs
+
+    view = view_kwargs(args)  # validates --width, --height, --fps, --camera first
     if args.xml:
         from origami_mj.rendering.video import write_model_video
 
@@ -122,12 +125,12 @@ def _render(args) -> int:
         for _ in range(int(args.seconds * args.fps)):
             mujoco.mj_step(model, data, steps_per_frame)
             frames.append(data.qpos.copy())
-        write_model_video(args.out, model, np.array(frames), fps=args.fps)
+        write_model_video(args.out, _xml_twin(args.xml, view["style"], model),
+                          np.array(frames), fps=args.fps, width=args.width,
+                          height=args.height, azimuth=view.get("azimuth", 60.0),
+                          elevation=view.get("elevation", -35.0))
         print(args.out)
         return 0
-    from origami_mj.rendering.options import view_kwargs
-
-    view = view_kwargs(args)  # validates --width, --height, --fps, --camera first
     pattern = _miura(args)
     scene = _default_scene(pattern, args.seed)
     built: BuiltModel = build(pattern, scene)
@@ -153,6 +156,20 @@ def _render(args) -> int:
                     overlay=overlay, **view)
     print(args.out)
     return 0
+
+
+def _xml_twin(path, style, model):
+    """The file's model with the floor and sky, or the model itself when the text does
+    not compile outside its folder (relative asset paths)."""
+    from origami_mj.rendering.style import styled_model
+
+    with open(path) as f:
+        xml = f.read()
+    try:
+        twin = styled_model(xml, style)
+    except ValueError:
+        return model
+    return twin if twin.nq == model.nq else model
 
 
 def _render_overlay(args, built, t, u, rec, idx):
