@@ -110,6 +110,8 @@ class FrameRenderer:
         check_color_by(color_by)
         if not (np.isfinite(zoom) and zoom > 0):
             raise ValueError(f"zoom={zoom!r} is invalid: must be > 0 and finite")
+        if not (np.isfinite(fill) and 0 < fill <= 1):
+            raise ValueError(f"fill={fill!r} is invalid: must be in (0, 1]")
         if strain_scale is not None and not (np.isfinite(strain_scale) and strain_scale > 0):
             raise ValueError(f"strain_scale={strain_scale!r} is invalid: must be > 0 J")
         self.built = built
