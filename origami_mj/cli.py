@@ -112,6 +112,9 @@ def _render(args) -> int:
     from origami_mj.rendering.video import write_video
     from origami_mj.simulation.simulator import LatticeSimulation
 
+    from origami_mj.rendering.options import view_kwargs
+
+    view = view_kwargs(args)  # validates --width, --height, --fps, --camera first
     if args.xml:
         from origami_mj.rendering.video import write_model_video
 
@@ -122,7 +125,10 @@ def _render(args) -> int:
         for _ in range(int(args.seconds * args.fps)):
             mujoco.mj_step(model, data, steps_per_frame)
             frames.append(data.qpos.copy())
-        write_model_video(args.out, model, np.array(frames), fps=args.fps)
+        write_model_video(args.out, _xml_twin(args.xml, view["style"], model),
+                          np.array(frames), fps=args.fps, width=args.width,
+                          height=args.height, azimuth=view.get("azimuth", 60.0),
+                          elevation=view.get("elevation", -35.0))
         print(args.out)
         return 0
     pattern = _miura(args)
@@ -134,8 +140,72 @@ def _render(args) -> int:
     u = 2.0 * np.sin(2 * np.pi * args.freq * t)
     rec = sim.run(u[:, None], record_qpos=True)
     stride = max(1, int(round(1.0 / (args.fps * dt))))
-    write_video(args.out, built, rec.qpos[::stride], fps=1.0 / (stride * dt))
+    idx = np.arange(0, len(t), stride)
+    overlay = _render_overlay(args, built, t, u, rec, idx)
+    if args.out.lower().endswith(".png"):  # a still of the last frame
+        from origami_mj.rendering.video import render_still
+
+        k = idx[-1]
+        if overlay is not None:
+            overlay.times = t[k:k + 1]
+        render_still(args.out, built, rec.qpos[k], args.width, args.height,
+                     ctrl=u[k:k + 1], overlay=overlay, **view)
+    else:
+        write_video(args.out, built, rec.qpos[idx], fps=1.0 / (stride * dt),
+                    width=args.width, height=args.height, ctrl_frames=u[idx, None],
+                    overlay=overlay, **view)
     print(args.out)
+    return 0
+
+
+def _xml_twin(path, style, model):
+    """The file's model with the floor and sky, or the model itself when the text does
+    not compile outside its folder (relative asset paths)."""
+    from origami_mj.rendering.style import styled_model
+
+    with open(path) as f:
+        xml = f.read()
+    try:
+        twin = styled_model(xml, style)
+    except ValueError:
+        return model
+    return twin if twin.nq == model.nq else model
+
+
+def _render_overlay(args, built, t, u, rec, idx):
+    """``--overlay``: a time stamp, and with 'plot' the input creases' angle changes."""
+    if args.overlay == "none":
+        return None
+    from origami_mj.rendering.overlay import Overlay, PlotPanel
+
+    panel = None
+    if args.overlay == "plot":
+        inputs = built.scene.actuation[0].hinges[:3]
+        col = {int(h): i for i, h in enumerate(built.scene.sensors)}
+        rest = built.params.hinge_rest
+        curves = [(f"crease {int(h)}", np.degrees(rec.crease_angles[:, col[int(h)]] - rest[h]))
+                  for h in inputs]
+        curves.append(("10 x input u", 10 * u, {"ls": "--", "color": "0.4"}))
+        panel = PlotPanel(t, curves, width=max(1, args.width // 2), height=args.height,
+                          ylabel="input crease change (deg)")
+    return Overlay(times=t[idx], panel=panel)
+
+
+def cmd_gallery(args) -> int:
+    return _with_gl_fallback(_gallery, args)
+
+
+def _gallery(args) -> int:
+    from origami_mj.rendering.gallery import make_gallery
+
+    records = make_gallery(args.out, small=args.small, only=args.only)
+    if args.json:
+        print(json.dumps(records, indent=2))
+    else:
+        for r in records:
+            fill = ("" if r["model_fraction"] is None else
+                    f", model fills {100 * r['model_fraction']:.0f} % of the first frame")
+            print(f"wrote {r['file']}: {r['frames']} frame(s), {r['bytes'] / 1e6:.2f} MB{fill}")
     return 0
 
 
@@ -199,6 +269,7 @@ def _ground_robot(args) -> int:
                              "and finite")
     if args.friction is not None and not (math.isfinite(args.friction) and args.friction >= 0):
         raise ValueError(f"--friction={args.friction!r} is invalid: must be >= 0 and finite")
+    view = _robot_view(args)  # bad picture options fail before the long run
     common = dict(seed=args.seed, contact=not args.no_contact)
     if args.name == "crawler":
         from origami_mj.robots.miura_crawler import MiuraCrawler
@@ -230,13 +301,30 @@ def _ground_robot(args) -> int:
         from origami_mj.rendering.video import write_video
 
         frames = np.concatenate([tr.qpos, cl.qpos]) if args.video_all else cl.qpos
-        view = ({"azimuth": 60.0, "elevation": -35.0} if args.name == "crawler"
-                else {"azimuth": 125.0, "elevation": -12.0, "zoom": 1.3})
+        times = np.concatenate([tr.qpos_time, cl.qpos_time]) if args.video_all else cl.qpos_time
+        overlay = None
+        if args.overlay != "none":
+            from origami_mj.rendering.overlay import Overlay
+            from origami_mj.rendering.panels import robot_panel
+
+            panel = (robot_panel(robot, cl, max(1, args.width // 2), args.height)
+                     if args.overlay == "plot" else None)
+            overlay = Overlay(times=times, panel=panel)
         write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period),
-                    **view)
+                    width=args.width, height=args.height, overlay=overlay, **view)
         out["video"] = args.video
     out["wall_seconds"] = time.perf_counter() - t0
     return _report(out, args.json)
+
+
+def _robot_view(args) -> dict:
+    """FrameRenderer keywords of ``robot ... --video`` (fitted, tracking camera)."""
+    from origami_mj.rendering.options import view_kwargs
+
+    view = view_kwargs(args)
+    if args.camera == "auto":
+        view["elevation"] = -35.0 if args.name == "crawler" else -25.0
+    return view
 
 
 def _report(out: dict, as_json: bool) -> int:
@@ -312,12 +400,15 @@ def cmd_robot(args) -> int:
     if args.video:
         from origami_mj.rendering.video import write_model_video
 
-        m = crawler.drawing_model() if args.name == "kresling-crawler" else crawler.model
+        from origami_mj.rendering.style import crawler_twin
+
+        m = crawler_twin(crawler)  # floor, sky and lights on a drawing twin
         dt = rec.time[1] - rec.time[0]
         stride = max(1, int(round(1.0 / (30.0 * dt))))
         qpos = rec.qpos[::stride]
         write_model_video(args.video, m, qpos, fps=1.0 / (stride * dt), track_body=track[0],
-                          distance=track[1], azimuth=120.0, elevation=-25.0)
+                          distance=track[1], azimuth=120.0, elevation=-25.0,
+                          width=getattr(args, "width", 640), height=getattr(args, "height", 480))
         out["video"] = args.video
     return _report(out, args.json)
 
@@ -430,8 +521,21 @@ def main(argv=None) -> int:
     pr.add_argument("--freq", type=float, default=2.0, help="input frequency, Hz")
     pr.add_argument("--fps", type=float, default=30.0)
     pr.add_argument("--seed", type=int, default=0)
-    pr.add_argument("--out", default="out/render.mp4")
+    pr.add_argument("--out", default="out/render.mp4", help=".mp4, .gif (a loop) or .png "
+                    "(a still of the last frame)")
+    from origami_mj.rendering.options import add_view_args
+
+    add_view_args(pr, fps=False)
     pr.set_defaults(func=cmd_render)
+
+    pg = sub.add_parser("gallery", help="the README's pictures (PNG stills, GIF loops)")
+    pg.add_argument("--out", default="docs")
+    pg.add_argument("--only", action="append", metavar="NAME",
+                    help="one picture (repeatable): reservoir_roles, reservoir_strain, "
+                         "quadruped_trot, miura_crawler")
+    pg.add_argument("--small", action="store_true", help="tiny frames and runs (tests)")
+    pg.add_argument("--json", action="store_true")
+    pg.set_defaults(func=cmd_gallery)
 
     pd = sub.add_parser("demo", help="the main job: reservoir sheet, settle, drive, outputs")
     pd.add_argument("--out", default="out/demo")
@@ -478,7 +582,10 @@ def main(argv=None) -> int:
                     help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
     pb.add_argument("--direction", choices=["forward", "backward"], default="forward",
                     help="compliant crawler: the Cycle-1 (forward) or Cycle-2 (backward) design")
-    pb.add_argument("--video", help="write an mp4 of the run here")
+    pb.add_argument("--video", help="write an mp4 (or .gif) of the run here")
+    from origami_mj.rendering.options import add_view_args
+
+    add_view_args(pb, fps=False)  # crawler/quadruped videos (width/height: all robots)
     pb.add_argument("--json", action="store_true")
     pb.set_defaults(func=cmd_robot)
 
