@@ -2,7 +2,10 @@
 
 Importing this package registers the environments, and since Gymnasium imports the
 module named before the colon, ``gymnasium.make("origami_mj.envs:origami_mj/MiuraReservoir-v0")``
-works without importing anything first.
+works without importing anything first. Every id also has a native vector env:
+``gymnasium.make_vec(id, num_envs=N, vectorization_mode="vector_entry_point")`` steps N
+worlds on C threads (:class:`origami_mj.envs._vector.NativeVectorEnv`), and
+:class:`origami_mj.envs.SB3VecEnv` wraps it as a Stable-Baselines3 ``VecEnv``.
 
 | id | scene |
 |---|---|
@@ -15,6 +18,10 @@ works without importing anything first.
 
 from gymnasium.envs.registration import register, registry
 
+from origami_mj.envs._vector import NativeVectorEnv, SB3VecEnv, vector_entry_point
+
+__all__ = ["NativeVectorEnv", "SB3VecEnv"]
+
 _ENVS = {
     "origami_mj/MiuraReservoir-v0": "origami_mj.envs.miura_reservoir:MiuraReservoirEnv",
     "origami_mj/KreslingCrawler-v0": "origami_mj.envs.kresling_crawler:KreslingCrawlerEnv",
@@ -25,4 +32,4 @@ _ENVS = {
 
 for _id, _entry in _ENVS.items():
     if _id not in registry:
-        register(id=_id, entry_point=_entry)
+        register(id=_id, entry_point=_entry, vector_entry_point=vector_entry_point(_entry))

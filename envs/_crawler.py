@@ -1,7 +1,18 @@
-"""What the one-actuator crawler environments share: stepping a ramped length command,
-the forward-speed reward, divergence handling and rendering. A subclass supplies the
-model (``self.model``, ``self.data``), ``self.initial_length`` (m) and the accessors
+"""What the one-actuator crawler environments share: the length servo (a speed- and
+force-limited motor, :class:`~origami_mj.envs._actuation.LengthServo`), the forward-speed
+reward, action checks, divergence handling and rendering. A subclass supplies the model
+(``self.model``, ``self.data``), ``self.initial_length`` (m) and the accessors
 ``_lengths()``, ``_tail_x()`` and ``_obs()``.
+
+One env step: the action (a total length, m) is checked against the box (NaN or a wrong
+shape raise ``ValueError``; +-inf and other values outside are clipped to it); the
+servo's setpoint moves toward it at no more than ``max_speed`` m/s, updated every physics
+step; MuJoCo's ``forcerange`` caps the actuator's force at ``max_force`` N. The physics
+runs through ``mujoco.rollout`` (:mod:`origami_mj.envs._native`), the same path the vector
+env uses. ``info["unphysical_speed"]`` is True when the head moved faster than
+``speed_flag_factor * max_speed`` over the step: with one end anchored the head moves at
+most at the actuator's speed, so faster means the body slid or flew (a simulation
+artefact or a gait no prototype could walk).
 """
 
 from __future__ import annotations
@@ -11,17 +22,19 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.simulation import numerical_warnings
+from origami_mj.envs._actuation import LengthServo, check_action
+from origami_mj.envs._native import NativeStepping
 
 
-class OneActuatorCrawlerEnv(gym.Env):
+class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
     obs_dim = 0
     track_body: str | None = None
 
     def _setup(self, frame_skip, episode_seconds, min_length, max_length,
                forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
-               camera_config=None):
+               camera_config=None, max_speed=0.024, max_force=5.0,
+               speed_flag_factor=2.0):
         if int(frame_skip) != frame_skip or frame_skip < 1:
             raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
         if not 0 < min_length < max_length:
@@ -31,6 +44,11 @@ class OneActuatorCrawlerEnv(gym.Env):
             raise ValueError(f"episode_seconds={episode_seconds!r} is invalid: must be > 0")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or 'rgb_array'")
+        if not (np.isfinite(speed_flag_factor) and speed_flag_factor > 0):
+            raise ValueError(f"speed_flag_factor={speed_flag_factor!r} is invalid: must be > 0")
+        self.servo = LengthServo(float(max_speed), float(max_force))
+        self.servo.apply_to(self.model)
+        self.speed_flag = float(speed_flag_factor) * self.servo.max_speed
         self.frame_skip = int(frame_skip)
         self.dt = self.frame_skip * self.model.opt.timestep
         self.n_steps = int(round(episode_seconds / self.dt))
@@ -44,6 +62,10 @@ class OneActuatorCrawlerEnv(gym.Env):
         self._renderer = None
         self._k = 0
         self._prev = self.initial_length
+        self._setpoint = 0.0  # the servo's length offset from initial_length, m
+
+    def _world(self):
+        return self.model, self.data
 
     def _head_x(self) -> float:
         return float(self._tail_x() + self._lengths().sum())
@@ -61,31 +83,44 @@ class OneActuatorCrawlerEnv(gym.Env):
         mujoco.mj_forward(self.model, self.data)
         self._k = 0
         self._prev = self.initial_length
+        self._setpoint = 0.0
         return self._obs(), self._positions()
 
-    def _ramp_to(self, target: float, start: float) -> None:
-        """The actuator moves linearly from the previous to the new command over the env
-        step (a motor of finite speed): a staircase command would jerk the anchors."""
-        n = self.frame_skip
-        for i in range(n):
-            self.data.ctrl[0] = start + (target - start) * (i + 0.5) / n
-            mujoco.mj_step(self.model, self.data)
-
     def step(self, action):
-        a = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0],
-                          self.action_space.low[0], self.action_space.high[0]))
-        head0 = self._head_x()
-        self._ramp_to(a - self.initial_length, self._prev - self.initial_length)
+        return self._native_step(action)
+
+    def _prepare(self, action) -> None:
+        self._a = float(check_action(action, self.action_space)[0])
+        self._head0 = self._head_x()
+
+    def _chunk_control(self, j: int) -> np.ndarray:
+        sp = self.servo.setpoints(self._setpoint, self._a - self.initial_length,
+                                  self.frame_skip, self.model.opt.timestep)
+        self._setpoint = float(sp[-1])
+        return sp.reshape(-1, 1)
+
+    def _after_chunk(self, j: int, ok: bool) -> None:
+        self._ok = ok
+
+    def _finish(self):
+        a = self._a
         info = {}
-        terminated = bool(numerical_warnings(self.data)
-                          or not np.all(np.isfinite(self.data.qpos)))
+        terminated = not self._ok
         if terminated:
-            info["diverged"] = "non-finite state or MuJoCo numerical warning; reduce the timestep"
-        forward = self.forward_reward_weight * (self._head_x() - head0) / self.dt
+            info["diverged"] = ("non-finite state or MuJoCo auto-reset after a numerical "
+                                "warning; reduce the timestep")
+            forward = 0.0
+        else:
+            forward = (self._head_x() - self._head0) / self.dt
+        info["head_speed"] = forward
+        info["unphysical_speed"] = bool(abs(forward) > self.speed_flag)
+        forward *= self.forward_reward_weight
         ctrl = -self.ctrl_cost_weight * (a - self._prev) ** 2 / self.dt
         self._prev = a
         self._k += 1
-        info.update({"reward_forward": forward, "reward_ctrl": ctrl, **self._positions()})
+        info.update({"reward_forward": forward, "reward_ctrl": ctrl,
+                     "setpoint_length": self._setpoint + self.initial_length,
+                     **self._positions()})
         truncated = self._k >= self.n_steps and not terminated
         obs = self._obs() if not terminated else np.zeros(self.obs_dim)
         return obs, forward + ctrl, terminated, truncated, info
@@ -113,6 +148,9 @@ class OneActuatorCrawlerEnv(gym.Env):
         return self._renderer.render().copy()
 
     def close(self):
+        stepper = getattr(self, "_own_stepper", None)
+        if stepper is not None:
+            stepper.close()
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None

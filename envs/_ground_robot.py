@@ -3,7 +3,20 @@
 A subclass builds ``self.robot`` (a :class:`~origami_mj.robots.reservoir_robot.
 ReservoirRobot`) and sets ``self.travel_axis`` (0 = x, 1 = y). One env step holds the
 action (the feedback signals z, one per channel) for ``frame_skip`` sample periods of the
-robot (10 ms each; anchors switch every period). Reward: forward speed of the centre of
+robot (10 ms each; anchors switch every period).
+
+Actuation: each channel's rest angles are phi0 + W tanh(z) (Eq. 5.12); the rest angle of
+every crease moves at most ``max_fold_rate`` rad/s
+(:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied once per sample period, the
+controller's update rate), and the crease moment is bounded because |W tanh(z)| <= |W|.
+The text has no prototype of these robots; the default rate is twice the peak rest-angle
+rate of the robot's own teacher gait (``gait_fold_rate``), an actuator sized for the gait
+with a 2x margin. The physics runs through ``mujoco.rollout``, one chunk per sample
+period with the anchors' ``eq_active`` in the control vector; the anchors and the
+observation read the crease sensors of the period's last physics step (one timestep of
+sensor latency), so the single env and the vector env run the same code.
+``info["unphysical_speed"]`` flags a centre-of-mass speed above ``max_fold_rate`` times
+the body's largest span: more than folding can move a body that does not slide. Reward: forward speed of the centre of
 mass minus ``ctrl_cost_weight * |a|^2``. Termination: the body flips (its mean facet
 normal turns below the horizontal) or the simulation diverges (a MuJoCo numerical
 warning, a non-finite state, a bar strained past ``max_strain``); ``info["terminated_by"]``
@@ -17,17 +30,17 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.simulation import numerical_warnings
+from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
+from origami_mj.envs._native import CTRL_EQ, NativeStepping
 
 
-
-class GroundRobotEnv(gym.Env):
+class GroundRobotEnv(NativeStepping, gym.Env):
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
     travel_axis = 0
 
     def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
                ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
-               camera_config):
+               camera_config, max_fold_rate=None):
         if int(frame_skip) != frame_skip or frame_skip < 1:
             raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
         if not (np.isfinite(episode_seconds) and episode_seconds > 0):
@@ -40,7 +53,15 @@ class GroundRobotEnv(gym.Env):
             raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
                              f"{self.metadata['render_modes']}")
         r = self.robot
+        self.gait_fold_rate = gait_fold_rate(r.targets, r.feedback_weights, 1.0 / r.frequency)
+        if max_fold_rate is None:
+            max_fold_rate = 2.0 * self.gait_fold_rate
+        self.fold_limit = FoldRateLimit(float(max_fold_rate))
+        span = np.ptp(r.pattern.nodes, axis=0).max()
+        self.speed_flag = float(self.fold_limit.max_rate * span)
         self.frame_skip = int(frame_skip)
+        self.n_chunks = self.frame_skip
+        self.control_spec = CTRL_EQ
         self.dt = self.frame_skip * r.sample_period
         self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
         self.n_steps = int(round(episode_seconds / self.dt))
@@ -64,17 +85,19 @@ class GroundRobotEnv(gym.Env):
         self._faces = faces
         self._up0 = np.sign(self._normal_z(r.sim.node_positions())) or 1.0
         self._free = r.built.node_qpos_address() >= 0
+        self._u = np.zeros(n)
 
     def _normal_z(self, x) -> float:
         f = self._faces
         n = np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]).sum(axis=0)
         return float(n[2] / (np.linalg.norm(n) + 1e-300))
 
-    def _obs(self, phi=None) -> np.ndarray:
+    def _world(self):
+        return self.robot.model, self.robot.data
+
+    def _obs(self) -> np.ndarray:
         r = self.robot
-        if phi is None:
-            mujoco.mj_forward(r.model, r.data)
-            phi = r.data.sensordata[:len(r.sensors)]
+        phi = r.data.sensordata[:len(r.sensors)]
         v = r._masses @ r.sim.node_velocities() / r._masses.sum()
         x = r.sim.node_positions()
         return np.concatenate([np.asarray(phi) - self._rest, v,
@@ -97,25 +120,51 @@ class GroundRobotEnv(gym.Env):
             d.qpos[zadr[zadr >= 0]] += max(0.0, lift)
         mujoco.mj_forward(r.model, r.data)
         self._k = 0
+        self._u = np.zeros(r.n_channels)
+        r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
         return self._obs(), {"com": r.com().tolist()}
 
     def _diverged(self) -> str | None:
         r = self.robot
         d = r.data
-        if numerical_warnings(d):
-            return "MuJoCo numerical warning (the state blew up); reduce the timestep"
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-            return "non-finite state; reduce the timestep"
+        if not self._ok:
+            return ("non-finite state or MuJoCo auto-reset after a numerical warning; "
+                    "reduce the timestep")
         if r.sim._max_strain(d.qpos) > self.max_strain:
             return f"a bar is strained past {self.max_strain:g}: the lattice blew up"
         return None
 
     def step(self, action):
+        return self._native_step(action)
+
+    def _prepare(self, action) -> None:
+        self._a = check_action(action, self.action_space)
+        self._c0 = self.robot.com()
+        self._ok = True
+
+    def _chunk_control(self, j: int) -> np.ndarray:
         r = self.robot
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1),
-                    self.action_space.low, self.action_space.high)
-        c0 = r.com()
-        phi = r.advance(a, self.frame_skip)
+        d = r.data
+        n = r.n_channels
+        u = self.fold_limit.step(self._u, self._a, r.feedback_weights, r.sample_period)
+        # the command itself where the limit did not bind (exact), else the limited one
+        z = np.where(u == np.tanh(self._a), self._a, to_ctrl(u))
+        self._u = u
+        ctrl = d.ctrl.copy()
+        ctrl[:n] = z
+        row = np.concatenate([ctrl, d.eq_active.astype(np.float64)])
+        return np.tile(row, (r.steps_per_sample, 1))
+
+    def _after_chunk(self, j: int, ok: bool) -> None:
+        self._ok = self._ok and ok
+        r = self.robot
+        if self._ok and np.all(np.isfinite(r.data.qpos)):
+            r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
+
+    def _finish(self):
+        r = self.robot
+        a = self._a
+        c0 = self._c0
         info = {}
         why = self._diverged()
         terminated = why is not None
@@ -124,14 +173,18 @@ class GroundRobotEnv(gym.Env):
             info["diverged"] = why
             obs = np.zeros(self.obs_dim)
             forward = 0.0
+            speed = 0.0
         else:
             c1 = r.com()
+            speed = float(np.linalg.norm(c1 - c0)) / self.dt
             forward = self.forward_reward_weight * (c1[self.travel_axis] - c0[self.travel_axis]) / self.dt
             obs = self._obs()
             if obs[-1] < 0:
                 terminated = True
                 info["terminated_by"] = "flipped"
             info["com"] = c1.tolist()
+        info["com_speed"] = speed
+        info["unphysical_speed"] = bool(speed > self.speed_flag)
         ctrl = -self.ctrl_cost_weight * float(a @ a)
         self._k += 1
         truncated = self._k >= self.n_steps and not terminated
@@ -165,6 +218,9 @@ class GroundRobotEnv(gym.Env):
         return self._renderer.render_qpos(r.data.qpos)  # camera tracks the body's centre
 
     def close(self):
+        stepper = getattr(self, "_own_stepper", None)
+        if stepper is not None:
+            stepper.close()
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None

@@ -18,8 +18,15 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     """Crawl along the ground by commanding one total length.
 
     ## Action space
-    The command is reached by a linear ramp over each env step. ``Box(min_length, max_length, (1,), float64)``: the commanded total length, m
+    ``Box(min_length, max_length, (1,), float64)``: the commanded total length, m
     (default range: the chosen design's triangle-wave range widened by 10 mm each way).
+
+    The command goes to a length servo with a speed and a force limit
+    (:class:`~origami_mj.envs._actuation.LengthServo`): the servo's setpoint moves toward
+    it at no more than ``max_speed`` (default 24 mm/s) and the actuator's force is capped
+    at ``max_force`` (default 5 N), as the text's stepper-driven spring winch (Section 3.4,
+    Table 3.3) would. NaN or a wrong shape raise ``ValueError``; +-inf and values outside
+    the box are clipped to it.
 
     ## Observation space
     ``Box(-inf, inf, (7,), float64)``:
@@ -35,11 +42,20 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     terms in ``info`` (``reward_forward``, ``reward_ctrl``) with ``head_x``, ``tail_x``.
     Set ``forward_reward_weight < 0`` to reward crawling backward.
 
+    ``info["unphysical_speed"]`` flags a step whose head speed (``info["head_speed"]``,
+    m/s) exceeds ``speed_flag_factor * max_speed``: faster than the actuator can move an
+    anchored body, so the body slid or flew.
+
     ## Episode end
     Truncated after ``episode_seconds``; terminated if the simulation diverges
     (``info["diverged"]``).
 
     ## Arguments
+    max_speed (m/s), max_force (N): the servo's limits (the defaults: Chapter 3's winch motor,
+    as the text reports no actuator for Chapter 4's prototype: 24 mm/s covers both designs'
+    gaits (12 and 23 mm/s), 5 N is ~5x their 0.94 N peak;
+    :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED` = 10.4 mm/s is Table 3.3's
+    prototype pace). speed_flag_factor: see ``info["unphysical_speed"]``.
     design: 'forward' (the Cycle-1 design) or 'backward' (the Cycle-2 design).
     frame_skip: simulator steps per env step (0.5 ms each: 40 ms by default).
     episode_seconds, min_length, max_length (m; None: from the design),
@@ -52,7 +68,8 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
                  episode_seconds: float = 24.0, min_length: float | None = None,
                  max_length: float | None = None, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, render_mode: str | None = None,
-                 width: int = 480, height: int = 360):
+                 width: int = 480, height: int = 360, max_speed: float = 0.024,
+                 max_force: float = 5.0, speed_flag_factor: float = 2.0):
         if design not in ("forward", "backward"):
             raise ValueError(f"design={design!r} is invalid: must be 'forward' or 'backward'")
         self.crawler = design_crawler(design)
@@ -66,7 +83,8 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
         self._touch = [m.sensor(f"pad_{k}").adr[0] for k in ELEMENTS]
         self._L0 = self.crawler._L0
         self._setup(frame_skip, episode_seconds, lo, hi, forward_reward_weight,
-                    ctrl_cost_weight, render_mode, width, height)
+                    ctrl_cost_weight, render_mode, width, height, None, max_speed,
+                    max_force, speed_flag_factor)
 
     def _lengths(self):
         q = self.data.qpos

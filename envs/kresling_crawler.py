@@ -22,8 +22,15 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     """Crawl forward in a pipe by commanding one total length.
 
     ## Action space
-    The command is reached by a linear ramp over each env step. ``Box(min_length, max_length, (1,), float64)``: the commanded total length of the
+    ``Box(min_length, max_length, (1,), float64)``: the commanded total length of the
     driving module, m (a position actuator tracks it).
+
+    The command goes to a length servo with a speed and a force limit
+    (:class:`~origami_mj.envs._actuation.LengthServo`): the servo's setpoint moves toward
+    it at no more than ``max_speed`` (default 24 mm/s) and the actuator's force is capped
+    at ``max_force`` (default 5 N), as the text's stepper-driven spring winch (Section 3.4,
+    Table 3.3) would. NaN or a wrong shape raise ``ValueError``; +-inf and values outside
+    the box are clipped to it.
 
     ## Observation space
     ``Box(-inf, inf, (6,), float64)``:
@@ -39,11 +46,19 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     the head's forward speed along the pipe minus a cost on fast length changes; both
     terms are in ``info`` (``reward_forward``, ``reward_ctrl``) with ``head_x``, ``tail_x``.
 
+    ``info["unphysical_speed"]`` flags a step whose head speed (``info["head_speed"]``,
+    m/s) exceeds ``speed_flag_factor * max_speed``: faster than the actuator can move an
+    anchored body, so the body slid or flew.
+
     ## Episode end
     Truncated after ``episode_seconds``; terminated if the simulation diverges
     (``info["diverged"]``).
 
     ## Arguments
+    max_speed (m/s), max_force (N): the servo's limits (the defaults: the designed gait's
+    2 x 48 mm / 4 s; about 2x its 2.4 N peak force, a 5 V geared stepper on a winch;
+    :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED` = 10.4 mm/s is Table 3.3's
+    prototype pace). speed_flag_factor: see ``info["unphysical_speed"]``.
     spec: a :class:`KreslingModuleSpec` (default: Table 3.1 module in a 47.5 mm pipe).
     frame_skip: simulator steps per env step (0.5 ms each by default: 40 ms per env step).
     episode_seconds, min_length, max_length (m), forward_reward_weight,
@@ -59,7 +74,8 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                  max_length: float = 0.095, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, reset_noise_scale: float = 0.0,
                  default_camera_config: dict | None = None, render_mode: str | None = None,
-                 width: int = 480, height: int = 360):
+                 width: int = 480, height: int = 360, max_speed: float = 0.024,
+                 max_force: float = 5.0, speed_flag_factor: float = 2.0):
         self.spec_module = spec or KreslingModuleSpec()
         self.model, _ = build_kresling_module(self.spec_module)
         if render_mode is not None:  # every crease and the pipe wall, for the pictures
@@ -78,7 +94,8 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
         self._setup(frame_skip, episode_seconds, min_length, max_length,
                     forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
                     {"azimuth": 120.0, "elevation": -25.0, "distance": 0.35,
-                     **(default_camera_config or {})})
+                     **(default_camera_config or {})}, max_speed, max_force,
+                    speed_flag_factor)
 
     def _lengths(self):
         return np.array([self.spec_module.lengths()[k] + self.data.qpos[self._seg_q[k]]

@@ -21,12 +21,18 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     + on the rear half, - on the front half). Held for ``frame_skip`` periods of 10 ms.
     Teacher forcing is ``action = crawler.targets(t)`` (two sines pi/2 apart).
 
+    The rest angles move at most ``max_fold_rate`` rad/s (default: twice the teacher
+    gait's peak rest-angle rate, ``env.gait_fold_rate``; the text has no prototype of this
+    robot). NaN or a wrong shape raise ``ValueError``; +-inf and values outside the box
+    are clipped to it. ``info["unphysical_speed"]`` flags a centre-of-mass speed
+    (``info["com_speed"]``) above ``max_fold_rate`` times the body's largest span.
+
     ## Observation space
     ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (82 + 3 + 18 + 1 = 104 by default):
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. N_s-1 | fold-crease angles minus their rest angles (the reservoir state) | rad |
+    | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles (the reservoir state) | rad |
     | N_s .. N_s+2 | centre-of-mass velocity | m/s |
     | next N_a | anchor states (1 gripping) | - |
     | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
@@ -49,6 +55,7 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     ctrl_cost_weight, reset_noise_scale (m, uniform on every vertex coordinate),
     max_strain, default_camera_config (FrameRenderer kwargs: azimuth, elevation, zoom),
     render_mode ('rgb_array' headless, 'human' with a display), width, height.
+    max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
     """
 
     travel_axis = 1
@@ -58,12 +65,12 @@ class MiuraCrawlerEnv(GroundRobotEnv):
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
-                 **crawler_kwargs):
+                 max_fold_rate: float | None = None, **crawler_kwargs):
         self.robot = MiuraCrawler(**crawler_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
                     ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
                     height, {"azimuth": 30.0, "elevation": -30.0,
-                             **(default_camera_config or {})})
+                             **(default_camera_config or {})}, max_fold_rate)
 
     def teacher_action(self):
         """The target signals at the current time (teacher forcing)."""

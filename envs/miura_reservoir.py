@@ -7,6 +7,12 @@ period (10 ms by default): the action is held on the actuated creases for that l
 (rest angle phi0 + W tanh(a), Eqs. 5.12-5.13), then the sensor crease angles are observed.
 Teacher forcing is ``action = info["target"]``; the closed loop is
 ``action = readout(observation)``.
+
+Actuation: the rest angle of each feedback crease moves at most ``max_fold_rate`` rad/s
+(:class:`~origami_mj.envs._actuation.FoldRateLimit`, once per sample period), by default
+twice the target signals' own peak rest-angle rate (an actuator sized for the task with a
+2x margin: teacher forcing passes through it unchanged). The physics runs through
+``mujoco.rollout`` (:mod:`origami_mj.envs._native`), the vector env's code path.
 """
 
 from __future__ import annotations
@@ -18,10 +24,11 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.envs._actuation import FoldRateLimit, check_action, to_ctrl
+from origami_mj.envs._native import NativeStepping
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
 from origami_mj.reservoir.sheet import baseline_pattern
-from origami_mj.simulation.simulator import DivergenceError
 
 # name -> (number of fed-back outputs, target function of time (T,) -> (T, k), has input)
 TASKS = {
@@ -33,7 +40,7 @@ TASKS = {
 DEFAULT_CAMERA_CONFIG = {"azimuth": 60.0, "elevation": -35.0, "zoom": 1.0}
 
 
-class MiuraReservoirEnv(gym.Env):
+class MiuraReservoirEnv(NativeStepping, gym.Env):
     """Drive the origami reservoir's feedback creases toward a target signal.
 
     ## Action space
@@ -47,6 +54,10 @@ class MiuraReservoirEnv(gym.Env):
     |---|---|---|
     | 0 .. n_outputs-1 | feedback signal z_g of group g | - (argument of tanh) |
 
+    The rest angles follow the command at no more than ``max_fold_rate`` rad/s. NaN or a
+    wrong shape raise ``ValueError``; +-inf and values outside the box are clipped to it
+    (the reward is measured on the clipped action).
+
     ## Observation space
     ``Box(-inf, inf, (n_sensors,), float64)``: the sensor crease angles (continuous
     through 0 / 2 pi), 112 fold creases for the 9 x 9 sheet.
@@ -54,6 +65,9 @@ class MiuraReservoirEnv(gym.Env):
     | index | meaning | unit |
     |---|---|---|
     | 0 .. n_sensors-1 | dihedral angle of sensor crease i (Eqs. 5.5-5.6) | rad |
+
+    After a step, the angles are those the plugin's sensor read at the step's last physics
+    step (one integrator step, 2 ms by default, of sensor latency).
 
     ## Rewards
     ``reward = -sum_g (a_g - z_g(t))^2``: minus the squared error between the signal sent
@@ -81,6 +95,8 @@ class MiuraReservoirEnv(gym.Env):
     episode_seconds: truncation time, s.
     reset_noise_scale: std of a random node displacement at reset, m (0: exact rest).
     feedback_margin: margin of the W_fb rule, rad.
+    max_fold_rate: rest-angle rate limit, rad/s (None: twice the targets' peak rate).
+    max_strain: a bar strained past this (|l/L0 - 1|) ends the episode as diverged.
     default_camera_config, render_mode ('rgb_array' or 'human'), width, height: rendering.
     """
 
@@ -93,7 +109,8 @@ class MiuraReservoirEnv(gym.Env):
                  sample_period: float = 0.01, frame_skip: int | None = None,
                  episode_seconds: float = 20.0, reset_noise_scale: float = 0.0,
                  feedback_margin: float = 0.2, default_camera_config: dict | None = None,
-                 render_mode: str | None = None, width: int = 480, height: int = 360):
+                 render_mode: str | None = None, width: int = 480, height: int = 360,
+                 max_fold_rate: float | None = None, max_strain: float = 0.5):
         if task not in TASKS:
             raise ValueError(f"task={task!r} is invalid: must be one of {tuple(TASKS)}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -137,6 +154,14 @@ class MiuraReservoirEnv(gym.Env):
         self.observation_space = spaces.Box(-np.inf, np.inf, (n_s,), dtype=np.float64)
         self._sensor_idx = np.asarray(self.reservoir.sensors)
         self._fb = np.asarray(self.reservoir._fb_channels)
+        self._w = np.asarray(self.reservoir.feedback_weights, dtype=float)
+        u = np.tanh(self.targets) * self._w
+        self.target_fold_rate = float(np.abs(np.diff(u, axis=0)).max() / self.sample_period)
+        if max_fold_rate is None:
+            max_fold_rate = 2.0 * self.target_fold_rate
+        self.fold_limit = FoldRateLimit(float(max_fold_rate))
+        self.max_strain = float(max_strain)
+        self._u = np.zeros(n_out)
         self.render_mode = render_mode
         self.width, self.height = int(width), int(height)
         self.camera_config = {**DEFAULT_CAMERA_CONFIG, **(default_camera_config or {})}
@@ -152,20 +177,43 @@ class MiuraReservoirEnv(gym.Env):
             x = x + self.np_random.normal(0.0, self.reset_noise_scale, x.shape)
             self.sim.set_node_positions(x)
         self._k = 0
+        self._u = np.zeros(len(self._fb))
+        mujoco.mj_forward(self.sim.model, self.sim.data)
         return self._obs(), {"target": self.targets[0].copy(), "time": 0.0}
 
     def step(self, action):
-        action = np.asarray(action, dtype=np.float64).reshape(self.action_space.shape)
-        target = self.targets[self._k]
+        return self._native_step(action)
+
+    def _world(self):
+        return self.sim.model, self.sim.data
+
+    def _prepare(self, action) -> None:
+        self._a = check_action(action, self.action_space)
+
+    def _chunk_control(self, j: int) -> np.ndarray:
+        a = self._a
+        u = self.fold_limit.step(self._u, a, self._w, self.sample_period)
+        self._u = u
         ctrl = np.zeros(self.sim.model.nu)
-        ctrl[self._fb] = np.clip(action, self.action_space.low, self.action_space.high)
+        # the command itself where the limit did not bind (exact), else the limited one
+        ctrl[self._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
+        return np.tile(ctrl, (self.frame_skip, 1))
+
+    def _after_chunk(self, j: int, ok: bool) -> None:
+        self._ok = ok
+
+    def _finish(self):
+        action = self._a
+        target = self.targets[self._k]
         info = {"rewarded_target": target.copy(), "time": self._k * self.sample_period}
         terminated = False
-        try:
-            self.sim.step(self.frame_skip, ctrl=ctrl)
-        except DivergenceError as exc:
+        if not self._ok:
             terminated = True
-            info["diverged"] = str(exc)
+            info["diverged"] = ("non-finite state or MuJoCo auto-reset after a numerical "
+                                "warning; reduce the timestep")
+        elif self.sim._max_strain(self.sim.data.qpos) > self.max_strain:
+            terminated = True
+            info["diverged"] = f"a bar is strained past {self.max_strain:g}: the sheet blew up"
         tracking = -float(np.sum((action - target) ** 2))
         info["reward_tracking"] = tracking
         self._k += 1
@@ -176,11 +224,9 @@ class MiuraReservoirEnv(gym.Env):
         return self._obs(), tracking, terminated, truncated, info
 
     def _obs(self) -> np.ndarray:
-        # the plugin's sensor (continuous angles, computed in C at the POS stage) after a
-        # forward pass: the same numbers as sim.crease_angles()[sensors], ~4x cheaper
-        m, d = self.sim.model, self.sim.data
-        mujoco.mj_forward(m, d)
-        return d.sensordata[:len(self._sensor_idx)].astype(np.float64)
+        # the plugin's sensor (continuous angles, computed in C at the POS stage) of the
+        # last physics step; after reset, of the reset state (reset runs mj_forward)
+        return self.sim.data.sensordata[:len(self._sensor_idx)].astype(np.float64)
 
     def render(self):
         if self.render_mode is None:
@@ -204,6 +250,9 @@ class MiuraReservoirEnv(gym.Env):
         self._renderer.sync()
 
     def close(self):
+        stepper = getattr(self, "_own_stepper", None)
+        if stepper is not None:
+            stepper.close()
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None

@@ -21,12 +21,18 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     get rest angles phi0 + W tanh(z) (W in rad). Held for ``frame_skip`` periods of 10 ms.
     ``teacher_action()`` returns the gait signals of Eqs. 5.21-5.23 at the current time.
 
+    The rest angles move at most ``max_fold_rate`` rad/s (default: twice the teacher
+    gait's peak rest-angle rate, ``env.gait_fold_rate``; the text has no prototype of this
+    robot). NaN or a wrong shape raise ``ValueError``; +-inf and values outside the box
+    are clipped to it. ``info["unphysical_speed"]`` flags a centre-of-mass speed
+    (``info["com_speed"]``) above ``max_fold_rate`` times the body's largest span.
+
     ## Observation space
     ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (253 + 3 + 16 + 1 = 273 by default):
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. N_s-1 | fold-crease angles minus their rest angles | rad |
+    | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles | rad |
     | N_s .. N_s+2 | centre-of-mass velocity | m/s |
     | next N_a | foot anchor states (1 gripping) | - |
     | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
@@ -47,6 +53,7 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     per step), episode_seconds, action_limit, forward_reward_weight (s/m),
     ctrl_cost_weight, reset_noise_scale (m), max_strain, default_camera_config
     (FrameRenderer kwargs), render_mode ('rgb_array' headless, 'human'), width, height.
+    max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
     """
 
     travel_axis = 0
@@ -56,12 +63,12 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
-                 **quadruped_kwargs):
+                 max_fold_rate: float | None = None, **quadruped_kwargs):
         self.robot = OrigamiQuadruped(**quadruped_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
                     ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
                     height, {"azimuth": 150.0, "elevation": -20.0,
-                             **(default_camera_config or {})})
+                             **(default_camera_config or {})}, max_fold_rate)
 
     def teacher_action(self):
         """The gait signals at the current time (teacher forcing)."""

@@ -1,0 +1,149 @@
+"""Can an open-loop policy out-crawl the designed gait? (issue 15, item 1)
+
+For each locomotion env, runs open-loop action sequences for one episode and reports the
+mean forward speed (head displacement / time for the one-actuator crawlers, centre of mass
+along the travel axis for the ground robots) against the designed gait:
+
+* bang-bang: the action alternates between the box's bounds every p env steps,
+  p = 1, 2, 4, ..., 128;
+* uniform random actions in the box (3 seeds);
+* sinusoids about the box centre over frequency (Hz) and amplitude (fraction of the
+  half-range);
+* the designed gait fed through the same env (the Kresling / compliant triangle wave of
+  ``origami-mj crawl``, the ground robots' teacher signals).
+
+``reference`` is the designed gait's ``mean_speed`` of ``origami-mj crawl <kind> --cycles 3
+--json`` (the robot without the env's actuator limits) for the crawlers. With ``--no-limits``
+the crawlers' servo limits are lifted (1e3 m/s, 1e6 N): the issue's starting point.
+``flagged`` is the fraction of env steps with ``info["unphysical_speed"]``.
+
+    .venv/bin/python benchmarks/open_loop_policies.py --json out.json
+    .venv/bin/python benchmarks/open_loop_policies.py --envs KreslingCrawler-v0 --no-limits
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import time
+
+import gymnasium as gym
+import numpy as np
+
+import origami_mj.envs  # noqa: F401  (registers the envs)
+
+CRAWLERS = ("KreslingCrawler-v0", "CompliantCrawler-v0")
+
+
+def _designed(env_id, u):
+    """(function of the env step index -> action, reference mean_speed or None)."""
+    if env_id == "KreslingCrawler-v0":
+        from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+        c = KreslingCrawler(cycle_period=4.0)
+        ref = gait_analysis(c.run(cycles=3))["mean_speed"]
+        return (lambda k: [float(c.commanded_length((k + 1) * u.dt))]), ref
+    if env_id == "CompliantCrawler-v0":
+        from origami_mj.robots.compliant_crawler import compliant_analysis
+
+        c = u.crawler
+        ref = compliant_analysis(c.run(cycles=3))["mean_speed"]
+        return (lambda k: [float(c.commanded_length((k + 1) * u.dt))]), ref
+    return (lambda k: u.teacher_action()), None
+
+
+def _episode(env, policy, seconds):
+    u = env.unwrapped
+    _, info = env.reset(seed=0)
+    x0 = _position(u, info)
+    n = int(round(seconds / u.dt))
+    flagged = 0
+    for k in range(n):
+        _, _, term, trunc, info = env.step(policy(k))
+        flagged += bool(info.get("unphysical_speed", False))
+        if term:
+            return {"speed": float("nan"), "flagged": flagged / (k + 1), "terminated": True}
+    return {"speed": (_position(u, info) - x0) / (n * u.dt), "flagged": flagged / n,
+            "terminated": False}
+
+
+def _position(u, info):
+    if "head_x" in info:
+        return float(info["head_x"])
+    return float(u.robot.com()[u.travel_axis])
+
+
+def run_env(env_id, seconds, no_limits, periods, freqs, amps, seeds):
+    kw = {"episode_seconds": seconds + 1.0}
+    if no_limits and env_id in CRAWLERS:
+        kw.update(max_speed=1e3, max_force=1e6)
+    env = gym.make(f"origami_mj/{env_id}", **kw)
+    u = env.unwrapped
+    lo, hi = u.action_space.low, u.action_space.high
+    mid, half = (lo + hi) / 2, (hi - lo) / 2
+    gait, ref = _designed(env_id, u)
+    rows = [{"policy": "designed gait", **_episode(env, gait, seconds)}]
+    for p in periods:
+        rows.append({"policy": f"bang-bang every {p} steps",
+                     **_episode(env, lambda k, p=p: hi if (k // p) % 2 else lo, seconds)})
+    for s in seeds:
+        rng = np.random.default_rng(s)
+        acts = rng.uniform(lo, hi, (int(round(seconds / u.dt)) + 1, len(lo)))
+        rows.append({"policy": f"uniform random (seed {s})",
+                     **_episode(env, lambda k, acts=acts: acts[k], seconds)})
+    for f in freqs:
+        for a in amps:
+            pol = (lambda k, f=f, a=a:
+                   mid + a * half * math.sin(2 * math.pi * f * k * u.dt))
+            rows.append({"policy": f"sinusoid {f:g} Hz, amplitude {a:g}",
+                         **_episode(env, pol, seconds)})
+    env.close()
+    gait_speed = rows[0]["speed"]
+    base = ref if ref is not None else gait_speed
+    best = max((r for r in rows[1:] if np.isfinite(r["speed"])), key=lambda r: r["speed"])
+    return {"env": env_id, "limits": not no_limits, "seconds": seconds,
+            "reference_mean_speed": ref, "designed_gait_in_env": gait_speed,
+            "best_open_loop": best, "best_over_reference": best["speed"] / base,
+            "rows": rows}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--envs", nargs="+", default=["KreslingCrawler-v0", "CompliantCrawler-v0",
+                                                  "MiuraCrawler-v0", "OrigamiQuadruped-v0"])
+    ap.add_argument("--seconds", type=float, default=None,
+                    help="episode length, s (default 16.5 crawlers, 10 ground robots)")
+    ap.add_argument("--no-limits", action="store_true")
+    ap.add_argument("--json", help="write the results here (atomically)")
+    args = ap.parse_args(argv)
+    out = []
+    for env_id in args.envs:
+        crawler = env_id in CRAWLERS
+        seconds = args.seconds or (16.5 if crawler else 10.0)
+        t0 = time.perf_counter()
+        res = run_env(env_id, seconds, args.no_limits,
+                      periods=[1, 2, 4, 8, 16, 32, 64, 128] if crawler else [1, 2, 4, 8, 16, 32],
+                      freqs=[0.1, 0.25, 0.5, 1, 2, 4, 8] if crawler else [0.25, 0.5, 1, 2, 4],
+                      amps=[0.25, 0.5, 1.0] if crawler else [0.5, 1.0],
+                      seeds=[0, 1, 2] if crawler else [0])
+        res["wall_seconds"] = time.perf_counter() - t0
+        b = res["best_open_loop"]
+        ref = res["reference_mean_speed"]
+        print(f"{env_id} (limits {'on' if res['limits'] else 'off'}): designed gait in env "
+              f"{1e3 * res['designed_gait_in_env']:.2f} mm/s"
+              + (f", crawl CLI reference {1e3 * ref:.2f} mm/s" if ref is not None else "")
+              + f"; best open loop {1e3 * b['speed']:.2f} mm/s ({b['policy']}, flagged "
+              f"{b['flagged']:.0%}) = {res['best_over_reference']:.2f}x", flush=True)
+        out.append(res)
+    if args.json:
+        tmp = args.json + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(out, f, indent=1)
+        os.replace(tmp, args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,120 @@
+"""Stepping worlds through ``mujoco.rollout``: the one code path of every environment.
+
+An env step is a few *chunks*; each chunk is a fixed number of physics steps under a
+control sequence the env computes beforehand (its actuator filter is a deterministic
+function of the command, see :mod:`origami_mj.envs._actuation`). Between chunks the env
+may do bookkeeping in Python (the ground robots switch their anchors every sample
+period). A single env steps its one world through :class:`WorldStepper` exactly as the
+vector env steps N worlds on a thread pool, so the two agree bit for bit: the state
+(``mjSTATE_FULLPHYSICS``: time, qpos, qvel, act, the lattice plugin's per-``MjData``
+state) goes in and comes out through ``mj_getState``/``mj_setState``, and the solver's
+warm start is zero at every chunk's start in both (the thread that runs a world changes
+from call to call, so a carried warm start could not be reproduced).
+
+A world diverged when its state is non-finite or its time did not advance by the
+chunk's steps (MuJoCo's auto-reset after a numerical warning sends it back to t = 0).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
+CTRL_EQ = CTRL | int(mujoco.mjtState.mjSTATE_EQ_ACTIVE)
+
+
+class WorldStepper:
+    """Runs chunks of worlds on ``nthread`` threads (0: the calling thread)."""
+
+    def __init__(self, model: mujoco.MjModel, nthread: int = 0):
+        self.nthread = int(nthread)
+        # one scratch MjData per thread; the lattice plugin keeps its scratch and state
+        # per MjData, so threads never share it
+        self._datas = [mujoco.MjData(model) for _ in range(max(1, self.nthread))]
+        self._pool = rollout.Rollout(nthread=self.nthread) if self.nthread > 0 else None
+        self._nstate = mujoco.mj_stateSize(model, STATE)
+
+    def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL) -> np.ndarray:
+        """Advance each (model, data) pair by ``controls[i]`` (nstep, ncontrol); the final
+        state and last sensor readings are written back into ``datas[i]``. Returns a
+        bool array: True where the world stayed finite and its clock advanced."""
+        n = len(datas)
+        nstep = controls.shape[1]
+        if n == 1 and np.all(controls[0] == controls[0, :1]):
+            return self._step_direct(models[0], datas[0], controls[0], control_spec)
+        init = np.empty((n, self._nstate))
+        for i, (m, d) in enumerate(zip(models, datas)):
+            mujoco.mj_getState(m, d, init[i], STATE)
+        warm = np.zeros((n, models[0].nv))
+        kw = dict(control_spec=control_spec, nstep=nstep, initial_warmstart=warm,
+                  skip_checks=True)
+        controls = np.ascontiguousarray(controls, dtype=np.float64)
+        kw["state"] = np.empty((n, nstep, self._nstate))
+        kw["sensordata"] = np.empty((n, nstep, models[0].nsensordata))
+        if self._pool is None:
+            state, sens = rollout.rollout(list(models), self._datas, init, controls, **kw)
+        else:
+            state, sens = self._pool.rollout(list(models), self._datas, init, controls, **kw)
+        last = state[:, -1]
+        t_expect = init[:, 0] + nstep * models[0].opt.timestep
+        ok = (np.all(np.isfinite(last), axis=1) & np.all(np.isfinite(sens[:, -1]), axis=1)
+              & (np.abs(last[:, 0] - t_expect) < 1e-6 * max(1.0, float(np.max(t_expect)))))
+        for i, (m, d) in enumerate(zip(models, datas)):
+            if ok[i]:
+                mujoco.mj_setState(m, d, last[i], STATE)
+                d.sensordata[:] = sens[i, -1]
+                if control_spec & CTRL:
+                    d.ctrl[:] = controls[i, -1, :m.nu]
+        return ok
+
+    @staticmethod
+    def _step_direct(m, d, control, control_spec) -> np.ndarray:
+        """One world under a constant control, stepped in place: what ``rollout`` does
+        (zero warm start, the control written before every step), without its copies."""
+        t_expect = d.time + len(control) * m.opt.timestep
+        d.qacc_warmstart[:] = 0.0
+        d.ctrl[:] = control[0, :m.nu]
+        if control_spec & int(mujoco.mjtState.mjSTATE_EQ_ACTIVE):
+            d.eq_active[:] = control[0, m.nu:m.nu + m.neq]
+        mujoco.mj_step(m, d, len(control))
+        ok = (np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()
+              and np.isfinite(d.sensordata).all()
+              and abs(d.time - t_expect) < 1e-6 * max(1.0, t_expect))
+        return np.array([ok])
+
+    def close(self):
+        if self._pool is not None:
+            self._pool.close()
+            self._pool = None
+
+
+class NativeStepping:
+    """Mixin: ``step`` through chunks on a :class:`WorldStepper` of the env's own.
+
+    The env provides ``_world()`` -> (model, data), ``n_chunks``, ``control_spec``,
+    ``_prepare(action)``, ``_chunk_control(j)`` -> (nstep, ncontrol),
+    ``_after_chunk(j, ok)`` and ``_finish()`` -> the step's 5-tuple.
+    """
+
+    n_chunks = 1
+    control_spec = CTRL
+
+    def _stepper(self) -> WorldStepper:
+        s = getattr(self, "_own_stepper", None)
+        if s is None:
+            s = self._own_stepper = WorldStepper(self._world()[0], nthread=0)
+        return s
+
+    def _native_step(self, action):
+        self._prepare(action)
+        m, d = self._world()
+        ok = True
+        for j in range(self.n_chunks):
+            if ok:
+                c = self._chunk_control(j)
+                ok = bool(self._stepper().step([m], [d], c[None], self.control_spec)[0])
+            self._after_chunk(j, ok)
+        return self._finish()

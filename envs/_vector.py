@@ -1,0 +1,214 @@
+"""Native vector environments: N worlds of one env stepped on C threads.
+
+``gym.make_vec("origami_mj/<id>", num_envs=N, vectorization_mode="vector_entry_point")``
+returns a :class:`NativeVectorEnv`. It holds N single envs (their models, data, random
+generators, actuator filters and reward bookkeeping) and steps their physics together:
+each chunk of every world goes to one ``mujoco.rollout`` call on a persistent thread pool
+(one ``MjData`` per thread; the lattice plugin keeps its state in ``d->plugin_state`` and
+its scratch in ``d->plugin_data``, both per ``MjData``). A single env steps its one world
+through the same code (:mod:`origami_mj.envs._native`), so world i of the vector env with
+seed s + i and the single env with seed s + i produce identical numbers.
+
+Autoreset: ``metadata["autoreset_mode"]`` is ``NEXT_STEP`` by default (Gymnasium 1.x's
+default: the step after a terminal step resets that world and ignores its action) or
+``SAME_STEP`` (the terminal step returns the reset observation; the terminal one is in
+``info["final_obs"]``), which :class:`SB3VecEnv` uses.
+"""
+
+from __future__ import annotations
+
+import os
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from origami_mj.envs._actuation import check_actions
+from origami_mj.envs._native import WorldStepper
+
+
+class NativeVectorEnv(VectorEnv):
+    """N copies of ``env_cls(**kwargs)`` stepped together on ``nthread`` C threads.
+
+    Args:
+        env_cls: an origami_mj env class (one with native stepping).
+        num_envs: N worlds.
+        nthread: threads of the rollout pool (default: the machine's cores, at most N;
+            0 steps on the calling thread).
+        autoreset_mode: ``AutoresetMode.NEXT_STEP`` (default) or ``SAME_STEP``.
+        **kwargs: the env's constructor arguments (the same for every world).
+    """
+
+    def __init__(self, env_cls, num_envs: int, nthread: int | None = None,
+                 autoreset_mode=AutoresetMode.NEXT_STEP, **kwargs):
+        if int(num_envs) != num_envs or num_envs < 1:
+            raise ValueError(f"num_envs={num_envs!r} is invalid: must be an integer >= 1")
+        mode = AutoresetMode(autoreset_mode)
+        if mode not in (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP):
+            raise ValueError(f"autoreset_mode={autoreset_mode!r} is invalid: must be "
+                             "NEXT_STEP or SAME_STEP")
+        self.num_envs = int(num_envs)
+        self.envs = [env_cls(**kwargs) for _ in range(self.num_envs)]
+        e0 = self.envs[0]
+        self.single_action_space = e0.action_space
+        self.single_observation_space = e0.observation_space
+        self.action_space = batch_space(e0.action_space, self.num_envs)
+        self.observation_space = batch_space(e0.observation_space, self.num_envs)
+        self.metadata = {**e0.metadata, "autoreset_mode": mode}
+        self.render_mode = None
+        if nthread is None:
+            nthread = min(self.num_envs, os.cpu_count() or 1)
+        self.nthread = int(nthread)
+        self._stepper = WorldStepper(e0._world()[0], nthread=self.nthread)
+        self._needs_reset = np.zeros(self.num_envs, dtype=bool)
+        self._obs = np.zeros((self.num_envs, *e0.observation_space.shape))
+
+    # -- gymnasium API ------------------------------------------------------------------
+    def reset(self, *, seed=None, options=None):
+        if seed is None:
+            seeds = [None] * self.num_envs
+        elif isinstance(seed, (int, np.integer)):
+            seeds = [int(seed) + i for i in range(self.num_envs)]
+        else:
+            seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"seed has {len(seeds)} entries: must have num_envs="
+                                 f"{self.num_envs}")
+        infos = {}
+        for i, (env, s) in enumerate(zip(self.envs, seeds)):
+            self._obs[i], info = env.reset(seed=s, options=options)
+            infos = self._add_info(infos, info, i)
+        self._needs_reset[:] = False
+        return self._obs.copy(), infos
+
+    def step(self, actions):
+        a = check_actions(actions, self.single_action_space, self.num_envs)
+        n = self.num_envs
+        rewards = np.zeros(n)
+        terminated = np.zeros(n, dtype=bool)
+        truncated = np.zeros(n, dtype=bool)
+        infos = {}
+        live = np.flatnonzero(~self._needs_reset)
+        for i in np.flatnonzero(self._needs_reset):  # NEXT_STEP: reset, ignore the action
+            self._obs[i], info = self.envs[i].reset()
+            infos = self._add_info(infos, info, i)
+        for i in live:
+            self.envs[i]._prepare(a[i])
+        ok = np.ones(n, dtype=bool)
+        for j in range(self.envs[0].n_chunks):
+            run = [i for i in live if ok[i]]
+            if run:
+                ctrl = np.stack([self.envs[i]._chunk_control(j) for i in run])
+                worlds = [self.envs[i]._world() for i in run]
+                res = self._stepper.step([w[0] for w in worlds], [w[1] for w in worlds], ctrl,
+                                         self.envs[0].control_spec)
+                ok[run] = res
+            for i in live:
+                self.envs[i]._after_chunk(j, bool(ok[i]))
+        for i in live:
+            obs, rewards[i], terminated[i], truncated[i], info = self.envs[i]._finish()
+            if (terminated[i] or truncated[i]) and \
+                    self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP:
+                info = {**info, "final_obs": obs, "final_info": dict(info)}
+                obs, reset_info = self.envs[i].reset()
+                info.update({k: v for k, v in reset_info.items() if k not in info})
+            self._obs[i] = obs
+            infos = self._add_info(infos, info, i)
+        if self.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP:
+            self._needs_reset = terminated | truncated
+        return self._obs.copy(), rewards, terminated, truncated, infos
+
+    def call(self, name, *args, **kwargs):
+        out = []
+        for env in self.envs:
+            f = getattr(env, name)
+            out.append(f(*args, **kwargs) if callable(f) else f)
+        return tuple(out)
+
+    def get_attr(self, name):
+        return self.call(name)
+
+    def close_extras(self, **kwargs):
+        self._stepper.close()
+        for env in self.envs:
+            env.close()
+
+
+def vector_entry_point(entry: str):
+    """The ``vector_entry_point`` for ``gymnasium.register`` of the env class at ``entry``
+    ('module:Class', imported on first use): (num_envs, **kwargs) -> NativeVectorEnv."""
+    def make(num_envs: int = 1, **kwargs):
+        import importlib
+
+        mod, name = entry.split(":")
+        return NativeVectorEnv(getattr(importlib.import_module(mod), name), num_envs, **kwargs)
+    return make
+
+
+class SB3VecEnv:
+    """A Stable-Baselines3 ``VecEnv`` over a :class:`NativeVectorEnv` (made with
+    SAME_STEP autoreset, SB3's convention: ``infos[i]["terminal_observation"]`` holds the
+    terminal observation and ``"TimeLimit.truncated"`` marks a truncation)."""
+
+    def __new__(cls, env_id: str, num_envs: int, seed: int | None = None, **kwargs):
+        from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+
+        class _Adapter(VecEnv):
+            def __init__(self):
+                self.venv = gym.make_vec(env_id, num_envs=num_envs,
+                                         vectorization_mode="vector_entry_point",
+                                         autoreset_mode=AutoresetMode.SAME_STEP, **kwargs)
+                super().__init__(num_envs, self.venv.single_observation_space,
+                                 self.venv.single_action_space)
+                self._seed = seed
+                self._actions = None
+
+            def reset(self):
+                obs, _ = self.venv.reset(seed=self._seed)
+                self._seed = None
+                return obs
+
+            def step_async(self, actions):
+                self._actions = np.asarray(actions, dtype=np.float64).reshape(
+                    (self.num_envs, *self.action_space.shape))
+
+            def step_wait(self):
+                obs, r, term, trunc, info = self.venv.step(self._actions)
+                infos = []
+                for i in range(self.num_envs):
+                    d = {k: v[i] for k, v in info.items()
+                         if not k.startswith("_") and k not in ("final_obs", "final_info")
+                         and info.get("_" + k, np.ones(self.num_envs, bool))[i]}
+                    if term[i] or trunc[i]:
+                        d["terminal_observation"] = np.asarray(info["final_obs"][i])
+                        d["TimeLimit.truncated"] = bool(trunc[i] and not term[i])
+                    infos.append(d)
+                return obs, r.astype(np.float32), term | trunc, infos
+
+            def close(self):
+                self.venv.close()
+
+            def seed(self, seed=None):
+                self._seed = seed
+                return [None if seed is None else seed + i for i in range(self.num_envs)]
+
+            def get_attr(self, attr_name, indices=None):
+                vals = self.venv.get_attr(attr_name)
+                return [vals[i] for i in self._get_indices(indices)]
+
+            def set_attr(self, attr_name, value, indices=None):
+                for i in self._get_indices(indices):
+                    setattr(self.venv.envs[i], attr_name, value)
+
+            def env_method(self, method_name, *args, indices=None, **kw):
+                return [getattr(self.venv.envs[i], method_name)(*args, **kw)
+                        for i in self._get_indices(indices)]
+
+            def env_is_wrapped(self, wrapper_class, indices=None):
+                return [False for _ in self._get_indices(indices)]
+
+            def get_images(self):
+                return [None] * self.num_envs
+
+        return _Adapter()
