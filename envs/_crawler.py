@@ -9,10 +9,11 @@ shape raise ``ValueError``; +-inf and other values outside are clipped to it); t
 servo's setpoint moves toward it at no more than ``max_speed`` m/s, updated every physics
 step; MuJoCo's ``forcerange`` caps the actuator's force at ``max_force`` N. The physics
 runs through ``mujoco.rollout`` (:mod:`origami_mj.envs._native`), the same path the vector
-env uses. ``info["unphysical_speed"]`` is True when the head moved faster than
-``speed_flag_factor * max_speed`` over the step: with one end anchored the head moves at
-most at the actuator's speed, so faster means the body slid or flew (a simulation
-artefact or a gait no prototype could walk).
+env uses. ``info["unphysical_speed"]`` is True when the head's mean speed over the last
+``speed_window`` s (default 1 s) exceeds ``speed_flag_factor * max_speed``: with one end
+anchored the head moves at most at the actuator's speed plus one snap-through jump (a few
+mm in ~40 ms, real physics, which a window of 1 s averages out), so faster means the body
+slid or flew (a simulation artefact or a gait no prototype could walk).
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from __future__ import annotations
 import gymnasium as gym
 import mujoco
 import numpy as np
+from collections import deque
+
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import LengthServo, check_action
@@ -34,7 +37,7 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     def _setup(self, frame_skip, episode_seconds, min_length, max_length,
                forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
                camera_config=None, max_speed=0.024, max_force=5.0,
-               speed_flag_factor=2.0):
+               speed_flag_factor=2.0, speed_window=1.0):
         if int(frame_skip) != frame_skip or frame_skip < 1:
             raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
         if not 0 < min_length < max_length:
@@ -49,9 +52,13 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         self.servo = LengthServo(float(max_speed), float(max_force))
         self.servo.apply_to(self.model)
         self.speed_flag = float(speed_flag_factor) * self.servo.max_speed
+        if not (np.isfinite(speed_window) and speed_window > 0):
+            raise ValueError(f"speed_window={speed_window!r} is invalid: must be > 0 s")
         self.frame_skip = int(frame_skip)
         self.dt = self.frame_skip * self.model.opt.timestep
         self.n_steps = int(round(episode_seconds / self.dt))
+        self._window = max(1, int(round(speed_window / self.dt)))
+        self._hist = deque(maxlen=self._window + 1)
         self.forward_reward_weight = float(forward_reward_weight)
         self.ctrl_cost_weight = float(ctrl_cost_weight)
         self.action_space = spaces.Box(min_length, max_length, (1,), dtype=np.float64)
@@ -84,6 +91,8 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         self._k = 0
         self._prev = self.initial_length
         self._setpoint = 0.0
+        self._hist.clear()
+        self._hist.append(self._head_x())
         return self._obs(), self._positions()
 
     def step(self, action):
@@ -112,8 +121,11 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
             forward = 0.0
         else:
             forward = (self._head_x() - self._head0) / self.dt
+            self._hist.append(self._head_x())
+        window = (self._hist[-1] - self._hist[0]) / (self.dt * max(1, len(self._hist) - 1))
         info["head_speed"] = forward
-        info["unphysical_speed"] = bool(abs(forward) > self.speed_flag)
+        info["window_speed"] = float(window)
+        info["unphysical_speed"] = bool(abs(window) > self.speed_flag)
         forward *= self.forward_reward_weight
         ctrl = -self.ctrl_cost_weight * (a - self._prev) ** 2 / self.dt
         self._prev = a

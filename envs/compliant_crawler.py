@@ -42,9 +42,10 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     terms in ``info`` (``reward_forward``, ``reward_ctrl``) with ``head_x``, ``tail_x``.
     Set ``forward_reward_weight < 0`` to reward crawling backward.
 
-    ``info["unphysical_speed"]`` flags a step whose head speed (``info["head_speed"]``,
-    m/s) exceeds ``speed_flag_factor * max_speed``: faster than the actuator can move an
-    anchored body, so the body slid or flew.
+    ``info["unphysical_speed"]`` flags a step at which the head's mean speed over the
+    last ``speed_window`` s (``info["window_speed"]``, m/s) exceeds
+    ``speed_flag_factor * max_speed``: faster than the actuator can move an anchored body,
+    so the body slid or flew. ``info["head_speed"]`` is the step's own head speed.
 
     ## Episode end
     Truncated after ``episode_seconds``; terminated if the simulation diverges
@@ -55,7 +56,7 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     as the text reports no actuator for Chapter 4's prototype: 24 mm/s covers both designs'
     gaits (12 and 23 mm/s), 5 N is ~5x their 0.94 N peak;
     :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED` = 10.4 mm/s is Table 3.3's
-    prototype pace). speed_flag_factor: see ``info["unphysical_speed"]``.
+    prototype pace). speed_flag_factor, speed_window (s): see ``info["unphysical_speed"]``.
     design: 'forward' (the Cycle-1 design) or 'backward' (the Cycle-2 design).
     frame_skip: simulator steps per env step (0.5 ms each: 40 ms by default).
     episode_seconds, min_length, max_length (m; None: from the design),
@@ -69,7 +70,8 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
                  max_length: float | None = None, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, render_mode: str | None = None,
                  width: int = 480, height: int = 360, max_speed: float = 0.024,
-                 max_force: float = 5.0, speed_flag_factor: float = 2.0):
+                 max_force: float = 5.0, speed_flag_factor: float = 2.0,
+                 speed_window: float = 1.0):
         if design not in ("forward", "backward"):
             raise ValueError(f"design={design!r} is invalid: must be 'forward' or 'backward'")
         self.crawler = design_crawler(design)
@@ -84,7 +86,7 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
         self._L0 = self.crawler._L0
         self._setup(frame_skip, episode_seconds, lo, hi, forward_reward_weight,
                     ctrl_cost_weight, render_mode, width, height, None, max_speed,
-                    max_force, speed_flag_factor)
+                    max_force, speed_flag_factor, speed_window)
 
     def _lengths(self):
         q = self.data.qpos

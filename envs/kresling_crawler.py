@@ -46,9 +46,10 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     the head's forward speed along the pipe minus a cost on fast length changes; both
     terms are in ``info`` (``reward_forward``, ``reward_ctrl``) with ``head_x``, ``tail_x``.
 
-    ``info["unphysical_speed"]`` flags a step whose head speed (``info["head_speed"]``,
-    m/s) exceeds ``speed_flag_factor * max_speed``: faster than the actuator can move an
-    anchored body, so the body slid or flew.
+    ``info["unphysical_speed"]`` flags a step at which the head's mean speed over the
+    last ``speed_window`` s (``info["window_speed"]``, m/s) exceeds
+    ``speed_flag_factor * max_speed``: faster than the actuator can move an anchored body,
+    so the body slid or flew. ``info["head_speed"]`` is the step's own head speed.
 
     ## Episode end
     Truncated after ``episode_seconds``; terminated if the simulation diverges
@@ -58,7 +59,7 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     max_speed (m/s), max_force (N): the servo's limits (the defaults: the designed gait's
     2 x 48 mm / 4 s; about 2x its 2.4 N peak force, a 5 V geared stepper on a winch;
     :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED` = 10.4 mm/s is Table 3.3's
-    prototype pace). speed_flag_factor: see ``info["unphysical_speed"]``.
+    prototype pace). speed_flag_factor, speed_window (s): see ``info["unphysical_speed"]``.
     spec: a :class:`KreslingModuleSpec` (default: Table 3.1 module in a 47.5 mm pipe).
     frame_skip: simulator steps per env step (0.5 ms each by default: 40 ms per env step).
     episode_seconds, min_length, max_length (m), forward_reward_weight,
@@ -75,7 +76,8 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                  ctrl_cost_weight: float = 0.1, reset_noise_scale: float = 0.0,
                  default_camera_config: dict | None = None, render_mode: str | None = None,
                  width: int = 480, height: int = 360, max_speed: float = 0.024,
-                 max_force: float = 5.0, speed_flag_factor: float = 2.0):
+                 max_force: float = 5.0, speed_flag_factor: float = 2.0,
+                 speed_window: float = 1.0):
         self.spec_module = spec or KreslingModuleSpec()
         self.model, _ = build_kresling_module(self.spec_module)
         if render_mode is not None:  # every crease and the pipe wall, for the pictures
@@ -95,7 +97,7 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                     forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
                     {"azimuth": 120.0, "elevation": -25.0, "distance": 0.35,
                      **(default_camera_config or {})}, max_speed, max_force,
-                    speed_flag_factor)
+                    speed_flag_factor, speed_window)
 
     def _lengths(self):
         return np.array([self.spec_module.lengths()[k] + self.data.qpos[self._seg_q[k]]

@@ -99,10 +99,27 @@ def test_quadruped_teacher_gait_moves_the_body():
 
 
 def test_reservoir_env_observation_is_the_crease_angles():
+    """After a step the observation is the plugin's crease-angle sensor at the step's last
+    physics step: replaying the step's first frame_skip - 1 physics steps from the saved
+    state gives exactly those angles."""
+    import mujoco
+
     env = gym.make("origami_mj/MiuraReservoir-v0", rows=5, cols=5, episode_seconds=1.0)
     u = env.unwrapped
     env.reset(seed=0)
-    for _ in range(5):
-        obs, *_ = env.step(env.action_space.sample())
+    a = np.array([0.3, -0.2])
+    for _ in range(50):  # long enough for the rest angles to reach the command
+        env.step(a)
+    assert np.allclose(np.tanh(a), u._u, atol=0, rtol=0)
+    before = u.sim.get_state()
+    ctrl = u.sim.data.ctrl.copy()
+    obs, *_ = env.step(a)
+    after = u.sim.crease_angles()[u._sensor_idx]
+    u.sim.set_state(before)
+    d = u.sim.data
+    d.qacc_warmstart[:] = 0.0
+    d.ctrl[:] = ctrl  # the rate limit does not bind for a constant command
+    mujoco.mj_step(u.sim.model, d, u.frame_skip - 1)
     assert np.allclose(obs, u.sim.crease_angles()[u._sensor_idx], atol=1e-12, rtol=0)
+    assert np.abs(obs - after).max() > 1e-9  # and it is not the final state's
     env.close()

@@ -1,0 +1,96 @@
+"""Native vector envs (issue 15, item 3): N worlds on C threads equal N single envs."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode, VectorEnv
+
+import origami_mj.envs  # noqa: F401
+from origami_mj.envs import SB3VecEnv
+
+# episodes a few steps long, so every run crosses at least one autoreset
+SHORT = {
+    "origami_mj/KreslingCrawler-v0": dict(episode_seconds=0.4),
+    "origami_mj/CompliantCrawler-v0": dict(episode_seconds=0.4),
+    "origami_mj/MiuraReservoir-v0": dict(rows=5, cols=5, episode_seconds=0.1),
+    "origami_mj/MiuraCrawler-v0": dict(episode_seconds=0.2),
+    "origami_mj/OrigamiQuadruped-v0": dict(episode_seconds=0.2),
+}
+
+
+def _singles_step(singles, need, actions):
+    out = []
+    for i, e in enumerate(singles):
+        if need[i]:  # NEXT_STEP autoreset: this step resets and ignores the action
+            o, _ = e.reset()
+            out.append((o, 0.0, False, False))
+        else:
+            o, r, te, tr, _ = e.step(actions[i])
+            out.append((o, r, te, tr))
+        need[i] = out[-1][2] or out[-1][3]
+    return out
+
+
+@pytest.mark.parametrize("env_id", list(SHORT))
+def test_vector_env_equals_single_envs_across_an_autoreset(env_id):
+    n = 3
+    kw = SHORT[env_id]
+    venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **kw)
+    assert isinstance(venv, VectorEnv) and venv.nthread >= 1
+    assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
+    singles = [gym.make(env_id, **kw).unwrapped for _ in range(n)]
+    sp = venv.single_action_space
+    steps = singles[0].n_steps + 3
+    acts = np.random.default_rng(1).uniform(sp.low, sp.high, (steps, n, *sp.shape))
+    ov, _ = venv.reset(seed=11)
+    os_ = np.array([e.reset(seed=11 + i)[0] for i, e in enumerate(singles)])
+    np.testing.assert_allclose(ov, os_, atol=1e-9, rtol=0)
+    need, resets = [False] * n, 0
+    moved = 0.0
+    for t in range(steps):
+        ov, rv, tv, trv, _ = venv.step(acts[t])
+        for i, (o, r, te, tr) in enumerate(_singles_step(singles, need, acts[t])):
+            np.testing.assert_allclose(ov[i], o, atol=1e-9, rtol=0)
+            assert abs(rv[i] - r) <= 1e-9 and tv[i] == te and trv[i] == tr
+        resets += int(np.sum(tv | trv))
+        moved = max(moved, float(np.abs(ov - os_).max()))
+    assert resets >= n  # every world crossed an autoreset
+    assert moved > 1e-6  # and the worlds did move
+    venv.close()
+
+
+def test_vector_actions_are_checked():
+    venv = gym.make_vec("origami_mj/KreslingCrawler-v0", num_envs=2,
+                        vectorization_mode="vector_entry_point", episode_seconds=0.4)
+    venv.reset(seed=0)
+    with pytest.raises(ValueError, match=r"actions\[1\].*NaN"):
+        venv.step(np.array([[0.05], [np.nan]]))
+    with pytest.raises(ValueError, match="shape"):
+        venv.step(np.zeros((3, 1)))
+    venv.close()
+
+
+def test_same_step_autoreset_reports_the_final_observation():
+    venv = gym.make_vec("origami_mj/KreslingCrawler-v0", num_envs=2,
+                        vectorization_mode="vector_entry_point", episode_seconds=0.2,
+                        autoreset_mode=AutoresetMode.SAME_STEP)
+    obs0, _ = venv.reset(seed=0)
+    for _ in range(5):
+        obs, r, te, tr, info = venv.step(np.full((2, 1), 0.05))
+    assert np.all(tr) and "final_obs" in info
+    np.testing.assert_array_equal(obs, obs0)  # reset observation returned at once
+    assert not np.array_equal(np.stack(info["final_obs"]), obs0)
+    venv.close()
+
+
+def test_sb3_adapter_runs_ppo_for_a_few_steps():
+    pytest.importorskip("stable_baselines3")
+    from stable_baselines3 import PPO
+
+    venv = SB3VecEnv("origami_mj/KreslingCrawler-v0", num_envs=2, seed=0,
+                     episode_seconds=0.4)
+    obs = venv.reset()
+    assert obs.shape == (2, 6)
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=8, n_epochs=1, seed=0, verbose=0)
+    model.learn(total_timesteps=32)
+    venv.close()
