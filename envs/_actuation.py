@@ -78,8 +78,8 @@ def slew(start, target, max_step: float, n: int) -> np.ndarray:
     each (elementwise for arrays); shape (n, *shape)."""
     start = np.asarray(start, dtype=np.float64)
     gap = np.asarray(target, dtype=np.float64) - start
-    k = np.arange(1, n + 1).reshape((n,) + (1,) * start.ndim)
-    return start + np.clip(gap, -k * max_step, k * max_step)
+    k = np.arange(1, n + 1).reshape((n,) + (1,) * start.ndim) * max_step
+    return start + np.clip(gap, -k, k)
 
 
 @dataclass(frozen=True)
@@ -132,8 +132,12 @@ class FoldRateLimit:
     def step(self, u_prev: np.ndarray, z: np.ndarray, weights: np.ndarray,
              dt: float) -> np.ndarray:
         """The new tanh-space setpoint after ``dt`` s toward the command ``z``."""
+        return self.setpoints(u_prev, z, weights, dt, 1)[0]
+
+    def setpoints(self, u_prev, z, weights, dt: float, n: int) -> np.ndarray:
+        """The tanh-space setpoints of ``n`` successive periods of ``dt`` s, (n, k)."""
         max_du = self.max_rate * dt / np.maximum(np.abs(weights), 1e-12)
-        return np.asarray(u_prev) + np.clip(np.tanh(z) - u_prev, -max_du, max_du)
+        return slew(u_prev, np.tanh(z), max_du, n)
 
 
 def gait_fold_rate(target_fn, weights, period: float, n: int = 2000) -> float:

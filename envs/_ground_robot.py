@@ -141,19 +141,21 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         self._a = check_action(action, self.action_space)
         self._c0 = self.robot.com()
         self._ok = True
+        r = self.robot
+        # the whole step's rest-angle setpoints at once: the filter depends only on the
+        # command, not on the state
+        u = self.fold_limit.setpoints(self._u, self._a, r.feedback_weights, r.sample_period,
+                                      self.frame_skip)
+        self._u = u[-1]
+        # the command itself where the limit did not bind (exact), else the limited one
+        self._z = np.where(u == np.tanh(self._a), self._a, to_ctrl(u))
 
     def _chunk_control(self, j: int) -> np.ndarray:
         r = self.robot
         d = r.data
-        n = r.n_channels
-        u = self.fold_limit.step(self._u, self._a, r.feedback_weights, r.sample_period)
-        # the command itself where the limit did not bind (exact), else the limited one
-        z = np.where(u == np.tanh(self._a), self._a, to_ctrl(u))
-        self._u = u
-        ctrl = d.ctrl.copy()
-        ctrl[:n] = z
-        row = np.concatenate([ctrl, d.eq_active.astype(np.float64)])
-        return np.tile(row, (r.steps_per_sample, 1))
+        row = np.concatenate([d.ctrl, d.eq_active])
+        row[:r.n_channels] = self._z[j]
+        return np.broadcast_to(row, (r.steps_per_sample, len(row)))
 
     def _after_chunk(self, j: int, ok: bool) -> None:
         self._ok = self._ok and ok

@@ -17,6 +17,8 @@ chunk's steps (MuJoCo's auto-reset after a numerical warning sends it back to t 
 
 from __future__ import annotations
 
+import time
+
 import mujoco
 import numpy as np
 from mujoco import rollout
@@ -36,6 +38,8 @@ class WorldStepper:
         self._datas = [mujoco.MjData(model) for _ in range(max(1, self.nthread))]
         self._pool = rollout.Rollout(nthread=self.nthread) if self.nthread > 0 else None
         self._nstate = mujoco.mj_stateSize(model, STATE)
+        #: wall seconds spent inside ``mujoco.rollout`` (the raw physics), for benchmarks
+        self.physics_seconds = 0.0
 
     def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL) -> np.ndarray:
         """Advance each (model, data) pair by ``controls[i]`` (nstep, ncontrol); the final
@@ -54,10 +58,12 @@ class WorldStepper:
         controls = np.ascontiguousarray(controls, dtype=np.float64)
         kw["state"] = np.empty((n, nstep, self._nstate))
         kw["sensordata"] = np.empty((n, nstep, models[0].nsensordata))
+        t0 = time.perf_counter()
         if self._pool is None:
             state, sens = rollout.rollout(list(models), self._datas, init, controls, **kw)
         else:
             state, sens = self._pool.rollout(list(models), self._datas, init, controls, **kw)
+        self.physics_seconds += time.perf_counter() - t0
         last = state[:, -1]
         t_expect = init[:, 0] + nstep * models[0].opt.timestep
         ok = (np.all(np.isfinite(last), axis=1) & np.all(np.isfinite(sens[:, -1]), axis=1)

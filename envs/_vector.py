@@ -149,18 +149,30 @@ def vector_entry_point(entry: str):
 class SB3VecEnv:
     """A Stable-Baselines3 ``VecEnv`` over a :class:`NativeVectorEnv` (made with
     SAME_STEP autoreset, SB3's convention: ``infos[i]["terminal_observation"]`` holds the
-    terminal observation and ``"TimeLimit.truncated"`` marks a truncation)."""
+    terminal observation and ``"TimeLimit.truncated"`` marks a truncation).
 
-    def __new__(cls, env_id: str, num_envs: int, seed: int | None = None, **kwargs):
+    ``env_id``: 'origami_mj/<id>' (a 'module:' prefix is dropped); ``rescale_action``:
+    the agent acts in [-1, 1]^n, mapped affinely onto the env's box (as Gymnasium's
+    ``RescaleAction`` does for a single env); ``nthread``: the rollout pool's threads.
+    """
+
+    def __new__(cls, env_id: str, num_envs: int, seed: int | None = None,
+                rescale_action: bool = False, **kwargs):
+        from gymnasium import spaces
         from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+
+        env_id = env_id.split(":")[-1]
 
         class _Adapter(VecEnv):
             def __init__(self):
                 self.venv = gym.make_vec(env_id, num_envs=num_envs,
                                          vectorization_mode="vector_entry_point",
                                          autoreset_mode=AutoresetMode.SAME_STEP, **kwargs)
-                super().__init__(num_envs, self.venv.single_observation_space,
-                                 self.venv.single_action_space)
+                box = self.venv.single_action_space
+                self._lo, self._hi = box.low, box.high
+                act = (spaces.Box(-1.0, 1.0, box.shape, dtype=np.float32) if rescale_action
+                       else box)
+                super().__init__(num_envs, self.venv.single_observation_space, act)
                 self._seed = seed
                 self._actions = None
 
@@ -170,8 +182,11 @@ class SB3VecEnv:
                 return obs
 
             def step_async(self, actions):
-                self._actions = np.asarray(actions, dtype=np.float64).reshape(
+                a = np.asarray(actions, dtype=np.float64).reshape(
                     (self.num_envs, *self.action_space.shape))
+                if rescale_action:
+                    a = self._lo + (np.clip(a, -1.0, 1.0) + 1.0) * 0.5 * (self._hi - self._lo)
+                self._actions = a
 
             def step_wait(self):
                 obs, r, term, trunc, info = self.venv.step(self._actions)

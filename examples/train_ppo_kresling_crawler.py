@@ -5,11 +5,13 @@
     .venv/bin/python examples/train_ppo_kresling_crawler.py --smoke --json  # seconds, for CI
     .venv/bin/python examples/train_ppo_kresling_crawler.py --n-envs 4 --total-timesteps 1e6
 
-The agent commands the crawler's total length (the env's one action); the reward is the
-head's forward speed minus a cost on fast length changes. Training runs ``--n-envs``
-environments in subprocesses (``SubprocVecEnv``), the action rescaled to [-1, 1]
-(``RescaleAction``) and the observation normalised with running statistics
-(``VecNormalize``, saved next to the model). ``CheckpointCallback`` writes
+The agent commands the crawler's total length (the env's one action, filtered by the
+speed- and force-limited servo); the reward is the head's forward speed minus a cost on
+fast length changes. Training steps ``--n-envs`` worlds in the native vector env
+(``gym.make_vec(..., vectorization_mode="vector_entry_point")``: one ``mujoco.rollout``
+per step on C threads) through :class:`origami_mj.envs.SB3VecEnv`, the action rescaled
+to [-1, 1] and the observation normalised with running statistics (``VecNormalize``,
+saved next to the model). ``CheckpointCallback`` writes
 ``checkpoints/`` and ``EvalCallback`` evaluates the deterministic policy every
 ``--eval-freq`` steps (``best_model.zip``, ``evaluations.npz``). At the end the final
 policy is evaluated against the random policy and recorded to ``ppo_crawler.mp4`` through
@@ -59,9 +61,9 @@ def parse_args(argv=None):
     p.add_argument("--smoke", action="store_true",
                    help="a few hundred steps, 2 envs, 1 s episodes: runs in seconds (CI)")
     p.add_argument("--out", default="out/train_ppo_kresling_crawler")
-    p.add_argument("--n-envs", type=int, default=2, help="SubprocVecEnv workers")
-    p.add_argument("--start-method", default="forkserver", choices=["forkserver", "spawn", "fork"],
-                   help="how SubprocVecEnv starts its workers")
+    p.add_argument("--n-envs", type=int, default=16, help="worlds of the native vector env")
+    p.add_argument("--threads", type=int, default=None,
+                   help="rollout threads (default: the machine's cores)")
     p.add_argument("--total-timesteps", type=float, default=200_000)
     p.add_argument("--n-steps", type=int, default=512, help="PPO rollout steps per env")
     p.add_argument("--batch-size", type=int, default=64)
@@ -117,22 +119,21 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
-    from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.evaluation import evaluate_policy
-    from stable_baselines3.common.vec_env import (DummyVecEnv, SubprocVecEnv, VecNormalize,
+    from stable_baselines3.common.vec_env import (DummyVecEnv, VecMonitor, VecNormalize,
                                                   sync_envs_normalization)
+
+    from origami_mj.envs import SB3VecEnv
 
     torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
     os.makedirs(args.out, exist_ok=True)
     env_kwargs = {"episode_seconds": args.episode_seconds}
 
-    train_env = make_vec_env(ENV_ID, n_envs=args.n_envs, seed=args.seed,
-                             vec_env_cls=SubprocVecEnv, env_kwargs=env_kwargs,
-                             wrapper_class=rescaled,
-                             vec_env_kwargs={"start_method": args.start_method})
+    train_env = VecMonitor(SB3VecEnv(ENV_ID, args.n_envs, seed=args.seed, rescale_action=True,
+                                     nthread=args.threads, **env_kwargs))
     train_env = VecNormalize(train_env, norm_obs=True, norm_reward=True, clip_obs=10.0)
-    eval_env = make_vec_env(ENV_ID, n_envs=1, seed=args.seed + 1000, vec_env_cls=DummyVecEnv,
-                            env_kwargs=env_kwargs, wrapper_class=rescaled)
+    eval_env = VecMonitor(SB3VecEnv(ENV_ID, 1, seed=args.seed + 1000, rescale_action=True,
+                                    nthread=0, **env_kwargs))
     eval_env = VecNormalize(eval_env, training=False, norm_obs=True, norm_reward=False,
                             clip_obs=10.0)
     def per_env(total):  # the callbacks count calls, one call = n_envs steps
@@ -166,6 +167,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         "env": ENV_ID.split(":")[-1],
         "total_timesteps": int(model.num_timesteps),
         "n_envs": args.n_envs,
+        "vector_env": "native (mujoco.rollout on C threads)",
         "episode_seconds": args.episode_seconds,
         "final_eval_mean_reward": float(mean_r),
         "final_eval_std_reward": float(std_r),

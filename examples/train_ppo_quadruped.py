@@ -5,7 +5,7 @@
 
 The agent replaces the reservoir's readout: it commands the four legs' feedback signals
 (``RescaleAction`` to [-1, 1]); the reward is the body's forward speed (x) minus an
-actuation cost. Same machinery as ``train_ppo_kresling_crawler.py`` (``SubprocVecEnv``,
+actuation cost. Same machinery as ``train_ppo_kresling_crawler.py`` (native vector env,
 ``VecNormalize``, checkpoints, evaluation callback, final video, ``learning_curve.png``
 with the random policy's return as a line, ``summary.json``), all in ``--out``.
 """

@@ -130,3 +130,11 @@ def test_train_ppo_quadruped_smoke(tmp_path):
     s = _smoke("train_ppo_quadruped.py", tmp_path)
     assert s["env"].endswith("OrigamiQuadruped-v0") and s["total_timesteps"] >= 128
     assert os.path.exists(s["curve"]) and s["video"]["frames"] > 1
+
+
+@needs_gl
+def test_train_ppo_miura_crawler_smoke(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    s = _smoke("train_ppo_miura_crawler.py", tmp_path)
+    assert s["env"].endswith("MiuraCrawler-v0") and s["total_timesteps"] >= 128
+    assert s["vector_env"].startswith("native") and np.isfinite(s["final_eval_mean_reward"])

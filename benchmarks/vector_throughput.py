@@ -1,0 +1,117 @@
+"""Throughput of the native vector envs (issue 15, item 3), ratios measured in one run.
+
+For each env, with N worlds:
+
+* ``thread_speedup``: env steps per second of the vector env on ``--threads`` threads
+  over the same on one thread (the target: >= 1.8x on 2 cores);
+* ``python_overhead``: wall time of vector env steps over the wall time spent inside
+  their ``mujoco.rollout`` calls (the raw stepping of the same worlds, states, controls
+  and threads; the target: <= 1.2x at N = 64);
+* ``per_world_vs_single``: env steps per second per world of the vector env on
+  ``--threads`` threads over a single env's (this branch's single env steps one world
+  through the same code on the calling thread).
+
+Each setting is timed in interleaved rounds and the best round counts (the machine is
+shared).
+
+    .venv/bin/python benchmarks/vector_throughput.py --num-envs 64 --threads 2 --json out.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+import gymnasium as gym
+import numpy as np
+
+import origami_mj.envs  # noqa: F401
+
+IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraCrawler-v0",
+       "OrigamiQuadruped-v0"]
+
+
+def _best_time(step, n_steps):
+    t = time.perf_counter()
+    for _ in range(n_steps):
+        step()
+    return (time.perf_counter() - t) / n_steps
+
+
+def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
+    """Each setting is timed for ``n_steps`` steps in each of ``rounds`` interleaved
+    rounds; the best round counts (the machine is shared: the best is the least
+    disturbed)."""
+    full = f"origami_mj/{env_id}"
+    rng = np.random.default_rng(0)
+    single = gym.make(full, **kwargs).unwrapped
+    single.reset(seed=0)
+    a1 = rng.uniform(single.action_space.low, single.action_space.high,
+                     single.action_space.shape)
+    vecs = {}
+    for nt in (1, threads):
+        v = gym.make_vec(full, num_envs=num_envs, vectorization_mode="vector_entry_point",
+                         nthread=nt, **kwargs)
+        v.reset(seed=0)
+        acts = rng.uniform(v.single_action_space.low, v.single_action_space.high,
+                           (num_envs, *v.single_action_space.shape))
+        vecs[nt] = (v, acts)
+    settings = {"single": (lambda: single.step(a1), 4 * n_steps),
+                "vector_1": (lambda: vecs[1][0].step(vecs[1][1]), n_steps),
+                "vector_n": (lambda: vecs[threads][0].step(vecs[threads][1]), n_steps)}
+    best = {k: np.inf for k in settings}
+    overhead = np.inf
+    stepper = vecs[threads][0]._stepper
+    for _ in range(rounds):
+        for k, (f, n) in settings.items():
+            f()  # warm
+            phys0 = stepper.physics_seconds
+            t = _best_time(f, n)
+            if k == "vector_n":
+                # the same steps' wall time over the time spent inside mujoco.rollout
+                overhead = min(overhead, t * n / (stepper.physics_seconds - phys0))
+            best[k] = min(best[k], t)
+    for v, _ in vecs.values():
+        v.close()
+    single.close()
+    return {"env": env_id, "num_envs": num_envs, "threads": threads,
+            "single_steps_per_s": 1 / best["single"],
+            "vector_steps_per_s_1thread": 1 / best["vector_1"],
+            "vector_steps_per_s": 1 / best["vector_n"],
+            "thread_speedup": best["vector_1"] / best["vector_n"],
+            "python_overhead": overhead,
+            "per_world_vs_single": best["single"] * num_envs / best["vector_n"]}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--envs", nargs="+", default=IDS)
+    ap.add_argument("--num-envs", type=int, default=64)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--steps", type=int, default=2, help="vector steps per setting and round")
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--json")
+    args = ap.parse_args(argv)
+    out = []
+    for env_id in args.envs:
+        r = measure(env_id, args.num_envs, args.threads, args.steps, args.rounds,
+                    {"episode_seconds": 1e3})
+        print(f"{env_id} N={r['num_envs']}: single {r['single_steps_per_s']:.0f} steps/s; "
+              f"vector {r['vector_steps_per_s']:.0f} vector-steps/s on {args.threads} threads "
+              f"= {r['vector_steps_per_s'] * r['num_envs']:.0f} env steps/s; "
+              f"thread speedup {r['thread_speedup']:.2f}x, python overhead "
+              f"{r['python_overhead']:.2f}x, per world vs single {r['per_world_vs_single']:.2f}x",
+              flush=True)
+        out.append(r)
+    if args.json:
+        tmp = args.json + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump({"cpu_count": os.cpu_count(), "results": out}, f, indent=1)
+        os.replace(tmp, args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
