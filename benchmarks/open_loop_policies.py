@@ -15,7 +15,11 @@ along the travel axis for the ground robots) against the designed gait:
 ``reference`` is the designed gait's ``mean_speed`` of ``origami-mj crawl <kind> --cycles 3
 --json`` (the robot without the env's actuator limits) for the crawlers. With ``--no-limits``
 the crawlers' servo limits are lifted (1e3 m/s, 1e6 N): the issue's starting point.
-``flagged`` is the fraction of env steps with ``info["unphysical_speed"]``.
+``flagged`` is the fraction of env steps with ``info["unphysical_speed"]``. For the
+crawlers the designed triangle wave is also run with its period shortened until it moves
+at the servo's top speed (the same stroke, 2 x stroke / max_speed per cycle): a design
+whose cycle is slower than its actuator allows can be out-walked by the same gait run
+faster, which is physics, not an exploit.
 
     .venv/bin/python benchmarks/open_loop_policies.py --json out.json
     .venv/bin/python benchmarks/open_loop_policies.py --envs KreslingCrawler-v0 --no-limits
@@ -38,20 +42,62 @@ CRAWLERS = ("KreslingCrawler-v0", "CompliantCrawler-v0")
 
 
 def _designed(env_id, u):
-    """(function of the env step index -> action, reference mean_speed or None)."""
+    """(function of the env step index -> action, reference mean_speed or None, the same
+    triangle wave with its period shortened until it runs at the servo's top speed)."""
+    def follow(c):
+        return lambda k: [float(c.commanded_length((k + 1) * u.dt))]
+
+    if env_id in CRAWLERS:
+        if env_id == "KreslingCrawler-v0":
+            from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+
+            c = KreslingCrawler(cycle_period=4.0)
+            ref = gait_analysis(c.run(cycles=3))["mean_speed"]
+
+            def at(period):
+                return KreslingCrawler(cycle_period=period)
+        else:
+            from origami_mj.robots.compliant_crawler import compliant_analysis, design_crawler
+
+            c = u.crawler
+            ref = compliant_analysis(c.run(cycles=3))["mean_speed"]
+
+            def at(period):
+                return design_crawler(u.design, cycle_period=period)
+        fastest = 2 * (c.max_length - c.min_length) / min(u.servo.max_speed, 0.024)
+        return follow(c), ref, follow(at(fastest)), fastest
+    return (lambda k: u.teacher_action()), None, None, None
+
+
+def gait_demand(env_id):
+    """Peak |actuator force| (N) and peak command rate (m/s) of the designed gait run as
+    ``origami-mj crawl`` runs it (the robot's own model, no servo limits), stepped with
+    ``mj_step`` so the force is read every physics step."""
+    import mujoco
+
     if env_id == "KreslingCrawler-v0":
-        from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+        from origami_mj.robots.kresling_crawler import KreslingCrawler
 
-        c = KreslingCrawler(cycle_period=4.0)
-        ref = gait_analysis(c.run(cycles=3))["mean_speed"]
-        return (lambda k: [float(c.commanded_length((k + 1) * u.dt))]), ref
-    if env_id == "CompliantCrawler-v0":
-        from origami_mj.robots.compliant_crawler import compliant_analysis
+        cs = [KreslingCrawler(cycle_period=4.0)]
+    else:
+        from origami_mj.robots.compliant_crawler import design_crawler
 
-        c = u.crawler
-        ref = compliant_analysis(c.run(cycles=3))["mean_speed"]
-        return (lambda k: [float(c.commanded_length((k + 1) * u.dt))]), ref
-    return (lambda k: u.teacher_action()), None
+        cs = [design_crawler(d) for d in ("forward", "backward")]
+    out = []
+    for c in cs:
+        m, d = c.model, c.data
+        mujoco.mj_resetData(m, d)
+        mujoco.mj_forward(m, d)
+        dt = m.opt.timestep
+        n = int(round((0.25 + 3) * c.cycle_period / dt))
+        ctrl = c.commanded_length((np.arange(n) + 0.5) * dt) - c.initial_length
+        force = 0.0
+        for k in range(n):
+            d.ctrl[0] = ctrl[k]
+            mujoco.mj_step(m, d)
+            force = max(force, abs(float(d.actuator_force[0])))
+        out.append({"peak_force": force, "peak_rate": float(np.abs(np.diff(ctrl)).max() / dt)})
+    return out
 
 
 def _episode(env, policy, seconds):
@@ -84,8 +130,12 @@ def run_env(env_id, seconds, no_limits, periods, freqs, amps, seeds):
     u = env.unwrapped
     lo, hi = u.action_space.low, u.action_space.high
     mid, half = (lo + hi) / 2, (hi - lo) / 2
-    gait, ref = _designed(env_id, u)
+    gait, ref, fast, period = _designed(env_id, u)
     rows = [{"policy": "designed gait", **_episode(env, gait, seconds)}]
+    fast_row = None
+    if fast is not None:
+        fast_row = {"policy": f"designed gait at the servo's top speed (period {period:.3g} s)",
+                    **_episode(env, fast, seconds)}
     for p in periods:
         rows.append({"policy": f"bang-bang every {p} steps",
                      **_episode(env, lambda k, p=p: hi if (k // p) % 2 else lo, seconds)})
@@ -104,10 +154,14 @@ def run_env(env_id, seconds, no_limits, periods, freqs, amps, seeds):
     gait_speed = rows[0]["speed"]
     base = ref if ref is not None else gait_speed
     best = max((r for r in rows[1:] if np.isfinite(r["speed"])), key=lambda r: r["speed"])
-    return {"env": env_id, "limits": not no_limits, "seconds": seconds,
-            "reference_mean_speed": ref, "designed_gait_in_env": gait_speed,
-            "best_open_loop": best, "best_over_reference": best["speed"] / base,
-            "rows": rows}
+    out = {"env": env_id, "limits": not no_limits, "seconds": seconds,
+           "reference_mean_speed": ref, "designed_gait_in_env": gait_speed,
+           "best_open_loop": best, "best_over_reference": best["speed"] / base,
+           "rows": rows}
+    if fast_row is not None:
+        out["designed_gait_at_top_speed"] = fast_row
+        out["best_over_top_speed_gait"] = best["speed"] / fast_row["speed"]
+    return out
 
 
 def main(argv=None) -> int:
@@ -129,6 +183,11 @@ def main(argv=None) -> int:
                       freqs=[0.1, 0.25, 0.5, 1, 2, 4, 8] if crawler else [0.25, 0.5, 1, 2, 4],
                       amps=[0.25, 0.5, 1.0] if crawler else [0.5, 1.0],
                       seeds=[0, 1, 2] if crawler else [0])
+        if crawler:
+            res["designed_gait_demand"] = gait_demand(env_id)
+            print(f"{env_id}: the designed gait(s) draw "
+                  + ", ".join(f"{g['peak_force']:.2f} N at {1e3 * g['peak_rate']:.1f} mm/s"
+                              for g in res["designed_gait_demand"]), flush=True)
         res["wall_seconds"] = time.perf_counter() - t0
         b = res["best_open_loop"]
         ref = res["reference_mean_speed"]
@@ -136,7 +195,11 @@ def main(argv=None) -> int:
               f"{1e3 * res['designed_gait_in_env']:.2f} mm/s"
               + (f", crawl CLI reference {1e3 * ref:.2f} mm/s" if ref is not None else "")
               + f"; best open loop {1e3 * b['speed']:.2f} mm/s ({b['policy']}, flagged "
-              f"{b['flagged']:.0%}) = {res['best_over_reference']:.2f}x", flush=True)
+              f"{b['flagged']:.0%}) = {res['best_over_reference']:.2f}x"
+              + (f"; designed gait at the servo's top speed "
+                 f"{1e3 * res['designed_gait_at_top_speed']['speed']:.2f} mm/s, best open loop "
+                 f"= {res['best_over_top_speed_gait']:.2f}x of it"
+                 if "designed_gait_at_top_speed" in res else ""), flush=True)
         out.append(res)
     if args.json:
         tmp = args.json + ".tmp"

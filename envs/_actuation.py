@@ -79,7 +79,8 @@ def slew(start, target, max_step: float, n: int) -> np.ndarray:
     start = np.asarray(start, dtype=np.float64)
     gap = np.asarray(target, dtype=np.float64) - start
     k = np.arange(1, n + 1).reshape((n,) + (1,) * start.ndim) * max_step
-    return start + np.clip(gap, -k, k)
+    # minimum/maximum: np.clip costs several times more on these few-element arrays
+    return start + np.maximum(np.minimum(gap, k), -k)
 
 
 @dataclass(frozen=True)

@@ -160,7 +160,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def _after_chunk(self, j: int, ok: bool) -> None:
         self._ok = self._ok and ok
         r = self.robot
-        if self._ok and np.all(np.isfinite(r.data.qpos)):
+        if self._ok:
             r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
 
     def _finish(self):

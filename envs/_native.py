@@ -86,9 +86,9 @@ class WorldStepper:
         if control_spec & int(mujoco.mjtState.mjSTATE_EQ_ACTIVE):
             d.eq_active[:] = control[0, m.nu:m.nu + m.neq]
         mujoco.mj_step(m, d, len(control))
-        ok = (np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()
-              and np.isfinite(d.sensordata).all()
-              and abs(d.time - t_expect) < 1e-6 * max(1.0, t_expect))
+        # a NaN or inf anywhere makes the sum non-finite
+        total = d.qpos.sum() + d.qvel.sum() + d.sensordata.sum()
+        ok = bool(np.isfinite(total)) and abs(d.time - t_expect) < 1e-6 * max(1.0, t_expect)
         return np.array([ok])
 
     def close(self):

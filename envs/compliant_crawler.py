@@ -74,6 +74,7 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
                  speed_window: float = 1.0):
         if design not in ("forward", "backward"):
             raise ValueError(f"design={design!r} is invalid: must be 'forward' or 'backward'")
+        self.design = design
         self.crawler = design_crawler(design)
         self.model, self.data = self.crawler.model, self.crawler.data
         self.initial_length = self.crawler.initial_length

@@ -197,7 +197,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         ctrl = np.zeros(self.sim.model.nu)
         # the command itself where the limit did not bind (exact), else the limited one
         ctrl[self._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
-        return np.tile(ctrl, (self.frame_skip, 1))
+        return np.broadcast_to(ctrl, (self.frame_skip, len(ctrl)))
 
     def _after_chunk(self, j: int, ok: bool) -> None:
         self._ok = ok

@@ -45,6 +45,9 @@ def plot_curve(summary: dict, path: str) -> str:
     ax.plot(h["timesteps"], h["mean_reward"], "o-", label="PPO (deterministic eval)")
     ax.axhline(summary["random_policy_mean_reward"], color="gray", ls="--",
                label="random policy")
+    if summary.get("designed_gait"):
+        ax.axhline(summary["designed_gait"]["return"], color="green", ls=":",
+                   label="designed gait")
     ax.set_xlabel("environment steps")
     ax.set_ylabel("mean episode return")
     ax.set_title(summary["env"])
@@ -109,6 +112,42 @@ def mean_random_return(venv, episodes: int, seed: int) -> float:
     return float(np.mean(returns))
 
 
+def designed_return(env_id: str, env_kwargs: dict, seed: int) -> dict:
+    """Return and mean forward speed (m/s) of one episode of the designed gait in the same
+    env: the Kresling / compliant triangle wave of ``origami-mj crawl``, or the ground
+    robots' teacher signals. None for envs without one."""
+    import gymnasium as gym
+
+    env = gym.make(env_id, **env_kwargs)
+    u = env.unwrapped
+    if "KreslingCrawler" in env_id:
+        from origami_mj.robots.kresling_crawler import KreslingCrawler
+
+        c = KreslingCrawler(cycle_period=4.0)
+        act = lambda k: [float(c.commanded_length((k + 1) * u.dt))]  # noqa: E731
+    elif "CompliantCrawler" in env_id:
+        act = lambda k: [float(u.crawler.commanded_length((k + 1) * u.dt))]  # noqa: E731
+    elif hasattr(u, "teacher_action"):
+        act = lambda k: u.teacher_action()  # noqa: E731
+    else:
+        return None
+    obs, info = env.reset(seed=seed)
+    total, k = 0.0, 0
+    x0 = info.get("head_x", None)
+    while True:
+        obs, r, term, trunc, info = env.step(act(k))
+        total += r
+        k += 1
+        if term or trunc:
+            break
+    x1 = info.get("head_x", None)
+    env.close()
+    out = {"return": float(total), "steps": k}
+    if x0 is not None:
+        out["mean_speed"] = (x1 - x0) / (k * u.dt)
+    return out
+
+
 def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
          default_out: str = "out/train_ppo_kresling_crawler") -> int:
     args = parse_args(argv)
@@ -162,6 +201,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
                                     deterministic=True)
     random_r = mean_random_return(eval_env.venv, args.eval_episodes, args.seed)
     eval_env.close()
+    gait = designed_return(ENV_ID, env_kwargs, args.seed + 1000)
 
     summary = {
         "env": ENV_ID.split(":")[-1],
@@ -172,6 +212,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         "final_eval_mean_reward": float(mean_r),
         "final_eval_std_reward": float(std_r),
         "random_policy_mean_reward": random_r,
+        "designed_gait": gait,
         "best_eval_mean_reward": float(evaluation.best_mean_reward),
         "eval_history": {"timesteps": [int(t) for t in evaluation.evaluations_timesteps],
                          "mean_reward": [float(np.mean(r)) for r in
@@ -214,7 +255,8 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
               f"{args.n_envs} envs)")
         print(f"final eval return {mean_r:.4g} +- {std_r:.2g} over {args.eval_episodes} "
               f"episodes (random policy: {random_r:.4g}; "
-              f"best eval {summary['best_eval_mean_reward']:.4g})")
+              f"best eval {summary['best_eval_mean_reward']:.4g}"
+              + (f"; designed gait {gait['return']:.4g}" if gait else "") + ")")
         print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.npz"
               f"{f', {name}.mp4' if not args.no_video else ''}, learning_curve.png, "
               "summary.json)")
