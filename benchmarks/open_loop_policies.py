@@ -156,7 +156,9 @@ def run_env(env_id, seconds, no_limits, periods, freqs, amps, seeds):
     best = max((r for r in rows[1:] if np.isfinite(r["speed"])), key=lambda r: r["speed"])
     out = {"env": env_id, "limits": not no_limits, "seconds": seconds,
            "reference_mean_speed": ref, "designed_gait_in_env": gait_speed,
-           "best_open_loop": best, "best_over_reference": best["speed"] / base,
+           "best_open_loop": best,
+           # a ratio to a gait that does not move forward means nothing
+           "best_over_reference": best["speed"] / base if base > 0 else None,
            "rows": rows}
     if fast_row is not None:
         out["designed_gait_at_top_speed"] = fast_row
@@ -195,7 +197,9 @@ def main(argv=None) -> int:
               f"{1e3 * res['designed_gait_in_env']:.2f} mm/s"
               + (f", crawl CLI reference {1e3 * ref:.2f} mm/s" if ref is not None else "")
               + f"; best open loop {1e3 * b['speed']:.2f} mm/s ({b['policy']}, flagged "
-              f"{b['flagged']:.0%}) = {res['best_over_reference']:.2f}x"
+              f"{b['flagged']:.0%}) = "
+              + (f"{res['best_over_reference']:.2f}x" if res["best_over_reference"] is not None
+                 else "n/a (the designed gait does not move forward)")
               + (f"; designed gait at the servo's top speed "
                  f"{1e3 * res['designed_gait_at_top_speed']['speed']:.2f} mm/s, best open loop "
                  f"= {res['best_over_top_speed_gait']:.2f}x of it"

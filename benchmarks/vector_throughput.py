@@ -7,6 +7,9 @@ For each env, with N worlds:
 * ``python_overhead``: wall time of vector env steps over the wall time spent inside
   their ``mujoco.rollout`` calls (the raw stepping of the same worlds, states, controls
   and threads; the target: <= 1.2x at N = 64);
+* ``amdahl_speedup_bound``: the speedup ``--threads`` idle cores would give, from the
+  one-thread run's Python share (serial) and rollout share (parallel): what
+  ``thread_speedup`` measures when the machine is not shared;
 * ``per_world_vs_single``: env steps per second per world of the vector env on
   ``--threads`` threads over a single env's (this branch's single env steps one world
   through the same code on the calling thread).
@@ -62,26 +65,33 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
                 "vector_1": (lambda: vecs[1][0].step(vecs[1][1]), n_steps),
                 "vector_n": (lambda: vecs[threads][0].step(vecs[threads][1]), n_steps)}
     best = {k: np.inf for k in settings}
-    overhead = np.inf
+    overhead = overhead_1 = np.inf
     stepper = vecs[threads][0]._stepper
+    stepper_1 = vecs[1][0]._stepper
     for _ in range(rounds):
         for k, (f, n) in settings.items():
             f()  # warm
-            phys0 = stepper.physics_seconds
+            phys0, phys1 = stepper.physics_seconds, stepper_1.physics_seconds
             t = _best_time(f, n)
             if k == "vector_n":
                 # the same steps' wall time over the time spent inside mujoco.rollout
                 overhead = min(overhead, t * n / (stepper.physics_seconds - phys0))
+            if k == "vector_1":
+                overhead_1 = min(overhead_1, t * n / (stepper_1.physics_seconds - phys1))
             best[k] = min(best[k], t)
     for v, _ in vecs.values():
         v.close()
     single.close()
     return {"env": env_id, "num_envs": num_envs, "threads": threads,
+            "loadavg_1min": os.getloadavg()[0],
             "single_steps_per_s": 1 / best["single"],
             "vector_steps_per_s_1thread": 1 / best["vector_1"],
             "vector_steps_per_s": 1 / best["vector_n"],
             "thread_speedup": best["vector_1"] / best["vector_n"],
             "python_overhead": overhead,
+            "python_overhead_1thread": overhead_1,
+            # Amdahl: the Python share runs on one core, the rollout share on `threads`
+            "amdahl_speedup_bound": 1.0 / (1 - 1 / overhead_1 + 1 / (overhead_1 * threads)),
             "per_world_vs_single": best["single"] * num_envs / best["vector_n"]}
 
 
@@ -97,18 +107,22 @@ def main(argv=None) -> int:
     out = []
     for env_id in args.envs:
         r = measure(env_id, args.num_envs, args.threads, args.steps, args.rounds,
-                    {"episode_seconds": 1e3})
+                    {"episode_seconds": 60.0})  # long enough: no truncation while timed
         print(f"{env_id} N={r['num_envs']}: single {r['single_steps_per_s']:.0f} steps/s; "
               f"vector {r['vector_steps_per_s']:.0f} vector-steps/s on {args.threads} threads "
               f"= {r['vector_steps_per_s'] * r['num_envs']:.0f} env steps/s; "
               f"thread speedup {r['thread_speedup']:.2f}x, python overhead "
-              f"{r['python_overhead']:.2f}x, per world vs single {r['per_world_vs_single']:.2f}x",
+              f"{r['python_overhead']:.2f}x (1 thread {r['python_overhead_1thread']:.2f}x: "
+              f"Amdahl bound on {args.threads} idle cores {r['amdahl_speedup_bound']:.2f}x), "
+              f"per world vs single {r['per_world_vs_single']:.2f}x "
+              f"(load average {r['loadavg_1min']:.1f} on {os.cpu_count()} cores)",
               flush=True)
         out.append(r)
     if args.json:
         tmp = args.json + ".tmp"
         with open(tmp, "w") as f:
-            json.dump({"cpu_count": os.cpu_count(), "results": out}, f, indent=1)
+            json.dump({"cpu_count": os.cpu_count(), "loadavg": os.getloadavg(),
+                       "results": out}, f, indent=1)
         os.replace(tmp, args.json)
     return 0
 
