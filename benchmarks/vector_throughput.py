@@ -12,7 +12,9 @@ For each env, with N worlds:
   ``thread_speedup`` measures when the machine is not shared;
 * ``per_world_vs_single``: env steps per second per world of the vector env on
   ``--threads`` threads over a single env's (this branch's single env steps one world
-  through the same code on the calling thread).
+  through the same code on the calling thread); ``per_world_cpu_vs_single``: the same
+  from process CPU time, single env over the one-thread vector env (> 1: a world costs
+  less in the vector env).
 
 Each setting is timed in interleaved rounds and the best round counts (the machine is
 shared).
@@ -37,10 +39,12 @@ IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraC
 
 
 def _best_time(step, n_steps):
-    t = time.perf_counter()
+    """(wall, process CPU) seconds per step; CPU counts every thread of the process and
+    not the time the process waits for a core."""
+    t, c = time.perf_counter(), time.process_time()
     for _ in range(n_steps):
         step()
-    return (time.perf_counter() - t) / n_steps
+    return (time.perf_counter() - t) / n_steps, (time.process_time() - c) / n_steps
 
 
 def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
@@ -65,6 +69,7 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
                 "vector_1": (lambda: vecs[1][0].step(vecs[1][1]), n_steps),
                 "vector_n": (lambda: vecs[threads][0].step(vecs[threads][1]), n_steps)}
     best = {k: np.inf for k in settings}
+    cpu = {k: np.inf for k in settings}
     overhead = overhead_1 = np.inf
     stepper = vecs[threads][0]._stepper
     stepper_1 = vecs[1][0]._stepper
@@ -72,7 +77,8 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
         for k, (f, n) in settings.items():
             f()  # warm
             phys0, phys1 = stepper.physics_seconds, stepper_1.physics_seconds
-            t = _best_time(f, n)
+            t, c = _best_time(f, n)
+            cpu[k] = min(cpu[k], c)
             if k == "vector_n":
                 # the same steps' wall time over the time spent inside mujoco.rollout
                 overhead = min(overhead, t * n / (stepper.physics_seconds - phys0))
@@ -92,7 +98,10 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
             "python_overhead_1thread": overhead_1,
             # Amdahl: the Python share runs on one core, the rollout share on `threads`
             "amdahl_speedup_bound": 1.0 / (1 - 1 / overhead_1 + 1 / (overhead_1 * threads)),
-            "per_world_vs_single": best["single"] * num_envs / best["vector_n"]}
+            "per_world_vs_single": best["single"] * num_envs / best["vector_n"],
+            # CPU per world-step, single env over the one-thread vector env's: the
+            # per-world cost without the machine's load in it
+            "per_world_cpu_vs_single": cpu["single"] * num_envs / cpu["vector_1"]}
 
 
 def main(argv=None) -> int:
@@ -114,7 +123,8 @@ def main(argv=None) -> int:
               f"thread speedup {r['thread_speedup']:.2f}x, python overhead "
               f"{r['python_overhead']:.2f}x (1 thread {r['python_overhead_1thread']:.2f}x: "
               f"Amdahl bound on {args.threads} idle cores {r['amdahl_speedup_bound']:.2f}x), "
-              f"per world vs single {r['per_world_vs_single']:.2f}x "
+              f"per world vs single {r['per_world_vs_single']:.2f}x (CPU per world-step: "
+              f"single / vector {r['per_world_cpu_vs_single']:.2f}x) "
               f"(load average {r['loadavg_1min']:.1f} on {os.cpu_count()} cores)",
               flush=True)
         out.append(r)
