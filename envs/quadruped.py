@@ -1,9 +1,11 @@
 """``origami_mj/OrigamiQuadruped-v0``: the arc-Miura quadruped of Section 5.6.2 on the ground.
 
 The robot is :class:`origami_mj.robots.quadruped.OrigamiQuadruped`: four mirror-symmetric
-4 x 7 arc-Miura legs on a Miura body with a bridge, one feedback crease group per leg, feet
-anchored while their leg's creases fold one way (stance). The agent commands the four leg
-signals, the part the reservoir's readout plays in closed loop.
+4 x 7 arc-Miura legs on a Miura body with a bridge. By default its walking design: two
+feedback crease groups per leg (swing, lift), 10 mg vertices under Earth's gravity on
+friction 0.4, 0.125 ms steps; ``design="text"`` gives Section 5.6.2's one group per leg on
+the appendix material. The agent commands the groups' signals, the part the reservoir's
+readout plays in closed loop.
 """
 
 from __future__ import annotations
@@ -16,10 +18,12 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     """Walk forward (+x) by driving the four legs' feedback creases.
 
     ## Action space
-    ``Box(-action_limit, action_limit, (4,), float64)``: the signals z of legs 1-4
-    (1 front-left, 2 front-right, 3 rear-left, 4 rear-right); each leg's feedback creases
-    get rest angles phi0 + W tanh(z) (W in rad). Held for ``frame_skip`` periods of 10 ms.
-    ``teacher_action()`` returns the gait signals of Eqs. 5.21-5.23 at the current time.
+    ``Box(-action_limit, action_limit, (C,), float64)``: the signals z of the feedback
+    groups, C = 8 for the walking design (swing groups of legs 1-4, then their lift
+    groups), 4 for ``design="text"`` (legs 1 front-left, 2 front-right, 3 rear-left, 4
+    rear-right); each group's creases get rest angles phi0 + s W tanh(z) (W in rad). Held
+    for ``frame_skip`` periods of 10 ms. ``teacher_action()`` returns the gait signals of
+    Eqs. 5.21-5.23 (and the lift signals) at the current time.
 
     The rest angles move at most ``max_fold_rate`` rad/s (default: twice the teacher
     gait's peak rest-angle rate, ``env.gait_fold_rate``; the text has no prototype of this
@@ -28,7 +32,8 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     (``info["com_speed"]``) above ``max_fold_rate`` times the body's largest span.
 
     ## Observation space
-    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (253 + 3 + 16 + 1 = 273 by default):
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (253 + 3 + 0 + 1 = 257 by default: no
+    anchors; 16 with ``anchors=True``):
 
     | index | meaning | unit |
     |---|---|---|
@@ -47,9 +52,10 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     (``info["terminated_by"] = "flipped"``) or the simulation diverges (``"diverged"``).
 
     ## Arguments
-    gait (for ``teacher_action``), frequency, anchors, grip_at, release_at, friction,
-    stance_sign, on_rate, feedback_weights, pattern_kwargs, material, seed, timestep,
-    sample_period: the robot's (see :class:`OrigamiQuadruped`). frame_skip (sample periods
+    gait (for ``teacher_action``), design, frequency, leg_creases, feedback_weights,
+    lift_weight, lift_phase, anchors, grip_at, release_at, friction, stance_sign, on_rate,
+    pattern_kwargs, material, seed, timestep, preset, sample_period: the robot's (see
+    :class:`OrigamiQuadruped`). frame_skip (sample periods
     per step), episode_seconds, action_limit, forward_reward_weight (s/m),
     ctrl_cost_weight, reset_noise_scale (m), max_strain, default_camera_config
     (FrameRenderer kwargs), render_mode ('rgb_array' headless, 'human'), width, height.
