@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import pytest
 
 from origami_mj.cli import main
 
@@ -21,12 +22,24 @@ def test_crawler_json(capsys):
 
 
 def test_quadruped_json_with_switch_and_push(capsys):
-    out = _run(capsys, "quadruped", "--gait", "walk", "--train-seconds", "30", "--seconds", "22",
-               "--switch-to", "trot", "--push", "0.005")
+    # the text's design (appendix material, 1 ms steps): cheap enough for a switch + push
+    out = _run(capsys, "quadruped", "--design", "text", "--gait", "walk", "--train-seconds",
+               "30", "--seconds", "22", "--switch-to", "trot", "--push", "0.005")
     assert out["gait"] == "walk" and len(out["phase_lags"]) == 3
     assert out["switched_to"]["gait"] == "trot" and "mse_phase_aligned" in out["switched_to"]
     assert out["push"]["impulse"] == 0.005 and abs(out["push"]["lateral_shift"]) > 0
     assert out["wall_seconds"] > 0
+
+
+def test_quadruped_walking_json_keys(capsys):
+    out = _run(capsys, "quadruped", "--gait", "trot", "--train-seconds", "6", "--seconds", "5")
+    assert out["design"] == "walking" and out["friction"] == 0.4
+    assert out["closed_seconds"] == 5.0
+    assert 0.03 < out["body_length"] < 0.04  # 34 mm along the travel axis
+    assert np.isclose(out["speed_body_lengths_per_s"], out["mean_speed"] / out["body_length"])
+    assert isinstance(out["heading_change_deg"], float)
+    assert len(out["mse_windows"]) == 1 and out["mse_windows"][0]["stop"] == pytest.approx(5.0)
+    assert out["body_min_height"] > 0 and not out["body_touched_ground"]
 
 
 def test_bad_gait_is_a_clean_error(capsys):
@@ -34,6 +47,20 @@ def test_bad_gait_is_a_clean_error(capsys):
 
     with pytest.raises(SystemExit):
         main(["robot", "quadruped", "--gait", "gallop"])
+    with pytest.raises(SystemExit):
+        main(["robot", "quadruped", "--switch-to", "walk", "gallop"])
+
+
+def test_bad_seconds_and_friction_name_the_option(capsys):
+    for argv, name in ((["--seconds", "-1"], "seconds"), (["--seconds", "nan"], "seconds"),
+                       (["--train-seconds", "0"], "train-seconds"),
+                       (["--friction", "-0.1"], "friction"), (["--friction", "inf"], "friction")):
+        try:
+            code = main(["robot", "quadruped", *argv])
+        except SystemExit as exc:  # argparse's own check
+            code = exc.code
+        assert code == 2, argv
+        assert name in capsys.readouterr().err, argv
 
 
 def test_crawl_kresling_json(capsys):
