@@ -168,12 +168,15 @@ def test_walking_trot_advances_on_friction_and_not_on_a_frictionless_floor():
 
 
 def test_walking_lift_phase_sets_the_direction():
-    """The lift group half a cycle later (lift_phase + pi) lifts each foot while it
-    pushes back instead of while it swings forward: the robot walks the other way."""
-    ahead = OrigamiQuadruped(gait="trot", preset="fast")
-    back = OrigamiQuadruped(gait="trot", preset="fast", lift_phase=ahead.lift_phase + np.pi)
-    dx = [(r.com[-1, 0] - r.com[0, 0]) for r in (_teacher_forced(ahead, 2.0)[0],
-                                                   _teacher_forced(back, 2.0)[0])]
+    """The lift group a quarter cycle after the swing (lift_phase +pi/2) lifts each foot
+    while it swings forward; a quarter cycle before (-pi/2), while it pushes back: the
+    robot walks the other way."""
+    dx = []
+    for phase in (0.5 * np.pi, -0.5 * np.pi):
+        robot = OrigamiQuadruped(gait="trot", preset="fast", lift_phase=phase)
+        run = _teacher_forced(robot, 3.0)[0]
+        k = len(run.com) // 3  # after the first second from rest
+        dx.append(run.com[-1, 0] - run.com[k, 0])
     assert dx[0] > 2e-3 and dx[1] < -2e-3, dx
 
 
