@@ -185,6 +185,22 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def _positive_seconds(text: str) -> float:
+    """argparse type: a finite number of seconds > 0."""
+    v = float(text)
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be > 0 s and finite")
+    return v
+
+
+def _friction(text: str) -> float:
+    """argparse type: a finite friction coefficient >= 0."""
+    v = float(text)
+    if not (math.isfinite(v) and v >= 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be >= 0 and finite")
+    return v
+
+
 def _ground_robot(args) -> int:
     """The reservoir-driven robots of Section 5.6 (Miura crawler, quadruped)."""
     import time
@@ -194,12 +210,16 @@ def _ground_robot(args) -> int:
     if args.name == "crawler":
         from origami_mj.robots.miura_crawler import MiuraCrawler
 
+        from origami_mj.robots.miura_crawler import TURN_INPUTS
+
+        if args.friction is not None:
+            common["friction"] = args.friction
         robot = MiuraCrawler(anchors=not args.no_anchors, **common)
         train = 100.0 if args.train_seconds is None else args.train_seconds
         seconds = 60.0 if args.seconds is None else args.seconds
         record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
         out, tr, cl = robot.experiment(train_seconds=train, closed_seconds=seconds,
-                                       record_every=record)
+                                       record_every=record, turn=TURN_INPUTS[args.turn])
     else:
         from origami_mj.robots.quadruped import OrigamiQuadruped
 
@@ -214,7 +234,8 @@ def _ground_robot(args) -> int:
         from origami_mj.rendering.video import write_video
 
         frames = np.concatenate([tr.qpos, cl.qpos]) if args.video_all else cl.qpos
-        view = ({"azimuth": 60.0, "elevation": -35.0} if args.name == "crawler"
+        # the crawler seen steeply from above: its heading (turns) is visible
+        view = ({"azimuth": 60.0, "elevation": -60.0} if args.name == "crawler"
                 else {"azimuth": 125.0, "elevation": -12.0, "zoom": 1.3})
         write_video(args.video, robot.built, frames, fps=1.0 / (record * robot.sample_period),
                     **view)
@@ -432,14 +453,19 @@ def main(argv=None) -> int:
                          "the arc-Miura quadruped (5.6.2)")
     pb.add_argument("--gait", choices=["walk", "trot", "bound"], default="trot",
                     help="quadruped: the gait its reservoir is trained for (Eqs 5.21-5.23)")
-    pb.add_argument("--seconds", type=float, default=None,
+    pb.add_argument("--seconds", type=_positive_seconds, default=None,
                     help="crawler/quadruped: closed-loop seconds (default 60 / 20)")
-    pb.add_argument("--train-seconds", type=float, default=None,
+    pb.add_argument("--train-seconds", type=_positive_seconds, default=None,
                     help="crawler/quadruped: teacher-forcing seconds (default 100 / 120)")
     pb.add_argument("--seed", type=int, default=0)
     pb.add_argument("--no-contact", action="store_true",
                     help="crawler/quadruped: no ground (measures what contact costs)")
     pb.add_argument("--no-anchors", action="store_true", help="crawler: friction only")
+    pb.add_argument("--turn", choices=["left", "right", "none"], default="none",
+                    help="crawler: the turn input during the closed loop (MiuraCrawler.turn)")
+    pb.add_argument("--friction", type=_friction, default=None,
+                    help="crawler: ground friction coefficient of the free vertices "
+                         "(default 0.05)")
     pb.add_argument("--switch-to", choices=["walk", "trot", "bound"], default=None,
                     help="quadruped: switch readout to this gait halfway through the closed loop")
     pb.add_argument("--push", type=float, default=0.0,

@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import pytest
 
 from origami_mj.cli import main
 
@@ -43,3 +44,28 @@ def test_crawl_kresling_json(capsys):
     assert out["jumps"] and all({"time", "total_length"} <= set(j) for j in out["jumps"])
     assert out["anchor_switches"] and "time" in out["anchor_switches"][0]
     assert out["wall_seconds"] > 0 and out["mean_speed"] > 0
+
+
+def test_crawler_turn_json_keys(capsys):
+    out = _run(capsys, "crawler", "--train-seconds", "20", "--seconds", "6", "--turn", "none")
+    for key in ("heading_change_deg", "body_length", "speed_body_lengths_per_s",
+                "mse_windows", "mse", "displacement", "phase_lags"):
+        assert key in out
+    # the resting body is 74 mm long along its travel (9 rows of the appendix's cell)
+    assert 0.06 < out["body_length"] < 0.09
+    assert np.isclose(out["speed_body_lengths_per_s"] * out["body_length"], out["path_speed"])
+    # a 6 s run is one window of 6 s
+    assert len(out["mse_windows"]) == 1 and np.isclose(out["mse_windows"][0]["stop"], 6.0)
+
+
+@pytest.mark.parametrize("argv, name", [
+    (["--turn", "up"], "--turn"), (["--seconds", "nan"], "--seconds"),
+    (["--seconds", "0"], "--seconds"), (["--seconds", "-3"], "--seconds"),
+    (["--train-seconds", "inf"], "--train-seconds"), (["--friction", "-0.1"], "--friction"),
+    (["--friction", "nan"], "--friction"),
+])
+def test_crawler_bad_arguments_are_argparse_errors(capsys, argv, name):
+    with pytest.raises(SystemExit) as exc:
+        main(["robot", "crawler", *argv])
+    assert exc.value.code == 2
+    assert name in capsys.readouterr().err

@@ -33,8 +33,13 @@ from .reservoir_robot import (
     phase_aligned_mse,
     phase_lags,
 )
+from .windows import windowed_report
 
-__all__ = ["MiuraCrawler"]
+__all__ = ["TURN_INPUTS", "MiuraCrawler"]
+
+TURN_INPUTS = {"left": 0.5, "right": -0.5, "none": 0.0}
+"""The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs (0.5: the inner half
+folds in a standing wave)."""
 
 
 class MiuraCrawler(ReservoirRobot):
@@ -59,6 +64,8 @@ class MiuraCrawler(ReservoirRobot):
                  pattern_kwargs: dict | None = None, **robot_kwargs):
         if not (np.isfinite(frequency) and frequency > 0):
             raise ValueError(f"frequency={frequency!r} is invalid: must be > 0 Hz")
+        if not (np.isfinite(friction) and friction >= 0):
+            raise ValueError(f"friction={friction!r} is invalid: must be >= 0 and finite")
         if not (np.isfinite(ridge_stiffness) and ridge_stiffness > 0):
             raise ValueError(f"ridge_stiffness={ridge_stiffness!r} is invalid: must be > 0")
         self.frequency = float(frequency)
@@ -71,13 +78,21 @@ class MiuraCrawler(ReservoirRobot):
         half = n_seg // 2
         # signal c drives segment c (+W) and segment c + half (-W)
         self.segment_channel = [(s % half, 1.0 if s < half else -1.0) for s in range(n_seg)]
+        # one actuator per segment and half (left strip x < ridge, right x > ridge), all
+        # with weight +W: segment s of either half gets the control sign_s z_c(s), the
+        # same for both halves by default; a turn input makes the halves differ (the
+        # bridge lets them move differentially)
+        bar_cols = p.grid[p.bars[p.hinge_bar], 0]  # (hinge, 2) columns of the bar ends
+        right = bar_cols.min(axis=1) > strip_columns
         channels = []
-        for c in range(half):
-            segs = [s for s in range(n_seg) if s % half == c]
-            hinges = np.concatenate([g[f"segment{s}"] for s in segs])
-            signs = np.concatenate([np.full(len(g[f"segment{s}"]), self.segment_channel[s][1])
-                                    for s in segs])
-            channels.append(FeedbackChannel(f"signal{c}", hinges, signs))
+        for s in range(n_seg):
+            h = g[f"segment{s}"]
+            channels.append(FeedbackChannel(f"segment{s}_left", h[~right[h]]))
+            channels.append(FeedbackChannel(f"segment{s}_right", h[right[h]]))
+        self._n_outputs = half
+        self._ctrl_channel = np.array([c for c, _ in self.segment_channel])
+        self._ctrl_sign = np.array([sg for _, sg in self.segment_channel])
+        self._turn = 0.0
         anchor_set = None
         if anchors:
             nodes, creases = anchor_creases(p)
@@ -91,6 +106,49 @@ class MiuraCrawler(ReservoirRobot):
                          crease_scale=crease_scale, **robot_kwargs)
         self._segment_sensors = [np.searchsorted(self.sensors, g[f"segment{s}"])
                                  for s in range(n_seg)]
+        # the body's rear and front halves, for its heading
+        self._front = p.grid[:, 1] > (rows - 1) / 2
+        self._rear = p.grid[:, 1] < (rows - 1) / 2
+
+    @property
+    def n_channels(self) -> int:
+        """Readout outputs (fed-back signals): one per antiphase segment pair, 2 by
+        default; each drives two actuators, its left and right half's creases."""
+        return self._n_outputs
+
+    @property
+    def turn(self) -> float:
+        """The turn input u in [-1, 1] (dimensionless; positive turns left, i.e.
+        counter-clockwise seen from above; 0 crawls straight), applied on top of the
+        fed-back signals, see :meth:`actuator_controls`."""
+        return self._turn
+
+    @turn.setter
+    def turn(self, u: float) -> None:
+        u = float(u)
+        if not (math.isfinite(u) and -1.0 <= u <= 1.0):
+            raise ValueError(f"turn={u!r} is invalid: must be in [-1, 1]")
+        self._turn = u
+
+    def actuator_controls(self, z) -> np.ndarray:
+        """Controls of the actuators (segment0 left, segment0 right, segment1 left, ...)
+        for the fed-back signals ``z``: segment s of each half gets sign_s z_c(s).
+
+        The turn input u acts on the inner half only (the left one for u > 0): its
+        signals become (1 - |u|) z + |u| z_rev, z_rev the signals in reverse order, whose
+        wave runs the other way along the body. At |u| = 0.5 the inner half folds in a
+        standing wave (no thrust) while the outer half keeps crawling; the bridge lets the
+        halves move differentially, and the body turns towards the inner half. The
+        readout still generates z from the crease angles: the gait stays the closed
+        loop's own. A readout trained with one input (the turning gait's states) is
+        needed for a closed loop with that input (:meth:`experiment` trains with it).
+        """
+        z = np.asarray(z, dtype=float)
+        u = self._turn
+        mixed = (1.0 - abs(u)) * z + abs(u) * z[::-1]
+        halves = (mixed, z) if u > 0 else (z, mixed) if u < 0 else (z, z)
+        seg = [self._ctrl_sign * zk[self._ctrl_channel] for zk in halves]
+        return np.column_stack(seg).ravel()
 
     def targets(self, t) -> np.ndarray:
         """The harmonic signals: signal c = sin(2 pi f t + c pi/2), shape (T, channels)."""
@@ -112,49 +170,122 @@ class MiuraCrawler(ReservoirRobot):
         return np.column_stack([sign * np.tanh(outputs[:, c])
                                 for c, sign in self.segment_channel])
 
+    def body_yaw(self, qpos) -> np.ndarray:
+        """(T,) yaw of the body's axis, rear half's vertex centroid to the front half's,
+        seen from above (rad, counter-clockwise from +x, unwrapped; pi/2 at rest: the
+        body points along +y), for (T, nq) ``qpos`` frames."""
+        q = np.atleast_2d(np.asarray(qpos, dtype=float))
+        x = self.sim.pattern.nodes[None] + q[:, self.sim._qadr]
+        axis = x[:, self._front, :2].mean(axis=1) - x[:, self._rear, :2].mean(axis=1)
+        return np.unwrap(np.arctan2(axis[:, 1], axis[:, 0]))
+
+    @property
+    def body_length(self) -> float:
+        """Extent of the resting body along its travel direction (+y), m."""
+        y = self.pattern.nodes[:, self.travel_axis]
+        return float(y.max() - y.min())
+
     def experiment(self, train_seconds: float = 100.0, washout: float = 15.0,
                    closed_seconds: float = 60.0, record_every: int = 0,
-                   ridge: float = 0.0) -> tuple[dict, RobotRun, RobotRun]:
-        """Train, then closed loop; returns (report, training run, closed-loop run).
+                   ridge: float = 0.0, noise: float = 1e-2, turn: float = 0.0,
+                   window_seconds: float = 60.0) -> tuple[dict, RobotRun, RobotRun]:
+        """Train (teacher forcing), then closed loop, both with the turn input ``turn``
+        (see :attr:`turn`); returns (report, training run, closed-loop run).
+
+        ``noise``: the training states' white noise, rad. The text's appendix adds 1e-3;
+        with it this crawler's closed loop runs 0.1-0.3 % fast and its phase-aligned MSE
+        per minute grows 6x over 600 s (the frequency error grows); 1e-2 makes the readout
+        robust to the states the closed loop visits and the loop holds (BENCHMARKS.md).
 
         Report (SI): ``mse`` closed-loop output against the reference signals continued
-        in time (no phase alignment) over the whole closed loop; ``mse_first_10s``; ``mse_phase_aligned`` (at the best time shift within a period);
-        ``train_mse``; ``displacement`` (m, centre of mass along +y over the closed loop),
-        ``mean_speed`` (m/s); ``phase_lags`` (rad, of segments 1.. against segment 0,
-        measured on their feedback creases' angles; positive = trails segment 0) and
-        ``command_phase_lags`` (the same for the closed loop's commands to the groups); ``wall_seconds`` and ``real_time_factor``.
+        in time (no phase alignment) over the whole closed loop; ``mse_first_10s``;
+        ``mse_phase_aligned`` (at the best time shift within a period); ``mse_windows``
+        (:func:`~origami_mj.robots.windows.windowed_report` per ``window_seconds``, or
+        per closed loop if shorter: phase-aligned MSE, lags of the feedback groups'
+        folds and ``command_lag_errors`` of the commands against the pi/2 ladder);
+        ``train_mse``; ``displacement`` (m, centre of mass along +y over the closed
+        loop), ``mean_speed`` (m/s, along +y); ``path_speed`` (m/s, the length of the
+        centre of mass's path, averaged over each period, over the time it spans) and ``speed_body_lengths_per_s`` (the
+        same over ``body_length``, m, along travel); ``heading_change_deg`` (deg, the
+        body axis's yaw, mean over the last period minus the first, counter-clockwise
+        positive) and ``heading_rate_deg_per_min``; ``phase_lags`` (rad, of segments 1..
+        against segment 0, measured on their feedback creases' angles; positive = trails
+        segment 0) and ``command_phase_lags`` (the same for the closed loop's commands
+        to the groups); ``wall_seconds`` and ``real_time_factor``.
+        Positions for the heading are kept every ``record_every`` samples (10 if 0).
         """
+        for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds),
+                        ("window_seconds", window_seconds)):
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"{name}={v!r} is invalid: must be > 0 s and finite")
+        period = 1.0 / self.frequency
+        if closed_seconds < 2 * period:
+            raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
+                             f"{2 * period:g} s (two periods, for the heading and lags)")
+        # the turn input acts in the training too: the readout learns the turning gait's
+        # states (trained straight, a turning closed loop loses its cycle: measured)
+        self.turn = turn
         t0 = time.perf_counter()
         tr = self.train(self.targets, seconds=train_seconds, washout=washout, ridge=ridge,
-                        record_every=record_every)
-        cl = self.closed_loop(closed_seconds, record_every=record_every)
+                        noise=noise, record_every=record_every)
+        keep = record_every or 10
+        cl = self.closed_loop(closed_seconds, record_every=keep)
         wall = time.perf_counter() - t0
         ref = self.targets(cl.time)
         nw = tr.extra["washout_samples"]
         n10 = min(len(cl.time), int(round(10.0 / self.sample_period)))
         folds = self.segment_folds(cl.states)
         ax = self.travel_axis
+        expected = [float(np.angle(np.exp(-1j * s * math.pi / 2)))
+                    for s in range(1, self.n_segments)]
+        windows = windowed_report(cl, self.targets, window_seconds, self.frequency,
+                                  signals=folds, expected_lags=expected)
+        cmd = windowed_report(cl, self.targets, window_seconds, self.frequency,
+                              signals=self.segment_commands(cl.outputs),
+                              expected_lags=expected)
+        for w, c in zip(windows, cmd):
+            w["command_lag_errors"] = c["lag_errors"]
+        # heading and path: one value per period (the peristaltic wobble averaged out)
+        per = max(1, int(round(period / (keep * self.sample_period))))
+        yaw = self.body_yaw(cl.qpos)
+        dyaw = math.degrees(yaw[-per:].mean() - yaw[:per].mean())
+        pos = self.com_per_period(cl)
+        path_speed = (float(np.sum(np.linalg.norm(np.diff(pos[:, :2], axis=0), axis=1)))
+                      / ((len(pos) - 1) * period))
         report = {
             "robot": "miura-crawler",
             "frequency": self.frequency,
+            "turn": self.turn,
             "train_seconds": train_seconds,
             "closed_seconds": closed_seconds,
+            "train_noise": noise,
             "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
             "mse": float(np.mean(mse(ref, cl.outputs))),
             "mse_first_10s": float(np.mean(mse(ref[:n10], cl.outputs[:n10]))),
             "mse_phase_aligned": phase_aligned_mse(cl.outputs, cl.time, self.targets,
                                                    self.frequency, self.sample_period),
+            "mse_windows": windows,
             "displacement": float(cl.com[-1, ax] - cl.com[0, ax]),
             "train_displacement": float(tr.com[-1, ax] - tr.com[0, ax]),
             "mean_speed": float((cl.com[-1, ax] - cl.com[0, ax]) / closed_seconds),
+            "body_length": self.body_length,
+            "path_speed": path_speed,
+            "speed_body_lengths_per_s": path_speed / self.body_length,
+            "heading_change_deg": dyaw,
+            "heading_rate_deg_per_min": dyaw * 60.0 / closed_seconds,
             "phase_lags": phase_lags(folds, self.sample_period, self.frequency)[1:].tolist(),
             "command_phase_lags": phase_lags(self.segment_commands(cl.outputs),
                                              self.sample_period, self.frequency)[1:].tolist(),
-            "phase_lags_expected": [float(np.angle(np.exp(-1j * s * math.pi / 2)))
-                                    for s in range(1, self.n_segments)],
+            "phase_lags_expected": expected,
             "anchored_fraction": float(cl.anchored.mean()) if cl.anchored.size else 0.0,
             "min_height": float(min(tr.min_height.min(), cl.min_height.min())),
             "wall_seconds": wall,
             "real_time_factor": (train_seconds + closed_seconds) / wall,
         }
         return report, tr, cl
+
+    def com_per_period(self, run: RobotRun) -> np.ndarray:
+        """(periods, 3) centre of mass averaged over each whole period of ``run``, m."""
+        n = int(round(1.0 / (self.frequency * self.sample_period)))
+        k = len(run.com) // n
+        return run.com[:k * n].reshape(k, n, 3).mean(axis=1)

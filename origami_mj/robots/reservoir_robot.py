@@ -436,12 +436,19 @@ class ReservoirRobot:
             self._finish_sample(z, phi)
         return phi
 
+    def actuator_controls(self, z) -> np.ndarray:
+        """The actuators' controls for the readout outputs ``z`` (one actuator per channel
+        here: z itself). A robot whose outputs drive several actuators each, or that adds
+        an external input to the fed-back signal (the crawler's steering), overrides it."""
+        return z
+
     def _finish_sample(self, z, phi, x=None) -> None:
         """The rest of a sample period after ``mj_step1``: the new controls, the anchors,
         ``mj_passive`` redone (the plugin's rest angles changed with ctrl), ``mj_step2``
         and the period's remaining steps."""
         m, d = self.model, self.data
-        d.ctrl[:self.n_channels] = z
+        u = self.actuator_controls(z)
+        d.ctrl[:len(u)] = u
         self._update_anchors(phi, x)
         mujoco.mj_passive(m, d)
         mujoco.mj_step2(m, d)
