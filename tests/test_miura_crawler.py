@@ -112,3 +112,55 @@ def test_presets_set_the_timestep():
         assert MiuraCrawler(preset=name).model.opt.timestep == dt
     with pytest.raises(ValueError, match="preset"):
         MiuraCrawler(preset="ludicrous")
+
+
+def _teacher_forced_heading(turn, seconds=20.0, **kwargs):
+    """Heading change (deg) and CoM travel (m) of a teacher-forced crawler with ``turn``."""
+    robot = MiuraCrawler(seed=0, preset="fast", **kwargs)
+    robot.turn = turn
+    n = int(round(seconds / robot.sample_period))
+    rec = robot.run(n, targets=robot.targets(np.arange(n) * robot.sample_period),
+                    record_every=10)
+    per = int(round(1.0 / (robot.frequency * robot.sample_period * 10)))
+    yaw = robot.body_yaw(rec.qpos)
+    return math.degrees(yaw[-per:].mean() - yaw[:per].mean()), rec.com[-1] - rec.com[0]
+
+
+def test_the_turn_input_turns_left_and_right():
+    """The inner half's standing wave: the body yaws towards it (counter-clockwise for a
+    left input), while the straight gait keeps its heading."""
+    left, _ = _teacher_forced_heading(0.5)
+    right, _ = _teacher_forced_heading(-0.5)
+    straight, travel = _teacher_forced_heading(0.0)
+    assert left > 3.0 and right < -3.0, (left, right)
+    assert abs(straight) < 0.5 * min(left, -right), (straight, left, right)
+    assert travel[1] > 0.01  # and it crawls: > 10 mm along +y in 20 s
+
+
+def test_unanchored_frictionless_crawler_goes_nowhere_even_when_turning():
+    _, travel = _teacher_forced_heading(0.5, seconds=10.0, anchors=False, friction=0.0)
+    _, gripping = _teacher_forced_heading(0.5, seconds=10.0)
+    assert np.hypot(*gripping[:2]) > 3e-3
+    assert np.hypot(*travel[:2]) < 0.05 * np.hypot(*gripping[:2]), (travel, gripping)
+
+
+def test_turn_and_friction_are_validated():
+    robot = MiuraCrawler(preset="fast")
+    for bad in (1.5, -2.0, float("nan")):
+        with pytest.raises(ValueError, match="turn"):
+            robot.turn = bad
+    for bad in (-0.1, float("inf")):
+        with pytest.raises(ValueError, match="friction"):
+            MiuraCrawler(friction=bad)
+    with pytest.raises(ValueError, match="closed_seconds"):
+        robot.experiment(train_seconds=20.0, closed_seconds=float("nan"))
+
+
+def test_straight_actuators_reproduce_the_shared_signal():
+    """Without a turn input both halves get the same command: sign_s z_c(s) per segment."""
+    robot = MiuraCrawler(preset="fast")
+    u = robot.actuator_controls(np.array([0.3, -0.7]))
+    assert np.allclose(u, [0.3, 0.3, -0.7, -0.7, -0.3, -0.3, 0.7, 0.7])
+    robot.turn = 0.5  # the left (inner) half gets the mix of the signals and their reverse
+    u = robot.actuator_controls(np.array([0.3, -0.7]))
+    assert np.allclose(u[1::2], [0.3, -0.7, -0.3, 0.7]) and np.allclose(u[0::2], [-0.2] * 2 + [0.2] * 2)
