@@ -10,9 +10,15 @@ backwards along the body, as the earthworm's (Figure 5.11(a)). Vertices on the b
 creases of the interior rows are anchors: they grip while their crease is folded beyond
 rest and let go as it unfolds; every other contact is Coulomb friction ``friction``.
 
-The reservoir is trained by teacher forcing (the text: 100 s, the first 15 s washout),
-then runs in closed loop: the peristaltic wave, and the crawling, come from the readout
-of its own crease angles.
+The reservoir is trained by teacher forcing (the text: 100 s, the first 15 s washout;
+training noise 1e-2 rad, see :meth:`MiuraCrawler.experiment`), then runs in closed loop:
+the peristaltic wave, and the crawling, come from the readout of its own crease angles.
+
+Turning (the text's reason for the bridge, and Chapter 6's "turning gait"): each segment
+of each half is its own actuator, so the two halves can be driven differently. The turn
+input :attr:`MiuraCrawler.turn` blends the inner half's signals with their reverse; the
+inner half's wave weakens into a standing wave while the outer half keeps crawling, and
+the body yaws towards the inner half. Heading: :meth:`MiuraCrawler.body_yaw`.
 """
 
 from __future__ import annotations
