@@ -129,8 +129,10 @@ def _teacher_forced_heading(turn, seconds=20.0, **kwargs):
 def test_the_turn_input_turns_left_and_right():
     """The inner half's standing wave: the body yaws towards it (counter-clockwise for a
     left input), while the straight gait keeps its heading."""
-    left, _ = _teacher_forced_heading(0.5)
-    right, _ = _teacher_forced_heading(-0.5)
+    from origami_mj.robots.miura_crawler import TURN_INPUTS
+
+    left, _ = _teacher_forced_heading(TURN_INPUTS["left"])
+    right, _ = _teacher_forced_heading(TURN_INPUTS["right"])
     straight, travel = _teacher_forced_heading(0.0)
     assert left > 3.0 and right < -3.0, (left, right)
     assert abs(straight) < 0.5 * min(left, -right), (straight, left, right)

@@ -43,9 +43,10 @@ from .windows import windowed_report
 
 __all__ = ["TURN_INPUTS", "MiuraCrawler"]
 
-TURN_INPUTS = {"left": 0.5, "right": -0.5, "none": 0.0}
-"""The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs (0.5: the inner half
-folds in a standing wave)."""
+TURN_INPUTS = {"left": 0.6, "right": -0.6, "none": 0.0}
+"""The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs. 0.6: the inner half's
+wave runs, weakly, the other way (0.5 is a standing wave); at 0.5 the right turn's closed
+loop (seed 0) falls onto another cycle, at 0.6 both turns keep theirs (BENCHMARKS.md)."""
 
 
 class MiuraCrawler(ReservoirRobot):
