@@ -7,6 +7,9 @@
 | ``MiuraCrawler`` | reservoir-driven Miura crawler on the ground | 5.6.1 |
 | ``OrigamiQuadruped`` | reservoir-driven arc-Miura quadruped on the ground | 5.6.2 |
 
+``windows.windowed_report`` measures any of their closed loops window by window (does the
+gait hold?).
+
 Imported lazily by name (``from origami_mj.robots.quadruped import OrigamiQuadruped``) so
 that importing the package compiles no model.
 """

@@ -172,7 +172,8 @@ class MiuraCrawler(ReservoirRobot):
         return out
 
     def segment_commands(self, outputs) -> np.ndarray:
-        """(T, segments) the rest-angle offset each group is commanded, sign * tanh(z)."""
+        """(T, segments) the rest-angle offset (in units of W) the fed-back signals command
+        each group, sign * tanh(z), before the turn input (which changes the inner half's)."""
         outputs = np.asarray(outputs)
         return np.column_stack([sign * np.tanh(outputs[:, c])
                                 for c, sign in self.segment_channel])
