@@ -257,29 +257,42 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def _positive_seconds(text: str) -> float:
+    """argparse type: a finite number of seconds > 0."""
+    v = float(text)
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be > 0 s and finite")
+    return v
+
+
+def _friction(text: str) -> float:
+    """argparse type: a finite friction coefficient >= 0."""
+    v = float(text)
+    if not (math.isfinite(v) and v >= 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be >= 0 and finite")
+    return v
+
+
 def _ground_robot(args) -> int:
     """The reservoir-driven robots of Section 5.6 (Miura crawler, quadruped)."""
     import time
 
     t0 = time.perf_counter()
-    for name in ("seconds", "train_seconds"):
-        val = getattr(args, name)
-        if val is not None and not (math.isfinite(val) and val > 0):
-            raise ValueError(f"--{name.replace('_', '-')}={val!r} is invalid: must be > 0 s "
-                             "and finite")
-    if args.friction is not None and not (math.isfinite(args.friction) and args.friction >= 0):
-        raise ValueError(f"--friction={args.friction!r} is invalid: must be >= 0 and finite")
     view = _robot_view(args)  # bad picture options fail before the long run
     common = dict(seed=args.seed, contact=not args.no_contact)
     if args.name == "crawler":
-        from origami_mj.robots.miura_crawler import MiuraCrawler
+        from origami_mj.robots.miura_crawler import TURN_INPUTS, MiuraCrawler
 
+        if args.friction is not None:
+            common["friction"] = args.friction
+        if args.preset is not None:
+            common["preset"] = args.preset
         robot = MiuraCrawler(anchors=not args.no_anchors, **common)
         train = 100.0 if args.train_seconds is None else args.train_seconds
         seconds = 60.0 if args.seconds is None else args.seconds
         record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
         out, tr, cl = robot.experiment(train_seconds=train, closed_seconds=seconds,
-                                       record_every=record)
+                                       record_every=record, turn=TURN_INPUTS[args.turn])
     else:
         from origami_mj.robots.quadruped import OrigamiQuadruped
 
@@ -552,14 +565,16 @@ def main(argv=None) -> int:
                          "the arc-Miura quadruped (5.6.2)")
     pb.add_argument("--gait", choices=["walk", "trot", "bound"], default="trot",
                     help="quadruped: the gait its reservoir is trained for (Eqs 5.21-5.23)")
-    pb.add_argument("--seconds", type=float, default=None,
+    pb.add_argument("--seconds", type=_positive_seconds, default=None,
                     help="crawler/quadruped: closed-loop seconds (default 60 / 20)")
-    pb.add_argument("--train-seconds", type=float, default=None,
+    pb.add_argument("--train-seconds", type=_positive_seconds, default=None,
                     help="crawler/quadruped: teacher-forcing seconds (default 100 / 120)")
     pb.add_argument("--seed", type=int, default=0)
     pb.add_argument("--no-contact", action="store_true",
                     help="crawler/quadruped: no ground (measures what contact costs)")
     pb.add_argument("--no-anchors", action="store_true", help="crawler: friction only")
+    pb.add_argument("--turn", choices=["left", "right", "none"], default="none",
+                    help="crawler: the turn input during the closed loop (MiuraCrawler.turn)")
     pb.add_argument("--switch-to", choices=["walk", "trot", "bound"], nargs="+", default=None,
                     help="quadruped: then switch the readout to these gaits in turn (the "
                          "closed loop split into equal parts), e.g. --gait trot --switch-to "
@@ -567,9 +582,9 @@ def main(argv=None) -> int:
     pb.add_argument("--design", choices=["walking", "text"], default="walking",
                     help="quadruped: 'walking' (two feedback groups per leg, paper-light, "
                          "walks on friction) or 'text' (Section 5.6.2's one group per leg)")
-    pb.add_argument("--friction", type=float, default=None,
-                    help="crawler/quadruped: Coulomb friction of the ground (quadruped "
-                         "default 0.4, paper/card on wood or plastic)")
+    pb.add_argument("--friction", type=_friction, default=None,
+                    help="crawler/quadruped: Coulomb friction of the ground (crawler "
+                         "default 0.05; quadruped 0.4, paper/card on wood or plastic)")
     pb.add_argument("--preset", choices=["fast", "balanced", "reference"], default=None,
                     help="crawler/quadruped: accuracy preset (timestep); quadruped walking "
                          "design: fast 0.125 ms (converged), reference 0.05 ms")
