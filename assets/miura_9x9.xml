@@ -20,6 +20,10 @@
       </instance>
     </plugin>
   </extension>
+  <custom>
+    <numeric name="origami_max_strain" data="0.2"/>
+    <numeric name="origami_max_excursion" data="3.141592653589793"/>
+  </custom>
   <worldbody>
     <body name="node0" pos="0 0 0">
       <inertial pos="0 0 0" mass="0.007" diaginertia="1e-9 1e-9 1e-9"/>

@@ -20,6 +20,10 @@
       </instance>
     </plugin>
   </extension>
+  <custom>
+    <numeric name="origami_max_strain" data="0.2"/>
+    <numeric name="origami_max_excursion" data="3.141592653589793"/>
+  </custom>
   <worldbody>
     <body name="node0" pos="0.012050919838054126 0.01787401580625818 0.0005">
       <joint name="node0_x" type="slide" axis="1 0 0"/>

@@ -6,8 +6,9 @@ action (the feedback signals z, one per channel) for ``frame_skip`` sample perio
 robot (10 ms each; anchors switch every period). Reward: forward speed of the centre of
 mass minus ``ctrl_cost_weight * |a|^2``. Termination: the body flips (its mean facet
 normal turns below the horizontal) or the simulation diverges (a MuJoCo numerical
-warning, a non-finite state, a bar strained past ``max_strain``); ``info["terminated_by"]``
-says which.
+warning, a non-finite state, or the plugin's per-step watch: a bar strained past
+``max_strain``, a crease past the scene's ``max_excursion``); ``info["terminated_by"]``
+says which and ``info["diverged"]`` names the time and the worst crease and bar.
 """
 
 from __future__ import annotations
@@ -48,6 +49,8 @@ class GroundRobotEnv(gym.Env):
         self.ctrl_cost_weight = float(ctrl_cost_weight)
         self.reset_noise_scale = float(reset_noise_scale)
         self.max_strain = float(max_strain)
+        # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
+        r.model.numeric("origami_max_strain").data[0] = self.max_strain
         n = r.n_channels
         self.action_space = spaces.Box(-float(action_limit), float(action_limit), (n,),
                                        dtype=np.float64)
@@ -106,8 +109,11 @@ class GroundRobotEnv(gym.Env):
             return "MuJoCo numerical warning (the state blew up); reduce the timestep"
         if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
             return "non-finite state; reduce the timestep"
-        if r.sim._max_strain(d.qpos) > self.max_strain:
-            return f"a bar is strained past {self.max_strain:g}: the lattice blew up"
+        trip = r.sim.divergence()
+        if trip is not None:
+            return (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
+                    f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew up; "
+                    "reduce the timestep")
         return None
 
     def step(self, action):

@@ -93,6 +93,11 @@ def _numbers(values) -> str:
                     for v in np.ravel(values))
 
 
+def _bound(value: float) -> str:
+    # MJCF has no infinity literal; 1e300 is beyond any strain or angle
+    return repr(min(float(value), 1e300))
+
+
 def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | None = None,
              draw_facets: bool | None = None, hinge_forces: bool = True) -> str:
     """The MJCF text of ``pattern`` under ``scene`` (``draw_facets`` overrides the scene's).
@@ -152,7 +157,13 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     }
     for key, val in config.items():
         lines.append(f'        <config key="{key}" value="{val}"/>')
-    lines += ['      </instance>', '    </plugin>', '  </extension>', '  <worldbody>']
+    lines += ['      </instance>', '    </plugin>', '  </extension>']
+    # the plugin's divergence bounds; numerics (not plugin config) so that they can be
+    # changed on a compiled model (model.numeric_data) without recompiling
+    lines += ['  <custom>']
+    for key in ("max_strain", "max_excursion"):
+        lines.append(f'    <numeric name="origami_{key}" data="{_bound(getattr(scene, key))}"/>')
+    lines += ['  </custom>', '  <worldbody>']
     for a in range(n):
         lines.append(f'    <body name="node{a}" pos="{_numbers(pattern.nodes[a])}">')
         for c in range(3):

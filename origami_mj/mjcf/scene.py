@@ -18,8 +18,14 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from origami_mj.validation import check_indices, check_real
+
 INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast", "discrete")
 EARTH_GRAVITY = (0.0, 0.0, -9.81)
+#: Default divergence bounds (see :class:`Scene`): a bar stretched or shortened by a fifth,
+#: or a crease turned more than pi rad from its rest angle (facets through each other).
+DEFAULT_MAX_STRAIN = 0.2
+DEFAULT_MAX_EXCURSION = math.pi
 
 
 @dataclass
@@ -72,6 +78,12 @@ class Scene:
             default: it costs ~17 % of a step; renderers build a drawing twin by themselves).
     Numerics:
         timestep: s. integrator: one of INTEGRATORS.
+        max_strain: divergence bound on any bar's strain |l/L0 - 1|, checked by the plugin
+            at every force evaluation (so at every step). Past its stable step an explicit
+            integrator can blow a sheet up without ever producing a NaN (the Eq. 5.3 bar
+            force saturates at EA), so finiteness alone is not enough.
+        max_excursion: divergence bound on any crease's |phi - phi_rest| (rad, from its
+            current rest angle), checked likewise. ``math.inf`` disables a bound.
     """
 
     node_mass: float | np.ndarray = 0.007
@@ -95,19 +107,28 @@ class Scene:
     draw_facets: bool = False
     timestep: float = 5e-4
     integrator: str = "RK4"
+    max_strain: float = DEFAULT_MAX_STRAIN
+    max_excursion: float = DEFAULT_MAX_EXCURSION
 
     def replace(self, **changes) -> "Scene":
         return replace(self, **changes)
 
     def validate(self, pattern) -> None:
         """Raise ValueError naming any parameter outside its valid range."""
+        def numbers(name, val):
+            try:
+                return np.asarray(val, dtype=float)
+            except (TypeError, ValueError):
+                raise TypeError(f"{name}={val!r} is invalid: must be a number or an array "
+                                "of numbers") from None
+
         def positive(name, val):
-            arr = np.asarray(val, dtype=float)
+            arr = numbers(name, val)
             if arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
                 raise ValueError(f"{name}={val!r} is invalid: must be > 0 and finite")
 
         def nonneg(name, val):
-            arr = np.asarray(val, dtype=float)
+            arr = numbers(name, val)
             if not np.all(np.isfinite(arr)) or np.any(arr < 0):
                 raise ValueError(f"{name}={val!r} is invalid: must be >= 0 and finite")
 
@@ -120,15 +141,20 @@ class Scene:
         positive("timestep", self.timestep)
         nonneg("friction", self.friction)
         positive("node_radius", self.node_radius)
+        for name in ("max_strain", "max_excursion"):
+            val = getattr(self, name)
+            if not isinstance(val, (int, float, np.floating, np.integer)) or not val > 0:
+                raise ValueError(f"{name}={val!r} is invalid: must be a number > 0 "
+                                 "(math.inf disables the bound)")
         if self.contact_geometry not in ("flex", "nodes"):
             raise ValueError(f"contact_geometry={self.contact_geometry!r} is invalid: "
                              "must be 'flex' or 'nodes'")
+        check_real("ground_height", self.ground_height, unit="m")
+        for name in ("contact", "draw_facets"):
+            if getattr(self, name) not in (True, False) or isinstance(getattr(self, name), str):
+                raise TypeError(f"{name}={getattr(self, name)!r} is invalid: must be True or False")
         if self.anchors is not None:
-            idx = np.asarray(self.anchors, dtype=int)
-            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_nodes):
-                raise ValueError(f"anchors has a node outside [0, {pattern.n_nodes - 1}]")
-            if len(set(idx.tolist())) != idx.size:
-                raise ValueError("anchors lists a node twice")
+            check_indices("anchors", self.anchors, pattern.n_nodes, "node", unique=True)
         mass = np.asarray(self.node_mass, dtype=float)
         if mass.ndim and mass.shape != (pattern.n_nodes,):
             raise ValueError(
@@ -154,32 +180,38 @@ class Scene:
             g = np.asarray(self.gravity, dtype=float)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
                 raise ValueError(f"gravity={self.gravity!r} is invalid: must be None or 3 finite values")
+        if not isinstance(self.fixed_axes, dict):
+            raise TypeError(f"fixed_axes={self.fixed_axes!r} is invalid: must be a dict "
+                            "{'x'|'y'|'z': node indices}")
         for axis, nodes in self.fixed_axes.items():
             if axis not in ("x", "y", "z"):
                 raise ValueError(f"fixed_axes key {axis!r} is invalid: must be 'x', 'y' or 'z'")
-            idx = np.asarray(nodes, dtype=int)
-            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_nodes):
-                raise ValueError(
-                    f"fixed_axes[{axis!r}] has a node outside [0, {pattern.n_nodes - 1}]")
+            check_indices(f"fixed_axes[{axis!r}]", nodes, pattern.n_nodes, "node")
+        if not isinstance(self.actuation, (list, tuple)):
+            raise TypeError(f"actuation={self.actuation!r} is invalid: must be a list of "
+                            "ActuatedCreases")
         seen: set[int] = set()
         names: set[str] = set()
         for group in self.actuation:
+            if not isinstance(group, ActuatedCreases):
+                raise TypeError(f"actuation has a {type(group).__name__}: must be a list of "
+                                "ActuatedCreases")
             if group.name in names:
                 raise ValueError(f"actuation group name {group.name!r} is used twice")
             names.add(group.name)
-            idx = np.asarray(group.hinges, dtype=int)
-            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_hinges):
-                raise ValueError(
-                    f"actuation group {group.name!r} has a hinge outside [0, {pattern.n_hinges - 1}]")
+            idx = check_indices(f"actuation group {group.name!r} hinges", group.hinges,
+                                pattern.n_hinges, "hinge", unique=True)
             if seen & set(idx.tolist()):
                 raise ValueError(f"actuation group {group.name!r} shares creases with another group")
             seen |= set(idx.tolist())
+            w = np.asarray(group.weight, dtype=float)
+            if w.ndim and w.shape != (idx.size,):
+                raise ValueError(f"actuation group {group.name!r} weight has shape {w.shape}: "
+                                 f"must be a scalar or ({idx.size},), one per crease")
             w = group.weights()
             if not np.all(np.isfinite(w)) or np.any(np.abs(w) >= math.pi):
                 raise ValueError(
                     f"actuation group {group.name!r} weight={group.weight!r} is invalid: "
                     "|weight| must be < pi rad")
         if self.sensors is not None:
-            idx = np.asarray(self.sensors, dtype=int)
-            if idx.size and (idx.min() < 0 or idx.max() >= pattern.n_hinges):
-                raise ValueError(f"sensors has a hinge outside [0, {pattern.n_hinges - 1}]")
+            check_indices("sensors", self.sensors, pattern.n_hinges, "hinge")

@@ -14,6 +14,9 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
+from origami_mj.validation import check_count, check_finite_array
+
+from . import divergence
 from .simulator import STATE, DivergenceError
 
 
@@ -35,21 +38,55 @@ def rollout_many(models, controls: np.ndarray, states: np.ndarray | None = None,
         controls: (nbatch, nstep, nu) inputs.
         states: (nbatch, nstate) initial states (default: each model's reset state).
         nthread: worker threads (default: the machine's cores, at most nbatch).
-    Raises DivergenceError naming the rows that produced non-finite states.
+    Raises DivergenceError naming the rows that diverged (the plugin's per-step watch,
+    latched in each row's states, or non-finite states) with the time, worst crease and
+    worst bar of the first of them.
     """
-    controls = np.asarray(controls, dtype=float)
+    controls = check_finite_array("controls", controls)
+    if controls.ndim != 3 or controls.shape[0] < 1 or controls.shape[1] < 1:
+        raise ValueError(f"controls has shape {controls.shape}: must be (nbatch, nstep, nu)")
     nbatch = controls.shape[0]
     model_list = list(models) if isinstance(models, (list, tuple)) else [models] * nbatch
     if len(model_list) != nbatch:
         raise ValueError(f"models has {len(model_list)} entries: must match controls' "
                          f"batch size {nbatch}")
+    for i, m in enumerate(model_list):
+        if not isinstance(m, mujoco.MjModel):
+            raise TypeError(f"models[{i}] is a {type(m).__name__}: must be a mujoco.MjModel")
+        if m.nu != controls.shape[2]:
+            raise ValueError(f"controls has {controls.shape[2]} inputs per step: models[{i}] "
+                             f"has nu = {m.nu}")
     if states is None:
         states = np.stack([initial_state(m) for m in model_list])
-    nthread = nthread or min(nbatch, os.cpu_count() or 1)
-    datas = [mujoco.MjData(model_list[0]) for _ in range(max(1, nthread))]
+    else:
+        size = mujoco.mj_stateSize(model_list[0], STATE)
+        states = check_finite_array("states", states, shape=(nbatch, size))
+    nthread = (min(nbatch, os.cpu_count() or 1) if nthread is None
+               else check_count("nthread", nthread, minimum=1))
+    datas = [mujoco.MjData(model_list[0]) for _ in range(nthread)]
     state, sensordata = rollout.rollout(model_list, datas, states, controls)
-    bad = ~np.all(np.isfinite(state.reshape(nbatch, -1)), axis=1)
-    if bad.any():
-        rows = np.flatnonzero(bad).tolist()
-        raise DivergenceError(f"batch rows {rows} diverged: reduce the timestep", 0.0, None)
+    _raise_on_divergence(model_list, state)
     return state, sensordata
+
+
+def _raise_on_divergence(models, state: np.ndarray) -> None:
+    nbatch = state.shape[0]
+    trips = {}
+    for i in range(nbatch):
+        hit = divergence.first_trip(models[i], state[i])
+        if hit is not None:
+            trips[i] = hit[1]
+    bad = sorted(set(trips) | set(np.flatnonzero(
+        ~np.all(np.isfinite(state.reshape(nbatch, -1)), axis=1)).tolist()))
+    if not bad:
+        return
+    first = bad[0]
+    if first in trips:
+        t = trips[first]
+        raise DivergenceError(
+            f"batch rows {bad} diverged; row {first}: t = {t.time:.6g} s ({t.reason}), worst "
+            f"crease hinge {t.crease} ({t.excursion:+.3g} rad from rest), worst bar {t.bar} "
+            f"(strain {t.strain:+.3g}): reduce the timestep", t.time, t.crease, bar=t.bar,
+            reason=t.reason)
+    raise DivergenceError(f"batch rows {bad} diverged (non-finite state): reduce the timestep",
+                          0.0, None, reason="non-finite state")

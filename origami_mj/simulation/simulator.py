@@ -3,12 +3,14 @@
 Model of computation: the state is MuJoCo's (qpos = node displacements from their
 reference positions, qvel, ctrl = the actuated groups' inputs u, plugin_state = each
 hinge's continuous angle). :meth:`LatticeSimulation.step` advances it with ``mj_step`` in
-chunks and checks after each chunk for non-finite values and MuJoCo's numerical
-warnings (the builder disables MuJoCo's silent auto-reset, so a blow-up stays visible).
-On divergence the state is restored to the last good chunk and :class:`DivergenceError`
-names the time and the worst crease. :meth:`run` records crease angles under an
-open-loop control sequence through ``mujoco.rollout`` (the loop in C, no Python per
-step); :mod:`origami_mj.simulation.batch` runs many designs or inputs at once.
+chunks; the native plugin checks every step for divergence (bar strain, crease excursion,
+non-finite state: :mod:`origami_mj.simulation.divergence`) and latches what it saw, which
+is read after each chunk together with MuJoCo's numerical warnings (the builder disables
+MuJoCo's silent auto-reset, so a blow-up stays visible). On divergence the state is
+restored to the last good chunk and :class:`DivergenceError` names the time, the worst
+crease and the worst bar. :meth:`run` records crease angles under an open-loop control
+sequence through ``mujoco.rollout`` (the loop in C, no Python per step);
+:mod:`origami_mj.simulation.batch` runs many designs or inputs at once.
 """
 
 from __future__ import annotations
@@ -19,6 +21,10 @@ import mujoco
 import numpy as np
 
 from origami_mj.mjcf.builder import BuiltModel, build
+from origami_mj.validation import check_count, check_finite_array, check_memory, check_positive
+
+from . import divergence
+from .divergence import DivergenceError
 
 #: MuJoCo's numerical-instability warnings. After one of them ``mj_step`` silently resets
 #: the data (the auto-reset), so a finite state does not prove a healthy run.
@@ -50,15 +56,6 @@ def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0,
     return out.reshape(len(t), -1)
 
 
-class DivergenceError(RuntimeError):
-    """The simulation produced non-finite or huge values (see ``time`` and ``crease``)."""
-
-    def __init__(self, message: str, time: float, crease: int | None):
-        super().__init__(message)
-        self.time = time
-        self.crease = crease
-
-
 @dataclass
 class Recording:
     """Time series from :meth:`LatticeSimulation.run` (SI units)."""
@@ -73,18 +70,28 @@ class LatticeSimulation:
 
     Args:
         built: the output of :func:`origami_mj.mjcf.builder.build`.
-        check_every: steps between divergence checks in :meth:`step`.
-        max_strain: a bar strained beyond this (|l/L0 - 1|) counts as divergence. Past its
-            stable step an explicit integrator can blow a sheet up without ever producing
-            a NaN (the Eq. 5.3 bar force saturates at EA), so finiteness alone is not enough.
+        check_every: steps between reads of the plugin's divergence record in
+            :meth:`step` (the plugin itself checks every step; this sets how far back the
+            state is restored on divergence), >= 1.
+        max_strain, max_excursion: override the scene's divergence bounds (bar strain
+            |l/L0 - 1|; crease |phi - phi_rest|, rad; > 0, ``math.inf`` for none). They are
+            written into the compiled model (``model.numeric_data``), so they hold for
+            every simulation and rollout of this model; None keeps the model's values.
     """
 
-    def __init__(self, built: BuiltModel, check_every: int = 50, max_strain: float = 0.5):
+    def __init__(self, built: BuiltModel, check_every: int = 50,
+                 max_strain: float | None = None, max_excursion: float | None = None):
+        if not isinstance(built, BuiltModel):
+            raise TypeError(f"built={type(built).__name__} is invalid: must be a BuiltModel "
+                            "(origami_mj.mjcf.build(pattern, scene))")
         self.built = built
         self.model = built.model
+        self.check_every = check_count("check_every", check_every, minimum=1)
+        for name, val in (("max_strain", max_strain), ("max_excursion", max_excursion)):
+            if val is not None:
+                check_positive(name, val, allow_inf=True)
+                self.model.numeric(f"origami_{name}").data[0] = min(float(val), 1e300)
         self.data = mujoco.MjData(self.model)
-        self.check_every = int(check_every)
-        self.max_strain = float(max_strain)
         self._qadr = built.node_qpos_address()
         self._free = self._qadr >= 0
         self._lattice = built.lattice_model()
@@ -116,9 +123,31 @@ class LatticeSimulation:
         mujoco.mj_getState(self.model, self.data, state, STATE)
         return state
 
+    @property
+    def max_strain(self) -> float:
+        """The bar-strain divergence bound of this model (|l/L0 - 1|)."""
+        return float(self.model.numeric("origami_max_strain").data[0])
+
+    @property
+    def max_excursion(self) -> float:
+        """The crease-excursion divergence bound of this model, rad."""
+        return float(self.model.numeric("origami_max_excursion").data[0])
+
     def set_state(self, state: np.ndarray) -> None:
-        mujoco.mj_setState(self.model, self.data, np.asarray(state, dtype=float), STATE)
+        """Restore a state from :meth:`get_state` (the divergence record with it)."""
+        size = mujoco.mj_stateSize(self.model, STATE)
+        state = check_finite_array("state", state, shape=(size,))
+        mujoco.mj_setState(self.model, self.data, state, STATE)
         mujoco.mj_forward(self.model, self.data)
+
+    def divergence(self) -> divergence.Trip | None:
+        """What the plugin's divergence watch latched since the last reset (None: healthy)."""
+        return divergence.trip_of(list(divergence.record(self.model, self.data).values()))
+
+    def health(self) -> dict:
+        """The plugin's divergence record: status, trip details, and the largest strain and
+        crease excursion (rad) of any step since the last reset."""
+        return divergence.record(self.model, self.data)
 
     # -- physics accessors ------------------------------------------------------------
     def node_positions(self) -> np.ndarray:
@@ -136,7 +165,7 @@ class LatticeSimulation:
 
     def set_node_positions(self, x: np.ndarray) -> None:
         """Place the nodes (fixed coordinates are ignored) and recompute derived data."""
-        x = np.asarray(x, dtype=float)
+        x = check_finite_array("x", x, shape=self.pattern.nodes.shape)
         self.data.qpos[self._qadr[self._free]] = (x - self.pattern.nodes)[self._free]
         mujoco.mj_forward(self.model, self.data)
 
@@ -173,22 +202,29 @@ class LatticeSimulation:
     # -- stepping ---------------------------------------------------------------------
     def set_ctrl(self, ctrl) -> None:
         """Set the actuated groups' inputs u (one per group)."""
-        ctrl = np.atleast_1d(np.asarray(ctrl, dtype=float))
+        ctrl = np.atleast_1d(check_finite_array("ctrl", ctrl))
         if ctrl.shape != (self.model.nu,):
             raise ValueError(f"ctrl has shape {ctrl.shape}: must be ({self.model.nu},), "
                              "one input per actuated crease group")
         self.data.ctrl[:] = ctrl
 
     def step(self, nstep: int = 1, ctrl=None) -> None:
-        """Advance ``nstep`` steps with inputs held at ``ctrl`` (if given)."""
+        """Advance ``nstep`` (>= 0) steps with inputs held at ``ctrl`` (if given).
+
+        Raises DivergenceError, with the state restored to a good one, when the plugin's
+        per-step watch trips (it sees every state a step starts from, so the state the
+        last step reached is checked by the next step or ``mj_forward``).
+        """
+        left = check_count("nstep", nstep)
         if ctrl is not None:
             self.set_ctrl(ctrl)
-        left = int(nstep)
+        earlier = None
         while left > 0:
             chunk = min(left, self.check_every)
             good = self.get_state()
             mujoco.mj_step(self.model, self.data, chunk)
-            self._check(good)
+            self._check(good, earlier)
+            earlier = good
             left -= chunk
 
     def run(self, controls=None, nstep: int | None = None,
@@ -217,33 +253,48 @@ class LatticeSimulation:
                 raise ValueError("nstep must be given when controls is a function")
             from origami_mj.mjcf.presets import input_sampling
 
-            controls = controls_from_function(controls, int(nstep), m.opt.timestep, self.time,
+            nstep = check_count("nstep", nstep, minimum=1)
+            self._check_run_memory(nstep)
+            controls = controls_from_function(controls, nstep, m.opt.timestep, self.time,
                                               input_sampling(self.built.scene.integrator))
         if controls is None:
             if nstep is None:
                 raise ValueError("nstep must be given when controls is None")
-            controls = np.tile(self.data.ctrl, (int(nstep), 1))
-        controls = np.asarray(controls, dtype=float).reshape(-1, m.nu)
+            nstep = check_count("nstep", nstep, minimum=1)
+            self._check_run_memory(nstep)
+            controls = np.tile(self.data.ctrl, (nstep, 1))
+        controls = self._control_rows(controls, nstep)
         start = self.get_state()
         reference = self._continuous_reference().copy()
         state, sensordata = rollout.rollout(m, self.data, start[None], controls[None],
                                             persistent_pool=False)
         state, sensordata = state[0], sensordata[0]
-        bad = ~np.all(np.isfinite(state), axis=1)
-        for row in range(0, len(state), max(1, self.check_every)):
-            if not bad[row] and self._max_strain(state[row, 1:1 + m.nq]) > self.max_strain:
-                bad[row] = True
-                break
-        if bad.any() or any(self.data.warning[w].number for w in _BAD):
-            first = int(np.argmax(bad)) if bad.any() else len(state) - 1
+        trip = divergence.first_trip(m, state)
+        warned = [w for w in _BAD if self.data.warning[w].number]
+        if trip is not None or warned or not np.all(np.isfinite(state[-1])):
+            for w in warned:
+                self.data.warning[w].number = 0
             self.set_state(start)
+            note = f" The state was restored to the start of the run (t = {start[0]:.6g} s)."
+            if trip is not None:
+                raise divergence.error(trip[1], self.pattern, m, self.built.scene.integrator,
+                                       note)
+            bad = ~np.all(np.isfinite(state), axis=1)
+            first = int(np.argmax(bad)) if bad.any() else len(state) - 1
+            names = ", ".join(mujoco.mjtWarning(w).name for w in warned) or "non-finite state"
             raise DivergenceError(
                 f"simulation diverged within {first + 1} steps of t = {start[0]:.6g} s "
-                f"(timestep {m.opt.timestep:g} s, integrator "
-                f"{self.built.scene.integrator}); reduce the timestep",
-                float(start[0]), None)
+                f"({names}; timestep {m.opt.timestep:g} s, integrator "
+                f"{self.built.scene.integrator}); reduce the timestep." + note,
+                float(start[0]), None, reason=names)
         mujoco.mj_setState(m, self.data, state[-1], STATE)
-        mujoco.mj_forward(m, self.data)
+        mujoco.mj_forward(m, self.data)  # this evaluates the final state too
+        trip = self.divergence()
+        if trip is not None:
+            self.set_state(start)
+            raise divergence.error(
+                trip, self.pattern, m, self.built.scene.integrator,
+                f" The state was restored to the start of the run (t = {start[0]:.6g} s).")
         t = state[:, 0]
         if m.nsensordata:
             angles = sensordata
@@ -254,6 +305,28 @@ class LatticeSimulation:
             angles = None
         qpos = state[:, 1:1 + m.nq] if record_qpos else None
         return Recording(time=t, crease_angles=angles, qpos=qpos)
+
+    def _check_run_memory(self, nstep: int) -> None:
+        # mujoco.rollout returns every step's state and sensor data, plus the angles here
+        m = self.model
+        check_memory(f"a run of {nstep} steps", 8.0 * nstep * (
+            mujoco.mj_stateSize(m, STATE) + m.nsensordata + m.nq + self._nh))
+
+    def _control_rows(self, controls, nstep) -> np.ndarray:
+        """(nstep, nu) finite inputs from what :meth:`run` was given, or a ValueError."""
+        nu = self.model.nu
+        c = check_finite_array("controls", controls)
+        if c.ndim == 1 and nu == 1:
+            c = c[:, None]
+        if c.ndim != 2 or c.shape[1] != nu or c.shape[0] < 1:
+            raise ValueError(f"controls has shape {np.shape(controls)}: must be (nstep, {nu}), "
+                             f"one row per step and one column per actuated group"
+                             + (" (or (nstep,))" if nu == 1 else ""))
+        self._check_run_memory(c.shape[0])
+        if nstep is not None and c.shape[0] != nstep:
+            raise ValueError(f"controls has {c.shape[0]} rows but nstep={nstep!r}: they must "
+                             "agree (or leave nstep out)")
+        return c
 
     def _angles_from_states(self, state, reference):
         """Continuous crease angles of every row of ``state`` (vectorised over time)."""
@@ -266,20 +339,32 @@ class LatticeSimulation:
         # unwrap along time from the continuous angles at the start of the run
         return np.unwrap(np.vstack([reference[None], raw]), axis=0)[1:]
 
-    def _max_strain(self, qpos: np.ndarray) -> float:
-        x = self.pattern.nodes.copy()
-        x[self._free] += qpos[self._qadr[self._free]]
-        return float(np.max(np.abs(self.pattern.bar_lengths(x) / self.built.params.bar_rest - 1)))
+    def _check(self, good_state: np.ndarray, earlier: np.ndarray | None = None) -> None:
+        """Raise DivergenceError (state restored to ``good_state``) if the plugin's watch
+        tripped, MuJoCo warned or the state is not finite.
 
-    def _check(self, good_state: np.ndarray) -> None:
+        A step evaluates the state it starts from, so a trip at ``good_state``'s own time
+        means that state was already bad: then ``earlier`` (the good state before it, if
+        given) is restored instead.
+        """
         d = self.data
+        trip = self.divergence()
         warned = [w for w in _BAD if d.warning[w].number > 0]
         finite = np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))
-        strain = self._max_strain(d.qpos) if finite else np.inf
-        if finite and not warned and strain <= self.max_strain:
+        if trip is None and finite and not warned:
             return
         for w in warned:
             d.warning[w].number = 0
+        note = (" The state was restored to the last good one "
+                f"(t = {good_state[0]:.6g} s).")
+        if trip is not None:
+            if trip.time <= good_state[0] and earlier is not None:
+                good_state = earlier
+                note = (" The state was restored to the last good one "
+                        f"(t = {good_state[0]:.6g} s).")
+            self.set_state(good_state)
+            raise divergence.error(trip, self.pattern, self.model, self.built.scene.integrator,
+                                   note)
         t_bad = float(d.time)
         # the worst crease is read off the blown-up state when it is still finite (that is
         # where the instability shows), else off the last good state
@@ -290,12 +375,11 @@ class LatticeSimulation:
         worst = int(np.argmax(dev))
         self.set_state(good_state)
         kind = "fold crease" if self.pattern.hinge_kind[worst] == 0 else "facet hinge"
-        names = ", ".join(mujoco.mjtWarning(w).name for w in warned) or (
-            "non-finite state" if not finite else f"bar strain {strain:.3g} > {self.max_strain:g}")
+        names = ", ".join(mujoco.mjtWarning(w).name for w in warned) or "non-finite state"
         raise DivergenceError(
             f"simulation diverged between t = {good_state[0]:.6g} s and t = {t_bad:.6g} s "
             f"({names}); worst crease: hinge {worst} ({kind}, nodes "
-            f"{self.pattern.hinges[worst].tolist()}, {dev[worst]:.3g} rad from rest {where}). Timestep {self.model.opt.timestep:g} s with "
-            f"{self.built.scene.integrator} is past the stable step: reduce it. "
-            "The state was restored to the last good one.",
-            float(good_state[0]), worst)
+            f"{self.pattern.hinges[worst].tolist()}, {dev[worst]:.3g} rad from rest {where}). "
+            f"Timestep {self.model.opt.timestep:g} s with {self.built.scene.integrator} is "
+            "past the stable step: reduce it." + note,
+            float(good_state[0]), worst, reason=names)

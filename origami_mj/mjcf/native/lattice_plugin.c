@@ -26,6 +26,17 @@
 // through 0 / 2 pi keep a continuous angle. (Updating it at evaluation time rather than
 // in an advance callback saves recomputing every angle once per step; the reference
 // only has to be within pi of the truth.)
+//
+// Divergence watch (the NHEALTH mjtNum after the hinge fields, see HEALTH_*): every force
+// evaluation (so every step, and every RK4 stage) measures the largest bar strain
+// |l/L0 - 1|, the largest crease excursion |phi - phi_rest| from the current rest angle and
+// whether the node positions and velocities are finite. The first evaluation past a bound
+// (custom numerics origami_max_strain / origami_max_excursion of the model, read at every
+// evaluation so they can be changed at run time; a missing one means no bound) latches the
+// status, the time and the worst bar and crease of that evaluation; later evaluations leave
+// them alone until a reset or a set state. Running maxima since the reset are kept too.
+// Because the record lives in plugin_state it is part of every state mujoco.rollout
+// returns, per row of a batch, so no caller can sample past a blow-up.
 
 #include <math.h>
 #include <stdint.h>
@@ -39,6 +50,31 @@
 #define NHINGE_FIELDS 9
 #define NBAR_FIELDS 4
 
+// Building with -DORIGAMI_NO_WATCH removes the divergence watch (its state fields stay,
+// zero) and -DORIGAMI_LATTICE_NAME='"..."' renames the plugin: benchmarks/watch_cost.py
+// compiles that twin to measure what the watch costs.
+#ifndef ORIGAMI_LATTICE_NAME
+#define ORIGAMI_LATTICE_NAME "origami.lattice"
+#endif
+#ifdef ORIGAMI_NO_WATCH
+#define WATCHED(...)
+#else
+#define WATCHED(...) __VA_ARGS__
+#endif
+
+// the divergence record, after the 3 * nhinge angle fields of the plugin state
+enum {
+  HEALTH_STATUS,      // 0 healthy, 1 bar strain, 2 crease excursion, 3 non-finite state
+  HEALTH_TIME,        // s, simulated time of the evaluation that tripped
+  HEALTH_BAR,         // worst bar of that evaluation
+  HEALTH_STRAIN,      // its strain l/L0 - 1
+  HEALTH_HINGE,       // worst crease of that evaluation (largest excursion)
+  HEALTH_EXCURSION,   // its phi - phi_rest, rad
+  HEALTH_MAX_STRAIN,  // largest |strain| of any evaluation since the reset
+  HEALTH_MAX_EXCURSION,  // largest |phi - phi_rest| since the reset, rad
+  NHEALTH
+};
+
 typedef struct {
   const mjModel* model;  // the model these parameters were read from
   int nnode, nbar, nhinge, nsensor;
@@ -50,6 +86,7 @@ typedef struct {
   int* bar_q;
   mjtNum* bar_l0;
   mjtNum* bar_ea;
+  mjtNum* bar_inv_l0;  // 1 / L0, for the strain bound
   int* hnode;       // 4 * nhinge
   mjtNum* h_kb;     // stiffness per unit length, N/rad
   mjtNum* h_l0;     // axis rest length, m
@@ -62,6 +99,7 @@ typedef struct {
   int bar_current;
   int hinge_current;
   int hinge_forces;  // 0: hinges only sensed, no forces (benchmark ablation)
+  int strain_adr, excursion_adr;  // model numeric_data addresses of the bounds, -1: none
   mjtNum* x;  // scratch 3 * nnode
   mjtNum* v;
   mjtNum* f;
@@ -103,10 +141,16 @@ static const char* config(const mjModel* m, int instance, const char* key) {
   return s ? s : "";
 }
 
+// address in numeric_data of the one-number custom numeric `name`, or -1
+static int numeric_adr(const mjModel* m, const char* name) {
+  int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+  return (id >= 0 && m->numeric_size[id] >= 1) ? m->numeric_adr[id] : -1;
+}
+
 static void lattice_free(Lattice* L) {
   if (!L) return;
   free(L->qadr); free(L->vadr); free(L->ref); free(L->mass);
-  free(L->bar_p); free(L->bar_q); free(L->bar_l0); free(L->bar_ea);
+  free(L->bar_p); free(L->bar_q); free(L->bar_l0); free(L->bar_ea); free(L->bar_inv_l0);
   free(L->hnode); free(L->h_kb); free(L->h_l0); free(L->h_K); free(L->h_phi0); free(L->h_ch);
   free(L->h_w); free(L->sensor_hinge); free(L->x); free(L->v); free(L->f); free(L->tanh_u);
   free(L);
@@ -181,6 +225,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->bar_q = (int*)malloc(sizeof(int) * nb + 1);
   L->bar_l0 = (mjtNum*)malloc(sizeof(mjtNum) * nb + 1);
   L->bar_ea = (mjtNum*)malloc(sizeof(mjtNum) * nb + 1);
+  L->bar_inv_l0 = (mjtNum*)malloc(sizeof(mjtNum) * nb + 1);
   parse_numbers(sbars, buf, nbarnum);
   for (int e = 0; e < nb; e++) {
     const mjtNum* r = buf + NBAR_FIELDS * e;
@@ -188,6 +233,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
     L->bar_q[e] = (int)r[1];
     L->bar_l0[e] = r[2];
     L->bar_ea[e] = r[3];
+    L->bar_inv_l0[e] = 1.0 / r[2];
     if (L->bar_p[e] < 0 || L->bar_p[e] >= n || L->bar_q[e] < 0 || L->bar_q[e] >= n ||
         !(r[2] > 0)) {
       mju_warning("origami.lattice: bar %d is malformed", e);
@@ -248,6 +294,8 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->bar_current = strcmp(config(m, instance, "bar_law"), "rest") != 0;
   L->hinge_current = strcmp(config(m, instance, "hinge_law"), "current") == 0;
   L->hinge_forces = strcmp(config(m, instance, "hinge_forces"), "off") != 0;
+  L->strain_adr = numeric_adr(m, "origami_max_strain");
+  L->excursion_adr = numeric_adr(m, "origami_max_excursion");
   return L;
 }
 
@@ -330,9 +378,10 @@ static inline v2 v2sqrt(v2 a) { return (v2){sqrt(a[0]), sqrt(a[1])}; }
 // Angle, moment and forces of hinges ha and hb (two lanes), accumulated into f: the
 // arithmetic of HINGE_GEOMETRY/increment_angle with the gradient (Eqs. 5.7-5.9) folded
 // into the scatter (F_i = M dphi/dx_i, ...). With nb_lanes = 1 only hinge ha is applied.
-static inline void hinge_force2(const Lattice* restrict L, const mjtNum* restrict x,
-                                mjtNum* restrict f, mjtNum* restrict state, int ha, int hb,
-                                v2 rest, int nb_lanes) {
+// Returns the two excursions phi - phi_rest (rad).
+static inline v2 hinge_force2(const Lattice* restrict L, const mjtNum* restrict x,
+                              mjtNum* restrict f, mjtNum* restrict state, int ha, int hb,
+                              v2 rest, int nb_lanes) {
   const int* na = L->hnode + 4 * ha;
   const int* nb = L->hnode + 4 * hb;
 #define LD(node, c) ((v2){x[3 * na[node] + (c)], x[3 * nb[node] + (c)]})
@@ -359,7 +408,8 @@ static inline void hinge_force2(const Lattice* restrict L, const mjtNum* restric
   const v2 phi = (v2){sa[0], sb[0]} + d;
   const v2 K = L->hinge_current ? (v2){L->h_kb[ha], L->h_kb[hb]} * en
                                 : (v2){L->h_K[ha], L->h_K[hb]};
-  const v2 M = -K * (phi - rest);
+  const v2 exc = phi - rest;
+  const v2 M = -K * exc;
   const v2 n0 = c1 * e2 - c2 * e1, n1 = c2 * e0 - c0 * e2, n2 = c0 * e1 - c1 * e0;
   const v2 mm = m0 * m0 + m1 * m1 + m2 * m2, nn = n0 * n0 + n1 * n1 + n2 * n2;
   const v2 inv = 1.0 / (mm * nn * ee);
@@ -387,6 +437,55 @@ static inline void hinge_force2(const Lattice* restrict L, const mjtNum* restric
     fk[0] += Fk0[k]; fk[1] += Fk1[k]; fk[2] += Fk2[k];
     fl[0] += Fl0[k]; fl[1] += Fl1[k]; fl[2] += Fl2[k];
   }
+  return exc;
+}
+
+// The worst bar (largest |strain|) and crease (largest |phi - phi_rest|) of the evaluation
+// just made, found again from x and the stored angles: only needed when the watch trips.
+static void worst_elements(const Lattice* L, const mjtNum* x, const mjtNum* state,
+                           int nh, mjtNum* health) {
+  mjtNum ws = -1, we = -1;
+  for (int e = 0; e < L->nbar; e++) {
+    const mjtNum* xp = x + 3 * L->bar_p[e];
+    const mjtNum* xq = x + 3 * L->bar_q[e];
+    mjtNum dx = xq[0] - xp[0], dy = xq[1] - xp[1], dz = xq[2] - xp[2];
+    mjtNum strain = sqrt(dx * dx + dy * dy + dz * dz) * L->bar_inv_l0[e] - 1.0;
+    if (!(fabs(strain) <= ws)) {  // a NaN is the worst
+      ws = strain != strain ? INFINITY : fabs(strain);
+      health[HEALTH_BAR] = e;
+      health[HEALTH_STRAIN] = strain;
+    }
+  }
+  for (int h = 0; h < nh; h++) {
+    mjtNum exc = state[3 * h] - (L->h_phi0[h] + L->h_w[h] * L->tanh_u[L->h_ch[h] + 1]);
+    if (!(fabs(exc) <= we)) {
+      we = exc != exc ? INFINITY : fabs(exc);
+      health[HEALTH_HINGE] = h;
+      health[HEALTH_EXCURSION] = exc;
+    }
+  }
+}
+
+// Latch the divergence record if this evaluation is past a bound (see HEALTH_*). `finite`
+// is whether every bar length and crease excursion was finite; max_strain and max_exc are
+// the largest |strain| and |excursion| among the finite ones.
+__attribute__((unused)) static void watch(const mjModel* m, const mjData* d,
+                                          const Lattice* L, const mjtNum* x,
+                                          const mjtNum* state, int nh, int finite,
+                                          mjtNum max_strain, mjtNum max_exc) {
+  mjtNum* health = (mjtNum*)state + 3 * L->nhinge;
+  if (!finite) max_strain = max_exc = INFINITY;
+  if (max_strain > health[HEALTH_MAX_STRAIN]) health[HEALTH_MAX_STRAIN] = max_strain;
+  if (max_exc > health[HEALTH_MAX_EXCURSION]) health[HEALTH_MAX_EXCURSION] = max_exc;
+  if (health[HEALTH_STATUS] != 0) return;  // the first trip is the one reported
+  const mjtNum bound_s = L->strain_adr >= 0 ? m->numeric_data[L->strain_adr] : INFINITY;
+  const mjtNum bound_e = L->excursion_adr >= 0 ? m->numeric_data[L->excursion_adr] : INFINITY;
+  // `!(a <= b)`: a NaN bound trips at once rather than switching the watch off
+  int status = !finite ? 3 : !(max_strain <= bound_s) ? 1 : !(max_exc <= bound_e) ? 2 : 0;
+  if (!status) return;
+  health[HEALTH_STATUS] = status;
+  health[HEALTH_TIME] = d->time;
+  worst_elements(L, x, state, nh, health);
 }
 
 static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* state) {
@@ -396,11 +495,17 @@ static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* sta
   memset(f, 0, sizeof(mjtNum) * 3 * n);
   const mjtNum* x = L->x;
   const mjtNum* v = L->v;
-
+  // the watch: the largest |strain| and |excursion|, and sums that turn non-finite if
+  // any bar length or excursion does (a non-finite node position shows in its bars;
+  // velocities are MuJoCo's BADQVEL check). Branch-free, off the critical path.
+  WATCHED(mjtNum max_strain = 0; mjtNum lsum = 0;)
   for (int e = 0; e < L->nbar; e++) {
     int p = 3 * L->bar_p[e], q = 3 * L->bar_q[e];
     mjtNum dx = x[q] - x[p], dy = x[q + 1] - x[p + 1], dz = x[q + 2] - x[p + 2];
     mjtNum l = sqrt(dx * dx + dy * dy + dz * dz);
+    WATCHED(const mjtNum as = fabs(l * L->bar_inv_l0[e] - 1.0);
+            max_strain = as > max_strain ? as : max_strain;
+            lsum += l;)
     mjtNum ls = L->bar_current ? l : L->bar_l0[e];
     mjtNum ks = L->bar_ea[e] / ls;
     mjtNum s = ks * (l - L->bar_l0[e]) / l;
@@ -420,22 +525,30 @@ static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* sta
   // slot 0 holds tanh = 0 for unactuated hinges (weight 0 too), so no branch per hinge
   L->tanh_u[0] = 0.0;
   for (int c = 0; c < m->nu; c++) L->tanh_u[c + 1] = tanh(d->ctrl[c]);
+  WATCHED(v2 max_exc = {0, 0}; v2 esum = {0, 0};)
   for (int h = 0; h < nh; h += 2) {
     const int hb = h + 1 < nh ? h + 1 : h;  // an odd last hinge pairs with itself, once
     const v2 rest = {L->h_phi0[h] + L->h_w[h] * L->tanh_u[L->h_ch[h] + 1],
                      L->h_phi0[hb] + L->h_w[hb] * L->tanh_u[L->h_ch[hb] + 1]};
-    hinge_force2(L, x, f, state, h, hb, rest, hb == h ? 1 : 2);
+    const v2 exc = hinge_force2(L, x, f, state, h, hb, rest, hb == h ? 1 : 2);
+    WATCHED(const v2 ae = {fabs(exc[0]), fabs(exc[1])};
+            max_exc[0] = ae[0] > max_exc[0] ? ae[0] : max_exc[0];
+            max_exc[1] = ae[1] > max_exc[1] ? ae[1] : max_exc[1];
+            esum += exc;)
+    (void)exc;
   }
 
   for (int t = 0; t < 3 * n; t++) {
     int dof = L->vadr[t];
     if (dof >= 0) d->qfrc_passive[dof] += f[t];
   }
+  WATCHED(watch(m, d, L, x, state, nh, isfinite(lsum + esum[0] + esum[1]), max_strain,
+                max_exc[0] > max_exc[1] ? max_exc[0] : max_exc[1]);)
 }
 
 static int lattice_nstate(const mjModel* m, int instance) {
   const char* s = mj_getPluginConfig(m, instance, "hinges");
-  return s ? 3 * (count_numbers(s) / NHINGE_FIELDS) : 0;
+  return (s ? 3 * (count_numbers(s) / NHINGE_FIELDS) : 0) + NHEALTH;
 }
 
 static int lattice_nsensordata(const mjModel* m, int instance, int sensor_id) {
@@ -449,6 +562,7 @@ static int lattice_init(const mjModel* m, mjData* d, int instance) {
   d->plugin_data[instance] = (uintptr_t)L;
   mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
   for (int h = 0; h < L->nhinge; h++) reference_from_angle(state + 3 * h, L->h_phi0[h]);
+  memset(state + 3 * L->nhinge, 0, sizeof(mjtNum) * NHEALTH);
   return 0;
 }
 
@@ -467,6 +581,7 @@ static void lattice_reset(const mjModel* m, mjtNum* plugin_state, void* plugin_d
   Lattice* L = (Lattice*)plugin_data;
   if (!L) return;
   for (int h = 0; h < L->nhinge; h++) reference_from_angle(plugin_state + 3 * h, L->h_phi0[h]);
+  memset(plugin_state + 3 * L->nhinge, 0, sizeof(mjtNum) * NHEALTH);
 }
 
 static void lattice_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
@@ -500,7 +615,7 @@ static void lattice_compute(const mjModel* m, mjData* d, int instance, int capab
 mjPLUGIN_LIB_INIT(origami_lattice) {
   mjpPlugin plugin;
   mjp_defaultPlugin(&plugin);
-  plugin.name = "origami.lattice";
+  plugin.name = ORIGAMI_LATTICE_NAME;
   plugin.capabilityflags = mjPLUGIN_PASSIVE | mjPLUGIN_SENSOR;
   plugin.nattribute = sizeof(kAttributes) / sizeof(kAttributes[0]);
   plugin.attributes = kAttributes;
