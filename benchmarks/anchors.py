@@ -22,6 +22,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json
 from origami_mj.mechanics.lattice import dihedral_angles
 from origami_mj.mjcf.builder import build, lattice_parameters
 from origami_mj.simulation import LatticeSimulation
@@ -104,8 +105,7 @@ def main():
     for r in rows.values():
         r["relative_to_origami_mj"] = r["wall_per_sim_second"] / base
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    with open(os.path.join(HERE, "results", "anchors.json"), "w") as f:
-        json.dump({"simulated_seconds": T, "rows": rows}, f, indent=2)
+    atomic_write_json(os.path.join(HERE, "results", "anchors.json"), {"simulated_seconds": T, "rows": rows}, indent=2)
     if args.json:
         print(json.dumps(rows, indent=2))
     else:

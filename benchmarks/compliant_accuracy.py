@@ -25,6 +25,7 @@ import numpy as np
 from tqdm import tqdm
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.robots.compliant_crawler import (
     ACCURACY_PRESETS,
     compliant_analysis,
@@ -106,8 +107,7 @@ def main():
     traces = {}
 
     def save():
-        with open(OUT, "w") as f:
-            json.dump(res, f, indent=2)
+        atomic_write_json(OUT, res, indent=2)
 
     todo = [(d, *REF) for d in DIRECTIONS]
     todo += [(d, i, dt) for d in DIRECTIONS for i, dt in CONVERGENCE]
@@ -199,7 +199,7 @@ def plot(res):
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(PNG, dpi=110)
+    save_figure(fig, PNG, dpi=110)
     plt.close(fig)
 
 

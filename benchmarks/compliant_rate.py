@@ -29,6 +29,7 @@ import numpy as np
 from tqdm import tqdm
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.robots.compliant_crawler import (
     QS_BIDIRECTIONAL,
     compliant_analysis,
@@ -114,8 +115,7 @@ def main():
         except RuntimeError as exc:
             res["runs"][k] = {"direction": d, "period": T, "preset": p,
                               "error": str(exc)[:100]}
-        with open(OUT, "w") as f:
-            json.dump(res, f, indent=2)
+        atomic_write_json(OUT, res, indent=2)
     plot(res)
     if args.json:
         print(json.dumps(res, indent=2))
@@ -186,7 +186,7 @@ def plot(res):
         ax.legend(fontsize=7)
     fig.suptitle("compliant bidirectional crawler: rate dependence")
     fig.tight_layout()
-    fig.savefig(PNG, dpi=110)
+    save_figure(fig, PNG, dpi=110)
     plt.close(fig)
 
 

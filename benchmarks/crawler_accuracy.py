@@ -22,6 +22,7 @@ import os
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec
 from origami_mj.robots.kresling_crawler import (KRESLING_CRAWLER_PRESETS, KreslingCrawler,
                                                 gait_analysis)
@@ -106,7 +107,7 @@ def pareto_plot(rows, path):
     ax.set_title("Kresling crawler: accuracy against speed (labels: step, ms)")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 
@@ -144,8 +145,7 @@ def main():
     out_dir = os.path.join(HERE, "results")
     os.makedirs(out_dir, exist_ok=True)
     name = "crawler_accuracy_quick.json" if args.quick else "crawler_accuracy.json"
-    with open(os.path.join(out_dir, name), "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(os.path.join(out_dir, name), res, indent=2)
     if not args.quick:
         pareto_plot(rows, os.path.join(out_dir, "crawler_pareto.png"))
     if args.json:

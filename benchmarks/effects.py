@@ -16,6 +16,7 @@ import os
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json
 from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
 
@@ -51,8 +52,7 @@ def main():
     bare = med[next(iter(med))]
     res = {k: {"us_per_step": v, "relative_to_bare": v / bare} for k, v in med.items()}
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    with open(os.path.join(HERE, "results", "effects.json"), "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(os.path.join(HERE, "results", "effects.json"), res, indent=2)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

@@ -19,6 +19,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
+from origami_mj.atomic import atomic_write_json
 import origami_mj  # noqa: F401
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -92,8 +93,7 @@ def main():
             res[k]["subproc2_env_steps_per_s"] = measure_vec(k, v)
             res[k]["subproc2_speedup"] = res[k]["subproc2_env_steps_per_s"] / res[k]["env_steps_per_s"]
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    with open(os.path.join(HERE, "results", "env_throughput.json"), "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(os.path.join(HERE, "results", "env_throughput.json"), res, indent=2)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

@@ -27,6 +27,8 @@ import time
 
 import numpy as np
 
+from origami_mj.atomic import atomic_write_json
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -100,8 +102,7 @@ def main(argv=None) -> int:
     res = {"seconds": args.seconds, "speed": speed(args.seconds),
            "accuracy_crawler": accuracy(args.accuracy_seconds)}
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
-    with open(args.out, "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(args.out, res, indent=2)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json
 from origami_mj.mechanics.kresling_energy import KreslingSegment
 from origami_mj.mechanics.settle import static_equilibrium
 from origami_mj.mjcf.builder import build, lattice_parameters
@@ -112,8 +113,7 @@ def main():
         "lattice (RK4 0.02 ms)": cost_per_sim_second(lattice_model),
     }
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    with open(os.path.join(HERE, "results", "kresling_fidelity.json"), "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(os.path.join(HERE, "results", "kresling_fidelity.json"), res, indent=2)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

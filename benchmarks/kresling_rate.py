@@ -25,6 +25,7 @@ import numpy as np
 from tqdm import tqdm
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import save_figure
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec
 from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis, quasi_static_cycle
 
@@ -91,7 +92,7 @@ def plot(rows, qs, path):
     b.set_title("jump locations (dashed: quasi-static)")
     b.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 

@@ -35,6 +35,7 @@ import numpy as np
 from mujoco import rollout
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
 from origami_mj.mjcf.presets import PRESETS, input_sampling
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
@@ -201,8 +202,7 @@ def main():
         }
 
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    with open(os.path.join(HERE, "results", "lattice_speed.json"), "w") as f:
-        json.dump(results, f, indent=2)
+    atomic_write_json(os.path.join(HERE, "results", "lattice_speed.json"), results, indent=2)
     try:
         import matplotlib
 
@@ -221,7 +221,7 @@ def main():
         ax.set_title("9x9 baseline: accuracy vs speed")
         ax.legend()
         fig.tight_layout()
-        fig.savefig(os.path.join(HERE, "results", "lattice_pareto.png"), dpi=110)
+        save_figure(fig, os.path.join(HERE, "results", "lattice_pareto.png"), dpi=110)
     except ImportError:
         pass
     if args.json:

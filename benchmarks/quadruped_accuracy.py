@@ -23,6 +23,7 @@ import time
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.robots.quadruped import OrigamiQuadruped
 from origami_mj.robots.reservoir_robot import phase_lags
 from origami_mj.simulation import DivergenceError
@@ -65,7 +66,7 @@ def pareto_plot(rows, path):
     ax.set_title("Quadruped, teacher-forced trot (labels: step, ms)")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 
@@ -103,8 +104,7 @@ def main():
            "rows": rows}
     out_dir = os.path.join(HERE, "results")
     os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(out_dir, "quadruped_accuracy.json"), "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(os.path.join(out_dir, "quadruped_accuracy.json"), res, indent=2)
     pareto_plot(rows, os.path.join(out_dir, "quadruped_pareto.png"))
     if args.json:
         print(json.dumps(res, indent=2))

@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 
+from origami_mj.atomic import atomic_write_json
 from origami_mj.reservoir import OrigamiReservoir, tasks
 from origami_mj.reservoir.readout import combined_mse
 from origami_mj.simulation.simulator import DivergenceError
@@ -74,8 +75,7 @@ def main(argv=None) -> int:
     ref.pop("states")
     res = {"reference": ref, "rows": rows}
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
-    with open(args.out, "w") as f:
-        json.dump(res, f, indent=2)
+    atomic_write_json(args.out, res, indent=2)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

@@ -34,6 +34,7 @@ import numpy as np
 from mujoco import rollout
 
 import origami_mj  # noqa: F401  (registers the plugin with the watch)
+from origami_mj.atomic import atomic_write_json
 from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
 from origami_mj.mjcf.plugin import PLUGIN_NAME
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
@@ -141,8 +142,7 @@ def main(argv=None) -> int:
            "results": results, "catches": caught,
            "command": "python benchmarks/watch_cost.py " + " ".join(argv or sys.argv[1:])}
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    with open(os.path.join(HERE, "results", "watch_cost.json"), "w") as f:
-        json.dump(out, f, indent=2)
+    atomic_write_json(os.path.join(HERE, "results", "watch_cost.json"), out, indent=2)
     if args.json:
         print(json.dumps(out, indent=2))
     else:

@@ -26,6 +26,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from origami_mj.atomic import save_figure
 from origami_mj.mechanics.fluidic_block_force import BlockForceModel, block_force_map
 
 GAMMAS = (40.0, 50.0, 60.0, 70.0, 80.0)
@@ -43,7 +44,7 @@ def plot_map(res, path_b, path_u):
     ax.set_yscale("log")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path_b, dpi=130)
+    save_figure(fig, path_b, dpi=130)
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(5.5, 4))
     for i, g in enumerate(GAMMAS):
@@ -52,7 +53,7 @@ def plot_map(res, path_b, path_u):
     ax.set_ylabel("max |unit-cell strain| (blocked)")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path_u, dpi=130)
+    save_figure(fig, path_u, dpi=130)
     plt.close(fig)
 
 
@@ -75,7 +76,7 @@ def plot_deformed(path, pressure):
         ax.set_axis_off()
         out[f"{t:.0f}"] = {"B": r["B"], "F_N": r["F"], "cell_strain": r["cell_strain"].tolist()}
     fig.suptitle(f"gamma = 70 deg, P = {pressure / 1e3:.1f} kPa (grey: rest, red: blocked, magnified)")
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
     return out
 

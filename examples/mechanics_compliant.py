@@ -27,6 +27,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from origami_mj.atomic import save_figure
 from origami_mj.mechanics.compliant import (  # noqa: E402
     CYCLE_DESIGNS, bidirectional_cycles, module_paths, reversal_cycles, table_4_1_module)
 
@@ -59,7 +60,7 @@ def plot_energy(path, designs):
         ax.set_ylim(0, None)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
 
 
@@ -85,7 +86,7 @@ def plot_paths(path, results):
         ax.set_title(f"{name}: {cyc.reason[:40]}", fontsize=8)
         ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
 
 

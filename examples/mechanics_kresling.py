@@ -23,6 +23,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from origami_mj.atomic import save_figure
 from origami_mj.mechanics.equilibrium_path import actuation_cycle, stretch_and_compress  # noqa: E402
 from origami_mj.mechanics.kresling_energy import TABLE_3_1, KreslingSegment, bistability_map  # noqa: E402
 
@@ -44,7 +45,7 @@ def plot_landscape(path):
     ax.set_ylim(0, None)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
     return out
 
@@ -69,7 +70,7 @@ def plot_map(path):
     axes[0].set_ylabel("L(0) / P")
     axes[0].legend(loc="upper left", fontsize=7)
     fig.colorbar(pc, ax=axes, label="log10 barrier (white: monostable)")
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
     return out
 
@@ -101,7 +102,7 @@ def plot_path(path, up, down, cyc):
     axes[0].legend(loc="lower right")
     fig.suptitle(f"Table 3.1 module: gait length {cyc.gait_length * 1e3:.1f} mm")
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    save_figure(fig, path, dpi=130)
     plt.close(fig)
 
 

@@ -34,6 +34,7 @@ import os
 import time
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json
 from origami_mj.reservoir.studies import (
     STUDIES,
     TASKS,
@@ -111,8 +112,7 @@ def main(argv=None) -> dict:
                "summary": summarize(records)[a.study],
                "per_design": [{"id": r["id"], "mse": r["mse"], "failed": r["failed"],
                                "wall_seconds": r["wall_seconds"]} for r in records]}
-    with open(os.path.join(out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=1)
+    atomic_write_json(os.path.join(out, "summary.json"), summary, indent=1)
     if a.json:
         print(json.dumps(summary, indent=1))
     else:

@@ -19,6 +19,7 @@ import sys
 import numpy as np
 
 import origami_mj  # noqa: F401  (registers the MuJoCo plugin)
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.reservoir.experiments import (
     EMULATION_NAMES,
     public,
@@ -53,7 +54,7 @@ def plot_emulation(result, path):
     axes[-1].set_xlabel("time (s), test segment")
     axes[0].set_title(f"Emulation, {result['material']} material, seed {result['seed']}")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -88,8 +89,7 @@ def main(argv=None):
                           closed_seconds=seconds)
         plot_pattern_run(vdp, os.path.join(args.out, "vanderpol.png"))
         summary["vanderpol"] = public(vdp)
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    atomic_write_json(os.path.join(args.out, "summary.json"), summary, indent=2)
 
     if args.json:
         json.dump(summary, sys.stdout, indent=2)

@@ -26,6 +26,7 @@ import os
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.reservoir.experiments import public, run_hybrid
 from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.reservoir.tasks import modulation_epsilon, switching_epsilon
@@ -58,7 +59,7 @@ def plot(out, path):
     ax[2].legend(fontsize=7, loc="upper right")
     ax[2].set_xlabel("time (s)")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -89,8 +90,7 @@ def main(argv=None) -> dict:
     if out["diverged"] is None:
         plot(out, os.path.join(a.out, "hybrid.png"))
         summary["figure"] = os.path.join(a.out, "hybrid.png")
-    with open(os.path.join(a.out, "hybrid_summary.json"), "w") as f:
-        json.dump(summary, f, indent=1)
+    atomic_write_json(os.path.join(a.out, "hybrid_summary.json"), summary, indent=1)
     if a.json:
         print(json.dumps(summary, indent=1))
     elif out["diverged"]:

@@ -21,6 +21,7 @@ import sys
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json
 from origami_mj.reservoir.experiments import public, run_modulation, run_pattern
 from origami_mj.reservoir.figures import plot_pattern_run
 from origami_mj.reservoir.sheet import baseline_pattern
@@ -91,8 +92,7 @@ def main(argv=None):
                 status = f"{r['mse']:.3g}" if r["mse"] is not None else "diverged"
                 print(f"modulation seed {r['seed']}: closed-loop MSE(10 s) {status}, "
                       f"wall {r['wall_seconds']:.1f} s; dissertation best: 3.8e-4", flush=True)
-    with open(os.path.join(args.out, "pattern_summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    atomic_write_json(os.path.join(args.out, "pattern_summary.json"), summary, indent=2)
     if args.json:
         json.dump(summary, sys.stdout, indent=2)
         print()

@@ -26,6 +26,7 @@ import os
 import numpy as np
 
 import origami_mj  # noqa: F401
+from origami_mj.atomic import atomic_write_json, save_figure
 from origami_mj.reservoir.robustness import (
     failure_test,
     long_run,
@@ -104,7 +105,7 @@ def plot(runs, failures, path, dt):
         ph.plot(*f.outputs[a][len(f.outputs[a]) // 2:].T, lw=0.8, label="after")
         ph.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
 
 
@@ -169,8 +170,7 @@ def main(argv=None):
                   flush=True)
     summary = _json_safe(summary)
     plot(runs, failures, os.path.join(args.out, "robustness.png"), dt)
-    with open(os.path.join(args.out, "robustness_summary.json"), "w") as fh:
-        json.dump(summary, fh, indent=1)
+    atomic_write_json(os.path.join(args.out, "robustness_summary.json"), summary, indent=1)
     if args.json:
         print(json.dumps(summary, indent=1))
     return summary

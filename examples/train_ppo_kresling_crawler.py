@@ -28,6 +28,8 @@ import time
 
 import numpy as np
 
+from origami_mj.atomic import atomic_write_json, save_figure
+
 ENV_ID = "origami_mj.envs:origami_mj/KreslingCrawler-v0"
 
 
@@ -48,7 +50,7 @@ def plot_curve(summary: dict, path: str) -> str:
     ax.set_title(summary["env"])
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
     return path
 
@@ -202,8 +204,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
 
     summary["curve"] = plot_curve(summary, os.path.join(args.out, "learning_curve.png"))
     summary["wall_seconds"] = time.perf_counter() - t0
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    atomic_write_json(os.path.join(args.out, "summary.json"), summary, indent=2)
     if args.json:
         print(json.dumps(summary, indent=2))
     else:

@@ -37,6 +37,8 @@ import time
 
 import numpy as np
 
+from origami_mj.atomic import atomic_write_json, save_figure
+
 ENV_ID = "origami_mj.envs:origami_mj/MiuraReservoir-v0"
 
 
@@ -162,7 +164,7 @@ def plot(series, path):
     axes[0, 0].legend(fontsize=7, loc="upper right")
     axes[-1, 0].set_xlabel("time (s)")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
 
 
@@ -173,8 +175,7 @@ def main(argv=None) -> int:
     if not args.no_plot:
         summary["plot"] = os.path.join(args.out, "closed_loop.png")
         plot(series, summary["plot"])
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    atomic_write_json(os.path.join(args.out, "summary.json"), summary, indent=2)
     if args.json:
         print(json.dumps(summary, indent=2))
     else:

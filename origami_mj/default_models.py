@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import os
 
+from origami_mj.atomic import atomic_write_text
+
 
 def default_models() -> dict[str, str]:
     """{file name: MJCF text} of every default model."""
@@ -42,11 +44,7 @@ def _drawn(robot) -> str:
 
 
 def write_default_models(folder: str = "assets") -> list[str]:
-    os.makedirs(folder, exist_ok=True)
     paths = []
     for name, xml in default_models().items():
-        path = os.path.join(folder, name)
-        with open(path, "w") as f:
-            f.write(xml)
-        paths.append(path)
+        paths.append(atomic_write_text(os.path.join(folder, name), xml))
     return paths

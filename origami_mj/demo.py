@@ -14,11 +14,12 @@ printed summary.
 
 from __future__ import annotations
 
-import json
 import os
 import time
 
 import numpy as np
+
+from origami_mj.atomic import atomic_write_json, save_figure
 
 from origami_mj.mjcf.builder import build
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene, emulation_input
@@ -91,7 +92,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
     axes[1].set_xlabel("time (s)")
     fig.tight_layout()
     plot_path = os.path.join(out_dir, "crease_angles.png")
-    fig.savefig(plot_path, dpi=110)
+    save_figure(fig, plot_path, dpi=110)
     plt.close(fig)
     summary["outputs"]["plot"] = plot_path
 
@@ -110,8 +111,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
     summary["vanderpol_closed_loop"] = _vanderpol_demo(out_dir)
     summary["quadruped_trot"] = _trot_demo(out_dir, video)
 
-    with open(os.path.join(out_dir, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    atomic_write_json(os.path.join(out_dir, "summary.json"), summary)
     summary["outputs"]["summary"] = os.path.join(out_dir, "summary.json")
     return summary
 

@@ -141,6 +141,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import optimize
 
+from origami_mj.atomic import append_line
+
 from ..patterns.pattern import require
 from .equilibrium_path import EquilibriumPath, Segment, trace_path
 
@@ -1107,7 +1109,6 @@ def run_candidates(candidates, path=None, h: float = 1e-4, progress: bool = Fals
                     done[r["id"]] = r
     todo = [(cid, p, h) for cid, p in candidates if cid not in done]
     with contextlib.ExitStack() as stack:
-        fh = stack.enter_context(open(path, "a")) if path is not None else None
         if workers == 1:
             it = map(_eval_entry, todo)
         else:
@@ -1119,9 +1120,8 @@ def run_candidates(candidates, path=None, h: float = 1e-4, progress: bool = Fals
             it = tqdm(it, total=len(todo), desc=desc)
         for r in it:
             done[r["id"]] = r
-            if fh is not None:
-                fh.write(json.dumps(r) + "\n")
-                fh.flush()
+            if path is not None:
+                append_line(path, json.dumps(r))  # whole records only
     return [done[cid] for cid, _ in candidates]
 
 

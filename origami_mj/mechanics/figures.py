@@ -25,6 +25,8 @@ import numpy as np
 
 import matplotlib
 
+from origami_mj.atomic import save_figure
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -35,11 +37,12 @@ __all__ = ["fig_miura_kinematics", "fig_free_stroke", "fig_block_force_map",
 _DPI = 110
 
 
-def _save(fig, path):
-    d = os.path.dirname(os.path.abspath(path))
-    os.makedirs(d, exist_ok=True)
-    fig.savefig(path, dpi=_DPI)
-    plt.close(fig)
+def _save(fig, path) -> str:
+    """Write and close ``fig`` (atomically); returns the path written."""
+    try:
+        return save_figure(fig, path, dpi=_DPI)
+    finally:
+        plt.close(fig)
 
 
 def fig_miura_kinematics(path, quick=False) -> dict:
@@ -230,8 +233,8 @@ def fig_actuation_cycle(path, quick=False, segments=None) -> dict:
     fig.suptitle(f"Two-segment module: gait length {cyc.gait_length * 1e3:.1f} mm "
                  f"({'valid' if cyc.valid else cyc.reason})")
     fig.tight_layout()
-    _save(fig, path)
-    return {"gait_length": cyc.gait_length, "valid": cyc.valid,
+    written = _save(fig, path)
+    return {"path": written, "gait_length": cyc.gait_length, "valid": cyc.valid,
             "stretch_jumps": len(up.jumps), "compress_jumps": len(down.jumps)}
 
 

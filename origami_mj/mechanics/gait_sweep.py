@@ -27,6 +27,8 @@ import os
 
 import numpy as np
 
+from origami_mj.atomic import append_line, save_figure
+
 from ..patterns.pattern import require
 from .equilibrium_path import actuation_cycle, stretch_and_compress
 from .kresling_energy import KreslingSegment
@@ -122,21 +124,11 @@ def gait_sweep(lambda_I_values, lambda_II_values, L0_values, path: str, *, n_sid
         from tqdm import tqdm
         it = tqdm(pending, desc="gait sweep", unit="pt", initial=len(todo) - len(pending),
                   total=len(todo))
-    if os.path.exists(path) and os.path.getsize(path) > 0:
-        with open(path, "rb") as fh:
-            fh.seek(-1, os.SEEK_END)
-            torn = fh.read(1) != b"\n"
-    else:
-        torn = False
-    with open(path, "a") as fh:
-        if torn:
-            fh.write("\n")  # end a line torn by an interruption before appending
-        for (a, b, c), k in it:
-            rec = gait_point(a, b, c, n_sides=n_sides, side_length=side_length,
-                             n_increments=n_increments)
-            fh.write(json.dumps(rec) + "\n")
-            fh.flush()
-            done[k] = rec
+    for (a, b, c), k in it:
+        rec = gait_point(a, b, c, n_sides=n_sides, side_length=side_length,
+                         n_increments=n_increments)
+        append_line(path, json.dumps(rec))  # whole records only, even when interrupted
+        done[k] = rec
     return [done[k] for k in keys]
 
 
@@ -189,6 +181,7 @@ def plot_gait_maps(records, lambda_I_values, lambda_II_values, L0_values, path: 
     axes[0][0].legend(fontsize=6, loc="lower right")
     if pc is not None:
         fig.colorbar(pc, ax=axes[0].tolist(), label="normalized gait length")
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    try:
+        return save_figure(fig, path, dpi=130)
+    finally:
+        plt.close(fig)

@@ -35,7 +35,9 @@ from typing import Any
 
 import numpy as np
 
-from .video import RenderError
+from origami_mj.atomic import prepare_output
+
+from .video import RenderError, mp4_writer
 
 POLICIES = ("random", "zero", "mid", "teacher")
 
@@ -116,9 +118,9 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
         ``stride``, ``frame_shape`` (height, width, 3), ``policy``, ``wall_seconds``.
     """
     import gymnasium as gym
-    import imageio.v2 as imageio
 
     t0 = time.perf_counter()
+    prepare_output(path)  # before the env is made and run
     if steps is not None and seconds is not None:
         raise ValueError("give steps or seconds, not both")
     if steps is not None and (int(steps) != steps or steps < 1):
@@ -162,10 +164,10 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
             raise ValueError("env.render() gave no rgb frame: make the env with "
                              "render_mode='rgb_array'")
         shape = tuple(int(s) for s in np.shape(first))
-        os.makedirs(os.path.dirname(os.path.abspath(path)) or ".", exist_ok=True)
         total, ep_return, returns, episodes, n, frames = 0.0, 0.0, [], 1, 0, 0
-        with imageio.get_writer(path, fps=file_fps, codec="libx264", quality=7,
-                                macro_block_size=2, ffmpeg_log_level="error") as writer:
+        # written to a temporary file and renamed when complete: a failed or interrupted
+        # recording leaves no partial mp4
+        with mp4_writer(path, file_fps, macro_block_size=2) as writer:
             writer.append_data(np.asarray(first, dtype=np.uint8))
             frames += 1
             while True:

@@ -15,13 +15,54 @@ The camera frames the pattern and follows its centroid.
 from __future__ import annotations
 
 import os
+from contextlib import contextmanager
 
 import mujoco
 import numpy as np
 
+from origami_mj.atomic import atomic_path, prepare_output
+from origami_mj.validation import MAX_FRAME, check_count, check_finite_array, check_positive
+
 
 class RenderError(RuntimeError):
     """No OpenGL context could be created (see the module docstring for backends)."""
+
+
+def check_frame_size(width, height) -> tuple[int, int]:
+    """Frame size in pixels, each in [1, MAX_FRAME], or ValueError/TypeError."""
+    return (check_count("width", width, minimum=1, maximum=MAX_FRAME),
+            check_count("height", height, minimum=1, maximum=MAX_FRAME))
+
+
+@contextmanager
+def mp4_writer(path: str, fps: float, macro_block_size: int = 8):
+    """An imageio H.264 writer whose file appears at ``path`` only once it is complete.
+
+    imageio leaves its writer open when the ``with`` body raises (ffmpeg then finishes
+    the file at garbage collection, after any cleanup); this closes it first, then
+    :func:`origami_mj.atomic.atomic_path` removes the partial file.
+    """
+    import imageio.v2 as imageio
+
+    check_positive("fps", fps, unit="frames/s")
+    with atomic_path(path) as tmp:
+        writer = imageio.get_writer(tmp, fps=fps, codec="libx264", quality=7,
+                                    macro_block_size=macro_block_size, ffmpeg_log_level="error")
+        try:
+            yield writer
+        finally:
+            writer.close()
+
+
+def launch_viewer(model: mujoco.MjModel, data: mujoco.MjData):
+    """``mujoco.viewer.launch_passive``, or RenderError when there is no display (GLFW
+    would otherwise end the interpreter rather than raise)."""
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise RenderError("render_mode='human' needs a display (DISPLAY and WAYLAND_DISPLAY "
+                          "are unset); use render_mode='rgb_array' headless")
+    import mujoco.viewer
+
+    return mujoco.viewer.launch_passive(model, data)
 
 
 def _render_model(built):
@@ -37,6 +78,7 @@ class FrameRenderer:
 
     def __init__(self, built, width: int = 640, height: int = 480,
                  azimuth: float = 60.0, elevation: float = -35.0, zoom: float = 1.0):
+        width, height = check_frame_size(width, height)
         self.built = built
         self.model = _render_model(built)
         self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, width)
@@ -86,19 +128,18 @@ def write_video(path: str, built, qpos_frames: np.ndarray, fps: float = 30.0,
 
     ``camera``: :class:`FrameRenderer`'s azimuth, elevation (deg) and zoom; the camera
     follows the nodes' centroid."""
-    import imageio.v2 as imageio
-
-    frames = np.asarray(qpos_frames, dtype=float)
-    if frames.ndim != 2 or frames.shape[1] != built.model.nq:
-        raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {built.model.nq})")
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    frames = check_finite_array("qpos_frames", qpos_frames)
+    if frames.ndim != 2 or frames.shape[1] != built.model.nq or len(frames) < 1:
+        raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {built.model.nq}), "
+                         "T >= 1")
+    check_positive("fps", fps, unit="frames/s")
+    check_frame_size(width, height)
     iterator = frames
     if progress:
         from tqdm import tqdm
 
         iterator = tqdm(frames, desc="render", unit="frame")
-    with FrameRenderer(built, width, height, **camera) as fr, imageio.get_writer(
-            path, fps=fps, codec="libx264", quality=7, macro_block_size=8) as writer:
+    with FrameRenderer(built, width, height, **camera) as fr, mp4_writer(path, fps) as writer:
         for q in iterator:
             writer.append_data(fr.render_qpos(q))
     return path
@@ -113,10 +154,13 @@ def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
     ``track_body`` keeps that body at the centre of the view; otherwise the camera looks
     at ``lookat`` (default: the model's centre) from ``distance`` (default: 1.5 extents).
     """
-    import imageio.v2 as imageio
-
-    frames = np.asarray(qpos_frames, dtype=float)
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    frames = check_finite_array("qpos_frames", qpos_frames)
+    if frames.ndim != 2 or frames.shape[1] != model.nq or len(frames) < 1:
+        raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {model.nq}), "
+                         "T >= 1")
+    check_positive("fps", fps, unit="frames/s")
+    width, height = check_frame_size(width, height)
+    prepare_output(path)
     model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
     model.vis.global_.offheight = max(model.vis.global_.offheight, height)
     data = mujoco.MjData(model)
@@ -133,8 +177,7 @@ def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
         cam.lookat[:] = lookat
     body = model.body(track_body).id if track_body else None
     try:
-        with imageio.get_writer(path, fps=fps, codec="libx264", quality=7,
-                                macro_block_size=8) as writer:
+        with mp4_writer(path, fps) as writer:
             for q in frames:
                 data.qpos[:] = q
                 mujoco.mj_forward(model, data)

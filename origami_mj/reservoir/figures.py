@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from origami_mj.atomic import save_figure
+
 __all__ = ["plot_pattern_run"]
 
 
@@ -47,6 +49,7 @@ def plot_pattern_run(result: dict, path: str, seconds: float = 20.0) -> str:
     axes[2].set_xlabel("time (s)")
     fig.suptitle(f"{result['task']}, {result['material']} material, seed {result['seed']}")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    try:
+        return save_figure(fig, path, dpi=110)
+    finally:
+        plt.close(fig)

@@ -61,6 +61,8 @@ from dataclasses import replace
 
 import numpy as np
 
+from origami_mj.atomic import append_line, save_figure
+
 __all__ = ["BEST_SEEDS", "STUDIES", "TASKS", "design_key", "evaluate_design", "load_results",
            "make_designs", "perturb_vertices", "plot_study", "run_study", "summarize"]
 
@@ -354,12 +356,10 @@ def run_study(designs, results_path, workers: int | None = None, backend: str = 
     os.makedirs(os.path.dirname(os.path.abspath(results_path)), exist_ok=True)
     done = load_results(results_path)
     todo = [d for d, k in zip(designs, keys) if k not in done]
-    with open(results_path, "a") as f, tqdm(total=len(designs), initial=len(designs) - len(todo),
-                                            desc="designs", disable=not progress) as bar:
+    with tqdm(total=len(designs), initial=len(designs) - len(todo), desc="designs",
+              disable=not progress) as bar:
         for rec in _results(todo, workers, backend):
-            f.write(json.dumps(_json_safe(rec)) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
+            append_line(results_path, json.dumps(_json_safe(rec)))  # never half a record
             done[rec["key"]] = rec
             bar.update(1)
             bar.set_postfix_str(f"{rec['id']}: {rec['wall_seconds']:.1f} s")
@@ -500,10 +500,10 @@ def plot_study(results, path) -> str:
             ax.legend(fontsize=7)
             ax.set_title(f"{task}: actuator / sensor fraction (Fig. 5.10)", fontsize=9)
     fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return str(path)
+    try:
+        return save_figure(fig, str(path), dpi=110)
+    finally:
+        plt.close(fig)
 
 
 def _extent(xs, ys):
