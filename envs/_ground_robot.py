@@ -152,15 +152,10 @@ class GroundRobotEnv(gym.Env):
             return None
         r = self.robot
         if self.render_mode == "human":
-            import os
-
-            import mujoco.viewer
+            from origami_mj.rendering.video import launch_viewer
 
             if self._viewer is None:
-                if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-                    raise RuntimeError("render_mode='human' needs a display (DISPLAY is "
-                                       "unset); use render_mode='rgb_array' headless")
-                self._viewer = mujoco.viewer.launch_passive(r.model, r.data)
+                self._viewer = launch_viewer(r.model, r.data)  # no display: RenderError
             self._viewer.sync()
             return None
         from origami_mj.rendering.video import FrameRenderer

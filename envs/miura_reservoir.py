@@ -197,10 +197,10 @@ class MiuraReservoirEnv(gym.Env):
         return self._renderer.render_qpos(self.sim.data.qpos)
 
     def _render_human(self):
-        import mujoco.viewer
+        from origami_mj.rendering.video import launch_viewer
 
         if self._renderer is None:
-            self._renderer = mujoco.viewer.launch_passive(self.sim.model, self.sim.data)
+            self._renderer = launch_viewer(self.sim.model, self.sim.data)  # no display: raises
         self._renderer.sync()
 
     def close(self):

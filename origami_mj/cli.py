@@ -24,14 +24,20 @@ import sys
 
 import numpy as np
 
+from origami_mj.atomic import atomic_write_text, prepare_output
+from origami_mj.cli_types import (EXPECTED_ERRORS, MAX_FRAME, Parser, count, finite, nonnegative,
+                                  one_line, positive)
+
 
 def _miura_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--rows", type=int, default=9, help="nodes along y (m)")
-    p.add_argument("--cols", type=int, default=9, help="nodes along x (n)")
-    p.add_argument("--a", type=float, default=0.016, help="straight crease length, m")
-    p.add_argument("--b", type=float, default=0.010, help="zig-zag crease length, m")
-    p.add_argument("--sector-deg", type=float, default=50.0, help="sector angle gamma, deg")
-    p.add_argument("--fold-deg", type=float, default=60.0, help="fold angle theta, deg")
+    p.add_argument("--rows", type=count(3), default=9, help="nodes along y (m), >= 3")
+    p.add_argument("--cols", type=count(3), default=9, help="nodes along x (n), >= 3")
+    p.add_argument("--a", type=positive, default=0.016, help="straight crease length, m")
+    p.add_argument("--b", type=positive, default=0.010, help="zig-zag crease length, m")
+    p.add_argument("--sector-deg", type=finite, default=50.0,
+                   help="sector angle gamma, deg, in (0, 90)")
+    p.add_argument("--fold-deg", type=finite, default=60.0,
+                   help="fold angle theta, deg, in [0, 90)")
 
 
 def _miura(args):
@@ -64,10 +70,9 @@ def cmd_export(args) -> int:
     from origami_mj.mjcf.builder import mjcf_xml
 
     pattern = _miura(args)
+    prepare_output(args.out)
     xml = mjcf_xml(pattern, _default_scene(pattern, args.seed), draw_facets=True)
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(args.out, "w") as f:
-        f.write(xml)
+    atomic_write_text(args.out, xml)
     print(args.out)
     return 0
 
@@ -112,14 +117,21 @@ def _render(args) -> int:
     from origami_mj.rendering.video import write_video
     from origami_mj.simulation.simulator import LatticeSimulation
 
+    prepare_output(args.out)  # fail before simulating, not after
     if args.xml:
         from origami_mj.rendering.video import write_model_video
 
+        if not os.path.isfile(args.xml):
+            raise FileNotFoundError(2, "no such MJCF file", args.xml)
         model = mujoco.MjModel.from_xml_path(args.xml)
         data = mujoco.MjData(model)
         frames = []
         steps_per_frame = max(1, int(round(1.0 / (args.fps * model.opt.timestep))))
-        for _ in range(int(args.seconds * args.fps)):
+        n_frames = int(args.seconds * args.fps)
+        if n_frames < 1:
+            raise ValueError(f"--seconds {args.seconds:g} at --fps {args.fps:g} is invalid: "
+                             "it makes no frame")
+        for _ in range(n_frames):
             mujoco.mj_step(model, data, steps_per_frame)
             frames.append(data.qpos.copy())
         write_model_video(args.out, model, np.array(frames), fps=args.fps)
@@ -130,7 +142,11 @@ def _render(args) -> int:
     built: BuiltModel = build(pattern, scene)
     sim = LatticeSimulation(built)
     dt = scene.timestep
-    t = np.arange(int(round(args.seconds / dt))) * dt
+    nstep = int(round(args.seconds / dt))
+    if nstep < 1 or args.seconds * args.fps < 1:
+        raise ValueError(f"--seconds {args.seconds:g} is invalid: must give at least one "
+                         f"frame at --fps {args.fps:g} and one {dt:g} s step")
+    t = np.arange(nstep) * dt
     u = 2.0 * np.sin(2 * np.pi * args.freq * t)
     rec = sim.run(u[:, None], record_qpos=True)
     stride = max(1, int(round(1.0 / (args.fps * dt))))
@@ -384,7 +400,7 @@ def cmd_viewer_plugin(args) -> int:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="origami-mj", description=__doc__,
+    parser = Parser(prog="origami-mj", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -399,7 +415,7 @@ def main(argv=None) -> int:
     pe_sub = pe.add_subparsers(dest="kind", required=True)
     pem = pe_sub.add_parser("miura")
     _miura_args(pem)
-    pem.add_argument("--seed", type=int, default=0)
+    pem.add_argument("--seed", type=count(0), default=0)
     pem.add_argument("--out", default="assets/miura_9x9.xml")
     pem.set_defaults(func=cmd_export)
     pea = pe_sub.add_parser("all", help="every default model, into a folder")
@@ -410,17 +426,17 @@ def main(argv=None) -> int:
     pr.add_argument("kind", nargs="?", choices=["miura"], default="miura")
     _miura_args(pr)
     pr.add_argument("--xml", help="render this MJCF file instead of a generated pattern")
-    pr.add_argument("--seconds", type=float, default=2.0)
-    pr.add_argument("--freq", type=float, default=2.0, help="input frequency, Hz")
-    pr.add_argument("--fps", type=float, default=30.0)
-    pr.add_argument("--seed", type=int, default=0)
+    pr.add_argument("--seconds", type=positive, default=2.0, help="simulated s, > 0")
+    pr.add_argument("--freq", type=nonnegative, default=2.0, help="input frequency, Hz")
+    pr.add_argument("--fps", type=positive, default=30.0, help="frames per s, > 0")
+    pr.add_argument("--seed", type=count(0), default=0)
     pr.add_argument("--out", default="out/render.mp4")
     pr.set_defaults(func=cmd_render)
 
     pd = sub.add_parser("demo", help="the main job: reservoir sheet, settle, drive, outputs")
     pd.add_argument("--out", default="out/demo")
-    pd.add_argument("--seconds", type=float, default=4.0)
-    pd.add_argument("--seed", type=int, default=0)
+    pd.add_argument("--seconds", type=positive, default=4.0)
+    pd.add_argument("--seed", type=count(0), default=0)
     pd.add_argument("--no-video", action="store_true")
     pd.add_argument("--json", action="store_true")
     pd.set_defaults(func=cmd_demo)
@@ -432,22 +448,22 @@ def main(argv=None) -> int:
                          "the arc-Miura quadruped (5.6.2)")
     pb.add_argument("--gait", choices=["walk", "trot", "bound"], default="trot",
                     help="quadruped: the gait its reservoir is trained for (Eqs 5.21-5.23)")
-    pb.add_argument("--seconds", type=float, default=None,
+    pb.add_argument("--seconds", type=positive, default=None,
                     help="crawler/quadruped: closed-loop seconds (default 60 / 20)")
-    pb.add_argument("--train-seconds", type=float, default=None,
+    pb.add_argument("--train-seconds", type=positive, default=None,
                     help="crawler/quadruped: teacher-forcing seconds (default 100 / 120)")
-    pb.add_argument("--seed", type=int, default=0)
+    pb.add_argument("--seed", type=count(0), default=0)
     pb.add_argument("--no-contact", action="store_true",
                     help="crawler/quadruped: no ground (measures what contact costs)")
     pb.add_argument("--no-anchors", action="store_true", help="crawler: friction only")
     pb.add_argument("--switch-to", choices=["walk", "trot", "bound"], default=None,
                     help="quadruped: switch readout to this gait halfway through the closed loop")
-    pb.add_argument("--push", type=float, default=0.0,
+    pb.add_argument("--push", type=finite, default=0.0,
                     help="quadruped: a lateral push of this many N s at a third of the closed loop")
     pb.add_argument("--video-all", action="store_true",
                     help="crawler/quadruped: the video shows the training too")
-    pb.add_argument("--cycles", type=float, default=3.0)
-    pb.add_argument("--cycle-period", type=float, default=None,
+    pb.add_argument("--cycles", type=positive, default=3.0)
+    pb.add_argument("--cycle-period", type=positive, default=None,
                     help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
     pb.add_argument("--direction", choices=["forward", "backward"], default="forward",
                     help="compliant crawler: the Cycle-1 (forward) or Cycle-2 (backward) design")
@@ -457,8 +473,8 @@ def main(argv=None) -> int:
 
     pk = sub.add_parser("crawl", help="a one-actuator multistable crawler: gait, jumps, anchors")
     pk.add_argument("kind", choices=["kresling", "compliant"])
-    pk.add_argument("--cycles", type=float, default=3.0)
-    pk.add_argument("--period", type=float, default=None,
+    pk.add_argument("--cycles", type=positive, default=3.0)
+    pk.add_argument("--period", type=positive, default=None,
                     help="s per actuation cycle (default 4 s Kresling, 8 s compliant)")
     pk.add_argument("--direction", choices=["forward", "backward"], default="forward",
                     help="compliant: the Cycle-1 (forward) or Cycle-2 (backward) design")
@@ -477,12 +493,12 @@ def main(argv=None) -> int:
     pc = sub.add_parser("record", help="write an mp4 of an environment driven by a policy")
     pc.add_argument("env_id", help="e.g. origami_mj/KreslingCrawler-v0 (or KreslingCrawler-v0)")
     pc.add_argument("--policy", default="random", choices=["random", "zero", "mid", "teacher"])
-    pc.add_argument("--steps", type=int, help="env steps (default: one episode)")
-    pc.add_argument("--seconds", type=float, help="simulated seconds instead of --steps")
-    pc.add_argument("--fps", type=float, help="frame rate aimed at (default: the env's)")
-    pc.add_argument("--width", type=int)
-    pc.add_argument("--height", type=int)
-    pc.add_argument("--seed", type=int, default=0)
+    pc.add_argument("--steps", type=count(1), help="env steps (default: one episode)")
+    pc.add_argument("--seconds", type=positive, help="simulated seconds instead of --steps")
+    pc.add_argument("--fps", type=positive, help="frame rate aimed at (default: the env's)")
+    pc.add_argument("--width", type=count(1, MAX_FRAME), help="frame width, pixels")
+    pc.add_argument("--height", type=count(1, MAX_FRAME), help="frame height, pixels")
+    pc.add_argument("--seed", type=count(0), default=0)
     pc.add_argument("--env-kwarg", "-k", action="append", metavar="KEY=VALUE",
                     help="constructor argument of the env, repeatable (e.g. -k rows=5)")
     pc.add_argument("--out", default="out/record.mp4")
@@ -493,13 +509,13 @@ def main(argv=None) -> int:
     pq.add_argument("--task", default="vanderpol",
                     choices=["emulation", "quadratic", "vanderpol", "lissajous", "modulation",
                              "hybrid"])
-    pq.add_argument("--rows", type=int, default=9)
-    pq.add_argument("--cols", type=int, default=9)
-    pq.add_argument("--seed", type=int, default=0)
-    pq.add_argument("--train-seconds", type=float, default=None,
+    pq.add_argument("--rows", type=count(3), default=9)
+    pq.add_argument("--cols", type=count(3), default=9)
+    pq.add_argument("--seed", type=count(0), default=0)
+    pq.add_argument("--train-seconds", type=positive, default=None,
                     help="teacher forcing, s (default: 100; modulation/hybrid: C.2's 500; "
                          "emulation: the whole run)")
-    pq.add_argument("--closed-seconds", type=float, default=100.0,
+    pq.add_argument("--closed-seconds", type=positive, default=100.0,
                     help="closed loop after training and from rest, s")
     pq.add_argument("--material", default=None, choices=["appendix", "table"],
                     help="default: the task's (appendix for closed loops, table for emulation)")
@@ -514,12 +530,20 @@ def main(argv=None) -> int:
 
     register_mechanics(sub)
 
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help (0) or a bad argument (2, one line already printed)
+        return int(exc.code or 0)
     try:
         return args.func(args)
-    except ValueError as exc:
-        print(f"origami-mj: error: {exc}", file=sys.stderr)
-        return 2
+    except KeyboardInterrupt:
+        print("origami-mj: interrupted", file=sys.stderr)
+        return 130
+    except EXPECTED_ERRORS as exc:
+        print(f"origami-mj: error: {one_line(exc)}", file=sys.stderr)
+        return 1 if isinstance(exc, (OSError, RuntimeError, MemoryError)) else 2
+
+
 
 
 if __name__ == "__main__":

@@ -107,15 +107,19 @@ def cmd_kresling(args) -> int:
 
 def cmd_cycle(args) -> int:
     segs = [parse_segment(s) for s in (args.segment or [])]
-    out = cycle_summary(segs, args.increments)
     if args.plot:
-        from origami_mj.mechanics.figures import fig_actuation_cycle
+        from origami_mj.atomic import prepare_output
 
         if len(segs) != 2:
             raise ValueError(f"--plot with {len(segs)} segments is invalid: the Figure 3.3(b) "
                              "plot is of a two-segment module")
-        fig_actuation_cycle(args.plot, segments=segs)
-        out["plot"] = args.plot
+        prepare_output(args.plot)  # a folder or an unwritable place fails before the work
+    out = cycle_summary(segs, args.increments)
+    if args.plot:
+        from origami_mj.mechanics.figures import fig_actuation_cycle
+
+        # the path actually written (".png" is added to a name without an extension)
+        out["plot"] = fig_actuation_cycle(args.plot, segments=segs)["path"]
     _print(out, args.json)
     return 0
 
@@ -134,6 +138,9 @@ def cmd_figures(args) -> int:
 
 def register(sub) -> None:
     """Add this module's sub-commands to the ``origami-mj`` sub-parser ``sub``."""
+    from origami_mj.cli_types import count
+
+    # plain int/float here: KreslingSegment checks them with the names of Eq. 3.1-3.9
     pk = sub.add_parser("kresling", help="stable lengths and energy barrier of a Kresling segment")
     pk.add_argument("--sides", type=int, default=8, help="polygon sides N (>= 3)")
     pk.add_argument("--side-length", type=float, default=0.030, help="polygon side P, m")
@@ -145,7 +152,8 @@ def register(sub) -> None:
     pc = sub.add_parser("cycle", help="equilibrium paths and actuation cycle of serial Kresling segments")
     pc.add_argument("--segment", action="append", metavar="N,P,LAMBDA,L0",
                     help="one segment (sides, side length m, angle ratio, L0 m); repeat, >= 2")
-    pc.add_argument("--increments", type=int, default=400, help="total-length increments per sweep")
+    pc.add_argument("--increments", type=count(2, 100000), default=400,
+                    help="total-length increments per sweep")
     pc.add_argument("--plot", metavar="PNG", help="write the Figure 3.3(b) actuation-cycle plot here")
     pc.add_argument("--json", action="store_true")
     pc.set_defaults(func=cmd_cycle)

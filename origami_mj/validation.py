@@ -65,20 +65,16 @@ def check_positive(name: str, value, allow_inf: bool = False, unit: str = "") ->
 
 
 def check_count(name: str, value, minimum: int = 0, maximum: int | None = None) -> int:
-    """An integer in [minimum, maximum] (an integral float such as 10.0 is accepted)."""
+    """An integer (Python or numpy; not a bool, not a float) in [minimum, maximum]."""
+    valid = f"an integer >= {minimum}" + (f" and <= {maximum}" if maximum is not None else "")
     if isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name}={value!r} is invalid: must be an integer, not bool")
-    if isinstance(value, numbers.Integral):
-        v = int(value)
-    elif isinstance(value, numbers.Real) and math.isfinite(value) and float(value).is_integer():
-        v = int(value)
-    else:
-        raise (TypeError if not isinstance(value, numbers.Real) else ValueError)(
-            f"{name}={_short(value)} is invalid: must be an integer >= {minimum}"
-            + (f" and <= {maximum}" if maximum is not None else ""))
+        raise TypeError(f"{name}={value!r} is invalid: must be {valid}, not bool")
+    if not isinstance(value, numbers.Integral):
+        kind = ValueError if isinstance(value, numbers.Real) else TypeError
+        raise kind(f"{name}={_short(value)} is invalid: must be {valid}")
+    v = int(value)
     if v < minimum or (maximum is not None and v > maximum):
-        raise ValueError(f"{name}={v!r} is invalid: must be an integer >= {minimum}"
-                         + (f" and <= {maximum}" if maximum is not None else ""))
+        raise ValueError(f"{name}={v!r} is invalid: must be {valid}")
     return v
 
 
@@ -136,8 +132,8 @@ def check_indices(name: str, value, n: int, what: str = "index",
 def check_memory(what: str, nbytes: float, limit: float = MEMORY_LIMIT_BYTES) -> None:
     """Refuse work whose arrays would need more than ``limit`` bytes, with the estimate."""
     if not nbytes <= limit:
-        raise ValueError(f"{what} would need about {nbytes / 1024 ** 3:.3g} GiB of memory, "
-                         f"more than the {limit / 1024 ** 3:.3g} GiB limit: make it smaller")
+        raise ValueError(f"{what} would need about {nbytes / 1024 ** 3:.2f} GiB of memory, "
+                         f"more than the {limit / 1024 ** 3:.2f} GiB limit: make it smaller")
 
 
 #: the largest length a pattern generator accepts, m: well past any origami, and far from

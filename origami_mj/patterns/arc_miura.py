@@ -80,14 +80,16 @@ import math
 
 import numpy as np
 
+from origami_mj.validation import check_angle, check_count, check_length, check_pattern_size
+
 from .pattern import FACET, FOLD, CreasePattern, build_topology, require
 
 
 def _check_params(l1, b1, sector_angle1, sector_angle2):
-    require(math.isfinite(l1) and l1 > 0, "l1", l1, "a positive length in m")
-    require(math.isfinite(b1) and b1 > 0, "b1", b1, "a positive length in m")
-    require(0 < sector_angle1 < math.pi / 2, "sector_angle1", sector_angle1,
-            "in (0, pi/2) rad")
+    check_length("l1", l1)
+    check_length("b1", b1)
+    check_angle("sector_angle1", sector_angle1, 0.0, math.pi / 2)
+    check_angle("sector_angle2", sector_angle2, 0.0, math.pi / 2)
     require(0 < sector_angle2 < sector_angle1, "sector_angle2", sector_angle2,
             f"in (0, sector_angle1={sector_angle1!r}) rad (equal angles give a plain "
             "Miura-ori; swap the angles to bend the other way)")
@@ -249,12 +251,12 @@ def arc_miura(
     ``'first'`` leg turned by 180 deg about z (nodes relabelled (c, r) ->
     (n_x-1-c, n_y-1-r)), i.e. the congruent leg for the other side of the body.
     """
-    for name, val in (("n_x", n_x), ("n_y", n_y)):
-        require(isinstance(val, (int, np.integer)) and not isinstance(val, bool) and val >= 2,
-                name, val, "an integer >= 2")
+    n_x = check_count("n_x", n_x, minimum=2)
+    n_y = check_count("n_y", n_y, minimum=2)
+    check_pattern_size(f"n_x={n_x}, n_y={n_y}: an arc-Miura sheet", n_x * n_y)
     cell = arc_miura_cell(l1, b1, sector_angle1, sector_angle2)
-    require(0 < fold_dihedral <= math.pi, "fold_dihedral", fold_dihedral,
-            "in (0, pi] rad (pi is flat)")
+    check_angle("fold_dihedral", fold_dihedral, 0.0, math.pi, hi_open=False,
+                note=" (pi is flat)")
     require(anchor in ("first", "last"), "anchor", anchor, "'first' or 'last'")
 
     flat = _flat_nodes(n_x, n_y, l1, cell)
@@ -327,7 +329,7 @@ def arc_miura_flat_nodes(
     sector_angle2: float = math.radians(50.0),
 ) -> np.ndarray:
     """Flat-state node positions (m) of ``Arc_Miura`` in the same order as :func:`arc_miura`."""
-    for name, val in (("n_x", n_x), ("n_y", n_y)):
-        require(isinstance(val, (int, np.integer)) and not isinstance(val, bool) and val >= 2,
-                name, val, "an integer >= 2")
+    n_x = check_count("n_x", n_x, minimum=2)
+    n_y = check_count("n_y", n_y, minimum=2)
+    check_pattern_size(f"n_x={n_x}, n_y={n_y}: an arc-Miura sheet", n_x * n_y)
     return _flat_nodes(n_x, n_y, l1, arc_miura_cell(l1, b1, sector_angle1, sector_angle2))

@@ -70,6 +70,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from origami_mj.validation import MAX_LENGTH, check_length, check_pattern_size, check_real
+
 from .pattern import FACET, FOLD, CreasePattern, build_topology, require
 
 TABLE_3_1_SEGMENTS: tuple[dict, dict] = (
@@ -90,9 +92,8 @@ def _check_design(n_sides, side_length, lambda_ratio, contracted_length, prefix=
     """
     require(isinstance(n_sides, (int, np.integer)) and not isinstance(n_sides, bool)
             and n_sides >= 3, prefix + "n_sides", n_sides, "an integer >= 3")
-    require(isinstance(side_length, (int, float, np.number)) and math.isfinite(side_length)
-            and side_length > 0, prefix + "side_length", side_length,
-            "a positive length in m")
+    check_pattern_size(f"{prefix}n_sides={n_sides}: a Kresling segment", 2 * int(n_sides))
+    check_length(prefix + "side_length", side_length)
     if allow_lambda_one:
         lam_ok = isinstance(lambda_ratio, (int, float, np.number)) and 0 < lambda_ratio <= 1
         lam_valid = "in (0, 1]"
@@ -100,9 +101,7 @@ def _check_design(n_sides, side_length, lambda_ratio, contracted_length, prefix=
         lam_ok = isinstance(lambda_ratio, (int, float, np.number)) and 0 < lambda_ratio < 1
         lam_valid = "in (0, 1) (lambda = 1 makes the extended side panels planar rectangles)"
     require(lam_ok, prefix + lambda_name, lambda_ratio, lam_valid)
-    require(isinstance(contracted_length, (int, float, np.number))
-            and math.isfinite(contracted_length) and contracted_length >= 0,
-            prefix + "contracted_length", contracted_length, "a length >= 0 in m")
+    check_real(prefix + "contracted_length", contracted_length, 0.0, MAX_LENGTH, unit="m")
 
 
 def kresling_height_squared(twist, geometry: Mapping):

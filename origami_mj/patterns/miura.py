@@ -23,7 +23,9 @@ import math
 
 import numpy as np
 
-from .pattern import FACET, FOLD, CreasePattern, build_topology, require
+from origami_mj.validation import check_angle, check_count, check_length, check_pattern_size
+
+from .pattern import FACET, FOLD, CreasePattern, build_topology
 
 
 def miura_cell(a: float, b: float, sector_angle: float, fold_angle: float) -> dict:
@@ -76,14 +78,14 @@ def miura_ori(
     ``bottom_edge``, ``top_edge``, each in node-index order like the appendix's
     LE, RE, BE, TE.
     """
-    for name, val in (("n", n), ("m", m)):
-        require(isinstance(val, (int, np.integer)) and val >= 3, name, val, "an integer >= 3")
-    require(a > 0 and math.isfinite(a), "a", a, "a positive length in m")
-    require(b > 0 and math.isfinite(b), "b", b, "a positive length in m")
-    require(0 < sector_angle < math.pi / 2, "sector_angle", sector_angle,
-            "in (0, pi/2) rad")
-    require(0 <= fold_angle < math.pi / 2, "fold_angle", fold_angle,
-            "in [0, pi/2) rad (pi/2 is fully folded, degenerate)")
+    n = check_count("n", n, minimum=3)
+    m = check_count("m", m, minimum=3)
+    check_pattern_size(f"n={n}, m={m}: a Miura-ori sheet", n * m)
+    a = check_length("a", a)
+    b = check_length("b", b)
+    sector_angle = check_angle("sector_angle", sector_angle, 0.0, math.pi / 2)
+    fold_angle = check_angle("fold_angle", fold_angle, 0.0, math.pi / 2, lo_open=False,
+                             note=" (pi/2 is fully folded, degenerate)")
 
     order = miura_node_order(n, m)
     index = {cr: i for i, cr in enumerate(order)}

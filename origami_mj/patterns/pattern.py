@@ -22,6 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from origami_mj.validation import require  # noqa: F401  (re-exported for the generators)
+
 FOLD = 0
 """Hinge kind: a fold crease (a real crease line of the pattern)."""
 FACET = 1
@@ -108,6 +110,10 @@ class CreasePattern:
         n = self.n_nodes
         if self.nodes.ndim != 2 or self.nodes.shape[1] != 3:
             raise ValueError(f"nodes must have shape (n, 3), got {self.nodes.shape}")
+        if not np.all(np.isfinite(self.nodes)):
+            bad = int(np.argwhere(~np.isfinite(self.nodes))[0, 0])
+            raise ValueError(f"nodes is invalid: node {bad} is {self.nodes[bad].tolist()}; "
+                             "every coordinate must be finite (m)")
         for label, arr in (("bars", self.bars), ("hinges", self.hinges), ("faces", self.faces)):
             if arr.size and (arr.min() < 0 or arr.max() >= n):
                 raise ValueError(f"{label} index out of range [0, {n - 1}]")
@@ -118,6 +124,9 @@ class CreasePattern:
         lengths = self.bar_lengths()
         if np.any(lengths <= 0):
             raise ValueError("bars of zero length in the pattern")
+        if not np.all(np.isfinite(lengths)):
+            raise ValueError(f"bars of non-finite length in the pattern (longest "
+                             f"{np.max(lengths)!r} m): its lengths overflow float64")
         for name, idx in self.groups.items():
             if len(idx) and (np.min(idx) < 0 or np.max(idx) >= self.n_hinges):
                 raise ValueError(f"crease group {name!r} has hinge index out of range")
@@ -170,7 +179,3 @@ def build_topology(nodes: np.ndarray, faces: np.ndarray, diagonal_pairs=()) -> d
     }
 
 
-def require(condition: bool, name: str, value, valid: str) -> None:
-    """Raise the project's standard ValueError for a bad parameter."""
-    if not condition:
-        raise ValueError(f"{name}={value!r} is invalid: must be {valid}")

@@ -54,6 +54,8 @@ import math
 
 import numpy as np
 
+from origami_mj.validation import check_angle, check_length, check_pattern_size
+
 from .arc_miura import _check_params, arc_miura, arc_miura_cell, arc_miura_flat_nodes
 from .pattern import FACET, FOLD, CreasePattern, build_topology, require
 
@@ -150,10 +152,14 @@ def arc_miura_quadruped(
     _int_param(rows, "rows", 2)
     _int_param(body_columns, "body_columns", 1, odd=True)
     _int_param(bridge_rows, "bridge_rows", 1, odd=True)
+    check_pattern_size(f"leg_columns={leg_columns}, rows={rows}: a quadruped",
+                       (2 * leg_columns + body_columns + 1) * (2 * rows + bridge_rows))
     _check_params(l1, b1, sector_angle1, sector_angle2)
-    require(math.isfinite(fold_angle) and 0 < fold_angle < math.pi, "fold_angle",
-            fold_angle, "in (0, pi) rad (pi is flat, where the legs do not hang)")
-    require(math.isfinite(a) and a > 0, "a", a, "a positive length in m")
+    check_angle("fold_angle", fold_angle, 0.0, math.pi,
+                note=" (pi is flat, where the legs do not hang)")
+    check_length("a", a)
+    check_length("b", b)
+    check_angle("gamma", gamma, 0.0, math.pi / 2)
     require(math.isfinite(b) and abs(b - b1) <= 1e-12 * b1, "b", b,
             f"equal to b1={b1!r} (the body shares the legs' crest columns)")
     require(abs(gamma - sector_angle1) <= 1e-12, "gamma", gamma,

@@ -40,7 +40,10 @@ from origami_mj.simulation.simulator import (
     LatticeSimulation,
     controls_from_function,
 )
+from origami_mj.patterns.pattern import CreasePattern
 from origami_mj.units import appendix_scene_kwargs
+from origami_mj.validation import (check_count, check_indices, check_memory, check_positive,
+                                   check_real)
 
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
 from .sheet import baseline_pattern
@@ -188,27 +191,26 @@ class OrigamiReservoir:
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
                  crease_k_range=None, fixed_axes=None, **scene_kwargs):
+        if pattern is not None and not isinstance(pattern, CreasePattern):
+            raise TypeError(f"pattern={type(pattern).__name__} is invalid: must be a "
+                            "CreasePattern (or None for the Table 5.1 sheet)")
         self.pattern0 = baseline_pattern() if pattern is None else pattern
-        self.seed = int(seed)
+        self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
         folds = np.asarray(self.pattern0.groups["fold"])
-        if int(n_feedback) != n_feedback or n_feedback < 0:
-            raise ValueError(f"n_feedback={n_feedback!r} is invalid: must be an integer >= 0")
-        self.n_feedback = int(n_feedback)
+        self.n_feedback = check_count("n_feedback", n_feedback)
+        nh = self.pattern0.n_hinges
         for name, frac in (("input_fraction", input_fraction),
                            ("feedback_fraction", feedback_fraction)):
-            if not 0 <= frac <= 1:
-                raise ValueError(f"{name}={frac!r} is invalid: must be in [0, 1]")
-        if not np.isfinite(input_gain):
-            raise ValueError(f"input_gain={input_gain!r} is invalid: must be finite")
-        self.input_gain = float(input_gain)
+            check_real(name, frac, 0.0, 1.0)
+        self.input_gain = check_real("input_gain", input_gain)
         perm = rng.permutation(folds)
         if input_creases is None:
             n_in = math.ceil(input_fraction * len(folds))
             input_creases = perm[:n_in]
             pool = perm[n_in:]
         else:
-            input_creases = np.asarray(input_creases, dtype=int)
+            input_creases = check_indices("input_creases", input_creases, nh, "hinge")
             pool = np.array([f for f in perm if f not in set(input_creases.tolist())])
         self.input_creases = np.sort(np.asarray(input_creases, dtype=int))
         if feedback_creases is None:
@@ -221,7 +223,8 @@ class OrigamiReservoir:
                                      "not enough fold creases left after the inputs")
                 groups = [np.sort(pool[g * per:(g + 1) * per]) for g in range(self.n_feedback)]
         else:
-            groups = [np.sort(np.asarray(g, dtype=int)) for g in feedback_creases]
+            groups = [np.sort(check_indices(f"feedback_creases[{i}]", g, nh, "hinge"))
+                      for i, g in enumerate(feedback_creases)]
             if len(groups) != self.n_feedback:
                 raise ValueError(f"feedback_creases has {len(groups)} groups: must be "
                                  f"n_feedback={self.n_feedback}")
@@ -234,11 +237,13 @@ class OrigamiReservoir:
             else:
                 raise ValueError(f"sensors={sensors!r} is invalid: must be 'all', 'actuated' "
                                  "or hinge indices")
-        self.sensors = np.sort(np.asarray(sensors, dtype=int))
+        self.sensors = np.sort(check_indices("sensors", sensors, nh, "hinge"))
         if self.sensors.size == 0:
             raise ValueError("sensors is empty: the reservoir needs sensor creases")
-        self.input_weight = float(input_weight)
-        self.feedback_margin = float(feedback_margin)
+        self.input_weight = check_real("input_weight", input_weight, -math.pi, math.pi,
+                                       lo_open=True, hi_open=True, unit="rad")
+        self.feedback_margin = check_real("feedback_margin", feedback_margin, 0.0, math.pi,
+                                          hi_open=True, unit="rad")
         self.feedback_in_range = bool(feedback_in_range)
 
         actuation = []
@@ -268,11 +273,11 @@ class OrigamiReservoir:
                       draw_facets=False, **kwargs)
         scene = apply_preset(scene, preset)
         if timestep is not None:
-            scene = scene.replace(timestep=float(timestep))
+            scene = scene.replace(timestep=check_positive("timestep", timestep, unit="s"))
         scene.validate(self.pattern0)
         self.preset = preset
         dt = scene.timestep
-        k = sample_period / dt
+        k = check_positive("sample_period", sample_period, unit="s") / dt
         if not np.isfinite(k) or k < 1 or abs(k - round(k)) > 1e-9:
             raise ValueError(f"sample_period={sample_period!r} is invalid: must be a whole "
                              f"multiple of the timestep {dt:g} s")
@@ -380,6 +385,11 @@ class OrigamiReservoir:
             if inputs is None or callable(inputs):
                 raise ValueError("n_samples is required without targets or input samples")
             n_samples = len(np.ravel(inputs))
+        n_samples = check_count("n_samples", n_samples, minimum=1)
+        chunk = check_count("chunk", chunk, minimum=1)
+        check_memory(f"a teacher-forced run of {n_samples} samples",
+                     8.0 * n_samples * (len(self.sensors) + self.n_channels)
+                     + 8.0 * chunk * self.steps_per_sample * (self.n_channels + 2 * len(self.sensors)))
         if inputs is not None and not callable(inputs) and len(np.ravel(inputs)) != n_samples:
             raise ValueError(f"inputs has {len(np.ravel(inputs))} samples: must be {n_samples}")
         if self.sim is None:
@@ -457,8 +467,7 @@ class OrigamiReservoir:
         """
         if self.readout is None:
             raise RuntimeError("the reservoir is not trained: call train() first")
-        if not np.isfinite(seconds) or seconds <= 0:
-            raise ValueError(f"seconds={seconds!r} is invalid: must be > 0 and finite")
+        check_positive("seconds", seconds, unit="s")
         if from_rest:
             self.sim.reset()
         n = int(round(seconds / self.sample_period))
@@ -485,6 +494,11 @@ class OrigamiReservoir:
         """
         if self.readout is None:
             raise RuntimeError("the reservoir is not trained: call train() first")
+        n = check_count("n", n, minimum=1)
+        check_every = check_count("check_every", check_every, minimum=1)
+        check_positive("max_output", max_output)
+        width = len(self.sensors) * (2 if keep_states else 1) + 3 * self.readout.weights.shape[1]
+        check_memory(f"a closed loop of {n} samples", 8.0 * n * width)
         sim = self.sim
         m, d = sim.model, sim.data
         k = self.steps_per_sample

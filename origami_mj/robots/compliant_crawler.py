@@ -78,6 +78,7 @@ from origami_mj.mjcf.compliant_module import (
     build_compliant_module,
 )
 from origami_mj.patterns.pattern import require
+from origami_mj.validation import check_count, check_length, check_positive, check_real
 
 from .kresling_crawler import CrawlerRecord, gait_analysis, rollout_command
 from .slip import holding_anchor, switch_slips
@@ -196,6 +197,7 @@ def design_crawler(direction: str, cycle_period: float = 8.0, design=None,
     :data:`ACCURACY_PRESETS` (integrator and timestep), None for the spec's own.
     """
     require(direction in QS_CYCLES, "direction", direction, "'forward' or 'backward'")
+    check_positive("cycle_period", cycle_period, unit="s")
     require(preset is None or preset in ACCURACY_PRESETS, "preset", preset,
             f"None or one of {tuple(ACCURACY_PRESETS)}")
     if design is None:
@@ -256,10 +258,10 @@ class CompliantCrawler:
                  direction: str | None = None):
         require(isinstance(spec, CompliantModuleSpec), "spec", spec, "a CompliantModuleSpec")
         require(spec.ground, "spec.ground", spec.ground, "True (the crawler needs the ground)")
-        require(0 < min_length < max_length, "min_length", min_length,
-                f"in (0, max_length={max_length})")
-        require(math.isfinite(cycle_period) and cycle_period > 0, "cycle_period",
-                cycle_period, "> 0 s and finite")
+        check_length("max_length", max_length)
+        check_real("min_length", min_length, 0.0, max_length, lo_open=True, hi_open=True,
+                   unit="m (below max_length)")
+        check_positive("cycle_period", cycle_period, unit="s")
         require(preset is None or preset in ACCURACY_PRESETS, "preset", preset,
                 f"None or one of {tuple(ACCURACY_PRESETS)}")
         require(direction in (None, "forward", "backward"), "direction", direction,
@@ -293,7 +295,9 @@ class CompliantCrawler:
 
     def run(self, cycles: float = 2.0, record_every: int | None = None) -> CompliantRecord:
         """Run ``cycles`` actuation cycles (plus the initial ramp) from the initial state."""
-        require(cycles > 0, "cycles", cycles, "> 0")
+        check_positive("cycles", cycles)
+        if record_every is not None:
+            check_count("record_every", record_every, minimum=1)
         m, d = self.model, self.data
         timing = {}
         state, sensors, wall = rollout_command(m, d, self.commanded_length, self.initial_length,

@@ -25,6 +25,8 @@ from mujoco import rollout
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
 from origami_mj.patterns.pattern import require
 from origami_mj.simulation.simulator import DivergenceError, numerical_warnings
+from origami_mj.validation import (check_count, check_length, check_memory, check_positive,
+                                   check_real)
 
 from .slip import holding_anchor, switch_slips
 
@@ -79,9 +81,10 @@ class KreslingCrawler:
         self.preset = preset
         require(self.spec.pipe_radius is not None, "spec.pipe_radius", None,
                 "a pipe radius (the crawler needs the pipe)")
-        require(0 < min_length < max_length, "min_length", min_length,
-                f"in (0, max_length={max_length})")
-        require(cycle_period > 0, "cycle_period", cycle_period, "> 0 s")
+        check_length("max_length", max_length)
+        check_real("min_length", min_length, 0.0, max_length, lo_open=True, hi_open=True,
+                   unit="m (below max_length)")
+        check_positive("cycle_period", cycle_period, unit="s")
         # Section 3.4.3: two identical segments snap together, not in turn: no cycle
         require(len({tuple(sorted(seg.items())) for seg in self.spec.segments}) > 1,
                 "spec.segments", self.spec.segments,
@@ -125,7 +128,9 @@ class KreslingCrawler:
         ``record_every`` steps per recorded row (default: every 2 ms of simulated time,
         fine enough to resolve a snap-through).
         """
-        require(cycles > 0, "cycles", cycles, "> 0")
+        check_positive("cycles", cycles)
+        if record_every is not None:
+            check_count("record_every", record_every, minimum=1)
         m, d = self.model, self.data
         t_end = 0.25 * self.cycle_period + cycles * self.cycle_period
         timing = {}
@@ -200,6 +205,10 @@ def rollout_command(model, data, command, initial_length: float, t_end: float,
     mujoco.mj_resetData(m, d)
     mujoco.mj_forward(m, d)
     dt = m.opt.timestep
+    check_positive("t_end", t_end, unit="s")
+    # mujoco.rollout returns every step's state and sensor data
+    check_memory(f"a run of {t_end:g} s at {dt:g} s steps",
+                 8.0 * (t_end / dt) * (mujoco.mj_stateSize(m, STATE) + m.nsensordata + m.nu))
     nstep = int(round(t_end / dt))
     t_mid = (np.arange(nstep) + 0.5) * dt
     ctrl = (command(t_mid) - initial_length)[:, None]

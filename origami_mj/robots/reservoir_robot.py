@@ -45,6 +45,8 @@ from origami_mj.reservoir.readout import LinearReadout
 from origami_mj.reservoir.reservoir import feedback_weight
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation
 from origami_mj.units import appendix_scene_kwargs
+from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
+                                   check_positive, check_real)
 
 __all__ = ["ROBOT_PRESETS", "AnchorSet", "FeedbackChannel", "ReservoirRobot", "RobotRun",
            "phase_lags"]
@@ -212,8 +214,10 @@ class ReservoirRobot:
         if integrator not in SPLIT_STEP_INTEGRATORS:
             raise ValueError(f"integrator={integrator!r} is invalid: must be one of "
                              f"{SPLIT_STEP_INTEGRATORS} (the robot loop splits each step)")
-        self.seed = int(seed)
+        self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
+        check_positive("timestep", timestep, unit="s")
+        check_positive("node_radius", node_radius, unit="m")
         self.channels = list(channels)
         if not self.channels:
             raise ValueError("channels is empty: a robot needs at least one feedback channel")
@@ -249,7 +253,8 @@ class ReservoirRobot:
         from dataclasses import replace as dc_replace
 
         self.pattern = dc_replace(pattern, nodes=lifted)
-        self.sensors = folds if sensors is None else np.sort(np.asarray(sensors, dtype=int))
+        self.sensors = folds if sensors is None else np.sort(
+            check_indices("sensors", sensors, pattern.n_hinges, "hinge"))
         self.anchors = anchors if contact else None
         if self.anchors is not None:
             self.anchors.validate(self.pattern)
@@ -365,10 +370,19 @@ class ReservoirRobot:
         nch = self.n_channels
         if closed_loop and self.readout is None:
             raise RuntimeError("the robot is not trained: call train() first")
+        n = check_count("n", n, minimum=1)
+        check_count("record_every", record_every)
+        check_every = check_count("check_every", check_every, minimum=1)
+        check_positive("max_output", max_output)
+        check_memory(f"a robot run of {n} samples",
+                     8.0 * n * (3 * nch + len(self.sensors) + 4 + 4 * len(self._anchor_state)))
         if not closed_loop:
-            targets = np.asarray(targets, dtype=float).reshape(n, -1)
-            if targets.shape[1] < nch or not np.all(np.isfinite(targets)):
-                raise ValueError(f"targets must be finite with >= {nch} columns")
+            targets = check_finite_array("targets", targets)
+            if targets.ndim == 1:
+                targets = targets[:, None]
+            if targets.ndim != 2 or targets.shape[0] != n or targets.shape[1] < nch:
+                raise ValueError(f"targets has shape {targets.shape}: must be ({n}, >= {nch}), "
+                                 "one row per sample, a column per channel")
         m, d, sim = self.model, self.data, self.sim
         ns = len(self.sensors)
         W = None if self.readout is None else self.readout.weights
@@ -455,6 +469,8 @@ class ReservoirRobot:
         ``target_fn(t)`` returns (T, k) signals at times t (s). The first ``washout`` s are
         discarded (the text: 100 s of training, 15 s of washout).
         """
+        check_positive("seconds", seconds, unit="s")
+        check_real("washout", washout, 0.0, unit="s")
         n = int(round(seconds / self.sample_period))
         nw = int(round(washout / self.sample_period))
         if nw >= n:

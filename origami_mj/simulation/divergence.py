@@ -106,8 +106,9 @@ def describe(trip: Trip, pattern, model: mujoco.MjModel, integrator: str) -> str
     return (f"simulation diverged at t = {trip.time:.6g} s ({trip.reason}): worst crease "
             f"hinge {trip.crease} ({kind}, nodes {pattern.hinges[trip.crease].tolist()}, "
             f"{trip.excursion:+.3g} rad from rest), worst bar {trip.bar} (nodes {bar}, strain "
-            f"{trip.strain:+.3g}). Timestep {model.opt.timestep:g} s with {integrator} is past "
-            "the stable step for this material: reduce it.")
+            f"{trip.strain:+.3g}). Usually the timestep ({model.opt.timestep:g} s with "
+            f"{integrator}) is past the stable step for this material: reduce it; if the "
+            "deformation is physical, raise the scene's max_strain / max_excursion.")
 
 
 def error(trip: Trip, pattern, model: mujoco.MjModel, integrator: str,

@@ -18,25 +18,42 @@ from origami_mj.mjcf.builder import build, lattice_parameters
 from origami_mj.mjcf.scene import Scene
 from origami_mj.patterns.pattern import CreasePattern
 
+from origami_mj.validation import (check_count, check_finite_array, check_memory,
+                                   check_positive, check_real)
+
 from .simulator import LatticeSimulation
 
 
 def settle(pattern: CreasePattern, scene: Scene, tol: float = 1e-10) -> Equilibrium:
-    """Static equilibrium of ``pattern`` under ``scene`` (gravity, fixed axes), zero input."""
+    """Static equilibrium of ``pattern`` under ``scene`` (gravity, fixed axes), zero input.
+
+    ``tol``: residual force tolerance, N, in (0, 1).
+    """
+    check_real("tol", tol, 0.0, 1.0, lo_open=True, hi_open=True, unit="N")
     params = lattice_parameters(pattern, scene)
+    nfree = int(params.free.sum())
+    # Newton on a dense finite-difference Jacobian (and its factorisation)
+    check_memory(f"settle's Jacobian ({nfree} free coordinates)", 16.0 * nfree * nfree)
     lattice = params.lattice_model(pattern, scene)
     return static_equilibrium(lattice, pattern.nodes, params.free, tol=tol)
 
 
 def dynamic_settle(pattern: CreasePattern, scene: Scene, duration: float = 10.0) -> np.ndarray:
-    """Node positions after integrating the damped dynamics for ``duration`` s at rest input."""
+    """Node positions after integrating the damped dynamics for ``duration`` s at rest input.
+
+    ``duration`` must be > 0 and at most 1e7 steps of the scene's timestep.
+    """
+    check_positive("duration", duration, unit="s")
+    nstep = int(round(duration / scene.timestep))
+    check_count("duration / timestep", nstep, minimum=1, maximum=10 ** 7)
     sim = LatticeSimulation(build(pattern, scene.replace(sensors=None, draw_facets=False)))
-    sim.step(int(round(duration / scene.timestep)))
+    sim.step(nstep)
     return sim.node_positions()
 
 
 def rest_pattern(pattern: CreasePattern, nodes: np.ndarray) -> CreasePattern:
-    """A copy of ``pattern`` whose reference (rest) geometry is ``nodes``."""
-    settled = replace(pattern, nodes=np.array(nodes, dtype=float), name=pattern.name + "_settled")
+    """A copy of ``pattern`` whose reference (rest) geometry is ``nodes`` ((n, 3) m, finite)."""
+    nodes = check_finite_array("nodes", nodes, shape=pattern.nodes.shape)
+    settled = replace(pattern, nodes=nodes.copy(), name=pattern.name + "_settled")
     settled.validate()
     return settled

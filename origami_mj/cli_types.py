@@ -1,0 +1,80 @@
+"""Argument types and error reporting shared by the ``origami-mj`` commands.
+
+Every command fails with ONE line on stderr and a non-zero exit: argparse errors (exit 2)
+through :class:`Parser`, and the expected errors of a run (bad values, the file system,
+a diverging simulation, a missing OpenGL backend) through :func:`one_line` in
+``origami_mj.cli.main`` (exit 2 for bad input, 1 otherwise).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from origami_mj.validation import MAX_FRAME  # noqa: F401  (the --width/--height bound)
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with a one-line error on stderr (exit 2), no usage block."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def positive(text: str) -> float:
+    """argparse type: a finite number > 0."""
+    return _number(text, lambda v: v > 0, "a finite number > 0")
+
+
+def nonnegative(text: str) -> float:
+    """argparse type: a finite number >= 0."""
+    return _number(text, lambda v: v >= 0, "a finite number >= 0")
+
+
+def finite(text: str) -> float:
+    """argparse type: a finite number."""
+    return _number(text, lambda v: True, "a finite number")
+
+
+def _number(text, ok, valid):
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be {valid}") from None
+    if not (math.isfinite(v) and ok(v)):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be {valid}")
+    return v
+
+
+def count(minimum: int, maximum: int | None = None):
+    """argparse type: an integer in [minimum, maximum]."""
+    valid = f"an integer >= {minimum}" + (f" and <= {maximum}" if maximum is not None else "")
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be {valid}") from None
+        if v < minimum or (maximum is not None and v > maximum):
+            raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be {valid}")
+        return v
+
+    parse.__name__ = "integer"
+    return parse
+
+
+#: what a command can raise for a reason outside the program: bad input (ValueError,
+#: TypeError), the file system (OSError), a diverging simulation or a missing OpenGL
+#: backend (RuntimeError: DivergenceError, RenderError), too little memory
+EXPECTED_ERRORS = (ValueError, TypeError, OSError, RuntimeError, MemoryError)
+
+
+def one_line(exc: BaseException) -> str:
+    """An exception as one line: file-system errors as 'reason: path'."""
+    if isinstance(exc, OSError) and exc.strerror:
+        where = " -> ".join(str(f) for f in (exc.filename, exc.filename2) if f is not None)
+        text = f"{exc.strerror}: {where}" if where else exc.strerror
+    else:
+        text = str(exc) or type(exc).__name__
+    return " ".join(text.split())
+
