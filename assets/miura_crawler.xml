@@ -17,6 +17,7 @@
         <config key="hinge_law" value="current"/>
         <config key="sensors" value="1 3 4 5 7 9 10 11 13 14 16 19 20 21 22 24 25 27 30 31 32 33 35 37 39 40 41 42 44 45 47 49 50 53 54 55 56 58 59 61 64 65 66 67 69 71 73 74 75 76 78 79 81 83 84 87 88 89 90 92 93 95 98 99 100 101 103 105 107 108 109 111 113 115 116 119 120 121 122 124 126 129"/>
         <config key="hinge_forces" value="on"/>
+        <config key="damping_law" value="mean"/>
       </instance>
     </plugin>
   </extension>

@@ -71,4 +71,5 @@ def appendix_scene_kwargs(crease_k=None) -> dict:
         "gravity": (0.0, 0.0, -9.81 * s),
         "hinge_law": "current",
         "bar_law": "current",
+        "damping_law": "node",  # myode's per-node mass (the same forces at equal masses)
     }

@@ -166,3 +166,28 @@ def _hinge_only_forces(lattice, x, rest):
     for c in range(4):
         np.add.at(f, lattice.hinges[:, c], moment[:, None] * g[:, c])
     return f
+
+
+@pytest.mark.parametrize("law", ["mean", "node"])
+def test_damping_laws_with_unequal_masses(rng, law):
+    """C.1's per-node-mass damping ('node') in the plugin equals the numpy reference and
+    is not equal and opposite (net force on a rigidly still sheet with relative motion);
+    the 'mean' law's damping forces sum to zero. Equal masses: both laws agree."""
+    p = sheet(5, 5)
+    masses = rng.uniform(0.001, 0.050, p.n_nodes)
+    scene = driven_scene(p, fixed_axes={}, node_mass=masses, damping_law=law, bar_ea=100.0)
+    built = build(p, scene)
+    x, v = p.nodes.copy(), rng.normal(0, 0.05, p.nodes.shape)  # at rest shape: damping only
+    qfrc, adr, free, _ = _plugin_forces(built, x, v, np.zeros(1))
+    f = built.lattice_model().forces(x, v)
+    np.testing.assert_allclose(qfrc[adr[free]], f[free], rtol=1e-10,
+                               atol=1e-12 * np.abs(f).max())
+    net = np.abs(f.sum(axis=0)).max()
+    if law == "mean":
+        assert net < 1e-12 * np.abs(f).max()
+    else:
+        assert net > 1e-3 * np.abs(f).max()
+    same = build(p, scene.replace(node_mass=0.007))
+    f_equal = same.lattice_model().forces(x, v)
+    ref = build(p, scene.replace(node_mass=0.007, damping_law="mean")).lattice_model()
+    np.testing.assert_array_equal(f_equal, ref.forces(x, v))

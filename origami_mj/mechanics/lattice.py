@@ -16,7 +16,9 @@ Model (SI units, positions in m):
   * damping (Eqs. 5.10-5.11 as implemented in Appendix C.1): every bar adds a dashpot
     c/2 (v_q - v_p) on p (and the opposite on q), c = 2 zeta sqrt(K_s m), K_s = EA/l, m
     the mean mass of its two nodes. Summed over a node's bars this is -c n/2 (v_p - v_avg)
-    with v_avg the neighbours' mean velocity: rigid translation is not damped.
+    with v_avg the neighbours' mean velocity: rigid translation is not damped. With
+    ``damping_law='node'`` each end uses its own node's mass, as C.1's ``myode`` does
+    (not reciprocal when the masses differ).
 """
 
 from __future__ import annotations
@@ -94,7 +96,7 @@ class LatticeModel:
 
     def __init__(self, bars, bar_rest, bar_ea, hinges, hinge_k, hinge_rest, hinge_l0,
                  masses, damping_ratio=0.0, gravity=(0.0, 0.0, 0.0),
-                 bar_law="current", hinge_law="rest"):
+                 bar_law="current", hinge_law="rest", damping_law="mean"):
         self.bars = np.asarray(bars, dtype=int)
         self.bar_rest = np.asarray(bar_rest, dtype=float)
         self.bar_ea = np.broadcast_to(np.asarray(bar_ea, dtype=float), self.bar_rest.shape)
@@ -104,6 +106,9 @@ class LatticeModel:
         self.hinge_l0 = np.asarray(hinge_l0, dtype=float)
         self.masses = np.asarray(masses, dtype=float)
         self.damping_ratio = float(damping_ratio)
+        if damping_law not in ("mean", "node"):
+            raise ValueError(f"damping_law={damping_law!r} is invalid: must be 'mean' or 'node'")
+        self.damping_law = damping_law
         self.gravity = np.asarray(gravity, dtype=float)
         if bar_law not in ("current", "rest"):
             raise ValueError(f"bar_law={bar_law!r} is invalid: must be 'current' or 'rest'")
@@ -166,9 +171,14 @@ class LatticeModel:
         l, _ = self.bar_lengths(x)
         p, q = self.bars[:, 0], self.bars[:, 1]
         ks = self.bar_ea / (l if self.bar_law == "current" else self.bar_rest)
-        c = 2.0 * self.damping_ratio * np.sqrt(ks * 0.5 * (self.masses[p] + self.masses[q]))
-        fd = (0.5 * c)[:, None] * (v[q] - v[p])
+        dv = v[q] - v[p]
         out = np.zeros_like(x)
+        if self.damping_law == "node":  # C.1's myode: each end its own node's mass
+            np.add.at(out, p, (self.damping_ratio * np.sqrt(ks * self.masses[p]))[:, None] * dv)
+            np.add.at(out, q, -(self.damping_ratio * np.sqrt(ks * self.masses[q]))[:, None] * dv)
+            return out
+        c = 2.0 * self.damping_ratio * np.sqrt(ks * 0.5 * (self.masses[p] + self.masses[q]))
+        fd = (0.5 * c)[:, None] * dv
         np.add.at(out, p, fd)
         np.add.at(out, q, -fd)
         return out

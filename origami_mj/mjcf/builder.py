@@ -54,7 +54,7 @@ class LatticeParameters:
             pattern.bars, self.bar_rest, self.bar_ea, pattern.hinges, self.hinge_k,
             self.hinge_rest, self.hinge_l0, self.masses, scene.damping_ratio,
             scene.gravity if scene.gravity is not None else (0.0, 0.0, 0.0),
-            scene.bar_law, scene.hinge_law)
+            scene.bar_law, scene.hinge_law, scene.damping_law)
 
 
 def lattice_parameters(pattern: CreasePattern, scene: Scene) -> LatticeParameters:
@@ -154,6 +154,9 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         "hinge_law": scene.hinge_law,
         "sensors": _numbers(scene.sensors) if flags["sensor"] else "",
         "hinge_forces": "on" if hinge_forces else "off",
+        # with equal masses both laws give the same forces; 'mean' costs one sqrt less
+        "damping_law": ("node" if scene.damping_law == "node" and np.ptp(p.masses) > 0
+                        else "mean"),
     }
     for key, val in config.items():
         lines.append(f'        <config key="{key}" value="{val}"/>')

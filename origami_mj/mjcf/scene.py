@@ -56,6 +56,11 @@ class Scene:
         facet_k: facet-diagonal stiffness per unit length, N/rad.
         actuated_k: stiffness per unit length of actuated creases, N/rad.
         damping_ratio: zeta of Eq. 5.11; 0 switches damping off (not computed at all).
+        damping_law: how a bar's dashpot c = 2 zeta sqrt(EA/l m) takes the node mass m:
+            'mean' (the mean of its two nodes: equal and opposite forces, reciprocal,
+            momentum-conserving) or 'node' (Appendix C.1's ``myode``: each node its own
+            mass, so with unequal masses the pair is NOT equal and opposite and the
+            damping is not reciprocal). Equal masses give identical forces.
         bar_law: 'current' (Eq. 5.3: stiffness EA/l) or 'rest' (Hookean EA/L0).
         hinge_law: 'rest' (K_b = k_b L0, conservative) or 'current' (K_b = k_b l, as the
             appendix code).
@@ -92,6 +97,7 @@ class Scene:
     facet_k: float = 10.0
     actuated_k: float = 1.0
     damping_ratio: float = 0.2
+    damping_law: str = "mean"
     bar_law: str = "current"
     hinge_law: str = "rest"
     gravity: tuple | None = None
@@ -168,6 +174,9 @@ class Scene:
         if ck.ndim and ck.shape != (nfold,):
             raise ValueError(
                 f"crease_k has shape {ck.shape}: must be a scalar or ({nfold},) fold creases")
+        if self.damping_law not in ("mean", "node"):
+            raise ValueError(f"damping_law={self.damping_law!r} is invalid: must be 'mean' "
+                             "or 'node'")
         if self.bar_law not in ("current", "rest"):
             raise ValueError(f"bar_law={self.bar_law!r} is invalid: must be 'current' or 'rest'")
         if self.hinge_law not in ("current", "rest"):

@@ -13,7 +13,11 @@
 //                        ('current', the appendix code). Actuated hinges (channel >= 0):
 //                        phi_rest = phi0 + W tanh(ctrl[channel])  (Eqs. 5.12-5.14).
 //   damping (Appendix C.1 form of Eqs. 5.10-5.11): per bar c/2 (v_q - v_p) on p and the
-//                        opposite on q, c = 2 zeta sqrt(EA/l_s * (m_p + m_q)/2).
+//                        opposite on q, c = 2 zeta sqrt(EA/l_s * (m_p + m_q)/2)
+//                        (damping_law 'mean', reciprocal); or C.1's myode exactly
+//                        (damping_law 'node'): node i gets zeta sqrt(EA/l_s * m_i) (v_j - v_i),
+//                        its own mass, so with unequal masses the pair is not equal and
+//                        opposite (momentum is not conserved). Equal masses: identical.
 //
 // Nodes are the bodies node_body0 .. node_body0 + nnode - 1, children of the world with
 // identity orientation, each with 0..3 world-aligned slide joints (a missing joint is a
@@ -99,6 +103,7 @@ typedef struct {
   int bar_current;
   int hinge_current;
   int hinge_forces;  // 0: hinges only sensed, no forces (benchmark ablation)
+  int damping_node;  // 1: C.1's per-node-mass damping (not reciprocal), 0: mean mass
   int strain_adr, excursion_adr;  // model numeric_data addresses of the bounds, -1: none
   mjtNum* x;  // scratch 3 * nnode
   mjtNum* v;
@@ -107,7 +112,8 @@ typedef struct {
 } Lattice;
 
 static const char* kAttributes[] = {"nnode", "node_body0", "bars", "hinges", "zeta",
-                                    "bar_law", "hinge_law", "sensors", "hinge_forces"};
+                                    "bar_law", "hinge_law", "sensors", "hinge_forces",
+                                    "damping_law"};
 
 static int count_numbers(const char* s) {
   int n = 0;
@@ -294,6 +300,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->bar_current = strcmp(config(m, instance, "bar_law"), "rest") != 0;
   L->hinge_current = strcmp(config(m, instance, "hinge_law"), "current") == 0;
   L->hinge_forces = strcmp(config(m, instance, "hinge_forces"), "off") != 0;
+  L->damping_node = strcmp(config(m, instance, "damping_law"), "node") == 0;
   L->strain_adr = numeric_adr(m, "origami_max_strain");
   L->excursion_adr = numeric_adr(m, "origami_max_excursion");
   return L;
@@ -509,15 +516,26 @@ static void compute_passive(const mjModel* m, mjData* d, Lattice* L, mjtNum* sta
     mjtNum ls = L->bar_current ? l : L->bar_l0[e];
     mjtNum ks = L->bar_ea[e] / ls;
     mjtNum s = ks * (l - L->bar_l0[e]) / l;
-    mjtNum fx = s * dx, fy = s * dy, fz = s * dz;
-    if (L->zeta > 0) {
-      mjtNum cd = L->zeta * sqrt(ks * 0.5 * (L->mass[p / 3] + L->mass[q / 3]));  // c/2
-      fx += cd * (v[q] - v[p]);
-      fy += cd * (v[q + 1] - v[p + 1]);
-      fz += cd * (v[q + 2] - v[p + 2]);
+    mjtNum fx = s * dx, fy = s * dy, fz = s * dz;  // on p; -g on q
+    mjtNum gx, gy, gz;
+    if (L->zeta > 0 && L->damping_node) {
+      // Appendix C.1's myode: each end damped with its own node's mass
+      const mjtNum cp = L->zeta * sqrt(ks * L->mass[p / 3]);
+      const mjtNum cq = L->zeta * sqrt(ks * L->mass[q / 3]);
+      const mjtNum dvx = v[q] - v[p], dvy = v[q + 1] - v[p + 1], dvz = v[q + 2] - v[p + 2];
+      gx = fx + cq * dvx; gy = fy + cq * dvy; gz = fz + cq * dvz;
+      fx += cp * dvx; fy += cp * dvy; fz += cp * dvz;
+    } else {
+      if (L->zeta > 0) {
+        mjtNum cd = L->zeta * sqrt(ks * 0.5 * (L->mass[p / 3] + L->mass[q / 3]));  // c/2
+        fx += cd * (v[q] - v[p]);
+        fy += cd * (v[q + 1] - v[p + 1]);
+        fz += cd * (v[q + 2] - v[p + 2]);
+      }
+      gx = fx; gy = fy; gz = fz;
     }
     f[p] += fx; f[p + 1] += fy; f[p + 2] += fz;
-    f[q] -= fx; f[q + 1] -= fy; f[q + 2] -= fz;
+    f[q] -= gx; f[q + 1] -= gy; f[q + 2] -= gz;
   }
 
   // hinge forces (Eqs. 5.4-5.9, 5.14); tanh of each input once per evaluation
