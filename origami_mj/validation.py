@@ -139,14 +139,16 @@ def check_memory(what: str, nbytes: float, limit: float = MEMORY_LIMIT_BYTES) ->
 #: the largest length a pattern generator accepts, m: well past any origami, and far from
 #: where squares of lengths (bar lengths, areas) overflow float64
 MAX_LENGTH = 1e6
+#: the smallest, m: a nanometre; squares of smaller lengths underflow toward zero
+MIN_LENGTH = 1e-9
 #: peak memory per node of building a crease pattern (nodes, bars, hinges, faces and the
 #: edge dictionary of build_topology), bytes; measured ~2.7 kB at 150 x 150 nodes
 PATTERN_BYTES_PER_NODE = 3000
 
 
 def check_length(name: str, value, maximum: float = MAX_LENGTH) -> float:
-    """A length in (0, maximum] m."""
-    return check_real(name, value, 0.0, maximum, lo_open=True, unit="m")
+    """A length in [MIN_LENGTH, maximum] m."""
+    return check_real(name, value, MIN_LENGTH, maximum, unit="m")
 
 
 def check_angle(name: str, value, lo: float, hi: float, lo_open: bool = True,

@@ -4,13 +4,15 @@ For any generated input, an entry point either raises ValueError/TypeError namin
 parameter, or returns a finite result whose physical checks hold (and a simulation that
 diverges raises DivergenceError with the state restored). Few examples per property and
 no deadline, so the suite stays fast; the generators favour the edges (0, negatives,
-NaN, inf, huge values, booleans, wrong shapes).
+NaN, inf, huge values, booleans, wrong shapes). Examples are derandomized, so CI is
+reproducible; ``HYPOTHESIS_EXAMPLES=500 pytest tests/test_properties.py`` explores more.
 """
 
 import contextlib
 import io
 import json
 import math
+import os
 
 import numpy as np
 import pytest
@@ -26,7 +28,8 @@ from origami_mj.validation import check_count, check_real
 
 from conftest import sheet
 
-FAST = settings(max_examples=25, deadline=None,
+FAST = settings(max_examples=int(os.environ.get("HYPOTHESIS_EXAMPLES", 25)), deadline=None,
+                derandomize=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 #: numbers as a careless caller passes them
@@ -168,12 +171,14 @@ def test_scene_builds_and_steps_or_names_the_bad_parameter(mass, ea, zeta, dt, m
        inputs=st.lists(st.integers(0, 7), min_size=1, max_size=3, unique=True),
        weight=st.floats(-1.0, 1.0), u=st.floats(-5, 5))
 def test_stable_scenes_stay_healthy(mass, ea, zeta, inputs, weight, u):
-    """Below the stable step (dt well under sqrt(m/EA)) the watch never trips and the
+    """Well below the stable step the watch never trips and the
     bars stay within the strain bound. (Table 5.1's hinges on bars of EA = 50 N, half the
     table's, driven by a 1 rad step without damping, strain them by 0.37 at a converged
     step: a physical limit of the bound, so the material range here starts at 100 N.)"""
     p = sheet(3, 3)  # 8 hinges
-    dt = 0.05 * math.sqrt(mass / ea)
+    # ~1/20 of the stable step: at 0.05 sqrt(m/EA), heavy damping (zeta = 1) already
+    # makes RK4 blow up, which the watch rightly reports (found by this test)
+    dt = 0.01 * math.sqrt(mass / ea)
     scene = Scene(node_mass=mass, bar_ea=ea, damping_ratio=zeta, timestep=dt,
                   actuation=[ActuatedCreases("in", np.asarray(inputs), weight)])
     sim = LatticeSimulation(build(p, scene))

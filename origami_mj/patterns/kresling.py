@@ -70,7 +70,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from origami_mj.validation import MAX_LENGTH, check_length, check_pattern_size, check_real
+from origami_mj.validation import (MAX_LENGTH, MIN_LENGTH, check_length, check_pattern_size,
+                                   check_real)
 
 from .pattern import FACET, FOLD, CreasePattern, build_topology, require
 
@@ -101,7 +102,9 @@ def _check_design(n_sides, side_length, lambda_ratio, contracted_length, prefix=
         lam_ok = isinstance(lambda_ratio, (int, float, np.number)) and 0 < lambda_ratio < 1
         lam_valid = "in (0, 1) (lambda = 1 makes the extended side panels planar rectangles)"
     require(lam_ok, prefix + lambda_name, lambda_ratio, lam_valid)
-    check_real(prefix + "contracted_length", contracted_length, 0.0, MAX_LENGTH, unit="m")
+    l0 = check_real(prefix + "contracted_length", contracted_length, 0.0, MAX_LENGTH, unit="m")
+    require(l0 == 0 or l0 >= MIN_LENGTH, prefix + "contracted_length", contracted_length,
+            f"0 or at least {MIN_LENGTH:g} m")
 
 
 def kresling_height_squared(twist, geometry: Mapping):
