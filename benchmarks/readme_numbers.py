@@ -1,0 +1,147 @@
+"""The README's numbers, regenerated from the commands printed beside them.
+
+    .venv/bin/python benchmarks/readme_numbers.py            # check: exit 1 on drift
+    .venv/bin/python benchmarks/readme_numbers.py --write    # rewrite the README's numbers
+    .venv/bin/python benchmarks/readme_numbers.py --only compliant_backward
+
+Each claim names the README sentence (a regular expression whose groups are the numbers),
+the ``origami-mj ... --json`` command that prints them and how each number is read off
+its output, with the README's formatting. ``--write`` puts the fresh values in place
+(atomically); the check compares the formatted strings, so a claim drifts when the
+command no longer prints what the README says at the README's precision.
+``tests/test_readme.py`` checks that every claim still finds its sentence and re-runs the
+quick ones.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+from dataclasses import dataclass
+from statistics import median
+from typing import Callable
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+README = os.path.join(HERE, "..", "README.md")
+
+
+def _mm(v: float) -> str:
+    return f"{1e3 * v:+.0f}"
+
+
+def _mm1(v: float) -> str:
+    return f"{1e3 * v:.1f}"
+
+
+def _e(v: float) -> str:
+    return f"{v:.1e}".replace("e-0", "e-")
+
+
+def _per_cycle(o: dict) -> float:
+    # the per-cycle gait: the median of the cycles' gait lengths (the first cycle starts
+    # from the initial state and may differ)
+    return median(o["gait_lengths"])
+
+
+@dataclass
+class Claim:
+    name: str
+    pattern: str  # regex over the README; each group is one number
+    argv: list    # origami-mj arguments (the README's command, with --json)
+    read: list    # one (function of the JSON output -> number, formatter) per group
+    quick: bool = False  # seconds, not minutes: the tests re-run it
+
+    def values(self) -> list[str]:
+        out = run(self.argv)
+        return [fmt(get(out)) for get, fmt in self.read]
+
+
+def run(argv: list) -> dict:
+    exe = os.path.join(os.path.dirname(sys.executable), "origami-mj")
+    res = subprocess.run([exe, *argv], capture_output=True, text=True, check=True)
+    return json.loads(res.stdout)
+
+
+CLAIMS = [
+    Claim("kresling_crawler_gait", r"it gains ~(\d+\.\d) mm per\s+cycle at 4 s per cycle",
+          ["robot", "kresling-crawler", "--cycles", "3", "--json"],
+          [(lambda o: _per_cycle(o), _mm1)], quick=True),
+    Claim("compliant_per_direction",
+          r"the Cycle-1 design moves ([+-]\d+) mm per cycle, the Cycle-2 design ([+-]\d+) mm",
+          None, []),  # two commands: filled in below
+    Claim("compliant_bidirectional",
+          r"Cycle-1's length range \(([+-]\d+) mm per\s+cycle\) or Cycle-2's \(([+-]\d+) mm "
+          r"per cycle", None, []),
+    Claim("miura_crawler", r"crawler crawls ([+-]\d+) mm in 60 s of closed loop at MSE "
+          r"(\d\.\de-\d+) over the whole loop and\s+(\d\.\de-\d+) over its first 10 s",
+          ["robot", "crawler", "--seconds", "60", "--json"],
+          [(lambda o: o["displacement"], _mm), (lambda o: o["mse"], _e),
+           (lambda o: o["mse_first_10s"], _e)]),
+]
+
+
+class TwoRuns(Claim):
+    """A claim whose two numbers come from two commands."""
+
+    def __init__(self, name, pattern, argvs, get, fmt):
+        super().__init__(name, pattern, argvs[0], [])
+        self.argvs, self.get, self.fmt = argvs, get, fmt
+
+    def values(self) -> list[str]:
+        return [self.fmt(self.get(run(a))) for a in self.argvs]
+
+
+CLAIMS[1] = TwoRuns(CLAIMS[1].name, CLAIMS[1].pattern,
+                    [["robot", "compliant-crawler", "--direction", d, "--json"]
+                     for d in ("forward", "backward")], _per_cycle, _mm)
+CLAIMS[2] = TwoRuns(CLAIMS[2].name, CLAIMS[2].pattern,
+                    [["crawl", "compliant", "--design", "bidirectional", "--direction", d,
+                      "--json"] for d in ("forward", "backward")], _per_cycle, _mm)
+
+
+def find(text: str, claim: Claim) -> re.Match:
+    hits = list(re.finditer(claim.pattern, text))
+    if len(hits) != 1:
+        raise ValueError(f"claim {claim.name!r}: its README sentence matches {len(hits)} "
+                         f"times (pattern {claim.pattern!r}), must match once")
+    return hits[0]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--write", action="store_true", help="rewrite the README's numbers")
+    ap.add_argument("--only", action="append", help="claim name (repeatable)")
+    ap.add_argument("--quick", action="store_true", help="only the claims that take seconds")
+    args = ap.parse_args(argv)
+    with open(README) as f:
+        text = f.read()
+    drift = 0
+    for claim in CLAIMS:
+        if (args.only and claim.name not in args.only) or (args.quick and not claim.quick):
+            continue
+        m = find(text, claim)
+        fresh = claim.values()
+        old = list(m.groups())
+        same = fresh == old
+        drift += not same
+        print(f"{claim.name}: README {old}, now {fresh}{'' if same else '  <- drift'}")
+        if not same and args.write:
+            start, end = m.span()
+            piece = text[start:end]
+            for k in range(len(old) - 1, -1, -1):  # right to left keeps the offsets
+                a, b = m.span(k + 1)
+                piece = piece[:a - start] + fresh[k] + piece[b - start:]
+            text = text[:start] + piece + text[end:]
+    if args.write:
+        from origami_mj.atomic import atomic_write_text
+
+        atomic_write_text(README, text)
+    return 1 if drift and not args.write else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
