@@ -530,10 +530,7 @@ def main(argv=None) -> int:
 
     register_mechanics(sub)
 
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as exc:  # --help (0) or a bad argument (2, one line already printed)
-        return int(exc.code or 0)
+    args = parser.parse_args(argv)  # a bad argument: one line (Parser.error), exit 2
     try:
         return args.func(args)
     except KeyboardInterrupt:
