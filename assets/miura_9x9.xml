@@ -17,9 +17,14 @@
         <config key="hinge_law" value="rest"/>
         <config key="sensors" value="1 3 4 5 7 9 10 11 13 14 16 19 22 23 24 25 26 27 28 30 31 33 36 39 40 41 42 43 44 45 47 49 51 52 53 54 56 57 59 61 62 65 68 69 70 71 72 73 74 76 77 79 82 85 86 87 88 89 90 91 93 95 97 98 99 100 102 103 105 107 108 111 114 115 116 117 118 119 120 122 123 125 128 131 132 133 134 135 136 137 139 141 143 144 145 147 149 151 152 155 158 159 160 161 162 163 164 166 168 171 174 175"/>
         <config key="hinge_forces" value="on"/>
+        <config key="damping_law" value="mean"/>
       </instance>
     </plugin>
   </extension>
+  <custom>
+    <numeric name="origami_max_strain" data="0.2"/>
+    <numeric name="origami_max_excursion" data="3.141592653589793"/>
+  </custom>
   <worldbody>
     <body name="node0" pos="0 0 0">
       <inertial pos="0 0 0" mass="0.007" diaginertia="1e-9 1e-9 1e-9"/>

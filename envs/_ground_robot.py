@@ -19,8 +19,9 @@ sensor latency), so the single env and the vector env run the same code.
 the body's largest span: more than folding can move a body that does not slide. Reward: forward speed of the centre of
 mass minus ``ctrl_cost_weight * |a|^2``. Termination: the body flips (its mean facet
 normal turns below the horizontal) or the simulation diverges (a MuJoCo numerical
-warning, a non-finite state, a bar strained past ``max_strain``); ``info["terminated_by"]``
-says which.
+warning, a non-finite state, or the plugin's per-step watch: a bar strained past
+``max_strain``, a crease past the scene's ``max_excursion``); ``info["terminated_by"]``
+says which and ``info["diverged"]`` names the time and the worst crease and bar.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
+from origami_mj.simulation import numerical_warnings
 
 
 class GroundRobotEnv(NativeStepping, gym.Env):
@@ -69,6 +71,8 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         self.ctrl_cost_weight = float(ctrl_cost_weight)
         self.reset_noise_scale = float(reset_noise_scale)
         self.max_strain = float(max_strain)
+        # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
+        r.model.numeric("origami_max_strain").data[0] = self.max_strain
         n = r.n_channels
         self.action_space = spaces.Box(-float(action_limit), float(action_limit), (n,),
                                        dtype=np.float64)
@@ -130,8 +134,15 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         if not self._ok:
             return ("non-finite state or MuJoCo auto-reset after a numerical warning; "
                     "reduce the timestep")
-        if r.sim._max_strain(d.qpos) > self.max_strain:
-            return f"a bar is strained past {self.max_strain:g}: the lattice blew up"
+        if numerical_warnings(d):
+            return "MuJoCo numerical warning (the state blew up); reduce the timestep"
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+            return "non-finite state; reduce the timestep"
+        trip = r.sim.divergence()
+        if trip is not None:
+            return (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
+                    f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew up; "
+                    "reduce the timestep")
         return None
 
     def step(self, action):
@@ -201,15 +212,10 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             return None
         r = self.robot
         if self.render_mode == "human":
-            import os
-
-            import mujoco.viewer
+            from origami_mj.rendering.video import launch_viewer
 
             if self._viewer is None:
-                if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-                    raise RuntimeError("render_mode='human' needs a display (DISPLAY is "
-                                       "unset); use render_mode='rgb_array' headless")
-                self._viewer = mujoco.viewer.launch_passive(r.model, r.data)
+                self._viewer = launch_viewer(r.model, r.data)  # no display: RenderError
             self._viewer.sync()
             return None
         from origami_mj.rendering.video import FrameRenderer

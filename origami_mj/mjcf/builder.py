@@ -54,7 +54,7 @@ class LatticeParameters:
             pattern.bars, self.bar_rest, self.bar_ea, pattern.hinges, self.hinge_k,
             self.hinge_rest, self.hinge_l0, self.masses, scene.damping_ratio,
             scene.gravity if scene.gravity is not None else (0.0, 0.0, 0.0),
-            scene.bar_law, scene.hinge_law)
+            scene.bar_law, scene.hinge_law, scene.damping_law)
 
 
 def lattice_parameters(pattern: CreasePattern, scene: Scene) -> LatticeParameters:
@@ -91,6 +91,11 @@ def lattice_parameters(pattern: CreasePattern, scene: Scene) -> LatticeParameter
 def _numbers(values) -> str:
     return " ".join(repr(float(v)) if not float(v).is_integer() else str(int(v))
                     for v in np.ravel(values))
+
+
+def _bound(value: float) -> str:
+    # MJCF has no infinity literal; 1e300 is beyond any strain or angle
+    return repr(min(float(value), 1e300))
 
 
 def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | None = None,
@@ -149,10 +154,19 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         "hinge_law": scene.hinge_law,
         "sensors": _numbers(scene.sensors) if flags["sensor"] else "",
         "hinge_forces": "on" if hinge_forces else "off",
+        # with equal masses both laws give the same forces; 'mean' costs one sqrt less
+        "damping_law": ("node" if scene.damping_law == "node" and np.ptp(p.masses) > 0
+                        else "mean"),
     }
     for key, val in config.items():
         lines.append(f'        <config key="{key}" value="{val}"/>')
-    lines += ['      </instance>', '    </plugin>', '  </extension>', '  <worldbody>']
+    lines += ['      </instance>', '    </plugin>', '  </extension>']
+    # the plugin's divergence bounds; numerics (not plugin config) so that they can be
+    # changed on a compiled model (model.numeric_data) without recompiling
+    lines += ['  <custom>']
+    for key in ("max_strain", "max_excursion"):
+        lines.append(f'    <numeric name="origami_{key}" data="{_bound(getattr(scene, key))}"/>')
+    lines += ['  </custom>', '  <worldbody>']
     for a in range(n):
         lines.append(f'    <body name="node{a}" pos="{_numbers(pattern.nodes[a])}">')
         for c in range(3):

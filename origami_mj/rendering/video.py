@@ -18,6 +18,7 @@ framing`).
 from __future__ import annotations
 
 import os
+from contextlib import contextmanager
 
 import mujoco
 import numpy as np
@@ -26,10 +27,49 @@ from .creases import PAPER_RGBA, CreaseLines, FacetEnergy, bar_roles, check_colo
 from .framing import auto_azimuth, check_size, fit_view
 from .style import RenderStyle, style_xml
 from .writers import FrameWriter, write_png
+from origami_mj.atomic import atomic_path, prepare_output
+from origami_mj.validation import MAX_FRAME, check_count, check_finite_array, check_positive
 
 
 class RenderError(RuntimeError):
     """No OpenGL context could be created (see the module docstring for backends)."""
+
+
+def check_frame_size(width, height) -> tuple[int, int]:
+    """Frame size in pixels, each in [1, MAX_FRAME], or ValueError/TypeError."""
+    return (check_count("width", width, minimum=1, maximum=MAX_FRAME),
+            check_count("height", height, minimum=1, maximum=MAX_FRAME))
+
+
+@contextmanager
+def mp4_writer(path: str, fps: float, macro_block_size: int = 8):
+    """An imageio H.264 writer whose file appears at ``path`` only once it is complete.
+
+    imageio leaves its writer open when the ``with`` body raises (ffmpeg then finishes
+    the file at garbage collection, after any cleanup); this closes it first, then
+    :func:`origami_mj.atomic.atomic_path` removes the partial file.
+    """
+    import imageio.v2 as imageio
+
+    check_positive("fps", fps, unit="frames/s")
+    with atomic_path(path) as tmp:
+        writer = imageio.get_writer(tmp, fps=fps, codec="libx264", quality=7,
+                                    macro_block_size=macro_block_size, ffmpeg_log_level="error")
+        try:
+            yield writer
+        finally:
+            writer.close()
+
+
+def launch_viewer(model: mujoco.MjModel, data: mujoco.MjData):
+    """``mujoco.viewer.launch_passive``, or RenderError when there is no display (GLFW
+    would otherwise end the interpreter rather than raise)."""
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise RenderError("render_mode='human' needs a display (DISPLAY and WAYLAND_DISPLAY "
+                          "are unset); use render_mode='rgb_array' headless")
+    import mujoco.viewer
+
+    return mujoco.viewer.launch_passive(model, data)
 
 
 def _twin_xml(built, style: RenderStyle, color_by: str) -> str:
@@ -277,7 +317,7 @@ def write_video(path: str, built, qpos_frames: np.ndarray, fps: float = 30.0,
             color_by, fill, strain_scale); the camera follows the nodes.
     """
     check_size(width, height, fps)
-    frames = np.asarray(qpos_frames, dtype=float)
+    frames = check_finite_array("qpos_frames", qpos_frames)
     if frames.ndim != 2 or frames.shape[1] != built.model.nq or len(frames) == 0:
         raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {built.model.nq})"
                          " with T >= 1")
@@ -345,7 +385,11 @@ def write_model_video(path: str, model: mujoco.MjModel, qpos_frames: np.ndarray,
     style_xml` of its MJCF first.
     """
     check_size(width, height, fps)
-    frames = np.asarray(qpos_frames, dtype=float)
+    frames = check_finite_array("qpos_frames", qpos_frames)
+    if frames.ndim != 2 or frames.shape[1] != model.nq or len(frames) < 1:
+        raise ValueError(f"qpos_frames has shape {frames.shape}: must be (T, {model.nq}), "
+                         "T >= 1")
+    prepare_output(path)
     model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
     model.vis.global_.offheight = max(model.vis.global_.offheight, height)
     data = mujoco.MjData(model)

@@ -7,11 +7,11 @@ target's name. The format follows the extension: ``.mp4``, ``.gif`` or ``.png``.
 
 from __future__ import annotations
 
-import contextlib
 import os
-import tempfile
 
 import numpy as np
+
+from origami_mj.atomic import atomic_path  # the library's one atomic writer
 
 FORMATS = (".mp4", ".gif", ".png")
 
@@ -21,24 +21,6 @@ def _format(path: str) -> str:
     if ext not in FORMATS:
         raise ValueError(f"path={path!r} is invalid: the extension must be one of {FORMATS}")
     return ext
-
-
-@contextlib.contextmanager
-def atomic_path(path: str):
-    """Yield a temporary path in ``path``'s folder; rename it to ``path`` on success."""
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=os.path.splitext(path)[1])
-    os.close(fd)
-    mask = os.umask(0)
-    os.umask(mask)
-    os.chmod(tmp, 0o666 & ~mask)  # mkstemp's 0600 would outlive the rename
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 class FrameWriter:
