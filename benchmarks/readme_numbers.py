@@ -76,11 +76,14 @@ CLAIMS = [
     Claim("compliant_bidirectional",
           r"Cycle-1's length range \(([+-]\d+) mm per\s+cycle\) or Cycle-2's \(([+-]\d+) mm "
           r"per cycle", None, []),
-    Claim("miura_crawler", r"crawler crawls ([+-]\d+) mm in 60 s of closed loop at MSE "
-          r"(\d\.\de-\d+) over the whole loop and\s+(\d\.\de-\d+) over its first 10 s",
+    Claim("miura_crawler", r"crawler crawls ([+-]\d+) mm in 60 s of closed loop "
+          r"\((\d\.\d+) body lengths/s\) at MSE\s+(\d\.\de-\d+)",
           ["robot", "crawler", "--seconds", "60", "--json"],
-          [(lambda o: o["displacement"], _mm), (lambda o: o["mse"], _e),
-           (lambda o: o["mse_first_10s"], _e)]),
+          [(lambda o: o["displacement"], _mm),
+           (lambda o: o["speed_body_lengths_per_s"], lambda v: f"{v:.3f}"),
+           (lambda o: o["mse"], _e)]),
+    Claim("quadruped_gaits", r"trot (\d\.\d+) body lengths/s \((\d\.\d) mm/s\),\s+walk "
+          r"(\d\.\d+), bound (\d\.\d+)", None, []),  # three commands: below
 ]
 
 
@@ -101,6 +104,36 @@ CLAIMS[1] = TwoRuns(CLAIMS[1].name, CLAIMS[1].pattern,
 CLAIMS[2] = TwoRuns(CLAIMS[2].name, CLAIMS[2].pattern,
                     [["crawl", "compliant", "--design", "bidirectional", "--direction", d,
                       "--json"] for d in ("forward", "backward")], _per_cycle, _mm)
+
+
+class ManyRuns(Claim):
+    """A claim whose numbers come from several commands: (argv, [(get, fmt), ...]) each."""
+
+    def __init__(self, name, pattern, runs):
+        super().__init__(name, pattern, runs[0][0], [])
+        self.runs = runs
+
+    def values(self) -> list[str]:
+        out = []
+        for argv, reads in self.runs:
+            o = run(argv)
+            out += [fmt(get(o)) for get, fmt in reads]
+        return out
+
+
+def _bl(v: float) -> str:
+    return f"{v:.3f}"
+
+
+CLAIMS[4] = ManyRuns(CLAIMS[4].name, CLAIMS[4].pattern, [
+    (["robot", "quadruped", "--gait", "trot", "--json"],
+     [(lambda o: o["speed_body_lengths_per_s"], _bl),
+      (lambda o: o["mean_speed"], _mm1)]),
+    (["robot", "quadruped", "--gait", "walk", "--json"],
+     [(lambda o: o["speed_body_lengths_per_s"], _bl)]),
+    (["robot", "quadruped", "--gait", "bound", "--json"],
+     [(lambda o: o["speed_body_lengths_per_s"], _bl)]),
+])
 
 
 def find(text: str, claim: Claim) -> re.Match:

@@ -55,7 +55,11 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
                              f"{self.metadata['render_modes']}")
         r = self.robot
-        self.gait_fold_rate = gait_fold_rate(r.targets, r.feedback_weights, 1.0 / r.frequency)
+        # the limits act on the actuators (a robot may drive several per output, the
+        # crawler one per segment and half): the teacher gait's actuator controls
+        self.n_actuators = len(r.feedback_weights)
+        self.gait_fold_rate = gait_fold_rate(self._actuator_targets, r.feedback_weights,
+                                             1.0 / r.frequency)
         if max_fold_rate is None:
             max_fold_rate = 2.0 * self.gait_fold_rate
         self.fold_limit = FoldRateLimit(float(max_fold_rate))
@@ -124,9 +128,14 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             d.qpos[zadr[zadr >= 0]] += max(0.0, lift)
         mujoco.mj_forward(r.model, r.data)
         self._k = 0
-        self._u = np.zeros(r.n_channels)
+        self._u = np.zeros(self.n_actuators)
         r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
         return self._obs(), {"com": r.com().tolist()}
+
+    def _actuator_targets(self, t) -> np.ndarray:
+        """(T, actuators) controls of the robot's teacher signals at times ``t``."""
+        z = np.asarray(self.robot.targets(t), dtype=float)
+        return np.array([self.robot.actuator_controls(row) for row in z])
 
     def _diverged(self) -> str | None:
         r = self.robot
@@ -155,17 +164,18 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         r = self.robot
         # the whole step's rest-angle setpoints at once: the filter depends only on the
         # command, not on the state
-        u = self.fold_limit.setpoints(self._u, self._a, r.feedback_weights, r.sample_period,
+        act = np.asarray(r.actuator_controls(self._a), dtype=float)
+        u = self.fold_limit.setpoints(self._u, act, r.feedback_weights, r.sample_period,
                                       self.frame_skip)
         self._u = u[-1]
         # the command itself where the limit did not bind (exact), else the limited one
-        self._z = np.where(u == np.tanh(self._a), self._a, to_ctrl(u))
+        self._z = np.where(u == np.tanh(act), act, to_ctrl(u))
 
     def _chunk_control(self, j: int) -> np.ndarray:
         r = self.robot
         d = r.data
         row = np.concatenate([d.ctrl, d.eq_active])
-        row[:r.n_channels] = self._z[j]
+        row[:self.n_actuators] = self._z[j]
         return np.broadcast_to(row, (r.steps_per_sample, len(row)))
 
     def _after_chunk(self, j: int, ok: bool) -> None:

@@ -161,6 +161,8 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
             max_fold_rate = 2.0 * self.target_fold_rate
         self.fold_limit = FoldRateLimit(float(max_fold_rate))
         self.max_strain = float(max_strain)
+        # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
+        self.sim.model.numeric("origami_max_strain").data[0] = self.max_strain
         self._u = np.zeros(n_out)
         self.render_mode = render_mode
         self.width, self.height = int(width), int(height)
@@ -211,9 +213,13 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
             terminated = True
             info["diverged"] = ("non-finite state or MuJoCo auto-reset after a numerical "
                                 "warning; reduce the timestep")
-        elif self.sim._max_strain(self.sim.data.qpos) > self.max_strain:
+        elif self.sim.divergence() is not None:
+            # the plugin's watch, checked at every physics step against max_strain
+            trip = self.sim.divergence()
             terminated = True
-            info["diverged"] = f"a bar is strained past {self.max_strain:g}: the sheet blew up"
+            info["diverged"] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
+                                f"{trip.crease}, worst bar {trip.bar}, strain {trip.strain:+.3g}): "
+                                "the sheet blew up; reduce the timestep")
         tracking = -float(np.sum((action - target) ** 2))
         info["reward_tracking"] = tracking
         self._k += 1

@@ -67,8 +67,13 @@ def test_style_options_are_validated():
 def test_render_command_rejects_bad_view_options(tmp_path, args):
     from origami_mj.cli import main
 
-    assert main(["render", "miura", "--rows", "3", "--cols", "3", "--seconds", "0.01",
-                 "--out", str(tmp_path / "x.png"), *args]) == 2
+    argv = ["render", "miura", "--rows", "3", "--cols", "3", "--seconds", "0.01",
+            "--out", str(tmp_path / "x.png"), *args]
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # options with a validated argparse type fail while parsing
+        code = exc.code
+    assert code == 2
     assert not os.path.exists(tmp_path / "x.png")
 
 
