@@ -51,7 +51,7 @@ LEVERS = [
     ("lift phase 0 (lift in phase with swing)", {"lift_phase": 0.0}),
     ("lift phase pi/2", {"lift_phase": 0.5 * math.pi}),
     ("lift phase -pi/2", {"lift_phase": -0.5 * math.pi}),
-    ("lift phase pi/4 + pi (reversed)", {"lift_phase": 1.25 * math.pi}),
+    ("lift phase 5pi/4 (pi/4 + pi)", {"lift_phase": 1.25 * math.pi}),
     ("frequency 1 Hz", {"frequency": 1.0}),
     ("frequency 2 Hz", {"frequency": 2.0}),
     ("swing W 0.5 rad", {"feedback_weights": 0.5}),
