@@ -110,7 +110,8 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         x = r.sim.node_positions()
         return np.concatenate([np.asarray(phi) - self._rest, v,
                                r._anchor_state.astype(float),
-                               [self._up0 * self._normal_z(x)]]).astype(np.float64)
+                               [self._up0 * self._normal_z(x)],
+                               self._extra_obs()]).astype(np.float64)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -157,8 +158,20 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def step(self, action):
         return self._native_step(action)
 
+    def _inputs(self, a: np.ndarray) -> np.ndarray:
+        """The feedback signals of a checked action (a subclass with external inputs,
+        e.g. a steering command, applies those and strips them here)."""
+        return a
+
+    def _progress(self, c0: np.ndarray, c1: np.ndarray) -> float:
+        """Distance made good over the step (m): along the travel axis by default."""
+        return float(c1[self.travel_axis] - c0[self.travel_axis])
+
+    def _extra_obs(self) -> np.ndarray:
+        return np.zeros(0)
+
     def _prepare(self, action) -> None:
-        self._a = check_action(action, self.action_space)
+        self._a = self._inputs(check_action(action, self.action_space))
         self._c0 = self.robot.com()
         self._ok = True
         r = self.robot
@@ -200,7 +213,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         else:
             c1 = r.com()
             speed = float(np.linalg.norm(c1 - c0)) / self.dt
-            forward = self.forward_reward_weight * (c1[self.travel_axis] - c0[self.travel_axis]) / self.dt
+            forward = self.forward_reward_weight * self._progress(c0, c1) / self.dt
             obs = self._obs()
             if obs[-1] < 0:
                 terminated = True

@@ -8,6 +8,9 @@ part of the readout: its action is what the closed loop would feed back.
 
 from __future__ import annotations
 
+import numpy as np
+from gymnasium import spaces
+
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.miura_crawler import MiuraCrawler
 
@@ -27,6 +30,11 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     are clipped to it. ``info["unphysical_speed"]`` flags a centre-of-mass speed
     (``info["com_speed"]``) above ``max_fold_rate`` times the body's largest span.
 
+    With ``target_heading`` (rad, counter-clockwise seen from above, 0 = the crawler's
+    initial direction +y) the action has a third entry, the turn input u in [-1, 1]
+    (:attr:`MiuraCrawler.turn`: positive turns left), the observation two more entries,
+    and the forward reward is the progress along the target direction.
+
     ## Observation space
     ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (82 + 3 + 18 + 1 = 104 by default):
 
@@ -35,11 +43,13 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles (the reservoir state) | rad |
     | N_s .. N_s+2 | centre-of-mass velocity | m/s |
     | next N_a | anchor states (1 gripping) | - |
-    | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+    | next | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+    | last 2 (``target_heading`` only) | sin, cos of the target heading minus the body's | - |
 
     ## Rewards
     ``reward = forward_reward_weight * v_y - ctrl_cost_weight * |a|^2``, with ``v_y`` the
-    centre of mass's mean speed over the step along +y; in ``info`` as ``reward_forward``,
+    centre of mass's mean speed over the step along +y (along the target heading when
+    one is given; the turn input is not in the control cost); in ``info`` as ``reward_forward``,
     ``reward_ctrl``, with ``com`` (m) and ``anchored`` (count).
 
     ## Episode end
@@ -65,12 +75,52 @@ class MiuraCrawlerEnv(GroundRobotEnv):
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
-                 max_fold_rate: float | None = None, **crawler_kwargs):
+                 max_fold_rate: float | None = None, target_heading: float | None = None,
+                 **crawler_kwargs):
         self.robot = MiuraCrawler(**crawler_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
                     ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
                     height, {"azimuth": 30.0, "elevation": -30.0,
                              **(default_camera_config or {})}, max_fold_rate)
+        self.target_heading = None
+        if target_heading is not None:
+            th = float(target_heading)
+            if not np.isfinite(th):
+                raise ValueError(f"target_heading={target_heading!r} is invalid: must be a "
+                                 "finite angle in rad (or None)")
+            self.target_heading = th
+            box = self.action_space
+            self.action_space = spaces.Box(np.r_[box.low, -1.0], np.r_[box.high, 1.0],
+                                           dtype=np.float64)
+            self.obs_dim += 2
+            self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,),
+                                                dtype=np.float64)
+
+    def heading(self) -> float:
+        """The body's heading, rad counter-clockwise from its initial direction (+y)."""
+        return float(self.robot.body_yaw(self.robot.data.qpos)[0] - 0.5 * np.pi)
+
+    def _inputs(self, a):
+        if self.target_heading is None:
+            return a
+        self.robot.turn = float(a[-1])
+        return a[:-1]
+
+    def _progress(self, c0, c1) -> float:
+        if self.target_heading is None:
+            return super()._progress(c0, c1)
+        th = self.target_heading + 0.5 * np.pi  # from +x
+        return float((c1[0] - c0[0]) * np.cos(th) + (c1[1] - c0[1]) * np.sin(th))
+
+    def _extra_obs(self):
+        if self.target_heading is None:
+            return np.zeros(0)
+        err = self.target_heading - self.heading()
+        return np.array([np.sin(err), np.cos(err)])
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        self.robot.turn = 0.0
+        return super().reset(seed=seed, options=options)
 
     def teacher_action(self):
         """The target signals at the current time (teacher forcing)."""

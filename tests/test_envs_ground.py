@@ -123,3 +123,32 @@ def test_reservoir_env_observation_is_the_crease_angles():
     assert np.allclose(obs, u.sim.crease_angles()[u._sensor_idx], atol=1e-12, rtol=0)
     assert np.abs(obs - after).max() > 1e-9  # and it is not the final state's
     env.close()
+
+
+def test_crawler_target_heading_observation_action_and_reward():
+    """With a target heading the agent gets a turn input and the heading error; the
+    forward reward is the progress along the target direction."""
+    plain = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=2.0)
+    aimed = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=2.0, target_heading=0.0)
+    side = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=2.0,
+                    target_heading=0.5 * np.pi)
+    assert aimed.action_space.shape == (3,) and side.action_space.shape == (3,)
+    assert aimed.observation_space.shape[0] == plain.observation_space.shape[0] + 2
+    for env in (plain, aimed, side):
+        env.reset(seed=0)
+    for _ in range(10):
+        a = plain.unwrapped.teacher_action()
+        _, r0, *_ , i0 = plain.step(a)
+        obs, r1, *_, i1 = aimed.step(np.r_[a, 0.0])  # no turn: the same physics
+        _, r2, *_, i2 = side.step(np.r_[a, 0.0])
+        assert r1 == pytest.approx(r0, rel=1e-9, abs=1e-12)
+        # heading 0 against a target a quarter turn left: sin(err) = 1
+        assert obs[-2] == pytest.approx(np.sin(0.0 - aimed.unwrapped.heading()), abs=1e-12)
+    # crawling along +y makes no progress towards -x (a quarter turn left)
+    assert abs(i2["reward_forward"]) < 0.2 * abs(i0["reward_forward"]) + 1e-9
+    with pytest.raises(ValueError, match="target_heading"):
+        gym.make("origami_mj/MiuraCrawler-v0", target_heading=float("nan"))
+    with pytest.raises(ValueError, match="turn"):
+        aimed.unwrapped.robot.turn = 2.0
+    for env in (plain, aimed, side):
+        env.close()
