@@ -1,7 +1,7 @@
 """Miura crawler (Section 5.6.1): does the closed loop hold for 600 s, and what turns it?
 
     .venv/bin/python benchmarks/crawler_turning.py --json              # ~6 min on one core
-    .venv/bin/python benchmarks/crawler_turning.py --part levers       # ~1.5 min
+    .venv/bin/python benchmarks/crawler_turning.py --part levers       # ~2 min
 
 ``windows``: the default closed loop (seed 0, 100 s training, 15 s washout) for
 ``--closed-seconds`` (600), trained with the appendix's state noise 1e-3 and with 1e-2 (the
@@ -15,7 +15,10 @@ the inner half's signals blended with their reverse) at several magnitudes and w
 ridge stiffness and ground friction, and, for comparison, inputs we tried and dropped,
 defined here as small subclasses: a per-half gain (outer x (1 + u), inner x (1 - u)), the
 inner half switched off (gain 1 - u on it only) and a phase shift between the halves
-(u pi/4 each way).
+(u pi/4 each way); these rows keep the inner anchors on the outer half's timing
+(``turn_anchor_lead=0``). Then the anchor lever (the library's default, lead pi/4): the
+inner half's anchors switch early (``MiuraCrawler.anchor_switch_signal``), at several
+inputs and leads, lag and inverted timing included.
 Results: ``benchmarks/results/crawler_turning.json`` (written atomically).
 """
 
@@ -69,19 +72,28 @@ class _Phase(MiuraCrawler):
 
 
 LEVERS = [
-    ("straight", MiuraCrawler, 0.0, {}),
-    ("mix", MiuraCrawler, 0.5, {}),
-    ("mix", MiuraCrawler, -0.5, {}),
-    ("mix", MiuraCrawler, 0.35, {}),
-    ("mix", MiuraCrawler, 0.65, {}),
-    ("mix", MiuraCrawler, 1.0, {}),
-    ("mix, ridge stiffness 1 (not 10)", MiuraCrawler, 0.5, {"ridge_stiffness": 1.0}),
-    ("mix, friction 0.3", MiuraCrawler, 0.5, {"friction": 0.3}),
-    ("mix, frequency 1 Hz", MiuraCrawler, 0.5, {"frequency": 1.0}),
-    ("gain", _Gain, 0.3, {}),
-    ("gain", _Gain, 0.6, {}),
-    ("inner off", _InnerOff, 1.0, {}),
-    ("phase", _Phase, 1.0, {}),
+    ("straight", MiuraCrawler, 0.0, {"turn_anchor_lead": 0.0}),
+    ("mix", MiuraCrawler, 0.5, {"turn_anchor_lead": 0.0}),
+    ("mix", MiuraCrawler, -0.5, {"turn_anchor_lead": 0.0}),
+    ("mix", MiuraCrawler, 0.35, {"turn_anchor_lead": 0.0}),
+    ("mix", MiuraCrawler, 0.65, {"turn_anchor_lead": 0.0}),
+    ("mix", MiuraCrawler, 1.0, {"turn_anchor_lead": 0.0}),
+    ("mix, ridge stiffness 1 (not 10)", MiuraCrawler, 0.5, {"turn_anchor_lead": 0.0, "ridge_stiffness": 1.0}),
+    ("mix, friction 0.3", MiuraCrawler, 0.5, {"turn_anchor_lead": 0.0, "friction": 0.3}),
+    ("mix, frequency 1 Hz", MiuraCrawler, 0.5, {"turn_anchor_lead": 0.0, "frequency": 1.0}),
+    ("gain", _Gain, 0.3, {"turn_anchor_lead": 0.0}),
+    ("gain", _Gain, 0.6, {"turn_anchor_lead": 0.0}),
+    ("inner off", _InnerOff, 1.0, {"turn_anchor_lead": 0.0}),
+    ("phase", _Phase, 1.0, {"turn_anchor_lead": 0.0}),
+    # the library's default since the anchor lever: the inner anchors switch early
+    ("mix + inner anchors lead pi/4", MiuraCrawler, 1.0, {}),
+    ("mix + inner anchors lead pi/4", MiuraCrawler, -1.0, {}),
+    ("mix + inner anchors lead pi/4", MiuraCrawler, 0.6, {}),
+    ("mix + inner anchors lead pi/4", MiuraCrawler, 0.4, {}),
+    ("mix + inner anchors lead pi/6", MiuraCrawler, 1.0, {"turn_anchor_lead": math.pi / 6}),
+    ("mix + inner anchors lead pi/3", MiuraCrawler, 1.0, {"turn_anchor_lead": math.pi / 3}),
+    ("mix + inner anchors lag pi/4", MiuraCrawler, 1.0, {"turn_anchor_lead": -math.pi / 4}),
+    ("mix + inner anchors inverted (pi)", MiuraCrawler, 1.0, {"turn_anchor_lead": math.pi}),
 ]
 
 

@@ -135,6 +135,12 @@ CLAIMS[4] = ManyRuns(CLAIMS[4].name, CLAIMS[4].pattern, [
      [(lambda o: o["speed_body_lengths_per_s"], _bl)]),
 ])
 
+CLAIMS.append(TwoRuns(
+    "miura_crawler_turn", r"`--turn left` / `right`\s+turn it ([+-]\d+\.\d) / ([+-]\d+\.\d) "
+    r"deg in 60 s",
+    [["robot", "crawler", "--turn", t, "--seconds", "60", "--json"] for t in ("left", "right")],
+    lambda o: o["heading_change_deg"], lambda v: f"{v:+.1f}"))
+
 
 def find(text: str, claim: Claim) -> re.Match:
     hits = list(re.finditer(claim.pattern, text))

@@ -127,16 +127,46 @@ def _teacher_forced_heading(turn, seconds=20.0, **kwargs):
 
 
 def test_the_turn_input_turns_left_and_right():
-    """The inner half's standing wave: the body yaws towards it (counter-clockwise for a
-    left input), while the straight gait keeps its heading."""
+    """The inner half's reversed wave and early anchors: the body yaws towards it
+    (counter-clockwise for a left input) at >= 30 deg/min (measured ~33 in these 20 s),
+    while the straight gait keeps its heading."""
     from origami_mj.robots.miura_crawler import TURN_INPUTS
 
     left, _ = _teacher_forced_heading(TURN_INPUTS["left"])
     right, _ = _teacher_forced_heading(TURN_INPUTS["right"])
     straight, travel = _teacher_forced_heading(0.0)
-    assert left > 3.0 and right < -3.0, (left, right)
-    assert abs(straight) < 0.5 * min(left, -right), (straight, left, right)
+    assert left > 10.0 and right < -10.0, (left, right)  # 30 deg/min = 10 deg in 20 s
+    assert abs(straight) < 0.1 * min(left, -right), (straight, left, right)
     assert travel[1] > 0.01  # and it crawls: > 10 mm along +y in 20 s
+
+
+def test_the_anchor_lead_is_what_lifts_the_turn_rate():
+    """The same reversed inner wave with the inner anchors on the outer half's timing
+    turns far less: the early anchors do most of the turning (~11 of ~34 deg, 20 s)."""
+    with_lead, _ = _teacher_forced_heading(1.0)
+    without, _ = _teacher_forced_heading(1.0, turn_anchor_lead=0.0)
+    assert with_lead > 2.0 * abs(without), (with_lead, without)
+
+
+def test_the_anchor_lead_advances_only_the_inner_anchors():
+    """The switching signal of the inner (left, for a left turn) anchors is the fold
+    advanced by the lead: cos(a) e + sin(a) de/dt / omega; the outer ones are untouched."""
+    robot = MiuraCrawler(preset="fast")
+    na = len(robot.anchors.nodes)
+    e0, e1 = np.full(na, 0.01), np.full(na, 0.02)
+    robot.turn = 1.0
+    robot.anchor_switch_signal(e0)
+    got = robot.anchor_switch_signal(e1)
+    w = 2.0 * math.pi * robot.frequency
+    a = robot.turn_anchor_lead
+    led = math.cos(a) * 0.02 + math.sin(a) * (0.01 / robot.sample_period) / w
+    left = robot._anchor_left
+    assert left.sum() == na // 2
+    assert np.allclose(got[left], led) and np.allclose(got[~left], 0.02)
+    robot.turn = 0.0
+    assert np.allclose(robot.anchor_switch_signal(e0), e0)
+    with pytest.raises(ValueError, match="turn_anchor_lead"):
+        MiuraCrawler(turn_anchor_lead=4.0)
 
 
 def test_unanchored_frictionless_crawler_goes_nowhere_even_when_turning():

@@ -18,7 +18,11 @@ Turning (the text's reason for the bridge, and Chapter 6's "turning gait"): each
 of each half is its own actuator, so the two halves can be driven differently. The turn
 input :attr:`MiuraCrawler.turn` blends the inner half's signals with their reverse; the
 inner half's wave weakens into a standing wave while the outer half keeps crawling, and
-the body yaws towards the inner half. Heading: :meth:`MiuraCrawler.body_yaw`.
+the body yaws towards the inner half. While turning, the inner half's anchors also switch
+``turn_anchor_lead`` of a period early (a robot's setae on one side set and lifted early,
+:meth:`MiuraCrawler.anchor_switch_signal`): with both, ~35 deg per minute, twice the
+blend's best alone (BENCHMARKS.md).
+Heading: :meth:`MiuraCrawler.body_yaw`.
 """
 
 from __future__ import annotations
@@ -43,10 +47,11 @@ from .windows import windowed_report
 
 __all__ = ["TURN_INPUTS", "MiuraCrawler"]
 
-TURN_INPUTS = {"left": 0.6, "right": -0.6, "none": 0.0}
-"""The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs. 0.6: the inner half's
-wave runs, weakly, the other way (0.5 is a standing wave); at 0.5 the right turn's closed
-loop (seed 0) falls onto another cycle, at 0.6 both turns keep theirs (BENCHMARKS.md)."""
+TURN_INPUTS = {"left": 1.0, "right": -1.0, "none": 0.0}
+"""The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs. 1: the inner half's
+wave runs the other way, and its anchors grip and let go ``turn_anchor_lead`` (pi/4) of a
+period early (:meth:`MiuraCrawler.anchor_switch_signal`): ~36 deg per 60 s either way in
+closed loop (seeds 0-2, BENCHMARKS.md), where the blend alone (u = 0.6) gave ~18."""
 
 
 class MiuraCrawler(ReservoirRobot):
@@ -59,6 +64,9 @@ class MiuraCrawler(ReservoirRobot):
         anchors: False leaves every vertex to friction alone (the control experiment).
         grip_at, release_at: the anchors' fold thresholds, rad beyond the rest fold.
         friction: ground friction of the vertices (low: the anchors do the gripping).
+        turn_anchor_lead: phase lead (rad of the gait's cycle) of the inner half's anchor
+            switching while a turn input acts (0: the inner anchors keep the outer
+            half's timing; pi/4 default, see :meth:`anchor_switch_signal`).
         rows, strip_columns, pattern kwargs: see :func:`miura_crawler`.
         **robot_kwargs: see :class:`ReservoirRobot` (material, seed, timestep, ...).
     """
@@ -68,14 +76,19 @@ class MiuraCrawler(ReservoirRobot):
     def __init__(self, frequency: float = 0.5, ridge_stiffness: float = 10.0,
                  anchors: bool = True, grip_at: float = 0.02, release_at: float = -0.02,
                  friction: float = 0.05, rows: int = 9, strip_columns: int = 3,
-                 pattern_kwargs: dict | None = None, **robot_kwargs):
+                 pattern_kwargs: dict | None = None, turn_anchor_lead: float = math.pi / 4,
+                 **robot_kwargs):
         if not (np.isfinite(frequency) and frequency > 0):
             raise ValueError(f"frequency={frequency!r} is invalid: must be > 0 Hz")
         if not (np.isfinite(friction) and friction >= 0):
             raise ValueError(f"friction={friction!r} is invalid: must be >= 0 and finite")
         if not (np.isfinite(ridge_stiffness) and ridge_stiffness > 0):
             raise ValueError(f"ridge_stiffness={ridge_stiffness!r} is invalid: must be > 0")
+        if not (np.isfinite(turn_anchor_lead) and abs(turn_anchor_lead) <= math.pi):
+            raise ValueError(f"turn_anchor_lead={turn_anchor_lead!r} is invalid: must be in "
+                             "[-pi, pi] rad")
         self.frequency = float(frequency)
+        self.turn_anchor_lead = float(turn_anchor_lead)
         p = miura_crawler(rows=rows, strip_columns=strip_columns, **(pattern_kwargs or {}))
         g = p.groups
         n_seg = (rows - 1) // 2
@@ -104,6 +117,9 @@ class MiuraCrawler(ReservoirRobot):
         if anchors:
             nodes, creases = anchor_creases(p)
             anchor_set = AnchorSet(nodes, creases, grip_at=grip_at, release_at=release_at)
+            # each anchor vertex belongs to one strip (none lies on the ridge column)
+            self._anchor_left = p.grid[nodes, 0] < strip_columns
+        self._prev_anchor_excess = None
         self.n_segments = n_seg
         # the ridge: stiffer fold creases (scaled after the material's random draw)
         folds = np.flatnonzero(p.hinge_kind == 0)
@@ -156,6 +172,32 @@ class MiuraCrawler(ReservoirRobot):
         halves = (mixed, z) if u > 0 else (z, mixed) if u < 0 else (z, z)
         seg = [self._ctrl_sign * zk[self._ctrl_channel] for zk in halves]
         return np.column_stack(seg).ravel()
+
+    def anchor_switch_signal(self, excess: np.ndarray) -> np.ndarray:
+        """The anchors' switching signal (rad): each anchor's excess fold e, except the
+        inner half's while a turn input acts, which get cos(a) e + sin(a) (de/dt) / omega,
+        a = ``turn_anchor_lead``, omega the gait's angular frequency (de/dt by the finite
+        difference over one sample period). For the harmonic fold e ~ sin(omega t) that is
+        sin(omega t + a): the inner anchors grip and release a / (2 pi) of a period (1/8,
+        0.25 s at 0.5 Hz) before the outer half's, on the same crease. Buildable as a
+        switched anchor (a retractable claw or setae, an electroadhesive pad) whose switch
+        reads the crease's angle through a lead filter. Teacher forced (BENCHMARKS.md),
+        leads of 30-60 deg turn fastest; -45 and +135 deg stall the crawl.
+        """
+        prev, self._prev_anchor_excess = self._prev_anchor_excess, np.array(excess)
+        u = self._turn
+        if u == 0.0 or self.turn_anchor_lead == 0.0:
+            return excess
+        rate = (np.zeros_like(excess) if prev is None
+                else (excess - prev) / self.sample_period)
+        a = self.turn_anchor_lead
+        led = math.cos(a) * excess + math.sin(a) * rate / (2.0 * math.pi * self.frequency)
+        inner = self._anchor_left if u > 0 else ~self._anchor_left
+        return np.where(inner, led, excess)
+
+    def reset(self) -> None:
+        super().reset()
+        self._prev_anchor_excess = None
 
     def targets(self, t) -> np.ndarray:
         """The harmonic signals: signal c = sin(2 pi f t + c pi/2), shape (T, channels)."""

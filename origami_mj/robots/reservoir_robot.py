@@ -350,6 +350,12 @@ class ReservoirRobot:
         val = phi if self._anchor_signed else np.abs(phi - math.pi)
         return self._anchor_avg @ val - self._anchor_rest
 
+    def anchor_switch_signal(self, excess: np.ndarray) -> np.ndarray:
+        """The per-anchor signal (rad) compared with ``grip_at`` / ``release_at``, from
+        the excess folds of one sample; the identity here (a subclass may filter it, e.g.
+        the crawler's turning anchors). Called once per sample period."""
+        return excess
+
     def reset(self) -> None:
         self.sim.reset()
         if self.anchors is not None:
@@ -362,7 +368,7 @@ class ReservoirRobot:
         a = self.anchors
         if a is None:
             return
-        excess = self.anchor_excess_fold(phi)
+        excess = self.anchor_switch_signal(self.anchor_excess_fold(phi))
         if a.on_rate:
             prev = getattr(self, "_prev_excess", None)
             self._prev_excess = excess
