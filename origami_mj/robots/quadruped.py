@@ -114,16 +114,19 @@ DESIGNS = {
                 "node_mass": PAPER_NODE_MASS, "gravity": EARTH_GRAVITY,
                 "presets": {"fast": 1.25e-4, "balanced": 1e-4, "reference": 5e-5},
                 "crease_k_range": None,
-                "timestep": 1.25e-4, "train_seconds": 20.0},
+                "timestep": 1.25e-4, "train_seconds": 20.0, "train_noise": 1e-2},
     "text": {"leg_creases": "hip", "frequency": 1.0, "feedback_weights": 0.5,
              "lift_weight": None, "lift_phase": None, "node_mass": None, "gravity": None,
              "presets": ROBOT_PRESETS, "timestep": 1e-3, "train_seconds": 120.0,
+             "train_noise": 1e-3,
              "crease_k_range": (0.005, 0.5)},
 }
 """The quadruped's designs: feedback crease groups per leg, gait frequency (Hz), feedback
 weights W (rad) of the swing and lift groups, the lift signal's phase (rad), the vertex
 mass (kg; None: the appendix material's 10 g) and gravity (m/s^2; None: the appendix's),
-the timestep (s) and its presets, the teacher-forcing time (s) the CLI uses, and the
+the timestep (s) and its presets, the teacher-forcing time (s) the CLI uses and its
+state noise (rad; 1e-2 for the walking design: at the text's 1e-3 its closed loop ran
+0.7 % fast, 1.511 Hz, and its phase-aligned MSE per 30 s was 0.09 against 0.011), and the
 fold creases' stiffness draw (None: Table 5.1's uniform k_b, so the robot is mirror
 symmetric left/right and a symmetric gait walks straight; C.1's random draw turned the
 walking bound by -36 deg in 20 s). See the
@@ -212,6 +215,8 @@ class OrigamiQuadruped(ReservoirRobot):
         robot_kwargs.setdefault("crease_k_range", dflt["crease_k_range"])
         self.train_seconds = dflt["train_seconds"]
         """Teacher-forcing time (s) the design is trained for by default (the CLI's)."""
+        self.train_noise = dflt["train_noise"]
+        """The readout's training state noise (rad), the design's default."""
         self.gait = gait
         self.design = design
         self.frequency = float(frequency)
@@ -432,14 +437,16 @@ class OrigamiQuadruped(ReservoirRobot):
                    closed_seconds: float = 20.0, record_every: int = 0,
                    switch_to=None, push: float = 0.0,
                    settle_seconds: float = 3.0, switch_seconds: float = 2.0,
-                   noise: float = 1e-3, ramp_seconds=None,
+                   noise=None, ramp_seconds=None,
                    window_seconds: float = 60.0) -> tuple[dict, RobotRun, RobotRun]:
         """Train on the gait, run the closed loop; returns (report, train run, closed run).
 
         Training (``train_seconds``, default the design's: 20 s walking, 120 s text)
         starts from rest with :meth:`growing_targets` (``ramp_seconds``, default a third
         of the training up to 40 s; 0 gives the text's constant-amplitude teacher signals)
-        and a ``washout`` of 1 s, so the readout also learns the growth of the oscillation.
+        and a ``washout`` of 1 s, so the readout also learns the growth of the oscillation;
+        ``noise`` (rad) is the readout's training state noise (default the design's: 1e-2
+        walking, the text's 1e-3).
 
         ``switch_to``: a gait or a list of gaits. A readout is trained for each (teacher
         forcing, before the main gait's, so the run starts in the main gait); the closed
@@ -452,6 +459,7 @@ class OrigamiQuadruped(ReservoirRobot):
         min(``window_seconds``, the main part) over the main part.
         """
         train_seconds = self.train_seconds if train_seconds is None else train_seconds
+        noise = self.train_noise if noise is None else noise
         for name, val in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
             if not (isinstance(val, (int, float, np.floating)) and np.isfinite(val) and val > 0):
                 raise ValueError(f"{name}={val!r} is invalid: must be > 0 s and finite")
@@ -515,6 +523,7 @@ class OrigamiQuadruped(ReservoirRobot):
             "frequency": self.frequency,
             "friction": float(self.scene.friction),
             "train_seconds": train_seconds,
+            "train_noise": noise,
             "closed_seconds": closed_seconds,
             "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
             "mse": float(np.mean(mse(ref[:end_main], cl.outputs[:end_main]))),
