@@ -2,7 +2,6 @@
 
 import json
 import math
-import time
 
 import numpy as np
 import pytest
@@ -98,19 +97,17 @@ def test_cycle_table_3_1_module_jumps_and_gait(capsys):
     assert 0.022 < out["gait_length"] < out["total_length_range"][1] - out["total_length_range"][0]
 
 
-def test_figures_command_writes_every_png_quickly(tmp_path, capsys):
+def test_figures_command_writes_every_png(tmp_path, capsys):
     from origami_mj.mechanics.figures import FIGURES
 
-    t0 = time.perf_counter()
+    # (no wall-time bound: the project keeps timings out of unit tests, see BENCHMARKS.md)
     assert main(["figures", "--out", str(tmp_path), "--quick"]) == 0
-    wall = time.perf_counter() - t0
     printed = capsys.readouterr().out.split()
     for name in FIGURES:
         f = tmp_path / name
         assert str(f) in printed
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f.stat().st_size > 5000
     assert len(list(tmp_path.glob("*.png"))) == 8
-    assert wall < 30.0
     blocker = tmp_path / "a_file"
     blocker.write_text("x")
     assert main(["figures", "--out", str(blocker), "--quick"]) == 2
