@@ -408,30 +408,19 @@ class OrigamiQuadruped(ReservoirRobot):
 
     def windows(self, run: RobotRun, window_seconds: float = 60.0, start: int = 0,
                 stop: int | None = None, gait: str | None = None) -> list[dict]:
-        """Closed-loop accuracy in consecutive windows of ``window_seconds`` (the last, if
-        shorter than half a window, joins the one before): the MSE against the gait's
-        signals, the phase-aligned MSE (best shift within a period) and the legs' lag
-        errors (rad), each window with its start and stop time (s from the run's start)."""
-        if not (np.isfinite(window_seconds) and window_seconds > 0):
-            raise ValueError(f"window_seconds={window_seconds!r} is invalid: must be > 0 s")
+        """Closed-loop accuracy of samples [start, stop) in consecutive windows of
+        ``window_seconds`` (:func:`~origami_mj.robots.windows.windowed_report`): the MSE
+        against the gait's signals, the phase-aligned MSE, and the legs' crease lags and
+        their errors against the gait's (rad), each window with its start and stop (s)."""
+        from types import SimpleNamespace
+
+        from .windows import windowed_report
+
         stop = len(run.time) if stop is None else stop
-        nwin = max(1, int(round(window_seconds / self.sample_period)))
-        edges = list(range(start, stop, nwin)) + [stop]
-        if len(edges) > 2 and edges[-1] - edges[-2] < nwin / 2:
-            edges.pop(-2)
-        ref = self.targets(run.time, gait)
-        out = []
-        for a, b in zip(edges[:-1], edges[1:]):
-            out.append({
-                "start": float(run.time[a] - run.time[0]),
-                "stop": float(run.time[b - 1] - run.time[0] + self.sample_period),
-                "mse": float(np.mean(mse(ref[a:b], run.outputs[a:b]))),
-                "mse_phase_aligned": phase_aligned_mse(
-                    run.outputs[a:b], run.time[a:b], lambda t: self.targets(t, gait),
-                    self.frequency, self.sample_period),
-                "lag_errors": self.lag_errors(run, a, b, gait).tolist(),
-            })
-        return out
+        part = SimpleNamespace(time=run.time[start:stop], outputs=run.outputs[start:stop])
+        return windowed_report(part, lambda t: self.targets(t, gait), window_seconds,
+                               self.frequency, signals=self.leg_folds(run.states[start:stop]),
+                               expected_lags=expected_lags(gait or self.gait))
 
     def experiment(self, train_seconds=None, washout: float = 1.0,
                    closed_seconds: float = 20.0, record_every: int = 0,
