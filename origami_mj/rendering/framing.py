@@ -72,7 +72,15 @@ def auto_azimuth(points, offset: float = 0.0) -> float:
     xy = np.asarray(points, dtype=float)[:, :2]
     xy = xy - xy.mean(axis=0)
     w, vecs = np.linalg.eigh(xy.T @ xy)
-    long = vecs[:, np.argmax(w)]
+    if w.max() <= 1.05 * max(w.min(), 1e-300):
+        # no clear long axis (a square sheet): the eigenvectors are then set by round-off,
+        # which differs between BLAS builds and threads; take x, so every run frames alike
+        long = np.array([1.0, 0.0])
+    else:
+        long = vecs[:, np.argmax(w)]
+        # an eigenvector's sign is arbitrary: fix it, or the camera may look from behind
+        if long[0] < -1e-12 or (abs(long[0]) <= 1e-12 and long[1] < 0):
+            long = -long
     return float(np.degrees(np.arctan2(long[1], long[0])) + 90.0 + offset)
 
 

@@ -173,6 +173,9 @@ class FrameRenderer:
             self._energy = FacetEnergy(built)
             self.strain_scale = strain_scale
         self.data = mujoco.MjData(self.model)
+        import gc
+
+        gc.collect()  # finalise unclosed renderers (and their GL contexts) before ours
         try:
             self.renderer = mujoco.Renderer(self.model, height=height, width=width,
                                             max_geom=10000)
@@ -243,6 +246,21 @@ class FrameRenderer:
         """Aim and distance for the nodes ``x``; an automatic azimuth is the candidate
         (30, 60 or 90 deg off the longest horizontal axis) whose frame shows the most
         model (segmentation-measured)."""
+        import gc
+
+        # no garbage collection while the candidates are measured: a finalised Renderer
+        # of an earlier frame frees its GL context, which can leave ours not current for
+        # one render and mis-score a candidate (seen once per suite run: 0.31 of the frame
+        # against 0.37)
+        was = gc.isenabled()
+        gc.disable()
+        try:
+            self._fit_candidates(x)
+        finally:
+            if was:
+                gc.enable()
+
+    def _fit_candidates(self, x) -> None:
         lo, hi = x.min(axis=0), x.max(axis=0)
         if self.camera.azimuth == self.camera.azimuth:  # given (not nan)
             candidates = [float(self.camera.azimuth)]
