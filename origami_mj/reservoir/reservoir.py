@@ -102,7 +102,11 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
 
 
 def _k_range(k_range) -> tuple[float, float]:
-    lo, hi = (float(v) for v in k_range)
+    try:
+        lo, hi = (float(v) for v in k_range)
+    except (TypeError, ValueError):
+        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be (lo, hi) with "
+                         "0 < lo <= hi, appendix units") from None
     if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo <= hi):
         raise ValueError(f"crease_k_range={k_range!r} is invalid: must be (lo, hi) with "
                          "0 < lo <= hi, appendix units")

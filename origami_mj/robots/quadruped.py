@@ -398,14 +398,6 @@ class OrigamiQuadruped(ReservoirRobot):
             track, self._track = np.array(self._track).reshape(-1, 2), None
         return run, np.unwrap(track[:, 0]), track[:, 1]
 
-    def lag_errors(self, run: RobotRun, start: int = 0, stop: int | None = None,
-                   gait: str | None = None) -> np.ndarray:
-        """|wrapped| difference between the legs' crease lags in samples [start, stop) and
-        the gait's (legs 2-4 behind leg 1, rad)."""
-        lags = phase_lags(self.leg_folds(run.states[start:stop]), self.sample_period,
-                          self.frequency)[1:]
-        return np.abs(np.angle(np.exp(1j * (lags - expected_lags(gait or self.gait)))))
-
     def windows(self, run: RobotRun, window_seconds: float = 60.0, start: int = 0,
                 stop: int | None = None, gait: str | None = None) -> list[dict]:
         """Closed-loop accuracy of samples [start, stop) in consecutive windows of

@@ -42,7 +42,7 @@ import numpy as np
 from origami_mj.mjcf.builder import build
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.reservoir.readout import LinearReadout
-from origami_mj.reservoir.reservoir import feedback_weight
+from origami_mj.reservoir.reservoir import _k_range, feedback_weight
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
@@ -58,22 +58,6 @@ ROBOT_PRESETS = {"fast": 0.005, "balanced": 0.002, "reference": 0.0005}
 on the Miura crawler (``benchmarks/ground_robots.py``, 10 s teacher forcing against
 0.5 ms): 'fast' 25x real time, displacement within 0.7 %, crease angles within 1.4e-2
 rad; 'balanced' (the default) 14x, 0.3 %, 6.6e-3 rad; 'reference' ~4x."""
-
-
-TABLE_CREASE_K = 0.2525
-"""Table 5.1's uniform fold-crease stiffness k_b, appendix units (the mean of C.1's range)."""
-
-
-def _k_range(k_range) -> tuple[float, float]:
-    try:
-        lo, hi = (float(v) for v in k_range)
-    except (TypeError, ValueError):
-        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be None or (lo, hi) "
-                         "with 0 <= lo <= hi, finite") from None
-    if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi):
-        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be None or (lo, hi) "
-                         "with 0 <= lo <= hi, finite")
-    return lo, hi
 
 
 @dataclass
@@ -246,7 +230,8 @@ class ReservoirRobot:
             raise ValueError(f"stiffness_scale={stiffness_scale!r} is invalid: must be > 0")
         if material == "appendix":
             if crease_k_range is None:
-                kw = appendix_scene_kwargs([TABLE_CREASE_K] * len(folds))
+                kw = appendix_scene_kwargs()  # Table 5.1's uniform k_b, one per crease
+                kw["crease_k"] = [kw["crease_k"]] * len(folds)
             else:
                 lo, hi = _k_range(crease_k_range)
                 kw = appendix_scene_kwargs(rng.uniform(lo, hi, len(folds)))
