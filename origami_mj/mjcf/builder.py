@@ -167,6 +167,9 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     for key in ("max_strain", "max_excursion"):
         lines.append(f'    <numeric name="origami_{key}" data="{_bound(getattr(scene, key))}"/>')
     lines += ['  </custom>', '  <worldbody>']
+    site_at: dict = {}
+    for name, node in scene.sites.items():
+        site_at.setdefault(int(node), []).append(name)
     for a in range(n):
         lines.append(f'    <body name="node{a}" pos="{_numbers(pattern.nodes[a])}">')
         for c in range(3):
@@ -179,6 +182,8 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
             lines.append(f'      <geom name="foot{a}" type="sphere" size="{float(scene.node_radius)!r}" '
                          f'contype="2" conaffinity="0" condim="{1 if scene.friction == 0 else 3}" mass="0" group="3" '
                          f'friction="{float(scene.friction)!r} 0.005 0.0001"/>')
+        for name in site_at.get(a, ()):
+            lines.append(f'      <site name="{name}" pos="0 0 0" size="{float(scene.node_radius)!r}" group="4"/>')
         if a in anchors:
             lines.append(f'      <site name="grip{a}" pos="0 0 0" size="{float(scene.node_radius)!r}" group="4"/>')
         lines.append('    </body>')

@@ -79,6 +79,8 @@ class Scene:
         fixed_axes: {'x'|'y'|'z': node indices} whose coordinate is held (no joint).
         actuation: the actuated crease groups, one control channel each.
         sensors: hinge indices whose angles are MuJoCo sensor data (None: no sensor).
+        sites: {name: node index} named MuJoCo sites at nodes (e.g. a manipulator's
+            ``tip``), read from ``data.site_xpos``.
         draw_facets: add a physics-free flex that draws the facets as shaded surfaces (off by
             default: it costs ~17 % of a step; renderers build a drawing twin by themselves).
     Numerics:
@@ -110,6 +112,7 @@ class Scene:
     fixed_axes: dict = field(default_factory=dict)
     actuation: list = field(default_factory=list)
     sensors: np.ndarray | None = None
+    sites: dict = field(default_factory=dict)
     draw_facets: bool = False
     timestep: float = 5e-4
     integrator: str = "RK4"
@@ -224,3 +227,9 @@ class Scene:
                     "|weight| must be < pi rad")
         if self.sensors is not None:
             check_indices("sensors", self.sensors, pattern.n_hinges, "hinge")
+        if not isinstance(self.sites, dict):
+            raise TypeError(f"sites={self.sites!r} is invalid: must be a dict {{name: node}}")
+        for name, node in self.sites.items():
+            if not (isinstance(name, str) and name.isidentifier()):
+                raise ValueError(f"site name {name!r} is invalid: must be an identifier")
+            check_indices(f"sites[{name!r}]", [node], pattern.n_nodes, "node")

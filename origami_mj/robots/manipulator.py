@@ -1,0 +1,458 @@
+"""The origami manipulator of Section 5.6: the reservoir moves an end-effector on a path.
+
+The text applies physical reservoir computing "to design origami based manipulator to
+generate desired end-effector trajectory" (Section 5.6's opening; Chapter 6.2) without a
+design. This one is built from the text's own structures: the 5.3.2 pattern-generation
+reservoir (a Miura-ori sheet, feedback creases in two groups "for the two components of
+2D trajectories", no input creases) cut to the Miura strip of the crawler (Section 5.6.1:
+3 x 9 vertices, a = 1.1 b as in the appendix), with the appendix material (C.1/C.2 in SI,
+:mod:`origami_mj.units`) whose slow folding closes the loop.
+
+Structure: the strip hangs under gravity from its clamped top edge (every vertex of that
+row fixed in x, y and z); the free bottom corner carries the MuJoCo site ``tip``, the
+end-effector. Hanging keeps gravity a tension along the strip (a cantilever of this soft
+material sags by a third of its length). The fold creases of the left and the right half
+of the strip are the two feedback groups (:data:`GROUPINGS` lists the alternatives the
+benchmark compares): folding both halves alike lifts and swings the tip, folding them
+differently bends the strip sideways, so the two signals reach a two-dimensional tip
+workspace.
+
+Teacher signals. A circle (or figure-eight) at the tip is not two sinusoids on the
+groups: the tip's response is coupled, lagging and nonlinear. :meth:`OrigamiManipulator.
+design` identifies the tip's complex response to each group at each harmonic of the path
+frequency f (0, f, 2f, 3f), takes the tip's plane as the best-fitting plane of that
+response, and iterates the harmonic coefficients of the group signals (a harmonic form of
+iterative learning control) until the teacher-forced tip traces the target path. Those
+signals are the teacher signals of Section 5.3.2's protocol: teacher forcing (100 s, the
+first 15 s washout), the readout fitted by pseudo-inverse on the noisy crease angles
+(Eq. 5.15), then the closed loop (Eq. 5.16): the readout of the strip's own crease angles
+generates the group signals, and the tip follows the path.
+
+Units: SI (m, s, rad). Errors: the tip's RMS distance to the target path at the best
+time shift within one period (phase-aligned; a constant phase is not an error).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from origami_mj.patterns.miura import miura_node_order, miura_ori
+from origami_mj.patterns.pattern import CreasePattern
+from origami_mj.reservoir.readout import mse
+from origami_mj.validation import check_count
+
+from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
+
+__all__ = ["GROUPINGS", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
+           "phase_aligned_path_error"]
+
+TRAJECTORIES = ("circle", "figure8")
+GROUPINGS = ("left-right-tip", "left-center-right", "thirds", "left-right", "base-tip")
+"""How the fold creases split into the feedback groups (one readout output each):
+'left-right-tip' (default: the upper half's left and right creases and the lower half),
+'left-center-right' (across the width), 'thirds' (along the length), and the two-group
+'left-right' / 'base-tip' (two groups cannot cancel the tip's motion out of the path's
+plane: BENCHMARKS.md compares them)."""
+
+
+def manipulator_pattern(columns: int = 3, rows: int = 9, a: float = 0.011, b: float = 0.010,
+                        sector_angle: float = math.radians(50.0),
+                        fold_angle: float = math.radians(60.0)) -> CreasePattern:
+    """A Miura strip of ``columns`` x ``rows`` vertices hanging along -z (m, rad).
+
+    The sheet of :func:`~origami_mj.patterns.miura.miura_ori` rotated by +90 deg about x
+    (its y axis, the strip's length, points down): ``bottom_edge`` (row 0) is the top,
+    clamped edge, ``top_edge`` the free lower edge.
+    """
+    p = miura_ori(columns, rows, a=a, b=b, sector_angle=sector_angle, fold_angle=fold_angle)
+    x = p.nodes
+    # a proper rotation (det +1): the dihedral angles and their signs are unchanged
+    hung = np.column_stack([x[:, 0], x[:, 2], -x[:, 1]])
+    return replace(p, nodes=hung, name=f"manipulator_{columns}x{rows}")
+
+
+def phase_aligned_path_error(tip, target, period_samples: int) -> tuple[float, int]:
+    """RMS distance (m) of ``tip`` (T, 3) to ``target`` (T + period, 3) at the best shift.
+
+    ``target`` continues the path one period beyond the run; the shift s in
+    [0, period_samples) minimising the mean squared distance |tip_j - target_{j+s}|^2
+    is returned with the RMS distance at it.
+    """
+    tip = np.asarray(tip, dtype=float)
+    target = np.asarray(target, dtype=float)
+    n = len(tip)
+    if target.shape[0] < n + period_samples - 1:
+        raise ValueError(f"target has {target.shape[0]} rows: needs >= {n + period_samples - 1}")
+    errs = [np.mean(np.sum((tip - target[s:s + n]) ** 2, axis=1)) for s in range(period_samples)]
+    s = int(np.argmin(errs))
+    return float(math.sqrt(errs[s])), s
+
+
+class OrigamiManipulator(ReservoirRobot):
+    """The hanging Miura-strip manipulator (see the module docstring).
+
+    Args:
+        columns, rows: vertices across and along the strip (3 x 9: the crawler's strip).
+        grouping: one of :data:`GROUPINGS`.
+        feedback_fraction: the share of each group's creases that are feedback creases
+            (a seeded random subset, as 5.3.2's 30 %; 1.0 = every crease of the group).
+        frequency: the path's frequency, Hz (0.5-1 Hz in the issue; 0.5 default).
+        **robot_kwargs: see :class:`ReservoirRobot` (seed, timestep, sample_period, ...);
+            ``contact`` is off (nothing to touch) and the top row is clamped.
+    """
+
+    def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-right-tip",
+                 feedback_fraction: float = 1.0, frequency: float = 0.5,
+                 stiffness_scale: float = 10.0, **robot_kwargs):
+        columns = check_count("columns", columns, minimum=3)
+        rows = check_count("rows", rows, minimum=3)
+        if grouping not in GROUPINGS:
+            raise ValueError(f"grouping={grouping!r} is invalid: must be one of {GROUPINGS}")
+        if not (np.isfinite(feedback_fraction) and 0 < feedback_fraction <= 1):
+            raise ValueError(f"feedback_fraction={feedback_fraction!r} is invalid: must be "
+                             "in (0, 1]")
+        if not (np.isfinite(frequency) and 0 < frequency <= 5):
+            raise ValueError(f"frequency={frequency!r} is invalid: must be in (0, 5] Hz")
+        for key in ("contact", "fixed_axes", "sites"):
+            if key in robot_kwargs:
+                raise ValueError(f"{key} is set by the manipulator (clamped top row, no "
+                                 "ground, a tip site): leave it out")
+        self.frequency = float(frequency)
+        self.grouping = grouping
+        self.feedback_fraction = float(feedback_fraction)
+        p = manipulator_pattern(columns, rows)
+        cr = np.array(miura_node_order(columns, rows))
+        folds = p.groups["fold"]
+        ends = cr[p.bars[p.hinge_bar[folds]]]  # (fold, 2 ends, column/row)
+        mid = ends.mean(axis=1)
+        col, row = mid[:, 0], mid[:, 1]
+        c, r = (columns - 1) / 2, (rows - 1) / 2
+        masks = {
+            "left-right": (col < c, col > c),
+            "base-tip": (row < r, row > r),
+            "left-center-right": (col < c, col == c, col > c),
+            "left-right-tip": ((col < c) & (row < r), (col > c) & (row < r), row >= r),
+            "thirds": (row < rows / 3 - 0.5, (row >= rows / 3 - 0.5) & (row < 2 * rows / 3 - 0.5),
+                       row >= 2 * rows / 3 - 0.5),
+        }[grouping]
+        groups = tuple(folds[mk] for mk in masks)
+        rng = np.random.default_rng(robot_kwargs.get("seed", 0) + 7919)
+        if feedback_fraction < 1:
+            groups = tuple(np.sort(rng.choice(g, max(1, int(round(feedback_fraction * len(g)))),
+                                              replace=False)) for g in groups)
+        self.base_nodes = np.asarray(p.node_sets["bottom_edge"], dtype=int)
+        self.tip_node = int(p.node_sets["top_edge"][-1])
+        fixed = {ax: self.base_nodes for ax in ("x", "y", "z")}
+        if min(len(g) for g in groups) == 0:
+            raise ValueError(f"grouping={grouping!r} leaves a feedback group empty on a "
+                             f"{columns} x {rows} strip: use more columns or rows")
+        channels = [FeedbackChannel(f"group{i}", g) for i, g in enumerate(groups)]
+        self._tip_log: list | None = None
+        super().__init__(p, channels, contact=False, fixed_axes=fixed,
+                         sites={"tip": self.tip_node},
+                         stiffness_scale=stiffness_scale, **robot_kwargs)
+        self._tip_site = self.model.site("tip").id
+        self.teacher: dict | None = None
+
+    # -- the tip -------------------------------------------------------------------------
+    def tip_position(self) -> np.ndarray:
+        """The ``tip`` site's position, m (from the current qpos)."""
+        return self.sim.node_positions()[self.tip_node]
+
+    def _finish_sample(self, z, phi, x=None) -> None:
+        if self._tip_log is not None:
+            xt = self.sim.node_positions()[self.tip_node] if x is None else x[self.tip_node]
+            self._tip_log.append(xt.copy())
+        super()._finish_sample(z, phi, x)
+
+    def run(self, n, *args, **kwargs) -> RobotRun:
+        """:meth:`ReservoirRobot.run`, with the tip's positions (T, 3), m, at each sample's
+        start in ``extra['tip']``."""
+        self._tip_log = []
+        try:
+            rec = super().run(n, *args, **kwargs)
+        finally:
+            log, self._tip_log = self._tip_log, None
+        rec.extra["tip"] = np.array(log).reshape(-1, 3)
+        return rec
+
+    def hold(self, z, seconds: float) -> np.ndarray:
+        """Hold the group signals ``z`` for ``seconds``; the tip's final position, m."""
+        n = max(1, int(round(seconds / self.sample_period)))
+        self.run(n, targets=np.tile(np.asarray(z, dtype=float), (n, 1)))
+        return self.tip_position().copy()
+
+    # -- the target path and the teacher signals ------------------------------------------
+    def _check_trajectory(self, trajectory: str) -> str:
+        if trajectory not in TRAJECTORIES:
+            raise ValueError(f"trajectory={trajectory!r} is invalid: must be one of "
+                             f"{TRAJECTORIES}")
+        return trajectory
+
+    @staticmethod
+    def _path_coefficients(trajectory: str, size: float) -> dict:
+        """In-plane complex coefficients {harmonic: (2,)} of the unit-centred path of
+        ``size`` (m): x_h(t) = Re(c_h e^{i h w t}); circle of diameter ``size``,
+        figure-eight (1:2 Lissajous) of width ``size`` and height ``size / 2``."""
+        r = size / 2.0
+        if trajectory == "circle":  # (cos wt, sin wt)
+            return {0: np.zeros(2, complex), 1: r * np.array([1.0, -1j]),
+                    2: np.zeros(2, complex), 3: np.zeros(2, complex)}
+        # (sin wt, sin 2wt / 2)
+        return {0: np.zeros(2, complex), 1: r * np.array([-1j, 0.0]),
+                2: (r / 2) * np.array([0.0, -1j]), 3: np.zeros(2, complex)}
+
+    def target_path(self, t) -> np.ndarray:
+        """(T, 3) target tip positions at times ``t`` (s) of the designed path, m."""
+        d = self._need_design()
+        w = 2.0 * math.pi * self.frequency
+        t = np.asarray(t, dtype=float)
+        q = np.zeros((len(t), 2))
+        for h, c in d["path"].items():
+            q += np.real(np.outer(np.exp(1j * h * w * t), c))
+        return d["center"] + q @ d["plane"][:2]
+
+    def teacher_signals(self, t) -> np.ndarray:
+        """(T, 2) the designed group signals z (teacher signals) at times ``t`` (s)."""
+        d = self._need_design()
+        return _synthesise(d["signals"], self.frequency, t)
+
+    def _need_design(self) -> dict:
+        if self.teacher is None:
+            raise RuntimeError("no path designed: call design() first")
+        return self.teacher
+
+    def identify(self, amplitude: float = 0.3, settle: float = 20.0,
+                 harmonics=(1, 2, 3)) -> dict:
+        """The tip's linear response (m per unit of z) to each group, from rest.
+
+        Returns {'center': tip at rest with z = 0 (m), 0: static (3, 2) response,
+        h: (3, 2) complex response at h times the path frequency}. Each column is one
+        group driven alone: held at +-``amplitude`` (static) or as ``amplitude``
+        cos(h w t) for three periods after two of transient (detrended: the strip still
+        creeps under gravity).
+        """
+        self.reset()
+        zero = np.zeros(self.n_channels)
+        center = self.hold(zero, settle)
+        out = {"center": center}
+        H0 = np.zeros((3, self.n_channels))
+        for c in range(self.n_channels):
+            e = np.eye(self.n_channels)[c] * amplitude
+            H0[:, c] = (self.hold(e, 8.0) - self.hold(-e, 8.0)) / (2 * amplitude)
+        out[0] = H0
+        self.hold(zero, 8.0)
+        period = 1.0 / self.frequency
+        n_per = int(round(period / self.sample_period))
+        w = 2.0 * math.pi * self.frequency
+        for h in harmonics:
+            Hh = np.zeros((3, self.n_channels), complex)
+            for c in range(self.n_channels):
+                t0 = float(self.data.time)
+                n = 5 * n_per
+                t = t0 + np.arange(n) * self.sample_period
+                z = np.zeros((n, self.n_channels))
+                z[:, c] = amplitude * np.cos(h * w * t)
+                rec = self.run(n, targets=z)
+                x = _detrend(rec.extra["tip"][2 * n_per:])
+                Hh[:, c] = _coefficient(x, t[2 * n_per:], h * w) / amplitude
+            out[h] = Hh
+        return out
+
+    def design(self, trajectory: str = "circle", size: float | None = None,
+               iterations: int = 8, periods: int = 3, gain: float = 0.8,
+               max_signal: float = 2.5) -> dict:
+        """Find the teacher signals whose teacher-forced tip traces ``trajectory``.
+
+        Args:
+            trajectory: 'circle' or 'figure8'.
+            size: the path's diameter (circle) or width (figure-eight), m; None: the
+                default of :meth:`default_size`.
+            iterations: harmonic learning-control updates, each after ``periods``
+                periods of teacher forcing with the current signals.
+            gain: the update's step (1 = the full linear correction).
+            max_signal: the largest |z| the signals may need (tanh(2.5) = 0.987 of the
+                feedback weight): a larger path is outside the workspace.
+
+        Returns the design (also kept as :attr:`teacher`): plane ((3, 3) rows e1, e2,
+        normal), center (m), signals ({harmonic: (2,) complex}), the residual
+        ``design_relative_error`` of the last iteration, and its history.
+        """
+        self._check_trajectory(trajectory)
+        ident = self.identify()
+        # the tip's plane: the best-fitting plane of its response at the path frequency
+        M = np.column_stack([ident[1].real, ident[1].imag])
+        basis = np.linalg.svd(M)[0].T
+        basis *= np.sign(basis[np.arange(3), np.argmax(np.abs(basis), axis=1)])[:, None]
+        if size is None:
+            size = self.default_size(trajectory)
+        if not (isinstance(size, (int, float)) and math.isfinite(size) and size > 0):
+            raise ValueError(f"size={size!r} is invalid: must be > 0 m and finite")
+        path = self._path_coefficients(trajectory, float(size))
+        # 3-D targets (nothing out of the plane); least squares for two groups
+        G = {h: ident[h] for h in path}
+        pinv = {h: np.linalg.pinv(G[h]) for h in path}
+        U = {h: pinv[h] @ (basis[:2].T @ path[h]) for h in path}
+        U[0] = U[0].real
+        self.teacher = {"trajectory": trajectory, "size": float(size), "plane": basis,
+                        "center": ident["center"], "path": path, "signals": U,
+                        "identification": {k: v for k, v in ident.items() if k != "center"}}
+        n_per = int(round(1.0 / (self.frequency * self.sample_period)))
+        w = 2.0 * math.pi * self.frequency
+        history = []
+        for _ in range(iterations):
+            peak = float(np.abs(self.teacher_signals(np.arange(n_per) * self.sample_period)).max())
+            if peak > max_signal:
+                raise ValueError(f"size={size!r} m is outside the workspace for a "
+                                 f"{trajectory} at {self.frequency:g} Hz: its signals need "
+                                 f"|z| = {peak:.3g} > max_signal={max_signal:g} (the groups "
+                                 "saturate); try a smaller size")
+            t0 = float(self.data.time)
+            n = periods * n_per
+            t = t0 + np.arange(n) * self.sample_period
+            rec = self.run(n, targets=self.teacher_signals(t))
+            tip, tt = rec.extra["tip"][-n_per:], t[-n_per:]
+            q = tip - ident["center"]
+            err = phase_aligned_path_error(tip, self.target_path(
+                np.r_[tt, tt[-1] + np.arange(1, n_per + 1) * self.sample_period]), n_per)[0]
+            history.append(err / size)
+            for h in path:
+                Q = q.mean(axis=0) if h == 0 else _coefficient(q, tt, h * w)
+                step = gain * pinv[h] @ (basis[:2].T @ path[h] - Q)
+                U[h] = U[h] + (step.real if h == 0 else step)
+        self.teacher["design_history"] = history
+        self.teacher["design_relative_error"] = history[-1] if history else None
+        return self.teacher
+
+    def path_error(self, run: RobotRun, skip: float = 0.0) -> dict:
+        """The tip's phase-aligned RMS distance to the target path over ``run`` after its
+        first ``skip`` s: ``tip_rms_error`` (m), ``relative_error`` (over the path's
+        size), ``out_of_plane_rms`` (m, along the plane's normal), ``time_shift`` (s)."""
+        d = self._need_design()
+        n_per = int(round(1.0 / (self.frequency * self.sample_period)))
+        k = int(round(skip / self.sample_period))
+        tip, t = run.extra["tip"][k:], run.time[k:]
+        if len(tip) < n_per:
+            raise ValueError(f"the run has {len(tip)} samples after skip={skip!r} s: needs "
+                             f">= one period ({n_per})")
+        ref = self.target_path(np.r_[t, t[-1] + np.arange(1, n_per + 1) * self.sample_period])
+        rms, shift = phase_aligned_path_error(tip, ref, n_per)
+        normal = (tip - d["center"]) @ d["plane"][2]
+        return {"tip_rms_error": rms, "relative_error": rms / d["size"],
+                "out_of_plane_rms": float(np.sqrt(np.mean(normal ** 2))),
+                "time_shift": shift * self.sample_period}
+
+    def experiment(self, trajectory: str = "circle", size: float | None = None,
+                   train_seconds: float = 100.0, washout: float = 15.0,
+                   closed_seconds: float = 60.0, noise: float = 1e-3, ridge: float = 0.0,
+                   from_rest: bool = True, window_seconds: float = 60.0,
+                   record_every: int = 0, tolerance: float = 0.05) -> tuple:
+        """Design, teacher forcing, closed loop, and a closed loop from total rest.
+
+        Returns (report, training run, closed-loop run, closed loop from rest or None).
+        Report (SI): ``tip_rms_error`` (m, phase-aligned, the closed loop after training),
+        ``path_size`` (m), ``relative_error``; ``recovered``: the closed loop started from
+        total rest (the undeformed strip at rest, the readout's output as its only input)
+        reaches ``relative_error`` <= ``tolerance`` over its last ``min(10 s, half)``;
+        ``rest_relative_error`` that value; ``windows``: relative error per
+        ``window_seconds`` of the closed loop; ``mse`` (the readout's outputs against
+        the teacher signals continued in time, closed loop) and ``train_mse``;
+        ``design_relative_error`` (teacher forcing's own residual); ``wall_seconds``.
+        """
+        self._check_trajectory(trajectory)
+        for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"{name}={v!r} is invalid: must be > 0 s and finite")
+        period = 1.0 / self.frequency
+        if closed_seconds < 2 * period:
+            raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
+                             f"{2 * period:g} s (two periods)")
+        t0 = time.perf_counter()
+        d = self.design(trajectory, size)
+        tr = self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
+                        noise=noise, ridge=ridge, record_every=record_every)
+        cl = self.closed_loop(closed_seconds, record_every=record_every)
+        nw = tr.extra["washout_samples"]
+        err = self.path_error(cl)
+        windows = []
+        nwin = max(1, int(closed_seconds // window_seconds))
+        span = closed_seconds / nwin
+        for w in range(nwin):
+            sub = _slice_run(cl, int(round(w * span / self.sample_period)),
+                             int(round((w + 1) * span / self.sample_period)))
+            windows.append({"start": w * span, "stop": (w + 1) * span,
+                            **self.path_error(sub)})
+        report = {
+            "robot": "manipulator",
+            "trajectory": trajectory,
+            "grouping": self.grouping,
+            "feedback_creases": [len(ch.hinges) for ch in self.channels],
+            "frequency": self.frequency,
+            "path_size": d["size"],
+            "tip_rms_error": err["tip_rms_error"],
+            "relative_error": err["relative_error"],
+            "out_of_plane_rms": err["out_of_plane_rms"],
+            "design_relative_error": d["design_relative_error"],
+            "train_relative_error": self.path_error(_slice_run(tr, nw, len(tr.time)))[
+                "relative_error"],
+            "mse": float(np.mean(mse(self.teacher_signals(cl.time), cl.outputs))),
+            "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
+            "windows": windows,
+            "train_seconds": train_seconds,
+            "closed_seconds": closed_seconds,
+            "train_noise": noise,
+            "recovered": None,
+            "rest_relative_error": None,
+        }
+        rc = None
+        if from_rest:
+            self.reset()
+            rc = self.closed_loop(closed_seconds, record_every=record_every)
+            last = min(10.0, closed_seconds / 2)
+            rest = self.path_error(rc, skip=closed_seconds - last)
+            report["rest_relative_error"] = rest["relative_error"]
+            report["recovered"] = bool(rest["relative_error"] <= tolerance)
+        report["wall_seconds"] = time.perf_counter() - t0
+        sim_s = train_seconds + closed_seconds * (2 if from_rest else 1)
+        report["real_time_factor"] = sim_s / report["wall_seconds"]
+        return report, tr, cl, rc
+
+    def default_size(self, trajectory: str) -> float:
+        """The default path size, m: 4 mm circle diameter, 5 mm figure-eight width
+        (inside the 3 x 9 strip's workspace at 0.5 Hz, see BENCHMARKS.md)."""
+        return 0.004 if self._check_trajectory(trajectory) == "circle" else 0.005
+
+
+def _synthesise(signals: dict, frequency: float, t) -> np.ndarray:
+    """sum_h Re(U_h e^{i h w t}), (T, k)."""
+    t = np.asarray(t, dtype=float)
+    w = 2.0 * math.pi * frequency
+    out = np.zeros((len(t), len(signals[0])))
+    for h, u in signals.items():
+        out += np.real(np.outer(np.exp(1j * h * w * t), u))
+    return out
+
+
+def _coefficient(x, t, omega: float) -> np.ndarray:
+    """Complex amplitude c of x(t) ~ Re(c e^{i omega t}) over whole periods, (d,)."""
+    x = np.asarray(x, dtype=float)
+    return 2.0 * (np.exp(-1j * omega * np.asarray(t)) @ x) / len(x)
+
+
+def _detrend(x) -> np.ndarray:
+    """``x`` (T, d) less its least-squares line (the strip's slow gravity creep)."""
+    x = np.asarray(x, dtype=float)
+    s = np.arange(len(x), dtype=float)
+    A = np.column_stack([np.ones_like(s), s])
+    return x - A @ np.linalg.lstsq(A, x, rcond=None)[0]
+
+
+def _slice_run(run: RobotRun, a: int, b: int) -> RobotRun:
+    """The samples [a, b) of ``run`` (time and the tip; enough for :meth:`path_error`)."""
+    sub = replace(run, time=run.time[a:b], outputs=run.outputs[a:b])
+    sub.extra = {"tip": run.extra["tip"][a:b]}
+    return sub
