@@ -280,6 +280,10 @@ def _ground_robot(args) -> int:
     t0 = time.perf_counter()
     view = _robot_view(args)  # bad picture options fail before the long run
     common = dict(seed=args.seed, contact=not args.no_contact)
+    if args.name == "manipulator":
+        from origami_mj.cli_manipulator import run_manipulator
+
+        return _report(run_manipulator(args, view), args.json)
     if args.name == "crawler":
         from origami_mj.robots.miura_crawler import TURN_INPUTS, MiuraCrawler
 
@@ -362,7 +366,7 @@ def cmd_crawl(args) -> int:
 def cmd_robot(args) -> int:
     import time
 
-    if args.name in ("crawler", "quadruped"):
+    if args.name in ("crawler", "quadruped", "manipulator"):
         return _with_gl_fallback(_ground_robot, args) if args.video else _ground_robot(args)
     from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
 
@@ -560,7 +564,7 @@ def main(argv=None) -> int:
 
     pb = sub.add_parser("robot", help="simulate a robot and report its gait")
     pb.add_argument("name", choices=["kresling-crawler", "compliant-crawler", "crawler",
-                                     "quadruped"],
+                                     "quadruped", "manipulator"],
                     help="crawler: the reservoir-driven Miura crawler (5.6.1); quadruped: "
                          "the arc-Miura quadruped (5.6.2)")
     pb.add_argument("--gait", choices=["walk", "trot", "bound"], default="trot",
@@ -600,6 +604,9 @@ def main(argv=None) -> int:
     pb.add_argument("--video", help="write an mp4 (or .gif) of the run here")
     from origami_mj.rendering.options import add_view_args
 
+    from origami_mj.cli_manipulator import add_manipulator_args
+
+    add_manipulator_args(pb)
     add_view_args(pb, fps=False)  # crawler/quadruped videos (width/height: all robots)
     pb.add_argument("--json", action="store_true")
     pb.set_defaults(func=cmd_robot)

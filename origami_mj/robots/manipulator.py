@@ -51,10 +51,10 @@ __all__ = ["GROUPINGS", "TRAJECTORIES", "OrigamiManipulator", "manipulator_patte
            "phase_aligned_path_error"]
 
 TRAJECTORIES = ("circle", "figure8")
-GROUPINGS = ("left-right-tip", "left-center-right", "thirds", "left-right", "base-tip")
+GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "base-tip")
 """How the fold creases split into the feedback groups (one readout output each):
-'left-right-tip' (default: the upper half's left and right creases and the lower half),
-'left-center-right' (across the width), 'thirds' (along the length), and the two-group
+'left-center-right' (default: across the width; every fold crease is a feedback
+crease), 'left-right-tip' (the upper half's left and right creases and the lower half), 'thirds' (along the length), and the two-group
 'left-right' / 'base-tip' (two groups cannot cancel the tip's motion out of the path's
 plane: BENCHMARKS.md compares them)."""
 
@@ -105,7 +105,7 @@ class OrigamiManipulator(ReservoirRobot):
             ``contact`` is off (nothing to touch) and the top row is clamped.
     """
 
-    def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-right-tip",
+    def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
                  feedback_fraction: float = 1.0, frequency: float = 0.5,
                  stiffness_scale: float = 10.0, **robot_kwargs):
         columns = check_count("columns", columns, minimum=3)
@@ -328,27 +328,44 @@ class OrigamiManipulator(ReservoirRobot):
         self.teacher["design_relative_error"] = history[-1] if history else None
         return self.teacher
 
-    def path_error(self, run: RobotRun, skip: float = 0.0) -> dict:
+    def path_error(self, run: RobotRun, skip: float = 0.0, window: float | None = 10.0) -> dict:
         """The tip's phase-aligned RMS distance to the target path over ``run`` after its
-        first ``skip`` s: ``tip_rms_error`` (m), ``relative_error`` (over the path's
-        size), ``out_of_plane_rms`` (m, along the plane's normal), ``time_shift`` (s)."""
+        first ``skip`` s.
+
+        The run is cut into windows of ``window`` s (None: one window), each aligned at
+        its own best time shift within one period: a closed loop whose period is off by
+        a little is not charged the phase it accumulates over minutes (that drift is
+        ``single_shift_rms_error``, the whole run at one shift). Returns
+        ``tip_rms_error`` (m, RMS over all samples of the windows), ``relative_error``
+        (over the path's size), ``single_shift_rms_error`` (m), ``out_of_plane_rms`` (m,
+        along the plane's normal from the path's center).
+        """
         d = self._need_design()
-        n_per = int(round(1.0 / (self.frequency * self.sample_period)))
-        k = int(round(skip / self.sample_period))
+        dt = self.sample_period
+        n_per = int(round(1.0 / (self.frequency * dt)))
+        k = int(round(skip / dt))
         tip, t = run.extra["tip"][k:], run.time[k:]
         if len(tip) < n_per:
             raise ValueError(f"the run has {len(tip)} samples after skip={skip!r} s: needs "
                              f">= one period ({n_per})")
-        ref = self.target_path(np.r_[t, t[-1] + np.arange(1, n_per + 1) * self.sample_period])
-        rms, shift = phase_aligned_path_error(tip, ref, n_per)
+
+        def aligned(a, b):
+            tt = t[a:b]
+            ref = self.target_path(np.r_[tt, tt[-1] + np.arange(1, n_per + 1) * dt])
+            return phase_aligned_path_error(tip[a:b], ref, n_per)[0]
+
+        nw = len(tip) if window is None else max(n_per, int(round(window / dt)))
+        edges = list(range(0, len(tip) - nw + 1, nw)) or [0]
+        sq = [aligned(a, min(a + nw, len(tip))) ** 2 for a in edges]
+        rms = float(math.sqrt(np.mean(sq)))
         normal = (tip - d["center"]) @ d["plane"][2]
         return {"tip_rms_error": rms, "relative_error": rms / d["size"],
-                "out_of_plane_rms": float(np.sqrt(np.mean(normal ** 2))),
-                "time_shift": shift * self.sample_period}
+                "single_shift_rms_error": aligned(0, len(tip)),
+                "out_of_plane_rms": float(np.sqrt(np.mean(normal ** 2)))}
 
     def experiment(self, trajectory: str = "circle", size: float | None = None,
                    train_seconds: float = 100.0, washout: float = 15.0,
-                   closed_seconds: float = 60.0, noise: float = 1e-3, ridge: float = 0.0,
+                   closed_seconds: float = 60.0, noise: float = 3e-2, ridge: float = 0.0,
                    from_rest: bool = True, window_seconds: float = 60.0,
                    record_every: int = 0, tolerance: float = 0.05) -> tuple:
         """Design, teacher forcing, closed loop, and a closed loop from total rest.

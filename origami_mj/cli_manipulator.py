@@ -1,0 +1,92 @@
+"""``origami-mj robot manipulator``: the reservoir-driven origami manipulator (issue 17).
+
+Prints the closed loop's tip error against the target path (``tip_rms_error`` m,
+``path_size`` m, ``relative_error``), ``recovered`` (the closed loop from total rest
+reaches the path), ``mse`` (the readout's signals) and ``wall_seconds``; ``--video``
+renders the arm with a panel of the tip's trace over the target path.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+__all__ = ["TracePanel", "add_manipulator_args", "run_manipulator"]
+
+
+def add_manipulator_args(pb) -> None:
+    """The manipulator's options on the ``robot`` parser (``--seconds``,
+    ``--train-seconds``, ``--seed``, ``--video``, ``--json`` are shared)."""
+    pb.add_argument("--trajectory", choices=["circle", "figure8"], default="circle",
+                    help="manipulator: the tip's path")
+    pb.add_argument("--size", type=float, default=None,
+                    help="manipulator: the path's diameter (circle) or width (figure8), m "
+                         "(default 4 mm / 5 mm)")
+    pb.add_argument("--grouping", default="left-center-right",
+                    help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
+
+
+class TracePanel:
+    """A panel (callable t -> (h, w, 3) uint8) of the tip's trace up to t over the
+    target path, in the path's plane (mm)."""
+
+    def __init__(self, robot, run, width: int, height: int):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        d = robot.teacher
+        plane = d["plane"][:2]
+        self.t = np.asarray(run.time)
+        self.q = (run.extra["tip"] - d["center"]) @ plane.T * 1e3
+        tt = self.t[0] + np.linspace(0, 1.0 / robot.frequency, 200)
+        ref = (robot.target_path(tt) - d["center"]) @ plane.T * 1e3
+        fig = Figure(figsize=(width / 100, height / 100), dpi=100)
+        self.canvas = FigureCanvasAgg(fig)
+        ax = fig.add_subplot(111)
+        ax.plot(ref[:, 0], ref[:, 1], "--", color="0.4", lw=1.2, label="target")
+        (self.line,) = ax.plot([], [], color="#d62728", lw=1.2, label="tip")
+        lim = 0.75 * d["size"] * 1e3
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        ax.set_aspect("equal")
+        ax.set_xlabel("e1 (mm)")
+        ax.set_ylabel("e2 (mm)")
+        ax.legend(loc="upper right", fontsize=7)
+        fig.tight_layout()
+        self.width, self.height = int(width), int(height)
+
+    def __call__(self, t: float) -> np.ndarray:
+        k = int(np.searchsorted(self.t, t, side="right"))
+        lo = max(0, k - int(round(2.0 / max(self.t[1] - self.t[0], 1e-9))))
+        self.line.set_data(self.q[lo:k, 0], self.q[lo:k, 1])
+        self.canvas.draw()
+        img = np.asarray(self.canvas.buffer_rgba())[..., :3]
+        return img.copy()
+
+
+def run_manipulator(args, view: dict) -> dict:
+    """Run the experiment of ``args`` (and its video); the report dict."""
+    from origami_mj.robots.manipulator import OrigamiManipulator
+
+    t0 = time.perf_counter()
+    robot = OrigamiManipulator(grouping=args.grouping, seed=args.seed)
+    train = 100.0 if args.train_seconds is None else args.train_seconds
+    seconds = 30.0 if args.seconds is None else args.seconds
+    record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
+    rep, tr, cl, rc = robot.experiment(args.trajectory, size=args.size, train_seconds=train,
+                                       closed_seconds=seconds, record_every=record)
+    out = {k: rep[k] for k in ("robot", "trajectory", "tip_rms_error", "path_size",
+                               "relative_error", "recovered", "rest_relative_error", "mse")}
+    out.update({k: v for k, v in rep.items() if k not in out and k != "windows"})
+    if args.video:
+        from origami_mj.rendering.overlay import Overlay
+        from origami_mj.rendering.video import write_video
+
+        panel = TracePanel(robot, cl, max(1, args.width // 2), args.height)
+        write_video(args.video, robot.built, cl.qpos, fps=1.0 / (record * robot.sample_period),
+                    width=args.width, height=args.height,
+                    overlay=Overlay(times=cl.qpos_time, panel=panel), **view)
+        out["video"] = args.video
+    out["wall_seconds"] = time.perf_counter() - t0
+    return out
