@@ -14,6 +14,7 @@ worlds on C threads (:class:`origami_mj.envs._vector.NativeVectorEnv`), and
 | ``origami_mj/CompliantCrawler-v0`` | the one-actuator compliant bidirectional crawler (Chapter 4) |
 | ``origami_mj/MiuraCrawler-v0`` | the reservoir Miura crawler on the ground (5.6.1), feedback signals as actions |
 | ``origami_mj/OrigamiQuadruped-v0`` | the arc-Miura quadruped on the ground (5.6.2), four leg signals as actions |
+| ``origami_mj/OrigamiManipulator-v0`` | the hanging Miura-strip manipulator (issue 17): reach a point or track a path with its tip |
 """
 
 from gymnasium.envs.registration import register, registry
@@ -28,6 +29,7 @@ _ENVS = {
     "origami_mj/CompliantCrawler-v0": "origami_mj.envs.compliant_crawler:CompliantCrawlerEnv",
     "origami_mj/MiuraCrawler-v0": "origami_mj.envs.miura_crawler:MiuraCrawlerEnv",
     "origami_mj/OrigamiQuadruped-v0": "origami_mj.envs.quadruped:OrigamiQuadrupedEnv",
+    "origami_mj/OrigamiManipulator-v0": "origami_mj.envs.manipulator:OrigamiManipulatorEnv",
 }
 
 for _id, _entry in _ENVS.items():

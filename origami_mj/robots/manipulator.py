@@ -101,13 +101,19 @@ class OrigamiManipulator(ReservoirRobot):
         feedback_fraction: the share of each group's creases that are feedback creases
             (a seeded random subset, as 5.3.2's 30 %; 1.0 = every crease of the group).
         frequency: the path's frequency, Hz (0.5-1 Hz in the issue; 0.5 default).
+        node_mass: kg per vertex (1 g; the appendix's 10 g makes the strip's folding so
+            slow that its tip moves at 0.5 Hz a fifth as far as held still: measured,
+            BENCHMARKS.md). Mass sets only the time scale of this model (its damping
+            2 zeta sqrt(EA m / l) scales with sqrt(m)): 1 g at 0.5 Hz is the appendix
+            strip at 0.16 Hz. Stiffer hinges instead (``stiffness_scale``) overpower the
+            appendix's soft bars: at 10x they stretch past 20 % (measured).
         **robot_kwargs: see :class:`ReservoirRobot` (seed, timestep, sample_period, ...);
             ``contact`` is off (nothing to touch) and the top row is clamped.
     """
 
     def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
                  feedback_fraction: float = 1.0, frequency: float = 0.5,
-                 stiffness_scale: float = 10.0, **robot_kwargs):
+                 node_mass: float = 1e-3, **robot_kwargs):
         columns = check_count("columns", columns, minimum=3)
         rows = check_count("rows", rows, minimum=3)
         if grouping not in GROUPINGS:
@@ -154,7 +160,7 @@ class OrigamiManipulator(ReservoirRobot):
         self._tip_log: list | None = None
         super().__init__(p, channels, contact=False, fixed_axes=fixed,
                          sites={"tip": self.tip_node},
-                         stiffness_scale=stiffness_scale, **robot_kwargs)
+                         node_mass=node_mass, **robot_kwargs)
         self._tip_site = self.model.site("tip").id
         self.teacher: dict | None = None
 

@@ -1,0 +1,82 @@
+"""The origami manipulator (issue 17): a hanging Miura strip whose reservoir moves its tip."""
+
+import math
+
+import numpy as np
+import pytest
+
+from origami_mj.robots.manipulator import (OrigamiManipulator, manipulator_pattern,
+                                           phase_aligned_path_error)
+
+
+@pytest.fixture(scope="module")
+def designed():
+    robot = OrigamiManipulator()
+    robot.design("circle")
+    return robot
+
+
+def test_pattern_hangs_from_its_clamped_edge():
+    p = manipulator_pattern()
+    top = p.nodes[p.node_sets["bottom_edge"], 2]
+    tip = p.node_sets["top_edge"][-1]
+    # the clamped edge is the top, the tip corner hangs ~57 mm below it
+    assert p.nodes[:, 2].max() == pytest.approx(top.max())
+    assert p.nodes[tip, 2] == pytest.approx(p.nodes[:, 2].min(), abs=1e-2)
+    assert top.min() - p.nodes[tip, 2] > 0.05
+    # a proper rotation of the sheet: fold angles are the Miura sheet's
+    from origami_mj.patterns.miura import miura_ori
+    assert np.allclose(p.fold_angles(), miura_ori(3, 9, a=0.011, b=0.010).fold_angles())
+
+
+def test_base_does_not_move_and_tip_site_follows_its_node():
+    robot = OrigamiManipulator()
+    x0 = robot.sim.node_positions()[robot.base_nodes].copy()
+    t = np.arange(300) * robot.sample_period
+    z = np.column_stack([np.sin(2 * math.pi * t), np.cos(2 * math.pi * t), -np.sin(math.pi * t)])
+    rec = robot.run(300, targets=z)
+    assert np.array_equal(robot.sim.node_positions()[robot.base_nodes], x0)
+    # the tip moved (millimetres) while the base stayed
+    assert np.ptp(rec.extra["tip"], axis=0).max() > 1e-3
+    import mujoco
+    mujoco.mj_forward(robot.model, robot.data)
+    assert np.allclose(robot.data.site_xpos[robot.model.site("tip").id], robot.tip_position())
+
+
+def test_workspace_contains_the_target_path(designed):
+    """Teacher forcing with the designed signals puts the tip on the 4 mm circle."""
+    d = designed.teacher
+    assert d["design_relative_error"] < 0.02
+    # the plane's basis is orthonormal and the signals stay inside the groups' range
+    assert np.allclose(d["plane"] @ d["plane"].T, np.eye(3), atol=1e-12)
+    t = np.arange(200) * designed.sample_period
+    assert np.abs(designed.teacher_signals(t)).max() < 2.5
+
+
+def test_short_closed_loop_tracks_the_circle():
+    robot = OrigamiManipulator()
+    rep, tr, cl, rc = robot.experiment("circle", train_seconds=40.0, washout=10.0,
+                                       closed_seconds=10.0, from_rest=False)
+    assert rep["train_relative_error"] < 0.02
+    # loose: the short run's closed loop stays near the path (the full run: BENCHMARKS.md)
+    assert rep["relative_error"] < 0.3
+    assert rep["path_size"] == pytest.approx(0.004)
+
+
+def test_phase_aligned_path_error_finds_the_shift():
+    t = np.arange(300) * 0.01
+    ref = np.column_stack([np.cos(2 * math.pi * t), np.sin(2 * math.pi * t), 0 * t])
+    tip = ref[17:17 + 200] + [0.0, 0.0, 0.01]
+    rms, s = phase_aligned_path_error(tip, ref, 100)
+    assert s == 17 and rms == pytest.approx(0.01)
+
+
+def test_bad_names_and_sizes_are_clear_errors(designed):
+    with pytest.raises(ValueError, match="trajectory='square'"):
+        designed.experiment("square")
+    with pytest.raises(ValueError, match="grouping"):
+        OrigamiManipulator(grouping="diagonal")
+    with pytest.raises(ValueError, match="outside the workspace"):
+        designed.design("circle", size=0.05)
+    with pytest.raises(ValueError, match="size=-0.001"):
+        designed.design("figure8", size=-0.001)
