@@ -112,7 +112,7 @@ class OrigamiManipulator(ReservoirRobot):
     """
 
     def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
-                 feedback_fraction: float = 1.0, frequency: float = 0.5,
+                 feedback_fraction: float = 0.5, frequency: float = 0.5,
                  node_mass: float = 1e-3, **robot_kwargs):
         columns = check_count("columns", columns, minimum=3)
         rows = check_count("rows", rows, minimum=3)
@@ -290,10 +290,7 @@ class OrigamiManipulator(ReservoirRobot):
         """
         self._check_trajectory(trajectory)
         ident = self.identify()
-        # the tip's plane: the best-fitting plane of its response at the path frequency
-        M = np.column_stack([ident[1].real, ident[1].imag])
-        basis = np.linalg.svd(M)[0].T
-        basis *= np.sign(basis[np.arange(3), np.argmax(np.abs(basis), axis=1)])[:, None]
+        basis = _path_plane(trajectory, ident)
         if size is None:
             size = self.default_size(trajectory)
         if not (isinstance(size, (int, float)) and math.isfinite(size) and size > 0):
@@ -371,9 +368,10 @@ class OrigamiManipulator(ReservoirRobot):
 
     def experiment(self, trajectory: str = "circle", size: float | None = None,
                    train_seconds: float = 100.0, washout: float = 15.0,
-                   closed_seconds: float = 60.0, noise: float = 3e-2, ridge: float = 0.0,
+                   closed_seconds: float = 60.0, noise: float = 5e-3, ridge: float = 0.0,
                    from_rest: bool = True, window_seconds: float = 60.0,
-                   record_every: int = 0, tolerance: float = 0.05) -> tuple:
+                   record_every: int = 0, tolerance: float = 0.05,
+                   rest_seconds: float | None = None) -> tuple:
         """Design, teacher forcing, closed loop, and a closed loop from total rest.
 
         Returns (report, training run, closed-loop run, closed loop from rest or None).
@@ -434,13 +432,15 @@ class OrigamiManipulator(ReservoirRobot):
         rc = None
         if from_rest:
             self.reset()
-            rc = self.closed_loop(closed_seconds, record_every=record_every)
-            last = min(10.0, closed_seconds / 2)
-            rest = self.path_error(rc, skip=closed_seconds - last)
+            rest_seconds = closed_seconds if rest_seconds is None else float(rest_seconds)
+            rc = self.closed_loop(rest_seconds, record_every=record_every)
+            last = min(10.0, rest_seconds / 2)
+            rest = self.path_error(rc, skip=rest_seconds - last)
             report["rest_relative_error"] = rest["relative_error"]
             report["recovered"] = bool(rest["relative_error"] <= tolerance)
         report["wall_seconds"] = time.perf_counter() - t0
-        sim_s = train_seconds + closed_seconds * (2 if from_rest else 1)
+        sim_s = train_seconds + closed_seconds + (len(rc.time) * self.sample_period
+                                                  if from_rest else 0.0)
         report["real_time_factor"] = sim_s / report["wall_seconds"]
         return report, tr, cl, rc
 
@@ -448,6 +448,32 @@ class OrigamiManipulator(ReservoirRobot):
         """The default path size, m: 4 mm circle diameter, 5 mm figure-eight width
         (inside the 3 x 9 strip's workspace at 0.5 Hz, see BENCHMARKS.md)."""
         return 0.004 if self._check_trajectory(trajectory) == "circle" else 0.005
+
+
+def _strongest(H) -> np.ndarray:
+    """The unit direction (3,) in which the complex response ``H`` (3, k) moves the tip
+    farthest per unit signal."""
+    return np.linalg.svd(np.column_stack([H.real, H.imag]))[0][:, 0]
+
+
+def _path_plane(trajectory: str, ident: dict) -> np.ndarray:
+    """Rows e1, e2, normal of the path's plane, chosen where the tip moves most easily:
+    a circle in the best-fitting plane of the response at f (its top two directions); a
+    figure-eight with its 2f component (e2) along the response's strongest direction
+    at 2f and its f component (e1) along the strongest at f orthogonal to that."""
+    if trajectory == "circle":
+        basis = np.linalg.svd(np.column_stack([ident[1].real, ident[1].imag]))[0].T
+    else:
+        e2 = _strongest(ident[2])
+        e1 = _strongest(ident[1])
+        e1 = e1 - (e1 @ e2) * e2
+        e1 /= np.linalg.norm(e1)
+        basis = np.array([e1, e2, np.cross(e1, e2)])
+    # a sign convention (each row's largest component positive): deterministic planes
+    basis = basis * np.sign(basis[np.arange(3), np.argmax(np.abs(basis), axis=1)])[:, None]
+    if np.linalg.det(basis) < 0:
+        basis[2] *= -1.0
+    return basis
 
 
 def _synthesise(signals: dict, frequency: float, t) -> np.ndarray:
