@@ -23,6 +23,9 @@ def add_manipulator_args(pb) -> None:
     pb.add_argument("--size", type=float, default=None,
                     help="manipulator: the path's diameter (circle) or width (figure8), m "
                          "(default 4 mm / 5 mm)")
+    pb.add_argument("--rest-seconds", type=float, default=120.0,
+                    help="manipulator: seconds of the closed loop from total rest (the "
+                         "recovery check; the circle needs ~80 s)")
     pb.add_argument("--grouping", default="left-center-right",
                     help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
 
@@ -75,7 +78,8 @@ def run_manipulator(args, view: dict) -> dict:
     seconds = 30.0 if args.seconds is None else args.seconds
     record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
     rep, tr, cl, rc = robot.experiment(args.trajectory, size=args.size, train_seconds=train,
-                                       closed_seconds=seconds, record_every=record)
+                                       closed_seconds=seconds, record_every=record,
+                                       rest_seconds=args.rest_seconds)
     out = {k: rep[k] for k in ("robot", "trajectory", "tip_rms_error", "path_size",
                                "relative_error", "recovered", "rest_relative_error", "mse")}
     out.update({k: v for k, v in rep.items() if k not in out and k != "windows"})

@@ -59,7 +59,10 @@ def test_short_closed_loop_tracks_the_circle():
                                        closed_seconds=10.0, from_rest=False)
     assert rep["train_relative_error"] < 0.02
     # loose: the short run's closed loop stays near the path (the full run: BENCHMARKS.md)
-    assert rep["relative_error"] < 0.3
+    assert rep["relative_error"] < 0.1
+    # the tip really circles: it sweeps about the path's size in the plane
+    q = (cl.extra["tip"] - robot.teacher["center"]) @ robot.teacher["plane"][:2].T
+    assert np.ptp(q, axis=0) == pytest.approx([0.004, 0.004], rel=0.2)
     assert rep["path_size"] == pytest.approx(0.004)
 
 
@@ -80,3 +83,23 @@ def test_bad_names_and_sizes_are_clear_errors(designed):
         designed.design("circle", size=0.05)
     with pytest.raises(ValueError, match="size=-0.001"):
         designed.design("figure8", size=-0.001)
+
+
+def test_env_reward_is_the_tip_distance():
+    import gymnasium as gym
+    from gymnasium.utils.env_checker import check_env
+
+    import origami_mj.envs  # noqa: F401
+
+    env = gym.make("origami_mj/OrigamiManipulator-v0", episode_seconds=1.0)
+    check_env(env.unwrapped, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    for _ in range(20):  # 1 s with the signals at zero: the tip settles towards rest
+        obs, reward, term, trunc, info = env.step(np.zeros(3))
+    assert not term
+    assert reward == pytest.approx(-1000.0 * info["distance"])
+    assert info["distance"] == pytest.approx(np.linalg.norm(obs[-3:]))
+    # the default target is 2 mm from the tip's rest: the resting tip is about that far
+    assert info["distance"] == pytest.approx(0.002, abs=5e-4)
+    with pytest.raises(ValueError, match="task='grab'"):
+        gym.make("origami_mj/OrigamiManipulator-v0", task="grab")
