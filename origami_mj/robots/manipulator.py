@@ -392,6 +392,11 @@ class OrigamiManipulator(ReservoirRobot):
         if closed_seconds < 2 * period:
             raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
                              f"{2 * period:g} s (two periods)")
+        if from_rest and rest_seconds is not None and not (
+                isinstance(rest_seconds, (int, float)) and math.isfinite(rest_seconds)
+                and rest_seconds >= 2 * period):
+            raise ValueError(f"rest_seconds={rest_seconds!r} is invalid: must be >= "
+                             f"{2 * period:g} s (two periods)")
         t0 = time.perf_counter()
         d = self.design(trajectory, size)
         tr = self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
@@ -434,7 +439,7 @@ class OrigamiManipulator(ReservoirRobot):
             self.reset()
             rest_seconds = closed_seconds if rest_seconds is None else float(rest_seconds)
             rc = self.closed_loop(rest_seconds, record_every=record_every)
-            last = min(10.0, rest_seconds / 2)
+            last = max(period, min(10.0, rest_seconds / 2))
             rest = self.path_error(rc, skip=rest_seconds - last)
             report["rest_relative_error"] = rest["relative_error"]
             report["recovered"] = bool(rest["relative_error"] <= tolerance)

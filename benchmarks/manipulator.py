@@ -1,0 +1,126 @@
+"""The origami manipulator (issue 17): tracking error vs feedback creases, steadiness, speed.
+
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py study      # ~6 min, resumable
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py steady     # 600 s closed loop, ~1 min
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py accuracy   # timestep table, ~2 min
+
+``study``: the circle experiment of ``origami-mj robot manipulator`` (design, 100 s of
+teacher forcing with 15 s washout, 60 s of closed loop, 120 s of closed loop from total
+rest) for each feedback grouping (number and placement of the groups) and share of
+feedback creases, seeds 0-2; one line per run in
+benchmarks/results/manipulator/study.jsonl as it finishes (a rerun skips done lines).
+``steady``: the default design's closed loop for 600 s, the relative error per 60 s
+window (steady.json). ``accuracy``: teacher forcing with the designed circle signals for
+20 s at each timestep, the tip's largest distance from the 0.25 ms run, the closed
+loop's relative error and the wall time per simulated second, all in this one process
+(accuracy.json). Units: m, s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+import numpy as np
+
+from origami_mj.atomic import append_line, atomic_write_json
+from origami_mj.robots.manipulator import OrigamiManipulator
+
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "manipulator")
+
+STUDY = [  # (grouping, feedback_fraction)
+    ("left-center-right", 0.5), ("left-center-right", 1.0), ("left-center-right", 0.3),
+    ("left-right-tip", 0.5), ("thirds", 0.5), ("left-right", 0.5), ("base-tip", 0.5),
+]
+KEYS = ("relative_error", "tip_rms_error", "path_size", "rest_relative_error", "recovered",
+        "out_of_plane_rms", "design_relative_error", "train_relative_error", "mse",
+        "feedback_creases", "wall_seconds", "real_time_factor")
+
+
+def study(seeds=(0, 1, 2)) -> None:
+    from tqdm import tqdm
+
+    path = os.path.join(OUT, "study.jsonl")
+    done = set()
+    if os.path.exists(path):
+        with open(path) as f:
+            done = {(r["grouping"], r["feedback_fraction"], r["seed"])
+                    for r in map(json.loads, f)}
+    todo = [(g, ff, s) for g, ff in STUDY for s in seeds if (g, ff, s) not in done]
+    for g, ff, s in tqdm(todo, desc="manipulator study"):
+        row = {"grouping": g, "feedback_fraction": ff, "seed": s}
+        try:
+            rep = OrigamiManipulator(grouping=g, feedback_fraction=ff, seed=s).experiment(
+                "circle", closed_seconds=60.0, rest_seconds=120.0)[0]
+            row.update({k: rep[k] for k in KEYS})
+        except ValueError as exc:  # a grouping whose workspace misses the circle
+            row["error"] = str(exc)
+        append_line(path, json.dumps(row))
+
+
+def steady(seconds: float = 600.0) -> dict:
+    r = OrigamiManipulator()
+    rep = r.experiment("circle", closed_seconds=seconds, from_rest=False,
+                       window_seconds=60.0)[0]
+    out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py steady",
+           **{k: rep[k] for k in ("relative_error", "tip_rms_error", "path_size",
+                                  "wall_seconds", "real_time_factor")},
+           "windows": [{k: w[k] for k in ("start", "stop", "relative_error",
+                                           "single_shift_rms_error")}
+                       for w in rep["windows"]]}
+    atomic_write_json(os.path.join(OUT, "steady.json"), out, indent=1)
+    return out
+
+
+def accuracy(steps=(0.005, 0.004, 0.002, 0.001, 0.0005), ref_step=0.00025) -> dict:
+    base = OrigamiManipulator()
+    design = base.design("circle")
+    n = 2000  # 20 s of 10 ms samples
+    t = np.arange(n) * base.sample_period
+    z = base.teacher_signals(t)
+
+    def forced(dt):
+        r = OrigamiManipulator(timestep=dt)
+        r.teacher = design
+        t0 = time.perf_counter()
+        rec = r.run(n, targets=z)
+        return r, rec, (time.perf_counter() - t0) / (n * r.sample_period)
+
+    _, ref, ref_cost = forced(ref_step)
+    rows = []
+    for dt in steps:
+        try:
+            r, rec, cost = forced(dt)
+        except Exception as exc:  # noqa: BLE001 (a diverging step is a result)
+            rows.append({"timestep": dt, "error": str(exc)[:200]})
+            continue
+        dev = float(np.linalg.norm(rec.extra["tip"] - ref.extra["tip"], axis=1).max())
+        r.reset()
+        rep = r.experiment("circle", closed_seconds=30.0, from_rest=False)[0]
+        rows.append({"timestep": dt, "tip_max_deviation": dev,
+                     "tip_max_deviation_over_size": dev / design["size"],
+                     "wall_per_sim_second": cost, "cost_vs_reference": cost / ref_cost,
+                     "closed_loop_relative_error": rep["relative_error"]})
+    out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py accuracy",
+           "reference_timestep": ref_step, "reference_wall_per_sim_second": ref_cost,
+           "rows": rows}
+    atomic_write_json(os.path.join(OUT, "accuracy.json"), out, indent=1)
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("what", choices=["study", "steady", "accuracy"])
+    a = ap.parse_args(argv)
+    os.makedirs(OUT, exist_ok=True)
+    if a.what == "study":
+        study()
+    else:
+        print(json.dumps(steady() if a.what == "steady" else accuracy(), indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
