@@ -5,9 +5,10 @@
     nice -n 10 .venv/bin/python benchmarks/manipulator.py accuracy   # timestep table, ~2 min
 
 ``study``: the circle experiment of ``origami-mj robot manipulator`` (design, 100 s of
-teacher forcing with 15 s washout, 60 s of closed loop, 120 s of closed loop from total
+teacher forcing with 15 s washout, 60 s of closed loop, 180 s of closed loop from total
 rest) for each feedback grouping (number and placement of the groups) and share of
-feedback creases, seeds 0-2; one line per run in
+feedback creases (spread evenly or random), seeds 0-2 (C.1's random crease stiffness,
+and the random subsets); one line per run in
 benchmarks/results/manipulator/study.jsonl as it finishes (a rerun skips done lines).
 ``steady``: the default design's closed loop for 600 s, the relative error per 60 s
 window (steady.json). ``accuracy``: teacher forcing with the designed circle signals for
@@ -30,11 +31,14 @@ from origami_mj.robots.manipulator import OrigamiManipulator
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "manipulator")
 
-STUDY = [  # (grouping, feedback_fraction)
-    ("left-center-right", 0.5), ("left-center-right", 1.0), ("left-center-right", 0.3),
-    ("left-right-tip", 0.5), ("thirds", 0.5), ("left-right", 0.5), ("base-tip", 0.5),
+STUDY = [  # (grouping, feedback_fraction, feedback_selection)
+    ("left-center-right", 0.5, "spread"), ("left-center-right", 1.0, "spread"),
+    ("left-center-right", 0.3, "spread"), ("left-center-right", 0.5, "random"),
+    ("left-right-tip", 0.5, "spread"), ("thirds", 0.5, "spread"),
+    ("left-right", 0.5, "spread"), ("base-tip", 0.5, "spread"),
 ]
 KEYS = ("relative_error", "tip_rms_error", "path_size", "rest_relative_error", "recovered",
+        "recovery_seconds",
         "out_of_plane_rms", "design_relative_error", "train_relative_error", "mse",
         "feedback_creases", "wall_seconds", "real_time_factor")
 
@@ -46,14 +50,16 @@ def study(seeds=(0, 1, 2)) -> None:
     done = set()
     if os.path.exists(path):
         with open(path) as f:
-            done = {(r["grouping"], r["feedback_fraction"], r["seed"])
-                    for r in map(json.loads, f)}
-    todo = [(g, ff, s) for g, ff in STUDY for s in seeds if (g, ff, s) not in done]
-    for g, ff, s in tqdm(todo, desc="manipulator study"):
-        row = {"grouping": g, "feedback_fraction": ff, "seed": s}
+            done = {(r["grouping"], r["feedback_fraction"], r["feedback_selection"],
+                     r["seed"]) for r in map(json.loads, f)}
+    todo = [(g, ff, sel, s) for g, ff, sel in STUDY for s in seeds
+            if (g, ff, sel, s) not in done]
+    for g, ff, sel, s in tqdm(todo, desc="manipulator study"):
+        row = {"grouping": g, "feedback_fraction": ff, "feedback_selection": sel, "seed": s}
         try:
-            rep = OrigamiManipulator(grouping=g, feedback_fraction=ff, seed=s).experiment(
-                "circle", closed_seconds=60.0, rest_seconds=120.0)[0]
+            rep = OrigamiManipulator(grouping=g, feedback_fraction=ff, feedback_selection=sel,
+                                     seed=s).experiment("circle", closed_seconds=60.0,
+                                                        rest_seconds=180.0)[0]
             row.update({k: rep[k] for k in KEYS})
         except ValueError as exc:  # a grouping whose workspace misses the circle
             row["error"] = str(exc)

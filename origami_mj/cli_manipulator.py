@@ -23,9 +23,9 @@ def add_manipulator_args(pb) -> None:
     pb.add_argument("--size", type=float, default=None,
                     help="manipulator: the path's diameter (circle) or width (figure8), m "
                          "(default 4 mm / 5 mm)")
-    pb.add_argument("--rest-seconds", type=float, default=120.0,
+    pb.add_argument("--rest-seconds", type=float, default=180.0,
                     help="manipulator: seconds of the closed loop from total rest (the "
-                         "recovery check; the circle needs ~80 s)")
+                         "recovery check; the circle takes ~130 s)")
     pb.add_argument("--grouping", default="left-center-right",
                     help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
 

@@ -99,7 +99,9 @@ class OrigamiManipulator(ReservoirRobot):
         columns, rows: vertices across and along the strip (3 x 9: the crawler's strip).
         grouping: one of :data:`GROUPINGS`.
         feedback_fraction: the share of each group's creases that are feedback creases
-            (a seeded random subset, as 5.3.2's 30 %; 1.0 = every crease of the group).
+            (1.0 = every crease of the group); the others are passive sensor creases.
+        feedback_selection: how that share is picked: 'spread' (evenly along the strip,
+            the default) or 'random' (a seeded random subset, as 5.3.2's 30 %).
         frequency: the path's frequency, Hz (0.5-1 Hz in the issue; 0.5 default).
         node_mass: kg per vertex (1 g; the appendix's 10 g makes the strip's folding so
             slow that its tip moves at 0.5 Hz a fifth as far as held still: measured,
@@ -112,7 +114,8 @@ class OrigamiManipulator(ReservoirRobot):
     """
 
     def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
-                 feedback_fraction: float = 0.5, frequency: float = 0.5,
+                 feedback_fraction: float = 0.5, feedback_selection: str = "spread",
+                 frequency: float = 0.5,
                  node_mass: float = 1e-3, **robot_kwargs):
         columns = check_count("columns", columns, minimum=3)
         rows = check_count("rows", rows, minimum=3)
@@ -146,10 +149,21 @@ class OrigamiManipulator(ReservoirRobot):
                        row >= 2 * rows / 3 - 0.5),
         }[grouping]
         groups = tuple(folds[mk] for mk in masks)
-        rng = np.random.default_rng(robot_kwargs.get("seed", 0) + 7919)
+        if feedback_selection not in ("spread", "random"):
+            raise ValueError(f"feedback_selection={feedback_selection!r} is invalid: must "
+                             "be 'spread' or 'random'")
         if feedback_fraction < 1:
-            groups = tuple(np.sort(rng.choice(g, max(1, int(round(feedback_fraction * len(g)))),
-                                              replace=False)) for g in groups)
+            rng = np.random.default_rng(robot_kwargs.get("seed", 0) + 7919)
+            picked = []
+            for g in groups:
+                k = max(1, int(round(feedback_fraction * len(g))))
+                if feedback_selection == "random":
+                    picked.append(np.sort(rng.choice(g, k, replace=False)))
+                else:  # evenly along the strip: sorted by row, then column
+                    o = g[np.lexsort((mid[np.searchsorted(folds, g), 0],
+                                      mid[np.searchsorted(folds, g), 1]))]
+                    picked.append(np.sort(o[np.round(np.linspace(0, len(o) - 1, k)).astype(int)]))
+            groups = tuple(picked)
         self.base_nodes = np.asarray(p.node_sets["bottom_edge"], dtype=int)
         self.tip_node = int(p.node_sets["top_edge"][-1])
         fixed = {ax: self.base_nodes for ax in ("x", "y", "z")}
@@ -271,7 +285,7 @@ class OrigamiManipulator(ReservoirRobot):
 
     def design(self, trajectory: str = "circle", size: float | None = None,
                iterations: int = 8, periods: int = 3, gain: float = 0.8,
-               max_signal: float = 2.5) -> dict:
+               max_signal: float = 2.5, damping: float = 0.1) -> dict:
         """Find the teacher signals whose teacher-forced tip traces ``trajectory``.
 
         Args:
@@ -281,6 +295,8 @@ class OrigamiManipulator(ReservoirRobot):
             iterations: harmonic learning-control updates, each after ``periods``
                 periods of teacher forcing with the current signals.
             gain: the update's step (1 = the full linear correction).
+            damping: the updates' Tikhonov damping, a fraction of the largest singular
+                value of the response at f.
             max_signal: the largest |z| the signals may need (tanh(2.5) = 0.987 of the
                 feedback weight): a larger path is outside the workspace.
 
@@ -298,9 +314,14 @@ class OrigamiManipulator(ReservoirRobot):
         path = self._path_coefficients(trajectory, float(size))
         # 3-D targets (nothing out of the plane); least squares for two groups
         G = {h: ident[h] for h in path}
-        pinv = {h: np.linalg.pinv(G[h]) for h in path}
+        # damped least squares (Tikhonov, the same absolute damping at every harmonic: a
+        # direction the tip barely moves in at some harmonic is not chased with large
+        # signals that saturate the groups; measured: plain inverses blew up on seeds 1-2)
+        lam = damping * np.linalg.svd(G[1], compute_uv=False)[0]
+        pinv = {h: np.linalg.solve(G[h].conj().T @ G[h] + lam ** 2 * np.eye(G[h].shape[1]),
+                                   G[h].conj().T) for h in path}
         U = {h: pinv[h] @ (basis[:2].T @ path[h]) for h in path}
-        U[0] = U[0].real
+        U[0] = np.zeros(self.n_channels)  # no static signals (see the centre below)
         self.teacher = {"trajectory": trajectory, "size": float(size), "plane": basis,
                         "center": ident["center"], "path": path, "signals": U,
                         "identification": {k: v for k, v in ident.items() if k != "center"}}
@@ -319,14 +340,18 @@ class OrigamiManipulator(ReservoirRobot):
             t = t0 + np.arange(n) * self.sample_period
             rec = self.run(n, targets=self.teacher_signals(t))
             tip, tt = rec.extra["tip"][-n_per:], t[-n_per:]
-            q = tip - ident["center"]
+            # the path is centred where the forced tip's mean lies: pulling the mean back
+            # to the rest position would take static signals in directions the tip
+            # barely moves in statically (measured: the learning then diverged)
+            self.teacher["center"] = tip.mean(axis=0)
+            q = tip - self.teacher["center"]
             err = phase_aligned_path_error(tip, self.target_path(
                 np.r_[tt, tt[-1] + np.arange(1, n_per + 1) * self.sample_period]), n_per)[0]
             history.append(err / size)
             for h in path:
-                Q = q.mean(axis=0) if h == 0 else _coefficient(q, tt, h * w)
-                step = gain * pinv[h] @ (basis[:2].T @ path[h] - Q)
-                U[h] = U[h] + (step.real if h == 0 else step)
+                if h:
+                    U[h] = U[h] + gain * pinv[h] @ (basis[:2].T @ path[h]
+                                                    - _coefficient(q, tt, h * w))
         self.teacher["design_history"] = history
         self.teacher["design_relative_error"] = history[-1] if history else None
         return self.teacher
@@ -379,7 +404,8 @@ class OrigamiManipulator(ReservoirRobot):
         ``path_size`` (m), ``relative_error``; ``recovered``: the closed loop started from
         total rest (the undeformed strip at rest, the readout's output as its only input)
         reaches ``relative_error`` <= ``tolerance`` over its last ``min(10 s, half)``;
-        ``rest_relative_error`` that value; ``windows``: relative error per
+        ``rest_relative_error`` that value, ``recovery_seconds`` (s, the start of the
+        first 10 s window from which all are within ``tolerance``); ``windows``: relative error per
         ``window_seconds`` of the closed loop; ``mse`` (the readout's outputs against
         the teacher signals continued in time, closed loop) and ``train_mse``;
         ``design_relative_error`` (teacher forcing's own residual); ``wall_seconds``.
@@ -433,6 +459,7 @@ class OrigamiManipulator(ReservoirRobot):
             "train_noise": noise,
             "recovered": None,
             "rest_relative_error": None,
+            "recovery_seconds": None,
         }
         rc = None
         if from_rest:
@@ -443,6 +470,14 @@ class OrigamiManipulator(ReservoirRobot):
             rest = self.path_error(rc, skip=rest_seconds - last)
             report["rest_relative_error"] = rest["relative_error"]
             report["recovered"] = bool(rest["relative_error"] <= tolerance)
+            # when it got there: the start of the first 10 s window from which every
+            # window is within the tolerance
+            nw10 = int(round(10.0 / self.sample_period))
+            errs = [self.path_error(_slice_run(rc, a, a + nw10), window=None)["relative_error"]
+                    for a in range(0, len(rc.time) - nw10 + 1, nw10)]
+            good = [all(e <= tolerance for e in errs[i:]) for i in range(len(errs))]
+            report["recovery_seconds"] = (10.0 * good.index(True)
+                                          if report["recovered"] and True in good else None)
         report["wall_seconds"] = time.perf_counter() - t0
         sim_s = train_seconds + closed_seconds + (len(rc.time) * self.sample_period
                                                   if from_rest else 0.0)
