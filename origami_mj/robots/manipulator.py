@@ -47,10 +47,13 @@ from origami_mj.validation import check_count
 
 from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
 
-__all__ = ["GROUPINGS", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
+__all__ = ["GROUPINGS", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
            "phase_aligned_path_error"]
 
 TRAJECTORIES = ("circle", "figure8")
+TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
+"""The training states' white noise (rad) per path: the lever of the closed loop's
+accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
 GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "base-tip")
 """How the fold creases split into the feedback groups (one readout output each):
 'left-center-right' (default: across the width; every fold crease is a feedback
@@ -114,7 +117,7 @@ class OrigamiManipulator(ReservoirRobot):
     """
 
     def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
-                 feedback_fraction: float = 0.5, feedback_selection: str = "spread",
+                 feedback_fraction: float = 0.3, feedback_selection: str = "spread",
                  frequency: float = 0.5,
                  node_mass: float = 1e-3, **robot_kwargs):
         columns = check_count("columns", columns, minimum=3)
@@ -393,7 +396,7 @@ class OrigamiManipulator(ReservoirRobot):
 
     def experiment(self, trajectory: str = "circle", size: float | None = None,
                    train_seconds: float = 100.0, washout: float = 15.0,
-                   closed_seconds: float = 60.0, noise: float = 5e-3, ridge: float = 0.0,
+                   closed_seconds: float = 60.0, noise: float | None = None, ridge: float = 0.0,
                    from_rest: bool = True, window_seconds: float = 60.0,
                    record_every: int = 0, tolerance: float = 0.05,
                    rest_seconds: float | None = None) -> tuple:
@@ -409,6 +412,7 @@ class OrigamiManipulator(ReservoirRobot):
         ``window_seconds`` of the closed loop; ``mse`` (the readout's outputs against
         the teacher signals continued in time, closed loop) and ``train_mse``;
         ``design_relative_error`` (teacher forcing's own residual); ``wall_seconds``.
+        ``noise``: the training states' white noise, rad (None: :data:`TRAIN_NOISE`).
         """
         self._check_trajectory(trajectory)
         for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
@@ -423,6 +427,7 @@ class OrigamiManipulator(ReservoirRobot):
                 and rest_seconds >= 2 * period):
             raise ValueError(f"rest_seconds={rest_seconds!r} is invalid: must be >= "
                              f"{2 * period:g} s (two periods)")
+        noise = TRAIN_NOISE[trajectory] if noise is None else noise
         t0 = time.perf_counter()
         d = self.design(trajectory, size)
         tr = self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
@@ -483,6 +488,57 @@ class OrigamiManipulator(ReservoirRobot):
                                                   if from_rest else 0.0)
         report["real_time_factor"] = sim_s / report["wall_seconds"]
         return report, tr, cl, rc
+
+    def switch_experiment(self, first: str = "circle", second: str = "figure8",
+                          train_seconds: float = 100.0, washout: float = 15.0,
+                          part_seconds: float = 40.0, settle_seconds: float = 10.0,
+                          blend_seconds: float = 2.0, record_every: int = 0) -> tuple:
+        """A closed loop that switches from ``first`` to ``second`` by an input.
+
+        A readout is trained for each path (its own design and teacher forcing, the
+        noise of :data:`TRAIN_NOISE`); the input selects the readout that closes the
+        loop, the new one blended in over ``blend_seconds`` (as the quadruped's gait
+        switch). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
+        forcing), runs ``part_seconds`` on it, then the input switches. Report:
+        ``first_relative_error`` (the first part against its path) and
+        ``second_relative_error`` (the second part after ``settle_seconds``, against
+        the second path), with the paths' sizes; returns (report, closed-loop run).
+        """
+        self._check_trajectory(first)
+        self._check_trajectory(second)
+        if not (math.isfinite(part_seconds) and part_seconds >= settle_seconds
+                + 2.0 / self.frequency):
+            raise ValueError(f"part_seconds={part_seconds!r} is invalid: must be >= "
+                             f"settle_seconds + two periods")
+        t0 = time.perf_counter()
+        designs, readouts = {}, {}
+        for traj in (first, second):
+            designs[traj] = self.design(traj)
+            self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
+                       noise=TRAIN_NOISE[traj])
+            readouts[traj] = self.readout
+        self.teacher, self.readout = designs[first], readouts[first]
+        ns = int(round(settle_seconds / self.sample_period))
+        t = float(self.data.time) + np.arange(ns) * self.sample_period
+        self.run(ns, targets=self.teacher_signals(t))
+        n1 = int(round(part_seconds / self.sample_period))
+        nb = max(1, int(round(blend_seconds / self.sample_period)))
+        Wa, Wb = readouts[first].weights, readouts[second].weights
+        switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
+        cl = self.run(2 * n1, closed_loop=True, switch=switch, record_every=record_every)
+        e1 = self.path_error(_slice_run(cl, 0, n1))
+        self.teacher = designs[second]
+        e2 = self.path_error(_slice_run(cl, n1 + ns, 2 * n1))
+        self.readout = readouts[second]
+        report = {"robot": "manipulator", "first": first, "second": second,
+                  "first_relative_error": e1["relative_error"],
+                  "second_relative_error": e2["relative_error"],
+                  "first_path_size": designs[first]["size"],
+                  "second_path_size": designs[second]["size"],
+                  "part_seconds": part_seconds, "settle_seconds": settle_seconds,
+                  "wall_seconds": time.perf_counter() - t0}
+        cl.extra["designs"] = designs
+        return report, cl
 
     def default_size(self, trajectory: str) -> float:
         """The default path size, m: 4 mm circle diameter, 5 mm figure-eight width
