@@ -80,7 +80,7 @@ def steady(seconds: float = 600.0) -> dict:
     return out
 
 
-def accuracy(steps=(0.005, 0.004, 0.002, 0.001, 0.0005), ref_step=0.00025) -> dict:
+def accuracy(steps=(0.005, 0.0025, 0.002, 0.001, 0.0005), ref_step=0.00025) -> dict:
     base = OrigamiManipulator()
     design = base.design("circle")
     n = 2000  # 20 s of 10 ms samples

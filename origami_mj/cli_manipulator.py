@@ -26,6 +26,9 @@ def add_manipulator_args(pb) -> None:
     pb.add_argument("--rest-seconds", type=float, default=180.0,
                     help="manipulator: seconds of the closed loop from total rest (the "
                          "recovery check; the circle takes ~130 s)")
+    pb.add_argument("--switch-path", choices=["circle", "figure8"], default=None,
+                    help="manipulator: after --seconds on --trajectory, the input switches "
+                         "the loop to this path (a readout per path)")
     pb.add_argument("--grouping", default="left-center-right",
                     help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
 
@@ -77,6 +80,16 @@ def run_manipulator(args, view: dict) -> dict:
     train = 100.0 if args.train_seconds is None else args.train_seconds
     seconds = 30.0 if args.seconds is None else args.seconds
     record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
+    if args.switch_path is not None:
+        rep, cl = robot.switch_experiment(args.trajectory, args.switch_path,
+                                          train_seconds=train, part_seconds=seconds,
+                                          record_every=record)
+        if args.video:
+            robot.teacher = cl.extra["designs"][args.trajectory]
+            _video(args, robot, cl, record, view)
+            rep["video"] = args.video
+        rep["wall_seconds"] = time.perf_counter() - t0
+        return rep
     rep, tr, cl, rc = robot.experiment(args.trajectory, size=args.size, train_seconds=train,
                                        closed_seconds=seconds, record_every=record,
                                        rest_seconds=args.rest_seconds)
@@ -84,13 +97,18 @@ def run_manipulator(args, view: dict) -> dict:
                                "relative_error", "recovered", "rest_relative_error", "mse")}
     out.update({k: v for k, v in rep.items() if k not in out and k != "windows"})
     if args.video:
-        from origami_mj.rendering.overlay import Overlay
-        from origami_mj.rendering.video import write_video
-
-        panel = TracePanel(robot, cl, max(1, args.width // 2), args.height)
-        write_video(args.video, robot.built, cl.qpos, fps=1.0 / (record * robot.sample_period),
-                    width=args.width, height=args.height,
-                    overlay=Overlay(times=cl.qpos_time, panel=panel), **view)
+        _video(args, robot, cl, record, view)
         out["video"] = args.video
     out["wall_seconds"] = time.perf_counter() - t0
     return out
+
+
+def _video(args, robot, cl, record: int, view: dict) -> None:
+    """The arm beside the tip's trace over ``robot.teacher``'s path."""
+    from origami_mj.rendering.overlay import Overlay
+    from origami_mj.rendering.video import write_video
+
+    panel = TracePanel(robot, cl, max(1, args.width // 2), args.height)
+    write_video(args.video, robot.built, cl.qpos, fps=1.0 / (record * robot.sample_period),
+                width=args.width, height=args.height,
+                overlay=Overlay(times=cl.qpos_time, panel=panel), **view)
