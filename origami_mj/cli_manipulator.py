@@ -29,6 +29,9 @@ def add_manipulator_args(pb) -> None:
     pb.add_argument("--switch-path", choices=["circle", "figure8"], default=None,
                     help="manipulator: after --seconds on --trajectory, the input switches "
                          "the loop to this path (a readout per path)")
+    pb.add_argument("--cue-seconds", type=float, default=0.0,
+                    help="manipulator --switch-path: the input is a cue of this many "
+                         "seconds of the new path's signals (0: a readout switch)")
     pb.add_argument("--grouping", default="left-center-right",
                     help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
 
@@ -83,7 +86,7 @@ def run_manipulator(args, view: dict) -> dict:
     if args.switch_path is not None:
         rep, cl = robot.switch_experiment(args.trajectory, args.switch_path,
                                           train_seconds=train, part_seconds=seconds,
-                                          record_every=record)
+                                          cue_seconds=args.cue_seconds, record_every=record)
         if args.video:
             robot.teacher = cl.extra["designs"][args.trajectory]
             _video(args, robot, cl, record, view)

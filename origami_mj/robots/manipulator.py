@@ -492,7 +492,8 @@ class OrigamiManipulator(ReservoirRobot):
     def switch_experiment(self, first: str = "circle", second: str = "figure8",
                           train_seconds: float = 100.0, washout: float = 15.0,
                           part_seconds: float = 40.0, settle_seconds: float = 10.0,
-                          blend_seconds: float = 2.0, record_every: int = 0) -> tuple:
+                          blend_seconds: float = 2.0, cue_seconds: float = 0.0,
+                          record_every: int = 0) -> tuple:
         """A closed loop that switches from ``first`` to ``second`` by an input.
 
         A readout is trained for each path (its own design and teacher forcing, the
@@ -503,6 +504,10 @@ class OrigamiManipulator(ReservoirRobot):
         ``first_relative_error`` (the first part against its path) and
         ``second_relative_error`` (the second part after ``settle_seconds``, against
         the second path), with the paths' sizes; returns (report, closed-loop run).
+        ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
+        signals fed to the groups for that long (open loop) before the loop closes on
+        the second readout (needed where the second cycle's basin does not reach the
+        first's states: the figure-eight's, measured in BENCHMARKS.md).
         """
         self._check_trajectory(first)
         self._check_trajectory(second)
@@ -524,8 +529,19 @@ class OrigamiManipulator(ReservoirRobot):
         n1 = int(round(part_seconds / self.sample_period))
         nb = max(1, int(round(blend_seconds / self.sample_period)))
         Wa, Wb = readouts[first].weights, readouts[second].weights
-        switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
-        cl = self.run(2 * n1, closed_loop=True, switch=switch, record_every=record_every)
+        if cue_seconds > 0:
+            c1 = self.run(n1, closed_loop=True, record_every=record_every)
+            self.teacher = designs[second]
+            nc = int(round(cue_seconds / self.sample_period))
+            t = float(self.data.time) + np.arange(nc) * self.sample_period
+            self.run(nc, targets=self.teacher_signals(t))
+            self.readout = readouts[second]
+            c2 = self.run(n1, closed_loop=True, record_every=record_every)
+            cl = _concat_runs(c1, c2)
+        else:
+            switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
+            cl = self.run(2 * n1, closed_loop=True, switch=switch, record_every=record_every)
+        self.teacher = designs[first]
         e1 = self.path_error(_slice_run(cl, 0, n1))
         self.teacher = designs[second]
         e2 = self.path_error(_slice_run(cl, n1 + ns, 2 * n1))
@@ -536,6 +552,7 @@ class OrigamiManipulator(ReservoirRobot):
                   "first_path_size": designs[first]["size"],
                   "second_path_size": designs[second]["size"],
                   "part_seconds": part_seconds, "settle_seconds": settle_seconds,
+                  "cue_seconds": cue_seconds,
                   "wall_seconds": time.perf_counter() - t0}
         cl.extra["designs"] = designs
         return report, cl
@@ -601,3 +618,11 @@ def _slice_run(run: RobotRun, a: int, b: int) -> RobotRun:
     sub = replace(run, time=run.time[a:b], outputs=run.outputs[a:b])
     sub.extra = {"tip": run.extra["tip"][a:b]}
     return sub
+
+
+def _concat_runs(a: RobotRun, b: RobotRun) -> RobotRun:
+    """Two consecutive closed-loop runs as one (time, outputs, tip, qpos)."""
+    run = replace(a, time=np.r_[a.time, b.time], outputs=np.r_[a.outputs, b.outputs],
+                  qpos=np.r_[a.qpos, b.qpos], qpos_time=np.r_[a.qpos_time, b.qpos_time])
+    run.extra = {"tip": np.r_[a.extra["tip"], b.extra["tip"]]}
+    return run
