@@ -13,7 +13,8 @@ benchmarks/results/manipulator/study.jsonl as it finishes (a rerun skips done li
 ``steady``: the default design's closed loop for 600 s, the relative error per 60 s
 window (steady.json). ``accuracy``: teacher forcing with the designed circle signals for
 20 s at each timestep, the tip's largest distance from the 0.25 ms run, the closed
-loop's relative error and the wall time per simulated second, all in this one process
+loop's relative error and the wall time per simulated second (best of three), all in
+this one process
 (accuracy.json). Units: m, s.
 """
 
@@ -87,12 +88,16 @@ def accuracy(steps=(0.005, 0.0025, 0.002, 0.001, 0.0005), ref_step=0.00025) -> d
     t = np.arange(n) * base.sample_period
     z = base.teacher_signals(t)
 
-    def forced(dt):
+    def forced(dt, repeats=3):
         r = OrigamiManipulator(timestep=dt)
         r.teacher = design
-        t0 = time.perf_counter()
-        rec = r.run(n, targets=z)
-        return r, rec, (time.perf_counter() - t0) / (n * r.sample_period)
+        best = float("inf")
+        for _ in range(repeats):  # best of three: the machine is shared
+            r.reset()
+            t0 = time.perf_counter()
+            rec = r.run(n, targets=z)
+            best = min(best, time.perf_counter() - t0)
+        return r, rec, best / (n * r.sample_period)
 
     _, ref, ref_cost = forced(ref_step)
     rows = []
