@@ -103,3 +103,22 @@ def test_env_reward_is_the_tip_distance():
     assert info["distance"] == pytest.approx(0.002, abs=5e-4)
     with pytest.raises(ValueError, match="task='grab'"):
         gym.make("origami_mj/OrigamiManipulator-v0", task="grab")
+
+
+def test_cli_json_keys(capsys):
+    import json
+
+    from origami_mj.cli import main
+
+    assert main(["robot", "manipulator", "--trajectory", "circle", "--train-seconds", "30",
+                 "--seconds", "4", "--rest-seconds", "4", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for key in ("tip_rms_error", "path_size", "relative_error", "recovered", "mse",
+                "wall_seconds"):
+        assert key in out
+    assert out["path_size"] == 0.004 and isinstance(out["recovered"], bool)
+    assert out["relative_error"] == pytest.approx(out["tip_rms_error"] / out["path_size"])
+    # 4 s from rest is far too short to recover (the circle takes ~20-30 s)
+    assert out["recovered"] is False
+    with pytest.raises(SystemExit):
+        main(["robot", "manipulator", "--trajectory", "square", "--json"])
