@@ -88,31 +88,32 @@ def accuracy(steps=(0.005, 0.0025, 0.002, 0.001, 0.0005), ref_step=0.00025) -> d
     t = np.arange(n) * base.sample_period
     z = base.teacher_signals(t)
 
-    def forced(dt, repeats=3):
+    def forced(dt):
         r = OrigamiManipulator(timestep=dt)
         r.teacher = design
-        best = float("inf")
-        for _ in range(repeats):  # best of three: the machine is shared
+        return r, r.run(n, targets=z)
+
+    robots = {dt: forced(dt) for dt in (ref_step, *steps)}
+    # wall time: best of three rounds, the configurations interleaved in each round (the
+    # machine is shared: a load change then hits every configuration alike)
+    cost = {dt: float("inf") for dt in robots}
+    for _ in range(3):
+        for dt, (r, _) in robots.items():
             r.reset()
             t0 = time.perf_counter()
-            rec = r.run(n, targets=z)
-            best = min(best, time.perf_counter() - t0)
-        return r, rec, best / (n * r.sample_period)
-
-    _, ref, ref_cost = forced(ref_step)
+            r.run(n, targets=z)
+            cost[dt] = min(cost[dt], (time.perf_counter() - t0) / (n * r.sample_period))
+    ref = robots[ref_step][1]
+    ref_cost = cost[ref_step]
     rows = []
     for dt in steps:
-        try:
-            r, rec, cost = forced(dt)
-        except Exception as exc:  # noqa: BLE001 (a diverging step is a result)
-            rows.append({"timestep": dt, "error": str(exc)[:200]})
-            continue
+        r, rec = robots[dt]
         dev = float(np.linalg.norm(rec.extra["tip"] - ref.extra["tip"], axis=1).max())
         r.reset()
         rep = r.experiment("circle", closed_seconds=30.0, from_rest=False)[0]
         rows.append({"timestep": dt, "tip_max_deviation": dev,
                      "tip_max_deviation_over_size": dev / design["size"],
-                     "wall_per_sim_second": cost, "cost_vs_reference": cost / ref_cost,
+                     "wall_per_sim_second": cost[dt], "cost_vs_reference": cost[dt] / ref_cost,
                      "closed_loop_relative_error": rep["relative_error"]})
     out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py accuracy",
            "reference_timestep": ref_step, "reference_wall_per_sim_second": ref_cost,

@@ -3,33 +3,35 @@
 The text applies physical reservoir computing "to design origami based manipulator to
 generate desired end-effector trajectory" (Section 5.6's opening; Chapter 6.2) without a
 design. This one is built from the text's own structures: the 5.3.2 pattern-generation
-reservoir (a Miura-ori sheet, feedback creases in two groups "for the two components of
-2D trajectories", no input creases) cut to the Miura strip of the crawler (Section 5.6.1:
-3 x 9 vertices, a = 1.1 b as in the appendix), with the appendix material (C.1/C.2 in SI,
-:mod:`origami_mj.units`) whose slow folding closes the loop.
+reservoir (a Miura-ori sheet, 30 % of its creases feedback creases in groups, the rest
+sensors, no input creases) cut to the Miura strip of the crawler (Section 5.6.1: 3 x 9
+vertices, a = 1.1 b as in the appendix), with the appendix material (C.1/C.2 in SI,
+:mod:`origami_mj.units`) whose slow folding closes the loop, its vertices 1 g instead of
+10 g (see :class:`OrigamiManipulator`'s ``node_mass``).
 
 Structure: the strip hangs under gravity from its clamped top edge (every vertex of that
 row fixed in x, y and z); the free bottom corner carries the MuJoCo site ``tip``, the
-end-effector. Hanging keeps gravity a tension along the strip (a cantilever of this soft
-material sags by a third of its length). The fold creases of the left and the right half
-of the strip are the two feedback groups (:data:`GROUPINGS` lists the alternatives the
-benchmark compares): folding both halves alike lifts and swings the tip, folding them
-differently bends the strip sideways, so the two signals reach a two-dimensional tip
-workspace.
+end-effector. Hanging keeps gravity a tension along the strip (as a cantilever the
+appendix strip sags by a third of its length). The fold creases across the width (left,
+center, right) are the three feedback groups (:data:`GROUPINGS` lists the alternatives
+the benchmark compares): the tip moves in three dimensions, and three signals are what
+it takes to keep it in the path's plane (two groups leave ~4 % out-of-plane error).
 
-Teacher signals. A circle (or figure-eight) at the tip is not two sinusoids on the
+Teacher signals. A circle (or figure-eight) at the tip is not a set of sinusoids on the
 groups: the tip's response is coupled, lagging and nonlinear. :meth:`OrigamiManipulator.
 design` identifies the tip's complex response to each group at each harmonic of the path
-frequency f (0, f, 2f, 3f), takes the tip's plane as the best-fitting plane of that
-response, and iterates the harmonic coefficients of the group signals (a harmonic form of
-iterative learning control) until the teacher-forced tip traces the target path. Those
-signals are the teacher signals of Section 5.3.2's protocol: teacher forcing (100 s, the
-first 15 s washout), the readout fitted by pseudo-inverse on the noisy crease angles
-(Eq. 5.15), then the closed loop (Eq. 5.16): the readout of the strip's own crease angles
-generates the group signals, and the tip follows the path.
+frequency f (f, 2f, 3f), puts the path's plane where the tip moves most easily, and
+iterates the harmonic coefficients of the group signals (a harmonic form of iterative
+learning control, damped least squares) until the teacher-forced tip traces the target
+path; the path is centred on the forced tip's mean. Those signals are the teacher
+signals of Section 5.3.2's protocol: teacher forcing (100 s, the first 15 s washout), the
+readout fitted by pseudo-inverse on the noisy crease angles (Eq. 5.15), then the closed
+loop (Eq. 5.16): the readout of the strip's own crease angles generates the group
+signals, and the tip follows the path.
 
 Units: SI (m, s, rad). Errors: the tip's RMS distance to the target path at the best
-time shift within one period (phase-aligned; a constant phase is not an error).
+time shift within one period (phase-aligned; a constant phase is not an error), per
+10 s window (:meth:`OrigamiManipulator.path_error`).
 """
 
 from __future__ import annotations
