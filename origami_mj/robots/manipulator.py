@@ -58,10 +58,11 @@ TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
 accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
 GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "base-tip")
 """How the fold creases split into the feedback groups (one readout output each):
-'left-center-right' (default: across the width; every fold crease is a feedback
-crease), 'left-right-tip' (the upper half's left and right creases and the lower half), 'thirds' (along the length), and the two-group
-'left-right' / 'base-tip' (two groups cannot cancel the tip's motion out of the path's
-plane: BENCHMARKS.md compares them)."""
+'left-center-right' (default: across the width), 'left-right-tip' (the upper half's
+left and right creases and the lower half), 'thirds' (along the length), and the
+two-group 'left-right' / 'base-tip' (two groups cannot cancel the tip's motion out of
+the path's plane: BENCHMARKS.md compares them). ``feedback_fraction`` of each group's
+creases are fed back, the rest are passive sensors."""
 
 
 def manipulator_pattern(columns: int = 3, rows: int = 9, a: float = 0.011, b: float = 0.010,
