@@ -3,6 +3,8 @@
     nice -n 10 .venv/bin/python benchmarks/manipulator.py study      # ~6 min, resumable
     nice -n 10 .venv/bin/python benchmarks/manipulator.py steady     # 600 s closed loop, ~1 min
     nice -n 10 .venv/bin/python benchmarks/manipulator.py accuracy   # timestep table, ~2 min
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py figure8    # noise sweep, ~2 min
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py material   # why 1 g, ~1 min
 
 ``study``: the circle experiment of ``origami-mj robot manipulator`` (design, 100 s of
 teacher forcing with 15 s washout, 60 s of closed loop, 180 s of closed loop from total
@@ -122,15 +124,71 @@ def accuracy(steps=(0.005, 0.0025, 0.002, 0.001, 0.0005), ref_step=0.00025) -> d
     return out
 
 
+def figure8(noises=(1e-4, 3e-4, 1e-3)) -> dict:
+    """The figure-eight's closed loop (80 s) and from rest (180 s) per training noise."""
+    from origami_mj.robots.manipulator import _slice_run
+
+    rows = []
+    for nz in noises:
+        r = OrigamiManipulator()
+        rep, tr, cl, rc = r.experiment("figure8", closed_seconds=80.0, rest_seconds=180.0,
+                                       noise=nz)
+        n4 = int(round(4.0 / r.sample_period))
+        w4 = [r.path_error(_slice_run(cl, a, a + n4), window=None)["relative_error"]
+              for a in range(0, len(cl.time) - n4 + 1, n4)]
+        rows.append({"noise": nz, "relative_error": rep["relative_error"],
+                     "first_4s": w4[0], "last_4s": w4[-1], "worst_4s": max(w4),
+                     "rest_relative_error": rep["rest_relative_error"],
+                     "recovered": rep["recovered"]})
+    out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py figure8",
+           "rows": rows}
+    atomic_write_json(os.path.join(OUT, "figure8.json"), out, indent=1)
+    return out
+
+
+def material() -> dict:
+    """Why 1 g vertices: the tip's response (singular values, m per unit signal) held
+    still and at the path frequency, and the bars' largest strain under full signals
+    (unit sines, 10 s), for the appendix's 10 g, 1 g, and 10 g with 10x stiffer hinges."""
+    import math
+
+    rows = []
+    for label, kw in (("10 g", {"node_mass": 0.01}), ("1 g (default)", {}),
+                      ("10 g, hinges 10x", {"node_mass": 0.01, "stiffness_scale": 10.0})):
+        r = OrigamiManipulator(**kw)
+        ident = r.identify(harmonics=(1,))
+        row = {"material": label,
+               "static_sv": np.linalg.svd(ident[0], compute_uv=False).tolist(),
+               "at_f_sv": np.linalg.svd(ident[1], compute_uv=False).tolist()}
+        r.reset()
+        n = 1000
+        t = np.arange(n) * r.sample_period
+        z = np.column_stack([np.sin(2 * math.pi * t + c) for c in range(r.n_channels)])
+        try:
+            r.run(n, targets=z)
+            x = r.sim.node_positions()
+            row["max_strain_after_10s"] = float(np.abs(r.sim.pattern.bar_lengths(x)
+                                                       / r.sim.pattern.bar_lengths() - 1).max())
+        except Exception as exc:  # noqa: BLE001 (a diverging material is the result)
+            row["diverged"] = str(exc)[:160]
+        rows.append(row)
+    out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py material",
+           "rows": rows}
+    atomic_write_json(os.path.join(OUT, "material.json"), out, indent=1)
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("what", choices=["study", "steady", "accuracy"])
+    ap.add_argument("what", choices=["study", "steady", "accuracy", "figure8", "material"])
     a = ap.parse_args(argv)
     os.makedirs(OUT, exist_ok=True)
     if a.what == "study":
         study()
     else:
-        print(json.dumps(steady() if a.what == "steady" else accuracy(), indent=1))
+        run = {"steady": steady, "accuracy": accuracy, "figure8": figure8,
+               "material": material}[a.what]
+        print(json.dumps(run(), indent=1))
     return 0
 
 
