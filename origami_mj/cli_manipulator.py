@@ -25,7 +25,7 @@ def add_manipulator_args(pb) -> None:
                          "(default 4 mm / 5 mm)")
     pb.add_argument("--rest-seconds", type=float, default=180.0,
                     help="manipulator: seconds of the closed loop from total rest (the "
-                         "recovery check; the circle takes ~130 s)")
+                         "recovery check; the circle recovers in 20-30 s, BENCHMARKS.md)")
     pb.add_argument("--switch-path", choices=["circle", "figure8"], default=None,
                     help="manipulator: after --seconds on --trajectory, the input switches "
                          "the loop to this path (a readout per path)")
