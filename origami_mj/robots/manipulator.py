@@ -1,0 +1,631 @@
+"""The origami manipulator of Section 5.6: the reservoir moves an end-effector on a path.
+
+The text applies physical reservoir computing "to design origami based manipulator to
+generate desired end-effector trajectory" (Section 5.6's opening; Chapter 6.2) without a
+design. This one is built from the text's own structures: the 5.3.2 pattern-generation
+reservoir (a Miura-ori sheet, 30 % of its creases feedback creases in groups, the rest
+sensors, no input creases) cut to the Miura strip of the crawler (Section 5.6.1: 3 x 9
+vertices, a = 1.1 b as in the appendix), with the appendix material (C.1/C.2 in SI,
+:mod:`origami_mj.units`) whose slow folding closes the loop, its vertices 1 g instead of
+10 g (see :class:`OrigamiManipulator`'s ``node_mass``).
+
+Structure: the strip hangs under gravity from its clamped top edge (every vertex of that
+row fixed in x, y and z); the free bottom corner carries the MuJoCo site ``tip``, the
+end-effector. Hanging keeps gravity a tension along the strip (as a cantilever the
+appendix strip sags by a third of its length). The fold creases across the width (left,
+center, right) are the three feedback groups (:data:`GROUPINGS` lists the alternatives
+the benchmark compares): the tip moves in three dimensions, and three signals are what
+it takes to keep it in the path's plane (two groups leave ~4 % out-of-plane error).
+
+Teacher signals. A circle (or figure-eight) at the tip is not a set of sinusoids on the
+groups: the tip's response is coupled, lagging and nonlinear. :meth:`OrigamiManipulator.
+design` identifies the tip's complex response to each group at each harmonic of the path
+frequency f (f, 2f, 3f), puts the path's plane where the tip moves most easily, and
+iterates the harmonic coefficients of the group signals (a harmonic form of iterative
+learning control, damped least squares) until the teacher-forced tip traces the target
+path; the path is centred on the forced tip's mean. Those signals are the teacher
+signals of Section 5.3.2's protocol: teacher forcing (100 s, the first 15 s washout), the
+readout fitted by pseudo-inverse on the noisy crease angles (Eq. 5.15), then the closed
+loop (Eq. 5.16): the readout of the strip's own crease angles generates the group
+signals, and the tip follows the path.
+
+Units: SI (m, s, rad). Errors: the tip's RMS distance to the target path at the best
+time shift within one period (phase-aligned; a constant phase is not an error), per
+10 s window (:meth:`OrigamiManipulator.path_error`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from origami_mj.patterns.miura import miura_node_order, miura_ori
+from origami_mj.patterns.pattern import CreasePattern
+from origami_mj.reservoir.readout import mse
+from origami_mj.validation import check_count
+
+from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
+
+__all__ = ["GROUPINGS", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
+           "phase_aligned_path_error"]
+
+TRAJECTORIES = ("circle", "figure8")
+TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
+"""The training states' white noise (rad) per path: the lever of the closed loop's
+accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
+GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "base-tip")
+"""How the fold creases split into the feedback groups (one readout output each):
+'left-center-right' (default: across the width), 'left-right-tip' (the upper half's
+left and right creases and the lower half), 'thirds' (along the length), and the
+two-group 'left-right' / 'base-tip' (two groups cannot cancel the tip's motion out of
+the path's plane: BENCHMARKS.md compares them). ``feedback_fraction`` of each group's
+creases are fed back, the rest are passive sensors."""
+
+
+def manipulator_pattern(columns: int = 3, rows: int = 9, a: float = 0.011, b: float = 0.010,
+                        sector_angle: float = math.radians(50.0),
+                        fold_angle: float = math.radians(60.0)) -> CreasePattern:
+    """A Miura strip of ``columns`` x ``rows`` vertices hanging along -z (m, rad).
+
+    The sheet of :func:`~origami_mj.patterns.miura.miura_ori` rotated by +90 deg about x
+    (its y axis, the strip's length, points down): ``bottom_edge`` (row 0) is the top,
+    clamped edge, ``top_edge`` the free lower edge.
+    """
+    p = miura_ori(columns, rows, a=a, b=b, sector_angle=sector_angle, fold_angle=fold_angle)
+    x = p.nodes
+    # a proper rotation (det +1): the dihedral angles and their signs are unchanged
+    hung = np.column_stack([x[:, 0], x[:, 2], -x[:, 1]])
+    return replace(p, nodes=hung, name=f"manipulator_{columns}x{rows}")
+
+
+def phase_aligned_path_error(tip, target, period_samples: int) -> tuple[float, int]:
+    """RMS distance (m) of ``tip`` (T, 3) to ``target`` (T + period, 3) at the best shift.
+
+    ``target`` continues the path one period beyond the run; the shift s in
+    [0, period_samples) minimising the mean squared distance |tip_j - target_{j+s}|^2
+    is returned with the RMS distance at it.
+    """
+    tip = np.asarray(tip, dtype=float)
+    target = np.asarray(target, dtype=float)
+    n = len(tip)
+    if target.shape[0] < n + period_samples - 1:
+        raise ValueError(f"target has {target.shape[0]} rows: needs >= {n + period_samples - 1}")
+    errs = [np.mean(np.sum((tip - target[s:s + n]) ** 2, axis=1)) for s in range(period_samples)]
+    s = int(np.argmin(errs))
+    return float(math.sqrt(errs[s])), s
+
+
+class OrigamiManipulator(ReservoirRobot):
+    """The hanging Miura-strip manipulator (see the module docstring).
+
+    Args:
+        columns, rows: vertices across and along the strip (3 x 9: the crawler's strip).
+        grouping: one of :data:`GROUPINGS`.
+        feedback_fraction: the share of each group's creases that are feedback creases
+            (1.0 = every crease of the group); the others are passive sensor creases.
+        feedback_selection: how that share is picked: 'spread' (evenly along the strip,
+            the default) or 'random' (a seeded random subset, as 5.3.2's 30 %).
+        frequency: the path's frequency, Hz (0.5-1 Hz in the issue; 0.5 default).
+        node_mass: kg per vertex (1 g; the appendix's 10 g makes the strip's folding so
+            slow that its tip moves at 0.5 Hz a fifth as far as held still: measured,
+            BENCHMARKS.md). Mass sets only the time scale of this model (its damping
+            2 zeta sqrt(EA m / l) scales with sqrt(m)): 1 g at 0.5 Hz is the appendix
+            strip at 0.16 Hz. Stiffer hinges instead (``stiffness_scale``) overpower the
+            appendix's soft bars: at 10x they stretch past 20 % (measured).
+        **robot_kwargs: see :class:`ReservoirRobot` (seed, timestep, sample_period, ...);
+            ``contact`` is off (nothing to touch) and the top row is clamped.
+    """
+
+    def __init__(self, columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
+                 feedback_fraction: float = 0.3, feedback_selection: str = "spread",
+                 frequency: float = 0.5,
+                 node_mass: float = 1e-3, **robot_kwargs):
+        columns = check_count("columns", columns, minimum=3)
+        rows = check_count("rows", rows, minimum=3)
+        if grouping not in GROUPINGS:
+            raise ValueError(f"grouping={grouping!r} is invalid: must be one of {GROUPINGS}")
+        if not (np.isfinite(feedback_fraction) and 0 < feedback_fraction <= 1):
+            raise ValueError(f"feedback_fraction={feedback_fraction!r} is invalid: must be "
+                             "in (0, 1]")
+        if not (np.isfinite(frequency) and 0 < frequency <= 5):
+            raise ValueError(f"frequency={frequency!r} is invalid: must be in (0, 5] Hz")
+        for key in ("contact", "fixed_axes", "sites"):
+            if key in robot_kwargs:
+                raise ValueError(f"{key} is set by the manipulator (clamped top row, no "
+                                 "ground, a tip site): leave it out")
+        self.frequency = float(frequency)
+        self.grouping = grouping
+        self.feedback_fraction = float(feedback_fraction)
+        p = manipulator_pattern(columns, rows)
+        cr = np.array(miura_node_order(columns, rows))
+        folds = p.groups["fold"]
+        ends = cr[p.bars[p.hinge_bar[folds]]]  # (fold, 2 ends, column/row)
+        mid = ends.mean(axis=1)
+        col, row = mid[:, 0], mid[:, 1]
+        c, r = (columns - 1) / 2, (rows - 1) / 2
+        masks = {
+            "left-right": (col < c, col > c),
+            "base-tip": (row < r, row > r),
+            "left-center-right": (col < c, col == c, col > c),
+            "left-right-tip": ((col < c) & (row < r), (col > c) & (row < r), row >= r),
+            "thirds": (row < rows / 3 - 0.5, (row >= rows / 3 - 0.5) & (row < 2 * rows / 3 - 0.5),
+                       row >= 2 * rows / 3 - 0.5),
+        }[grouping]
+        groups = tuple(folds[mk] for mk in masks)
+        if feedback_selection not in ("spread", "random"):
+            raise ValueError(f"feedback_selection={feedback_selection!r} is invalid: must "
+                             "be 'spread' or 'random'")
+        if feedback_fraction < 1:
+            rng = np.random.default_rng(robot_kwargs.get("seed", 0) + 7919)
+            picked = []
+            for g in groups:
+                k = max(1, int(round(feedback_fraction * len(g))))
+                if feedback_selection == "random":
+                    picked.append(np.sort(rng.choice(g, k, replace=False)))
+                else:  # evenly along the strip: sorted by row, then column
+                    o = g[np.lexsort((mid[np.searchsorted(folds, g), 0],
+                                      mid[np.searchsorted(folds, g), 1]))]
+                    picked.append(np.sort(o[np.round(np.linspace(0, len(o) - 1, k)).astype(int)]))
+            groups = tuple(picked)
+        self.base_nodes = np.asarray(p.node_sets["bottom_edge"], dtype=int)
+        self.tip_node = int(p.node_sets["top_edge"][-1])
+        fixed = {ax: self.base_nodes for ax in ("x", "y", "z")}
+        if min(len(g) for g in groups) == 0:
+            raise ValueError(f"grouping={grouping!r} leaves a feedback group empty on a "
+                             f"{columns} x {rows} strip: use more columns or rows")
+        channels = [FeedbackChannel(f"group{i}", g) for i, g in enumerate(groups)]
+        self._tip_log: list | None = None
+        super().__init__(p, channels, contact=False, fixed_axes=fixed,
+                         sites={"tip": self.tip_node},
+                         node_mass=node_mass, **robot_kwargs)
+        self._tip_site = self.model.site("tip").id
+        self.teacher: dict | None = None
+
+    # -- the tip -------------------------------------------------------------------------
+    def tip_position(self) -> np.ndarray:
+        """The ``tip`` site's position, m (from the current qpos)."""
+        return self.sim.node_positions()[self.tip_node]
+
+    def _finish_sample(self, z, phi, x=None) -> None:
+        if self._tip_log is not None:
+            xt = self.sim.node_positions()[self.tip_node] if x is None else x[self.tip_node]
+            self._tip_log.append(xt.copy())
+        super()._finish_sample(z, phi, x)
+
+    def run(self, n, *args, **kwargs) -> RobotRun:
+        """:meth:`ReservoirRobot.run`, with the tip's positions (T, 3), m, at each sample's
+        start in ``extra['tip']``."""
+        self._tip_log = []
+        try:
+            rec = super().run(n, *args, **kwargs)
+        finally:
+            log, self._tip_log = self._tip_log, None
+        rec.extra["tip"] = np.array(log).reshape(-1, 3)
+        return rec
+
+    def hold(self, z, seconds: float) -> np.ndarray:
+        """Hold the group signals ``z`` for ``seconds``; the tip's final position, m."""
+        n = max(1, int(round(seconds / self.sample_period)))
+        self.run(n, targets=np.tile(np.asarray(z, dtype=float), (n, 1)))
+        return self.tip_position().copy()
+
+    # -- the target path and the teacher signals ------------------------------------------
+    def _check_trajectory(self, trajectory: str) -> str:
+        if trajectory not in TRAJECTORIES:
+            raise ValueError(f"trajectory={trajectory!r} is invalid: must be one of "
+                             f"{TRAJECTORIES}")
+        return trajectory
+
+    @staticmethod
+    def _path_coefficients(trajectory: str, size: float) -> dict:
+        """In-plane complex coefficients {harmonic: (2,)} of the unit-centred path of
+        ``size`` (m): x_h(t) = Re(c_h e^{i h w t}); circle of diameter ``size``,
+        figure-eight (1:2 Lissajous) of width ``size`` and height ``size / 2``."""
+        r = size / 2.0
+        if trajectory == "circle":  # (cos wt, sin wt)
+            return {0: np.zeros(2, complex), 1: r * np.array([1.0, -1j]),
+                    2: np.zeros(2, complex), 3: np.zeros(2, complex)}
+        # (sin wt, sin 2wt / 2)
+        return {0: np.zeros(2, complex), 1: r * np.array([-1j, 0.0]),
+                2: (r / 2) * np.array([0.0, -1j]), 3: np.zeros(2, complex)}
+
+    def target_path(self, t) -> np.ndarray:
+        """(T, 3) target tip positions at times ``t`` (s) of the designed path, m."""
+        d = self._need_design()
+        w = 2.0 * math.pi * self.frequency
+        t = np.asarray(t, dtype=float)
+        q = np.zeros((len(t), 2))
+        for h, c in d["path"].items():
+            q += np.real(np.outer(np.exp(1j * h * w * t), c))
+        return d["center"] + q @ d["plane"][:2]
+
+    def teacher_signals(self, t) -> np.ndarray:
+        """(T, 2) the designed group signals z (teacher signals) at times ``t`` (s)."""
+        d = self._need_design()
+        return _synthesise(d["signals"], self.frequency, t)
+
+    def _need_design(self) -> dict:
+        if self.teacher is None:
+            raise RuntimeError("no path designed: call design() first")
+        return self.teacher
+
+    def identify(self, amplitude: float = 0.3, settle: float = 20.0,
+                 harmonics=(1, 2, 3)) -> dict:
+        """The tip's linear response (m per unit of z) to each group, from rest.
+
+        Returns {'center': tip at rest with z = 0 (m), 0: static (3, 2) response,
+        h: (3, 2) complex response at h times the path frequency}. Each column is one
+        group driven alone: held at +-``amplitude`` (static) or as ``amplitude``
+        cos(h w t) for three periods after two of transient (detrended: the strip still
+        creeps under gravity).
+        """
+        self.reset()
+        zero = np.zeros(self.n_channels)
+        center = self.hold(zero, settle)
+        out = {"center": center}
+        H0 = np.zeros((3, self.n_channels))
+        for c in range(self.n_channels):
+            e = np.eye(self.n_channels)[c] * amplitude
+            H0[:, c] = (self.hold(e, 8.0) - self.hold(-e, 8.0)) / (2 * amplitude)
+        out[0] = H0
+        self.hold(zero, 8.0)
+        period = 1.0 / self.frequency
+        n_per = int(round(period / self.sample_period))
+        w = 2.0 * math.pi * self.frequency
+        for h in harmonics:
+            Hh = np.zeros((3, self.n_channels), complex)
+            for c in range(self.n_channels):
+                t0 = float(self.data.time)
+                n = 5 * n_per
+                t = t0 + np.arange(n) * self.sample_period
+                z = np.zeros((n, self.n_channels))
+                z[:, c] = amplitude * np.cos(h * w * t)
+                rec = self.run(n, targets=z)
+                x = _detrend(rec.extra["tip"][2 * n_per:])
+                Hh[:, c] = _coefficient(x, t[2 * n_per:], h * w) / amplitude
+            out[h] = Hh
+        return out
+
+    def design(self, trajectory: str = "circle", size: float | None = None,
+               iterations: int = 8, periods: int = 3, gain: float = 0.8,
+               max_signal: float = 2.5, damping: float = 0.1) -> dict:
+        """Find the teacher signals whose teacher-forced tip traces ``trajectory``.
+
+        Args:
+            trajectory: 'circle' or 'figure8'.
+            size: the path's diameter (circle) or width (figure-eight), m; None: the
+                default of :meth:`default_size`.
+            iterations: harmonic learning-control updates, each after ``periods``
+                periods of teacher forcing with the current signals.
+            gain: the update's step (1 = the full linear correction).
+            damping: the updates' Tikhonov damping, a fraction of the largest singular
+                value of the response at f.
+            max_signal: the largest |z| the signals may need (tanh(2.5) = 0.987 of the
+                feedback weight): a larger path is outside the workspace.
+
+        Returns the design (also kept as :attr:`teacher`): plane ((3, 3) rows e1, e2,
+        normal), center (m), signals ({harmonic: (2,) complex}), the residual
+        ``design_relative_error`` of the last iteration, and its history.
+        """
+        self._check_trajectory(trajectory)
+        ident = self.identify()
+        basis = _path_plane(trajectory, ident)
+        if size is None:
+            size = self.default_size(trajectory)
+        if not (isinstance(size, (int, float)) and math.isfinite(size) and size > 0):
+            raise ValueError(f"size={size!r} is invalid: must be > 0 m and finite")
+        path = self._path_coefficients(trajectory, float(size))
+        # 3-D targets (nothing out of the plane); least squares for two groups
+        G = {h: ident[h] for h in path}
+        # damped least squares (Tikhonov, the same absolute damping at every harmonic: a
+        # direction the tip barely moves in at some harmonic is not chased with large
+        # signals that saturate the groups; measured: plain inverses blew up on seeds 1-2)
+        lam = damping * np.linalg.svd(G[1], compute_uv=False)[0]
+        pinv = {h: np.linalg.solve(G[h].conj().T @ G[h] + lam ** 2 * np.eye(G[h].shape[1]),
+                                   G[h].conj().T) for h in path}
+        U = {h: pinv[h] @ (basis[:2].T @ path[h]) for h in path}
+        U[0] = np.zeros(self.n_channels)  # no static signals (see the centre below)
+        self.teacher = {"trajectory": trajectory, "size": float(size), "plane": basis,
+                        "center": ident["center"], "path": path, "signals": U,
+                        "identification": {k: v for k, v in ident.items() if k != "center"}}
+        n_per = int(round(1.0 / (self.frequency * self.sample_period)))
+        w = 2.0 * math.pi * self.frequency
+        history = []
+        for _ in range(iterations):
+            peak = float(np.abs(self.teacher_signals(np.arange(n_per) * self.sample_period)).max())
+            if peak > max_signal:
+                raise ValueError(f"size={size!r} m is outside the workspace for a "
+                                 f"{trajectory} at {self.frequency:g} Hz: its signals need "
+                                 f"|z| = {peak:.3g} > max_signal={max_signal:g} (the groups "
+                                 "saturate); try a smaller size")
+            t0 = float(self.data.time)
+            n = periods * n_per
+            t = t0 + np.arange(n) * self.sample_period
+            rec = self.run(n, targets=self.teacher_signals(t))
+            tip, tt = rec.extra["tip"][-n_per:], t[-n_per:]
+            # the path is centred where the forced tip's mean lies: pulling the mean back
+            # to the rest position would take static signals in directions the tip
+            # barely moves in statically (measured: the learning then diverged)
+            self.teacher["center"] = tip.mean(axis=0)
+            q = tip - self.teacher["center"]
+            err = phase_aligned_path_error(tip, self.target_path(
+                np.r_[tt, tt[-1] + np.arange(1, n_per + 1) * self.sample_period]), n_per)[0]
+            history.append(err / size)
+            for h in path:
+                if h:
+                    U[h] = U[h] + gain * pinv[h] @ (basis[:2].T @ path[h]
+                                                    - _coefficient(q, tt, h * w))
+        self.teacher["design_history"] = history
+        self.teacher["design_relative_error"] = history[-1] if history else None
+        return self.teacher
+
+    def path_error(self, run: RobotRun, skip: float = 0.0, window: float | None = 10.0) -> dict:
+        """The tip's phase-aligned RMS distance to the target path over ``run`` after its
+        first ``skip`` s.
+
+        The run is cut into windows of ``window`` s (None: one window), each aligned at
+        its own best time shift within one period: a closed loop whose period is off by
+        a little is not charged the phase it accumulates over minutes (that drift is
+        ``single_shift_rms_error``, the whole run at one shift). Returns
+        ``tip_rms_error`` (m, RMS over all samples of the windows), ``relative_error``
+        (over the path's size), ``single_shift_rms_error`` (m), ``out_of_plane_rms`` (m,
+        along the plane's normal from the path's center).
+        """
+        d = self._need_design()
+        dt = self.sample_period
+        n_per = int(round(1.0 / (self.frequency * dt)))
+        k = int(round(skip / dt))
+        tip, t = run.extra["tip"][k:], run.time[k:]
+        if len(tip) < n_per:
+            raise ValueError(f"the run has {len(tip)} samples after skip={skip!r} s: needs "
+                             f">= one period ({n_per})")
+
+        def aligned(a, b):
+            tt = t[a:b]
+            ref = self.target_path(np.r_[tt, tt[-1] + np.arange(1, n_per + 1) * dt])
+            return phase_aligned_path_error(tip[a:b], ref, n_per)[0]
+
+        nw = len(tip) if window is None else max(n_per, int(round(window / dt)))
+        edges = list(range(0, len(tip) - nw + 1, nw)) or [0]
+        sq = [aligned(a, min(a + nw, len(tip))) ** 2 for a in edges]
+        rms = float(math.sqrt(np.mean(sq)))
+        normal = (tip - d["center"]) @ d["plane"][2]
+        return {"tip_rms_error": rms, "relative_error": rms / d["size"],
+                "single_shift_rms_error": aligned(0, len(tip)),
+                "out_of_plane_rms": float(np.sqrt(np.mean(normal ** 2)))}
+
+    def experiment(self, trajectory: str = "circle", size: float | None = None,
+                   train_seconds: float = 100.0, washout: float = 15.0,
+                   closed_seconds: float = 60.0, noise: float | None = None, ridge: float = 0.0,
+                   from_rest: bool = True, window_seconds: float = 60.0,
+                   record_every: int = 0, tolerance: float = 0.05,
+                   rest_seconds: float | None = None) -> tuple:
+        """Design, teacher forcing, closed loop, and a closed loop from total rest.
+
+        Returns (report, training run, closed-loop run, closed loop from rest or None).
+        Report (SI): ``tip_rms_error`` (m, phase-aligned, the closed loop after training),
+        ``path_size`` (m), ``relative_error``; ``recovered``: the closed loop started from
+        total rest (the undeformed strip at rest, the readout's output as its only input)
+        reaches ``relative_error`` <= ``tolerance`` over its last ``min(10 s, half)``;
+        ``rest_relative_error`` that value, ``recovery_seconds`` (s, the start of the
+        first 10 s window from which all are within ``tolerance``); ``windows``: relative error per
+        ``window_seconds`` of the closed loop; ``mse`` (the readout's outputs against
+        the teacher signals continued in time, closed loop) and ``train_mse``;
+        ``design_relative_error`` (teacher forcing's own residual); ``wall_seconds``.
+        ``noise``: the training states' white noise, rad (None: :data:`TRAIN_NOISE`).
+        """
+        self._check_trajectory(trajectory)
+        for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"{name}={v!r} is invalid: must be > 0 s and finite")
+        period = 1.0 / self.frequency
+        if closed_seconds < 2 * period:
+            raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
+                             f"{2 * period:g} s (two periods)")
+        if from_rest and rest_seconds is not None and not (
+                isinstance(rest_seconds, (int, float)) and math.isfinite(rest_seconds)
+                and rest_seconds >= 2 * period):
+            raise ValueError(f"rest_seconds={rest_seconds!r} is invalid: must be >= "
+                             f"{2 * period:g} s (two periods)")
+        noise = TRAIN_NOISE[trajectory] if noise is None else noise
+        t0 = time.perf_counter()
+        d = self.design(trajectory, size)
+        tr = self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
+                        noise=noise, ridge=ridge, record_every=record_every)
+        cl = self.closed_loop(closed_seconds, record_every=record_every)
+        nw = tr.extra["washout_samples"]
+        err = self.path_error(cl)
+        windows = []
+        nwin = max(1, int(closed_seconds // window_seconds))
+        span = closed_seconds / nwin
+        for w in range(nwin):
+            sub = _slice_run(cl, int(round(w * span / self.sample_period)),
+                             int(round((w + 1) * span / self.sample_period)))
+            windows.append({"start": w * span, "stop": (w + 1) * span,
+                            **self.path_error(sub)})
+        report = {
+            "robot": "manipulator",
+            "trajectory": trajectory,
+            "grouping": self.grouping,
+            "feedback_creases": [len(ch.hinges) for ch in self.channels],
+            "frequency": self.frequency,
+            "path_size": d["size"],
+            "tip_rms_error": err["tip_rms_error"],
+            "relative_error": err["relative_error"],
+            "out_of_plane_rms": err["out_of_plane_rms"],
+            "design_relative_error": d["design_relative_error"],
+            "train_relative_error": self.path_error(_slice_run(tr, nw, len(tr.time)))[
+                "relative_error"],
+            "mse": float(np.mean(mse(self.teacher_signals(cl.time), cl.outputs))),
+            "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
+            "windows": windows,
+            "train_seconds": train_seconds,
+            "closed_seconds": closed_seconds,
+            "train_noise": noise,
+            "recovered": None,
+            "rest_relative_error": None,
+            "recovery_seconds": None,
+        }
+        rc = None
+        if from_rest:
+            self.reset()
+            rest_seconds = closed_seconds if rest_seconds is None else float(rest_seconds)
+            rc = self.closed_loop(rest_seconds, record_every=record_every)
+            last = max(period, min(10.0, rest_seconds / 2))
+            rest = self.path_error(rc, skip=rest_seconds - last)
+            report["rest_relative_error"] = rest["relative_error"]
+            report["recovered"] = bool(rest["relative_error"] <= tolerance)
+            # when it got there: the start of the first 10 s window from which every
+            # window is within the tolerance
+            nw10 = int(round(10.0 / self.sample_period))
+            errs = [self.path_error(_slice_run(rc, a, a + nw10), window=None)["relative_error"]
+                    for a in range(0, len(rc.time) - nw10 + 1, nw10)]
+            good = [all(e <= tolerance for e in errs[i:]) for i in range(len(errs))]
+            report["recovery_seconds"] = (10.0 * good.index(True)
+                                          if report["recovered"] and True in good else None)
+        report["wall_seconds"] = time.perf_counter() - t0
+        sim_s = train_seconds + closed_seconds + (len(rc.time) * self.sample_period
+                                                  if from_rest else 0.0)
+        report["real_time_factor"] = sim_s / report["wall_seconds"]
+        return report, tr, cl, rc
+
+    def switch_experiment(self, first: str = "circle", second: str = "figure8",
+                          train_seconds: float = 100.0, washout: float = 15.0,
+                          part_seconds: float = 40.0, settle_seconds: float = 10.0,
+                          blend_seconds: float = 2.0, cue_seconds: float = 0.0,
+                          record_every: int = 0) -> tuple:
+        """A closed loop that switches from ``first`` to ``second`` by an input.
+
+        A readout is trained for each path (its own design and teacher forcing, the
+        noise of :data:`TRAIN_NOISE`); the input selects the readout that closes the
+        loop, the new one blended in over ``blend_seconds`` (as the quadruped's gait
+        switch). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
+        forcing), runs ``part_seconds`` on it, then the input switches. Report:
+        ``first_relative_error`` (the first part against its path) and
+        ``second_relative_error`` (the second part after ``settle_seconds``, against
+        the second path), with the paths' sizes; returns (report, closed-loop run).
+        ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
+        signals fed to the groups for that long (open loop) before the loop closes on
+        the second readout (needed where the second cycle's basin does not reach the
+        first's states: the figure-eight's, measured in BENCHMARKS.md).
+        """
+        self._check_trajectory(first)
+        self._check_trajectory(second)
+        if not (math.isfinite(part_seconds) and part_seconds >= settle_seconds
+                + 2.0 / self.frequency):
+            raise ValueError(f"part_seconds={part_seconds!r} is invalid: must be >= "
+                             f"settle_seconds + two periods")
+        t0 = time.perf_counter()
+        designs, readouts = {}, {}
+        for traj in (first, second):
+            designs[traj] = self.design(traj)
+            self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
+                       noise=TRAIN_NOISE[traj])
+            readouts[traj] = self.readout
+        self.teacher, self.readout = designs[first], readouts[first]
+        ns = int(round(settle_seconds / self.sample_period))
+        t = float(self.data.time) + np.arange(ns) * self.sample_period
+        self.run(ns, targets=self.teacher_signals(t))
+        n1 = int(round(part_seconds / self.sample_period))
+        nb = max(1, int(round(blend_seconds / self.sample_period)))
+        Wa, Wb = readouts[first].weights, readouts[second].weights
+        if cue_seconds > 0:
+            c1 = self.run(n1, closed_loop=True, record_every=record_every)
+            self.teacher = designs[second]
+            nc = int(round(cue_seconds / self.sample_period))
+            t = float(self.data.time) + np.arange(nc) * self.sample_period
+            self.run(nc, targets=self.teacher_signals(t))
+            self.readout = readouts[second]
+            c2 = self.run(n1, closed_loop=True, record_every=record_every)
+            cl = _concat_runs(c1, c2)
+        else:
+            switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
+            cl = self.run(2 * n1, closed_loop=True, switch=switch, record_every=record_every)
+        self.teacher = designs[first]
+        e1 = self.path_error(_slice_run(cl, 0, n1))
+        self.teacher = designs[second]
+        e2 = self.path_error(_slice_run(cl, n1 + ns, 2 * n1))
+        self.readout = readouts[second]
+        report = {"robot": "manipulator", "first": first, "second": second,
+                  "first_relative_error": e1["relative_error"],
+                  "second_relative_error": e2["relative_error"],
+                  "first_path_size": designs[first]["size"],
+                  "second_path_size": designs[second]["size"],
+                  "part_seconds": part_seconds, "settle_seconds": settle_seconds,
+                  "cue_seconds": cue_seconds,
+                  "wall_seconds": time.perf_counter() - t0}
+        cl.extra["designs"] = designs
+        return report, cl
+
+    def default_size(self, trajectory: str) -> float:
+        """The default path size, m: 4 mm circle diameter, 5 mm figure-eight width
+        (inside the 3 x 9 strip's workspace at 0.5 Hz, see BENCHMARKS.md)."""
+        return 0.004 if self._check_trajectory(trajectory) == "circle" else 0.005
+
+
+def _strongest(H) -> np.ndarray:
+    """The unit direction (3,) in which the complex response ``H`` (3, k) moves the tip
+    farthest per unit signal."""
+    return np.linalg.svd(np.column_stack([H.real, H.imag]))[0][:, 0]
+
+
+def _path_plane(trajectory: str, ident: dict) -> np.ndarray:
+    """Rows e1, e2, normal of the path's plane, chosen where the tip moves most easily:
+    a circle in the best-fitting plane of the response at f (its top two directions); a
+    figure-eight with its 2f component (e2) along the response's strongest direction
+    at 2f and its f component (e1) along the strongest at f orthogonal to that."""
+    if trajectory == "circle":
+        basis = np.linalg.svd(np.column_stack([ident[1].real, ident[1].imag]))[0].T
+    else:
+        e2 = _strongest(ident[2])
+        e1 = _strongest(ident[1])
+        e1 = e1 - (e1 @ e2) * e2
+        e1 /= np.linalg.norm(e1)
+        basis = np.array([e1, e2, np.cross(e1, e2)])
+    # a sign convention (each row's largest component positive): deterministic planes
+    basis = basis * np.sign(basis[np.arange(3), np.argmax(np.abs(basis), axis=1)])[:, None]
+    if np.linalg.det(basis) < 0:
+        basis[2] *= -1.0
+    return basis
+
+
+def _synthesise(signals: dict, frequency: float, t) -> np.ndarray:
+    """sum_h Re(U_h e^{i h w t}), (T, k)."""
+    t = np.asarray(t, dtype=float)
+    w = 2.0 * math.pi * frequency
+    out = np.zeros((len(t), len(signals[0])))
+    for h, u in signals.items():
+        out += np.real(np.outer(np.exp(1j * h * w * t), u))
+    return out
+
+
+def _coefficient(x, t, omega: float) -> np.ndarray:
+    """Complex amplitude c of x(t) ~ Re(c e^{i omega t}) over whole periods, (d,)."""
+    x = np.asarray(x, dtype=float)
+    return 2.0 * (np.exp(-1j * omega * np.asarray(t)) @ x) / len(x)
+
+
+def _detrend(x) -> np.ndarray:
+    """``x`` (T, d) less its least-squares line (the strip's slow gravity creep)."""
+    x = np.asarray(x, dtype=float)
+    s = np.arange(len(x), dtype=float)
+    A = np.column_stack([np.ones_like(s), s])
+    return x - A @ np.linalg.lstsq(A, x, rcond=None)[0]
+
+
+def _slice_run(run: RobotRun, a: int, b: int) -> RobotRun:
+    """The samples [a, b) of ``run`` (time and the tip; enough for :meth:`path_error`)."""
+    sub = replace(run, time=run.time[a:b], outputs=run.outputs[a:b])
+    sub.extra = {"tip": run.extra["tip"][a:b]}
+    return sub
+
+
+def _concat_runs(a: RobotRun, b: RobotRun) -> RobotRun:
+    """Two consecutive closed-loop runs as one (time, outputs, tip, qpos)."""
+    run = replace(a, time=np.r_[a.time, b.time], outputs=np.r_[a.outputs, b.outputs],
+                  qpos=np.r_[a.qpos, b.qpos], qpos_time=np.r_[a.qpos_time, b.qpos_time])
+    run.extra = {"tip": np.r_[a.extra["tip"], b.extra["tip"]]}
+    return run
