@@ -12,8 +12,11 @@ fast length changes. Training steps ``--n-envs`` worlds in the native vector env
 per step on C threads) through :class:`origami_mj.envs.SB3VecEnv`, the action rescaled
 to [-1, 1] and the observation normalised with running statistics (``VecNormalize``,
 saved next to the model). ``CheckpointCallback`` writes
-``checkpoints/`` and ``EvalCallback`` evaluates the deterministic policy every
-``--eval-freq`` steps (``best_model.zip``, ``evaluations.npz``). At the end the final
+``checkpoints/``; every ``--eval-freq`` steps the deterministic policy is evaluated for its
+return and its mean forward speed, with the steps ``info["unphysical_speed"]`` flagged
+(``evaluations.jsonl``, ``best_model.zip``; ``ppo_speed.py``). ``--max-wall-seconds`` stops
+training early (the rest still runs); ``--resume`` continues from the newest checkpoint in
+``--out``. At the end the final
 policy is evaluated against the random policy and recorded to ``ppo_crawler.mp4`` through
 :func:`origami_mj.rendering.record.record`, and the learning curve is plotted
 (``learning_curve.png``). Everything goes to ``--out``. ``train_ppo_quadruped.py`` runs
@@ -80,6 +83,10 @@ def parse_args(argv=None):
     p.add_argument("--no-video", action="store_true")
     p.add_argument("--video-size", default="480x360", help="WIDTHxHEIGHT of the final video")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--max-wall-seconds", type=float, default=None,
+                   help="stop training after this much wall time (s), then finish as usual")
+    p.add_argument("--resume", action="store_true",
+                   help="continue from the newest checkpoint in --out/checkpoints, if any")
     args = p.parse_args(argv)
     if args.smoke:
         args.n_envs = 2
@@ -159,8 +166,10 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     t0 = time.perf_counter()
     import torch
     from stable_baselines3 import PPO
-    from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
-    from stable_baselines3.common.evaluation import evaluate_policy
+    import gymnasium as gym
+    from ppo_speed import (SpeedEvalCallback, WallClockLimit, evaluate_speed,
+                           latest_checkpoint, read_history)
+    from stable_baselines3.common.callbacks import CheckpointCallback
     from stable_baselines3.common.vec_env import (DummyVecEnv, VecMonitor, VecNormalize,
                                                   sync_envs_normalization)
 
@@ -170,9 +179,17 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     os.makedirs(args.out, exist_ok=True)
     env_kwargs = {"episode_seconds": args.episode_seconds}
 
-    train_env = VecMonitor(SB3VecEnv(ENV_ID, args.n_envs, seed=args.seed, rescale_action=True,
-                                     nthread=args.threads, **env_kwargs))
-    train_env = VecNormalize(train_env, norm_obs=True, norm_reward=True, clip_obs=10.0)
+    probe = gym.make(ENV_ID, **env_kwargs).unwrapped
+    weight = probe.forward_reward_weight  # reward_forward / weight = forward speed, m/s
+    probe.close()
+    ckpt_dir = os.path.join(args.out, "checkpoints")
+    resume = latest_checkpoint(ckpt_dir, name) if args.resume else None
+    venv = VecMonitor(SB3VecEnv(ENV_ID, args.n_envs, seed=args.seed, rescale_action=True,
+                                nthread=args.threads, **env_kwargs))
+    if resume:
+        train_env = VecNormalize.load(resume[2], venv)
+    else:
+        train_env = VecNormalize(venv, norm_obs=True, norm_reward=True, clip_obs=10.0)
     eval_env = VecMonitor(SB3VecEnv(ENV_ID, 1, seed=args.seed + 1000, rescale_action=True,
                                     nthread=0, **env_kwargs))
     eval_env = VecNormalize(eval_env, training=False, norm_obs=True, norm_reward=False,
@@ -181,16 +198,26 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         return max(1, total // args.n_envs)
 
     checkpoints = CheckpointCallback(save_freq=per_env(args.checkpoint_freq),
-                                     save_path=os.path.join(args.out, "checkpoints"),
-                                     name_prefix=name, save_vecnormalize=True)
-    evaluation = EvalCallback(eval_env, n_eval_episodes=args.eval_episodes,
-                              eval_freq=per_env(args.eval_freq), deterministic=True,
-                              best_model_save_path=args.out, log_path=args.out, verbose=0)
-    model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
-                n_epochs=1 if args.smoke else 10, gamma=0.99, learning_rate=3e-4,
-                seed=args.seed, device="cpu", verbose=0)
+                                     save_path=ckpt_dir, name_prefix=name,
+                                     save_vecnormalize=True)
+    log_path = os.path.join(args.out, "evaluations.jsonl")
     t_train = time.perf_counter()
-    model.learn(total_timesteps=args.total_timesteps, callback=[checkpoints, evaluation])
+    history = read_history(log_path, resume[0]) if resume else []
+    evaluation = SpeedEvalCallback(eval_env, per_env(args.eval_freq), args.eval_episodes,
+                                   weight, log_path, history, t0=t_train)
+    callbacks = [checkpoints, evaluation]
+    if args.max_wall_seconds is not None:
+        callbacks.append(WallClockLimit(args.max_wall_seconds, t_train))
+    if resume:
+        model = PPO.load(resume[1], env=train_env, device="cpu")
+    else:
+        model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
+                    n_epochs=1 if args.smoke else 10, gamma=0.99, learning_rate=3e-4,
+                    seed=args.seed, device="cpu", verbose=0)
+    remaining = args.total_timesteps - model.num_timesteps
+    if remaining > 0:
+        model.learn(total_timesteps=remaining, callback=callbacks,
+                    reset_num_timesteps=not resume)
     train_seconds = time.perf_counter() - t_train
     model_path = os.path.join(args.out, f"{name}.zip")
     norm_path = os.path.join(args.out, "vecnormalize.pkl")
@@ -199,8 +226,8 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     sync_envs_normalization(train_env, eval_env)
     train_env.close()
 
-    mean_r, std_r = evaluate_policy(model, eval_env, n_eval_episodes=args.eval_episodes,
-                                    deterministic=True)
+    final = evaluate_speed(model, eval_env, args.eval_episodes, weight)
+    mean_r, std_r = final["mean_reward"], float(np.std(final["episode_returns"]))
     random_r = mean_random_return(eval_env.venv, args.eval_episodes, args.seed)
     eval_env.close()
     gait = designed_return(ENV_ID, env_kwargs, args.seed + 1000)
@@ -213,23 +240,26 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         "episode_seconds": args.episode_seconds,
         "final_eval_mean_reward": float(mean_r),
         "final_eval_std_reward": float(std_r),
+        "final_eval_mean_speed": final["mean_speed"],
+        "final_eval_episode_speeds": final["episode_speeds"],
+        "final_eval_unphysical_steps": final["unphysical_steps"],
+        "stopped_by_wall_clock": bool(args.max_wall_seconds is not None
+                                      and callbacks[-1].stopped),
+        "resumed_from_timesteps": resume[0] if resume else None,
         "random_policy_mean_reward": random_r,
         "designed_gait": gait,
-        "best_eval_mean_reward": float(evaluation.best_mean_reward),
-        "eval_history": {"timesteps": [int(t) for t in evaluation.evaluations_timesteps],
-                         "mean_reward": [float(np.mean(r)) for r in
-                                         evaluation.evaluations_results]},
+        "best_eval_mean_reward": float(evaluation.best),
+        "eval_history": {k: [h[k] for h in evaluation.history] for k in
+                         ("timesteps", "mean_reward", "mean_speed", "unphysical_steps",
+                          "wall_seconds")},
         "train_seconds": train_seconds,
         "steps_per_second": model.num_timesteps / max(train_seconds, 1e-9),
         "model": model_path,
         "vecnormalize": norm_path,
-        "checkpoints": sorted(os.listdir(os.path.join(args.out, "checkpoints")))
-        if os.path.isdir(os.path.join(args.out, "checkpoints")) else [],
+        "checkpoints": sorted(os.listdir(ckpt_dir)) if os.path.isdir(ckpt_dir) else [],
     }
 
     if not args.no_video:
-        import gymnasium as gym
-
         from origami_mj.rendering.record import record
 
         w, h = (int(v) for v in args.video_size.lower().split("x"))
@@ -258,7 +288,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
               f"episodes (random policy: {random_r:.4g}; "
               f"best eval {summary['best_eval_mean_reward']:.4g}"
               + (f"; designed gait {gait['return']:.4g}" if gait else "") + ")")
-        print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.npz"
+        print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.jsonl"
               f"{f', {name}.mp4' if not args.no_video else ''}, learning_curve.png, "
               "summary.json)")
     return 0

@@ -1,0 +1,252 @@
+"""PPO learning curves, env x seed, one run after another (issue 15, item 4).
+
+Each run is one ``examples/train_ppo_*.py`` process (native vector env, ``VecNormalize``,
+speed-aware evaluations, checkpoints, final video), capped by its own
+``--total-timesteps`` and ``--max-wall-seconds`` and, as a safety net, by ``timeout``.
+A run's files go to ``--runs/<env>/seed<k>/``; when it ends its summary is appended to
+``--results/results.jsonl`` with its wall time and the load average before and after.
+A rerun skips (env, seed) pairs already in ``results.jsonl`` and resumes an interrupted
+run from its newest checkpoint (``--resume``; a resumed run gets its wall budget again).
+Then one PNG per env: the deterministic evaluations' return and mean forward speed
+against env steps, per seed and their mean, with the designed gait in the same env and
+the reservoir closed loop's speed where the robot has one; ``--json`` prints the table.
+
+    nice -n 10 .venv/bin/python benchmarks/learning_curves.py --json          # all, ~1 h
+    .venv/bin/python benchmarks/learning_curves.py --envs kresling --seeds 0 --plot-only
+    .venv/bin/python benchmarks/learning_curves.py --smoke --runs /tmp/lc --results /tmp/lc
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+
+from origami_mj.atomic import append_line, atomic_write_json, save_figure  # noqa: E402
+
+# Reference speeds (m/s) measured outside the envs, with the command that prints them:
+# the Miura crawler's reservoir closed loop, seed 0, 60 s (BENCHMARKS.md, "Closed loop
+# (`origami-mj robot crawler --json`)": +64 mm in 60 s), and the quadruped's reservoir trot
+# of issue 9, seed 0, 20 s (`origami-mj robot quadruped --json`, README: 4.6 mm/s).
+CLOSED_LOOP = {"miura": (1.07e-3, "reservoir closed loop (origami-mj robot crawler)"),
+               "quadruped": (4.60e-3, "reservoir trot (origami-mj robot quadruped)")}
+
+# Per env: the example, its options, the step cap and the training wall cap (s).
+RUNS = {
+    "kresling": {"script": "train_ppo_kresling_crawler.py", "steps": 100_000, "wall": 540,
+                 "args": ["--n-envs", "16", "--n-steps", "128", "--batch-size", "256",
+                          "--episode-seconds", "8", "--eval-freq", "10000",
+                          "--eval-episodes", "2", "--checkpoint-freq", "20000"]},
+    "miura": {"script": "train_ppo_miura_crawler.py", "steps": 60_000, "wall": 300,
+              "args": ["--n-envs", "16", "--n-steps", "64", "--batch-size", "256",
+                       "--episode-seconds", "8", "--eval-freq", "4096",
+                       "--eval-episodes", "1", "--checkpoint-freq", "8192"]},
+    "quadruped": {"script": "train_ppo_quadruped.py", "steps": 30_000, "wall": 600,
+                  "args": ["--n-envs", "8", "--n-steps", "64", "--batch-size", "128",
+                           "--episode-seconds", "8", "--eval-freq", "2048",
+                           "--eval-episodes", "1", "--checkpoint-freq", "2048"]},
+}
+SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
+         "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
+         "--video-size", "160x120"]
+
+
+def load_average() -> list[float]:
+    return [round(x, 2) for x in os.getloadavg()]
+
+
+def finished(results_path: str) -> dict:
+    """(env, seed) -> result row of the runs already in ``results.jsonl``."""
+    done = {}
+    if os.path.exists(results_path):
+        with open(results_path) as f:
+            for line in f:
+                try:
+                    row = json.loads(line)
+                except json.JSONDecodeError:
+                    continue  # a torn last line (append_line never writes one itself)
+                if row.get("status") == "ok":
+                    done[(row["env"], row["seed"])] = row
+    return done
+
+
+def run_one(env: str, seed: int, args) -> dict:
+    """One training run as a subprocess; returns its result row (status 'ok' or why not)."""
+    cfg = RUNS[env]
+    out = os.path.join(args.runs, env, f"seed{seed}")
+    steps = 128 if args.smoke else cfg["steps"]
+    wall = 60 if args.smoke else cfg["wall"]
+    cmd = [sys.executable, os.path.join(ROOT, "examples", cfg["script"]), "--json", "--resume",
+           "--out", out, "--seed", str(seed), "--total-timesteps", str(steps),
+           "--max-wall-seconds", str(wall), "--video-size", args.video_size,
+           *(SMOKE if args.smoke else cfg["args"])]
+    if args.no_video:
+        cmd.append("--no-video")
+    # the cap for evaluation, video and start-up on top of the training wall time
+    limit = int(wall * 1.5 + 300)
+    row = {"env": env, "seed": seed, "out": out, "command": " ".join(cmd),
+           "load_before": load_average()}
+    t0 = time.perf_counter()
+    p = subprocess.run(["timeout", str(limit), *cmd], capture_output=True, text=True, cwd=ROOT)
+    row["wall_seconds"] = time.perf_counter() - t0
+    row["load_after"] = load_average()
+    if p.returncode != 0:
+        row.update(status=f"exit {p.returncode}", stderr=p.stderr[-2000:])
+        return row
+    s = json.loads(p.stdout)
+    row.update(status="ok", summary=s)
+    return row
+
+
+def keep_small_files(row: dict, results_dir: str) -> None:
+    """Copy the run's summary, evaluations and (if under 2 MB) video into ``results_dir``."""
+    dst = os.path.join(results_dir, row["env"], f"seed{row['seed']}")
+    os.makedirs(dst, exist_ok=True)
+    for name in ("summary.json", "evaluations.jsonl"):
+        src = os.path.join(row["out"], name)
+        if os.path.exists(src):
+            shutil.copyfile(src, os.path.join(dst, name))
+    video = row["summary"].get("video", {}).get("path")
+    if video and os.path.exists(video) and os.path.getsize(video) < 2_000_000:
+        shutil.copyfile(video, os.path.join(dst, os.path.basename(video)))
+
+
+def env_table(env: str, rows: list[dict]) -> dict:
+    s0 = rows[0]["summary"]
+    gait = s0.get("designed_gait") or {}
+    per_seed = []
+    for r in rows:
+        s = r["summary"]
+        h = s["eval_history"]
+        per_seed.append({
+            "seed": r["seed"], "timesteps": s["total_timesteps"],
+            "wall_seconds": round(r["wall_seconds"], 1),
+            "train_seconds": round(s["train_seconds"], 1),
+            "load_before": r["load_before"], "load_after": r["load_after"],
+            "final_return": s["final_eval_mean_reward"],
+            "final_speed": s["final_eval_mean_speed"],
+            "best_eval_speed": max(h["mean_speed"]) if h["mean_speed"] else None,
+            "final_unphysical_steps": s["final_eval_unphysical_steps"],
+            "eval_unphysical_steps": int(sum(h["unphysical_steps"])),
+            "random_return": s["random_policy_mean_reward"],
+            "video": s.get("video", {}).get("path")})
+    finals = [p["final_speed"] for p in per_seed]
+    out = {"env": s0["env"], "seeds": per_seed,
+           "final_speed_mean": float(np.mean(finals)),
+           "final_speed_min": float(np.min(finals)),
+           "designed_gait_return": gait.get("return"),
+           "designed_gait_speed": gait.get("mean_speed")}
+    if env in CLOSED_LOOP:
+        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[env]
+    goal = out.get("closed_loop_speed", out["designed_gait_speed"])
+    out["goal_speed"] = goal
+    out["seeds_at_goal"] = int(sum(f >= goal for f in finals)) if goal is not None else None
+    return out
+
+
+def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_r, ax_v) = plt.subplots(1, 2, figsize=(10, 4))
+    curves = []
+    for r in rows:
+        h = r["summary"]["eval_history"]
+        t = np.asarray(h["timesteps"])
+        v = 1e3 * np.asarray(h["mean_speed"])
+        ax_r.plot(t, h["mean_reward"], ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
+        ax_v.plot(t, v, ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
+        curves.append((t, np.asarray(h["mean_reward"]), v))
+    if len(curves) > 1:  # the mean over seeds on the steps every seed evaluated at
+        common = sorted(set.intersection(*(set(c[0].tolist()) for c in curves)))
+        if common:
+            mr = np.mean([[c[1][list(c[0]).index(t)] for t in common] for c in curves], 0)
+            mv = np.mean([[c[2][list(c[0]).index(t)] for t in common] for c in curves], 0)
+            ax_r.plot(common, mr, "k-", lw=2, label="mean of seeds")
+            ax_v.plot(common, mv, "k-", lw=2, label="mean of seeds")
+    if table["designed_gait_return"] is not None:
+        ax_r.axhline(table["designed_gait_return"], color="green", ls=":",
+                     label="designed gait (same env)")
+    if table["designed_gait_speed"] is not None:
+        ax_v.axhline(1e3 * table["designed_gait_speed"], color="green", ls=":",
+                     label="designed gait (same env)")
+    if "closed_loop_speed" in table:
+        ax_v.axhline(1e3 * table["closed_loop_speed"], color="red", ls="--",
+                     label=table["closed_loop_source"])
+    ax_r.set_xlabel("environment steps")
+    ax_r.set_ylabel("eval episode return")
+    ax_v.set_xlabel("environment steps")
+    ax_v.set_ylabel("eval mean forward speed (mm/s)")
+    ax_r.legend(fontsize=7)
+    ax_v.legend(fontsize=7)
+    fig.suptitle(f"PPO on {table['env']} (deterministic evaluations)")
+    fig.tight_layout()
+    save_figure(fig, path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--envs", default="kresling,miura,quadruped",
+                   help=f"comma-separated, of {sorted(RUNS)}")
+    p.add_argument("--seeds", default=None,
+                   help="comma-separated (default: 0,1,2; the quadruped 0 only)")
+    p.add_argument("--runs", default=os.path.join(ROOT, "out", "learning_curves"))
+    p.add_argument("--results", default=os.path.join(ROOT, "benchmarks", "results",
+                                                     "learning_curves"))
+    p.add_argument("--video-size", default="320x240")
+    p.add_argument("--no-video", action="store_true")
+    p.add_argument("--plot-only", action="store_true", help="no training: redraw and report")
+    p.add_argument("--smoke", action="store_true", help="128 steps per run (a test)")
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args(argv)
+    envs = [e.strip() for e in args.envs.split(",") if e.strip()]
+    for e in envs:
+        if e not in RUNS:
+            raise ValueError(f"--envs entry {e!r} is invalid: must be one of {sorted(RUNS)}")
+    results_path = os.path.join(args.results, "results.jsonl")
+    report = {}
+    for env in envs:
+        seeds = ([int(s) for s in args.seeds.split(",")] if args.seeds
+                 else [0] if env == "quadruped" else [0, 1, 2])
+        for seed in seeds:
+            if args.plot_only or (env, seed) in finished(results_path):
+                continue
+            row = run_one(env, seed, args)
+            if row["status"] == "ok":
+                keep_small_files(row, args.results)
+            append_line(results_path, json.dumps(row))
+            print(f"{env} seed {seed}: {row['status']} in {row['wall_seconds']:.0f} s "
+                  f"(load {row['load_before']} -> {row['load_after']})", file=sys.stderr)
+        done = finished(results_path)
+        rows = [done[(env, s)] for s in seeds if (env, s) in done]
+        if rows:
+            report[env] = env_table(env, rows)
+            report[env]["curve"] = plot_env(env, rows, report[env],
+                                            os.path.join(args.results, f"{env}.png"))
+    atomic_write_json(os.path.join(args.results, "summary.json"), report)
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        for env, t in report.items():
+            goal = t["goal_speed"]
+            print(f"{t['env']}: final speed {1e3 * t['final_speed_mean']:.3g} mm/s mean of "
+                  f"{len(t['seeds'])} seeds (min {1e3 * t['final_speed_min']:.3g}); goal "
+                  f"{1e3 * goal:.3g} mm/s; {t['seeds_at_goal']} seeds at or above it")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,126 @@
+"""Speed-aware evaluation, wall-clock cap and checkpoint resume for the ``train_ppo_*`` examples.
+
+The envs' returns mix forward progress with a control cost, so a return alone does not say
+whether the policy is faster than the designed gait. Every env here puts the step's forward
+term in ``info["reward_forward"]`` (``forward_reward_weight`` times the forward speed, m/s)
+and flags speeds no prototype could reach in ``info["unphysical_speed"]``; the evaluation
+below turns them into a mean forward speed per episode (m/s) and a flag count.
+"""
+
+from __future__ import annotations
+
+import glob
+import json
+import os
+import re
+import time
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.vec_env import sync_envs_normalization
+
+from origami_mj.atomic import atomic_write_text
+
+
+def evaluate_speed(model, env, episodes: int, forward_reward_weight: float) -> dict:
+    """Deterministic episodes of ``model`` on the 1-env VecEnv ``env``.
+
+    Returns the mean and per-episode return, the per-episode mean forward speed (m/s:
+    the mean over the episode's steps of ``reward_forward / forward_reward_weight``, the
+    displacement over the episode's duration) and how many steps had
+    ``info["unphysical_speed"]`` set.
+    """
+    acc = {"forward": 0.0, "steps": 0, "flags": 0, "speeds": []}
+
+    def on_step(locals_, _globals):
+        info = locals_["info"]
+        acc["forward"] += float(info.get("reward_forward", 0.0))
+        acc["steps"] += 1
+        acc["flags"] += int(bool(info.get("unphysical_speed", False)))
+        if locals_["done"]:
+            acc["speeds"].append(acc["forward"] / forward_reward_weight / acc["steps"])
+            acc["forward"], acc["steps"] = 0.0, 0
+
+    returns, _ = evaluate_policy(model, env, n_eval_episodes=episodes, deterministic=True,
+                                 return_episode_rewards=True, callback=on_step)
+    return {"mean_reward": float(np.mean(returns)),
+            "episode_returns": [float(r) for r in returns],
+            "mean_speed": float(np.mean(acc["speeds"])),
+            "episode_speeds": [float(s) for s in acc["speeds"]],
+            "unphysical_steps": int(acc["flags"])}
+
+
+def read_history(path: str, max_timesteps: int | None = None) -> list[dict]:
+    """The evaluations already in ``path`` (jsonl), those after ``max_timesteps`` dropped
+    (they came after the checkpoint a resumed run starts from)."""
+    if not os.path.exists(path):
+        return []
+    rows = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line:
+                row = json.loads(line)
+                if max_timesteps is None or row["timesteps"] <= max_timesteps:
+                    rows.append(row)
+    return rows
+
+
+class SpeedEvalCallback(BaseCallback):
+    """Every ``eval_freq`` calls (one call = n_envs env steps): copy the training
+    normalisation to ``eval_env``, run :func:`evaluate_speed`, append the result to
+    ``history`` and rewrite ``log_path`` (jsonl, atomically), and save the best model
+    (by mean return) to ``best_model.zip`` beside it."""
+
+    def __init__(self, eval_env, eval_freq: int, episodes: int, forward_reward_weight: float,
+                 log_path: str, history: list[dict] | None = None, t0: float | None = None):
+        super().__init__(verbose=0)
+        self.eval_env, self.eval_freq, self.episodes = eval_env, eval_freq, episodes
+        self.weight = forward_reward_weight
+        self.log_path = log_path
+        self.history = list(history or [])
+        self.best = max((h["mean_reward"] for h in self.history), default=-np.inf)
+        self.t0 = time.perf_counter() if t0 is None else t0
+
+    def _on_step(self) -> bool:
+        if self.n_calls % self.eval_freq:
+            return True
+        sync_envs_normalization(self.training_env, self.eval_env)
+        row = {"timesteps": int(self.num_timesteps),
+               "wall_seconds": time.perf_counter() - self.t0,
+               **evaluate_speed(self.model, self.eval_env, self.episodes, self.weight)}
+        self.history.append(row)
+        atomic_write_text(self.log_path, "".join(json.dumps(h) + "\n" for h in self.history))
+        if row["mean_reward"] > self.best:
+            self.best = row["mean_reward"]
+            self.model.save(os.path.join(os.path.dirname(self.log_path), "best_model"))
+        return True
+
+
+class WallClockLimit(BaseCallback):
+    """Stop training (the script then evaluates, records and summarises as usual) once
+    ``seconds`` of wall time have passed since ``t0``."""
+
+    def __init__(self, seconds: float, t0: float):
+        super().__init__(verbose=0)
+        self.seconds, self.t0 = float(seconds), t0
+        self.stopped = False
+
+    def _on_step(self) -> bool:
+        if time.perf_counter() - self.t0 > self.seconds:
+            self.stopped = True
+            return False
+        return True
+
+
+def latest_checkpoint(folder: str, name: str):
+    """(steps, model zip, VecNormalize pkl) of the newest complete checkpoint that
+    ``CheckpointCallback(name_prefix=name, save_vecnormalize=True)`` wrote, or None."""
+    best = None
+    for path in glob.glob(os.path.join(folder, f"{name}_*_steps.zip")):
+        m = re.fullmatch(rf"{re.escape(name)}_(\d+)_steps\.zip", os.path.basename(path))
+        norm = os.path.join(folder, f"{name}_vecnormalize_{m.group(1)}_steps.pkl") if m else ""
+        if m and os.path.exists(norm) and (best is None or int(m.group(1)) > best[0]):
+            best = (int(m.group(1)), path, norm)
+    return best
