@@ -1,0 +1,76 @@
+"""The PPO examples' speed evaluation and checkpoint resume (examples/ppo_speed.py)."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "examples"))
+ENV = "origami_mj/KreslingCrawler-v0"
+
+
+class _Sweep:
+    """A policy object with SB3's predict(): the action sweeps [-1, 1] with the step."""
+
+    def __init__(self):
+        self.k = 0
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        self.k += 1
+        return np.array([[np.sin(0.3 * self.k)]], dtype=np.float32), None
+
+
+def test_evaluated_speed_is_the_head_displacement_over_the_episode():
+    pytest.importorskip("stable_baselines3")
+    import gymnasium as gym
+    from gymnasium.wrappers import RescaleAction
+    from ppo_speed import evaluate_speed
+    from stable_baselines3.common.vec_env import VecMonitor
+
+    from origami_mj.envs import SB3VecEnv
+
+    kw = {"episode_seconds": 1.0}
+    venv = VecMonitor(SB3VecEnv(ENV, 1, seed=3, rescale_action=True, nthread=0, **kw))
+    res = evaluate_speed(_Sweep(), venv, 1, forward_reward_weight=1.0)
+    venv.close()
+
+    env = RescaleAction(gym.make("origami_mj.envs:" + ENV, **kw), -1.0, 1.0)
+    _, info = env.reset(seed=3)
+    x0, k, policy = info["head_x"], 0, _Sweep()
+    while True:
+        _, _, term, trunc, info = env.step(policy.predict(None)[0][0])
+        k += 1
+        if term or trunc:
+            break
+    speed = (info["head_x"] - x0) / (k * env.unwrapped.dt)
+    env.close()
+    assert abs(speed) > 1e-4  # the sweep moves the head, so the check can fail
+    assert res["mean_speed"] == pytest.approx(speed, rel=1e-6, abs=1e-9)
+    assert res["unphysical_steps"] == 0 and len(res["episode_returns"]) == 1
+
+
+def _train(out, steps, *extra):
+    cmd = [sys.executable, os.path.join(ROOT, "examples", "train_ppo_kresling_crawler.py"),
+           "--json", "--no-video", "--out", str(out), "--n-envs", "2", "--n-steps", "32",
+           "--batch-size", "32", "--episode-seconds", "0.4", "--eval-freq", "64",
+           "--eval-episodes", "1", "--checkpoint-freq", "64", "--total-timesteps", str(steps),
+           *extra]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
+    return json.loads(p.stdout)
+
+
+def test_resume_continues_from_the_newest_checkpoint(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    first = _train(tmp_path, 128)
+    second = _train(tmp_path, 256, "--resume")
+    assert first["resumed_from_timesteps"] is None
+    assert second["resumed_from_timesteps"] == 128
+    assert second["total_timesteps"] == 256
+    # the first run's evaluations are kept, the resumed run's follow them
+    assert second["eval_history"]["timesteps"] == [64, 128, 192, 256]
+    assert second["eval_history"]["mean_reward"][:2] == first["eval_history"]["mean_reward"]
