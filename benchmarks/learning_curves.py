@@ -6,7 +6,9 @@ speed-aware evaluations, checkpoints, final video), capped by its own
 A run's files go to ``--runs/<env>/seed<k>/``; when it ends its summary is appended to
 ``--results/results.jsonl`` with its wall time and the load average before and after.
 A rerun skips (env, seed) pairs already in ``results.jsonl`` and resumes an interrupted
-run from its newest checkpoint (``--resume``; a resumed run gets its wall budget again).
+run from its newest checkpoint (``--resume``; a resumed run gets its wall budget again);
+``--steps N`` resumes finished runs that stopped short of N steps (the last row of a pair
+counts; its wall time is the sum over its invocations).
 Then one PNG per env: the deterministic evaluations' return and mean forward speed
 against env steps, per seed and their mean, with the designed gait in the same env and
 the reservoir closed loop's speed where the robot has one; ``--json`` prints the table.
@@ -41,19 +43,28 @@ CLOSED_LOOP = {"miura": (1.07e-3, "reservoir closed loop (origami-mj robot crawl
                "quadruped": (4.60e-3, "reservoir trot (origami-mj robot quadruped)")}
 
 # Per env: the example, its options, the step cap and the training wall cap (s).
+KRESLING = ["--n-envs", "16", "--n-steps", "128", "--batch-size", "256", "--eval-freq", "10000",
+            "--checkpoint-freq", "20000"]
 RUNS = {
     "kresling": {"script": "train_ppo_kresling_crawler.py", "steps": 100_000, "wall": 540,
-                 "args": ["--n-envs", "16", "--n-steps", "128", "--batch-size", "256",
-                          "--episode-seconds", "8", "--eval-freq", "10000",
-                          "--eval-episodes", "2", "--checkpoint-freq", "20000"]},
-    "miura": {"script": "train_ppo_miura_crawler.py", "steps": 60_000, "wall": 300,
+                 "args": [*KRESLING, "--episode-seconds", "8", "--eval-episodes", "2",
+                          "--steady-seconds", "32"]},
+    # the second configuration, after "kresling" left 2 of 3 seeds holding the crawler
+    # extended (a one-off start-up move that 8 s episodes pay for): 16 s episodes make the
+    # one-off move worth less against a gait, and an entropy bonus keeps exploring
+    "kresling_ent": {"script": "train_ppo_kresling_crawler.py", "steps": 100_000, "wall": 480,
+                     "args": [*KRESLING, "--episode-seconds", "16", "--eval-episodes", "1",
+                              "--ent-coef", "0.01", "--steady-seconds", "40"]},
+    "miura": {"script": "train_ppo_miura_crawler.py", "steps": 60_000, "wall": 200,
               "args": ["--n-envs", "16", "--n-steps", "64", "--batch-size", "256",
                        "--episode-seconds", "8", "--eval-freq", "4096",
-                       "--eval-episodes", "1", "--checkpoint-freq", "8192"]},
-    "quadruped": {"script": "train_ppo_quadruped.py", "steps": 30_000, "wall": 600,
+                       "--eval-episodes", "1", "--checkpoint-freq", "8192",
+                       "--steady-seconds", "24"]},
+    "quadruped": {"script": "train_ppo_quadruped.py", "steps": 30_000, "wall": 360,
                   "args": ["--n-envs", "8", "--n-steps", "64", "--batch-size", "128",
                            "--episode-seconds", "8", "--eval-freq", "2048",
-                           "--eval-episodes", "1", "--checkpoint-freq", "2048"]},
+                           "--eval-episodes", "1", "--checkpoint-freq", "2048",
+                           "--steady-seconds", "16"]},
 }
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
@@ -79,11 +90,12 @@ def finished(results_path: str) -> dict:
     return done
 
 
-def run_one(env: str, seed: int, args) -> dict:
-    """One training run as a subprocess; returns its result row (status 'ok' or why not)."""
+def run_one(env: str, seed: int, args, previous: dict | None = None) -> dict:
+    """One training run as a subprocess; returns its result row (status 'ok' or why not).
+    ``previous``: the row of the finished run this one extends (resumed to more steps)."""
     cfg = RUNS[env]
     out = os.path.join(args.runs, env, f"seed{seed}")
-    steps = 128 if args.smoke else cfg["steps"]
+    steps = 128 if args.smoke else args.steps or cfg["steps"]
     wall = 60 if args.smoke else cfg["wall"]
     cmd = [sys.executable, os.path.join(ROOT, "examples", cfg["script"]), "--json", "--resume",
            "--out", out, "--seed", str(seed), "--total-timesteps", str(steps),
@@ -98,11 +110,17 @@ def run_one(env: str, seed: int, args) -> dict:
     t0 = time.perf_counter()
     p = subprocess.run(["timeout", str(limit), *cmd], capture_output=True, text=True, cwd=ROOT)
     row["wall_seconds"] = time.perf_counter() - t0
+    before = previous.get("wall_seconds_total", previous["wall_seconds"]) if previous else 0.0
+    # a refresh trains no further: the run's wall time stays its training runs'
+    row["wall_seconds_total"] = before if args.refresh and previous else (
+        row["wall_seconds"] + before)
     row["load_after"] = load_average()
     if p.returncode != 0:
         row.update(status=f"exit {p.returncode}", stderr=p.stderr[-2000:])
         return row
     s = json.loads(p.stdout)
+    if args.refresh and previous and s["resumed_from_timesteps"] == s["total_timesteps"]:
+        s["train_seconds"] = previous["summary"]["train_seconds"]  # no training this time
     row.update(status="ok", summary=s)
     return row
 
@@ -129,7 +147,7 @@ def env_table(env: str, rows: list[dict]) -> dict:
         h = s["eval_history"]
         per_seed.append({
             "seed": r["seed"], "timesteps": s["total_timesteps"],
-            "wall_seconds": round(r["wall_seconds"], 1),
+            "wall_seconds": round(r.get("wall_seconds_total", r["wall_seconds"]), 1),
             "train_seconds": round(s["train_seconds"], 1),
             "load_before": r["load_before"], "load_after": r["load_after"],
             "final_return": s["final_eval_mean_reward"],
@@ -138,13 +156,17 @@ def env_table(env: str, rows: list[dict]) -> dict:
             "final_unphysical_steps": s["final_eval_unphysical_steps"],
             "eval_unphysical_steps": int(sum(h["unphysical_steps"])),
             "random_return": s["random_policy_mean_reward"],
+            "steady_speed": ((s.get("steady") or {}).get("policy") or {}).get("steady_speed"),
             "video": s.get("video", {}).get("path")})
     finals = [p["final_speed"] for p in per_seed]
     out = {"env": s0["env"], "seeds": per_seed,
            "final_speed_mean": float(np.mean(finals)),
            "final_speed_min": float(np.min(finals)),
            "designed_gait_return": gait.get("return"),
-           "designed_gait_speed": gait.get("mean_speed")}
+           "designed_gait_speed": gait.get("mean_speed"),
+           "episode_seconds": s0["episode_seconds"], "ent_coef": s0.get("ent_coef", 0.0),
+           "designed_gait_steady_speed": ((s0.get("steady") or {}).get("designed") or {}
+                                          ).get("steady_speed")}
     if env in CLOSED_LOOP:
         out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[env]
     goal = out.get("closed_loop_speed", out["designed_gait_speed"])
@@ -199,7 +221,7 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--envs", default="kresling,miura,quadruped",
+    p.add_argument("--envs", default="kresling,kresling_ent,miura,quadruped",
                    help=f"comma-separated, of {sorted(RUNS)}")
     p.add_argument("--seeds", default=None,
                    help="comma-separated (default: 0,1,2; the quadruped 0 only)")
@@ -210,6 +232,12 @@ def main(argv=None) -> int:
     p.add_argument("--no-video", action="store_true")
     p.add_argument("--plot-only", action="store_true", help="no training: redraw and report")
     p.add_argument("--smoke", action="store_true", help="128 steps per run (a test)")
+    p.add_argument("--refresh", action="store_true",
+                   help="rerun finished runs' final evaluation, steady speed and video "
+                        "from their final model (no training unless --steps asks for more)")
+    p.add_argument("--steps", type=int, default=None,
+                   help="env steps per run instead of the env's cap; finished runs with "
+                        "fewer are resumed from their last checkpoint to this many")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
     envs = [e.strip() for e in args.envs.split(",") if e.strip()]
@@ -222,9 +250,11 @@ def main(argv=None) -> int:
         seeds = ([int(s) for s in args.seeds.split(",")] if args.seeds
                  else [0] if env == "quadruped" else [0, 1, 2])
         for seed in seeds:
-            if args.plot_only or (env, seed) in finished(results_path):
+            prev = finished(results_path).get((env, seed))
+            if args.plot_only or (prev and not args.refresh and not (
+                    args.steps and prev["summary"]["total_timesteps"] < args.steps)):
                 continue
-            row = run_one(env, seed, args)
+            row = run_one(env, seed, args, prev)
             if row["status"] == "ok":
                 keep_small_files(row, args.results)
             append_line(results_path, json.dumps(row))

@@ -124,3 +124,28 @@ def latest_checkpoint(folder: str, name: str):
         if m and os.path.exists(norm) and (best is None or int(m.group(1)) > best[0]):
             best = (int(m.group(1)), path, norm)
     return best
+
+
+def rollout_speed(env, act, seed: int, skip_steps: int = 0) -> dict:
+    """One episode of ``act(k, obs) -> action`` (in the env's own action units) on the
+    single env ``env``: its return, steps, mean forward speed (m/s) over the episode and,
+    after the first ``skip_steps`` steps, ``steady_speed`` (the start-up transient left
+    out: a policy that only extends once moves at first and then stands), and the steps
+    ``info["unphysical_speed"]`` flagged."""
+    u = env.unwrapped
+    obs, _ = env.reset(seed=seed)
+    total, fwd, flags, k = 0.0, [], 0, 0
+    while True:
+        obs, r, term, trunc, info = env.step(act(k, obs))
+        total += float(r)
+        fwd.append(float(info["reward_forward"]) / u.forward_reward_weight)
+        flags += int(bool(info.get("unphysical_speed", False)))
+        k += 1
+        if term or trunc:
+            break
+    out = {"return": total, "steps": k, "mean_speed": float(np.mean(fwd)),
+           "unphysical_steps": flags}
+    if 0 < skip_steps < k:
+        out["steady_speed"] = float(np.mean(fwd[skip_steps:]))
+        out["steady_from_seconds"] = skip_steps * u.dt
+    return out

@@ -85,6 +85,11 @@ def parse_args(argv=None):
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--max-wall-seconds", type=float, default=None,
                    help="stop training after this much wall time (s), then finish as usual")
+    p.add_argument("--ent-coef", type=float, default=0.0,
+                   help="PPO's entropy bonus (SB3's default 0)")
+    p.add_argument("--steady-seconds", type=float, default=0.0,
+                   help="also run the final policy and the designed gait for this long "
+                        "and report their speed after the first --episode-seconds (0: no)")
     p.add_argument("--resume", action="store_true",
                    help="continue from the newest checkpoint in --out/checkpoints, if any")
     args = p.parse_args(argv)
@@ -121,39 +126,33 @@ def mean_random_return(venv, episodes: int, seed: int) -> float:
     return float(np.mean(returns))
 
 
-def designed_return(env_id: str, env_kwargs: dict, seed: int) -> dict:
-    """Return and mean forward speed (m/s) of one episode of the designed gait in the same
-    env: the Kresling / compliant triangle wave of ``origami-mj crawl``, or the ground
-    robots' teacher signals. None for envs without one."""
-    import gymnasium as gym
-
-    env = gym.make(env_id, **env_kwargs)
-    u = env.unwrapped
+def designed_action(env_id: str, u):
+    """``act(k, obs)``: the designed gait's action at env step k in the env ``u`` (the
+    Kresling / compliant triangle wave of ``origami-mj crawl``, or the ground robots'
+    teacher signals), or None for envs without one."""
     if "KreslingCrawler" in env_id:
         from origami_mj.robots.kresling_crawler import KreslingCrawler
 
         c = KreslingCrawler(cycle_period=4.0)
-        act = lambda k: [float(c.commanded_length((k + 1) * u.dt))]  # noqa: E731
-    elif "CompliantCrawler" in env_id:
-        act = lambda k: [float(u.crawler.commanded_length((k + 1) * u.dt))]  # noqa: E731
-    elif hasattr(u, "teacher_action"):
-        act = lambda k: u.teacher_action()  # noqa: E731
-    else:
-        return None
-    obs, info = env.reset(seed=seed)
-    total, k = 0.0, 0
-    x0 = info.get("head_x", None)
-    while True:
-        obs, r, term, trunc, info = env.step(act(k))
-        total += r
-        k += 1
-        if term or trunc:
-            break
-    x1 = info.get("head_x", None)
+        return lambda k, obs: [float(c.commanded_length((k + 1) * u.dt))]
+    if "CompliantCrawler" in env_id:
+        return lambda k, obs: [float(u.crawler.commanded_length((k + 1) * u.dt))]
+    if hasattr(u, "teacher_action"):
+        return lambda k, obs: u.teacher_action()
+    return None
+
+
+def designed_return(env_id: str, env_kwargs: dict, seed: int) -> dict:
+    """Return and mean forward speed (m/s) of one episode of the designed gait in the same
+    env (:func:`designed_action`); None for envs without one."""
+    import gymnasium as gym
+
+    from ppo_speed import rollout_speed
+
+    env = gym.make(env_id, **env_kwargs)
+    act = designed_action(env_id, env.unwrapped)
+    out = None if act is None else rollout_speed(env, act, seed)
     env.close()
-    out = {"return": float(total), "steps": k}
-    if x0 is not None:
-        out["mean_speed"] = (x1 - x0) / (k * u.dt)
     return out
 
 
@@ -168,7 +167,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     from stable_baselines3 import PPO
     import gymnasium as gym
     from ppo_speed import (SpeedEvalCallback, WallClockLimit, evaluate_speed,
-                           latest_checkpoint, read_history)
+                           latest_checkpoint, read_history, rollout_speed)
     from stable_baselines3.common.callbacks import CheckpointCallback
     from stable_baselines3.common.vec_env import (DummyVecEnv, VecMonitor, VecNormalize,
                                                   sync_envs_normalization)
@@ -184,6 +183,13 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     probe.close()
     ckpt_dir = os.path.join(args.out, "checkpoints")
     resume = latest_checkpoint(ckpt_dir, name) if args.resume else None
+    final_zip = os.path.join(args.out, f"{name}.zip")
+    final_norm = os.path.join(args.out, "vecnormalize.pkl")
+    if args.resume and os.path.exists(final_zip) and os.path.exists(final_norm):
+        # a finished run: its final model (saved before its VecNormalize) is the newest
+        n = PPO.load(final_zip, device="cpu").num_timesteps
+        if resume is None or n >= resume[0]:
+            resume = (n, final_zip, final_norm)
     venv = VecMonitor(SB3VecEnv(ENV_ID, args.n_envs, seed=args.seed, rescale_action=True,
                                 nthread=args.threads, **env_kwargs))
     if resume:
@@ -213,14 +219,13 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     else:
         model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
                     n_epochs=1 if args.smoke else 10, gamma=0.99, learning_rate=3e-4,
-                    seed=args.seed, device="cpu", verbose=0)
+                    ent_coef=args.ent_coef, seed=args.seed, device="cpu", verbose=0)
     remaining = args.total_timesteps - model.num_timesteps
     if remaining > 0:
         model.learn(total_timesteps=remaining, callback=callbacks,
                     reset_num_timesteps=not resume)
     train_seconds = time.perf_counter() - t_train
-    model_path = os.path.join(args.out, f"{name}.zip")
-    norm_path = os.path.join(args.out, "vecnormalize.pkl")
+    model_path, norm_path = final_zip, final_norm
     model.save(model_path)
     train_env.save(norm_path)
     sync_envs_normalization(train_env, eval_env)
@@ -229,6 +234,23 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     final = evaluate_speed(model, eval_env, args.eval_episodes, weight)
     mean_r, std_r = final["mean_reward"], float(np.std(final["episode_returns"]))
     random_r = mean_random_return(eval_env.venv, args.eval_episodes, args.seed)
+    steady = None
+    if args.steady_seconds > args.episode_seconds:
+        long_kwargs = dict(env_kwargs, episode_seconds=args.steady_seconds)
+        env = gym.make(ENV_ID, **long_kwargs)
+        box = env.action_space
+        skip = int(round(args.episode_seconds / env.unwrapped.dt))
+
+        def learned(k, obs):  # the deterministic policy, mapped from [-1, 1] onto the box
+            a = model.predict(eval_env.normalize_obs(obs), deterministic=True)[0]
+            return box.low + (np.clip(a, -1.0, 1.0) + 1.0) * 0.5 * (box.high - box.low)
+
+        steady = {"seconds": args.steady_seconds,
+                  "policy": rollout_speed(env, learned, args.seed + 1000, skip)}
+        act = designed_action(ENV_ID, env.unwrapped)
+        if act is not None:
+            steady["designed"] = rollout_speed(env, act, args.seed + 1000, skip)
+        env.close()
     eval_env.close()
     gait = designed_return(ENV_ID, env_kwargs, args.seed + 1000)
 
@@ -246,6 +268,8 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         "stopped_by_wall_clock": bool(args.max_wall_seconds is not None
                                       and callbacks[-1].stopped),
         "resumed_from_timesteps": resume[0] if resume else None,
+        "ent_coef": args.ent_coef,
+        "steady": steady,
         "random_policy_mean_reward": random_r,
         "designed_gait": gait,
         "best_eval_mean_reward": float(evaluation.best),
