@@ -272,9 +272,14 @@ def main(argv=None) -> int:
     else:
         for env, t in report.items():
             goal = t["goal_speed"]
-            print(f"{t['env']}: final speed {1e3 * t['final_speed_mean']:.3g} mm/s mean of "
-                  f"{len(t['seeds'])} seeds (min {1e3 * t['final_speed_min']:.3g}); goal "
-                  f"{1e3 * goal:.3g} mm/s; {t['seeds_at_goal']} seeds at or above it")
+            steady = [x["steady_speed"] for x in t["seeds"] if x["steady_speed"] is not None]
+            print(f"{env} ({t['env']}, {t['episode_seconds']:g} s episodes): final eval speed "
+                  f"{1e3 * t['final_speed_mean']:.3g} mm/s mean of {len(t['seeds'])} seeds "
+                  f"(min {1e3 * t['final_speed_min']:.3g}); goal {1e3 * goal:.3g} mm/s; "
+                  f"{t['seeds_at_goal']} seeds at or above it"
+                  + (f"; after the training horizon {', '.join(f'{1e3 * v:.3g}' for v in steady)}"
+                     f" mm/s (designed gait {1e3 * t['designed_gait_steady_speed']:.3g})"
+                     if steady and t["designed_gait_steady_speed"] is not None else ""))
     return 0
 
 
