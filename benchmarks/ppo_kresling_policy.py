@@ -48,13 +48,15 @@ def episode(make_act, seconds: float, skip: float) -> dict:
             "unphysical_share": flags / (len(x) - 1)}
 
 
-def learned(run: str):
+def learned(run: str, env_id: str = ENV_ID, name: str = "ppo_crawler"):
+    """``make_act(env)``: the run's deterministic policy as ``act(k, obs)`` in the env's
+    own action units."""
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     norm = VecNormalize.load(os.path.join(run, "vecnormalize.pkl"),
-                             DummyVecEnv([lambda: gym.make(ENV_ID)]))
-    model = PPO.load(os.path.join(run, "ppo_crawler.zip"), device="cpu")
+                             DummyVecEnv([lambda: gym.make(env_id)]))
+    model = PPO.load(os.path.join(run, f"{name}.zip"), device="cpu")
 
     def make_act(u):
         box = u.action_space
