@@ -277,8 +277,8 @@ def main(argv=None) -> int:
                   f"{1e3 * t['final_speed_mean']:.3g} mm/s mean of {len(t['seeds'])} seeds "
                   f"(min {1e3 * t['final_speed_min']:.3g}); goal {1e3 * goal:.3g} mm/s; "
                   f"{t['seeds_at_goal']} seeds at or above it"
-                  + (f"; after the training horizon {', '.join(f'{1e3 * v:.3g}' for v in steady)}"
-                     f" mm/s (designed gait {1e3 * t['designed_gait_steady_speed']:.3g})"
+                  + (f"; after the training horizon {', '.join(f'{1e3 * v:.2f}' for v in steady)}"
+                     f" mm/s (designed gait {1e3 * t['designed_gait_steady_speed']:.2f})"
                      if steady and t["designed_gait_steady_speed"] is not None else ""))
     return 0
 

@@ -74,3 +74,18 @@ def test_resume_continues_from_the_newest_checkpoint(tmp_path):
     # the first run's evaluations are kept, the resumed run's follow them
     assert second["eval_history"]["timesteps"] == [64, 128, 192, 256]
     assert second["eval_history"]["mean_reward"][:2] == first["eval_history"]["mean_reward"]
+
+
+def test_learning_curves_driver_records_a_run_once(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    cmd = [sys.executable, os.path.join(ROOT, "benchmarks", "learning_curves.py"), "--smoke",
+           "--envs", "kresling", "--seeds", "0", "--no-video", "--runs", str(tmp_path / "runs"),
+           "--results", str(tmp_path / "res"), "--json"]
+    for _ in range(2):  # the second call finds the run in results.jsonl and only reports
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+        assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
+    rows = (tmp_path / "res" / "results.jsonl").read_text().splitlines()
+    assert len(rows) == 1 and json.loads(rows[0])["status"] == "ok"
+    t = json.loads(p.stdout)["kresling"]
+    assert t["seeds"][0]["timesteps"] >= 128 and np.isfinite(t["final_speed_mean"])
+    assert (tmp_path / "res" / "kresling.png").stat().st_size > 0
