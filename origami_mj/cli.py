@@ -8,6 +8,7 @@
     origami-mj crawl kresling --cycles 3 --period 4 --json   # one-actuator crawlers (Ch. 3-4)
     origami-mj robot crawler --seconds 60 --json          # reservoir-driven Miura crawler
     origami-mj robot quadruped --gait trot --seconds 20 --video out/trot.mp4
+    origami-mj optimize --task quadratic --budget 300 --workers 2 --out DIR --json  # CMA-ES
     origami-mj viewer-plugin     # link the plugin into mujoco's folder for mujoco.viewer
 
 Lengths are metres, angles degrees where the flag says ``-deg``.
@@ -662,6 +663,9 @@ def main(argv=None) -> int:
     from origami_mj.cli_mechanics import register as register_mechanics
 
     register_mechanics(sub)
+    from origami_mj.cli_optimize import register as register_optimize
+
+    register_optimize(sub)
 
     args = parser.parse_args(argv)  # a bad argument: one line (Parser.error), exit 2
     try:

@@ -164,6 +164,9 @@ class OrigamiReservoir:
         feedback_weights: None (C.2's rule fitted to the targets at the first teacher
             forcing, see :func:`feedback_weight`), a number, or one per group (rad).
         feedback_margin: the margin of :func:`feedback_weight`, rad.
+        feedback_scale: multiplies C.2's rule weight per group (a number or one per group,
+            > 0; the design optimiser's lever on W_fb, 1 = C.2); the product stays below
+            pi (Scene's limit). Ignored where ``feedback_weights`` are given.
         feedback_in_range: cap the rule's weight so that no rest angle leaves
             [margin, 2 pi - margin] for any output (``keep_in_range`` of
             :func:`feedback_weight`; off by default, as C.2).
@@ -191,7 +194,7 @@ class OrigamiReservoir:
                  input_fraction: float = 0.15, feedback_fraction: float = 0.30,
                  input_weight: float = 0.5, input_gain: float = 1.0,
                  feedback_weights=None, feedback_margin: float = 0.2,
-                 feedback_in_range: bool = False,
+                 feedback_in_range: bool = False, feedback_scale=1.0,
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
                  crease_k_range=None, fixed_axes=None, **scene_kwargs):
@@ -249,6 +252,11 @@ class OrigamiReservoir:
         self.feedback_margin = check_real("feedback_margin", feedback_margin, 0.0, math.pi,
                                           hi_open=True, unit="rad")
         self.feedback_in_range = bool(feedback_in_range)
+        scale = np.broadcast_to(np.asarray(feedback_scale, dtype=float), (self.n_feedback,))
+        if not np.all(np.isfinite(scale) & (scale > 0)):
+            raise ValueError(f"feedback_scale={feedback_scale!r} is invalid: must be finite "
+                             f"and > 0, a number or one per group ({self.n_feedback})")
+        self.feedback_scale = scale.copy()
 
         actuation = []
         if len(self.input_creases):
@@ -314,9 +322,9 @@ class OrigamiReservoir:
             ranges = [None] * n if z_range is None else list(z_range)
             if len(ranges) != n:
                 raise ValueError(f"z_range has {len(ranges)} entries: one per group ({n})")
-            w = [feedback_weight(self.rest_angles[g], r, self.feedback_margin,
-                                 self.feedback_in_range)
-                 for g, r in zip(self.feedback_creases, ranges)]
+            w = [min(c * feedback_weight(self.rest_angles[g], r, self.feedback_margin,
+                                         self.feedback_in_range), math.pi - 1e-9)
+                 for g, r, c in zip(self.feedback_creases, ranges, self.feedback_scale)]
         else:
             w = np.broadcast_to(np.asarray(weights, dtype=float), (n,)).tolist()
         self.feedback_weights = np.asarray(w, dtype=float)

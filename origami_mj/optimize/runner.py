@@ -1,0 +1,188 @@
+"""The resumable CMA-ES design optimisation behind ``origami-mj optimize``.
+
+CMA-ES (the ``cma`` package, Hansen's reference implementation) searches the unit box of
+:mod:`.encoding`, minimising log10 of the closed-loop MSE (:mod:`.objective`). A run lives
+in one folder:
+
+* ``config.json``: task, seed, sheet, population size (a rerun must match it);
+* ``evaluations.jsonl``: one line per finished evaluation, appended as it completes
+  (one ``write`` + ``fsync``, :func:`~origami_mj.atomic.append_line`), keyed by
+  generation and candidate;
+* ``cma_state.pkl``: the pickled ``CMAEvolutionStrategy`` (its sampler draws from a numpy
+  Generator held inside it, so the pickle is the whole optimiser state) with the current
+  generation's asked candidates, written atomically after every ask and every tell.
+
+Rerunning with a larger ``budget`` loads the pickle, evaluates only the candidates of the
+pending generation that are not in the log, tells the generation once complete and goes
+on; a killed run loses only the evaluations in flight. The candidates are told in
+candidate order, so the backend and the number of workers do not change the result.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+import time
+
+import numpy as np
+
+from origami_mj.atomic import append_line, atomic_path, atomic_write_json, prepare_output
+
+from .backends import make_pool
+from .encoding import base_vector, decode, protocol
+from .objective import evaluate
+
+__all__ = ["TASKS", "load_evaluations", "optimize"]
+
+TASKS = ("quadratic", "vanderpol", "lissajous", "modulation")
+SIGMA0 = 0.2   # initial step in the unit box: a fifth of every range
+
+
+class _Randn:
+    """cma's ``randn(lam, N)`` drawing from a numpy Generator (pickled with its state)."""
+
+    def __init__(self, seed: int):
+        self.rng = np.random.default_rng(seed)
+
+    def __call__(self, *shape):
+        return self.rng.standard_normal(shape)
+
+
+def load_evaluations(out: str) -> list[dict]:
+    """The records of ``out/evaluations.jsonl`` in file order (a torn last line, left by a
+    kill mid-write, is dropped from the file so appending goes on cleanly)."""
+    from origami_mj.reservoir.studies import load_results
+
+    return list(load_results(os.path.join(out, "evaluations.jsonl")).values())
+
+
+def _check(task, budget, workers, seed):
+    if task not in TASKS:
+        raise ValueError(f"task={task!r} is invalid: must be one of {TASKS} (the robot "
+                         "speed tasks are not optimised yet)")
+    for name, v, lo in (("budget", budget, 1), ("workers", workers, 1), ("seed", seed, 0)):
+        if isinstance(v, bool) or int(v) != v or v < lo:
+            raise ValueError(f"{name}={v!r} is invalid: must be an integer >= {lo}")
+
+
+def _state(out, config):
+    """(es, generation, pending) from ``out`` or a fresh optimiser for ``config``."""
+    import cma
+
+    path = os.path.join(out, "cma_state.pkl")
+    if os.path.exists(path):
+        with open(path, "rb") as f:
+            s = pickle.load(f)
+        return s["es"], s["generation"], s["pending"]
+    x0 = base_vector(config["rows"], config["cols"])
+    opts = {"bounds": [0.0, 1.0], "seed": config["seed"] + 1, "verbose": -9,
+            "randn": _Randn(config["seed"]), "popsize": config["popsize"]}
+    return cma.CMAEvolutionStrategy(x0, SIGMA0, opts), 0, None
+
+
+def _save(out, es, generation, pending):
+    with atomic_path(os.path.join(out, "cma_state.pkl")) as tmp:
+        with open(tmp, "wb") as f:
+            pickle.dump({"es": es, "generation": generation, "pending": pending}, f)
+
+
+def _config(out, task, seed, smoke, popsize):
+    import cma
+
+    p = protocol(task, smoke)
+    from .encoding import n_genes
+
+    dim = n_genes(p["rows"], p["cols"])
+    want = {"task": task, "seed": int(seed), "smoke": bool(smoke), "rows": p["rows"],
+            "cols": p["cols"], "genes": dim,
+            "popsize": int(popsize or 4 + int(3 * np.log(dim))),
+            "sigma0": SIGMA0, "optimizer": f"CMA-ES (cma {cma.__version__})"}
+    path = os.path.join(out, "config.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            have = json.load(f)
+        for k in ("task", "seed", "smoke", "rows", "cols", "genes", "popsize"):
+            if have.get(k) != want[k]:
+                raise ValueError(f"out={out!r} holds a run with {k}={have.get(k)!r}, not "
+                                 f"{want[k]!r}: resume with the same settings or use a new "
+                                 "folder")
+        return have
+    atomic_write_json(path, want)
+    return want
+
+
+def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = "process",
+             seed: int = 0, smoke: bool = False, address: str | None = None,
+             popsize: int | None = None, progress: bool = True) -> dict:
+    """Run (or resume) CMA-ES on ``task`` until ``out`` holds ``budget`` evaluations.
+
+    Args:
+        task: one of :data:`TASKS`. budget: total evaluations in ``out`` (a rerun with a
+            larger one resumes). out: the run's folder (created; must be writable).
+        workers: evaluations in parallel. backend: 'process' or 'ray' (``address``: an
+            existing Ray cluster, see :mod:`.backends`). seed: seeds CMA-ES's sampler and
+            the training noise. smoke: a 5x5 sheet with 30 s of training (tests).
+        popsize: CMA-ES's lambda (default 4 + 3 ln D, cma's).
+    Returns the summary ``origami-mj optimize --json`` prints.
+    """
+    from tqdm.auto import tqdm
+
+    _check(task, budget, workers, seed)
+    t0 = time.perf_counter()
+    prepare_output(os.path.join(out, "evaluations.jsonl"))  # unwritable: OSError, no work
+    log = os.path.join(out, "evaluations.jsonl")
+    config = _config(out, task, seed, smoke, popsize)
+    records = load_evaluations(out)
+    done = {r["key"]: r for r in records}
+    es, generation, pending = _state(out, config)
+    pool = make_pool(backend, workers, address)
+    with pool, tqdm(total=budget, initial=min(len(done), budget), desc=f"optimize {task}",
+                    disable=not progress) as bar:
+        while len(done) < budget:
+            if pending is None:
+                pending = [np.asarray(x).tolist() for x in es.ask()]
+                _save(out, es, generation, pending)
+            keys = [f"g{generation:04d}c{i:03d}" for i in range(len(pending))]
+            todo = [i for i, k in enumerate(keys) if k not in done][:budget - len(done)]
+            designs = [decode(pending[i], task, smoke, input_seed=seed) for i in todo]
+            for j, res in pool.imap_unordered(evaluate, [(d, seed) for d in designs]):
+                i = todo[j]
+                rec = {"key": keys[i], "generation": generation, "candidate": i,
+                       "x": pending[i], "design": designs[j], "seed": seed, **res}
+                append_line(log, json.dumps(_json_safe(rec)))  # never half a record
+                done[rec["key"]] = rec
+                records.append(rec)
+                bar.update(1)
+                best = _best(records)
+                bar.set_postfix_str(f"best {best['mse']:.3g}" if best else "no success yet")
+            if all(k in done for k in keys):
+                es.tell([np.asarray(x) for x in pending], [done[k]["fitness"] for k in keys])
+                generation, pending = generation + 1, None
+                _save(out, es, generation, pending)
+    return summary(out, records, time.perf_counter() - t0)
+
+
+def _best(records):
+    ok = [r for r in records if not r["failed"] and r["mse"] is not None]
+    return min(ok, key=lambda r: r["mse"]) if ok else None
+
+
+def summary(out: str, records: list[dict], wall_seconds: float) -> dict:
+    """What ``--json`` prints: ``task``, ``evaluations`` (in ``out``), ``best_mse``,
+    ``best_design``, ``wall_seconds`` (this invocation), and the best's key."""
+    with open(os.path.join(out, "config.json")) as f:
+        config = json.load(f)
+    best = _best(records)
+    return {"task": config["task"], "evaluations": len(records),
+            "failed": sum(bool(r["failed"]) for r in records),
+            "best_mse": best["mse"] if best else None,
+            "best_key": best["key"] if best else None,
+            "best_design": best["design"] if best else None,
+            "optimizer": config["optimizer"], "out": out, "wall_seconds": wall_seconds}
+
+
+def _json_safe(x):
+    from origami_mj.reservoir.studies import _json_safe as safe
+
+    return safe(x)
