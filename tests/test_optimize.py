@@ -149,3 +149,20 @@ def test_kill_mid_evaluation_loses_no_finished_evaluation(tmp_path):
     assert len(recs) == n + 1 and recs[:n] == kept
     assert len({r["key"] for r in recs}) == n + 1
 
+
+
+def test_best_so_far_curve_and_report(straight):
+    from origami_mj.optimize.plots import best_so_far
+
+    out, summary, recs = straight
+    curve = best_so_far(recs)
+    ok = np.isfinite(curve)
+    assert np.all(np.diff(curve[ok]) <= 0) and curve[-1] == summary["best_mse"]
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "examples"))
+    from optimize_report import main as report_main
+
+    rep = report_main(["--run", out, "--check-seconds", "40"])
+    assert os.path.getsize(rep["figure"]) > 1000 and rep["best_mse"] == summary["best_mse"]
+    fr = rep["robustness"]["from_rest"]
+    assert fr["seconds"] == pytest.approx(40.0) and isinstance(fr["recovered"], bool)
+    assert "survived" in rep["robustness"]["failure"]

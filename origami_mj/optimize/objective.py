@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-__all__ = ["FAILED_FITNESS", "evaluate", "fitness"]
+__all__ = ["FAILED_FITNESS", "evaluate", "fitness", "reservoir_args"]
 
 #: the minimised value of a failed design: log10 of an MSE of 100, above any closed loop
 #: that stays near the cycle (targets of amplitude ~2-4), so CMA-ES ranks it last
@@ -46,26 +46,33 @@ def evaluate(design: dict, seed: int = 0) -> dict:
         return _evaluate(design, seed)
 
 
+def reservoir_args(design: dict):
+    """(pattern, keyword arguments of run_pattern / OrigamiReservoir) of a decoded design:
+    the Miura sheet, its creases, material and feedback scale (appendix material, 2 ms)."""
+    from origami_mj.patterns import miura_ori
+
+    pattern = miura_ori(design["rows"], design["cols"], a=design["a"], b=design["b"],
+                        sector_angle=math.radians(design["sector_deg"]),
+                        fold_angle=math.radians(design["fold_deg"]))
+    kw = dict(timestep=0.002, crease_k=design["crease_kb"] * 1e-3,
+              node_mass=design["node_mass"], feedback_creases=design["feedback_creases"],
+              feedback_scale=design["feedback_scale"])
+    return pattern, kw
+
+
 def _evaluate(design: dict, seed: int) -> dict:
     import origami_mj  # noqa: F401  (registers the plugin in a worker process)
-    from origami_mj.patterns import miura_ori
     from origami_mj.reservoir.experiments import run_modulation, run_pattern
 
     t0 = time.perf_counter()
     rec = {"mse": None, "mse_per_output": None, "failed": True, "diverged": None,
            "error": None}
     try:
-        pattern = miura_ori(design["rows"], design["cols"], a=design["a"], b=design["b"],
-                            sector_angle=math.radians(design["sector_deg"]),
-                            fold_angle=math.radians(design["fold_deg"]))
+        pattern, kw = reservoir_args(design)
         common = dict(seed=seed, train_seconds=design["train_seconds"],
                       washout=design["washout"], train=design["train"],
-                      closed_seconds=design["closed_seconds"], timestep=0.002,
-                      noise=1e-3, crease_k=design["crease_kb"] * 1e-3,
-                      node_mass=design["node_mass"],
-                      feedback_creases=design["feedback_creases"],
-                      feedback_scale=design["feedback_scale"],
-                      sensors=design["sensors"])
+                      closed_seconds=design["closed_seconds"], noise=1e-3,
+                      sensors=design["sensors"], **kw)
         if design["task"] == "modulation":
             out = run_modulation(pattern, input_creases=design["input_creases"],
                                  rest_seconds=0.0, **common)

@@ -1,0 +1,80 @@
+"""Report of one ``origami-mj optimize`` run: best-so-far plot against random search, the
+best design's robustness (1000 s from rest, sensor + feedback failure).
+
+    .venv/bin/python examples/optimize_report.py --run benchmarks/results/optimize_quadratic \\
+        --random benchmarks/results/study_feedback/results.jsonl --json
+    .venv/bin/python examples/optimize_report.py --run benchmarks/results/optimize_vanderpol \\
+        --random benchmarks/results/study_feedback_vanderpol/results.jsonl --json
+
+``--random``: a design-study results file (examples/reservoir_design_study.py) whose
+records, in file order, are the random-search curve (the 72-design feedback studies:
+random feedback crease distributions on the base sheet, the same protocol and score).
+Writes ``RUN/best_so_far.png`` and ``RUN/report.json``: the optimiser's best after each
+of 12, 72, 100, 200, 300 evaluations, the random search's best over its records, their
+ratio, and the robustness of the best design (``--check-seconds`` from rest; 0 skips).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+
+import numpy as np
+
+from origami_mj.atomic import atomic_write_json
+from origami_mj.optimize import load_evaluations
+from origami_mj.optimize.plots import best_so_far, plot_progress
+from origami_mj.reservoir.studies import _json_safe, load_results
+
+
+def main(argv=None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--run", required=True, help="the optimize --out folder")
+    p.add_argument("--random", default=None, help="a design-study results.jsonl")
+    p.add_argument("--check-seconds", type=float, default=1000.0,
+                   help="closed loop from rest for the best design, s (0: no checks)")
+    p.add_argument("--json", action="store_true")
+    a = p.parse_args(argv)
+    recs = load_evaluations(a.run)
+    if not recs:
+        raise SystemExit(f"{a.run}: no evaluations")
+    with open(os.path.join(a.run, "config.json")) as f:
+        config = json.load(f)
+    task = config["task"]
+    rand = list(load_results(a.random).values()) if a.random else None
+    curve = best_so_far(recs)
+    report = {"task": task, "optimizer": config["optimizer"], "evaluations": len(recs),
+              "failed": sum(bool(r["failed"]) for r in recs),
+              "best_after": {str(n): float(curve[n - 1]) for n in (12, 72, 100, 200, 300)
+                             if n <= len(curve)}}
+    best = min((r for r in recs if not r["failed"]), key=lambda r: r["mse"])
+    report.update(best_mse=best["mse"], best_key=best["key"], best_design=best["design"])
+    if rand:
+        rb = best_so_far(rand)
+        report["random"] = {"file": a.random, "designs": len(rand),
+                            "failed": sum(bool(r["failed"]) for r in rand),
+                            "best_mse": float(np.nanmin(rb)),
+                            "median_mse": float(np.median([r["mse"] for r in rand
+                                                           if not r["failed"]]))}
+        n = len(rand)
+        report["random"]["optimizer_best_at_same_budget"] = float(curve[min(n, len(curve)) - 1])
+        report["random_best_over_optimizer_best"] = float(np.nanmin(rb) / best["mse"])
+    report["figure"] = plot_progress(
+        recs, os.path.join(a.run, "best_so_far.png"), task, random_records=rand,
+        random_label=f"random search ({len(rand)} designs of the feedback study)"
+        if rand else None)
+    if a.check_seconds > 0 and task != "modulation":
+        from origami_mj.optimize.checks import robustness
+
+        report["robustness"] = robustness(best["design"], seed=config["seed"],
+                                          seconds=a.check_seconds)
+    report = _json_safe(report)
+    atomic_write_json(os.path.join(a.run, "report.json"), report, indent=1)
+    if a.json:
+        print(json.dumps({k: v for k, v in report.items() if k != "best_design"}, indent=1))
+    return report
+
+
+if __name__ == "__main__":
+    main()
