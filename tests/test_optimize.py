@@ -104,6 +104,11 @@ def test_bad_input_is_a_clear_error(tmp_path, capsys):
         optimize(task="walk", budget=1, out=str(tmp_path))
     with pytest.raises(ValueError, match="budget=0 is invalid"):
         optimize(task="quadratic", budget=0, out=str(tmp_path))
+    with pytest.raises(ValueError, match="backend='dask' is invalid"):
+        optimize(task="quadratic", budget=1, out=str(tmp_path / "b"), backend="dask")
+    assert not os.path.exists(tmp_path / "b")  # checked before anything is written
+    with pytest.raises(ValueError, match="workers=0 is invalid"):
+        optimize(task="quadratic", budget=1, out=str(tmp_path / "w"), workers=0)
     blocker = tmp_path / "file"
     blocker.write_text("x")
     with pytest.raises(NotADirectoryError):

@@ -57,7 +57,11 @@ def load_evaluations(out: str) -> list[dict]:
     return list(load_results(os.path.join(out, "evaluations.jsonl")).values())
 
 
-def _check(task, budget, workers, seed):
+def _check(task, budget, workers, seed, backend):
+    from .backends import BACKENDS
+
+    if backend not in BACKENDS:
+        raise ValueError(f"backend={backend!r} is invalid: must be one of {BACKENDS}")
     if task not in TASKS:
         raise ValueError(f"task={task!r} is invalid: must be one of {TASKS} (the robot "
                          "speed tasks are not optimised yet)")
@@ -128,7 +132,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
     """
     from tqdm.auto import tqdm
 
-    _check(task, budget, workers, seed)
+    _check(task, budget, workers, seed, backend)
     t0 = time.perf_counter()
     prepare_output(os.path.join(out, "evaluations.jsonl"))  # unwritable: OSError, no work
     log = os.path.join(out, "evaluations.jsonl")
