@@ -11,7 +11,10 @@ records, in file order, are the random-search curve (the 72-design feedback stud
 random feedback crease distributions on the base sheet, the same protocol and score).
 Writes ``RUN/best_so_far.png`` and ``RUN/report.json``: the optimiser's best after each
 of 12, 72, 100, 200, 300 evaluations, the random search's best over its records, their
-ratio, and the robustness of the best design (``--check-seconds`` from rest; 0 skips).
+ratio, the best design and the study's best random design (``BEST_SEEDS``) scored under
+``--noise-seeds`` other training-noise seeds (the optimiser saw one noise draw: is the gain
+the design's?), and the robustness of the best design (``--check-seconds`` from rest; 0
+skips).
 """
 
 from __future__ import annotations
@@ -34,6 +37,9 @@ def main(argv=None) -> dict:
     p.add_argument("--random", default=None, help="a design-study results.jsonl")
     p.add_argument("--check-seconds", type=float, default=1000.0,
                    help="closed loop from rest for the best design, s (0: no checks)")
+    p.add_argument("--noise-seeds", type=int, default=4,
+                   help="also score the best design and the best random design (BEST_SEEDS) "
+                        "under this many other training-noise seeds (0: skip)")
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
     recs = load_evaluations(a.run)
@@ -64,6 +70,20 @@ def main(argv=None) -> dict:
         recs, os.path.join(a.run, "best_so_far.png"), task, random_records=rand,
         random_label=f"random search ({len(rand)} designs of the feedback study)"
         if rand else None)
+    if a.noise_seeds > 0 and task != "modulation":
+        from origami_mj.optimize.encoding import study_design
+        from origami_mj.optimize.objective import evaluate
+        from origami_mj.reservoir.studies import BEST_SEEDS
+
+        seeds = [config["seed"] + 1 + i for i in range(a.noise_seeds)]
+        rs = BEST_SEEDS[task]
+        rdesign = study_design(task, rs, smoke=config["smoke"])
+        opt = [evaluate(best["design"], s)["mse"] for s in seeds]
+        ran = [evaluate(rdesign, s)["mse"] for s in seeds]
+        report["noise_seeds"] = {
+            "seeds": seeds, "optimized": opt, "best_random_design": ran,
+            "best_random_reservoir_seed": rs,
+            "median_optimized": _median(opt), "median_best_random": _median(ran)}
     if a.check_seconds > 0 and task != "modulation":
         from origami_mj.optimize.checks import robustness
 
@@ -74,6 +94,11 @@ def main(argv=None) -> dict:
     if a.json:
         print(json.dumps({k: v for k, v in report.items() if k != "best_design"}, indent=1))
     return report
+
+
+def _median(v):
+    ok = [x for x in v if x is not None]
+    return float(np.median(ok)) if len(ok) == len(v) else None  # a failure: no median
 
 
 if __name__ == "__main__":

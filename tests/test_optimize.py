@@ -166,8 +166,10 @@ def test_best_so_far_curve_and_report(straight):
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "examples"))
     from optimize_report import main as report_main
 
-    rep = report_main(["--run", out, "--check-seconds", "40"])
+    rep = report_main(["--run", out, "--check-seconds", "40", "--noise-seeds", "1"])
     assert os.path.getsize(rep["figure"]) > 1000 and rep["best_mse"] == summary["best_mse"]
     fr = rep["robustness"]["from_rest"]
     assert fr["seconds"] == pytest.approx(40.0) and isinstance(fr["recovered"], bool)
     assert "survived" in rep["robustness"]["failure"]
+    ns = rep["noise_seeds"]  # another noise draw gives another (positive) closed-loop MSE
+    assert ns["seeds"] == [4] and ns["optimized"][0] != summary["best_mse"]

@@ -37,7 +37,7 @@ import math
 
 import numpy as np
 
-__all__ = ["GENES", "base_vector", "decode", "n_genes", "protocol"]
+__all__ = ["GENES", "base_vector", "decode", "n_genes", "protocol", "study_design"]
 
 # name, lo, hi, log-scaled
 GENES = (("ab_ratio", 1.0, 3.0, False), ("sector_deg", 30.0, 75.0, False),
@@ -127,3 +127,20 @@ def decode(x, task: str, smoke: bool = False, input_seed: int = 0) -> dict:
                                    sorted(folds[group1].tolist())],
               "input_creases": inputs}
     return design
+
+
+def study_design(task: str, reservoir_seed: int, smoke: bool = False) -> dict:
+    """A design of the 72-design feedback studies (:mod:`origami_mj.reservoir.studies`:
+    the base sheet and material, ``reservoir_seed``'s random feedback creases) in
+    :func:`decode`'s format, so both can be scored under the same training-noise seeds.
+    Pattern tasks only."""
+    from origami_mj.patterns import miura_ori
+    from origami_mj.reservoir import OrigamiReservoir
+
+    d = decode(base_vector(*[protocol(task, smoke)[k] for k in ("rows", "cols")]), task,
+               smoke)
+    res = OrigamiReservoir(miura_ori(d["rows"], d["cols"]), n_feedback=2,
+                           seed=reservoir_seed, input_fraction=0.0, material="appendix",
+                           timestep=0.002)
+    d["feedback_creases"] = [g.tolist() for g in res.feedback_creases]
+    return d
