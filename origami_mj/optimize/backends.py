@@ -38,7 +38,12 @@ class _Processes(_Serial):
         self.pool = ProcessPoolExecutor(max_workers=workers)
 
     def __exit__(self, *exc):
-        # on an interrupt do not wait for the evaluations in flight: they are lost anyway
+        if exc[0] is not None:
+            # an interrupt or error: the evaluations in flight (and those already queued to
+            # the workers, which cancel_futures cannot reach) are lost anyway, so stop the
+            # workers instead of waiting for them (Python < 3.14 has no public call)
+            for proc in list(getattr(self.pool, "_processes", {}).values()):
+                proc.terminate()
         self.pool.shutdown(wait=exc[0] is None, cancel_futures=True)
         return False
 
