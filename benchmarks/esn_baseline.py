@@ -1,21 +1,31 @@
-"""Where the origami stands: the sheet against an echo-state network with as many states.
+"""The fair ESN baseline: ReservoirPy, tuned by CMA-ES with the origami optimiser's budget.
 
-    .venv/bin/python benchmarks/esn_baseline.py --json            # ~6 min on one core
-    .venv/bin/python benchmarks/esn_baseline.py --seeds 0 --tasks vanderpol
+    .venv/bin/python benchmarks/esn_baseline.py --json                  # ~20 CPU min, resumable
+    .venv/bin/python benchmarks/esn_baseline.py --tasks modulation --json
+    .venv/bin/python benchmarks/esn_baseline.py --smoke --json          # seconds, to /tmp
 
-For each task (Table 5.2 emulation, and the three limit cycles of 5.3.2) and each seed,
-:func:`origami_mj.reservoir.esn.compare_with_origami` runs the 9x9 origami reservoir
-(appendix material, Table 5.1's base; emulation: Table 5.1 in SI, as ``run_emulation``)
-and a numpy ESN with the same number of readout states on the same data, the same
-split and the same readout (pseudo-inverse, training noise 1e-3). Emulation: test MSE per
-target; limit cycles: C.2's closed-loop MSE over the first 10 s. One seed picks the
-origami's feedback creases and the ESN's random weights. Each result is appended to
-``benchmarks/results/esn_baseline.jsonl`` as it finishes; a rerun skips what is there.
+Per task (quadratic, Van der Pol, Lissajous, output modulation), with 112 units (the 9x9
+sheet's sensor creases) and the origami's protocol (:func:`~origami_mj.reservoir.
+esn_reservoirpy.rpy_pattern`: same targets, splits, 1e-3 training noise, teacher forcing
+then closed loop, ``combined_mse`` over the first 10 s of a 20 s loop):
+
+1. the untuned ESN (the numpy baseline's hand-picked settings: spectral radius 0.9, leak
+   0.1, feedback scaling 0.5, bias 0.2, ridge 1e-8) on weight seeds ``--seeds``;
+2. a CMA-ES search (:func:`~origami_mj.reservoir.esn_search.tune`) of ``--budget``
+   evaluations (300, the design optimiser's per-task budget) on one weight seed
+   (``--esn-seed``, not among ``--seeds``), each appended to ``OUT/<task>/search.jsonl``;
+3. the tuned configuration (the search's best) on the weight seeds ``--seeds``.
+
+Results go to ``OUT/<task>/seeds.jsonl`` as each finishes; a rerun skips what is there
+(and resumes the search). The summary sets them beside the origami's 72 random designs
+(``benchmarks/results/study_feedback*``, BENCHMARKS "Reservoir feedback-crease designs"),
+printed and written to ``OUT/summary.json``.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import sys
@@ -23,65 +33,133 @@ import sys
 import numpy as np
 from tqdm import tqdm
 
-import origami_mj  # noqa: F401  (registers the plugin)
-from origami_mj.reservoir.esn import compare_with_origami
-
 HERE = os.path.dirname(os.path.abspath(__file__))
-TASKS = ("emulation", "quadratic", "vanderpol", "lissajous")
+sys.path.insert(0, os.path.join(HERE, ".."))
+TASKS = ("quadratic", "vanderpol", "lissajous", "modulation")
+ORIGAMI = {"quadratic": "study_feedback", "vanderpol": "study_feedback_vanderpol",
+           "lissajous": "study_feedback_lissajous", "modulation": "study_feedback_modulation"}
+SMOKE = dict(train_seconds=30.0, washout=5.0, train=20.0, closed_seconds=5.0,
+             mse_seconds=5.0, n_reservoir=20)
 
 
-def _median(values):
-    v = [x for x in values if x is not None]
-    return float(np.median(v)) if v else None
+def _load(path) -> dict:
+    out = {}
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError:
+                    continue
+                out[r["key"]] = r
+    return out
+
+
+def _key(config, seed, params) -> str:
+    return hashlib.sha1(json.dumps([config, seed, params], sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _stats(recs) -> dict:
+    m = [r["mse"] for r in recs if r["mse"] is not None]
+    return {"median": float(np.median(m)) if m else None, "best": min(m) if m else None,
+            "worst": max(m) if m else None, "diverged": sum(r["mse"] is None for r in recs),
+            "seeds": [r["seed"] for r in recs], "mse": [r["mse"] for r in recs]}
+
+
+def _origami(task) -> dict | None:
+    from origami_mj.reservoir.studies import summarize
+
+    path = os.path.join(HERE, "results", ORIGAMI[task], "results.jsonl")
+    if not os.path.exists(path):
+        return None
+    s = summarize(path)["feedback"]
+    return {"best": s["mse_min"], "median": s["mse_median"], "designs": s["designs"],
+            "best_id": s["best_id"]}
+
+
+def _verdict(o, e) -> str | None:
+    if o is None or e is None:
+        return None
+    return "origami" if o < e else "esn"
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--tasks", nargs="+", default=list(TASKS), choices=TASKS)
-    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
-    p.add_argument("--out", default=os.path.join(HERE, "results", "esn_baseline.jsonl"))
+    p.add_argument("--budget", type=int, default=300, help="CMA-ES evaluations per task")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4],
+                   help="weight seeds of the untuned and the tuned ESN")
+    p.add_argument("--esn-seed", type=int, default=100, help="weight seed of the search")
+    p.add_argument("--search-seed", type=int, default=0, help="CMA-ES seed")
+    p.add_argument("--out", default=os.path.join(HERE, "results", "esn_baseline"))
+    p.add_argument("--smoke", action="store_true",
+                   help="20 units, 30 s series, budget 4, one seed, OUT under /tmp")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     a = p.parse_args(argv)
-    os.makedirs(os.path.dirname(a.out), exist_ok=True)
-    done = {}
-    if os.path.exists(a.out):
-        with open(a.out) as f:
-            for line in f:
-                if line.strip():
-                    r = json.loads(line)
-                    done[(r["task"], r["seed"])] = r
-    todo = [(t, s) for t in a.tasks for s in a.seeds if (t, s) not in done]
-    for task, seed in tqdm(todo, desc="origami vs ESN", disable=not todo):
-        c = compare_with_origami(task, seed=seed)
-        rec = {"task": task, "seed": seed, "n_states": c["n_states"], "mse": c["mse"],
-               "origami_wall_seconds": c["origami"]["wall_seconds"],
-               "esn_wall_seconds": c["esn"].get("wall_seconds")}
-        with open(a.out, "a") as f:
-            f.write(json.dumps(rec) + "\n")
-        done[(task, seed)] = rec
-    summary = {}
+    protocol = {}
+    if a.smoke:
+        protocol = dict(SMOKE)
+        a.budget, a.seeds = min(a.budget, 4), a.seeds[:1]
+        a.out = os.path.join("/tmp", "esn_baseline_smoke")
+    from origami_mj.atomic import append_line, atomic_write_json
+    from origami_mj.reservoir.esn_reservoirpy import UNTUNED
+    from origami_mj.reservoir.esn_search import evaluate, tune
+
+    summary = {"budget": a.budget, "seeds": a.seeds, "esn_seed": a.esn_seed,
+               "search_seed": a.search_seed, "protocol": protocol or "origami (100 s / 500 s)",
+               "optimiser": "CMA-ES (cma), log10-scaled bounds of esn_search.SPACE",
+               "n_reservoir": protocol.get("n_reservoir", 112), "tasks": {}}
     for task in a.tasks:
-        recs = [done[(task, s)] for s in a.seeds]
-        if task == "emulation":
-            names = recs[0]["mse"]["origami"].keys()
-            summary[task] = {n: {side: _median([r["mse"][side][n] for r in recs])
-                                 for side in ("origami", "esn")} for n in names}
-        else:
-            summary[task] = {side: _median([r["mse"][side] for r in recs])
-                             for side in ("origami", "esn")}
-            summary[task]["origami_wins"] = sum(
-                r["mse"]["origami"] is not None and (r["mse"]["esn"] is None
-                                                     or r["mse"]["origami"] < r["mse"]["esn"])
-                for r in recs)
-        summary[task]["seeds"] = list(a.seeds)
-        summary[task]["n_states"] = recs[0]["n_states"]
+        d = os.path.join(a.out, task)
+        search_path, seeds_path = os.path.join(d, "search.jsonl"), os.path.join(d, "seeds.jsonl")
+        done = _load(seeds_path)
+
+        def run_seeds(config, params):
+            recs = []
+            for seed in a.seeds:
+                k = _key(config, seed, params)
+                if k not in done:
+                    r = evaluate(task, params, seed, **protocol)
+                    done[k] = {"key": k, "task": task, "config": config, "seed": seed,
+                               "params": params, "mse": r["mse"], "diverged": r["diverged"],
+                               "wall_seconds": r["wall_seconds"]}
+                    append_line(seeds_path, json.dumps(done[k]))
+                recs.append(done[k])
+            return recs
+
+        untuned = run_seeds("untuned", {})
+        with tqdm(total=a.budget, desc=f"CMA-ES {task}", leave=False) as bar:
+            bar.update(min(a.budget, sum(1 for _ in open(search_path)))
+                       if os.path.exists(search_path) else 0)
+            res = tune(task, a.budget, path=search_path, search_seed=a.search_seed,
+                       esn_seed=a.esn_seed, progress=lambda r: bar.update(1), **protocol)
+        best = res["best"]
+        tuned = run_seeds("tuned", best["params"])
+        o = _origami(task) if not a.smoke else None
+        tu, un = _stats(tuned), _stats(untuned)
+        summary["tasks"][task] = {
+            "untuned": {**un, "params": {k: v for k, v in UNTUNED.items()
+                                         if task == "modulation" or k != "input_scaling"}},
+            "tuned": {**tu, "params": best["params"]},
+            "search": {"evaluations": res["evaluations"], "best_mse": best["mse"],
+                       "best_index": best["index"], "esn_seed": a.esn_seed,
+                       "diverged": sum(r["mse"] is None for r in res["records"])},
+            "origami": o,
+            # who wins, origami best-of-72 / median-of-72 against the ESN's median of seeds
+            "winner": None if o is None else {
+                "origami_best_vs_untuned_median": _verdict(o["best"], un["median"]),
+                "origami_median_vs_untuned_median": _verdict(o["median"], un["median"]),
+                "origami_best_vs_tuned_median": _verdict(o["best"], tu["median"]),
+                "origami_median_vs_tuned_median": _verdict(o["median"], tu["median"])}}
+    if not a.smoke or os.path.isdir(a.out):
+        atomic_write_json(os.path.join(a.out, "summary.json"), summary)
     if a.json:
-        json.dump(summary, sys.stdout, indent=2)
+        json.dump(summary, sys.stdout, indent=1)
         print()
     else:
-        for task, s in summary.items():
-            print(task, s)
+        for task, s in summary["tasks"].items():
+            print(task, json.dumps({k: s[k] for k in ("untuned", "tuned", "origami", "winner")}))
     return 0
 
 
