@@ -1,7 +1,7 @@
 """The fair ESN baseline: ReservoirPy, tuned by CMA-ES with the origami optimiser's budget.
 
     .venv/bin/python benchmarks/esn_baseline.py --json                  # ~20 CPU min, resumable
-    .venv/bin/python benchmarks/esn_baseline.py --tasks modulation --json
+    .venv/bin/python benchmarks/esn_baseline.py --tasks modulation --workers 4 --json
     .venv/bin/python benchmarks/esn_baseline.py --smoke --json          # seconds, to /tmp
 
 Per task (quadratic, Van der Pol, Lissajous, output modulation), with 112 units (the 9x9
@@ -83,6 +83,29 @@ def _verdict(o, e) -> str | None:
     return "origami" if o < e else "esn"
 
 
+def _e(v) -> str:
+    return "diverged" if v is None else f"{v:.1e}".replace("e-0", "e-")
+
+
+def markdown(summary) -> str:
+    """The BENCHMARKS table: per task the origami's 72 designs and the ESN's seeds."""
+    rows = ["| task | origami: best of 72 / median | untuned ESN: best / median (diverged) "
+            "| tuned ESN: best / median (diverged) | search's best (seed "
+            f"{summary['esn_seed']}) | tuned settings (sr, leak, in/bias, fb, ridge) |",
+            "|---|---|---|---|---|---|"]
+    for task, s in summary["tasks"].items():
+        o, u, t, p = s["origami"], s["untuned"], s["tuned"], s["tuned"]["params"]
+        inp = p.get("input_scaling", p.get("bias_scaling"))
+        rows.append(
+            f"| {task} | {_e(o['best']) + ' / ' + _e(o['median']) if o else 'n/a'} "
+            f"| {_e(u['best'])} / {_e(u['median'])} ({u['diverged']}) "
+            f"| {_e(t['best'])} / {_e(t['median'])} ({t['diverged']}) "
+            f"| {_e(s['search']['best_mse'])} ({s['search']['evaluations']} evaluations) "
+            f"| {p['spectral_radius']:.2f}, {p['leak_rate']:.3f}, {inp:.3g}, "
+            f"{p['feedback_scaling']:.3g}, {p['ridge']:.1e} |")
+    return "\n".join(rows)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -92,10 +115,13 @@ def main(argv=None) -> int:
                    help="weight seeds of the untuned and the tuned ESN")
     p.add_argument("--esn-seed", type=int, default=100, help="weight seed of the search")
     p.add_argument("--search-seed", type=int, default=0, help="CMA-ES seed")
+    p.add_argument("--workers", type=int, default=1,
+                   help="processes per CMA-ES generation (results do not depend on it)")
     p.add_argument("--out", default=os.path.join(HERE, "results", "esn_baseline"))
     p.add_argument("--smoke", action="store_true",
                    help="20 units, 30 s series, budget 4, one seed, OUT under /tmp")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--markdown", action="store_true", help="print the BENCHMARKS table")
     a = p.parse_args(argv)
     protocol = {}
     if a.smoke:
@@ -133,7 +159,8 @@ def main(argv=None) -> int:
             bar.update(min(a.budget, sum(1 for _ in open(search_path)))
                        if os.path.exists(search_path) else 0)
             res = tune(task, a.budget, path=search_path, search_seed=a.search_seed,
-                       esn_seed=a.esn_seed, progress=lambda r: bar.update(1), **protocol)
+                       esn_seed=a.esn_seed, progress=lambda r: bar.update(1),
+                       workers=a.workers, **protocol)
         best = res["best"]
         tuned = run_seeds("tuned", best["params"])
         o = _origami(task) if not a.smoke else None
@@ -157,6 +184,8 @@ def main(argv=None) -> int:
     if a.json:
         json.dump(summary, sys.stdout, indent=1)
         print()
+    elif a.markdown:
+        print(markdown(summary))
     else:
         for task, s in summary["tasks"].items():
             print(task, json.dumps({k: s[k] for k in ("untuned", "tuned", "origami", "winner")}))

@@ -87,6 +87,12 @@ def test_a_tiny_search_is_deterministic_and_resumes_without_repeating(tmp_path):
         tune("vanderpol", 4, path=path, search_seed=2, **SHORT)
 
 
+def test_parallel_workers_give_the_same_search():
+    one = tune("quadratic", 4, search_seed=3, **SHORT)
+    two = tune("quadratic", 4, search_seed=3, workers=2, **SHORT)
+    assert [r["objective"] for r in one["records"]] == [r["objective"] for r in two["records"]]
+
+
 def test_the_search_space_round_trips_and_starts_at_the_hand_picked_settings():
     from origami_mj.reservoir.esn_reservoirpy import UNTUNED
 

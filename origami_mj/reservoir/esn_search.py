@@ -23,6 +23,7 @@ import json
 import math
 import os
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
 
@@ -95,8 +96,19 @@ def load_evaluations(path) -> list[dict]:
     return out
 
 
+def _evaluate_record(task, x, n, gen, esn_seed, search_seed, protocol) -> dict:
+    t0 = time.perf_counter()
+    params = decode(x, task)
+    r = evaluate(task, params, esn_seed, **protocol)
+    return {"index": n, "generation": gen, "task": task, "x": [float(v) for v in x],
+            "params": params, "esn_seed": int(esn_seed), "search_seed": int(search_seed),
+            "mse": r["mse"], "diverged": r["diverged"], "objective": r["objective"],
+            "wall_seconds": time.perf_counter() - t0}
+
+
 def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
-         esn_seed: int = 0, sigma0: float = 0.3, progress=None, **protocol) -> dict:
+         esn_seed: int = 0, sigma0: float = 0.3, progress=None, workers: int = 1,
+         **protocol) -> dict:
     """CMA-ES over :data:`SPACE` for ``budget`` evaluations; returns the best record.
 
     Args:
@@ -105,6 +117,8 @@ def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
         path: JSON-lines file of the evaluations (None: kept in memory only).
         search_seed: seeds CMA-ES. esn_seed: the ESN's weights and training noise in
             every evaluation (one network per setting, as one origami design per seed).
+        workers: processes evaluating one generation's candidates at once (the results
+            do not depend on it).
         protocol: passed to :func:`~.esn_reservoirpy.rpy_pattern` (e.g. train_seconds for
             a short test).
         progress: called with each new record (e.g. a tqdm update).
@@ -116,6 +130,8 @@ def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
         raise ValueError(f"task={task!r} is invalid: must be one of {ESN_TASKS}")
     if int(budget) != budget or budget < 1:
         raise ValueError(f"budget={budget!r} is invalid: must be an integer >= 1")
+    if int(workers) != workers or workers < 1:
+        raise ValueError(f"workers={workers!r} is invalid: must be an integer >= 1")
     if not (np.isfinite(sigma0) and 0 < sigma0 <= 1):
         raise ValueError(f"sigma0={sigma0!r} is invalid: must be in (0, 1]")
     records = load_evaluations(path) if path else []
@@ -123,36 +139,43 @@ def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
     # cma's seed 0 means "from the clock": shift it so every seed is reproducible
     es = cma.CMAEvolutionStrategy(x0, sigma0, {"bounds": [0.0, 1.0], "seed": int(search_seed) + 1,
                                                "verbose": -9})
+    pool = ProcessPoolExecutor(int(workers)) if workers > 1 else None
+
+    def finished(rec):
+        if path:
+            append_line(path, json.dumps(rec))  # as it completes, in any order
+        if progress:
+            progress(rec)
+        return rec
+
     n, gen = 0, 0
-    while n < budget:
-        X = es.ask()
-        fs = []
-        for x in X:
-            if n >= budget:
-                break
-            if n < len(records):
-                rec = records[n]
-                if not np.allclose(rec["x"], x, rtol=0, atol=1e-12):
-                    raise ValueError(f"{path}: evaluation {n} does not match the search's "
+    try:
+        while n < budget:
+            X = es.ask()
+            take = list(range(n, min(budget, n + len(X))))
+            for i in take:
+                if i < len(records) and not np.allclose(records[i]["x"], X[i - n], rtol=0,
+                                                        atol=1e-12):
+                    raise ValueError(f"{path}: evaluation {i} does not match the search's "
                                      "candidate (another seed or space?): use a new file")
+            todo = [i for i in take if i >= len(records)]
+            args = [(task, X[i - n], i, gen, esn_seed, search_seed, protocol) for i in todo]
+            if pool is None:
+                new = {a[2]: finished(_evaluate_record(*a)) for a in args}
             else:
-                t0 = time.perf_counter()
-                r = evaluate(task, decode(x, task), esn_seed, **protocol)
-                rec = {"index": n, "generation": gen, "task": task, "x": [float(v) for v in x],
-                       "params": decode(x, task), "esn_seed": int(esn_seed),
-                       "search_seed": int(search_seed), "mse": r["mse"],
-                       "diverged": r["diverged"], "objective": r["objective"],
-                       "wall_seconds": time.perf_counter() - t0}
-                if path:
-                    append_line(path, json.dumps(rec))
-                records.append(rec)
-                if progress:
-                    progress(rec)
-            fs.append(rec["objective"])
-            n += 1
-        if len(fs) == len(X):
-            es.tell(X, fs)
-        gen += 1
+                futs = [pool.submit(_evaluate_record, *a) for a in args]
+                new = {}
+                for f in as_completed(futs):
+                    rec = finished(f.result())
+                    new[rec["index"]] = rec
+            records.extend(new[i] for i in todo)
+            n = take[-1] + 1
+            if len(take) == len(X):
+                es.tell(X, [records[i]["objective"] for i in take])
+            gen += 1
+    finally:
+        if pool is not None:
+            pool.shutdown(cancel_futures=True)
     done = records[:budget]
     best = min(done, key=lambda r: r["objective"])
     return {"best": best, "evaluations": len(done), "records": done}
