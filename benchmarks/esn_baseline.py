@@ -11,10 +11,13 @@ then closed loop, ``combined_mse`` over the first 10 s of a 20 s loop):
 
 1. the untuned ESN (the numpy baseline's hand-picked settings: spectral radius 0.9, leak
    0.1, feedback scaling 0.5, bias 0.2, ridge 1e-8) on weight seeds ``--seeds``;
-2. a CMA-ES search (:func:`~origami_mj.reservoir.esn_search.tune`) of ``--budget``
-   evaluations (300, the design optimiser's per-task budget) on one weight seed
-   (``--esn-seed``, not among ``--seeds``), each appended to ``OUT/<task>/search.jsonl``;
-3. the tuned configuration (the search's best) on the weight seeds ``--seeds``.
+2. CMA-ES searches (:func:`~origami_mj.reservoir.esn_search.tune`) of ``--budget`` runs
+   (300, the design optimiser's per-task budget), each setting appended to
+   ``OUT/<task>/search.jsonl`` as it finishes: 300 settings each on one weight seed
+   (``--esn-seed`` 100, not among ``--seeds``), and (``search_k5.jsonl``) 60 settings each
+   scored by the median over 5 weight seeds (100-104), which prefers settings that hold on
+   most networks;
+3. each search's best setting ("tuned", "tuned_k5") on the weight seeds ``--seeds``.
 
 Results go to ``OUT/<task>/seeds.jsonl`` as each finishes; a rerun skips what is there
 (and resumes the search). The summary sets them beside the origami's 72 random designs
@@ -87,22 +90,35 @@ def _e(v) -> str:
     return "diverged" if v is None else f"{v:.1e}".replace("e-0", "e-")
 
 
+def _bmw(st) -> str:
+    return f"{_e(st['best'])} / {_e(st['median'])} / {_e(st['worst'])}"
+
+
 def markdown(summary) -> str:
-    """The BENCHMARKS table: per task the origami's 72 designs and the ESN's seeds."""
-    rows = ["| task | origami: best of 72 / median | untuned ESN: best / median (diverged) "
-            "| tuned ESN: best / median (diverged) | search's best (seed "
-            f"{summary['esn_seed']}) | tuned settings (sr, leak, in/bias, fb, ridge) |",
-            "|---|---|---|---|---|---|"]
+    """The BENCHMARKS tables: per task the origami's 72 designs and the ESN's seeds, then
+    the settings each search found."""
+    tuned = [k for k in ("tuned", "tuned_k5") if any(k in s for s in summary["tasks"].values())]
+    head = {}
+    for k in tuned:
+        se = next(s[k.replace("tuned", "search")] for s in summary["tasks"].values() if k in s)
+        n = len(se["weight_seeds"])
+        head[k] = f"tuned on {n} seed{'s' if n > 1 else ''} ({se['settings']} settings)"
+    rows = ["| task | origami: best / median of 72 | untuned ESN: best / median / worst | "
+            + " | ".join(f"{head[k]}: best / median / worst" for k in tuned) + " |",
+            "|---|---|---|" + "---|" * len(tuned)]
     for task, s in summary["tasks"].items():
-        o, u, t, p = s["origami"], s["untuned"], s["tuned"], s["tuned"]["params"]
-        inp = p.get("input_scaling", p.get("bias_scaling"))
-        rows.append(
-            f"| {task} | {_e(o['best']) + ' / ' + _e(o['median']) if o else 'n/a'} "
-            f"| {_e(u['best'])} / {_e(u['median'])} ({u['diverged']}) "
-            f"| {_e(t['best'])} / {_e(t['median'])} ({t['diverged']}) "
-            f"| {_e(s['search']['best_mse'])} ({s['search']['evaluations']} evaluations) "
-            f"| {p['spectral_radius']:.2f}, {p['leak_rate']:.3f}, {inp:.3g}, "
-            f"{p['feedback_scaling']:.3g}, {p['ridge']:.1e} |")
+        o = s["origami"]
+        rows.append(f"| {task} | {_e(o['best']) + ' / ' + _e(o['median']) if o else 'n/a'} | "
+                    f"{_bmw(s['untuned'])} | " + " | ".join(_bmw(s[k]) for k in tuned) + " |")
+    rows += ["", "| task | search | its best (search seeds) | spectral radius | leak | "
+             "input (bias) scaling | feedback scaling | ridge |", "|---|---|---|---|---|---|---|---|"]
+    for task, s in summary["tasks"].items():
+        for k in tuned:
+            p, se = s[k]["params"], s[k.replace("tuned", "search")]
+            inp = p.get("input_scaling", p.get("bias_scaling"))
+            rows.append(f"| {task} | {head[k]} | {_e(se['best_mse'])} | "
+                        f"{p['spectral_radius']:.2f} | {p['leak_rate']:.3f} | {inp:.3g} | "
+                        f"{p['feedback_scaling']:.3g} | {p['ridge']:.1e} |")
     return "\n".join(rows)
 
 
@@ -115,18 +131,21 @@ def main(argv=None) -> int:
                    help="weight seeds of the untuned and the tuned ESN")
     p.add_argument("--esn-seed", type=int, default=100, help="weight seed of the search")
     p.add_argument("--search-seed", type=int, default=0, help="CMA-ES seed")
+    p.add_argument("--search-seeds", type=int, nargs="+", default=[1, 5],
+                   help="searches: score a setting on 1 weight seed (budget settings) or "
+                   "by the median over k seeds (budget / k settings)")
     p.add_argument("--workers", type=int, default=1,
                    help="processes per CMA-ES generation (results do not depend on it)")
     p.add_argument("--out", default=os.path.join(HERE, "results", "esn_baseline"))
     p.add_argument("--smoke", action="store_true",
-                   help="20 units, 30 s series, budget 4, one seed, OUT under /tmp")
+                   help="20 units, 30 s series, budget 10, one seed, OUT under /tmp")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--markdown", action="store_true", help="print the BENCHMARKS table")
     a = p.parse_args(argv)
     protocol = {}
     if a.smoke:
         protocol = dict(SMOKE)
-        a.budget, a.seeds = min(a.budget, 4), a.seeds[:1]
+        a.budget, a.seeds = min(a.budget, 10), a.seeds[:1]
         a.out = os.path.join("/tmp", "esn_baseline_smoke")
     from origami_mj.atomic import append_line, atomic_write_json
     from origami_mj.reservoir.esn_reservoirpy import UNTUNED
@@ -155,30 +174,35 @@ def main(argv=None) -> int:
             return recs
 
         untuned = run_seeds("untuned", {})
-        with tqdm(total=a.budget, desc=f"CMA-ES {task}", leave=False) as bar:
-            bar.update(min(a.budget, sum(1 for _ in open(search_path)))
-                       if os.path.exists(search_path) else 0)
-            res = tune(task, a.budget, path=search_path, search_seed=a.search_seed,
-                       esn_seed=a.esn_seed, progress=lambda r: bar.update(1),
-                       workers=a.workers, **protocol)
-        best = res["best"]
-        tuned = run_seeds("tuned", best["params"])
+        un = _stats(untuned)
         o = _origami(task) if not a.smoke else None
-        tu, un = _stats(tuned), _stats(untuned)
-        summary["tasks"][task] = {
-            "untuned": {**un, "params": {k: v for k, v in UNTUNED.items()
-                                         if task == "modulation" or k != "input_scaling"}},
-            "tuned": {**tu, "params": best["params"]},
-            "search": {"evaluations": res["evaluations"], "best_mse": best["mse"],
-                       "best_index": best["index"], "esn_seed": a.esn_seed,
-                       "diverged": sum(r["mse"] is None for r in res["records"])},
-            "origami": o,
-            # who wins, origami best-of-72 / median-of-72 against the ESN's median of seeds
-            "winner": None if o is None else {
-                "origami_best_vs_untuned_median": _verdict(o["best"], un["median"]),
-                "origami_median_vs_untuned_median": _verdict(o["median"], un["median"]),
-                "origami_best_vs_tuned_median": _verdict(o["best"], tu["median"]),
-                "origami_median_vs_tuned_median": _verdict(o["median"], tu["median"])}}
+        entry = {"untuned": {**un, "params": {k: v for k, v in UNTUNED.items()
+                                              if task == "modulation" or k != "input_scaling"}},
+                 "origami": o, "winner": {}}
+        for k in a.search_seeds:
+            name = "" if k == 1 else f"_k{k}"  # tuned on one weight seed / on the median of k
+            path = os.path.join(d, f"search{name}.jsonl")
+            n_eval = a.budget // k  # the budget counts runs: k runs per setting
+            with tqdm(total=n_eval, desc=f"CMA-ES {task}{name}", leave=False) as bar:
+                bar.update(min(n_eval, sum(1 for _ in open(path))) if os.path.exists(path) else 0)
+                res = tune(task, n_eval, path=path, search_seed=a.search_seed,
+                           esn_seed=a.esn_seed, n_seeds=k, progress=lambda r: bar.update(1),
+                           workers=a.workers, **protocol)
+            best = res["best"]
+            tu = _stats(run_seeds(f"tuned{name}", best["params"]))
+            entry[f"tuned{name}"] = {**tu, "params": best["params"]}
+            entry[f"search{name}"] = {
+                "settings": res["evaluations"], "runs": res["evaluations"] * k,
+                "weight_seeds": [a.esn_seed + j for j in range(k)], "best_mse": best["mse"],
+                "best_index": best["index"],
+                "diverged": sum(r["mse"] is None for r in res["records"])}
+            if o is not None:  # origami best / median of 72 against the ESN's median of seeds
+                for side in ("best", "median"):
+                    entry["winner"][f"origami_{side}_vs_untuned_median"] = \
+                        _verdict(o[side], un["median"])
+                    entry["winner"][f"origami_{side}_vs_tuned{name}_median"] = \
+                        _verdict(o[side], tu["median"])
+        summary["tasks"][task] = entry
     if not a.smoke or os.path.isdir(a.out):
         atomic_write_json(os.path.join(a.out, "summary.json"), summary)
     if a.json:
@@ -188,7 +212,7 @@ def main(argv=None) -> int:
         print(markdown(summary))
     else:
         for task, s in summary["tasks"].items():
-            print(task, json.dumps({k: s[k] for k in ("untuned", "tuned", "origami", "winner")}))
+            print(task, json.dumps(s))
     return 0
 
 

@@ -142,6 +142,33 @@ CLAIMS.append(TwoRuns(
     lambda o: o["heading_change_deg"], lambda v: f"{v:+.1f}"))
 
 
+class ScriptRun(Claim):
+    """A claim whose numbers a benchmarks/ script prints with --json (not the CLI): here
+    the ESN baseline, whose committed results make the rerun a summary (seconds)."""
+
+    def values(self) -> list[str]:
+        res = subprocess.run([sys.executable, os.path.join(HERE, self.argv[0]), *self.argv[1:]],
+                             capture_output=True, text=True, check=True)
+        out = json.loads(res.stdout)
+        return [fmt(get(out)) for get, fmt in self.read]
+
+
+def _esn(task, config):
+    return lambda o: o["tasks"][task][config]["median"]
+
+
+_N = r"(\d\.\de-\d+)"
+CLAIMS.append(ScriptRun(
+    "esn_baseline",  # the README wraps lines anywhere: any whitespace between the words
+    r"\s+".join(["untuned", r"\(the", "hand-picked", r"settings\):", "quadratic", _N + ",",
+                 "Van", "der", "Pol", _N + ",", "Lissajous", _N + ",", "modulation", _N + ";",
+                 "tuned", "by", "CMA-ES", r"\(300", "evaluations", "per", r"task\):", _N + ",",
+                 _N + ",", _N, "and", _N]),
+    ["esn_baseline.py", "--json"],
+    [(_esn(t, c), _e) for c in ("untuned", "tuned")
+     for t in ("quadratic", "vanderpol", "lissajous", "modulation")]))
+
+
 def find(text: str, claim: Claim) -> re.Match:
     hits = list(re.finditer(claim.pattern, text))
     if len(hits) != 1:

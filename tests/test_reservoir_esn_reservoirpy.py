@@ -93,6 +93,18 @@ def test_parallel_workers_give_the_same_search():
     assert [r["objective"] for r in one["records"]] == [r["objective"] for r in two["records"]]
 
 
+def test_a_several_seed_search_scores_the_median_over_the_weight_seeds():
+    import math
+
+    from origami_mj.reservoir.esn_search import decode, evaluate
+
+    rec = tune("lissajous", 1, esn_seed=7, n_seeds=3, **SHORT)["records"][0]
+    params = decode(rec["x"], "lissajous")
+    objs = [evaluate("lissajous", params, 7 + j, **SHORT)["objective"] for j in range(3)]
+    assert rec["objective"] == float(np.median(objs))
+    assert [math.log10(m) for m in rec["mse_per_seed"]] == pytest.approx(objs)
+
+
 def test_the_search_space_round_trips_and_starts_at_the_hand_picked_settings():
     from origami_mj.reservoir.esn_reservoirpy import UNTUNED
 

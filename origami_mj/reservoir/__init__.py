@@ -5,6 +5,9 @@
 * :mod:`.tasks`: target generators (Table 5.2, Eqs. 5.18-5.20).
 * :mod:`.reservoir`: :class:`OrigamiReservoir` (teacher forcing, training, closed loop).
 * :mod:`.robustness`: recovery from rest, long runs, the 5.3.2 sensor/actuator failure test.
+* :mod:`.esn`: a numpy echo-state network with hand-picked settings (dependency-free);
+  :mod:`.esn_reservoirpy` / :mod:`.esn_search`: the reference ESN (ReservoirPy, extra
+  ``esn``) under the origami's protocol and its CMA-ES hyperparameter search.
 """
 
 from .readout import LinearReadout, combined_mse, mse, multiplex, nmse

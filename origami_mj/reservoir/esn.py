@@ -20,6 +20,13 @@ columns; later columns are readout-only). All random draws come from one
   :func:`~.experiments.run_emulation` / :func:`~.experiments.run_pattern`.
 * :func:`compare_with_origami`: runs the origami experiment, then the ESN with the same
   number of readout states on the same targets, and reports both MSEs.
+
+This ESN has hand-picked settings and is not the field's reference: the comparison that
+README and BENCHMARKS report is :mod:`.esn_reservoirpy` (ReservoirPy, extra ``esn``) tuned
+by :mod:`.esn_search` (CMA-ES). ReservoirPy expresses everything used here; this numpy
+version stays as the dependency-free fallback of the core install, for the emulation rows
+of ``benchmarks/esn_numpy_baseline.py`` and as the independent check of the ReservoirPy
+wrapper in the tests (same weights, same predictions).
 """
 
 from __future__ import annotations

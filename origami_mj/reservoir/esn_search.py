@@ -3,7 +3,8 @@
 The same budget as the origami designs get from the design optimiser (300 evaluations per
 task). One evaluation is one :func:`~.esn_reservoirpy.rpy_pattern` run (one weight seed,
 the origami's protocol) of one setting; the objective is log10 of its closed-loop MSE
-(a diverged loop scores log10(1e3) = 3, worse than any cycle kept or lost).
+(a diverged loop scores log10(1e3) = 3, worse than any cycle kept or lost); with
+``n_seeds`` > 1 it is the median of that over as many weight seeds.
 
 The searched settings (:data:`SPACE`), each on a log10 scale between the bounds below,
 mapped to [0, 1] for CMA-ES (``cma`` package, bounds [0, 1], default population, started
@@ -96,19 +97,25 @@ def load_evaluations(path) -> list[dict]:
     return out
 
 
-def _evaluate_record(task, x, n, gen, esn_seed, search_seed, protocol) -> dict:
+def _evaluate_record(task, x, n, gen, esn_seed, n_seeds, search_seed, protocol) -> dict:
     t0 = time.perf_counter()
     params = decode(x, task)
-    r = evaluate(task, params, esn_seed, **protocol)
-    return {"index": n, "generation": gen, "task": task, "x": [float(v) for v in x],
-            "params": params, "esn_seed": int(esn_seed), "search_seed": int(search_seed),
-            "mse": r["mse"], "diverged": r["diverged"], "objective": r["objective"],
-            "wall_seconds": time.perf_counter() - t0}
+    runs = [evaluate(task, params, esn_seed + j, **protocol) for j in range(n_seeds)]
+    obj = float(np.median([r["objective"] for r in runs]))
+    rec = {"index": n, "generation": gen, "task": task, "x": [float(v) for v in x],
+           "params": params, "esn_seed": int(esn_seed), "search_seed": int(search_seed),
+           "mse": runs[0]["mse"] if n_seeds == 1 else
+           None if obj >= math.log10(DIVERGED_MSE) else float(10 ** obj),
+           "diverged": sum(r["diverged"] is not None for r in runs) or None,
+           "objective": obj, "wall_seconds": time.perf_counter() - t0}
+    if n_seeds > 1:
+        rec.update(n_seeds=n_seeds, mse_per_seed=[r["mse"] for r in runs])
+    return rec
 
 
 def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
-         esn_seed: int = 0, sigma0: float = 0.3, progress=None, workers: int = 1,
-         **protocol) -> dict:
+         esn_seed: int = 0, n_seeds: int = 1, sigma0: float = 0.3, progress=None,
+         workers: int = 1, **protocol) -> dict:
     """CMA-ES over :data:`SPACE` for ``budget`` evaluations; returns the best record.
 
     Args:
@@ -117,6 +124,9 @@ def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
         path: JSON-lines file of the evaluations (None: kept in memory only).
         search_seed: seeds CMA-ES. esn_seed: the ESN's weights and training noise in
             every evaluation (one network per setting, as one origami design per seed).
+        n_seeds: > 1 scores a setting by the median of log10 MSE over the weight seeds
+            esn_seed .. esn_seed + n_seeds - 1 (a setting that holds on most networks, not
+            one that suits one draw); each evaluation then costs n_seeds runs.
         workers: processes evaluating one generation's candidates at once (the results
             do not depend on it).
         protocol: passed to :func:`~.esn_reservoirpy.rpy_pattern` (e.g. train_seconds for
@@ -130,6 +140,8 @@ def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
         raise ValueError(f"task={task!r} is invalid: must be one of {ESN_TASKS}")
     if int(budget) != budget or budget < 1:
         raise ValueError(f"budget={budget!r} is invalid: must be an integer >= 1")
+    if int(n_seeds) != n_seeds or n_seeds < 1:
+        raise ValueError(f"n_seeds={n_seeds!r} is invalid: must be an integer >= 1")
     if int(workers) != workers or workers < 1:
         raise ValueError(f"workers={workers!r} is invalid: must be an integer >= 1")
     if not (np.isfinite(sigma0) and 0 < sigma0 <= 1):
@@ -159,7 +171,8 @@ def tune(task: str, budget: int, path: str | None = None, search_seed: int = 0,
                     raise ValueError(f"{path}: evaluation {i} does not match the search's "
                                      "candidate (another seed or space?): use a new file")
             todo = [i for i in take if i >= len(records)]
-            args = [(task, X[i - n], i, gen, esn_seed, search_seed, protocol) for i in todo]
+            args = [(task, X[i - n], i, gen, esn_seed, int(n_seeds), search_seed, protocol)
+                    for i in todo]
             if pool is None:
                 new = {a[2]: finished(_evaluate_record(*a)) for a in args}
             else:
