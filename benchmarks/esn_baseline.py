@@ -119,7 +119,26 @@ def markdown(summary) -> str:
             rows.append(f"| {task} | {head[k]} | {_e(se['best_mse'])} | "
                         f"{p['spectral_radius']:.2f} | {p['leak_rate']:.3f} | {inp:.3g} | "
                         f"{p['feedback_scaling']:.3g} | {p['ridge']:.1e} |")
+    rows += ["", "| task | origami design | vs untuned ESN (median) | "
+             + " | ".join(f"vs {head[k]} (median)" for k in tuned) + " |",
+             "|---|---|---|" + "---|" * len(tuned)]
+    for task, s in summary["tasks"].items():
+        o = s["origami"]
+        if o is None:
+            continue
+        for side in ("best", "median"):
+            cells = [_versus(o[side], s[k]["median"]) for k in ["untuned"] + tuned]
+            rows.append(f"| {task} | {side} of 72 ({_e(o[side])}) | " + " | ".join(cells) + " |")
     return "\n".join(rows)
+
+
+def _versus(origami, esn) -> str:
+    if esn is None:
+        return "wins (the ESN diverged)"
+    r = esn / origami
+    x = r if r > 1 else 1 / r
+    x = f"{x:.1f}" if x < 10 else f"{x:.0f}" if x < 1000 else f"{x:.0e}".replace("e+0", "e")
+    return f"wins, {x}x lower" if r > 1 else f"loses, {x}x higher"
 
 
 def main(argv=None) -> int:

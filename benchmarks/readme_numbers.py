@@ -165,7 +165,7 @@ CLAIMS.append(ScriptRun(
                  "tuned", "by", "CMA-ES", r"\(300", "evaluations", "per", r"task\):", _N + ",",
                  _N + ",", _N, "and", _N]),
     ["esn_baseline.py", "--json"],
-    [(_esn(t, c), _e) for c in ("untuned", "tuned")
+    [(_esn(t, c), _e) for c in ("untuned", "tuned_k5")
      for t in ("quadratic", "vanderpol", "lissajous", "modulation")]))
 
 
