@@ -150,9 +150,9 @@ def main(argv=None) -> int:
                    help="weight seeds of the untuned and the tuned ESN")
     p.add_argument("--esn-seed", type=int, default=100, help="weight seed of the search")
     p.add_argument("--search-seed", type=int, default=0, help="CMA-ES seed")
-    p.add_argument("--search-seeds", type=int, nargs="+", default=[1, 5],
-                   help="searches: score a setting on 1 weight seed (budget settings) or "
-                   "by the median over k seeds (budget / k settings)")
+    p.add_argument("--search-seeds", nargs="+", default=["1", "5"],
+                   help="searches: K scores a setting on K weight seeds (the median), with "
+                   "budget / K settings; K:RUNS gives that search its own run budget")
     p.add_argument("--workers", type=int, default=1,
                    help="processes per CMA-ES generation (results do not depend on it)")
     p.add_argument("--out", default=os.path.join(HERE, "results", "esn_baseline"))
@@ -198,10 +198,12 @@ def main(argv=None) -> int:
         entry = {"untuned": {**un, "params": {k: v for k, v in UNTUNED.items()
                                               if task == "modulation" or k != "input_scaling"}},
                  "origami": o, "winner": {}}
-        for k in a.search_seeds:
+        for spec in a.search_seeds:
+            k, _, runs = spec.partition(":")
+            k, runs = int(k), int(runs or a.budget)
             name = "" if k == 1 else f"_k{k}"  # tuned on one weight seed / on the median of k
             path = os.path.join(d, f"search{name}.jsonl")
-            n_eval = a.budget // k  # the budget counts runs: k runs per setting
+            n_eval = runs // k  # the budget counts runs: k runs per setting
             with tqdm(total=n_eval, desc=f"CMA-ES {task}{name}", leave=False) as bar:
                 bar.update(min(n_eval, sum(1 for _ in open(path))) if os.path.exists(path) else 0)
                 res = tune(task, n_eval, path=path, search_seed=a.search_seed,
@@ -222,8 +224,14 @@ def main(argv=None) -> int:
                     entry["winner"][f"origami_{side}_vs_tuned{name}_median"] = \
                         _verdict(o[side], tu["median"])
         summary["tasks"][task] = entry
-    if not a.smoke or os.path.isdir(a.out):
-        atomic_write_json(os.path.join(a.out, "summary.json"), summary)
+    path = os.path.join(a.out, "summary.json")
+    merged = {"tasks": {}}
+    if os.path.exists(path):  # runs of other tasks (other options) keep their entries
+        with open(path) as f:
+            merged = json.load(f)
+    merged.update({k: v for k, v in summary.items() if k != "tasks"})
+    merged["tasks"].update(summary["tasks"])
+    atomic_write_json(path, merged)
     if a.json:
         json.dump(summary, sys.stdout, indent=1)
         print()

@@ -142,15 +142,19 @@ CLAIMS.append(TwoRuns(
     lambda o: o["heading_change_deg"], lambda v: f"{v:+.1f}"))
 
 
-class ScriptRun(Claim):
-    """A claim whose numbers a benchmarks/ script prints with --json (not the CLI): here
-    the ESN baseline, whose committed results make the rerun a summary (seconds)."""
+class ScriptRun(ManyRuns):
+    """A claim whose numbers benchmarks/ scripts print with --json (not the CLI): here the
+    ESN baseline, whose committed results make each rerun a summary (seconds)."""
 
     def values(self) -> list[str]:
-        res = subprocess.run([sys.executable, os.path.join(HERE, self.argv[0]), *self.argv[1:]],
-                             capture_output=True, text=True, check=True)
-        out = json.loads(res.stdout)
-        return [fmt(get(out)) for get, fmt in self.read]
+        out, seen = [], {}
+        for argv, reads in self.runs:
+            if tuple(argv) not in seen:
+                res = subprocess.run([sys.executable, os.path.join(HERE, argv[0]), *argv[1:]],
+                                     capture_output=True, text=True, check=True)
+                seen[tuple(argv)] = json.loads(res.stdout)
+            out += [fmt(get(seen[tuple(argv)])) for get, fmt in reads]
+        return out
 
 
 def _esn(task, config):
@@ -158,15 +162,22 @@ def _esn(task, config):
 
 
 _N = r"(\d\.\de-\d+)"
+_CYCLES = ("quadratic", "vanderpol", "lissajous")
 CLAIMS.append(ScriptRun(
     "esn_baseline",  # the README wraps lines anywhere: any whitespace between the words
     r"\s+".join(["untuned", r"\(the", "hand-picked", r"settings\):", "quadratic", _N + ",",
                  "Van", "der", "Pol", _N + ",", "Lissajous", _N + ",", "modulation", _N + ";",
                  "tuned", "by", "CMA-ES", r"\(300", "evaluations", "per", r"task\):", _N + ",",
-                 _N + ",", _N, "and", _N]),
-    ["esn_baseline.py", "--json"],
-    [(_esn(t, c), _e) for c in ("untuned", "tuned_k5")
-     for t in ("quadratic", "vanderpol", "lissajous", "modulation")]))
+                 _N, "and", _N, r"\(60", "settings,", "each", "scored", "on", "5", r"networks\),",
+                 "modulation", _N]),
+    [(["esn_baseline.py", "--tasks", *_CYCLES, "--json"],
+      [(_esn(t, "untuned"), _e) for t in _CYCLES]),
+     (["esn_baseline.py", "--tasks", "modulation", "--search-seeds", "1", "5:150", "--json"],
+      [(_esn("modulation", "untuned"), _e)]),
+     (["esn_baseline.py", "--tasks", *_CYCLES, "--json"],
+      [(_esn(t, "tuned_k5"), _e) for t in _CYCLES]),
+     (["esn_baseline.py", "--tasks", "modulation", "--search-seeds", "1", "5:150", "--json"],
+      [(_esn("modulation", "tuned_k5"), _e)])]))
 
 
 def find(text: str, claim: Claim) -> re.Match:
