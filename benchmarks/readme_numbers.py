@@ -190,9 +190,9 @@ def _optimize(task: str, budget: int) -> list:
 CLAIMS.append(ManyRuns(
     "optimized_designs",
     r"\s+".join([r"benchmarks/results/optimize_quadratic", "--json`", "prints", "best_mse",
-                  _N + ",", r"\d+\.\dx"]) + r"[\s\S]*?" + r"\s+".join(
+                  _N + ",", r"\d+(?:\.\d)?x"]) + r"[\s\S]*?" + r"\s+".join(
         [r"benchmarks/results/optimize_vanderpol`", "prints", _N + ","]),
-    [(_optimize("quadratic", 122), [(lambda o: o["best_mse"], _e)]),
+    [(_optimize("quadratic", 300), [(lambda o: o["best_mse"], _e)]),
      (_optimize("vanderpol", 300), [(lambda o: o["best_mse"], _e)])]))
 
 
