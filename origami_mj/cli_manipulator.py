@@ -112,6 +112,9 @@ def _video(args, robot, cl, record: int, view: dict) -> None:
     from origami_mj.rendering.video import write_video
 
     panel = TracePanel(robot, cl, max(1, args.width // 2), args.height)
+    if view.get("style") is not None:
+        # the arm hangs from its clamp with nothing under it: a floor would read as ground
+        view = {**view, "style": view["style"].replace(floor=False)}
     write_video(args.video, robot.built, cl.qpos, fps=1.0 / (record * robot.sample_period),
                 width=args.width, height=args.height,
                 overlay=Overlay(times=cl.qpos_time, panel=panel), **view)
