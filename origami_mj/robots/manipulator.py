@@ -45,7 +45,7 @@ import numpy as np
 from origami_mj.patterns.miura import miura_node_order, miura_ori
 from origami_mj.patterns.pattern import CreasePattern
 from origami_mj.reservoir.readout import mse
-from origami_mj.validation import check_count
+from origami_mj.validation import check_count, check_positive
 
 from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
 
@@ -311,13 +311,12 @@ class OrigamiManipulator(ReservoirRobot):
         ``design_relative_error`` of the last iteration, and its history.
         """
         self._check_trajectory(trajectory)
+        # checked before the identification's simulated minute, not after it
+        size = check_positive("size", self.default_size(trajectory) if size is None else size,
+                              unit="m")
         ident = self.identify()
         basis = _path_plane(trajectory, ident)
-        if size is None:
-            size = self.default_size(trajectory)
-        if not (isinstance(size, (int, float)) and math.isfinite(size) and size > 0):
-            raise ValueError(f"size={size!r} is invalid: must be > 0 m and finite")
-        path = self._path_coefficients(trajectory, float(size))
+        path = self._path_coefficients(trajectory, size)
         # 3-D targets (nothing out of the plane); least squares for two groups
         G = {h: ident[h] for h in path}
         # damped least squares (Tikhonov, the same absolute damping at every harmonic: a
@@ -419,8 +418,7 @@ class OrigamiManipulator(ReservoirRobot):
         """
         self._check_trajectory(trajectory)
         for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"{name}={v!r} is invalid: must be > 0 s and finite")
+            check_positive(name, v, unit="s")
         period = 1.0 / self.frequency
         if closed_seconds < 2 * period:
             raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "

@@ -34,6 +34,7 @@ import numpy as np
 
 from origami_mj.patterns.miura_crawler import anchor_creases, miura_crawler
 from origami_mj.reservoir.readout import mse
+from origami_mj.validation import check_positive
 
 from .reservoir_robot import (
     AnchorSet,
@@ -266,8 +267,7 @@ class MiuraCrawler(ReservoirRobot):
         """
         for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds),
                         ("window_seconds", window_seconds)):
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"{name}={v!r} is invalid: must be > 0 s and finite")
+            check_positive(name, v, unit="s")
         period = 1.0 / self.frequency
         if closed_seconds < 2 * period:
             raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "

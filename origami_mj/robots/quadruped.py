@@ -49,6 +49,7 @@ import numpy as np
 
 from origami_mj.mjcf.scene import EARTH_GRAVITY
 from origami_mj.reservoir.readout import mse
+from origami_mj.validation import check_positive
 
 from .reservoir_robot import (
     ROBOT_PRESETS,
@@ -442,8 +443,7 @@ class OrigamiQuadruped(ReservoirRobot):
         train_seconds = self.train_seconds if train_seconds is None else train_seconds
         noise = self.train_noise if noise is None else noise
         for name, val in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
-            if not (isinstance(val, (int, float, np.floating)) and np.isfinite(val) and val > 0):
-                raise ValueError(f"{name}={val!r} is invalid: must be > 0 s and finite")
+            check_positive(name, val, unit="s")
         ramp_seconds = min(40.0, train_seconds / 3.0) if ramp_seconds is None else ramp_seconds
         if not (np.isfinite(push) and push >= 0):
             raise ValueError(f"push={push!r} is invalid: must be >= 0 N s and finite")
