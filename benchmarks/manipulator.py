@@ -5,6 +5,8 @@
     nice -n 10 .venv/bin/python benchmarks/manipulator.py accuracy   # timestep table, ~2 min
     nice -n 10 .venv/bin/python benchmarks/manipulator.py figure8    # noise sweep, ~2 min
     nice -n 10 .venv/bin/python benchmarks/manipulator.py material   # why 1 g, ~1 min
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py figure8_rest    # ~20 min, resumable
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py steady_figure8  # 3 x 1200 s, ~10 min
 
 ``study``: the circle experiment of ``origami-mj robot manipulator`` (design, 100 s of
 teacher forcing with 15 s washout, 60 s of closed loop, 180 s of closed loop from total
@@ -76,10 +78,38 @@ def steady(seconds: float = 600.0) -> dict:
     out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py steady",
            **{k: rep[k] for k in ("relative_error", "tip_rms_error", "path_size",
                                   "wall_seconds", "real_time_factor")},
-           "windows": [{k: w[k] for k in ("start", "stop", "relative_error",
-                                           "single_shift_rms_error")}
-                       for w in rep["windows"]]}
+           "windows": _windows(rep["windows"])}
     atomic_write_json(os.path.join(OUT, "steady.json"), out, indent=1)
+    return out
+
+
+def _windows(windows) -> list:
+    return [{k: w[k] for k in ("start", "stop", "relative_error", "single_shift_rms_error")}
+            for w in windows]
+
+
+def steady_figure8(seconds: float = 600.0, seeds=(0, 1, 2)) -> dict:
+    """The figure-eight (its default :data:`SIGNAL_NOISE`) for ``seconds`` of closed loop
+    after training and ``seconds`` from total rest, the relative error per 60 s window of
+    each (the rest run's from its start), seeds 0-2 (steady_figure8.json)."""
+    from origami_mj.robots.manipulator import _slice_run
+
+    rows = []
+    for s in seeds:
+        r = OrigamiManipulator(seed=s)
+        rep, _, _, rc = r.experiment("figure8", closed_seconds=seconds, rest_seconds=seconds,
+                                     window_seconds=60.0)
+        n = int(round(60.0 / r.sample_period))
+        rest = [{"start": a * r.sample_period, "stop": (a + n) * r.sample_period,
+                 **r.path_error(_slice_run(rc, a, a + n))}
+                for a in range(0, len(rc.time) - n + 1, n)]
+        rows.append({"seed": s, **{k: rep[k] for k in (
+            "relative_error", "rest_relative_error", "recovered", "recovery_seconds",
+            "signal_noise", "wall_seconds", "real_time_factor")},
+            "windows": _windows(rep["windows"]), "rest_windows": _windows(rest)})
+    out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py steady_figure8",
+           "rows": rows}
+    atomic_write_json(os.path.join(OUT, "steady_figure8.json"), out, indent=1)
     return out
 
 
@@ -146,6 +176,33 @@ def figure8(noises=(1e-4, 3e-4, 1e-3)) -> dict:
     return out
 
 
+FIGURE8_REST = [(0.0, 0.5), (0.002, 0.5), (0.005, 0.5), (0.01, 0.5), (0.02, 0.5),
+                (0.03, 0.5), (0.01, 2.0)]  # (signal_noise, its low-pass time constant s)
+
+
+def figure8_rest(seeds=(0, 1, 2)) -> None:
+    """The figure-eight from total rest per noise in the physics during teacher forcing
+    (``signal_noise``: the group signals plus low-passed noise, the readout fitted to the
+    clean signals), seeds 0-2: 60 s of closed loop after training, 180 s from rest; one
+    line per run in figure8_rest.jsonl as it finishes (a rerun skips done lines)."""
+    from tqdm import tqdm
+
+    path = os.path.join(OUT, "figure8_rest.jsonl")
+    done = set()
+    if os.path.exists(path):
+        with open(path) as f:
+            done = {(r["signal_noise"], r["signal_noise_seconds"], r["seed"])
+                    for r in map(json.loads, f)}
+    todo = [(sn, tau, s) for sn, tau in FIGURE8_REST for s in seeds if (sn, tau, s) not in done]
+    for sn, tau, s in tqdm(todo, desc="figure-eight from rest"):
+        rep = OrigamiManipulator(seed=s).experiment(
+            "figure8", closed_seconds=60.0, rest_seconds=180.0, signal_noise=sn,
+            signal_noise_seconds=tau)[0]
+        row = {"signal_noise": sn, "signal_noise_seconds": tau, "seed": s,
+               **{k: rep[k] for k in KEYS}}
+        append_line(path, json.dumps(row))
+
+
 def material() -> dict:
     """Why 1 g vertices: the tip's response (singular values, m per unit signal) held
     still and at the path frequency, and the bars' largest strain under full signals
@@ -180,14 +237,17 @@ def material() -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("what", choices=["study", "steady", "accuracy", "figure8", "material"])
+    ap.add_argument("what", choices=["study", "steady", "accuracy", "figure8", "material",
+                                     "figure8_rest", "steady_figure8"])
     a = ap.parse_args(argv)
     os.makedirs(OUT, exist_ok=True)
     if a.what == "study":
         study()
+    elif a.what == "figure8_rest":
+        figure8_rest()
     else:
         run = {"steady": steady, "accuracy": accuracy, "figure8": figure8,
-               "material": material}[a.what]
+               "material": material, "steady_figure8": steady_figure8}[a.what]
         print(json.dumps(run(), indent=1))
     return 0
 

@@ -49,13 +49,18 @@ from origami_mj.validation import check_count, check_positive
 
 from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
 
-__all__ = ["GROUPINGS", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
+__all__ = ["GROUPINGS", "SIGNAL_NOISE", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
            "phase_aligned_path_error"]
 
 TRAJECTORIES = ("circle", "figure8")
 TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
 """The training states' white noise (rad) per path: the lever of the closed loop's
 accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
+SIGNAL_NOISE = {"circle": 0.0, "figure8": 0.005}
+"""Noise in the physics during teacher forcing per path (RMS, units of the group signals
+z, low-passed at 0.5 s: :meth:`ReservoirRobot.train`'s ``signal_noise``). The figure-eight
+needs it: without it the closed loop's f and 2f motions are two loosely coupled
+oscillators, and from rest they never lock into the figure-eight (BENCHMARKS.md)."""
 GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "base-tip")
 """How the fold creases split into the feedback groups (one readout output each):
 'left-center-right' (default: across the width), 'left-right-tip' (the upper half's
@@ -183,6 +188,14 @@ class OrigamiManipulator(ReservoirRobot):
                          node_mass=node_mass, **robot_kwargs)
         self._tip_site = self.model.site("tip").id
         self.teacher: dict | None = None
+        self.context = np.zeros(self.n_channels)
+        """A constant input added to every group's signal (the context of the switch by
+        an input, :mod:`origami_mj.robots.manipulator_switch`): the controls are
+        z + context."""
+
+    def actuator_controls(self, z) -> np.ndarray:
+        """The groups' controls: the signals ``z`` plus the constant :attr:`context`."""
+        return np.asarray(z, dtype=float) + self.context
 
     # -- the tip -------------------------------------------------------------------------
     def tip_position(self) -> np.ndarray:
@@ -401,7 +414,9 @@ class OrigamiManipulator(ReservoirRobot):
                    closed_seconds: float = 60.0, noise: float | None = None, ridge: float = 0.0,
                    from_rest: bool = True, window_seconds: float = 60.0,
                    record_every: int = 0, tolerance: float = 0.05,
-                   rest_seconds: float | None = None) -> tuple:
+                   rest_seconds: float | None = None,
+                   signal_noise: float | None = None,
+                   signal_noise_seconds: float = 0.5) -> tuple:
         """Design, teacher forcing, closed loop, and a closed loop from total rest.
 
         Returns (report, training run, closed-loop run, closed loop from rest or None).
@@ -414,7 +429,9 @@ class OrigamiManipulator(ReservoirRobot):
         ``window_seconds`` of the closed loop; ``mse`` (the readout's outputs against
         the teacher signals continued in time, closed loop) and ``train_mse``;
         ``design_relative_error`` (teacher forcing's own residual); ``wall_seconds``.
-        ``noise``: the training states' white noise, rad (None: :data:`TRAIN_NOISE`).
+        ``noise``: the training states' white noise, rad (None: :data:`TRAIN_NOISE`);
+        ``signal_noise``: the teacher signals' noise in the physics (None:
+        :data:`SIGNAL_NOISE`), low-passed with time constant ``signal_noise_seconds`` s.
         """
         self._check_trajectory(trajectory)
         for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
@@ -429,10 +446,12 @@ class OrigamiManipulator(ReservoirRobot):
             raise ValueError(f"rest_seconds={rest_seconds!r} is invalid: must be >= "
                              f"{2 * period:g} s (two periods)")
         noise = TRAIN_NOISE[trajectory] if noise is None else noise
+        signal_noise = SIGNAL_NOISE[trajectory] if signal_noise is None else signal_noise
         t0 = time.perf_counter()
         d = self.design(trajectory, size)
         tr = self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
-                        noise=noise, ridge=ridge, record_every=record_every)
+                        noise=noise, ridge=ridge, record_every=record_every,
+                        signal_noise=signal_noise, signal_noise_seconds=signal_noise_seconds)
         cl = self.closed_loop(closed_seconds, record_every=record_every)
         nw = tr.extra["washout_samples"]
         err = self.path_error(cl)
@@ -458,11 +477,13 @@ class OrigamiManipulator(ReservoirRobot):
             "train_relative_error": self.path_error(_slice_run(tr, nw, len(tr.time)))[
                 "relative_error"],
             "mse": float(np.mean(mse(self.teacher_signals(cl.time), cl.outputs))),
-            "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
+            "train_mse": float(np.mean(mse(tr.extra["clean_targets"][nw:], tr.readout[nw:]))),
             "windows": windows,
             "train_seconds": train_seconds,
             "closed_seconds": closed_seconds,
             "train_noise": noise,
+            "signal_noise": signal_noise,
+            "signal_noise_seconds": signal_noise_seconds,
             "recovered": None,
             "rest_relative_error": None,
             "recovery_seconds": None,
@@ -521,7 +542,7 @@ class OrigamiManipulator(ReservoirRobot):
         for traj in (first, second):
             designs[traj] = self.design(traj)
             self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
-                       noise=TRAIN_NOISE[traj])
+                       noise=TRAIN_NOISE[traj], signal_noise=SIGNAL_NOISE[traj])
             readouts[traj] = self.readout
         self.teacher, self.readout = designs[first], readouts[first]
         ns = int(round(settle_seconds / self.sample_period))

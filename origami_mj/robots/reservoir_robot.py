@@ -485,14 +485,23 @@ class ReservoirRobot:
             mujoco.mj_step(m, d, self.steps_per_sample - 1)
 
     def train(self, target_fn, seconds: float = 100.0, washout: float = 15.0,
-              noise: float = 1e-3, ridge: float = 0.0, record_every: int = 0) -> RobotRun:
+              noise: float = 1e-3, ridge: float = 0.0, record_every: int = 0,
+              signal_noise: float = 0.0, signal_noise_seconds: float = 0.5) -> RobotRun:
         """Teacher forcing for ``seconds`` from the current state, then fit the readout.
 
         ``target_fn(t)`` returns (T, k) signals at times t (s). The first ``washout`` s are
-        discarded (the text: 100 s of training, 15 s of washout).
+        discarded (the text: 100 s of training, 15 s of washout). ``noise`` (rad) is the
+        white noise on the recorded states (Eq. 5.15's fit); ``signal_noise`` (units of
+        z, RMS) is noise in the physics instead: the channels are driven with the
+        teacher signals plus seeded Gaussian noise low-passed with time constant
+        ``signal_noise_seconds`` (s), and the readout is fitted to the clean signals, so
+        it learns to steer states pushed off the cycle back to it (``targets`` of the
+        returned run are the driven signals, ``extra['clean_targets']`` the clean ones).
         """
         check_positive("seconds", seconds, unit="s")
         check_real("washout", washout, 0.0, unit="s")
+        check_real("signal_noise", signal_noise, 0.0)
+        check_positive("signal_noise_seconds", signal_noise_seconds, unit="s")
         n = int(round(seconds / self.sample_period))
         nw = int(round(washout / self.sample_period))
         if nw >= n:
@@ -500,12 +509,23 @@ class ReservoirRobot:
                              f"seconds={seconds!r}")
         t = float(self.data.time) + np.arange(n) * self.sample_period
         z = np.asarray(target_fn(t), dtype=float).reshape(n, -1)
-        rec = self.run(n, targets=z, record_every=record_every)
+        drive = z
+        if signal_noise > 0:
+            from scipy.signal import lfilter
+
+            # first-order low-pass of white noise, scaled to unit RMS: the strip filters
+            # 100 Hz white noise away, a slow drift it follows; its own stream of the seed
+            a = math.exp(-self.sample_period / signal_noise_seconds)
+            white = np.random.default_rng([self.seed, 5032]).standard_normal(z.shape)
+            drive = z + signal_noise * math.sqrt(1 - a * a) * lfilter([1.0], [1.0, -a], white,
+                                                                      axis=0)
+        rec = self.run(n, targets=drive, record_every=record_every)
         readout = LinearReadout(ridge=ridge, noise=noise, rng=self.seed)
         readout.fit(rec.states[nw:], z[nw:])
         self.readout = readout
         rec.readout = readout.predict(rec.states)
         rec.extra["washout_samples"] = nw
+        rec.extra["clean_targets"] = z
         return rec
 
     def closed_loop(self, seconds: float, record_every: int = 0, force=None,
