@@ -7,6 +7,7 @@
     nice -n 10 .venv/bin/python benchmarks/manipulator.py material   # why 1 g, ~1 min
     nice -n 10 .venv/bin/python benchmarks/manipulator.py figure8_rest    # ~20 min, resumable
     nice -n 10 .venv/bin/python benchmarks/manipulator.py steady_figure8  # 3 x 1200 s, ~10 min
+    nice -n 10 .venv/bin/python benchmarks/manipulator.py switch          # ~8 min
 
 ``study``: the circle experiment of ``origami-mj robot manipulator`` (design, 100 s of
 teacher forcing with 15 s washout, 60 s of closed loop, 180 s of closed loop from total
@@ -176,31 +177,104 @@ def figure8(noises=(1e-4, 3e-4, 1e-3)) -> dict:
     return out
 
 
-FIGURE8_REST = [(0.0, 0.5), (0.002, 0.5), (0.005, 0.5), (0.01, 0.5), (0.02, 0.5),
-                (0.03, 0.5), (0.01, 2.0)]  # (signal_noise, its low-pass time constant s)
+FIGURE8_REST = [(sn, 0.5, 0.0, 100.0) for sn in (0.0, 0.002, 0.003, 0.005, 0.01, 0.02, 0.03)]
+FIGURE8_REST += [(0.01, 2.0, 0.0, 100.0), (0.003, 0.5, 0.0, 300.0), (0.005, 0.5, 0.0, 300.0)]
+"""(signal_noise, its low-pass time constant s, ridge, teacher forcing s) per seed 0-2;
+FIGURE8_RIDGE on seed 0: ridge regression instead of the pseudo-inverse, no noise in the
+physics; FIGURE8_SEEDS: the default (0.003) on seeds 3-5."""
+FIGURE8_RIDGE = [((0.0, 0.5, lam, 100.0), 0) for lam in (1e-6, 1e-4, 1e-3, 1e-2)]
+FIGURE8_SEEDS = [((0.003, 0.5, 0.0, 100.0), s) for s in (3, 4, 5)]
 
 
 def figure8_rest(seeds=(0, 1, 2)) -> None:
     """The figure-eight from total rest per noise in the physics during teacher forcing
     (``signal_noise``: the group signals plus low-passed noise, the readout fitted to the
-    clean signals), seeds 0-2: 60 s of closed loop after training, 180 s from rest; one
-    line per run in figure8_rest.jsonl as it finishes (a rerun skips done lines)."""
+    clean signals), seeds 0-2, and per ridge (seed 0): 60 s of closed loop after
+    training, 180 s from rest; one line per run in figure8_rest.jsonl as it finishes (a
+    rerun skips done lines)."""
     from tqdm import tqdm
 
     path = os.path.join(OUT, "figure8_rest.jsonl")
     done = set()
     if os.path.exists(path):
         with open(path) as f:
-            done = {(r["signal_noise"], r["signal_noise_seconds"], r["seed"])
-                    for r in map(json.loads, f)}
-    todo = [(sn, tau, s) for sn, tau in FIGURE8_REST for s in seeds if (sn, tau, s) not in done]
-    for sn, tau, s in tqdm(todo, desc="figure-eight from rest"):
+            done = {(r["signal_noise"], r["signal_noise_seconds"], r.get("ridge", 0.0),
+                     r.get("train_seconds", 100.0), r["seed"]) for r in map(json.loads, f)}
+    todo = [(*c, s) for c in FIGURE8_REST for s in seeds]
+    todo = [c for c in todo + [(*c, s) for c, s in FIGURE8_RIDGE + FIGURE8_SEEDS]
+            if c not in done]
+    for sn, tau, lam, train, s in tqdm(todo, desc="figure-eight from rest"):
         rep = OrigamiManipulator(seed=s).experiment(
-            "figure8", closed_seconds=60.0, rest_seconds=180.0, signal_noise=sn,
-            signal_noise_seconds=tau)[0]
-        row = {"signal_noise": sn, "signal_noise_seconds": tau, "seed": s,
-               **{k: rep[k] for k in KEYS}}
+            "figure8", train_seconds=train, closed_seconds=60.0, rest_seconds=180.0,
+            signal_noise=sn, signal_noise_seconds=tau, ridge=lam)[0]
+        row = {"signal_noise": sn, "signal_noise_seconds": tau, "ridge": lam,
+               "train_seconds": train, "seed": s, **{k: rep[k] for k in KEYS}}
         append_line(path, json.dumps(row))
+
+
+def shared_readout(offset=(0.0, 0.0, 0.0), seed: int = 0, seconds: float = 60.0) -> dict:
+    """One linear readout for both paths with the context u (0: circle, 1: figure-eight)
+    as an input column, [1, phi, u]; ``offset`` (units of z): u * offset also added to
+    the groups' signals in the physics (:attr:`OrigamiManipulator.context`, so each path is
+    designed and trained at its own operating point). The closed loop from rest at each
+    u, and circle -> figure-eight by switching u after ``seconds`` (relative error per
+    10 s window after the switch)."""
+    from origami_mj.reservoir.readout import LinearReadout
+    from origami_mj.robots.manipulator import SIGNAL_NOISE, TRAIN_NOISE, _slice_run
+
+    r = OrigamiManipulator(seed=seed)
+    offset = np.asarray(offset, dtype=float)
+    designs, S, Z = {}, [], []
+    for traj, u in (("circle", 0.0), ("figure8", 1.0)):
+        r.context = u * offset
+        designs[traj] = r.design(traj)
+        tr = r.train(r.teacher_signals, noise=0.0, signal_noise=SIGNAL_NOISE[traj])
+        nw = tr.extra["washout_samples"]
+        S.append(np.column_stack([tr.states[nw:], np.full(len(tr.time) - nw, u)]))
+        Z.append(tr.extra["clean_targets"][nw:])
+    full = LinearReadout(noise=TRAIN_NOISE["figure8"], rng=seed).fit(np.vstack(S),
+                                                                     np.vstack(Z)).weights
+    n10 = int(round(10.0 / r.sample_period))
+
+    def loop(u, secs):
+        r.context = u * offset
+        r.readout = LinearReadout()
+        r.readout.weights = np.vstack([full[0] + u * full[-1], full[1:-1]])
+        return r.closed_loop(secs)
+
+    def windows(run, traj):
+        r.teacher = designs[traj]
+        return [r.path_error(_slice_run(run, a, a + n10), window=None)["relative_error"]
+                for a in range(0, len(run.time) - n10 + 1, n10)]
+
+    out = {"offset": offset.tolist(), "seed": seed}
+    for traj, u in (("circle", 0.0), ("figure8", 1.0)):
+        r.reset()
+        out[f"rest_{traj}_windows"] = windows(loop(u, 3 * seconds), traj)
+    r.reset()
+    first = loop(0.0, seconds)
+    out["first_windows"] = windows(first, "circle")
+    out["second_windows"] = windows(loop(1.0, seconds), "figure8")
+    return out
+
+
+def switch(seeds=(0, 1, 2)) -> dict:
+    """Circle -> figure-eight by an input, no teacher cue: the input selecting the
+    readout (:meth:`OrigamiManipulator.switch_experiment`, 60 s per path), seeds 0-2;
+    and one shared readout with the context as an input (:func:`shared_readout`), with
+    and without the context as an offset on the groups (switch.json)."""
+    rows = []
+    for s in seeds:
+        rep = OrigamiManipulator(seed=s).switch_experiment("circle", "figure8",
+                                                           part_seconds=60.0)[0]
+        rows.append({"input": "readout", "seed": s, **{k: rep[k] for k in (
+            "first_relative_error", "second_relative_error", "second_windows",
+            "settle_seconds", "wall_seconds")}})
+    shared = [shared_readout(o) for o in ((0.0, 0.0, 0.0), (0.5, 0.5, 0.5))]
+    out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py switch",
+           "readout_switch": rows, "shared_readout": shared}
+    atomic_write_json(os.path.join(OUT, "switch.json"), out, indent=1)
+    return out
 
 
 def material() -> dict:
@@ -238,7 +312,7 @@ def material() -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("what", choices=["study", "steady", "accuracy", "figure8", "material",
-                                     "figure8_rest", "steady_figure8"])
+                                     "figure8_rest", "steady_figure8", "switch"])
     a = ap.parse_args(argv)
     os.makedirs(OUT, exist_ok=True)
     if a.what == "study":
@@ -247,7 +321,8 @@ def main(argv=None) -> int:
         figure8_rest()
     else:
         run = {"steady": steady, "accuracy": accuracy, "figure8": figure8,
-               "material": material, "steady_figure8": steady_figure8}[a.what]
+               "material": material, "steady_figure8": steady_figure8,
+               "switch": switch}[a.what]
         print(json.dumps(run(), indent=1))
     return 0
 

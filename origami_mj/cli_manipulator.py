@@ -28,10 +28,16 @@ def add_manipulator_args(pb) -> None:
                          "recovery check; the circle recovers in 20-30 s, BENCHMARKS.md)")
     pb.add_argument("--switch-path", choices=["circle", "figure8"], default=None,
                     help="manipulator: after --seconds on --trajectory, the input switches "
-                         "the loop to this path (a readout per path)")
+                         "the loop to this path: a context input u selects the readout "
+                         "(one per path), no teacher signal after the switch")
     pb.add_argument("--cue-seconds", type=float, default=0.0,
-                    help="manipulator --switch-path: the input is a cue of this many "
-                         "seconds of the new path's signals (0: a readout switch)")
+                    help="manipulator --switch-path: the input is instead a cue of this "
+                         "many seconds of the new path's teacher signals (0: the context "
+                         "input alone)")
+    pb.add_argument("--signal-noise", type=float, default=None,
+                    help="manipulator: noise in the physics during teacher forcing (RMS, "
+                         "units of the group signals; default per path: circle 0, "
+                         "figure8 0.003, which makes it recover from rest)")
     pb.add_argument("--grouping", default="left-center-right",
                     help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
 
@@ -84,6 +90,9 @@ def run_manipulator(args, view: dict) -> dict:
     seconds = 30.0 if args.seconds is None else args.seconds
     record = max(1, int(round(1.0 / (30.0 * robot.sample_period)))) if args.video else 0
     if args.switch_path is not None:
+        if args.signal_noise is not None:
+            raise ValueError(f"--signal-noise={args.signal_noise!r} is for one path: the "
+                             "switch trains each path with its default (SIGNAL_NOISE)")
         rep, cl = robot.switch_experiment(args.trajectory, args.switch_path,
                                           train_seconds=train, part_seconds=seconds,
                                           cue_seconds=args.cue_seconds, record_every=record)
@@ -95,7 +104,8 @@ def run_manipulator(args, view: dict) -> dict:
         return rep
     rep, tr, cl, rc = robot.experiment(args.trajectory, size=args.size, train_seconds=train,
                                        closed_seconds=seconds, record_every=record,
-                                       rest_seconds=args.rest_seconds)
+                                       rest_seconds=args.rest_seconds,
+                                       signal_noise=args.signal_noise)
     out = {k: rep[k] for k in ("robot", "trajectory", "tip_rms_error", "path_size",
                                "relative_error", "recovered", "rest_relative_error", "mse")}
     out.update({k: v for k, v in rep.items() if k not in out and k != "windows"})

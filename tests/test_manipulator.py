@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from origami_mj.robots.manipulator import (OrigamiManipulator, manipulator_pattern,
+from origami_mj.robots.manipulator import (SIGNAL_NOISE, TRAIN_NOISE, OrigamiManipulator,
+                                           _slice_run, manipulator_pattern,
                                            phase_aligned_path_error)
 
 
@@ -122,3 +123,59 @@ def test_cli_json_keys(capsys):
     assert out["recovered"] is False
     with pytest.raises(SystemExit):
         main(["robot", "manipulator", "--trajectory", "square", "--json"])
+
+
+def test_signal_noise_drives_the_physics_and_the_readout_fits_the_clean_signals(designed):
+    """Noise in the physics (issue 17's figure-eight fix): the groups are driven with
+    low-passed noise on the teacher signals, the states feel it, the fit is to the clean."""
+    start = designed.sim.get_state()
+    clean = designed.train(designed.teacher_signals, seconds=20.0, washout=5.0, noise=0.0)
+    designed.sim.set_state(start)
+    noisy = designed.train(designed.teacher_signals, seconds=20.0, washout=5.0, noise=0.0,
+                           signal_noise=0.05, signal_noise_seconds=0.5)
+    z = noisy.extra["clean_targets"]
+    assert np.allclose(z, clean.targets)
+    e = noisy.targets - z
+    assert np.sqrt(np.mean(e ** 2)) == pytest.approx(0.05, rel=0.3)
+    # low-passed at 0.5 s: correlated over 10 ms, mostly gone after 2 s
+    r = [np.mean(e[:-k] * e[k:]) / np.mean(e * e) for k in (1, 200)]
+    assert r[0] > 0.95 and abs(r[1]) < 0.3
+    # the strip felt the noise: its crease angles left the clean-forced ones
+    assert np.abs(noisy.states - clean.states).max() > 1e-3
+    # and the readout was fitted to the clean signals, not to what drove the strip
+    nw = noisy.extra["washout_samples"]
+    assert np.mean((noisy.readout[nw:] - z[nw:]) ** 2) < np.mean(
+        (noisy.readout[nw:] - noisy.targets[nw:]) ** 2)
+    with pytest.raises(ValueError, match="signal_noise=-0.1"):
+        designed.train(designed.teacher_signals, seconds=2.0, washout=1.0, signal_noise=-0.1)
+
+
+def test_figure_eight_from_total_rest_needs_noise_in_the_physics():
+    """Trained with noise in the physics the loop started from total rest locks into the
+    figure-eight; trained without it (the same design) it stays on another orbit."""
+    robot = OrigamiManipulator(seed=0)
+    robot.design("figure8")
+    start = robot.sim.get_state()
+    err = {}
+    for sn in (0.0, SIGNAL_NOISE["figure8"]):
+        robot.sim.set_state(start)
+        robot.train(robot.teacher_signals, signal_noise=sn, noise=TRAIN_NOISE["figure8"])
+        robot.reset()
+        rc = robot.closed_loop(90.0)
+        err[sn] = robot.path_error(rc, skip=80.0)["relative_error"]
+    assert err[SIGNAL_NOISE["figure8"]] < 0.05
+    assert err[0.0] > 0.2
+
+
+def test_switch_by_the_readout_input_moves_the_tip_to_the_figure_eight():
+    robot = OrigamiManipulator(seed=0)
+    rep, cl = robot.switch_experiment("circle", "figure8", part_seconds=30.0)
+    assert rep["switch_input"] == "readout" and rep["cue_seconds"] == 0.0
+    assert rep["first_relative_error"] < 0.05
+    # 20 s after the switch (10 s settling) the tip is on the figure-eight
+    assert rep["second_relative_error"] < 0.05
+    # the input changed the orbit: before the switch the tip was far from the figure-eight
+    n = int(round(30.0 / robot.sample_period))
+    robot.teacher = cl.extra["designs"]["figure8"]
+    before = robot.path_error(_slice_run(cl, n // 2, n))["relative_error"]
+    assert before > 0.2

@@ -29,6 +29,14 @@ readout fitted by pseudo-inverse on the noisy crease angles (Eq. 5.15), then the
 loop (Eq. 5.16): the readout of the strip's own crease angles generates the group
 signals, and the tip follows the path.
 
+The figure-eight's f and 2f motions are, in closed loop, two loosely coupled
+oscillators: from total rest they ran at their own frequencies and never locked
+(31 % off the path after 180 s). Teacher forcing with noise in the physics (the group
+signals plus low-passed noise, :data:`SIGNAL_NOISE`; the readout fitted to the clean
+signals) shows the readout states off the cycle and what brings them back: the loop
+then recovers from rest (BENCHMARKS.md). The switch between paths by an input: see
+:meth:`OrigamiManipulator.switch_experiment`.
+
 Units: SI (m, s, rad). Errors: the tip's RMS distance to the target path at the best
 time shift within one period (phase-aligned; a constant phase is not an error), per
 10 s window (:meth:`OrigamiManipulator.path_error`).
@@ -56,7 +64,7 @@ TRAJECTORIES = ("circle", "figure8")
 TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
 """The training states' white noise (rad) per path: the lever of the closed loop's
 accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
-SIGNAL_NOISE = {"circle": 0.0, "figure8": 0.005}
+SIGNAL_NOISE = {"circle": 0.0, "figure8": 0.003}
 """Noise in the physics during teacher forcing per path (RMS, units of the group signals
 z, low-passed at 0.5 s: :meth:`ReservoirRobot.train`'s ``signal_noise``). The figure-eight
 needs it: without it the closed loop's f and 2f motions are two loosely coupled
@@ -519,13 +527,18 @@ class OrigamiManipulator(ReservoirRobot):
         """A closed loop that switches from ``first`` to ``second`` by an input.
 
         A readout is trained for each path (its own design and teacher forcing, the
-        noise of :data:`TRAIN_NOISE`); the input selects the readout that closes the
-        loop, the new one blended in over ``blend_seconds`` (as the quadruped's gait
-        switch). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
+        noises of :data:`TRAIN_NOISE` and :data:`SIGNAL_NOISE`); the input u (0: first,
+        1: second) selects the readout that closes the loop, z = W(u)^T [1 phi] with
+        W(u) = (1 - u) W_first + u W_second, u ramped over ``blend_seconds`` (as the
+        quadruped's gait switch): one readout with the context u among its inputs,
+        [1, phi, u, u phi], trained on both paths is the same map. No teacher signal
+        after the switch: the second cycle's basin reaches the first's states once the
+        figure-eight's readout was trained with noise in the physics (BENCHMARKS.md). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
         forcing), runs ``part_seconds`` on it, then the input switches. Report:
         ``first_relative_error`` (the first part against its path) and
         ``second_relative_error`` (the second part after ``settle_seconds``, against
-        the second path), with the paths' sizes; returns (report, closed-loop run).
+        the second path), ``second_windows`` (its relative error per 10 s from the
+        switch), with the paths' sizes; returns (report, closed-loop run).
         ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
         signals fed to the groups for that long (open loop) before the loop closes on
         the second readout (needed where the second cycle's basin does not reach the
@@ -567,10 +580,15 @@ class OrigamiManipulator(ReservoirRobot):
         e1 = self.path_error(_slice_run(cl, 0, n1))
         self.teacher = designs[second]
         e2 = self.path_error(_slice_run(cl, n1 + ns, 2 * n1))
+        n10 = int(round(10.0 / self.sample_period))
+        windows = [self.path_error(_slice_run(cl, a, a + n10), window=None)["relative_error"]
+                   for a in range(n1, 2 * n1 - n10 + 1, n10)]
         self.readout = readouts[second]
         report = {"robot": "manipulator", "first": first, "second": second,
                   "first_relative_error": e1["relative_error"],
                   "second_relative_error": e2["relative_error"],
+                  "second_windows": windows,
+                  "switch_input": "cue" if cue_seconds > 0 else "readout",
                   "first_path_size": designs[first]["size"],
                   "second_path_size": designs[second]["size"],
                   "part_seconds": part_seconds, "settle_seconds": settle_seconds,
