@@ -260,16 +260,18 @@ def shared_readout(offset=(0.0, 0.0, 0.0), seed: int = 0, seconds: float = 60.0)
 
 def switch(seeds=(0, 1, 2)) -> dict:
     """Circle -> figure-eight by an input, no teacher cue: the input selecting the
-    readout (:meth:`OrigamiManipulator.switch_experiment`, 60 s per path), seeds 0-2;
+    readout (:meth:`OrigamiManipulator.switch_experiment`, 60 s on the circle, 180 s
+    after the switch, the figure-eight's error from 60 s after it), seeds 0-2;
     and one shared readout with the context as an input (:func:`shared_readout`), with
     and without the context as an offset on the groups (switch.json)."""
     rows = []
     for s in seeds:
-        rep = OrigamiManipulator(seed=s).switch_experiment("circle", "figure8",
-                                                           part_seconds=60.0)[0]
+        rep = OrigamiManipulator(seed=s).switch_experiment(
+            "circle", "figure8", part_seconds=60.0, after_seconds=180.0,
+            switch_settle_seconds=60.0)[0]
         rows.append({"input": "readout", "seed": s, **{k: rep[k] for k in (
             "first_relative_error", "second_relative_error", "second_windows",
-            "settle_seconds", "wall_seconds")}})
+            "part_seconds", "after_seconds", "switch_settle_seconds", "wall_seconds")}})
     shared = [shared_readout(o) for o in ((0.0, 0.0, 0.0), (0.5, 0.5, 0.5))]
     out = {"command": "nice -n 10 .venv/bin/python benchmarks/manipulator.py switch",
            "readout_switch": rows, "shared_readout": shared}

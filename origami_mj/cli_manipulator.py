@@ -34,6 +34,13 @@ def add_manipulator_args(pb) -> None:
                     help="manipulator --switch-path: the input is instead a cue of this "
                          "many seconds of the new path's teacher signals (0: the context "
                          "input alone)")
+    pb.add_argument("--after-seconds", type=float, default=None,
+                    help="manipulator --switch-path: seconds of closed loop after the switch "
+                         "(default: --seconds)")
+    pb.add_argument("--switch-settle", type=float, default=None,
+                    help="manipulator --switch-path: seconds after the switch before the new "
+                         "path's error is measured (default 10; the figure-eight needs "
+                         "~60 s without a cue, BENCHMARKS.md)")
     pb.add_argument("--signal-noise", type=float, default=None,
                     help="manipulator: noise in the physics during teacher forcing (RMS, "
                          "units of the group signals; default per path: circle 0, "
@@ -95,7 +102,9 @@ def run_manipulator(args, view: dict) -> dict:
                              "switch trains each path with its default (SIGNAL_NOISE)")
         rep, cl = robot.switch_experiment(args.trajectory, args.switch_path,
                                           train_seconds=train, part_seconds=seconds,
-                                          cue_seconds=args.cue_seconds, record_every=record)
+                                          cue_seconds=args.cue_seconds, record_every=record,
+                                          after_seconds=args.after_seconds,
+                                          switch_settle_seconds=args.switch_settle)
         if args.video:
             robot.teacher = cl.extra["designs"][args.trajectory]
             _video(args, robot, cl, record, view)

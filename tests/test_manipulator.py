@@ -123,6 +123,10 @@ def test_cli_json_keys(capsys):
     assert out["recovered"] is False
     with pytest.raises(SystemExit):
         main(["robot", "manipulator", "--trajectory", "square", "--json"])
+    # the switch trains each path with its own noise: a single --signal-noise is refused
+    with pytest.raises(SystemExit):
+        main(["robot", "manipulator", "--switch-path", "figure8", "--signal-noise", "0.01"])
+    assert "--signal-noise=0.01" in capsys.readouterr().err
 
 
 def test_signal_noise_drives_the_physics_and_the_readout_fits_the_clean_signals(designed):

@@ -523,7 +523,8 @@ class OrigamiManipulator(ReservoirRobot):
                           train_seconds: float = 100.0, washout: float = 15.0,
                           part_seconds: float = 40.0, settle_seconds: float = 10.0,
                           blend_seconds: float = 2.0, cue_seconds: float = 0.0,
-                          record_every: int = 0) -> tuple:
+                          record_every: int = 0, after_seconds: float | None = None,
+                          switch_settle_seconds: float | None = None) -> tuple:
         """A closed loop that switches from ``first`` to ``second`` by an input.
 
         A readout is trained for each path (its own design and teacher forcing, the
@@ -536,9 +537,10 @@ class OrigamiManipulator(ReservoirRobot):
         figure-eight's readout was trained with noise in the physics (BENCHMARKS.md). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
         forcing), runs ``part_seconds`` on it, then the input switches. Report:
         ``first_relative_error`` (the first part against its path) and
-        ``second_relative_error`` (the second part after ``settle_seconds``, against
-        the second path), ``second_windows`` (its relative error per 10 s from the
-        switch), with the paths' sizes; returns (report, closed-loop run).
+        ``second_relative_error`` (the second part, ``after_seconds`` long (None:
+        ``part_seconds``), after ``switch_settle_seconds`` (None: ``settle_seconds``),
+        against the second path), ``second_windows`` (its relative error per 10 s from
+        the switch), with the paths' sizes; returns (report, closed-loop run).
         ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
         signals fed to the groups for that long (open loop) before the loop closes on
         the second readout (needed where the second cycle's basin does not reach the
@@ -550,6 +552,12 @@ class OrigamiManipulator(ReservoirRobot):
                 + 2.0 / self.frequency):
             raise ValueError(f"part_seconds={part_seconds!r} is invalid: must be >= "
                              f"settle_seconds + two periods")
+        after_seconds = part_seconds if after_seconds is None else after_seconds
+        skip = settle_seconds if switch_settle_seconds is None else switch_settle_seconds
+        if not (math.isfinite(after_seconds) and math.isfinite(skip) and skip >= 0
+                and after_seconds >= skip + 2.0 / self.frequency):
+            raise ValueError(f"after_seconds={after_seconds!r} is invalid: must be >= "
+                             f"switch_settle_seconds={skip!r} + two periods")
         t0 = time.perf_counter()
         designs, readouts = {}, {}
         for traj in (first, second):
@@ -562,6 +570,8 @@ class OrigamiManipulator(ReservoirRobot):
         t = float(self.data.time) + np.arange(ns) * self.sample_period
         self.run(ns, targets=self.teacher_signals(t))
         n1 = int(round(part_seconds / self.sample_period))
+        n2 = int(round(after_seconds / self.sample_period))
+        nk = int(round(skip / self.sample_period))
         nb = max(1, int(round(blend_seconds / self.sample_period)))
         Wa, Wb = readouts[first].weights, readouts[second].weights
         if cue_seconds > 0:
@@ -571,18 +581,18 @@ class OrigamiManipulator(ReservoirRobot):
             t = float(self.data.time) + np.arange(nc) * self.sample_period
             self.run(nc, targets=self.teacher_signals(t))
             self.readout = readouts[second]
-            c2 = self.run(n1, closed_loop=True, record_every=record_every)
+            c2 = self.run(n2, closed_loop=True, record_every=record_every)
             cl = _concat_runs(c1, c2)
         else:
             switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
-            cl = self.run(2 * n1, closed_loop=True, switch=switch, record_every=record_every)
+            cl = self.run(n1 + n2, closed_loop=True, switch=switch, record_every=record_every)
         self.teacher = designs[first]
         e1 = self.path_error(_slice_run(cl, 0, n1))
         self.teacher = designs[second]
-        e2 = self.path_error(_slice_run(cl, n1 + ns, 2 * n1))
+        e2 = self.path_error(_slice_run(cl, n1 + nk, n1 + n2))
         n10 = int(round(10.0 / self.sample_period))
         windows = [self.path_error(_slice_run(cl, a, a + n10), window=None)["relative_error"]
-                   for a in range(n1, 2 * n1 - n10 + 1, n10)]
+                   for a in range(n1, n1 + n2 - n10 + 1, n10)]
         self.readout = readouts[second]
         report = {"robot": "manipulator", "first": first, "second": second,
                   "first_relative_error": e1["relative_error"],
@@ -592,6 +602,7 @@ class OrigamiManipulator(ReservoirRobot):
                   "first_path_size": designs[first]["size"],
                   "second_path_size": designs[second]["size"],
                   "part_seconds": part_seconds, "settle_seconds": settle_seconds,
+                  "after_seconds": after_seconds, "switch_settle_seconds": skip,
                   "cue_seconds": cue_seconds,
                   "wall_seconds": time.perf_counter() - t0}
         cl.extra["designs"] = designs
