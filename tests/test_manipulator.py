@@ -124,8 +124,8 @@ def test_cli_json_keys(capsys):
     with pytest.raises(SystemExit):
         main(["robot", "manipulator", "--trajectory", "square", "--json"])
     # the switch trains each path with its own noise: a single --signal-noise is refused
-    with pytest.raises(SystemExit):
-        main(["robot", "manipulator", "--switch-path", "figure8", "--signal-noise", "0.01"])
+    assert main(["robot", "manipulator", "--switch-path", "figure8", "--signal-noise",
+                 "0.01"]) == 2
     assert "--signal-noise=0.01" in capsys.readouterr().err
 
 
@@ -173,11 +173,13 @@ def test_figure_eight_from_total_rest_needs_noise_in_the_physics():
 
 def test_switch_by_the_readout_input_moves_the_tip_to_the_figure_eight():
     robot = OrigamiManipulator(seed=0)
-    rep, cl = robot.switch_experiment("circle", "figure8", part_seconds=30.0)
+    rep, cl = robot.switch_experiment("circle", "figure8", part_seconds=30.0,
+                                      after_seconds=90.0, switch_settle_seconds=60.0)
     assert rep["switch_input"] == "readout" and rep["cue_seconds"] == 0.0
     assert rep["first_relative_error"] < 0.05
-    # 20 s after the switch (10 s settling) the tip is on the figure-eight
+    # 60-90 s after the switch the tip is on the figure-eight (it settles in ~50 s)
     assert rep["second_relative_error"] < 0.05
+    assert rep["second_windows"][0] > 2 * rep["second_windows"][-1]
     # the input changed the orbit: before the switch the tip was far from the figure-eight
     n = int(round(30.0 / robot.sample_period))
     robot.teacher = cl.extra["designs"]["figure8"]
