@@ -156,14 +156,15 @@ def accuracy(steps=(0.005, 0.0025, 0.002, 0.001, 0.0005), ref_step=0.00025) -> d
 
 
 def figure8(noises=(1e-4, 3e-4, 1e-3)) -> dict:
-    """The figure-eight's closed loop (80 s) and from rest (180 s) per training noise."""
+    """The figure-eight's closed loop (80 s) and from rest (180 s) per training noise
+    (state noise only: no noise in the physics, as before ``signal_noise``)."""
     from origami_mj.robots.manipulator import _slice_run
 
     rows = []
     for nz in noises:
         r = OrigamiManipulator()
         rep, tr, cl, rc = r.experiment("figure8", closed_seconds=80.0, rest_seconds=180.0,
-                                       noise=nz)
+                                       noise=nz, signal_noise=0.0)
         n4 = int(round(4.0 / r.sample_period))
         w4 = [r.path_error(_slice_run(cl, a, a + n4), window=None)["relative_error"]
               for a in range(0, len(cl.time) - n4 + 1, n4)]
