@@ -57,8 +57,8 @@ from origami_mj.validation import check_count, check_positive
 
 from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
 
-__all__ = ["GROUPINGS", "SIGNAL_NOISE", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
-           "phase_aligned_path_error"]
+__all__ = ["GROUPINGS", "SIGNAL_NOISE", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator",
+           "manipulator_pattern", "phase_aligned_path_error"]
 
 TRAJECTORIES = ("circle", "figure8")
 TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
@@ -197,9 +197,9 @@ class OrigamiManipulator(ReservoirRobot):
         self._tip_site = self.model.site("tip").id
         self.teacher: dict | None = None
         self.context = np.zeros(self.n_channels)
-        """A constant input added to every group's signal (the context of the switch by
-        an input, :mod:`origami_mj.robots.manipulator_switch`): the controls are
-        z + context."""
+        """A constant input added to the groups' signals, units of z (zero by default):
+        the controls are z + context. A context input in the physics (measured as a
+        switch input in ``benchmarks/manipulator.py``'s ``shared_readout``)."""
 
     def actuator_controls(self, z) -> np.ndarray:
         """The groups' controls: the signals ``z`` plus the constant :attr:`context`."""
@@ -534,8 +534,9 @@ class OrigamiManipulator(ReservoirRobot):
         quadruped's gait switch): one readout with the context u among its inputs,
         [1, phi, u, u phi], trained on both paths is the same map. No teacher signal
         after the switch: the second cycle's basin reaches the first's states once the
-        figure-eight's readout was trained with noise in the physics (BENCHMARKS.md). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
-        forcing), runs ``part_seconds`` on it, then the input switches. Report:
+        figure-eight's readout was trained with noise in the physics (BENCHMARKS.md). The
+        loop starts on ``first``'s cycle (``settle_seconds`` of its teacher forcing), runs
+        ``part_seconds`` on it, then the input switches. Report:
         ``first_relative_error`` (the first part against its path) and
         ``second_relative_error`` (the second part, ``after_seconds`` long (None:
         ``part_seconds``), after ``switch_settle_seconds`` (None: ``settle_seconds``),
@@ -543,8 +544,8 @@ class OrigamiManipulator(ReservoirRobot):
         the switch), with the paths' sizes; returns (report, closed-loop run).
         ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
         signals fed to the groups for that long (open loop) before the loop closes on
-        the second readout (needed where the second cycle's basin does not reach the
-        first's states: the figure-eight's, measured in BENCHMARKS.md).
+        the second readout (faster: the figure-eight takes ~50-100 s to settle without
+        it, a 10 s cue puts it there at once, BENCHMARKS.md).
         """
         self._check_trajectory(first)
         self._check_trajectory(second)
