@@ -29,6 +29,14 @@ readout fitted by pseudo-inverse on the noisy crease angles (Eq. 5.15), then the
 loop (Eq. 5.16): the readout of the strip's own crease angles generates the group
 signals, and the tip follows the path.
 
+The figure-eight's f and 2f motions are, in closed loop, two loosely coupled
+oscillators: from total rest they ran at their own frequencies and never locked
+(31 % off the path after 180 s). Teacher forcing with noise in the physics (the group
+signals plus low-passed noise, :data:`SIGNAL_NOISE`; the readout fitted to the clean
+signals) shows the readout states off the cycle and what brings them back: the loop
+then recovers from rest (BENCHMARKS.md). The switch between paths by an input: see
+:meth:`OrigamiManipulator.switch_experiment`.
+
 Units: SI (m, s, rad). Errors: the tip's RMS distance to the target path at the best
 time shift within one period (phase-aligned; a constant phase is not an error), per
 10 s window (:meth:`OrigamiManipulator.path_error`).
@@ -49,13 +57,18 @@ from origami_mj.validation import check_count, check_positive
 
 from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
 
-__all__ = ["GROUPINGS", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator", "manipulator_pattern",
-           "phase_aligned_path_error"]
+__all__ = ["GROUPINGS", "SIGNAL_NOISE", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator",
+           "manipulator_pattern", "phase_aligned_path_error"]
 
 TRAJECTORIES = ("circle", "figure8")
 TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
 """The training states' white noise (rad) per path: the lever of the closed loop's
 accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
+SIGNAL_NOISE = {"circle": 0.0, "figure8": 0.003}
+"""Noise in the physics during teacher forcing per path (RMS, units of the group signals
+z, low-passed at 0.5 s: :meth:`ReservoirRobot.train`'s ``signal_noise``). The figure-eight
+needs it: without it the closed loop's f and 2f motions are two loosely coupled
+oscillators, and from rest they never lock into the figure-eight (BENCHMARKS.md)."""
 GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "base-tip")
 """How the fold creases split into the feedback groups (one readout output each):
 'left-center-right' (default: across the width), 'left-right-tip' (the upper half's
@@ -183,6 +196,14 @@ class OrigamiManipulator(ReservoirRobot):
                          node_mass=node_mass, **robot_kwargs)
         self._tip_site = self.model.site("tip").id
         self.teacher: dict | None = None
+        self.context = np.zeros(self.n_channels)
+        """A constant input added to the groups' signals, units of z (zero by default):
+        the controls are z + context. A context input in the physics (measured as a
+        switch input in ``benchmarks/manipulator.py``'s ``shared_readout``)."""
+
+    def actuator_controls(self, z) -> np.ndarray:
+        """The groups' controls: the signals ``z`` plus the constant :attr:`context`."""
+        return np.asarray(z, dtype=float) + self.context
 
     # -- the tip -------------------------------------------------------------------------
     def tip_position(self) -> np.ndarray:
@@ -401,7 +422,9 @@ class OrigamiManipulator(ReservoirRobot):
                    closed_seconds: float = 60.0, noise: float | None = None, ridge: float = 0.0,
                    from_rest: bool = True, window_seconds: float = 60.0,
                    record_every: int = 0, tolerance: float = 0.05,
-                   rest_seconds: float | None = None) -> tuple:
+                   rest_seconds: float | None = None,
+                   signal_noise: float | None = None,
+                   signal_noise_seconds: float = 0.5) -> tuple:
         """Design, teacher forcing, closed loop, and a closed loop from total rest.
 
         Returns (report, training run, closed-loop run, closed loop from rest or None).
@@ -414,7 +437,9 @@ class OrigamiManipulator(ReservoirRobot):
         ``window_seconds`` of the closed loop; ``mse`` (the readout's outputs against
         the teacher signals continued in time, closed loop) and ``train_mse``;
         ``design_relative_error`` (teacher forcing's own residual); ``wall_seconds``.
-        ``noise``: the training states' white noise, rad (None: :data:`TRAIN_NOISE`).
+        ``noise``: the training states' white noise, rad (None: :data:`TRAIN_NOISE`);
+        ``signal_noise``: the teacher signals' noise in the physics (None:
+        :data:`SIGNAL_NOISE`), low-passed with time constant ``signal_noise_seconds`` s.
         """
         self._check_trajectory(trajectory)
         for name, v in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
@@ -429,10 +454,12 @@ class OrigamiManipulator(ReservoirRobot):
             raise ValueError(f"rest_seconds={rest_seconds!r} is invalid: must be >= "
                              f"{2 * period:g} s (two periods)")
         noise = TRAIN_NOISE[trajectory] if noise is None else noise
+        signal_noise = SIGNAL_NOISE[trajectory] if signal_noise is None else signal_noise
         t0 = time.perf_counter()
         d = self.design(trajectory, size)
         tr = self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
-                        noise=noise, ridge=ridge, record_every=record_every)
+                        noise=noise, ridge=ridge, record_every=record_every,
+                        signal_noise=signal_noise, signal_noise_seconds=signal_noise_seconds)
         cl = self.closed_loop(closed_seconds, record_every=record_every)
         nw = tr.extra["washout_samples"]
         err = self.path_error(cl)
@@ -458,11 +485,13 @@ class OrigamiManipulator(ReservoirRobot):
             "train_relative_error": self.path_error(_slice_run(tr, nw, len(tr.time)))[
                 "relative_error"],
             "mse": float(np.mean(mse(self.teacher_signals(cl.time), cl.outputs))),
-            "train_mse": float(np.mean(mse(tr.targets[nw:], tr.readout[nw:]))),
+            "train_mse": float(np.mean(mse(tr.extra["clean_targets"][nw:], tr.readout[nw:]))),
             "windows": windows,
             "train_seconds": train_seconds,
             "closed_seconds": closed_seconds,
             "train_noise": noise,
+            "signal_noise": signal_noise,
+            "signal_noise_seconds": signal_noise_seconds,
             "recovered": None,
             "rest_relative_error": None,
             "recovery_seconds": None,
@@ -494,21 +523,29 @@ class OrigamiManipulator(ReservoirRobot):
                           train_seconds: float = 100.0, washout: float = 15.0,
                           part_seconds: float = 40.0, settle_seconds: float = 10.0,
                           blend_seconds: float = 2.0, cue_seconds: float = 0.0,
-                          record_every: int = 0) -> tuple:
+                          record_every: int = 0, after_seconds: float | None = None,
+                          switch_settle_seconds: float | None = None) -> tuple:
         """A closed loop that switches from ``first`` to ``second`` by an input.
 
         A readout is trained for each path (its own design and teacher forcing, the
-        noise of :data:`TRAIN_NOISE`); the input selects the readout that closes the
-        loop, the new one blended in over ``blend_seconds`` (as the quadruped's gait
-        switch). The loop starts on ``first``'s cycle (``settle_seconds`` of its teacher
-        forcing), runs ``part_seconds`` on it, then the input switches. Report:
+        noises of :data:`TRAIN_NOISE` and :data:`SIGNAL_NOISE`); the input u (0: first,
+        1: second) selects the readout that closes the loop, z = W(u)^T [1 phi] with
+        W(u) = (1 - u) W_first + u W_second, u ramped over ``blend_seconds`` (as the
+        quadruped's gait switch): one readout with the context u among its inputs,
+        [1, phi, u, u phi], trained on both paths is the same map. No teacher signal
+        after the switch: the second cycle's basin reaches the first's states once the
+        figure-eight's readout was trained with noise in the physics (BENCHMARKS.md). The
+        loop starts on ``first``'s cycle (``settle_seconds`` of its teacher forcing), runs
+        ``part_seconds`` on it, then the input switches. Report:
         ``first_relative_error`` (the first part against its path) and
-        ``second_relative_error`` (the second part after ``settle_seconds``, against
-        the second path), with the paths' sizes; returns (report, closed-loop run).
+        ``second_relative_error`` (the second part, ``after_seconds`` long (None:
+        ``part_seconds``), after ``switch_settle_seconds`` (None: ``settle_seconds``),
+        against the second path), ``second_windows`` (its relative error per 10 s from
+        the switch), with the paths' sizes; returns (report, closed-loop run).
         ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
         signals fed to the groups for that long (open loop) before the loop closes on
-        the second readout (needed where the second cycle's basin does not reach the
-        first's states: the figure-eight's, measured in BENCHMARKS.md).
+        the second readout (faster: the figure-eight takes ~50-100 s to settle without
+        it, a 10 s cue puts it there at once, BENCHMARKS.md).
         """
         self._check_trajectory(first)
         self._check_trajectory(second)
@@ -516,18 +553,26 @@ class OrigamiManipulator(ReservoirRobot):
                 + 2.0 / self.frequency):
             raise ValueError(f"part_seconds={part_seconds!r} is invalid: must be >= "
                              f"settle_seconds + two periods")
+        after_seconds = part_seconds if after_seconds is None else after_seconds
+        skip = settle_seconds if switch_settle_seconds is None else switch_settle_seconds
+        if not (math.isfinite(after_seconds) and math.isfinite(skip) and skip >= 0
+                and after_seconds >= skip + 2.0 / self.frequency):
+            raise ValueError(f"after_seconds={after_seconds!r} is invalid: must be >= "
+                             f"switch_settle_seconds={skip!r} + two periods")
         t0 = time.perf_counter()
         designs, readouts = {}, {}
         for traj in (first, second):
             designs[traj] = self.design(traj)
             self.train(self.teacher_signals, seconds=train_seconds, washout=washout,
-                       noise=TRAIN_NOISE[traj])
+                       noise=TRAIN_NOISE[traj], signal_noise=SIGNAL_NOISE[traj])
             readouts[traj] = self.readout
         self.teacher, self.readout = designs[first], readouts[first]
         ns = int(round(settle_seconds / self.sample_period))
         t = float(self.data.time) + np.arange(ns) * self.sample_period
         self.run(ns, targets=self.teacher_signals(t))
         n1 = int(round(part_seconds / self.sample_period))
+        n2 = int(round(after_seconds / self.sample_period))
+        nk = int(round(skip / self.sample_period))
         nb = max(1, int(round(blend_seconds / self.sample_period)))
         Wa, Wb = readouts[first].weights, readouts[second].weights
         if cue_seconds > 0:
@@ -537,22 +582,28 @@ class OrigamiManipulator(ReservoirRobot):
             t = float(self.data.time) + np.arange(nc) * self.sample_period
             self.run(nc, targets=self.teacher_signals(t))
             self.readout = readouts[second]
-            c2 = self.run(n1, closed_loop=True, record_every=record_every)
+            c2 = self.run(n2, closed_loop=True, record_every=record_every)
             cl = _concat_runs(c1, c2)
         else:
             switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
-            cl = self.run(2 * n1, closed_loop=True, switch=switch, record_every=record_every)
+            cl = self.run(n1 + n2, closed_loop=True, switch=switch, record_every=record_every)
         self.teacher = designs[first]
         e1 = self.path_error(_slice_run(cl, 0, n1))
         self.teacher = designs[second]
-        e2 = self.path_error(_slice_run(cl, n1 + ns, 2 * n1))
+        e2 = self.path_error(_slice_run(cl, n1 + nk, n1 + n2))
+        n10 = int(round(10.0 / self.sample_period))
+        windows = [self.path_error(_slice_run(cl, a, a + n10), window=None)["relative_error"]
+                   for a in range(n1, n1 + n2 - n10 + 1, n10)]
         self.readout = readouts[second]
         report = {"robot": "manipulator", "first": first, "second": second,
                   "first_relative_error": e1["relative_error"],
                   "second_relative_error": e2["relative_error"],
+                  "second_windows": windows,
+                  "switch_input": "cue" if cue_seconds > 0 else "readout",
                   "first_path_size": designs[first]["size"],
                   "second_path_size": designs[second]["size"],
                   "part_seconds": part_seconds, "settle_seconds": settle_seconds,
+                  "after_seconds": after_seconds, "switch_settle_seconds": skip,
                   "cue_seconds": cue_seconds,
                   "wall_seconds": time.perf_counter() - t0}
         cl.extra["designs"] = designs
