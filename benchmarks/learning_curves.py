@@ -66,6 +66,22 @@ RUNS = {
                            "--eval-episodes", "1", "--checkpoint-freq", "2048",
                            "--steady-seconds", "16"]},
 }
+# The quadruped made learnable (issue 15, item 4, second attempt): a gait-clock
+# observation (the teacher's signals are linear in it), episodes that end when the body
+# tilts past 0.5 rad (a fall's drop along x is not walking) and a narrower initial action
+# noise (std e^-1 of the [-1, 1] range: the full-range noise of SB3's default flails the
+# body at tens of mm/s and flips it within seconds); frame skip 5 (50 ms) kept: at 100 ms
+# the teacher itself walks 2.95 mm/s against 5.47. "quadruped_bc" is the curriculum:
+# behaviour cloning of the teacher on 8 s of teacher-driven rollouts per world, then PPO.
+QUADRUPED_ENV = ["--env-kwargs", json.dumps({"phase_observation": True, "fall_tilt": 0.5})]
+QUADRUPED = ["--n-envs", "8", "--n-steps", "64", "--batch-size", "128", "--episode-seconds",
+             "8", "--eval-freq", "2048", "--eval-episodes", "1", "--checkpoint-freq", "2048",
+             "--steady-seconds", "16", *QUADRUPED_ENV]
+RUNS["quadruped_phase"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 1200,
+                           "args": [*QUADRUPED, "--log-std-init", "-1"]}
+RUNS["quadruped_bc"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 900,
+                        "args": [*QUADRUPED, "--log-std-init", "-2", "--learning-rate", "1e-4",
+                                 "--bc-seconds", "8"]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]
@@ -167,8 +183,9 @@ def env_table(env: str, rows: list[dict]) -> dict:
            "episode_seconds": s0["episode_seconds"], "ent_coef": s0.get("ent_coef", 0.0),
            "designed_gait_steady_speed": ((s0.get("steady") or {}).get("designed") or {}
                                           ).get("steady_speed")}
-    if env in CLOSED_LOOP:
-        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[env]
+    base = env.split("_")[0]  # "quadruped_bc" is a configuration of "quadruped"
+    if base in CLOSED_LOOP:
+        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[base]
     goal = out.get("closed_loop_speed", out["designed_gait_speed"])
     out["goal_speed"] = goal
     out["seeds_at_goal"] = int(sum(f >= goal for f in finals)) if goal is not None else None

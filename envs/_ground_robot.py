@@ -42,7 +42,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
 
     def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
                ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
-               camera_config, max_fold_rate=None):
+               camera_config, max_fold_rate=None, fall_tilt=0.5 * np.pi):
         if int(frame_skip) != frame_skip or frame_skip < 1:
             raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
         if not (np.isfinite(episode_seconds) and episode_seconds > 0):
@@ -51,6 +51,11 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             raise ValueError(f"action_limit={action_limit!r} is invalid: must be > 0")
         if not (np.isfinite(reset_noise_scale) and reset_noise_scale >= 0):
             raise ValueError(f"reset_noise_scale={reset_noise_scale!r} is invalid: must be >= 0 m")
+        if not (np.isfinite(fall_tilt) and 0 < fall_tilt <= 0.5 * np.pi):
+            raise ValueError(f"fall_tilt={fall_tilt!r} is invalid: must be in (0, pi/2] rad")
+        # the episode ends when the body's mean facet normal tilts past this from vertical
+        # (pi/2: flipped, the normal below the horizontal)
+        self._fall_cos = float(np.cos(fall_tilt)) if fall_tilt < 0.5 * np.pi else 0.0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
                              f"{self.metadata['render_modes']}")
@@ -108,9 +113,11 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         phi = r.data.sensordata[:len(r.sensors)]
         v = r._masses @ r.sim.node_velocities() / r._masses.sum()
         x = r.sim.node_positions()
+        # kept apart from the observation: a subclass's extra entries come after it
+        self._upright = self._up0 * self._normal_z(x)
         return np.concatenate([np.asarray(phi) - self._rest, v,
                                r._anchor_state.astype(float),
-                               [self._up0 * self._normal_z(x)],
+                               [self._upright],
                                self._extra_obs()]).astype(np.float64)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -215,9 +222,12 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             speed = float(np.linalg.norm(c1 - c0)) / self.dt
             forward = self.forward_reward_weight * self._progress(c0, c1) / self.dt
             obs = self._obs()
-            if obs[-1] < 0:
+            if self._upright < 0:
                 terminated = True
                 info["terminated_by"] = "flipped"
+            elif self._upright < self._fall_cos:
+                terminated = True
+                info["terminated_by"] = "fell"
             info["com"] = c1.tolist()
         info["com_speed"] = speed
         info["unphysical_speed"] = bool(speed > self.speed_flag)

@@ -10,6 +10,9 @@ readout plays in closed loop.
 
 from __future__ import annotations
 
+import numpy as np
+from gymnasium import spaces
+
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.quadruped import OrigamiQuadruped
 
@@ -40,7 +43,14 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles | rad |
     | N_s .. N_s+2 | centre-of-mass velocity | m/s |
     | next N_a | foot anchor states (1 gripping) | - |
-    | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+    | next | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+    | last 2 (``phase_observation=True``) | sin, cos of 2 pi f t (f: the gait frequency, 1.5 Hz) | - |
+
+    ``phase_observation=True`` appends a gait clock: sin and cos of 2 pi f t at the robot's
+    gait frequency ``robot.frequency`` (t: the simulation time since reset). It is what a
+    central pattern generator gives a legged controller, and what the reservoir's own
+    oscillation gives the closed-loop readout here; the teacher's signals (Eqs. 5.21-5.23)
+    are linear in it (sin(wt + p) = cos p sin wt + sin p cos wt).
 
     ## Rewards
     ``reward = forward_reward_weight * v_x - ctrl_cost_weight * |a|^2`` (``v_x``: the centre
@@ -49,7 +59,8 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     ## Episode end
     Truncated after ``episode_seconds``; terminated when the body flips
-    (``info["terminated_by"] = "flipped"``) or the simulation diverges (``"diverged"``).
+    (``info["terminated_by"] = "flipped"``), tilts past ``fall_tilt`` (``"fell"``) or the
+    simulation diverges (``"diverged"``).
 
     ## Arguments
     gait (for ``teacher_action``), design, frequency, leg_creases, feedback_weights,
@@ -60,6 +71,12 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     ctrl_cost_weight, reset_noise_scale (m), max_strain, default_camera_config
     (FrameRenderer kwargs), render_mode ('rgb_array' headless, 'human'), width, height.
     max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
+    phase_observation: append the gait clock (above; default False).
+    fall_tilt (rad, in (0, pi/2]): end the episode when the body's mean facet normal tilts
+    more than this from vertical (default pi/2: only a flip ends it). The teacher trot
+    tilts at most ~0.21 rad; a fall counts its centre of mass's drop along x as progress
+    (a backward flip scores ~-970, a forward one as much as 9 s of trot), so a learner
+    should stop it early, e.g. 0.5 rad.
     """
 
     travel_axis = 0
@@ -69,12 +86,24 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
-                 max_fold_rate: float | None = None, **quadruped_kwargs):
+                 max_fold_rate: float | None = None, phase_observation: bool = False,
+                 fall_tilt: float = 0.5 * np.pi, **quadruped_kwargs):
         self.robot = OrigamiQuadruped(**quadruped_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
                     ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
                     height, {"azimuth": 150.0, "elevation": -20.0,
-                             **(default_camera_config or {})}, max_fold_rate)
+                             **(default_camera_config or {})}, max_fold_rate, fall_tilt)
+        self.phase_observation = bool(phase_observation)
+        if self.phase_observation:
+            self.obs_dim += 2
+            self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,),
+                                                dtype=np.float64)
+
+    def _extra_obs(self) -> np.ndarray:
+        if not self.phase_observation:
+            return np.zeros(0)
+        w = 2.0 * np.pi * self.robot.frequency * self.robot.data.time
+        return np.array([np.sin(w), np.cos(w)])
 
     def teacher_action(self):
         """The gait signals at the current time (teacher forcing)."""

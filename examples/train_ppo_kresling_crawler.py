@@ -90,6 +90,15 @@ def parse_args(argv=None):
     p.add_argument("--steady-seconds", type=float, default=0.0,
                    help="also run the final policy and the designed gait for this long "
                         "and report their speed after the first --episode-seconds (0: no)")
+    p.add_argument("--env-kwargs", type=json.loads, default={},
+                   help='JSON of extra env arguments, e.g. \'{"phase_observation": true}\'')
+    p.add_argument("--log-std-init", type=float, default=0.0,
+                   help="initial log std of the policy's actions in [-1, 1] (SB3's 0)")
+    p.add_argument("--learning-rate", type=float, default=3e-4)
+    p.add_argument("--bc-seconds", type=float, default=0.0,
+                   help="curriculum: first clone env.teacher_action() from this many "
+                        "simulated seconds per world (bc_teacher.py), then PPO (0: none)")
+    p.add_argument("--bc-epochs", type=int, default=200)
     p.add_argument("--resume", action="store_true",
                    help="continue from the newest checkpoint in --out/checkpoints, if any")
     args = p.parse_args(argv)
@@ -176,7 +185,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
 
     torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
     os.makedirs(args.out, exist_ok=True)
-    env_kwargs = {"episode_seconds": args.episode_seconds}
+    env_kwargs = {**args.env_kwargs, "episode_seconds": args.episode_seconds}
 
     probe = gym.make(ENV_ID, **env_kwargs).unwrapped
     weight = probe.forward_reward_weight  # reward_forward / weight = forward speed, m/s
@@ -207,6 +216,25 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
                                      save_path=ckpt_dir, name_prefix=name,
                                      save_vecnormalize=True)
     log_path = os.path.join(args.out, "evaluations.jsonl")
+    if resume:
+        model = PPO.load(resume[1], env=train_env, device="cpu")
+    else:
+        model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
+                    n_epochs=1 if args.smoke else 10, gamma=0.99,
+                    learning_rate=args.learning_rate, ent_coef=args.ent_coef, seed=args.seed,
+                    device="cpu", verbose=0, policy_kwargs={"log_std_init": args.log_std_init})
+    bc = None
+    if args.bc_seconds > 0 and not resume:
+        from bc_teacher import clone_teacher
+
+        bc = clone_teacher(model, train_env, args.bc_seconds, epochs=args.bc_epochs,
+                           seed=args.seed)
+        sync_envs_normalization(train_env, eval_env)
+        bc["eval"] = evaluate_speed(model, eval_env, args.eval_episodes, weight)
+        atomic_write_json(os.path.join(args.out, "bc.json"), bc, indent=2)
+    elif resume and os.path.exists(os.path.join(args.out, "bc.json")):
+        with open(os.path.join(args.out, "bc.json")) as f:
+            bc = json.load(f)
     t_train = time.perf_counter()
     history = read_history(log_path, resume[0]) if resume else []
     evaluation = SpeedEvalCallback(eval_env, per_env(args.eval_freq), args.eval_episodes,
@@ -214,12 +242,6 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
     callbacks = [checkpoints, evaluation]
     if args.max_wall_seconds is not None:
         callbacks.append(WallClockLimit(args.max_wall_seconds, t_train))
-    if resume:
-        model = PPO.load(resume[1], env=train_env, device="cpu")
-    else:
-        model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
-                    n_epochs=1 if args.smoke else 10, gamma=0.99, learning_rate=3e-4,
-                    ent_coef=args.ent_coef, seed=args.seed, device="cpu", verbose=0)
     remaining = args.total_timesteps - model.num_timesteps
     if remaining > 0:
         model.learn(total_timesteps=remaining, callback=callbacks,
@@ -269,6 +291,10 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
                                       and callbacks[-1].stopped),
         "resumed_from_timesteps": resume[0] if resume else None,
         "ent_coef": args.ent_coef,
+        "env_kwargs": args.env_kwargs,
+        "log_std_init": args.log_std_init,
+        "learning_rate": args.learning_rate,
+        "behaviour_cloning": bc,
         "steady": steady,
         "random_policy_mean_reward": random_r,
         "designed_gait": gait,
