@@ -1,0 +1,81 @@
+"""OrigamiQuadruped-v0's options for learning: the gait clock and the fall termination;
+and the ground robots' flip check reading the body's normal, not the last observation."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import origami_mj.envs  # noqa: F401
+
+QUAD = "origami_mj/OrigamiQuadruped-v0"
+
+
+def test_phase_observation_is_the_gait_clock_the_teacher_is_linear_in():
+    env = gym.make(QUAD, episode_seconds=1.0, phase_observation=True)
+    plain = gym.make(QUAD, episode_seconds=1.0)
+    u = env.unwrapped
+    assert env.observation_space.shape[0] == plain.observation_space.shape[0] + 2
+    obs, _ = env.reset(seed=0)
+    p_obs, _ = plain.reset(seed=0)
+    clock, teacher = [obs[-2:]], [u.teacher_action()]
+    for _ in range(12):
+        a = u.teacher_action()
+        obs, *_ = env.step(a)
+        p_obs, *_ = plain.step(a)
+        w = 2 * np.pi * u.robot.frequency * u.robot.data.time
+        assert obs[-2:] == pytest.approx([np.sin(w), np.cos(w)], abs=1e-12)
+        # the clock only appends: the physics and the other entries are unchanged
+        assert np.array_equal(obs[:-2], p_obs)
+        clock.append(obs[-2:])
+        teacher.append(u.teacher_action())
+    # the teacher's eight signals are a linear map of the clock (what a CPG gives)
+    X, Y = np.array(clock), np.array(teacher)
+    coef, *_ = np.linalg.lstsq(X, Y, rcond=None)
+    assert np.max(np.abs(X @ coef - Y)) < 1e-9
+    assert np.ptp(Y, axis=0).min() > 0.5  # and the signals do swing over those steps
+    env.close()
+    plain.close()
+
+
+def test_fall_tilt_ends_a_falling_episode_before_it_flips():
+    """Random full-range actions (seeded) topple the body: with fall_tilt = 0.5 rad the
+    episode ends 'fell' at the first step whose tilt exceeds 0.5 rad, while the default
+    runs on until the normal points below the horizontal ('flipped')."""
+    def run(**kw):
+        env = gym.make(QUAD, episode_seconds=4.0, **kw)
+        rng = np.random.default_rng(0)
+        env.reset(seed=0)
+        tilts, info, done = [], {}, False
+        while not done:
+            obs, r, term, trunc, info = env.step(rng.uniform(-2.0, 2.0, 8))
+            done = term or trunc
+            if not term or info.get("terminated_by") != "diverged":
+                tilts.append(np.arccos(np.clip(env.unwrapped._upright, -1, 1)))
+        env.close()
+        return np.array(tilts), info
+
+    tilt, info = run(fall_tilt=0.5)
+    assert info["terminated_by"] == "fell"
+    assert tilt[-1] > 0.5 and np.all(tilt[:-1] <= 0.5)
+    flip_tilt, flip_info = run()
+    assert flip_info["terminated_by"] == "flipped" and flip_tilt[-1] > 0.5 * np.pi
+    # the same physics up to the fall: the default episode goes on past it
+    assert len(flip_tilt) > len(tilt)
+    assert np.array_equal(flip_tilt[:len(tilt)], tilt)
+
+
+def test_fall_tilt_range():
+    for bad in (0.0, -0.1, 2.0, float("nan")):
+        with pytest.raises(ValueError, match="fall_tilt"):
+            gym.make(QUAD, fall_tilt=bad)
+
+
+def test_heading_error_behind_is_not_a_flip():
+    """A target heading behind the crawler makes the last observation cos(err) = -1;
+    the body is upright, so the episode goes on."""
+    env = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=1.0, target_heading=np.pi)
+    env.reset(seed=0)
+    obs, r, term, trunc, info = env.step(np.r_[env.unwrapped.teacher_action(), 0.0])
+    assert obs[-1] < -0.99 and env.unwrapped._upright > 0.9
+    assert not term and "terminated_by" not in info
+    env.close()
