@@ -38,6 +38,12 @@ class WorldStepper:
         self._datas = [mujoco.MjData(model) for _ in range(max(1, self.nthread))]
         self._pool = rollout.Rollout(nthread=self.nthread) if self.nthread > 0 else None
         self._nstate = mujoco.mj_stateSize(model, STATE)
+        self._nsensor = model.nsensordata
+        self._nv = model.nv
+        # rollout writes every step's state and sensors (93 MB at 64 worlds x 80 steps for
+        # the quadruped) though only the last is used: kept between calls, so each chunk
+        # does not map, fault in and zero fresh pages
+        self._buffers = {}
         #: wall seconds spent inside ``mujoco.rollout`` (the raw physics), for benchmarks
         self.physics_seconds = 0.0
 
@@ -49,15 +55,12 @@ class WorldStepper:
         nstep = controls.shape[1]
         if n == 1 and np.all(controls[0] == controls[0, :1]):
             return self._step_direct(models[0], datas[0], controls[0], control_spec)
-        init = np.empty((n, self._nstate))
+        init, warm, state_buf, sens_buf = self._buffers_for(n, nstep)
         for i, (m, d) in enumerate(zip(models, datas)):
             mujoco.mj_getState(m, d, init[i], STATE)
-        warm = np.zeros((n, models[0].nv))
         kw = dict(control_spec=control_spec, nstep=nstep, initial_warmstart=warm,
-                  skip_checks=True)
+                  skip_checks=True, state=state_buf, sensordata=sens_buf)
         controls = np.ascontiguousarray(controls, dtype=np.float64)
-        kw["state"] = np.empty((n, nstep, self._nstate))
-        kw["sensordata"] = np.empty((n, nstep, models[0].nsensordata))
         t0 = time.perf_counter()
         if self._pool is None:
             state, sens = rollout.rollout(list(models), self._datas, init, controls, **kw)
@@ -75,6 +78,19 @@ class WorldStepper:
                 if control_spec & CTRL:
                     d.ctrl[:] = controls[i, -1, :m.nu]
         return ok
+
+    def _buffers_for(self, n: int, nstep: int):
+        """(initial state, zero warm start, state out, sensors out) arrays for n worlds of
+        nstep steps: the first n rows of arrays kept per nstep and grown to the largest n
+        asked for (a vector env steps fewer worlds when some await their reset)."""
+        b = self._buffers.get(nstep)
+        if b is None or len(b[0]) < n:
+            b = self._buffers[nstep] = (np.empty((n, self._nstate)), np.zeros((n, self._nv)),
+                                        np.empty((n, nstep, self._nstate)),
+                                        np.empty((n, nstep, self._nsensor)))
+        init, warm, state, sens = (x[:n] for x in b)
+        warm[:] = 0.0  # rollout only reads it; zeroed anyway, it must be zero
+        return init, warm, state, sens
 
     @staticmethod
     def _step_direct(m, d, control, control_spec) -> np.ndarray:
