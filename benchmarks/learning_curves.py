@@ -172,6 +172,9 @@ def env_table(env: str, rows: list[dict]) -> dict:
             "final_unphysical_steps": s["final_eval_unphysical_steps"],
             "eval_unphysical_steps": int(sum(h["unphysical_steps"])),
             "random_return": s["random_policy_mean_reward"],
+            # the curriculum's cloned policy before PPO (deterministic, one evaluation)
+            "bc_speed": ((s.get("behaviour_cloning") or {}).get("eval") or {}).get(
+                "mean_speed"),
             "steady_speed": ((s.get("steady") or {}).get("policy") or {}).get("steady_speed"),
             "video": s.get("video", {}).get("path")})
     finals = [p["final_speed"] for p in per_seed]
@@ -302,7 +305,11 @@ def main(argv=None) -> int:
                   f"{max(x['wall_seconds'] for x in t['seeds']):.0f} s wall"
                   + (f"; after the training horizon {', '.join(f'{1e3 * v:.2f}' for v in steady)}"
                      f" mm/s (designed gait {1e3 * t['designed_gait_steady_speed']:.2f})"
-                     if steady and t["designed_gait_steady_speed"] is not None else ""))
+                     if steady and t["designed_gait_steady_speed"] is not None else "")
+                  + (f"; behaviour cloning alone (before PPO) "
+                     f"{', '.join(f'{1e3 * x:.2f}' for x in bc)} mm/s"
+                     if (bc := [x["bc_speed"] for x in t["seeds"]
+                                if x["bc_speed"] is not None]) else ""))
     return 0
 
 
