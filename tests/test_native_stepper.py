@@ -1,0 +1,39 @@
+"""WorldStepper (envs/_native.py): output arrays kept between chunks never mix worlds."""
+
+import gymnasium as gym
+import numpy as np
+
+import origami_mj.envs  # noqa: F401
+from origami_mj.envs._native import WorldStepper
+
+
+def _worlds(n):
+    envs = [gym.make("origami_mj/OrigamiQuadruped-v0", reset_noise_scale=1e-4).unwrapped
+            for _ in range(n)]
+    for i, e in enumerate(envs):
+        e.reset(seed=i)  # different starting states
+        e._prepare(np.full(e.action_space.shape, 0.5 * (i + 1)))
+    return envs
+
+
+def test_kept_buffers_give_what_fresh_ones_give_for_every_batch_size():
+    """Chunks on 3 worlds, then 2 of them (a smaller batch: the first rows of the kept
+    arrays), then 3 again: the same states as a new stepper (new arrays) per chunk."""
+    kept, fresh = _worlds(3), _worlds(3)
+    stepper = WorldStepper(kept[0]._world()[0], nthread=2)
+    for j, group in enumerate([[0, 1, 2], [0, 2], [2, 1, 0]]):
+        for envs, s in ((kept, stepper), (fresh, WorldStepper(fresh[0]._world()[0], 2))):
+            ctrl = np.stack([envs[i]._chunk_control(j) for i in group])
+            worlds = [envs[i]._world() for i in group]
+            ok = s.step([w[0] for w in worlds], [w[1] for w in worlds], ctrl,
+                        envs[0].control_spec)
+            assert ok.all()
+            if s is not stepper:
+                s.close()
+        for a, b in zip(kept, fresh):
+            assert np.array_equal(a.robot.data.qpos, b.robot.data.qpos)
+            assert np.array_equal(a.robot.data.sensordata, b.robot.data.sensordata)
+    # and the worlds did move apart (each its own action and start)
+    q = [e.robot.data.qpos for e in kept]
+    assert not np.array_equal(q[0], q[1]) and not np.array_equal(q[1], q[2])
+    stepper.close()
