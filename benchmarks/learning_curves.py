@@ -79,7 +79,7 @@ QUADRUPED = ["--n-envs", "8", "--n-steps", "64", "--batch-size", "128", "--episo
              "--steady-seconds", "16", *QUADRUPED_ENV]
 RUNS["quadruped_phase"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 1200,
                            "args": [*QUADRUPED, "--log-std-init", "-1"]}
-RUNS["quadruped_bc"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 900,
+RUNS["quadruped_bc"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 600,
                         "args": [*QUADRUPED, "--log-std-init", "-2", "--learning-rate", "1e-4",
                                  "--bc-seconds", "8"]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
