@@ -73,7 +73,8 @@ RUNS = {
 # body at tens of mm/s and flips it within seconds); frame skip 5 (50 ms) kept: at 100 ms
 # the teacher itself walks 2.95 mm/s against 5.47. "quadruped_bc" is the curriculum:
 # behaviour cloning of the teacher on 8 s of teacher-driven rollouts per world, then PPO.
-QUADRUPED_ENV = ["--env-kwargs", json.dumps({"phase_observation": True, "fall_tilt": 0.5})]
+QUADRUPED_ENV = ["--env-kwargs", json.dumps({"phase_observation": True, "fall_tilt": 0.5,
+                                            "fall_forfeits_progress": True})]
 QUADRUPED = ["--n-envs", "8", "--n-steps", "64", "--batch-size", "128", "--episode-seconds",
              "8", "--eval-freq", "2048", "--eval-episodes", "1", "--checkpoint-freq", "2048",
              "--steady-seconds", "16", *QUADRUPED_ENV]

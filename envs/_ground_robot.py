@@ -42,7 +42,8 @@ class GroundRobotEnv(NativeStepping, gym.Env):
 
     def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
                ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
-               camera_config, max_fold_rate=None, fall_tilt=0.5 * np.pi):
+               camera_config, max_fold_rate=None, fall_tilt=0.5 * np.pi,
+               fall_forfeits_progress=False):
         if int(frame_skip) != frame_skip or frame_skip < 1:
             raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
         if not (np.isfinite(episode_seconds) and episode_seconds > 0):
@@ -56,6 +57,8 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         # the episode ends when the body's mean facet normal tilts past this from vertical
         # (pi/2: flipped, the normal below the horizontal)
         self._fall_cos = float(np.cos(fall_tilt)) if fall_tilt < 0.5 * np.pi else 0.0
+        self.fall_forfeits_progress = bool(fall_forfeits_progress)
+        self._gained = 0.0  # the episode's forward reward so far
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
                              f"{self.metadata['render_modes']}")
@@ -136,6 +139,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             d.qpos[zadr[zadr >= 0]] += max(0.0, lift)
         mujoco.mj_forward(r.model, r.data)
         self._k = 0
+        self._gained = 0.0
         self._u = np.zeros(self.n_actuators)
         r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
         return self._obs(), {"com": r.com().tolist()}
@@ -232,13 +236,18 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         info["com_speed"] = speed
         info["unphysical_speed"] = bool(speed > self.speed_flag)
         ctrl = -self.ctrl_cost_weight * float(a @ a)
+        self._gained += forward
+        fall = 0.0
+        if self.fall_forfeits_progress and info.get("terminated_by") in ("fell", "flipped"):
+            # a fall gives back what the episode gained: diving forward never pays
+            fall = -max(0.0, self._gained)
         self._k += 1
         truncated = self._k >= self.n_steps and not terminated
-        info.update({"reward_forward": forward, "reward_ctrl": ctrl,
+        info.update({"reward_forward": forward, "reward_ctrl": ctrl, "reward_fall": fall,
                      "anchored": int(r._anchor_state.sum())})
         if self.render_mode == "human":
             self.render()
-        return obs, forward + ctrl, terminated, truncated, info
+        return obs, forward + ctrl + fall, terminated, truncated, info
 
     def render(self):
         if self.render_mode is None:

@@ -54,8 +54,12 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     ## Rewards
     ``reward = forward_reward_weight * v_x - ctrl_cost_weight * |a|^2`` (``v_x``: the centre
-    of mass's mean speed over the step along +x); terms in ``info`` as ``reward_forward``,
-    ``reward_ctrl``, with ``com`` (m) and ``anchored`` (feet gripping).
+    of mass's mean speed over the step along +x; 1000 s/m makes it mm/s per step), plus
+    the fall term below; terms in ``info`` as ``reward_forward``, ``reward_ctrl``,
+    ``reward_fall``, with ``com`` (m) and ``anchored`` (feet gripping). Per 8 s episode
+    (``benchmarks/quadruped_reward_terms.py``): the teacher trot +876 forward, -6 ctrl;
+    zero action 0; uniform random actions -1223 .. +41 forward (they drift the body
+    backward and flip it in 3 of 5 episodes), -3 .. -17 ctrl.
 
     ## Episode end
     Truncated after ``episode_seconds``; terminated when the body flips
@@ -74,9 +78,13 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     phase_observation: append the gait clock (above; default False).
     fall_tilt (rad, in (0, pi/2]): end the episode when the body's mean facet normal tilts
     more than this from vertical (default pi/2: only a flip ends it). The teacher trot
-    tilts at most ~0.21 rad; a fall counts its centre of mass's drop along x as progress
-    (a backward flip scores ~-970, a forward one as much as 9 s of trot), so a learner
-    should stop it early, e.g. 0.5 rad.
+    tilts at most 0.03 rad over 8 s; a fall counts its centre of mass's drop along x as progress
+    (a backward flip scores ~-970, a forward one as much as 9 s of trot).
+    fall_forfeits_progress: a fall or flip costs the episode's forward reward so far, if
+    positive (``info["reward_fall"]``; default False). Measured: PPO from scratch with
+    ``fall_tilt=0.5`` alone learned to dive, 21-48 mm forward in 1.5-1.8 s and down, a
+    return of 421-961 against the 8 s trot's 869; with the forfeit a fall never scores
+    above standing still.
     """
 
     travel_axis = 0
@@ -87,12 +95,14 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
                  max_fold_rate: float | None = None, phase_observation: bool = False,
-                 fall_tilt: float = 0.5 * np.pi, **quadruped_kwargs):
+                 fall_tilt: float = 0.5 * np.pi, fall_forfeits_progress: bool = False,
+                 **quadruped_kwargs):
         self.robot = OrigamiQuadruped(**quadruped_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
                     ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
                     height, {"azimuth": 150.0, "elevation": -20.0,
-                             **(default_camera_config or {})}, max_fold_rate, fall_tilt)
+                             **(default_camera_config or {})}, max_fold_rate, fall_tilt,
+                    fall_forfeits_progress)
         self.phase_observation = bool(phase_observation)
         if self.phase_observation:
             self.obs_dim += 2

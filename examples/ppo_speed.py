@@ -23,15 +23,26 @@ from stable_baselines3.common.vec_env import sync_envs_normalization
 from origami_mj.atomic import atomic_write_text
 
 
+def horizon_steps(vec_env) -> int | None:
+    """The env's episode length in steps (``n_steps`` of the single env behind an SB3
+    VecEnv stack: :class:`SB3VecEnv` or ``DummyVecEnv``), None if it has none."""
+    base = vec_env.unwrapped
+    worlds = getattr(getattr(base, "venv", None), "envs", None) or getattr(base, "envs", None)
+    return getattr(worlds[0].unwrapped, "n_steps", None) if worlds else None
+
+
 def evaluate_speed(model, env, episodes: int, forward_reward_weight: float) -> dict:
     """Deterministic episodes of ``model`` on the 1-env VecEnv ``env``.
 
     Returns the mean and per-episode return, the per-episode mean forward speed (m/s:
-    the mean over the episode's steps of ``reward_forward / forward_reward_weight``, the
-    displacement over the episode's duration) and how many steps had
-    ``info["unphysical_speed"]`` set.
+    ``reward_forward / forward_reward_weight`` summed over the episode's steps and divided
+    by the episode's full length (:func:`horizon_steps`), the displacement over the
+    episode's duration: an episode that ends early, a fall, counts the rest at rest, so a
+    dive is not a fast gait), how many steps had ``info["unphysical_speed"]`` set and how
+    many episodes ended before their horizon (``ended_early``).
     """
-    acc = {"forward": 0.0, "steps": 0, "flags": 0, "speeds": []}
+    horizon = horizon_steps(env) or 0
+    acc = {"forward": 0.0, "steps": 0, "flags": 0, "speeds": [], "early": 0}
 
     def on_step(locals_, _globals):
         info = locals_["info"]
@@ -39,7 +50,9 @@ def evaluate_speed(model, env, episodes: int, forward_reward_weight: float) -> d
         acc["steps"] += 1
         acc["flags"] += int(bool(info.get("unphysical_speed", False)))
         if locals_["done"]:
-            acc["speeds"].append(acc["forward"] / forward_reward_weight / acc["steps"])
+            acc["early"] += int(acc["steps"] < horizon)
+            acc["speeds"].append(acc["forward"] / forward_reward_weight
+                                 / max(acc["steps"], horizon))
             acc["forward"], acc["steps"] = 0.0, 0
 
     returns, _ = evaluate_policy(model, env, n_eval_episodes=episodes, deterministic=True,
@@ -48,7 +61,7 @@ def evaluate_speed(model, env, episodes: int, forward_reward_weight: float) -> d
             "episode_returns": [float(r) for r in returns],
             "mean_speed": float(np.mean(acc["speeds"])),
             "episode_speeds": [float(s) for s in acc["speeds"]],
-            "unphysical_steps": int(acc["flags"])}
+            "unphysical_steps": int(acc["flags"]), "ended_early": int(acc["early"])}
 
 
 def read_history(path: str, max_timesteps: int | None = None) -> list[dict]:
@@ -131,7 +144,8 @@ def rollout_speed(env, act, seed: int, skip_steps: int = 0) -> dict:
     single env ``env``: its return, steps, mean forward speed (m/s) over the episode and,
     after the first ``skip_steps`` steps, ``steady_speed`` (the start-up transient left
     out: a policy that only extends once moves at first and then stands), and the steps
-    ``info["unphysical_speed"]`` flagged."""
+    ``info["unphysical_speed"]`` flagged. An episode that ends before the env's horizon
+    (a fall) counts its remaining steps at zero speed (``terminated_by`` says why)."""
     u = env.unwrapped
     obs, _ = env.reset(seed=seed)
     total, fwd, flags, k = 0.0, [], 0, 0
@@ -143,9 +157,12 @@ def rollout_speed(env, act, seed: int, skip_steps: int = 0) -> dict:
         k += 1
         if term or trunc:
             break
-    out = {"return": total, "steps": k, "mean_speed": float(np.mean(fwd)),
-           "unphysical_steps": flags}
-    if 0 < skip_steps < k:
+    out = {"return": total, "steps": k, "unphysical_steps": flags}
+    if term:
+        out["terminated_by"] = info.get("terminated_by")
+    fwd += [0.0] * max(0, getattr(u, "n_steps", k) - k)  # fallen: no further progress
+    out["mean_speed"] = float(np.mean(fwd))
+    if 0 < skip_steps < len(fwd):
         out["steady_speed"] = float(np.mean(fwd[skip_steps:]))
         out["steady_from_seconds"] = skip_steps * u.dt
     return out

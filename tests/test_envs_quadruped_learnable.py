@@ -79,3 +79,29 @@ def test_heading_error_behind_is_not_a_flip():
     assert obs[-1] < -0.99 and env.unwrapped._upright > 0.9
     assert not term and "terminated_by" not in info
     env.close()
+
+
+def test_a_fall_forfeits_the_episode_progress():
+    """The teacher trot tilts up to 0.03 rad: with fall_tilt = 0.02 it 'falls' within its
+    first half second, after walking forward. With the forfeit the episode's return is its
+    control cost alone (the forward progress given back); without, progress + cost."""
+    def run(forfeit):
+        env = gym.make(QUAD, episode_seconds=2.0, fall_tilt=0.02,
+                       fall_forfeits_progress=forfeit)
+        u = env.unwrapped
+        env.reset(seed=0)
+        R, F, C, done = 0.0, 0.0, 0.0, False
+        while not done:
+            _, r, term, trunc, info = env.step(u.teacher_action())
+            R, F, C = R + r, F + info["reward_forward"], C + info["reward_ctrl"]
+            done = term or trunc
+        env.close()
+        return R, F, C, info
+
+    R, F, C, info = run(True)
+    assert info["terminated_by"] == "fell" and F > 10.0  # it had walked forward
+    assert info["reward_fall"] == pytest.approx(-F, rel=1e-12)
+    assert R == pytest.approx(C, abs=1e-9)
+    R0, F0, C0, info0 = run(False)
+    assert info0["reward_fall"] == 0.0 and R0 == pytest.approx(F0 + C0, rel=1e-12)
+    assert F0 == F  # the same physics
