@@ -242,7 +242,8 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--envs", default="kresling,kresling_ent,miura,quadruped",
+    p.add_argument("--envs", default="kresling,kresling_ent,miura,quadruped,quadruped_phase,"
+                                     "quadruped_bc",
                    help=f"comma-separated, of {sorted(RUNS)}")
     p.add_argument("--seeds", default=None,
                    help="comma-separated (default: 0,1,2; the quadruped 0 only)")
