@@ -205,12 +205,20 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
     fig, (ax_r, ax_v) = plt.subplots(1, 2, figsize=(10, 4))
     curves = []
     for r in rows:
-        h = r["summary"]["eval_history"]
-        t = np.asarray(h["timesteps"])
-        v = 1e3 * np.asarray(h["mean_speed"])
-        ax_r.plot(t, h["mean_reward"], ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
+        s = r["summary"]
+        h = s["eval_history"]
+        t, ret, v = list(h["timesteps"]), list(h["mean_reward"]), list(h["mean_speed"])
+        bc = (s.get("behaviour_cloning") or {}).get("eval")
+        if bc:  # the cloned policy before PPO, at step 0
+            t, ret, v = [0] + t, [bc["mean_reward"]] + ret, [bc["mean_speed"]] + v
+        if not t or s["total_timesteps"] > t[-1]:  # the final evaluation after training
+            t.append(s["total_timesteps"])
+            ret.append(s["final_eval_mean_reward"])
+            v.append(s["final_eval_mean_speed"])
+        t, ret, v = np.asarray(t), np.asarray(ret), 1e3 * np.asarray(v)
+        ax_r.plot(t, ret, ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
         ax_v.plot(t, v, ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
-        curves.append((t, np.asarray(h["mean_reward"]), v))
+        curves.append((t, ret, v))
     if len(curves) > 1:  # the mean over seeds on the steps every seed evaluated at
         common = sorted(set.intersection(*(set(c[0].tolist()) for c in curves)))
         if common:
@@ -233,7 +241,8 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
     ax_v.set_ylabel("eval mean forward speed (mm/s)")
     ax_r.legend(fontsize=7)
     ax_v.legend(fontsize=7)
-    fig.suptitle(f"PPO on {table['env']} (deterministic evaluations)")
+    fig.suptitle(f"PPO on {table['env']} (deterministic evaluations)\nlast point of a seed: "
+                 "its final evaluation; at step 0: the cloned policy, if any", fontsize=10)
     fig.tight_layout()
     save_figure(fig, path, dpi=110)
     plt.close(fig)
