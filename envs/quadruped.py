@@ -78,13 +78,16 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     phase_observation: append the gait clock (above; default False).
     fall_tilt (rad, in (0, pi/2]): end the episode when the body's mean facet normal tilts
     more than this from vertical (default pi/2: only a flip ends it). The teacher trot
-    tilts at most 0.03 rad over 8 s; a fall counts its centre of mass's drop along x as progress
-    (a backward flip scores ~-970, a forward one as much as 9 s of trot).
+    tilts at most 0.03 rad over 8 s. A fall's centre-of-mass travel along x counts as
+    progress (-270 of a random episode's -968 with the default; a forward fall pays).
     fall_forfeits_progress: a fall or flip costs the episode's forward reward so far, if
     positive (``info["reward_fall"]``; default False). Measured: PPO from scratch with
     ``fall_tilt=0.5`` alone learned to dive, 21-48 mm forward in 1.5-1.8 s and down, a
     return of 421-961 against the 8 s trot's 869; with the forfeit a fall never scores
-    above standing still.
+    above standing still. The learnable configuration (``benchmarks/learning_curves.py``):
+    ``phase_observation=True, fall_tilt=0.5, fall_forfeits_progress=True``. frame_skip:
+    keep 5 (50 ms, 13 decisions per 1.5 Hz cycle); held for 100 ms the teacher's own
+    signals walk 2.95 mm/s instead of 5.47.
     """
 
     travel_axis = 0

@@ -2,6 +2,11 @@
 
     .venv/bin/python examples/train_ppo_quadruped.py --total-timesteps 20000 --episode-seconds 8
     .venv/bin/python examples/train_ppo_quadruped.py --smoke --json     # seconds, for CI
+    # the learnable env and the teacher curriculum (benchmarks/learning_curves.py, quadruped_bc)
+    .venv/bin/python examples/train_ppo_quadruped.py --env-kwargs \
+        '{"phase_observation": true, "fall_tilt": 0.5, "fall_forfeits_progress": true}' \
+        --bc-seconds 8 --log-std-init -2 --learning-rate 1e-4 --n-envs 8 --n-steps 64 \
+        --batch-size 128 --max-wall-seconds 600
 
 The agent replaces the reservoir's readout: it commands the four legs' feedback signals
 (``RescaleAction`` to [-1, 1]); the reward is the body's forward speed (x) minus an
