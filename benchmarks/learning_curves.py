@@ -66,6 +66,23 @@ RUNS = {
                            "--eval-episodes", "1", "--checkpoint-freq", "2048",
                            "--steady-seconds", "16"]},
 }
+# The quadruped made learnable (issue 15, item 4, second attempt): a gait-clock
+# observation (the teacher's signals are linear in it), episodes that end when the body
+# tilts past 0.5 rad (a fall's drop along x is not walking) and a narrower initial action
+# noise (std e^-1 of the [-1, 1] range: the full-range noise of SB3's default flails the
+# body at tens of mm/s and flips it within seconds); frame skip 5 (50 ms) kept: at 100 ms
+# the teacher itself walks 2.95 mm/s against 5.47. "quadruped_bc" is the curriculum:
+# behaviour cloning of the teacher on 8 s of teacher-driven rollouts per world, then PPO.
+QUADRUPED_ENV = ["--env-kwargs", json.dumps({"phase_observation": True, "fall_tilt": 0.5,
+                                            "fall_forfeits_progress": True})]
+QUADRUPED = ["--n-envs", "8", "--n-steps", "64", "--batch-size", "128", "--episode-seconds",
+             "8", "--eval-freq", "2048", "--eval-episodes", "1", "--checkpoint-freq", "2048",
+             "--steady-seconds", "16", *QUADRUPED_ENV]
+RUNS["quadruped_phase"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 1200,
+                           "args": [*QUADRUPED, "--log-std-init", "-1"]}
+RUNS["quadruped_bc"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 600,
+                        "args": [*QUADRUPED, "--log-std-init", "-2", "--learning-rate", "1e-4",
+                                 "--bc-seconds", "8"]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]
@@ -156,6 +173,9 @@ def env_table(env: str, rows: list[dict]) -> dict:
             "final_unphysical_steps": s["final_eval_unphysical_steps"],
             "eval_unphysical_steps": int(sum(h["unphysical_steps"])),
             "random_return": s["random_policy_mean_reward"],
+            # the curriculum's cloned policy before PPO (deterministic, one evaluation)
+            "bc_speed": ((s.get("behaviour_cloning") or {}).get("eval") or {}).get(
+                "mean_speed"),
             "steady_speed": ((s.get("steady") or {}).get("policy") or {}).get("steady_speed"),
             "video": s.get("video", {}).get("path")})
     finals = [p["final_speed"] for p in per_seed]
@@ -167,8 +187,9 @@ def env_table(env: str, rows: list[dict]) -> dict:
            "episode_seconds": s0["episode_seconds"], "ent_coef": s0.get("ent_coef", 0.0),
            "designed_gait_steady_speed": ((s0.get("steady") or {}).get("designed") or {}
                                           ).get("steady_speed")}
-    if env in CLOSED_LOOP:
-        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[env]
+    base = env.split("_")[0]  # "quadruped_bc" is a configuration of "quadruped"
+    if base in CLOSED_LOOP:
+        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[base]
     goal = out.get("closed_loop_speed", out["designed_gait_speed"])
     out["goal_speed"] = goal
     out["seeds_at_goal"] = int(sum(f >= goal for f in finals)) if goal is not None else None
@@ -184,12 +205,20 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
     fig, (ax_r, ax_v) = plt.subplots(1, 2, figsize=(10, 4))
     curves = []
     for r in rows:
-        h = r["summary"]["eval_history"]
-        t = np.asarray(h["timesteps"])
-        v = 1e3 * np.asarray(h["mean_speed"])
-        ax_r.plot(t, h["mean_reward"], ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
+        s = r["summary"]
+        h = s["eval_history"]
+        t, ret, v = list(h["timesteps"]), list(h["mean_reward"]), list(h["mean_speed"])
+        bc = (s.get("behaviour_cloning") or {}).get("eval")
+        if bc:  # the cloned policy before PPO, at step 0
+            t, ret, v = [0] + t, [bc["mean_reward"]] + ret, [bc["mean_speed"]] + v
+        if not t or s["total_timesteps"] > t[-1]:  # the final evaluation after training
+            t.append(s["total_timesteps"])
+            ret.append(s["final_eval_mean_reward"])
+            v.append(s["final_eval_mean_speed"])
+        t, ret, v = np.asarray(t), np.asarray(ret), 1e3 * np.asarray(v)
+        ax_r.plot(t, ret, ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
         ax_v.plot(t, v, ".-", lw=0.8, alpha=0.6, label=f"seed {r['seed']}")
-        curves.append((t, np.asarray(h["mean_reward"]), v))
+        curves.append((t, ret, v))
     if len(curves) > 1:  # the mean over seeds on the steps every seed evaluated at
         common = sorted(set.intersection(*(set(c[0].tolist()) for c in curves)))
         if common:
@@ -212,7 +241,8 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
     ax_v.set_ylabel("eval mean forward speed (mm/s)")
     ax_r.legend(fontsize=7)
     ax_v.legend(fontsize=7)
-    fig.suptitle(f"PPO on {table['env']} (deterministic evaluations)")
+    fig.suptitle(f"PPO on {table['env']} (deterministic evaluations)\nlast point of a seed: "
+                 "its final evaluation; at step 0: the cloned policy, if any", fontsize=10)
     fig.tight_layout()
     save_figure(fig, path, dpi=110)
     plt.close(fig)
@@ -221,7 +251,8 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--envs", default="kresling,kresling_ent,miura,quadruped",
+    p.add_argument("--envs", default="kresling,kresling_ent,miura,quadruped,quadruped_phase,"
+                                     "quadruped_bc",
                    help=f"comma-separated, of {sorted(RUNS)}")
     p.add_argument("--seeds", default=None,
                    help="comma-separated (default: 0,1,2; the quadruped 0 only)")
@@ -285,7 +316,11 @@ def main(argv=None) -> int:
                   f"{max(x['wall_seconds'] for x in t['seeds']):.0f} s wall"
                   + (f"; after the training horizon {', '.join(f'{1e3 * v:.2f}' for v in steady)}"
                      f" mm/s (designed gait {1e3 * t['designed_gait_steady_speed']:.2f})"
-                     if steady and t["designed_gait_steady_speed"] is not None else ""))
+                     if steady and t["designed_gait_steady_speed"] is not None else "")
+                  + (f"; behaviour cloning alone (before PPO) "
+                     f"{', '.join(f'{1e3 * x:.2f}' for x in bc)} mm/s"
+                     if (bc := [x["bc_speed"] for x in t["seeds"]
+                                if x["bc_speed"] is not None]) else ""))
     return 0
 
 

@@ -10,6 +10,9 @@ readout plays in closed loop.
 
 from __future__ import annotations
 
+import numpy as np
+from gymnasium import spaces
+
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.quadruped import OrigamiQuadruped
 
@@ -40,16 +43,28 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles | rad |
     | N_s .. N_s+2 | centre-of-mass velocity | m/s |
     | next N_a | foot anchor states (1 gripping) | - |
-    | last | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+    | next | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
+    | last 2 (``phase_observation=True``) | sin, cos of 2 pi f t (f: the gait frequency, 1.5 Hz) | - |
+
+    ``phase_observation=True`` appends a gait clock: sin and cos of 2 pi f t at the robot's
+    gait frequency ``robot.frequency`` (t: the simulation time since reset). It is what a
+    central pattern generator gives a legged controller, and what the reservoir's own
+    oscillation gives the closed-loop readout here; the teacher's signals (Eqs. 5.21-5.23)
+    are linear in it (sin(wt + p) = cos p sin wt + sin p cos wt).
 
     ## Rewards
     ``reward = forward_reward_weight * v_x - ctrl_cost_weight * |a|^2`` (``v_x``: the centre
-    of mass's mean speed over the step along +x); terms in ``info`` as ``reward_forward``,
-    ``reward_ctrl``, with ``com`` (m) and ``anchored`` (feet gripping).
+    of mass's mean speed over the step along +x; 1000 s/m makes it mm/s per step), plus
+    the fall term below; terms in ``info`` as ``reward_forward``, ``reward_ctrl``,
+    ``reward_fall``, with ``com`` (m) and ``anchored`` (feet gripping). Per 8 s episode
+    (``benchmarks/quadruped_reward_terms.py``): the teacher trot +876 forward, -6 ctrl;
+    zero action 0; uniform random actions -1223 .. +41 forward (they drift the body
+    backward and flip it in 3 of 5 episodes), -3 .. -17 ctrl.
 
     ## Episode end
     Truncated after ``episode_seconds``; terminated when the body flips
-    (``info["terminated_by"] = "flipped"``) or the simulation diverges (``"diverged"``).
+    (``info["terminated_by"] = "flipped"``), tilts past ``fall_tilt`` (``"fell"``) or the
+    simulation diverges (``"diverged"``).
 
     ## Arguments
     gait (for ``teacher_action``), design, frequency, leg_creases, feedback_weights,
@@ -60,6 +75,19 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     ctrl_cost_weight, reset_noise_scale (m), max_strain, default_camera_config
     (FrameRenderer kwargs), render_mode ('rgb_array' headless, 'human'), width, height.
     max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
+    phase_observation: append the gait clock (above; default False).
+    fall_tilt (rad, in (0, pi/2]): end the episode when the body's mean facet normal tilts
+    more than this from vertical (default pi/2: only a flip ends it). The teacher trot
+    tilts at most 0.03 rad over 8 s. A fall's centre-of-mass travel along x counts as
+    progress (-270 of a random episode's -968 with the default; a forward fall pays).
+    fall_forfeits_progress: a fall or flip costs the episode's forward reward so far, if
+    positive (``info["reward_fall"]``; default False). Measured: PPO from scratch with
+    ``fall_tilt=0.5`` alone learned to dive, 21-48 mm forward in 1.5-1.8 s and down, a
+    return of 421-961 against the 8 s trot's 869; with the forfeit a fall never scores
+    above standing still. The learnable configuration (``benchmarks/learning_curves.py``):
+    ``phase_observation=True, fall_tilt=0.5, fall_forfeits_progress=True``. frame_skip:
+    keep 5 (50 ms, 13 decisions per 1.5 Hz cycle); held for 100 ms the teacher's own
+    signals walk 2.95 mm/s instead of 5.47.
     """
 
     travel_axis = 0
@@ -69,12 +97,26 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
-                 max_fold_rate: float | None = None, **quadruped_kwargs):
+                 max_fold_rate: float | None = None, phase_observation: bool = False,
+                 fall_tilt: float = 0.5 * np.pi, fall_forfeits_progress: bool = False,
+                 **quadruped_kwargs):
         self.robot = OrigamiQuadruped(**quadruped_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
                     ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
                     height, {"azimuth": 150.0, "elevation": -20.0,
-                             **(default_camera_config or {})}, max_fold_rate)
+                             **(default_camera_config or {})}, max_fold_rate, fall_tilt,
+                    fall_forfeits_progress)
+        self.phase_observation = bool(phase_observation)
+        if self.phase_observation:
+            self.obs_dim += 2
+            self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,),
+                                                dtype=np.float64)
+
+    def _extra_obs(self) -> np.ndarray:
+        if not self.phase_observation:
+            return np.zeros(0)
+        w = 2.0 * np.pi * self.robot.frequency * self.robot.data.time
+        return np.array([np.sin(w), np.cos(w)])
 
     def teacher_action(self):
         """The gait signals at the current time (teacher forcing)."""
