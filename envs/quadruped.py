@@ -77,15 +77,16 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
     phase_observation: append the gait clock (above; default False).
     fall_tilt (rad, in (0, pi/2]): end the episode when the body's mean facet normal tilts
-    more than this from vertical (default pi/2: only a flip ends it). The teacher trot
-    tilts at most 0.03 rad over 8 s. A fall's centre-of-mass travel along x counts as
-    progress (-270 of a random episode's -968 with the default; a forward fall pays).
+    more than this from vertical (default 0.5; pi/2: only a flip ends it). The teacher
+    trot tilts at most 0.03 rad over 8 s. A fall's centre-of-mass travel along x counts as
+    progress (-270 of a random episode's -968 with flips only; a forward fall pays).
     fall_forfeits_progress: a fall or flip costs the episode's forward reward so far, if
-    positive (``info["reward_fall"]``; default False). Measured: PPO from scratch with
+    positive (``info["reward_fall"]``; default True). Measured: PPO from scratch with
     ``fall_tilt=0.5`` alone learned to dive, 21-48 mm forward in 1.5-1.8 s and down, a
     return of 421-961 against the 8 s trot's 869; with the forfeit a fall never scores
-    above standing still. The learnable configuration (``benchmarks/learning_curves.py``):
-    ``phase_observation=True, fall_tilt=0.5, fall_forfeits_progress=True``. frame_skip:
+    above standing still, so both are on by default (a reward a dive can game teaches
+    nothing). The learnable configuration (``benchmarks/learning_curves.py``): these
+    defaults plus ``phase_observation=True``. frame_skip:
     keep 5 (50 ms, 13 decisions per 1.5 Hz cycle); held for 100 ms the teacher's own
     signals walk 2.95 mm/s instead of 5.47.
     """
@@ -98,7 +99,7 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
                  max_fold_rate: float | None = None, phase_observation: bool = False,
-                 fall_tilt: float = 0.5 * np.pi, fall_forfeits_progress: bool = False,
+                 fall_tilt: float = 0.5, fall_forfeits_progress: bool = True,
                  **quadruped_kwargs):
         self.robot = OrigamiQuadruped(**quadruped_kwargs)
         self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,

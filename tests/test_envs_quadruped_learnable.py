@@ -39,7 +39,7 @@ def test_phase_observation_is_the_gait_clock_the_teacher_is_linear_in():
 
 def test_fall_tilt_ends_a_falling_episode_before_it_flips():
     """Random full-range actions (seeded) topple the body: with fall_tilt = 0.5 rad the
-    episode ends 'fell' at the first step whose tilt exceeds 0.5 rad, while the default
+    episode ends 'fell' at the first step whose tilt exceeds 0.5 rad, while fall_tilt = pi/2
     runs on until the normal points below the horizontal ('flipped')."""
     def run(**kw):
         env = gym.make(QUAD, episode_seconds=4.0, **kw)
@@ -57,9 +57,13 @@ def test_fall_tilt_ends_a_falling_episode_before_it_flips():
     tilt, info = run(fall_tilt=0.5)
     assert info["terminated_by"] == "fell"
     assert tilt[-1] > 0.5 and np.all(tilt[:-1] <= 0.5)
-    flip_tilt, flip_info = run()
+    # the registered env ends a fall the same way by default, and a fall forfeits
+    default_tilt, default_info = run()
+    assert default_info["terminated_by"] == "fell" and np.array_equal(default_tilt, tilt)
+    assert default_info["reward_fall"] <= 0.0
+    flip_tilt, flip_info = run(fall_tilt=0.5 * np.pi)
     assert flip_info["terminated_by"] == "flipped" and flip_tilt[-1] > 0.5 * np.pi
-    # the same physics up to the fall: the default episode goes on past it
+    # the same physics up to the fall: the flip-only episode goes on past it
     assert len(flip_tilt) > len(tilt)
     assert np.array_equal(flip_tilt[:len(tilt)], tilt)
 
