@@ -79,8 +79,11 @@ def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
                 closed_seconds: float = 100.0, rest_seconds: float | None = None,
                 material: str = "appendix", timestep: float | None = 0.002,
                 ridge: float = 0.0, recover_tol: float = 0.1, noise: float = 1e-3,
-                **reservoir_kwargs) -> dict:
+                keep_reservoir: bool = False, **reservoir_kwargs) -> dict:
     """Pattern generation in closed loop; ``mse`` is the closed-loop MSE of the first 10 s.
+
+    ``keep_reservoir``: the trained reservoir, left at the end of the runs, is returned as
+    ``out['_reservoir']`` (for more closed-loop tests on the same readout).
 
     ``ridge`` / ``noise``: the readout's lambda and training-state noise amplitude (rad;
     the text's 1e-3), see :class:`~.readout.LinearReadout`.
@@ -132,6 +135,8 @@ def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
             out["rest_diverged"] = str(exc)
     out["wall_seconds"] = time.perf_counter() - t0
     out["_series"] = series
+    if keep_reservoir:
+        out["_reservoir"] = res
     return out
 
 

@@ -61,6 +61,8 @@ class MiuraCrawler(ReservoirRobot):
     Args:
         frequency: Hz of the harmonic signals (the text gives none; 0.5 Hz suits the
             appendix material's slow folding).
+        amplitude: of the harmonic signals z (dimensionless, the rest-angle offset is
+            W tanh(z); 1 by default, the text's unit sines).
         ridge_stiffness: factor on the fold stiffness of the ridge's creases.
         anchors: False leaves every vertex to friction alone (the control experiment).
         grip_at, release_at: the anchors' fold thresholds, rad beyond the rest fold.
@@ -78,9 +80,11 @@ class MiuraCrawler(ReservoirRobot):
                  anchors: bool = True, grip_at: float = 0.02, release_at: float = -0.02,
                  friction: float = 0.05, rows: int = 9, strip_columns: int = 3,
                  pattern_kwargs: dict | None = None, turn_anchor_lead: float = math.pi / 4,
-                 **robot_kwargs):
+                 amplitude: float = 1.0, **robot_kwargs):
         if not (np.isfinite(frequency) and frequency > 0):
             raise ValueError(f"frequency={frequency!r} is invalid: must be > 0 Hz")
+        if not (np.isfinite(amplitude) and amplitude > 0):
+            raise ValueError(f"amplitude={amplitude!r} is invalid: must be > 0 and finite")
         if not (np.isfinite(friction) and friction >= 0):
             raise ValueError(f"friction={friction!r} is invalid: must be >= 0 and finite")
         if not (np.isfinite(ridge_stiffness) and ridge_stiffness > 0):
@@ -89,6 +93,7 @@ class MiuraCrawler(ReservoirRobot):
             raise ValueError(f"turn_anchor_lead={turn_anchor_lead!r} is invalid: must be in "
                              "[-pi, pi] rad")
         self.frequency = float(frequency)
+        self.amplitude = float(amplitude)
         self.turn_anchor_lead = float(turn_anchor_lead)
         p = miura_crawler(rows=rows, strip_columns=strip_columns, **(pattern_kwargs or {}))
         g = p.groups
@@ -201,10 +206,12 @@ class MiuraCrawler(ReservoirRobot):
         self._prev_anchor_excess = None
 
     def targets(self, t) -> np.ndarray:
-        """The harmonic signals: signal c = sin(2 pi f t + c pi/2), shape (T, channels)."""
+        """The harmonic signals: signal c = A sin(2 pi f t + c pi/2), shape (T, channels),
+        A = :attr:`amplitude`."""
         t = np.asarray(t, dtype=float)
         w = 2.0 * math.pi * self.frequency
-        return np.column_stack([np.sin(w * t + c * math.pi / 2) for c in range(self.n_channels)])
+        return np.column_stack([self.amplitude * np.sin(w * t + c * math.pi / 2)
+                                for c in range(self.n_channels)])
 
     def segment_folds(self, states) -> np.ndarray:
         """(T, segments) mean crease-angle change of each feedback group, rad."""
