@@ -6,7 +6,13 @@ best design's robustness (1000 s from rest, sensor + feedback failure).
     .venv/bin/python examples/optimize_report.py --run benchmarks/results/optimize_vanderpol \\
         --random benchmarks/results/study_feedback_vanderpol/results.jsonl --json
 
-``--random``: a design-study results file (examples/reservoir_design_study.py) whose
+Robot tasks (crawler-speed, quadruped-speed) and robust runs:
+
+    .venv/bin/python examples/optimize_report.py --run benchmarks/results/optimize_crawler \
+        --random-run benchmarks/results/optimize_crawler_random --json
+
+``--random-run``: an ``optimize --search random`` folder of the same task (random search at
+the same budget); ``--random``: a design-study results file (examples/reservoir_design_study.py) whose
 records, in file order, are the random-search curve (the 72-design feedback studies:
 random feedback crease distributions on the base sheet, the same protocol and score).
 Writes ``RUN/best_so_far.png`` and ``RUN/report.json``: the optimiser's best after each
@@ -28,6 +34,8 @@ import numpy as np
 from origami_mj.atomic import atomic_write_json
 from origami_mj.optimize import load_evaluations
 from origami_mj.optimize.plots import best_so_far, plot_progress
+from origami_mj.optimize.runner import best_record
+from origami_mj.optimize.tasks import ROBOT_TASKS
 from origami_mj.reservoir.studies import _json_safe, load_results
 
 
@@ -35,6 +43,8 @@ def main(argv=None) -> dict:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--run", required=True, help="the optimize --out folder")
     p.add_argument("--random", default=None, help="a design-study results.jsonl")
+    p.add_argument("--random-run", default=None,
+                   help="an optimize --search random folder (the same task)")
     p.add_argument("--check-seconds", type=float, default=1000.0,
                    help="closed loop from rest for the best design, s (0: no checks)")
     p.add_argument("--noise-seeds", type=int, default=4,
@@ -48,13 +58,19 @@ def main(argv=None) -> dict:
     with open(os.path.join(a.run, "config.json")) as f:
         config = json.load(f)
     task = config["task"]
+    if task in ROBOT_TASKS:
+        return _robot_report(a, recs, config)
     rand = list(load_results(a.random).values()) if a.random else None
     curve = best_so_far(recs)
     report = {"task": task, "optimizer": config["optimizer"], "evaluations": len(recs),
               "failed": sum(bool(r["failed"]) for r in recs),
+              "rejected": sum(bool(r.get("rejected")) for r in recs),
+              "objective": config.get("objective", "closed_loop_mse"),
               "best_after": {str(n): float(curve[n - 1]) for n in (12, 72, 100, 200, 300)
                              if n <= len(curve)}}
-    best = min((r for r in recs if not r["failed"]), key=lambda r: r["mse"])
+    best = best_record(recs)
+    if best is None:
+        raise SystemExit(f"{a.run}: no design passed")
     report.update(best_mse=best["mse"], best_key=best["key"], best_design=best["design"])
     if rand:
         rb = best_so_far(rand)
@@ -89,6 +105,42 @@ def main(argv=None) -> dict:
 
         report["robustness"] = robustness(best["design"], seed=config["seed"],
                                           seconds=a.check_seconds)
+    report = _json_safe(report)
+    atomic_write_json(os.path.join(a.run, "report.json"), report, indent=1)
+    if a.json:
+        print(json.dumps({k: v for k, v in report.items() if k != "best_design"}, indent=1))
+    return report
+
+
+def _robot_report(a, recs, config) -> dict:
+    """Best speed against evaluations, and against random search (``--random-run``) at
+    the same budget."""
+    curve = best_so_far(recs)
+    best = best_record(recs, "speed")
+    report = {"task": config["task"], "optimizer": config["optimizer"],
+              "evaluations": len(recs), "failed": sum(bool(r["failed"]) for r in recs),
+              "best_speed": best["speed"] if best else None,
+              "best_key": best["key"] if best else None,
+              "best_design": best["design"] if best else None,
+              "best_record": {k: v for k, v in (best or {}).items()
+                              if k not in ("design", "x", "feedback_weights")},
+              "best_after": {str(n): float(curve[n - 1]) for n in (8, 16, 40, 60, 80, 100)
+                             if n <= len(curve)}}
+    rand = load_evaluations(a.random_run) if a.random_run else None
+    if rand:
+        n = min(len(rand), len(recs))
+        rb = best_record(rand[:n], "speed")
+        report["random"] = {"run": a.random_run, "designs": len(rand),
+                            "failed": sum(bool(r["failed"]) for r in rand),
+                            "same_budget": n,
+                            "best_speed_at_same_budget": rb["speed"] if rb else None,
+                            "optimizer_best_at_same_budget": float(curve[n - 1]),
+                            "median_speed": _median([r["speed"] for r in rand
+                                                     if not r["failed"]] or [None])}
+    report["figure"] = plot_progress(
+        recs, os.path.join(a.run, "best_so_far.png"), config["task"], random_records=rand,
+        random_label=f"random search ({len(rand)} uniform designs)" if rand else None,
+        label=config["optimizer"])
     report = _json_safe(report)
     atomic_write_json(os.path.join(a.run, "report.json"), report, indent=1)
     if a.json:

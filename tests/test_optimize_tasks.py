@@ -6,6 +6,8 @@ training), the crawler's 10 s of training and 4 s of closed loop.
 
 import json
 import math
+import os
+import sys
 
 import numpy as np
 import pytest
@@ -87,13 +89,13 @@ def test_crawler_gait_is_kept_within_the_actuator_limit():
     from origami_mj.optimize import crawler
 
     base = crawler.decode(crawler.base_vector())
-    robot, w, rate, limit = crawler.build(base)
+    robot, rate, limit = crawler.build(base)
     assert robot.frequency == 0.5 and rate == pytest.approx(limit / 2)  # the env's 2x
     x = crawler.base_vector()
     names = [g[0] for g in crawler.GENES]
     x[names.index("amplitude")] = x[names.index("frequency")] = 1.0  # A = 2 at 1 Hz
     fast = crawler.decode(x)
-    robot, w, rate, limit = crawler.build(fast)
+    robot, rate, limit = crawler.build(fast)
     assert fast["frequency_requested"] == pytest.approx(1.0)
     # the requested gait folds faster than the actuator can: its frequency is lowered
     assert robot.frequency < 1.0 and rate == pytest.approx(limit, rel=1e-6)
@@ -117,3 +119,29 @@ def test_crawler_speed_task_scores_the_closed_loop_speed(tmp_path, capsys):
     assert s["best_speed"] == (max(r["speed"] for r in ok) if ok else None)
     with pytest.raises(ValueError, match="robust"):
         optimize(task="crawler-speed", budget=1, out=out, smoke=True, robust={})
+    rand = str(tmp_path / "crawler_random")
+    optimize(task="crawler-speed", budget=2, out=rand, smoke=True, popsize=2,
+             search="random", progress=False)
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "examples"))
+    from optimize_report import main as report_main
+
+    rep = report_main(["--run", out, "--random-run", rand])
+    assert os.path.getsize(rep["figure"]) > 1000 and rep["best_speed"] == s["best_speed"]
+    assert rep["random"]["same_budget"] == 2
+
+
+def test_quadruped_speed_task_walks_the_base_trot(tmp_path):
+    from origami_mj.optimize import quadruped
+
+    base = quadruped.decode(quadruped.base_vector(), smoke=True)
+    assert base["frequency_requested"] == pytest.approx(1.5)
+    assert base["fold_angle"] == pytest.approx(0.8 * math.pi)
+    robot, rate, limit = quadruped.build(base)
+    assert rate == pytest.approx(limit / 2)  # the base gait: half the env's limit
+    s = optimize(task="quadruped-speed", budget=1, out=str(tmp_path / "q"), smoke=True,
+                 popsize=2, progress=False)
+    (r,) = load_evaluations(str(tmp_path / "q"))
+    assert s["evaluations"] == 1 and r["design"]["train_seconds"] == 1.0
+    if not r["failed"]:  # 1.5 s of closed loop: the feet move the body a few mm at most
+        assert abs(r["displacement"]) < 0.01 and s["best_speed"] == r["speed"]
+        assert not r["body_touched_ground"]

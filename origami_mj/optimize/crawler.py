@@ -31,20 +31,20 @@ gene's value).
 One evaluation is the issue 9 protocol (:meth:`MiuraCrawler.experiment`: 100 s of
 teacher forcing with 1e-2 rad state noise, 15 s washout, 60 s of closed loop); the score
 is the closed loop's mean speed along +y (``speed``, m/s; the base design, seed 0:
-1.07 mm/s). An evaluation fails (``failed``, fitness :data:`FAILED_FITNESS`) when the
-simulation diverges or cannot be built, the body flips (its mean facet normal points
-down at the end), a period's centre-of-mass speed is above the env's ``unphysical_speed``
-flag (``max_fold_rate`` times the body's largest span), or the closed loop's commands
-fold faster than ``max_fold_rate`` (the readout left the actuator's limit).
+1.07 mm/s). The failure rules (divergence, a flip, an unphysical speed, a closed
+loop folding faster than the actuator limit) are :mod:`.robot_common`'s.
 """
 
 from __future__ import annotations
 
 import functools
 import math
-import time
 
 import numpy as np
+
+from .encoding import check_vector, from_unit, to_unit
+from .robot_common import (FAILED_FITNESS, clamp_frequency, closed_loop_checks, evaluate_robot,
+                           gait_rate)
 
 __all__ = ["FAILED_FITNESS", "GENES", "base_vector", "decode", "evaluate", "protocol"]
 
@@ -60,9 +60,6 @@ BASE = {"ab_ratio": 1.1, "sector_deg": 50.0, "fold_deg": 60.0, "stiffness_scale"
         "node_mass": 0.01, "ridge_stiffness": 10.0, "grip_at": 0.02, "release_at": -0.02,
         "weight_scale0": 1.0, "weight_scale1": 1.0, "weight_scale2": 1.0,
         "weight_scale3": 1.0, "amplitude": 1.0, "frequency": 0.5}
-#: minimised value of a failed evaluation: -(speed in mm/s) of a crawler going backwards
-#: at 10 mm/s, below any design that moves (speeds here are a few mm/s either way)
-FAILED_FITNESS = 10.0
 MAX_W = 3.0  # rad: the weights stay below pi (Scene's limit on |W|)
 
 
@@ -74,29 +71,14 @@ def protocol(smoke: bool = False) -> dict:
     return {"train_seconds": 100.0, "washout": 15.0, "closed_seconds": 60.0}
 
 
-def _unit(name, value):
-    _, lo, hi, log = next(g for g in GENES if g[0] == name)
-    if log:
-        return (math.log(value) - math.log(lo)) / (math.log(hi) - math.log(lo))
-    return (value - lo) / (hi - lo)
-
-
 def base_vector() -> np.ndarray:
     """The issue 9 crawler in the unit box."""
-    return np.array([_unit(g[0], BASE[g[0]]) for g in GENES])
+    return np.array([to_unit(GENES, g[0], BASE[g[0]]) for g in GENES])
 
 
 def decode(x, smoke: bool = False) -> dict:
     """The JSON design (SI units) of the unit-box vector ``x`` (clipped to [0, 1])."""
-    x = np.asarray(x, dtype=float)
-    if x.shape != (len(GENES),):
-        raise ValueError(f"x has shape {x.shape}: must be ({len(GENES)},)")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("x is invalid: must be finite")
-    v = {}
-    for (name, lo, hi, log), u in zip(GENES, np.clip(x, 0.0, 1.0)):
-        v[name] = float(math.exp(math.log(lo) + u * (math.log(hi) - math.log(lo))) if log
-                        else lo + u * (hi - lo))
+    v = from_unit(GENES, check_vector(x, len(GENES)))
     return {"task": "crawler-speed", **protocol(smoke), "a": A, "b": A / v["ab_ratio"],
             "sector_deg": v["sector_deg"], "fold_deg": v["fold_deg"],
             "stiffness_scale": v["stiffness_scale"], "node_mass": v["node_mass"],
@@ -119,28 +101,11 @@ def _crawler(design: dict, seed: int, frequency: float, weights=None):
                         node_mass=design["node_mass"], feedback_weights=weights)
 
 
-def _gait_rate(robot) -> float:
-    """Peak rest-angle rate (rad/s) of ``robot``'s teacher gait on its actuators."""
-    from origami_mj.envs._actuation import gait_fold_rate
-
-    def controls(t):
-        return np.array([robot.actuator_controls(row) for row in robot.targets(t)])
-
-    return gait_fold_rate(controls, robot.feedback_weights, 1.0 / robot.frequency)
-
-
 @functools.lru_cache(maxsize=1)
 def max_fold_rate() -> float:
     """The env's actuator limit, rad/s: twice the base crawler's peak gait rate (its
     weights follow from the rest angles alone, so no seed enters)."""
-    return 2.0 * _gait_rate(_crawler(decode(base_vector()), 0, BASE["frequency"]))
-
-
-def _normal_z(robot) -> float:
-    x = robot.sim.node_positions()
-    f = robot.pattern.faces
-    n = np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]).sum(axis=0)
-    return float(n[2] / (np.linalg.norm(n) + 1e-300))
+    return 2.0 * gait_rate(_crawler(decode(base_vector()), 0, BASE["frequency"]))
 
 
 def evaluate(design: dict, seed: int = 0) -> dict:
@@ -148,71 +113,24 @@ def evaluate(design: dict, seed: int = 0) -> dict:
     (-speed in mm/s), 'failed', 'error', 'frequency', 'max_com_speed', ...}. ``seed``
     seeds C.1's random crease stiffness and the readout's training noise. Never raises
     for a bad design."""
-    from threadpoolctl import threadpool_limits
-
-    import origami_mj  # noqa: F401  (registers the plugin in a worker process)
-
-    t0 = time.perf_counter()
-    rec = {"speed": None, "failed": True, "error": None, "mse": None}
-    try:
-        with threadpool_limits(limits=1):
-            rec.update(_run(design, seed))
-    except Exception as exc:  # a design that cannot be built or diverges is a failed one
-        rec["error"] = f"{type(exc).__name__}: {exc}"
-    if rec["error"] is not None:
-        rec["failed"] = True
-    rec["fitness"] = FAILED_FITNESS if rec["failed"] else -1e3 * rec["speed"]
-    rec["wall_seconds"] = time.perf_counter() - t0
-    return rec
+    return evaluate_robot(_run, design, seed)
 
 
 def build(design: dict, seed: int = 0):
-    """(robot, weights (rad, per actuator), teacher gait's peak fold rate rad/s, limit
-    rad/s) of ``design``: the weights scaled per segment and capped at :data:`MAX_W`, the
-    frequency lowered to the actuator limit where the gait would exceed it."""
+    """(robot, teacher gait's peak fold rate rad/s, limit rad/s) of ``design``: the
+    weights scaled per segment and capped at :data:`MAX_W`, the frequency lowered to the
+    actuator limit where the gait would exceed it."""
     limit = max_fold_rate()
     f = design["frequency_requested"]
     probe = _crawler(design, seed, f)
     w = np.repeat(design["weight_scale"], 2) * probe.feedback_weights  # (segment, half)
-    w = np.minimum(w, MAX_W)
-    robot = _crawler(design, seed, f, weights=w)
-    rate = _gait_rate(robot)
-    if rate > limit:  # the gait's fold rate scales with f: lower f to the limit
-        robot.frequency = f * limit / rate
-        rate = _gait_rate(robot)
-    return robot, w, rate, limit
+    robot = _crawler(design, seed, f, weights=np.minimum(w, MAX_W))
+    return robot, clamp_frequency(robot, limit), limit
 
 
 def _run(design, seed):
-    robot, w, rate, limit = build(design, seed)
+    robot, rate, limit = build(design, seed)
     rep, tr, cl = robot.experiment(train_seconds=design["train_seconds"],
                                    washout=design["washout"],
                                    closed_seconds=design["closed_seconds"], noise=1e-2)
-    period = 1.0 / robot.frequency
-    pos = robot.com_per_period(cl)
-    com_speed = (np.linalg.norm(np.diff(pos, axis=0), axis=1) / period
-                 if len(pos) > 1 else np.zeros(1))
-    span = float(np.ptp(robot.pattern.nodes, axis=0).max())
-    u = np.tanh(np.array([robot.actuator_controls(z) for z in cl.outputs])) * w
-    cmd_rate = float(np.abs(np.diff(u, axis=0)).max() / robot.sample_period)
-    up = _normal_z(robot)
-    out = {"speed": rep["mean_speed"], "displacement": rep["displacement"],
-           "frequency": robot.frequency, "feedback_weights": w.tolist(),
-           "gait_fold_rate": rate, "max_fold_rate": limit,
-           "closed_loop_fold_rate": cmd_rate, "max_com_speed": float(com_speed.max()),
-           "unphysical_speed_flag": limit * span, "normal_z_end": up,
-           "mse_phase_aligned": rep["mse_phase_aligned"], "train_mse": rep["train_mse"],
-           "heading_change_deg": rep["heading_change_deg"]}
-    why = []
-    if not np.isfinite(rep["mean_speed"]):
-        why.append("non-finite speed")
-    if up < 0:
-        why.append("the body flipped")
-    if out["max_com_speed"] > out["unphysical_speed_flag"]:
-        why.append(f"unphysical speed {out['max_com_speed']:.3g} m/s > flag "
-                   f"{out['unphysical_speed_flag']:.3g}")
-    if cmd_rate > limit:
-        why.append(f"closed-loop fold rate {cmd_rate:.3g} rad/s > limit {limit:.3g}")
-    out["failed"] = bool(why)
-    out["error"] = "; ".join(why) or None
-    return out
+    return {**closed_loop_checks(robot, rep, cl, limit), "gait_fold_rate": rate}

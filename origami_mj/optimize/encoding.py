@@ -77,17 +77,38 @@ def n_genes(rows: int, cols: int) -> int:
     return len(GENES) + len(_folds(rows, cols))
 
 
-def _to_unit(name, value):
-    _, lo, hi, log = next(g for g in GENES if g[0] == name)
+def to_unit(genes, name: str, value: float) -> float:
+    """The unit-box coordinate of ``value`` of gene ``name`` in ``genes`` ((name, lo, hi,
+    log) rows)."""
+    _, lo, hi, log = next(g for g in genes if g[0] == name)
     if log:
         return (math.log(value) - math.log(lo)) / (math.log(hi) - math.log(lo))
     return (value - lo) / (hi - lo)
 
 
+def from_unit(genes, x) -> dict:
+    """{name: value} of the unit-box coordinates ``x`` (clipped to [0, 1]) of ``genes``."""
+    v = {}
+    for (name, lo, hi, log), u in zip(genes, np.clip(np.asarray(x, dtype=float), 0.0, 1.0)):
+        v[name] = float(math.exp(math.log(lo) + u * (math.log(hi) - math.log(lo))) if log
+                        else lo + u * (hi - lo))
+    return v
+
+
+def check_vector(x, dim: int, what: str = "") -> np.ndarray:
+    """``x`` as a float array of shape (dim,), finite (ValueError otherwise)."""
+    x = np.asarray(x, dtype=float)
+    if x.shape != (dim,):
+        raise ValueError(f"x has shape {x.shape}: must be ({dim},){what}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError("x is invalid: must be finite")
+    return x
+
+
 def base_vector(rows: int, cols: int) -> np.ndarray:
     """The text's base design with every crease score at 0.5 (no placement preferred)."""
     x = np.full(n_genes(rows, cols), 0.5)
-    x[:len(GENES)] = [_to_unit(g[0], BASE[g[0]]) for g in GENES]
+    x[:len(GENES)] = [to_unit(GENES, g[0], BASE[g[0]]) for g in GENES]
     return x
 
 
@@ -95,17 +116,9 @@ def decode(x, task: str, smoke: bool = False, input_seed: int = 0) -> dict:
     """The JSON design (SI units) of the unit-box vector ``x`` (clipped to [0, 1])."""
     p = protocol(task, smoke)
     folds = _folds(p["rows"], p["cols"])
-    x = np.asarray(x, dtype=float)
-    if x.shape != (len(GENES) + len(folds),):
-        raise ValueError(f"x has shape {x.shape}: must be ({len(GENES) + len(folds)},) for a "
-                         f"{p['rows']}x{p['cols']} sheet")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("x is invalid: must be finite")
-    x = np.clip(x, 0.0, 1.0)
-    v = {}
-    for (name, lo, hi, log), u in zip(GENES, x):
-        v[name] = float(math.exp(math.log(lo) + u * (math.log(hi) - math.log(lo))) if log
-                        else lo + u * (hi - lo))
+    x = np.clip(check_vector(x, len(GENES) + len(folds),
+                             f" for a {p['rows']}x{p['cols']} sheet"), 0.0, 1.0)
+    v = from_unit(GENES, x)
     scores = x[len(GENES):]
     inputs = []
     pool = np.arange(len(folds))

@@ -33,7 +33,7 @@ from origami_mj.atomic import append_line, atomic_path, atomic_write_json, prepa
 from .backends import make_pool
 from .tasks import PATTERN_TASKS, TASKS, RandomSearch, task_api
 
-__all__ = ["SEARCHES", "TASKS", "load_evaluations", "optimize"]
+__all__ = ["SEARCHES", "TASKS", "best_record", "load_evaluations", "optimize"]
 
 SEARCHES = ("cma", "random")  # CMA-ES, or the uniform random-search baseline
 SIGMA0 = 0.2   # initial step in the unit box: a fifth of every range
@@ -197,7 +197,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
                 done[rec["key"]] = rec
                 records.append(rec)
                 bar.update(1)
-                best = _best(records, api.metric)
+                best = best_record(records, api.metric)
                 bar.set_postfix_str(f"best {api.metric} {best[api.metric]:.3g}" if best
                                     else "no success yet")
             if all(k in done for k in keys):
@@ -207,7 +207,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
     return summary(out, records, time.perf_counter() - t0)
 
 
-def _best(records, metric: str = "mse"):
+def best_record(records, metric: str = "mse"):
     """The lowest MSE (``metric`` 'mse') or highest speed ('speed') among the designs
     that did not fail (nor were rejected by the robust objective's checks)."""
     ok = [r for r in records if not r["failed"] and r.get(metric) is not None
@@ -224,7 +224,7 @@ def summary(out: str, records: list[dict], wall_seconds: float) -> dict:
     with open(os.path.join(out, "config.json")) as f:
         config = json.load(f)
     metric = config.get("metric", "mse")
-    best = _best(records, metric)
+    best = best_record(records, metric)
     return {"task": config["task"], "evaluations": len(records),
             "failed": sum(bool(r["failed"]) for r in records),
             "rejected": sum(bool(r.get("rejected")) for r in records),
