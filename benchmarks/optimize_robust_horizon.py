@@ -9,7 +9,12 @@ that is a whole number of windows, whether the design counts as recovered
 sensor and feedback signal at zero, continuing from the end of the scored closed loop,
 then ``--after`` s), with the CPU seconds of each part.
 
-    .venv/bin/python benchmarks/optimize_robust_horizon.py --json
+    .venv/bin/python benchmarks/optimize_robust_horizon.py --json            # horizons
+    .venv/bin/python benchmarks/optimize_robust_horizon.py --part check --json  # the rule
+
+``--part check`` scores the same designs with :func:`~origami_mj.optimize.objective.
+evaluate`, plain and with the robust objective's defaults (``ROBUST_DEFAULTS``), and
+records ``rejected``, both fitnesses and the CPU seconds of each.
 
 Default designs: the Van der Pol run's best (g0016c011, 1.74e-6, known to fail from rest
 and the failure test at 1000 s), its evaluation 4 (g0000c003, 2.9e-6, known to pass), the
@@ -75,18 +80,41 @@ def measure(run, key, seconds, after):
                       f"from_rest_{seconds:.0f}s": c3 - c2}}
 
 
+def check(run, key):
+    from origami_mj.optimize.objective import evaluate
+
+    rec = next(r for r in load_evaluations(run) if r["key"] == key)
+    c0 = time.process_time()
+    plain = evaluate(rec["design"], rec["seed"])
+    c1 = time.process_time()
+    rob = evaluate(rec["design"], rec["seed"], robust={})
+    c2 = time.process_time()
+    return {"run": run, "key": key, "mse": rob["mse"], "plain_mse": plain["mse"],
+            "rejected": rob["rejected"], "recovered": rob["robust"]["from_rest"]["recovered"],
+            "survived": rob["robust"]["failure"]["survived"], "fitness": rob["fitness"],
+            "plain_fitness": plain["fitness"], "cpu_plain_s": c1 - c0, "cpu_robust_s": c2 - c1}
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--seconds", type=float, default=200.0, help="closed loop from rest, s")
     p.add_argument("--after", type=float, default=30.0, help="failure test's after phase, s")
-    p.add_argument("--out", default="benchmarks/results/optimize_robust_horizon.json")
+    p.add_argument("--part", choices=("horizon", "check"), default="horizon")
+    p.add_argument("--out", default=None,
+                   help="default benchmarks/results/optimize_robust_{horizon,check}.json")
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
     from threadpoolctl import threadpool_limits
 
+    from origami_mj.optimize.objective import ROBUST_DEFAULTS
+
     with threadpool_limits(limits=1):
-        rows = [measure(run, key, a.seconds, a.after) for run, key in DESIGNS]
-    rep = {"seconds": a.seconds, "after": a.after, "designs": rows}
+        if a.part == "check":
+            rep = {"robust": ROBUST_DEFAULTS, "designs": [check(r, k) for r, k in DESIGNS]}
+        else:
+            rows = [measure(run, key, a.seconds, a.after) for run, key in DESIGNS]
+            rep = {"seconds": a.seconds, "after": a.after, "designs": rows}
+    a.out = a.out or f"benchmarks/results/optimize_robust_{a.part}.json"
     atomic_write_json(a.out, json.loads(json.dumps(rep, default=float)), indent=1)
     if a.json:
         print(json.dumps(rep, indent=1, default=float))
