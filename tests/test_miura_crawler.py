@@ -99,6 +99,7 @@ def test_phase_lags_measure_a_known_delay():
     ({"frequency": 0.0}, "frequency"), ({"ridge_stiffness": -1.0}, "ridge_stiffness"),
     ({"rows": 8}, "rows"), ({"rows": 7}, "rows"), ({"material": "steel"}, "material"),
     ({"grip_at": -0.1, "release_at": 0.0}, "release_at"),
+    ({"amplitude": 0.0}, "amplitude"), ({"amplitude": float("nan")}, "amplitude"),
 ])
 def test_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=name):

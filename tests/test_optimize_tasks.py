@@ -100,6 +100,8 @@ def test_crawler_gait_is_kept_within_the_actuator_limit():
     # the requested gait folds faster than the actuator can: its frequency is lowered
     assert robot.frequency < 1.0 and rate == pytest.approx(limit, rel=1e-6)
     assert robot.amplitude == pytest.approx(2.0)
+    t = np.arange(0.0, 2.0 / robot.frequency, robot.sample_period)
+    assert np.abs(robot.targets(t)).max() == pytest.approx(2.0, rel=1e-3)  # the teacher's A
 
 
 def test_crawler_speed_task_scores_the_closed_loop_speed(tmp_path, capsys):
