@@ -49,7 +49,8 @@ def main(argv=None) -> dict:
                    help="closed loop from rest for the best design, s (0: no checks)")
     p.add_argument("--noise-seeds", type=int, default=4,
                    help="also score the best design and the best random design (BEST_SEEDS) "
-                        "under this many other training-noise seeds (0: skip)")
+                        "under this many other training-noise seeds (0: skip); robot "
+                        "tasks: the best and the base design under other seeds")
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
     recs = load_evaluations(a.run)
@@ -137,6 +138,20 @@ def _robot_report(a, recs, config) -> dict:
                             "optimizer_best_at_same_budget": float(curve[n - 1]),
                             "median_speed": _median([r["speed"] for r in rand
                                                      if not r["failed"]] or [None])}
+    if best and a.noise_seeds > 0:
+        # another seed: C.1's random crease stiffness and the training noise differ
+        from origami_mj.optimize.tasks import task_api
+
+        api = task_api(config["task"], config["smoke"])
+        seeds = [config["seed"] + 1 + i for i in range(a.noise_seeds)]
+        base = api.decode(api.x0)
+        opt = [api.evaluate(best["design"], s) for s in seeds]
+        ran = [api.evaluate(base, s) for s in seeds]
+        report["other_seeds"] = {
+            "seeds": seeds, "optimized_speed": [r["speed"] for r in opt],
+            "optimized_failed": [r["error"] for r in opt],
+            "base_design_speed": [r["speed"] for r in ran],
+            "base_design_failed": [r["error"] for r in ran]}
     report["figure"] = plot_progress(
         recs, os.path.join(a.run, "best_so_far.png"), config["task"], random_records=rand,
         random_label=f"random search ({len(rand)} uniform designs)" if rand else None,

@@ -127,9 +127,12 @@ def test_crawler_speed_task_scores_the_closed_loop_speed(tmp_path, capsys):
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "examples"))
     from optimize_report import main as report_main
 
-    rep = report_main(["--run", out, "--random-run", rand])
+    rep = report_main(["--run", out, "--random-run", rand, "--noise-seeds", "1"])
     assert os.path.getsize(rep["figure"]) > 1000 and rep["best_speed"] == s["best_speed"]
     assert rep["random"]["same_budget"] == 2
+    if s["best_speed"] is not None:  # the base design rescored under seed 1
+        assert rep["other_seeds"]["seeds"] == [1]
+        assert len(rep["other_seeds"]["base_design_speed"]) == 1
 
 
 def test_quadruped_speed_task_walks_the_base_trot(tmp_path):
