@@ -38,18 +38,10 @@ def _hash_work(rounds: int) -> None:
 
 
 def _rollout_setup(env_id: str, n: int, nstep: int):
-    import gymnasium as gym
-    import mujoco
+    # imported in the worker only: the hash workers stay free of MuJoCo
+    from rollout_batch_cost import reset_world  # benchmarks/ is the script's directory
 
-    import origami_mj.envs  # noqa: F401  (registers the envs)
-    from origami_mj.simulation.simulator import STATE
-
-    env = gym.make(f"origami_mj/{env_id}").unwrapped
-    env.reset(seed=0)
-    m, d = env._world()
-    ns = mujoco.mj_stateSize(m, STATE)
-    x0 = np.empty(ns)
-    mujoco.mj_getState(m, d, x0, STATE)
+    m, d, x0 = reset_world(env_id)
     return m, np.tile(x0, (n, 1)), np.tile(d.ctrl, (n, nstep, 1))
 
 

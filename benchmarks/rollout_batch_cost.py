@@ -24,13 +24,19 @@ from origami_mj.cli_types import count
 from origami_mj.simulation.simulator import STATE
 
 
-def measure(env_id: str, sizes, nstep: int, rounds: int) -> dict:
+def reset_world(env_id: str):
+    """The env's model, its data after ``reset(seed=0)`` and that data's full state."""
     env = gym.make(f"origami_mj/{env_id}").unwrapped
     env.reset(seed=0)
     m, d = env._world()
-    ns = mujoco.mj_stateSize(m, STATE)
-    x0 = np.empty(ns)
+    x0 = np.empty(mujoco.mj_stateSize(m, STATE))
     mujoco.mj_getState(m, d, x0, STATE)
+    return m, d, x0
+
+
+def measure(env_id: str, sizes, nstep: int, rounds: int) -> dict:
+    m, d, x0 = reset_world(env_id)
+    ns = x0.size
     out = {"env": env_id, "nstate": ns, "nstep": nstep, "timestep": m.opt.timestep,
            "rollout_us_per_world_step": {}}
     data = [mujoco.MjData(m)]
