@@ -180,20 +180,21 @@ CLAIMS.append(ScriptRun(
       [(_esn("modulation", "tuned_k5"), _e)])]))
 
 
-def _optimize(task: str, budget: int) -> list:
+def _optimize(task: str, budget: int, robust: bool = False) -> list:
     # the committed CMA-ES runs: a budget equal to the records' count evaluates nothing
     return ["optimize", "--task", task, "--budget", str(budget), "--workers", "2",
             "--popsize", "12", "--seed", "0", "--out",
-            os.path.join(HERE, "results", f"optimize_{task}"), "--json"]
+            os.path.join(HERE, "results", f"optimize_{task}" + ("_robust" if robust else "")),
+            "--json"] + (["--robust"] if robust else [])
 
 
 CLAIMS.append(ManyRuns(
     "optimized_designs",
     r"\s+".join([r"benchmarks/results/optimize_quadratic", "--json`", "prints", "best_mse",
                   _N + ",", r"\d+(?:\.\d)?x"]) + r"[\s\S]*?" + r"\s+".join(
-        [r"benchmarks/results/optimize_vanderpol`", "prints", _N + ","]),
+        [r"benchmarks/results/optimize_vanderpol_robust`", "prints", _N + ","]),
     [(_optimize("quadratic", 300), [(lambda o: o["best_mse"], _e)]),
-     (_optimize("vanderpol", 300), [(lambda o: o["best_mse"], _e)])]))
+     (_optimize("vanderpol", 300, robust=True), [(lambda o: o["best_mse"], _e)])]))
 
 
 def find(text: str, claim: Claim) -> re.Match:
