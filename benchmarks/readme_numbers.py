@@ -172,11 +172,11 @@ CLAIMS.append(ScriptRun(
                  "modulation", _N]),
     [(["esn_baseline.py", "--tasks", *_CYCLES, "--json"],
       [(_esn(t, "untuned"), _e) for t in _CYCLES]),
-     (["esn_baseline.py", "--tasks", "modulation", "--search-seeds", "1", "5:150", "--json"],
+     (["esn_baseline.py", "--tasks", "modulation", "--search-seeds", "1", "5:300", "--json"],
       [(_esn("modulation", "untuned"), _e)]),
      (["esn_baseline.py", "--tasks", *_CYCLES, "--json"],
       [(_esn(t, "tuned_k5"), _e) for t in _CYCLES]),
-     (["esn_baseline.py", "--tasks", "modulation", "--search-seeds", "1", "5:150", "--json"],
+     (["esn_baseline.py", "--tasks", "modulation", "--search-seeds", "1", "5:300", "--json"],
       [(_esn("modulation", "tuned_k5"), _e)])]))
 
 
