@@ -87,7 +87,7 @@ def main(argv=None) -> dict:
         recs, os.path.join(a.run, "best_so_far.png"), task, random_records=rand,
         random_label=f"random search ({len(rand)} designs of the feedback study)"
         if rand else None)
-    if a.noise_seeds > 0 and task != "modulation":
+    if a.noise_seeds > 0:
         from origami_mj.optimize.encoding import study_design
         from origami_mj.optimize.objective import evaluate
         from origami_mj.reservoir.studies import BEST_SEEDS
@@ -101,7 +101,7 @@ def main(argv=None) -> dict:
             "seeds": seeds, "optimized": opt, "best_random_design": ran,
             "best_random_reservoir_seed": rs,
             "median_optimized": _median(opt), "median_best_random": _median(ran)}
-    if a.check_seconds > 0 and task != "modulation":
+    if a.check_seconds > 0:
         from origami_mj.optimize.checks import robustness
 
         report["robustness"] = robustness(best["design"], seed=config["seed"],

@@ -30,7 +30,7 @@ import time
 import numpy as np
 
 __all__ = ["FAILED_FITNESS", "ROBUST_DEFAULTS", "ROBUST_PENALTY", "evaluate", "fitness",
-           "reservoir_args"]
+           "reservoir_args", "train_design"]
 
 #: the minimised value of a failed design: log10 of an MSE of 100, above any closed loop
 #: that stays near the cycle (targets of amplitude ~2-4), so CMA-ES ranks it last
@@ -107,26 +107,34 @@ def robust_checks(res, task: str, robust: dict) -> dict:
     return out
 
 
-def _evaluate(design: dict, seed: int, robust: dict | None = None) -> dict:
+def train_design(design: dict, seed: int, keep_reservoir: bool = False) -> dict:
+    """The text's protocol on a decoded ``design``, exactly as :func:`evaluate` scores it
+    (training noise 1e-3 rad seeded by ``seed``, the scored closed loop): the output of
+    :func:`~origami_mj.reservoir.experiments.run_pattern` or ``run_modulation``;
+    ``keep_reservoir``: with the trained reservoir as ``out['_reservoir']``, left at the
+    end of the scored closed loop (the robustness checks run on that readout)."""
     import origami_mj  # noqa: F401  (registers the plugin in a worker process)
     from origami_mj.reservoir.experiments import run_modulation, run_pattern
 
+    pattern, kw = reservoir_args(design)
+    common = dict(seed=seed, train_seconds=design["train_seconds"],
+                  washout=design["washout"], train=design["train"],
+                  closed_seconds=design["closed_seconds"], noise=1e-3,
+                  sensors=design["sensors"], keep_reservoir=keep_reservoir, **kw)
+    if design["task"] == "modulation":
+        return run_modulation(pattern, input_creases=design["input_creases"],
+                              rest_seconds=0.0, **common)
+    return run_pattern(design["task"], pattern, rest_seconds=0.0, **common)
+
+
+def _evaluate(design: dict, seed: int, robust: dict | None = None) -> dict:
     t0 = time.perf_counter()
     rec = {"mse": None, "mse_per_output": None, "failed": True, "diverged": None,
            "error": None}
     try:
-        pattern, kw = reservoir_args(design)
-        common = dict(seed=seed, train_seconds=design["train_seconds"],
-                      washout=design["washout"], train=design["train"],
-                      closed_seconds=design["closed_seconds"], noise=1e-3,
-                      sensors=design["sensors"], **kw)
+        out = train_design(design, seed, keep_reservoir=robust is not None)
         if design["task"] == "modulation":
-            out = run_modulation(pattern, input_creases=design["input_creases"],
-                                 rest_seconds=0.0, **common)
             rec["envelope_corr_epsilon"] = out.get("envelope_corr_epsilon")
-        else:
-            out = run_pattern(design["task"], pattern, rest_seconds=0.0,
-                              keep_reservoir=robust is not None, **common)
         rec.update(mse=out["mse"], mse_per_output=out["mse_per_output"],
                    diverged=out["diverged"], failed=out["mse"] is None,
                    train_nmse=out["train"]["nmse_test"],

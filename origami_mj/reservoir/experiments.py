@@ -181,7 +181,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
                    ridge: float = 0.0, epsilon=None, input_scale: float = 0.5,
                    sense_input: bool = False, envelope_window: float = 5.0,
                    noise: float = 1e-3, rest_seconds: float = 0.0,
-                   recover_tol: float = 0.1, **reservoir_kwargs) -> dict:
+                   recover_tol: float = 0.1, keep_reservoir: bool = False,
+                   **reservoir_kwargs) -> dict:
     """Output modulation (5.3.3): the quadratic limit cycle with C.2's epsilon(t).
 
     15 % input creases driven by u = ``input_scale`` epsilon(t) (C.2's ``xin = 0.5 eps``),
@@ -197,6 +198,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
     (open-loop emulation) while it generates the modulated cycle in closed loop.
 
     ``noise``: the readout's training-state noise amplitude (rad, the text's 1e-3).
+    ``keep_reservoir``: the trained reservoir, left at the end of the runs, is returned as
+    ``out['_reservoir']`` (for more closed-loop tests on the same readout).
 
     ``rest_seconds`` > 0 adds the recovery test of Fig. 5.5(d): the closed loop from total
     rest with epsilon(t) running from t = 0, against the training target (the same epsilon
@@ -282,6 +285,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
         except DivergenceError as exc:
             out["recovered"] = False
             out["rest_diverged"] = str(exc)
+    if keep_reservoir:
+        out["_reservoir"] = res
     out["wall_seconds"] = time.perf_counter() - t0
     return out
 
