@@ -3,6 +3,7 @@
 
     origami-mj optimize --task quadratic --budget 300 --workers 2 --out out/opt_quadratic --json
     origami-mj optimize --task vanderpol --budget 300 --backend ray --ray-address auto --out DIR
+    origami-mj optimize --task quadratic --budget 300 --backend threads --workers 2 --out DIR
     origami-mj optimize --task vanderpol --robust --budget 300 --out DIR   # + from rest, failure
     origami-mj optimize --task crawler-speed --budget 80 --out DIR --json  # best_speed, m/s
     origami-mj optimize --task crawler-speed --search random --budget 80 --out DIR2  # baseline
@@ -31,7 +32,11 @@ def register(sub) -> None:
                    help="total evaluations in --out (a larger one resumes the run)")
     p.add_argument("--workers", type=count(1), default=1, help="evaluations in parallel")
     p.add_argument("--backend", choices=BACKENDS, default="process",
-                   help="process: local processes; ray: a local Ray instance or a cluster")
+                   help="process: local processes; threads: a generation's designs in one "
+                        "process (or --processes), teacher forcing stepped together on "
+                        "--workers rollout threads; ray: a local Ray instance or a cluster")
+    p.add_argument("--processes", type=count(1), default=1,
+                   help="--backend threads: processes sharing a generation (default 1)")
     p.add_argument("--ray-address", default=None,
                    help="join an existing Ray cluster ('auto' or HOST:PORT from `ray start "
                         "--head`; default: RAY_ADDRESS or a local instance)")
@@ -72,7 +77,8 @@ def cmd_optimize(args) -> int:
         out = optimize(args.task, args.budget, args.out, workers=args.workers,
                        backend=args.backend, seed=args.seed, smoke=args.smoke,
                        address=args.ray_address, popsize=args.popsize,
-                       progress=not args.no_progress, robust=robust, search=args.search)
+                       progress=not args.no_progress, robust=robust, search=args.search,
+                       processes=args.processes)
     except ImportError as exc:  # Ray asked for but not installed
         raise RuntimeError(str(exc)) from None
     if args.plot:

@@ -29,8 +29,8 @@ import time
 
 import numpy as np
 
-__all__ = ["FAILED_FITNESS", "ROBUST_DEFAULTS", "ROBUST_PENALTY", "evaluate", "fitness",
-           "reservoir_args"]
+__all__ = ["FAILED_FITNESS", "ROBUST_DEFAULTS", "ROBUST_PENALTY", "evaluate",
+           "evaluate_steps", "fitness", "reservoir_args"]
 
 #: the minimised value of a failed design: log10 of an MSE of 100, above any closed loop
 #: that stays near the cycle (targets of amplitude ~2-4), so CMA-ES ranks it last
@@ -63,8 +63,10 @@ def evaluate(design: dict, seed: int = 0, robust: dict | None = None) -> dict:
     """
     from threadpoolctl import threadpool_limits
 
+    from origami_mj.reservoir.reservoir import run_steps
+
     with threadpool_limits(limits=1):
-        return _evaluate(design, seed, robust)
+        return run_steps(evaluate_steps(design, seed, robust))
 
 
 def reservoir_args(design: dict):
@@ -107,9 +109,13 @@ def robust_checks(res, task: str, robust: dict) -> dict:
     return out
 
 
-def _evaluate(design: dict, seed: int, robust: dict | None = None) -> dict:
+def evaluate_steps(design: dict, seed: int = 0, robust: dict | None = None):
+    """:func:`evaluate` as a generator of teacher-forcing requests (see
+    :func:`~origami_mj.reservoir.experiments.run_pattern_steps`), returning the record:
+    :mod:`.batched` steps many designs' teacher forcing together. The caller sets BLAS's
+    threads (:func:`evaluate` runs it on one)."""
     import origami_mj  # noqa: F401  (registers the plugin in a worker process)
-    from origami_mj.reservoir.experiments import run_modulation, run_pattern
+    from origami_mj.reservoir.experiments import run_modulation_steps, run_pattern_steps
 
     t0 = time.perf_counter()
     rec = {"mse": None, "mse_per_output": None, "failed": True, "diverged": None,
@@ -121,12 +127,12 @@ def _evaluate(design: dict, seed: int, robust: dict | None = None) -> dict:
                       closed_seconds=design["closed_seconds"], noise=1e-3,
                       sensors=design["sensors"], **kw)
         if design["task"] == "modulation":
-            out = run_modulation(pattern, input_creases=design["input_creases"],
-                                 rest_seconds=0.0, **common)
+            out = yield from run_modulation_steps(
+                pattern, input_creases=design["input_creases"], rest_seconds=0.0, **common)
             rec["envelope_corr_epsilon"] = out.get("envelope_corr_epsilon")
         else:
-            out = run_pattern(design["task"], pattern, rest_seconds=0.0,
-                              keep_reservoir=robust is not None, **common)
+            out = yield from run_pattern_steps(design["task"], pattern, rest_seconds=0.0,
+                                               keep_reservoir=robust is not None, **common)
         rec.update(mse=out["mse"], mse_per_output=out["mse_per_output"],
                    diverged=out["diverged"], failed=out["mse"] is None,
                    train_nmse=out["train"]["nmse_test"],

@@ -57,14 +57,18 @@ def load_evaluations(out: str) -> list[dict]:
     return list(load_results(os.path.join(out, "evaluations.jsonl")).values())
 
 
-def _check(task, budget, workers, seed, backend, robust=None, search="cma"):
-    from .backends import BACKENDS
+def _check(task, budget, workers, seed, backend, robust=None, search="cma", processes=1):
+    from .backends import BACKENDS, check_processes
     from .objective import ROBUST_DEFAULTS
 
     if backend not in BACKENDS:
         raise ValueError(f"backend={backend!r} is invalid: must be one of {BACKENDS}")
     if task not in TASKS:
         raise ValueError(f"task={task!r} is invalid: must be one of {TASKS}")
+    if backend == "threads" and task not in PATTERN_TASKS + ("modulation",):
+        raise ValueError(f"backend='threads' is invalid with task={task!r}: it batches the "
+                         "reservoir tasks' teacher forcing (use 'process')")
+    check_processes(backend, processes)
     if search not in SEARCHES:
         raise ValueError(f"search={search!r} is invalid: must be one of {SEARCHES}")
     for name, v, lo in (("budget", budget, 1), ("workers", workers, 1), ("seed", seed, 0)):
@@ -149,13 +153,16 @@ def _config(out, task, seed, smoke, popsize, robust, api, search):
 def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = "process",
              seed: int = 0, smoke: bool = False, address: str | None = None,
              popsize: int | None = None, progress: bool = True,
-             robust: dict | None = None, search: str = "cma") -> dict:
+             robust: dict | None = None, search: str = "cma", processes: int = 1) -> dict:
     """Run (or resume) CMA-ES on ``task`` until ``out`` holds ``budget`` evaluations.
 
     Args:
         task: one of :data:`TASKS`. budget: total evaluations in ``out`` (a rerun with a
             larger one resumes). out: the run's folder (created; must be writable).
-        workers: evaluations in parallel. backend: 'process' or 'ray' (``address``: an
+        workers: evaluations in parallel ('threads': rollout threads per process).
+            backend: 'process', 'threads' (a generation's designs in ``processes``
+            processes, their teacher forcing stepped together on ``workers`` rollout
+            threads, :mod:`.batched`; the reservoir tasks) or 'ray' (``address``: an
             existing Ray cluster, see :mod:`.backends`). seed: seeds CMA-ES's sampler and
             the training noise. smoke: a 5x5 sheet with 30 s of training (tests).
         popsize: CMA-ES's lambda (default 4 + 3 ln D, cma's).
@@ -167,7 +174,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
     """
     from tqdm.auto import tqdm
 
-    _check(task, budget, workers, seed, backend, robust, search)
+    _check(task, budget, workers, seed, backend, robust, search, processes)
     if robust is not None:
         robust = objective_name(robust)["robust"]  # the defaults filled in, as logged
     t0 = time.perf_counter()
@@ -178,7 +185,8 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
     records = load_evaluations(out)
     done = {r["key"]: r for r in records}
     es, generation, pending = _state(out, config, api.x0)
-    pool = make_pool(backend, workers, address)
+    pool = make_pool(backend, workers, address, processes)
+    evaluate = api.evaluate_steps if getattr(pool, "batched", False) else api.evaluate
     with pool, tqdm(total=budget, initial=min(len(done), budget), desc=f"optimize {task}",
                     disable=not progress) as bar:
         while len(done) < budget:
@@ -189,7 +197,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
             todo = [i for i, k in enumerate(keys) if k not in done][:budget - len(done)]
             designs = [api.decode(pending[i]) for i in todo]
             args = [(d, seed) if robust is None else (d, seed, robust) for d in designs]
-            for j, res in pool.imap_unordered(api.evaluate, args):
+            for j, res in pool.imap_unordered(evaluate, args):
                 i = todo[j]
                 rec = {"key": keys[i], "generation": generation, "candidate": i,
                        "x": pending[i], "design": designs[j], "seed": seed, **res}

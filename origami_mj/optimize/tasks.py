@@ -30,6 +30,9 @@ class TaskAPI:
     metric: str               # 'mse' (minimised) or 'speed' (maximised)
     rows: int | None = None   # the reservoir sheet (pattern / modulation tasks)
     cols: int | None = None
+    #: ``evaluate`` as a generator of teacher-forcing requests (the 'threads' backend,
+    #: :mod:`.batched`); None where the task has none (the robot tasks)
+    evaluate_steps: Callable | None = None
 
     @property
     def maximise(self) -> bool:
@@ -51,12 +54,12 @@ def task_api(task: str, smoke: bool = False, input_seed: int = 0) -> TaskAPI:
     if task not in TASKS:
         raise ValueError(f"task={task!r} is invalid: must be one of {TASKS}")
     from .encoding import base_vector, decode, n_genes, protocol
-    from .objective import evaluate
+    from .objective import evaluate, evaluate_steps
 
     p = protocol(task, smoke)
     return TaskAPI(n_genes(p["rows"], p["cols"]), base_vector(p["rows"], p["cols"]),
                    lambda x: decode(x, task, smoke, input_seed=input_seed), evaluate,
-                   "mse", p["rows"], p["cols"])
+                   "mse", p["rows"], p["cols"], evaluate_steps)
 
 
 class RandomSearch:

@@ -24,7 +24,7 @@ import numpy as np
 from origami_mj.simulation.simulator import DivergenceError
 
 from .readout import combined_mse, mse
-from .reservoir import OrigamiReservoir
+from .reservoir import OrigamiReservoir, run_steps
 from .sheet import baseline_pattern, emulation_input
 from .tasks import emulation_targets, pattern_target, sample_times
 
@@ -74,13 +74,23 @@ def run_emulation(pattern=None, seconds: float = 100.0, seed: int = 0,
                         "test": tr.test}}
 
 
-def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
+def run_pattern(*args, **kwargs) -> dict:
+    """Pattern generation in closed loop: :func:`run_pattern_steps` driven to its end on
+    this thread (arguments and result as there)."""
+    return run_steps(run_pattern_steps(*args, **kwargs))
+
+
+def run_pattern_steps(name: str = "vanderpol", pattern=None, seed: int = 0,
                 train_seconds: float = 100.0, washout: float = 15.0, train: float = 51.0,
                 closed_seconds: float = 100.0, rest_seconds: float | None = None,
                 material: str = "appendix", timestep: float | None = 0.002,
                 ridge: float = 0.0, recover_tol: float = 0.1, noise: float = 1e-3,
                 keep_reservoir: bool = False, **reservoir_kwargs) -> dict:
     """Pattern generation in closed loop; ``mse`` is the closed-loop MSE of the first 10 s.
+
+    A generator: the teacher forcing's chunks are yielded as ``(simulation, controls)``
+    requests (:meth:`~.reservoir.OrigamiReservoir.teacher_forcing`), so a driver can
+    roll many designs out together; returns the result dict.
 
     ``keep_reservoir``: the trained reservoir, left at the end of the runs, is returned as
     ``out['_reservoir']`` (for more closed-loop tests on the same readout).
@@ -102,7 +112,8 @@ def run_pattern(name: str = "vanderpol", pattern=None, seed: int = 0,
     dt = res.sample_period
     t = sample_times(train_seconds, dt)
     z = pattern_target(name, t)
-    tr = res.train(z, washout=washout, train=train, ridge=ridge, noise=noise)
+    states = yield from res.teacher_forcing(z)
+    tr = res.train(z, washout=washout, train=train, ridge=ridge, noise=noise, states=states)
     out = {"task": name, "seed": seed, "material": material, "sample_period_s": dt,
            "feedback_creases": [len(g) for g in res.feedback_creases],
            "feedback_weights": res.feedback_weights.tolist(), "sensors": len(res.sensors),
@@ -174,7 +185,13 @@ def _corr(a, b) -> float | None:
     return float(np.corrcoef(a, b)[0, 1])
 
 
-def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
+def run_modulation(*args, **kwargs) -> dict:
+    """Output modulation (5.3.3): :func:`run_modulation_steps` driven to its end on this
+    thread (arguments and result as there)."""
+    return run_steps(run_modulation_steps(*args, **kwargs))
+
+
+def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500.0,
                    washout: float = 30.0, train: float | None = None,
                    closed_seconds: float = 100.0, material: str = "appendix",
                    timestep: float | None = 0.002, input_weight: float = 0.5,
@@ -183,6 +200,8 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
                    noise: float = 1e-3, rest_seconds: float = 0.0,
                    recover_tol: float = 0.1, **reservoir_kwargs) -> dict:
     """Output modulation (5.3.3): the quadratic limit cycle with C.2's epsilon(t).
+
+    A generator of teacher-forcing requests like :func:`run_pattern_steps`.
 
     15 % input creases driven by u = ``input_scale`` epsilon(t) (C.2's ``xin = 0.5 eps``),
     two feedback groups; teacher forcing for ``train_seconds`` (C.2: 500 s, washout 30 s,
@@ -229,7 +248,9 @@ def run_modulation(pattern=None, seed: int = 0, train_seconds: float = 500.0,
 
     targets = np.column_stack([z, u(t)]) if sense_input else z
     train = (2.0 / 3.0) * train_seconds - washout if train is None else train
-    tr = res.train(targets, inputs=u, washout=washout, train=train, ridge=ridge, noise=noise)
+    states = yield from res.teacher_forcing(targets, u)
+    tr = res.train(targets, inputs=u, washout=washout, train=train, ridge=ridge, noise=noise,
+                   states=states)
     out = {"task": "hybrid" if sense_input else "modulation", "seed": seed,
            "material": material, "sample_period_s": dt, "sensors": len(res.sensors),
            "input_creases": len(res.input_creases),

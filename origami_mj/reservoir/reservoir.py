@@ -48,9 +48,26 @@ from origami_mj.validation import (check_count, check_indices, check_memory, che
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
 from .sheet import baseline_pattern
 
-__all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight"]
+__all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight",
+           "run_steps"]
 
 TWO_PI = 2.0 * math.pi
+
+
+def run_steps(steps):
+    """Drive a generator of ``(LatticeSimulation, controls)`` requests (such as
+    :meth:`OrigamiReservoir.teacher_forcing`) to its end, each request through
+    ``sim.run(controls)`` (its exception thrown back in); returns the generator's value."""
+    reply, error = None, None
+    while True:
+        try:
+            sim, ctrl = steps.throw(error) if error is not None else steps.send(reply)
+        except StopIteration as stop:
+            return stop.value
+        try:
+            reply, error = sim.run(ctrl), None
+        except Exception as exc:  # noqa: BLE001  (raised where sim.run was called)
+            reply, error = None, exc
 
 
 def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
@@ -371,6 +388,19 @@ class OrigamiReservoir:
                        chunk: int = 200) -> np.ndarray:
         """Open-loop run from rest; returns the state matrix (T, N_s) at the sample instants.
 
+        :meth:`teacher_forcing` run to its end, each chunk through ``self.sim.run``;
+        arguments and result as there.
+        """
+        return run_steps(self.teacher_forcing(targets, inputs, n_samples, chunk))
+
+    def teacher_forcing(self, targets=None, inputs=None, n_samples: int | None = None,
+                        chunk: int = 200):
+        """The teacher forcing as a generator: yields ``(self.sim, controls)`` per chunk
+        (the (steps, nu) controls of one ``LatticeSimulation.run``), is sent that run's
+        Recording (or has its exception thrown in), returns the state matrix. So a driver
+        can step many reservoirs' chunks together (:mod:`origami_mj.optimize.batched`);
+        :func:`run_steps` is the one-reservoir driver.
+
         Args:
             targets: (T, k) at the sample instants; the first ``n_feedback`` columns drive
                 the feedback groups (held over each sample period). Extra columns are
@@ -422,7 +452,7 @@ class OrigamiReservoir:
             else:
                 ins = np.ravel(inputs)[start:stop]
             ctrl = self._controls(stop - start, start * k * dt, tg, ins)
-            rec = sim.run(ctrl)
+            rec = yield sim, ctrl
             out[start:stop] = rec.crease_angles[::k]
         return out
 

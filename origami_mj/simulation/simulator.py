@@ -247,6 +247,17 @@ class LatticeSimulation:
         """
         from mujoco import rollout
 
+        controls, start, reference = self.prepare_run(controls, nstep)
+        state, sensordata = rollout.rollout(self.model, self.data, start[None],
+                                            controls[None], persistent_pool=False)
+        return self.finish_run(start, reference, state[0], sensordata[0], record_qpos,
+                               record_angles)
+
+    def prepare_run(self, controls=None, nstep: int | None = None):
+        """The first half of :meth:`run`: (per-step controls (nstep, nu), the start state,
+        the continuous angle reference at the start), checked. A batched driver
+        (:mod:`origami_mj.optimize.batched`) rolls several designs' runs out together and
+        hands each one's rows to :meth:`finish_run`."""
         m = self.model
         if callable(controls):
             if nstep is None:
@@ -264,11 +275,15 @@ class LatticeSimulation:
             self._check_run_memory(nstep)
             controls = np.tile(self.data.ctrl, (nstep, 1))
         controls = self._control_rows(controls, nstep)
-        start = self.get_state()
-        reference = self._continuous_reference().copy()
-        state, sensordata = rollout.rollout(m, self.data, start[None], controls[None],
-                                            persistent_pool=False)
-        state, sensordata = state[0], sensordata[0]
+        return controls, self.get_state(), self._continuous_reference().copy()
+
+    def finish_run(self, start, reference, state, sensordata, record_qpos: bool = False,
+                   record_angles: bool = True) -> Recording:
+        """The second half of :meth:`run`: check the rolled-out rows ``state`` (nstep,
+        nstate) and ``sensordata`` of a run from ``start`` (DivergenceError with the state
+        restored to ``start``; MuJoCo's warnings are read off this simulation's data), set
+        the final state and return the Recording."""
+        m = self.model
         trip = divergence.first_trip(m, state)
         warned = [w for w in _BAD if self.data.warning[w].number]
         if trip is not None or warned or not np.all(np.isfinite(state[-1])):
