@@ -118,6 +118,45 @@ def _run(task, smoke, popsize, seed, cfg, out):
     return r
 
 
+def breakdown(task, smoke, records, seed):
+    """Each design of ``records`` evaluated alone on this thread, its teacher forcing's
+    ``mujoco.rollout`` calls timed apart: the part rollout threads run without the GIL.
+    The rest (settle, fit, closed loop) is Python and numpy on small arrays, which hold
+    it most of the time, so one process needs at least sum(rest) seconds of wall time."""
+    import time
+
+    from threadpoolctl import threadpool_limits
+
+    from origami_mj.optimize.tasks import task_api
+
+    api = task_api(task, smoke, input_seed=seed)
+    rows = []
+    for r in records:
+        gen = api.evaluate_steps(r["design"], seed)
+        t0, in_rollout, reply, error = time.perf_counter(), 0.0, None, None
+        with threadpool_limits(limits=1):
+            while True:
+                try:
+                    sim, ctrl = gen.throw(error) if error is not None else gen.send(reply)
+                except StopIteration as stop:
+                    rec = stop.value
+                    break
+                t = time.perf_counter()
+                try:
+                    reply, error = sim.run(ctrl), None
+                except Exception as exc:  # noqa: BLE001  (a diverging design)
+                    reply, error = None, exc
+                in_rollout += time.perf_counter() - t
+        total = time.perf_counter() - t0
+        rows.append({"key": r["key"], "seconds": total, "rollout_seconds": in_rollout,
+                     "same_mse": rec["mse"] == r["mse"]})
+    tot = sum(x["seconds"] for x in rows)
+    rest = sum(x["seconds"] - x["rollout_seconds"] for x in rows)
+    return {"designs": rows, "seconds": tot, "rollout_fraction": 1 - rest / tot,
+            # 2 processes need tot / 2; one process at least max(tot / 2, rest)
+            "bound_threads_over_processes_2_cores": (tot / 2) / max(tot / 2, rest)}
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--task", default="quadratic", choices=["quadratic", "vanderpol",
@@ -127,6 +166,9 @@ def main(argv=None):
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--repeats", type=int, default=2)
     p.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
+    p.add_argument("--breakdown", type=int, default=0,
+                   help="also time the rollout part of this many of the generation's "
+                        "designs, one at a time (the bound on what threads can gain)")
     p.add_argument("--json", default=None, nargs="?", const="-",
                    help="print JSON (or write it to this file)")
     a = p.parse_args(argv)
@@ -150,9 +192,20 @@ def main(argv=None):
             mses = [json.dumps(r["mse"]) for r in rnd.values()]
             rounds.append({"load_before": load0, "load_after": os.getloadavg(),
                            "same_mse_in_every_config": len(set(mses)) == 1, "runs": rnd})
+        split = None
+        if a.breakdown:
+            from origami_mj.optimize import load_evaluations
+
+            recs = sorted(load_evaluations(os.path.join(tmp, f"{a.configs[0]}_0")),
+                          key=lambda r: r["key"])[:a.breakdown]
+            load0 = os.getloadavg()
+            split = breakdown(a.task, a.smoke, recs, a.seed)
+            split.update(load_before=load0, load_after=os.getloadavg())
+            print(f"breakdown: rollout {split['rollout_fraction']:.2f} of "
+                  f"{split['seconds']:.1f} s", file=sys.stderr)
     out = {"task": a.task, "smoke": a.smoke, "popsize": a.popsize, "seed": a.seed,
            "cpus": os.cpu_count(), "configs": {k: CONFIGS[k] for k in a.configs},
-           "rounds": rounds}
+           "rounds": rounds, "breakdown": split}
     if a.json == "-":
         print(json.dumps(out, indent=1))
     elif a.json:

@@ -149,4 +149,5 @@ def evaluate_batch(steps, items, nthread: int = 2):
             for fut in flight:
                 fut.cancel()
             for g in gens.values():
-                g.close() if not g.gi_running else None
+                if not g.gi_running:  # one a Python thread still runs finishes on its own
+                    g.close()
