@@ -29,8 +29,8 @@ import time
 
 import numpy as np
 
-__all__ = ["FAILED_FITNESS", "ROBUST_DEFAULTS", "ROBUST_PENALTY", "evaluate", "fitness",
-           "reservoir_args", "train_design"]
+__all__ = ["FAILED_FITNESS", "ROBUST_DEFAULTS", "ROBUST_PENALTY", "evaluate",
+           "evaluate_steps", "fitness", "reservoir_args", "train_design", "train_design_steps"]
 
 #: the minimised value of a failed design: log10 of an MSE of 100, above any closed loop
 #: that stays near the cycle (targets of amplitude ~2-4), so CMA-ES ranks it last
@@ -63,8 +63,10 @@ def evaluate(design: dict, seed: int = 0, robust: dict | None = None) -> dict:
     """
     from threadpoolctl import threadpool_limits
 
+    from origami_mj.reservoir.reservoir import run_steps
+
     with threadpool_limits(limits=1):
-        return _evaluate(design, seed, robust)
+        return run_steps(evaluate_steps(design, seed, robust))
 
 
 def reservoir_args(design: dict):
@@ -112,9 +114,17 @@ def train_design(design: dict, seed: int, keep_reservoir: bool = False) -> dict:
     (training noise 1e-3 rad seeded by ``seed``, the scored closed loop): the output of
     :func:`~origami_mj.reservoir.experiments.run_pattern` or ``run_modulation``;
     ``keep_reservoir``: with the trained reservoir as ``out['_reservoir']``, left at the
-    end of the scored closed loop (the robustness checks run on that readout)."""
+    end of the scored closed loop (the robustness checks run on that readout). The
+    caller sets BLAS's threads (one, for :func:`evaluate`'s bits)."""
+    from origami_mj.reservoir.reservoir import run_steps
+
+    return run_steps(train_design_steps(design, seed, keep_reservoir))
+
+
+def train_design_steps(design: dict, seed: int, keep_reservoir: bool = False):
+    """:func:`train_design` as a generator of teacher-forcing requests."""
     import origami_mj  # noqa: F401  (registers the plugin in a worker process)
-    from origami_mj.reservoir.experiments import run_modulation, run_pattern
+    from origami_mj.reservoir.experiments import run_modulation_steps, run_pattern_steps
 
     pattern, kw = reservoir_args(design)
     common = dict(seed=seed, train_seconds=design["train_seconds"],
@@ -122,17 +132,22 @@ def train_design(design: dict, seed: int, keep_reservoir: bool = False) -> dict:
                   closed_seconds=design["closed_seconds"], noise=1e-3,
                   sensors=design["sensors"], keep_reservoir=keep_reservoir, **kw)
     if design["task"] == "modulation":
-        return run_modulation(pattern, input_creases=design["input_creases"],
-                              rest_seconds=0.0, **common)
-    return run_pattern(design["task"], pattern, rest_seconds=0.0, **common)
+        return (yield from run_modulation_steps(
+            pattern, input_creases=design["input_creases"], rest_seconds=0.0, **common))
+    return (yield from run_pattern_steps(design["task"], pattern, rest_seconds=0.0,
+                                         **common))
 
 
-def _evaluate(design: dict, seed: int, robust: dict | None = None) -> dict:
+def evaluate_steps(design: dict, seed: int = 0, robust: dict | None = None):
+    """:func:`evaluate` as a generator of teacher-forcing requests (see
+    :func:`~origami_mj.reservoir.experiments.run_pattern_steps`), returning the record:
+    :mod:`.batched` steps many designs' teacher forcing together. The caller sets BLAS's
+    threads (:func:`evaluate` runs it on one)."""
     t0 = time.perf_counter()
     rec = {"mse": None, "mse_per_output": None, "failed": True, "diverged": None,
            "error": None}
     try:
-        out = train_design(design, seed, keep_reservoir=robust is not None)
+        out = yield from train_design_steps(design, seed, keep_reservoir=robust is not None)
         if design["task"] == "modulation":
             rec["envelope_corr_epsilon"] = out.get("envelope_corr_epsilon")
         rec.update(mse=out["mse"], mse_per_output=out["mse_per_output"],
