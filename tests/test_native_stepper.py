@@ -37,3 +37,42 @@ def test_kept_buffers_give_what_fresh_ones_give_for_every_batch_size():
     q = [e.robot.data.qpos for e in kept]
     assert not np.array_equal(q[0], q[1]) and not np.array_equal(q[1], q[2])
     stepper.close()
+
+
+def test_plugin_rebinds_models_with_the_same_config_but_not_their_masses():
+    """One MjData serving models whose plugin config is the same (the N models of a
+    vector env: the plugin keeps its parsed config and re-reads only the node bindings)
+    but whose node masses differ: each world moves as its own model alone does, so the
+    bindings (masses, reference positions) are the new model's, not the parsed one's."""
+    import mujoco
+    from mujoco import rollout
+
+    from origami_mj.mjcf import build
+    from origami_mj.simulation import LatticeSimulation
+
+    from conftest import driven_scene, sheet
+
+    p = sheet(5, 5)
+    scene = driven_scene(p, sensors=p.groups["fold"])
+    light, heavy = build(p, scene).model, build(p, scene).model
+    heavy.body_mass[1:] *= 3.0  # the node bodies (body 0 is the world)
+    t = np.arange(200) * scene.timestep
+    ctrl = np.sin(2 * np.pi * 3.0 * t)[:, None]
+    models = [light, heavy, light, heavy]
+    state0 = np.empty((4, mujoco.mj_stateSize(light, mujoco.mjtState.mjSTATE_FULLPHYSICS)))
+    for i, m in enumerate(models):
+        d = mujoco.MjData(m)
+        mujoco.mj_forward(m, d)
+        mujoco.mj_getState(m, d, state0[i], mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    _, sens = rollout.rollout(models, [mujoco.MjData(light)], state0,
+                              np.stack([ctrl] * 4))
+    for i, m in enumerate(models):
+        d = mujoco.MjData(m)
+        mujoco.mj_forward(m, d)
+        alone = []
+        for k in range(len(t)):
+            d.ctrl[:] = ctrl[k]
+            mujoco.mj_step(m, d)
+            alone.append(d.sensordata.copy())
+        np.testing.assert_array_equal(sens[i], np.array(alone))
+    assert not np.allclose(sens[0], sens[1])  # the masses do change the motion

@@ -81,6 +81,10 @@ enum {
 
 typedef struct {
   const mjModel* model;  // the model these parameters were read from
+  char* attr;  // a copy of that model's config attribute block of this instance
+  int nattr;   // its length, chars (-1: unknown, never matched)
+  int body0;   // the first node body
+  int model_nu;  // that model's nu (the size of tanh_u)
   int nnode, nbar, nhinge, nsensor;
   int* qadr;  // 3 * nnode, -1 for a fixed axis
   int* vadr;  // 3 * nnode
@@ -159,48 +163,33 @@ static void lattice_free(Lattice* L) {
   free(L->bar_p); free(L->bar_q); free(L->bar_l0); free(L->bar_ea); free(L->bar_inv_l0);
   free(L->hnode); free(L->h_kb); free(L->h_l0); free(L->h_K); free(L->h_phi0); free(L->h_ch);
   free(L->h_w); free(L->sensor_hinge); free(L->x); free(L->v); free(L->f); free(L->tanh_u);
+  free(L->attr);
   free(L);
 }
 
-static Lattice* lattice_new(const mjModel* m, int instance) {
-  Lattice* L = (Lattice*)calloc(1, sizeof(Lattice));
-  if (!L) return NULL;
-  L->model = m;
-  L->nnode = atoi(config(m, instance, "nnode"));
-  int body0 = atoi(config(m, instance, "node_body0"));
-  if (L->nnode <= 0 || body0 <= 0 || body0 + L->nnode > m->nbody) {
-    mju_warning("origami.lattice: bad nnode/node_body0 (%d, %d, nbody %d)", L->nnode, body0,
+// the config attribute block of `instance` in m->plugin_attr: its start and length
+// (-1 when the instances' blocks are not in order)
+static int attr_block(const mjModel* m, int instance, const char** start) {
+  int a = m->plugin_attradr[instance];
+  int b = instance + 1 < m->nplugin ? m->plugin_attradr[instance + 1] : m->npluginattr;
+  *start = m->plugin_attr + a;
+  return b >= a ? b - a : -1;
+}
+
+// the node bodies' joint addresses, reference positions and masses from m (the parts of
+// the parameters that are not in the config strings); 0 on success
+static int bind_nodes(Lattice* L, const mjModel* m) {
+  int n = L->nnode, body0 = L->body0;
+  if (n <= 0 || body0 <= 0 || body0 + n > m->nbody) {
+    mju_warning("origami.lattice: bad nnode/node_body0 (%d, %d, nbody %d)", n, body0,
                 (int)m->nbody);
-    lattice_free(L);
-    return NULL;
+    return -1;
   }
-  const char* sbars = config(m, instance, "bars");
-  const char* shinges = config(m, instance, "hinges");
-  const char* ssens = config(m, instance, "sensors");
-  int nbarnum = count_numbers(sbars), nhnum = count_numbers(shinges);
-  if (nbarnum % NBAR_FIELDS || nhnum % NHINGE_FIELDS) {
-    mju_warning("origami.lattice: bars need %d numbers each, hinges %d", NBAR_FIELDS,
-                NHINGE_FIELDS);
-    lattice_free(L);
-    return NULL;
-  }
-  L->nbar = nbarnum / NBAR_FIELDS;
-  L->nhinge = nhnum / NHINGE_FIELDS;
-  L->nsensor = count_numbers(ssens);
-  int n = L->nnode;
-  L->qadr = (int*)malloc(sizeof(int) * 3 * n);
-  L->vadr = (int*)malloc(sizeof(int) * 3 * n);
-  L->ref = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
-  L->mass = (mjtNum*)malloc(sizeof(mjtNum) * n);
-  L->x = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
-  L->v = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
-  L->f = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n);
   for (int a = 0; a < n; a++) {
     int b = body0 + a;
     if (m->body_parentid[b] != 0) {
       mju_warning("origami.lattice: node body %d is not a child of the world", b);
-      lattice_free(L);
-      return NULL;
+      return -1;
     }
     for (int c = 0; c < 3; c++) {
       L->qadr[3 * a + c] = -1;
@@ -218,12 +207,53 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
       }
       if (m->jnt_type[jnt] != mjJNT_SLIDE || c < 0 || L->qadr[3 * a + c] >= 0) {
         mju_warning("origami.lattice: node body %d needs distinct +x/+y/+z slide joints", b);
-        lattice_free(L);
-        return NULL;
+        return -1;
       }
       L->qadr[3 * a + c] = m->jnt_qposadr[jnt];
       L->vadr[3 * a + c] = m->jnt_dofadr[jnt];
     }
+  }
+  L->strain_adr = numeric_adr(m, "origami_max_strain");
+  L->excursion_adr = numeric_adr(m, "origami_max_excursion");
+  return 0;
+}
+
+static Lattice* lattice_new(const mjModel* m, int instance) {
+  Lattice* L = (Lattice*)calloc(1, sizeof(Lattice));
+  if (!L) return NULL;
+  L->model = m;
+  L->nnode = atoi(config(m, instance, "nnode"));
+  L->body0 = atoi(config(m, instance, "node_body0"));
+  const char* block;
+  L->nattr = attr_block(m, instance, &block);
+  if (L->nattr >= 0) {
+    L->attr = (char*)malloc(L->nattr + 1);
+    memcpy(L->attr, block, L->nattr);
+  }
+  const char* sbars = config(m, instance, "bars");
+  const char* shinges = config(m, instance, "hinges");
+  const char* ssens = config(m, instance, "sensors");
+  int nbarnum = count_numbers(sbars), nhnum = count_numbers(shinges);
+  if (nbarnum % NBAR_FIELDS || nhnum % NHINGE_FIELDS) {
+    mju_warning("origami.lattice: bars need %d numbers each, hinges %d", NBAR_FIELDS,
+                NHINGE_FIELDS);
+    lattice_free(L);
+    return NULL;
+  }
+  L->nbar = nbarnum / NBAR_FIELDS;
+  L->nhinge = nhnum / NHINGE_FIELDS;
+  L->nsensor = count_numbers(ssens);
+  int n = L->nnode > 0 ? L->nnode : 0;
+  L->qadr = (int*)malloc(sizeof(int) * 3 * n + 1);
+  L->vadr = (int*)malloc(sizeof(int) * 3 * n + 1);
+  L->ref = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n + 1);
+  L->mass = (mjtNum*)malloc(sizeof(mjtNum) * n + 1);
+  L->x = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n + 1);
+  L->v = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n + 1);
+  L->f = (mjtNum*)malloc(sizeof(mjtNum) * 3 * n + 1);
+  if (bind_nodes(L, m)) {
+    lattice_free(L);
+    return NULL;
   }
   int nb = L->nbar, nh = L->nhinge;
   mjtNum* buf = (mjtNum*)malloc(sizeof(mjtNum) * (nbarnum > nhnum ? nbarnum : nhnum) + 8);
@@ -256,6 +286,7 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->h_ch = (int*)malloc(sizeof(int) * nh + 1);
   L->h_w = (mjtNum*)malloc(sizeof(mjtNum) * nh + 1);
   L->tanh_u = (mjtNum*)calloc(m->nu + 1, sizeof(mjtNum));
+  L->model_nu = m->nu;
   parse_numbers(shinges, buf, nhnum);
   for (int h = 0; h < nh; h++) {
     const mjtNum* r = buf + NHINGE_FIELDS * h;
@@ -301,9 +332,23 @@ static Lattice* lattice_new(const mjModel* m, int instance) {
   L->hinge_current = strcmp(config(m, instance, "hinge_law"), "current") == 0;
   L->hinge_forces = strcmp(config(m, instance, "hinge_forces"), "off") != 0;
   L->damping_node = strcmp(config(m, instance, "damping_law"), "node") == 0;
-  L->strain_adr = numeric_adr(m, "origami_max_strain");
-  L->excursion_adr = numeric_adr(m, "origami_max_excursion");
   return L;
+}
+
+// L made to serve model m (this mjData's previous model was another one): when m's config
+// block is the one L was parsed from (the N equal models of a vector env), only the
+// node bindings are re-read; else everything is parsed anew. The result equals
+// lattice_new(m, instance) either way. Returns the Lattice to use (NULL on error).
+static Lattice* lattice_rebind(Lattice* L, const mjModel* m, int instance) {
+  const char* block;
+  int nattr = attr_block(m, instance, &block);
+  if (L->nattr >= 0 && nattr == L->nattr && m->nu == L->model_nu &&
+      memcmp(block, L->attr, nattr) == 0) {
+    L->model = m;
+    if (bind_nodes(L, m) == 0) return L;
+  }
+  lattice_free(L);
+  return lattice_new(m, instance);
 }
 
 static void gather(const Lattice* L, const mjData* d, int with_velocity) {
@@ -607,8 +652,8 @@ static void lattice_compute(const mjModel* m, mjData* d, int instance, int capab
   if (L && L->model != m) {
     // this mjData now serves another model of the same size (mujoco.rollout and
     // mujoco.batch do that with per-simulation models): re-read that model's parameters
-    lattice_free(L);
-    L = lattice_new(m, instance);
+    // (only its node bindings when its config is the same, see lattice_rebind)
+    L = lattice_rebind(L, m, instance);
     d->plugin_data[instance] = (uintptr_t)L;
   }
   if (!L) return;
