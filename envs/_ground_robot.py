@@ -32,8 +32,9 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
+from origami_mj.envs._batch import InfoColumns
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
-from origami_mj.simulation import numerical_warnings
+from origami_mj.simulation import divergence, numerical_warnings
 
 
 class GroundRobotEnv(NativeStepping, gym.Env):
@@ -85,6 +86,8 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         self.max_strain = float(max_strain)
         # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
         r.model.numeric("origami_max_strain").data[0] = self.max_strain
+        # the plugin's divergence status in data.plugin_state (0: healthy)
+        self._record = divergence.record_offset(r.model)
         n = r.n_channels
         self.action_space = spaces.Box(-float(action_limit), float(action_limit), (n,),
                                        dtype=np.float64)
@@ -149,23 +152,6 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         z = np.asarray(self.robot.targets(t), dtype=float)
         return np.array([self.robot.actuator_controls(row) for row in z])
 
-    def _diverged(self) -> str | None:
-        r = self.robot
-        d = r.data
-        if not self._ok:
-            return ("non-finite state or MuJoCo auto-reset after a numerical warning; "
-                    "reduce the timestep")
-        if numerical_warnings(d):
-            return "MuJoCo numerical warning (the state blew up); reduce the timestep"
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-            return "non-finite state; reduce the timestep"
-        trip = r.sim.divergence()
-        if trip is not None:
-            return (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
-                    f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew up; "
-                    "reduce the timestep")
-        return None
-
     def step(self, action):
         return self._native_step(action)
 
@@ -181,73 +167,135 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def _extra_obs(self) -> np.ndarray:
         return np.zeros(0)
 
+    # -- the step, batched over worlds (a single env is a batch of one) -----------------
+    # the per-world hooks are the batched ones on a batch of one
     def _prepare(self, action) -> None:
-        self._a = self._inputs(check_action(action, self.action_space))
-        self._c0 = self.robot.com()
-        self._ok = True
-        r = self.robot
-        # the whole step's rest-angle setpoints at once: the filter depends only on the
-        # command, not on the state
-        act = np.asarray(r.actuator_controls(self._a), dtype=float)
-        u = self.fold_limit.setpoints(self._u, act, r.feedback_weights, r.sample_period,
-                                      self.frame_skip)
-        self._u = u[-1]
-        # the command itself where the limit did not bind (exact), else the limited one
-        self._z = np.where(u == np.tanh(act), act, to_ctrl(u))
+        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
 
     def _chunk_control(self, j: int) -> np.ndarray:
+        return type(self)._chunk_control_batch([self], [0], j)[0]
+
+    @classmethod
+    def _prepare_batch(cls, envs, actions) -> None:
+        e0 = envs[0]
+        r0 = e0.robot
+        if type(e0)._inputs is GroundRobotEnv._inputs:
+            a = actions
+        else:
+            a = np.stack([e._inputs(x) for e, x in zip(envs, actions)])
+        # the whole step's rest-angle setpoints at once: the filter depends only on the
+        # command, not on the state
+        act = np.stack([np.asarray(e.robot.actuator_controls(x), dtype=float)
+                        for e, x in zip(envs, a)])
+        u = e0.fold_limit.setpoints(np.stack([e._u for e in envs]), act, r0.feedback_weights,
+                                    r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
+        # the command itself where the limit did not bind (exact), else the limited one
+        z = np.where(u == np.tanh(act), act, to_ctrl(u))
+        for i, e in enumerate(envs):
+            e._a = a[i]
+            e._c0 = e.robot.com()
+            e._ok = True
+            e._u = u[-1, i]
+            e._z = z[:, i]
+
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+        e0 = envs[0]
+        sel = [envs[i] for i in run]
+        rows = np.concatenate([np.stack([e.robot.data.ctrl for e in sel]),
+                               np.stack([e.robot.data.eq_active for e in sel])], axis=1)
+        rows[:, :e0.n_actuators] = np.stack([e._z[j] for e in sel])
+        return np.broadcast_to(rows[:, None], (len(sel), e0.robot.steps_per_sample,
+                                               rows.shape[1]))
+
+    @classmethod
+    def _after_chunk_batch(cls, envs, j: int, ok) -> None:
+        for e, o in zip(envs, ok):
+            e._ok = e._ok and bool(o)
+            r = e.robot
+            if e._ok and r.anchors is not None:
+                r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
+
+    def _diverged(self) -> str | None:
         r = self.robot
         d = r.data
-        row = np.concatenate([d.ctrl, d.eq_active])
-        row[:self.n_actuators] = self._z[j]
-        return np.broadcast_to(row, (r.steps_per_sample, len(row)))
+        if not self._ok:
+            return ("non-finite state or MuJoCo auto-reset after a numerical warning; "
+                    "reduce the timestep")
+        if numerical_warnings(d):
+            return "MuJoCo numerical warning (the state blew up); reduce the timestep"
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+            return "non-finite state; reduce the timestep"
+        if d.plugin_state[self._record] != 0:  # the plugin's watch latched a trip
+            trip = r.sim.divergence()
+            return (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
+                    f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew up; "
+                    "reduce the timestep")
+        return None
 
-    def _after_chunk(self, j: int, ok: bool) -> None:
-        self._ok = self._ok and ok
-        r = self.robot
-        if self._ok:
-            r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
+    @classmethod
+    def _finish_batch(cls, envs):
+        """The step's end for every world: divergence, the episode's end, the control cost
+        and the infos as columns; :meth:`_outcome_batch` (what a subclass changes) gives
+        the observations and the task's reward of the worlds that did not diverge."""
+        e0 = envs[0]
+        n = len(envs)
+        why = np.array([e._diverged() for e in envs], dtype=object)
+        diverged = np.array([w is not None for w in why], dtype=bool)
+        ended_by = np.full(n, None, dtype=object)
+        ended_by[diverged] = "diverged"
+        obs = np.zeros((n, e0.obs_dim))
+        info = InfoColumns(n)
+        # the task's reward terms before and after the control cost (the sum's order)
+        first, last = cls._outcome_batch(envs, np.flatnonzero(~diverged), obs, ended_by, info)
+        ctrl = -e0.ctrl_cost_weight * np.array([float(e._a @ e._a) for e in envs])
+        reward = first + ctrl if last is None else first + ctrl + last
+        terminated = np.array([b is not None for b in ended_by], dtype=bool)
+        info.add("terminated_by", ended_by, mask=terminated)
+        info.add("diverged", why, mask=diverged)
+        info.add("reward_ctrl", ctrl)
+        k = np.array([e._k for e in envs]) + 1
+        for e, kk in zip(envs, k.tolist()):
+            e._k = kk
+        truncated = (k >= e0.n_steps) & ~terminated
+        for e in envs:
+            if e.render_mode == "human":
+                e.render()
+        return obs, reward, terminated, truncated, info
 
-    def _finish(self):
-        r = self.robot
-        a = self._a
-        c0 = self._c0
-        info = {}
-        why = self._diverged()
-        terminated = why is not None
-        if terminated:
-            info["terminated_by"] = "diverged"
-            info["diverged"] = why
-            obs = np.zeros(self.obs_dim)
-            forward = 0.0
-            speed = 0.0
-        else:
-            c1 = r.com()
-            speed = float(np.linalg.norm(c1 - c0)) / self.dt
-            forward = self.forward_reward_weight * self._progress(c0, c1) / self.dt
-            obs = self._obs()
-            if self._upright < 0:
-                terminated = True
-                info["terminated_by"] = "flipped"
-            elif self._upright < self._fall_cos:
-                terminated = True
-                info["terminated_by"] = "fell"
-            info["com"] = c1.tolist()
-        info["com_speed"] = speed
-        info["unphysical_speed"] = bool(speed > self.speed_flag)
-        ctrl = -self.ctrl_cost_weight * float(a @ a)
-        self._gained += forward
-        fall = 0.0
-        if self.fall_forfeits_progress and info.get("terminated_by") in ("fell", "flipped"):
-            # a fall gives back what the episode gained: diving forward never pays
-            fall = -max(0.0, self._gained)
-        self._k += 1
-        truncated = self._k >= self.n_steps and not terminated
-        info.update({"reward_forward": forward, "reward_ctrl": ctrl, "reward_fall": fall,
-                     "anchored": int(r._anchor_state.sum())})
-        if self.render_mode == "human":
-            self.render()
-        return obs, forward + ctrl + fall, terminated, truncated, info
+    @classmethod
+    def _outcome_batch(cls, envs, alive, obs, ended_by, info):
+        """Observations (into ``obs[alive]``), a fall or flip (into ``ended_by``), infos,
+        and the reward terms (forward, fall) of a locomotion step."""
+        e0 = envs[0]
+        n = len(envs)
+        forward, speed, fall = np.zeros(n), np.zeros(n), np.zeros(n)
+        com = np.zeros((n, 3))
+        for i in alive:
+            e = envs[i]
+            c1 = e.robot.com()
+            com[i] = c1
+            speed[i] = float(np.linalg.norm(c1 - e._c0)) / e.dt
+            forward[i] = e.forward_reward_weight * e._progress(e._c0, c1) / e.dt
+            obs[i] = e._obs()
+            if e._upright < 0:
+                ended_by[i] = "flipped"
+            elif e._upright < e._fall_cos:
+                ended_by[i] = "fell"
+        for i, e in enumerate(envs):
+            e._gained += forward[i]
+            if e.fall_forfeits_progress and ended_by[i] in ("fell", "flipped"):
+                # a fall gives back what the episode gained: diving forward never pays
+                fall[i] = -max(0.0, e._gained)
+        has_com = np.zeros(n, dtype=bool)
+        has_com[alive] = True
+        info.add("com", com, mask=has_com, as_list=True)
+        info.add("com_speed", speed)
+        info.add("unphysical_speed", speed > e0.speed_flag)
+        info.add("reward_forward", forward)
+        info.add("reward_fall", fall)
+        info.add("anchored", np.array([int(e.robot._anchor_state.sum()) for e in envs]))
+        return forward, fall
 
     def render(self):
         if self.render_mode is None:

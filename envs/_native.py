@@ -23,6 +23,9 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
+from origami_mj.envs._actuation import check_action
+from origami_mj.envs._batch import InfoColumns
+
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
 CTRL_EQ = CTRL | int(mujoco.mjtState.mjSTATE_EQ_ACTIVE)
@@ -116,9 +119,12 @@ class WorldStepper:
 class NativeStepping:
     """Mixin: ``step`` through chunks on a :class:`WorldStepper` of the env's own.
 
-    The env provides ``_world()`` -> (model, data), ``n_chunks``, ``control_spec``,
-    ``_prepare(action)``, ``_chunk_control(j)`` -> (nstep, ncontrol),
-    ``_after_chunk(j, ok)`` and ``_finish()`` -> the step's 5-tuple.
+    The env provides ``_world()`` -> (model, data), ``n_chunks``, ``control_spec``, and
+    either the per-world hooks ``_prepare(action)``, ``_chunk_control(j)`` -> (nstep,
+    ncontrol), ``_after_chunk(j, ok)`` and ``_finish()`` -> the step's 5-tuple, or the
+    batched class-level hooks below over a list of worlds built from the same arguments
+    (the defaults call the per-world ones). :meth:`_step_worlds` runs them: the vector
+    env for its N worlds, a single env for itself (N = 1), so the two run the same code.
     """
 
     n_chunks = 1
@@ -131,12 +137,48 @@ class NativeStepping:
         return s
 
     def _native_step(self, action):
-        self._prepare(action)
-        m, d = self._world()
-        ok = True
-        for j in range(self.n_chunks):
-            if ok:
-                c = self._chunk_control(j)
-                ok = bool(self._stepper().step([m], [d], c[None], self.control_spec)[0])
-            self._after_chunk(j, ok)
-        return self._finish()
+        a = check_action(action, self.action_space)
+        obs, reward, terminated, truncated, info = self._step_worlds(
+            [self], a[None], self._stepper())
+        info = info.world(0) if isinstance(info, InfoColumns) else info[0]
+        return obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]), info
+
+    @classmethod
+    def _step_worlds(cls, envs, actions: np.ndarray, stepper: WorldStepper):
+        """One env step of the worlds ``envs`` (instances of this class) under their
+        checked ``actions`` (n, ...): (obs (n, obs_dim), rewards (n,), terminated (n,),
+        truncated (n,), infos: :class:`InfoColumns` or a list of dicts)."""
+        cls._prepare_batch(envs, actions)
+        e0 = envs[0]
+        ok = np.ones(len(envs), dtype=bool)
+        for j in range(e0.n_chunks):
+            run = np.flatnonzero(ok)
+            if run.size:
+                ctrl = cls._chunk_control_batch(envs, run, j)
+                worlds = [envs[i]._world() for i in run]
+                ok[run] = stepper.step([w[0] for w in worlds], [w[1] for w in worlds], ctrl,
+                                       e0.control_spec)
+            cls._after_chunk_batch(envs, j, ok)
+        return cls._finish_batch(envs)
+
+    @classmethod
+    def _prepare_batch(cls, envs, actions) -> None:
+        for e, a in zip(envs, actions):
+            e._prepare(a)
+
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+        """(len(run), nstep, ncontrol): chunk j's controls of the worlds ``envs[run]``."""
+        return np.stack([envs[i]._chunk_control(j) for i in run])
+
+    @classmethod
+    def _after_chunk_batch(cls, envs, j: int, ok: np.ndarray) -> None:
+        for e, o in zip(envs, ok):
+            e._after_chunk(j, bool(o))
+
+    @classmethod
+    def _finish_batch(cls, envs):
+        out = [e._finish() for e in envs]
+        return (np.stack([o[0] for o in out]), np.array([o[1] for o in out], dtype=float),
+                np.array([o[2] for o in out], dtype=bool),
+                np.array([o[3] for o in out], dtype=bool), [o[4] for o in out])

@@ -25,6 +25,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from origami_mj.envs._actuation import check_actions
+from origami_mj.envs._batch import InfoColumns
 from origami_mj.envs._native import WorldStepper
 
 
@@ -89,33 +90,33 @@ class NativeVectorEnv(VectorEnv):
         terminated = np.zeros(n, dtype=bool)
         truncated = np.zeros(n, dtype=bool)
         infos = {}
+        same_step = self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
         live = np.flatnonzero(~self._needs_reset)
+        if live.size:
+            # every live world at once through the env class's batched hooks
+            worlds = [self.envs[i] for i in live]
+            obs, rewards[live], terminated[live], truncated[live], step_infos = \
+                type(worlds[0])._step_worlds(worlds, a[live], self._stepper)
+            self._obs[live] = obs
+            columns = isinstance(step_infos, InfoColumns)
+            if columns:
+                step_infos.scatter(infos, live, n)
+            for k, i in enumerate(live):
+                done = terminated[i] or truncated[i]
+                if columns and not (done and same_step):
+                    continue
+                info = step_infos.world(k) if columns else step_infos[k]
+                if done and same_step:
+                    # the terminal observation and info; the reset's observation returned
+                    extra = {"final_obs": obs[k], "final_info": dict(info)}
+                    self._obs[i], reset_info = self.envs[i].reset()
+                    extra.update({key: v for key, v in reset_info.items() if key not in info})
+                    info = extra if columns else {**info, **extra}
+                infos = self._add_info(infos, info, i)
         for i in np.flatnonzero(self._needs_reset):  # NEXT_STEP: reset, ignore the action
             self._obs[i], info = self.envs[i].reset()
             infos = self._add_info(infos, info, i)
-        for i in live:
-            self.envs[i]._prepare(a[i])
-        ok = np.ones(n, dtype=bool)
-        for j in range(self.envs[0].n_chunks):
-            run = [i for i in live if ok[i]]
-            if run:
-                ctrl = np.stack([self.envs[i]._chunk_control(j) for i in run])
-                worlds = [self.envs[i]._world() for i in run]
-                res = self._stepper.step([w[0] for w in worlds], [w[1] for w in worlds], ctrl,
-                                         self.envs[0].control_spec)
-                ok[run] = res
-            for i in live:
-                self.envs[i]._after_chunk(j, bool(ok[i]))
-        for i in live:
-            obs, rewards[i], terminated[i], truncated[i], info = self.envs[i]._finish()
-            if (terminated[i] or truncated[i]) and \
-                    self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP:
-                info = {**info, "final_obs": obs, "final_info": dict(info)}
-                obs, reset_info = self.envs[i].reset()
-                info.update({k: v for k, v in reset_info.items() if k not in info})
-            self._obs[i] = obs
-            infos = self._add_info(infos, info, i)
-        if self.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP:
+        if not same_step:
             self._needs_reset = terminated | truncated
         return self._obs.copy(), rewards, terminated, truncated, infos
 

@@ -132,27 +132,23 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         self._u = np.zeros(self.n_actuators)
         return self._obs(), {"tip": r.tip_position().tolist()}
 
-    def _finish(self):
-        r = self.robot
-        a = self._a
-        info = {}
-        why = self._diverged()
-        terminated = why is not None
-        if terminated:
-            info["terminated_by"] = "diverged"
-            info["diverged"] = why
-            obs = np.zeros(self.obs_dim)
-            dist = float("nan")
-            reward_dist = 0.0
-        else:
-            obs = self._obs()
-            dist = float(np.linalg.norm(obs[-3:]))
-            reward_dist = -self.distance_reward_weight * dist
-            info["tip"] = r.tip_position().tolist()
-        ctrl = -self.ctrl_cost_weight * float(a @ a)
-        self._k += 1
-        truncated = self._k >= self.n_steps and not terminated
-        info.update({"distance": dist, "reward_distance": reward_dist, "reward_ctrl": ctrl})
-        if self.render_mode == "human":
-            self.render()
-        return obs, reward_dist + ctrl, terminated, truncated, info
+    @classmethod
+    def _outcome_batch(cls, envs, alive, obs, ended_by, info):
+        """Observations, the tip's distance to the target and its reward (the shared
+        divergence and control-cost parts are :meth:`GroundRobotEnv._finish_batch`'s)."""
+        n = len(envs)
+        dist = np.full(n, np.nan)
+        reward = np.zeros(n)
+        tip = np.zeros((n, 3))
+        for i in alive:
+            e = envs[i]
+            obs[i] = e._obs()
+            dist[i] = float(np.linalg.norm(obs[i, -3:]))
+            reward[i] = -e.distance_reward_weight * dist[i]
+            tip[i] = e.robot.tip_position()
+        has_tip = np.zeros(n, dtype=bool)
+        has_tip[alive] = True
+        info.add("tip", tip, mask=has_tip, as_list=True)
+        info.add("distance", dist)
+        info.add("reward_distance", reward)
+        return reward, None

@@ -25,10 +25,12 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, to_ctrl
+from origami_mj.envs._batch import InfoColumns
 from origami_mj.envs._native import NativeStepping
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
 from origami_mj.reservoir.sheet import baseline_pattern
+from origami_mj.simulation import divergence
 
 # name -> (number of fed-back outputs, target function of time (T,) -> (T, k), has input)
 TASKS = {
@@ -163,6 +165,8 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         self.max_strain = float(max_strain)
         # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
         self.sim.model.numeric("origami_max_strain").data[0] = self.max_strain
+        # the plugin's divergence status in data.plugin_state (0: healthy)
+        self._record = divergence.record_offset(self.sim.model)
         self._u = np.zeros(n_out)
         self.render_mode = render_mode
         self.width, self.height = int(width), int(height)
@@ -189,45 +193,74 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     def _world(self):
         return self.sim.model, self.sim.data
 
+    # -- the step, batched over worlds (a single env is a batch of one) -----------------
+    # the per-world hooks are the batched ones on a batch of one
     def _prepare(self, action) -> None:
-        self._a = check_action(action, self.action_space)
+        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
 
     def _chunk_control(self, j: int) -> np.ndarray:
-        a = self._a
-        u = self.fold_limit.step(self._u, a, self._w, self.sample_period)
-        self._u = u
-        ctrl = np.zeros(self.sim.model.nu)
+        return type(self)._chunk_control_batch([self], [0], j)[0]
+
+    @classmethod
+    def _prepare_batch(cls, envs, actions) -> None:
+        for e, a in zip(envs, actions):
+            e._a = a
+
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+        e0 = envs[0]
+        sel = [envs[i] for i in run]
+        a = np.stack([e._a for e in sel])
+        u = e0.fold_limit.setpoints(np.stack([e._u for e in sel]), a, e0._w,
+                                    e0.sample_period, 1)[0]
+        for e, row in zip(sel, u):
+            e._u = row
+        ctrl = np.zeros((len(sel), e0.sim.model.nu))
         # the command itself where the limit did not bind (exact), else the limited one
-        ctrl[self._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
-        return np.broadcast_to(ctrl, (self.frame_skip, len(ctrl)))
+        ctrl[:, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
+        return np.broadcast_to(ctrl[:, None], (len(sel), e0.frame_skip, ctrl.shape[1]))
 
-    def _after_chunk(self, j: int, ok: bool) -> None:
-        self._ok = ok
+    @classmethod
+    def _after_chunk_batch(cls, envs, j: int, ok) -> None:
+        for e, o in zip(envs, ok):
+            e._ok = bool(o)
 
-    def _finish(self):
-        action = self._a
-        target = self.targets[self._k]
-        info = {"rewarded_target": target.copy(), "time": self._k * self.sample_period}
-        terminated = False
-        if not self._ok:
-            terminated = True
-            info["diverged"] = ("non-finite state or MuJoCo auto-reset after a numerical "
-                                "warning; reduce the timestep")
-        elif self.sim.divergence() is not None:
-            # the plugin's watch, checked at every physics step against max_strain
-            trip = self.sim.divergence()
-            terminated = True
-            info["diverged"] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
-                                f"{trip.crease}, worst bar {trip.bar}, strain {trip.strain:+.3g}): "
-                                "the sheet blew up; reduce the timestep")
-        tracking = -float(np.sum((action - target) ** 2))
-        info["reward_tracking"] = tracking
-        self._k += 1
-        info["target"] = self.targets[min(self._k, self.n_steps)].copy()
-        truncated = self._k >= self.n_steps and not terminated
-        if self.render_mode == "human":
-            self.render()
-        return self._obs(), tracking, terminated, truncated, info
+    @classmethod
+    def _finish_batch(cls, envs):
+        e0 = envs[0]
+        n = len(envs)
+        a = np.stack([e._a for e in envs])
+        k = np.array([e._k for e in envs])
+        target = e0.targets[k]
+        why = np.full(n, None, dtype=object)
+        for i, e in enumerate(envs):
+            if not e._ok:
+                why[i] = ("non-finite state or MuJoCo auto-reset after a numerical "
+                          "warning; reduce the timestep")
+            elif e.sim.data.plugin_state[e._record] != 0:
+                # the plugin's watch, checked at every physics step against max_strain
+                trip = e.sim.divergence()
+                why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
+                          f"{trip.crease}, worst bar {trip.bar}, strain {trip.strain:+.3g}): "
+                          "the sheet blew up; reduce the timestep")
+        terminated = np.array([w is not None for w in why], dtype=bool)
+        tracking = -np.sum((a - target) ** 2, axis=1)
+        k1 = k + 1
+        for e, kk in zip(envs, k1.tolist()):
+            e._k = kk
+        info = InfoColumns(n)
+        info.add("rewarded_target", target)
+        info.add("time", k * e0.sample_period)
+        info.add("diverged", why, mask=terminated)
+        info.add("reward_tracking", tracking)
+        info.add("target", e0.targets[np.minimum(k1, e0.n_steps)])
+        truncated = (k1 >= e0.n_steps) & ~terminated
+        ns = len(e0._sensor_idx)
+        obs = np.stack([e.sim.data.sensordata[:ns] for e in envs]).astype(np.float64)
+        for e in envs:
+            if e.render_mode == "human":
+                e.render()
+        return obs, tracking, terminated, truncated, info
 
     def _obs(self) -> np.ndarray:
         # the plugin's sensor (continuous angles, computed in C at the POS stage) of the

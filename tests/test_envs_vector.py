@@ -15,6 +15,7 @@ SHORT = {
     "origami_mj/MiuraReservoir-v0": dict(rows=5, cols=5, episode_seconds=0.1),
     "origami_mj/MiuraCrawler-v0": dict(episode_seconds=0.2),
     "origami_mj/OrigamiQuadruped-v0": dict(episode_seconds=0.2),
+    "origami_mj/OrigamiManipulator-v0": dict(episode_seconds=0.2),
 }
 
 
@@ -56,6 +57,64 @@ def test_vector_env_equals_single_envs_across_an_autoreset(env_id):
         moved = max(moved, float(np.abs(ov - os_).max()))
     assert resets >= n  # every world crossed an autoreset
     assert moved > 1e-6  # and the worlds did move
+    venv.close()
+
+
+def _trip_early(env):
+    """Make this world's plugin watch trip at its first step (a bar strain bound no
+    motion stays under): the world ends as diverged while the others go on."""
+    m = env._world()[0]
+    m.numeric("origami_max_strain").data[0] = 1e-12
+
+
+@pytest.mark.parametrize("mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP])
+@pytest.mark.parametrize("env_id", ["origami_mj/MiuraReservoir-v0",
+                                    "origami_mj/OrigamiManipulator-v0",
+                                    "origami_mj/MiuraCrawler-v0"])
+def test_one_world_diverges_while_the_others_go_on_in_both_autoreset_modes(env_id, mode):
+    """World 1 diverges at its first step (and again after each reset); worlds 0 and 2
+    run on across their own truncation: every world equals its single env, the
+    diverged world's info names the plugin's trip, and SAME_STEP returns each ended
+    world's reset observation with its terminal one in ``final_obs``."""
+    n = 3
+    kw = SHORT[env_id]
+    venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point",
+                        autoreset_mode=mode, **kw)
+    singles = [gym.make(env_id, **kw).unwrapped for _ in range(n)]
+    _trip_early(venv.envs[1])
+    _trip_early(singles[1])
+    sp = venv.single_action_space
+    steps = singles[0].n_steps + 2
+    acts = np.random.default_rng(2).uniform(sp.low, sp.high, (steps, n, *sp.shape))
+    venv.reset(seed=5)
+    for i, e in enumerate(singles):
+        e.reset(seed=5 + i)
+    need = [False] * n
+    diverged = truncations = 0
+    for t in range(steps):
+        ov, rv, tv, trv, info = venv.step(acts[t])
+        for i, e in enumerate(singles):
+            if need[i]:  # NEXT_STEP: this step resets world i
+                o, r, te, tr = e.reset()[0], 0.0, False, False
+            else:
+                o, r, te, tr, si = e.step(acts[t, i])
+                if te or tr:
+                    if mode == AutoresetMode.SAME_STEP:
+                        np.testing.assert_allclose(info["final_obs"][i], o, atol=1e-9,
+                                                   rtol=0)
+                        assert info["final_info"]["_reward_ctrl" if "reward_ctrl" in si
+                                                  else "_reward_tracking"][i]
+                        o = e.reset()[0]
+                if te:
+                    assert info["_diverged"][i] and info["diverged"][i] == si["diverged"]
+                    assert "strain past max_strain" in si["diverged"]
+            np.testing.assert_allclose(ov[i], o, atol=1e-9, rtol=0)
+            assert abs(rv[i] - r) <= 1e-9 and tv[i] == te and trv[i] == tr
+            need[i] = (te or tr) and mode == AutoresetMode.NEXT_STEP
+        diverged += int(tv[1])
+        truncations += int(trv[0]) + int(trv[2])
+        assert not tv[0] and not tv[2]
+    assert diverged >= 2 and truncations >= 2
     venv.close()
 
 

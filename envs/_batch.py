@@ -1,0 +1,92 @@
+"""What the batched env hooks share: step infos held as columns, and state read from N
+worlds at once.
+
+A vector env's step used to build one info dict per world and merge them key by key
+(Gymnasium's ``VectorEnv._add_info``), and every world computed its observation and
+reward with its own small numpy calls. The batched hooks (:class:`~origami_mj.envs.
+_native.NativeStepping`) compute them for all stepped worlds with one numpy call per
+quantity; :class:`InfoColumns` holds the infos as one array per key, which the vector
+env hands on in Gymnasium's batched form and a single env (N = 1, the same code) turns
+back into its dict.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class InfoColumns:
+    """Step infos of n worlds, one array per key (row i: world i).
+
+    ``add(name, values, mask=None, as_list=False)``: ``values`` has n rows; ``mask``
+    (bool, n) marks the worlds that have the key (None: all); ``as_list``: a single env
+    reports the row as a list (else a row of a 2-D column is an array, a scalar a Python
+    number or the object itself).
+    """
+
+    def __init__(self, n: int):
+        self.n = int(n)
+        self.cols: dict[str, tuple[np.ndarray, np.ndarray | None, bool]] = {}
+
+    def add(self, name: str, values, mask=None, as_list: bool = False) -> None:
+        v = values if isinstance(values, np.ndarray) else np.asarray(values)
+        if len(v) != self.n:
+            raise ValueError(f"info column {name!r} has {len(v)} rows: must have {self.n}")
+        self.cols[name] = (v, None if mask is None else np.asarray(mask, dtype=bool), as_list)
+
+    def world(self, i: int) -> dict:
+        """World i's info as a single env reports it."""
+        out = {}
+        for k, (v, m, as_list) in self.cols.items():
+            if m is not None and not m[i]:
+                continue
+            x = v[i]
+            if as_list:
+                out[k] = x.tolist()
+            elif isinstance(x, np.ndarray):
+                out[k] = x.copy()
+            elif isinstance(x, np.generic):
+                out[k] = x.item()
+            else:
+                out[k] = x
+        return out
+
+    def scatter(self, infos: dict, rows: np.ndarray, num_envs: int) -> dict:
+        """Write the columns into Gymnasium's vector info form (``infos[k]``: an array
+        over all ``num_envs`` worlds, ``infos["_" + k]``: which have it), these worlds
+        being ``rows`` of the vector env."""
+        for k, (v, m, _) in self.cols.items():
+            if v.dtype == object:
+                full = np.full(num_envs, None, dtype=object)
+            else:
+                full = np.zeros((num_envs, *v.shape[1:]), dtype=v.dtype)
+            mask = np.zeros(num_envs, dtype=bool)
+            if m is None:
+                full[rows] = v
+                mask[rows] = True
+            else:
+                full[rows[m]] = v[m]
+                mask[rows[m]] = True
+            infos[k] = full
+            infos["_" + k] = mask
+        return infos
+
+
+def node_positions(sims) -> np.ndarray:
+    """(n, nodes, 3) node positions, m, of n :class:`~origami_mj.simulation.
+    LatticeSimulation` s of one pattern (what each one's ``node_positions`` gives)."""
+    s0 = sims[0]
+    free, adr = s0._free, s0._qadr[s0._free]
+    q = np.stack([s.data.qpos for s in sims])
+    x = np.repeat(s0.pattern.nodes[None], len(sims), axis=0)
+    x[:, free] += q[:, adr]
+    return x
+
+
+def node_velocities(sims) -> np.ndarray:
+    """(n, nodes, 3) node velocities, m/s (what each one's ``node_velocities`` gives)."""
+    s0 = sims[0]
+    free, adr = s0._free, s0._qadr[s0._free]
+    v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
+    v[:, free] = np.stack([s.data.qvel for s in sims])[:, adr]
+    return v
