@@ -15,6 +15,8 @@ A two-process gain well under 2x on ``hash`` means the two vCPUs share a physica
 (or the host throttles them): no threading can beat it.
 
     .venv/bin/python benchmarks/core_scaling.py --json      # ~1 min on an idle machine
+    .venv/bin/python benchmarks/core_scaling.py --env MiuraReservoir-v0 --num-worlds 32 \
+        --nstep 5 --rounds 400 --hash-rounds 10 --distinct-models --json   # a vector env's case
 """
 
 from __future__ import annotations
@@ -45,15 +47,21 @@ def _rollout_setup(env_id: str, n: int, nstep: int):
     return m, np.tile(x0, (n, 1)), np.tile(d.ctrl, (n, nstep, 1))
 
 
-def _rollout_work(env_id: str, n: int, nstep: int, nthread: int, rounds: int) -> None:
+def _rollout_work(env_id: str, n: int, nstep: int, nthread: int, rounds: int,
+                  distinct: bool = False) -> None:
+    import copy
+
     import mujoco
     from mujoco import rollout
 
     m, init, ctrl = _rollout_setup(env_id, n, nstep)
     data = [mujoco.MjData(m) for _ in range(nthread)]
+    # distinct: one model per world, as a vector env has (each world's own env): each
+    # world switches the thread's MjData to another model
+    models = [copy.copy(m) for _ in range(n)] if distinct else [m] * n
     with rollout.Rollout(nthread=nthread) as r:
         for _ in range(rounds):
-            r.rollout([m] * n, data, init, ctrl, nstep=nstep, skip_checks=True)
+            r.rollout(models, data, init, ctrl, nstep=nstep, skip_checks=True)
 
 
 def _timed(target, args, processes: int) -> float:
@@ -70,16 +78,18 @@ def _timed(target, args, processes: int) -> float:
     return time.perf_counter() - t
 
 
-def measure(env_id: str, hash_rounds: int, n: int, nstep: int, rounds: int) -> dict:
+def measure(env_id: str, hash_rounds: int, n: int, nstep: int, rounds: int,
+            distinct: bool = False) -> dict:
     # spawn start-up (imports) is inside each time; it is paid by both variants, so the
     # work is sized to take many seconds
     h1 = _timed(_hash_work, (hash_rounds,), 1)
     h2 = _timed(_hash_work, (hash_rounds,), 2)
-    r1 = _timed(_rollout_work, (env_id, n, nstep, 1, rounds), 1)
-    r2 = _timed(_rollout_work, (env_id, n, nstep, 1, rounds), 2)
-    t2 = _timed(_rollout_work, (env_id, 2 * n, nstep, 2, rounds), 1)
+    r1 = _timed(_rollout_work, (env_id, n, nstep, 1, rounds, distinct), 1)
+    r2 = _timed(_rollout_work, (env_id, n, nstep, 1, rounds, distinct), 2)
+    t2 = _timed(_rollout_work, (env_id, 2 * n, nstep, 2, rounds, distinct), 1)
     return {
         "env": env_id, "cpus": os.cpu_count(), "load_average": os.getloadavg(),
+        "num_worlds_per_thread": n, "nstep": nstep, "distinct_models": distinct,
         "hash_seconds_1proc": h1, "hash_seconds_2proc": h2,
         "hash_two_process_gain": 2 * h1 / h2,
         "rollout_seconds_1proc": r1, "rollout_seconds_2proc": r2,
@@ -96,9 +106,12 @@ def main(argv=None) -> int:
     ap.add_argument("--num-worlds", type=count(1), default=8, help="worlds per thread")
     ap.add_argument("--nstep", type=count(1), default=400, help="physics steps per rollout")
     ap.add_argument("--rounds", type=count(1), default=20, help="rollouts per worker")
+    ap.add_argument("--distinct-models", action="store_true",
+                    help="one model per world (a vector env's case), not one shared")
     ap.add_argument("--json", action="store_true", help="print the numbers as JSON")
     args = ap.parse_args(argv)
-    res = measure(args.env, args.hash_rounds, args.num_worlds, args.nstep, args.rounds)
+    res = measure(args.env, args.hash_rounds, args.num_worlds, args.nstep, args.rounds,
+                  args.distinct_models)
     if args.json:
         print(json.dumps(res, indent=1))
     else:

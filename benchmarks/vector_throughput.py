@@ -35,7 +35,7 @@ import numpy as np
 import origami_mj.envs  # noqa: F401
 
 IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraCrawler-v0",
-       "OrigamiQuadruped-v0"]
+       "OrigamiManipulator-v0", "OrigamiQuadruped-v0"]
 
 
 def _best_time(step, n_steps):
@@ -57,22 +57,28 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
     single.reset(seed=0)
     a1 = rng.uniform(single.action_space.low, single.action_space.high,
                      single.action_space.shape)
-    vecs = {}
-    for nt in (1, threads):
-        v = gym.make_vec(full, num_envs=num_envs, vectorization_mode="vector_entry_point",
-                         nthread=nt, **kwargs)
-        v.reset(seed=0)
-        acts = rng.uniform(v.single_action_space.low, v.single_action_space.high,
-                           (num_envs, *v.single_action_space.shape))
-        vecs[nt] = (v, acts)
+    # one vector env, stepped on a 1-thread and a ``threads``-thread pool in turn (the
+    # same worlds: building N worlds twice took minutes for the reservoir's settled sheet)
+    from origami_mj.envs._native import WorldStepper
+
+    v = gym.make_vec(full, num_envs=num_envs, vectorization_mode="vector_entry_point",
+                     nthread=threads, **kwargs)
+    v.reset(seed=0)
+    acts = rng.uniform(v.single_action_space.low, v.single_action_space.high,
+                       (num_envs, *v.single_action_space.shape))
+    steppers = {threads: v._stepper, 1: WorldStepper(v.envs[0]._world()[0], nthread=1)}
+
+    def vec_step(nt):
+        v._stepper = steppers[nt]
+        v.step(acts)
+
     settings = {"single": (lambda: single.step(a1), 4 * n_steps),
-                "vector_1": (lambda: vecs[1][0].step(vecs[1][1]), n_steps),
-                "vector_n": (lambda: vecs[threads][0].step(vecs[threads][1]), n_steps)}
+                "vector_1": (lambda: vec_step(1), n_steps),
+                "vector_n": (lambda: vec_step(threads), n_steps)}
     best = {k: np.inf for k in settings}
     cpu = {k: np.inf for k in settings}
     overhead = overhead_1 = np.inf
-    stepper = vecs[threads][0]._stepper
-    stepper_1 = vecs[1][0]._stepper
+    stepper, stepper_1 = steppers[threads], steppers[1]
     for _ in range(rounds):
         for k, (f, n) in settings.items():
             f()  # warm
@@ -85,8 +91,8 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
             if k == "vector_1":
                 overhead_1 = min(overhead_1, t * n / (stepper_1.physics_seconds - phys1))
             best[k] = min(best[k], t)
-    for v, _ in vecs.values():
-        v.close()
+    steppers[1].close()
+    v.close()
     single.close()
     return {"env": env_id, "num_envs": num_envs, "threads": threads,
             "loadavg_1min": os.getloadavg()[0],

@@ -108,7 +108,12 @@ class GroundRobotEnv(NativeStepping, gym.Env):
 
     def _normal_z(self, x) -> float:
         f = self._faces
-        n = np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]).sum(axis=0)
+        p = x[f[:, 0]]
+        a, b = x[f[:, 1]] - p, x[f[:, 2]] - p
+        # np.cross's products and differences written out (the same numbers; np.cross's
+        # axis handling cost more than the arithmetic on these short arrays)
+        n = np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                      a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1).sum(axis=0)
         return float(n[2] / (np.linalg.norm(n) + 1e-300))
 
     def _world(self):
