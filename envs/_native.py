@@ -59,8 +59,9 @@ class WorldStepper:
         if n == 1 and np.all(controls[0] == controls[0, :1]):
             return self._step_direct(models[0], datas[0], controls[0], control_spec)
         init, warm, state_buf, sens_buf = self._buffers_for(n, nstep)
-        for i, (m, d) in enumerate(zip(models, datas)):
-            mujoco.mj_getState(m, d, init[i], STATE)
+        get_state = mujoco.mj_getState
+        for m, d, row in zip(models, datas, init):
+            get_state(m, d, row, STATE)
         kw = dict(control_spec=control_spec, nstep=nstep, initial_warmstart=warm,
                   skip_checks=True, state=state_buf, sensordata=sens_buf)
         controls = np.ascontiguousarray(controls, dtype=np.float64)
@@ -74,12 +75,17 @@ class WorldStepper:
         t_expect = init[:, 0] + nstep * models[0].opt.timestep
         ok = (np.all(np.isfinite(last), axis=1) & np.all(np.isfinite(sens[:, -1]), axis=1)
               & (np.abs(last[:, 0] - t_expect) < 1e-6 * max(1.0, float(np.max(t_expect)))))
-        for i, (m, d) in enumerate(zip(models, datas)):
-            if ok[i]:
-                mujoco.mj_setState(m, d, last[i], STATE)
-                d.sensordata[:] = sens[i, -1]
-                if control_spec & CTRL:
-                    d.ctrl[:] = controls[i, -1, :m.nu]
+        # the loop runs once per world per chunk: locals, rows and no per-world branching
+        set_state = mujoco.mj_setState
+        copyto = np.copyto
+        last_sens = sens[:, -1]
+        last_ctrl = controls[:, -1, :models[0].nu] if control_spec & CTRL else None
+        for i in np.flatnonzero(ok).tolist():
+            m, d = models[i], datas[i]
+            set_state(m, d, last[i], STATE)
+            copyto(d.sensordata, last_sens[i])
+            if last_ctrl is not None:
+                copyto(d.ctrl, last_ctrl[i])
         return ok
 
     def _buffers_for(self, n: int, nstep: int):
