@@ -32,7 +32,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
-from origami_mj.envs._batch import InfoColumns
+from origami_mj.envs._batch import InfoColumns, node_positions
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
 from origami_mj.simulation import divergence, numerical_warnings
 
@@ -196,12 +196,22 @@ class GroundRobotEnv(NativeStepping, gym.Env):
                                     r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
         # the command itself where the limit did not bind (exact), else the limited one
         z = np.where(u == np.tanh(act), act, to_ctrl(u))
+        c0 = cls._com_batch(envs)
         for i, e in enumerate(envs):
             e._a = a[i]
-            e._c0 = e.robot.com()
+            e._c0 = c0[i]
             e._ok = True
             e._u = u[-1, i]
             e._z = z[:, i]
+
+    @staticmethod
+    def _com_batch(envs, x=None) -> np.ndarray:
+        """(n, 3) centres of mass of the worlds' vertices, m (``x``: their node positions,
+        if at hand)."""
+        r0 = envs[0].robot
+        if x is None:
+            x = node_positions([e.robot.sim for e in envs])
+        return np.matmul(r0._masses, x) / r0._masses.sum()
 
     @classmethod
     def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
@@ -276,10 +286,11 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         n = len(envs)
         forward, speed, fall = np.zeros(n), np.zeros(n), np.zeros(n)
         com = np.zeros((n, 3))
+        if alive.size:
+            com[alive] = cls._com_batch([envs[i] for i in alive])
         for i in alive:
             e = envs[i]
-            c1 = e.robot.com()
-            com[i] = c1
+            c1 = com[i]
             speed[i] = float(np.linalg.norm(c1 - e._c0)) / e.dt
             forward[i] = e.forward_reward_weight * e._progress(e._c0, c1) / e.dt
             obs[i] = e._obs()

@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.envs._batch import node_positions
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.manipulator import TRAJECTORIES, OrigamiManipulator
 
@@ -140,12 +141,21 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         dist = np.full(n, np.nan)
         reward = np.zeros(n)
         tip = np.zeros((n, 3))
-        for i in alive:
-            e = envs[i]
-            obs[i] = e._obs()
-            dist[i] = float(np.linalg.norm(obs[i, -3:]))
-            reward[i] = -e.distance_reward_weight * dist[i]
-            tip[i] = e.robot.tip_position()
+        if alive.size:
+            live = [envs[i] for i in alive]
+            e0 = live[0]
+            r0 = e0.robot
+            # what _obs gives, for all the worlds at once
+            tip[alive] = node_positions([e.robot.sim for e in live])[:, r0.tip_node]
+            ns = len(r0.sensors)
+            phi = np.stack([e.robot.data.sensordata[:ns] for e in live])
+            target = (np.broadcast_to(e0.target, (len(live), 3)) if e0.task == "reach" else
+                      np.stack([e.current_target() for e in live]))
+            o = np.concatenate([phi - e0._rest, tip[alive] - e0.center, target - tip[alive]],
+                               axis=1)
+            obs[alive] = o
+            dist[alive] = np.sqrt(np.sum(o[:, -3:] ** 2, axis=1))
+            reward[alive] = -e0.distance_reward_weight * dist[alive]
         has_tip = np.zeros(n, dtype=bool)
         has_tip[alive] = True
         info.add("tip", tip, mask=has_tip, as_list=True)
