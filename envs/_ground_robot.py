@@ -12,7 +12,8 @@ controller's update rate), and the crease moment is bounded because |W tanh(z)| 
 The text has no prototype of these robots; the default rate is twice the peak rest-angle
 rate of the robot's own teacher gait (``gait_fold_rate``), an actuator sized for the gait
 with a 2x margin. The physics runs through ``mujoco.rollout``, one chunk per sample
-period with the anchors' ``eq_active`` in the control vector; the anchors and the
+period with the anchors' ``eq_active`` in the control vector (one chunk per env step
+for a robot without anchors); the anchors and the
 observation read the crease sensors of the period's last physics step (one timestep of
 sensor latency), so the single env and the vector env run the same code.
 ``info["unphysical_speed"]`` flags a centre-of-mass speed above ``max_fold_rate`` times
@@ -75,7 +76,12 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         span = np.ptp(r.pattern.nodes, axis=0).max()
         self.speed_flag = float(self.fold_limit.max_rate * span)
         self.frame_skip = int(frame_skip)
-        self.n_chunks = self.frame_skip
+        # one chunk per sample period where the anchors switch between periods; a robot
+        # without anchors has nothing to do between them: one chunk holds the whole step,
+        # one state round trip per world instead of frame_skip (the solver's warm start
+        # then carries over between periods instead of starting at zero: no difference
+        # without constraints, as in the manipulator)
+        self.n_chunks = self.frame_skip if r.anchors is not None else 1
         self.control_spec = CTRL_EQ
         self.dt = self.frame_skip * r.sample_period
         self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
@@ -219,9 +225,14 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         sel = [envs[i] for i in run]
         rows = np.concatenate([np.stack([e.robot.data.ctrl for e in sel]),
                                np.stack([e.robot.data.eq_active for e in sel])], axis=1)
-        rows[:, :e0.n_actuators] = np.stack([e._z[j] for e in sel])
-        return np.broadcast_to(rows[:, None], (len(sel), e0.robot.steps_per_sample,
-                                               rows.shape[1]))
+        sps, na = e0.robot.steps_per_sample, e0.n_actuators
+        if e0.n_chunks == e0.frame_skip:  # chunk j is sample period j
+            rows[:, :na] = np.stack([e._z[j] for e in sel])
+            return np.broadcast_to(rows[:, None], (len(sel), sps, rows.shape[1]))
+        # the whole step: each period's controls held for its physics steps
+        out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
+        out[:, :, :na] = np.repeat(np.stack([e._z for e in sel]), sps, axis=1)
+        return out
 
     @classmethod
     def _after_chunk_batch(cls, envs, j: int, ok) -> None:
@@ -232,21 +243,30 @@ class GroundRobotEnv(NativeStepping, gym.Env):
                 r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
 
     def _diverged(self) -> str | None:
-        r = self.robot
-        d = r.data
-        if not self._ok:
-            return ("non-finite state or MuJoCo auto-reset after a numerical warning; "
-                    "reduce the timestep")
-        if numerical_warnings(d):
-            return "MuJoCo numerical warning (the state blew up); reduce the timestep"
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-            return "non-finite state; reduce the timestep"
-        if d.plugin_state[self._record] != 0:  # the plugin's watch latched a trip
-            trip = r.sim.divergence()
-            return (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
-                    f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew up; "
-                    "reduce the timestep")
-        return None
+        return type(self)._diverged_batch([self])[0]
+
+    @classmethod
+    def _diverged_batch(cls, envs) -> np.ndarray:
+        """Per world, why its simulation diverged this step (None: healthy)."""
+        n = len(envs)
+        datas = [e.robot.data for e in envs]
+        finite = (np.isfinite(np.stack([d.qpos for d in datas])).all(axis=1)
+                  & np.isfinite(np.stack([d.qvel for d in datas])).all(axis=1))
+        why = np.full(n, None, dtype=object)
+        for i, (e, d) in enumerate(zip(envs, datas)):
+            if not e._ok:
+                why[i] = ("non-finite state or MuJoCo auto-reset after a numerical warning; "
+                          "reduce the timestep")
+            elif numerical_warnings(d):
+                why[i] = "MuJoCo numerical warning (the state blew up); reduce the timestep"
+            elif not finite[i]:
+                why[i] = "non-finite state; reduce the timestep"
+            elif d.plugin_state[e._record] != 0:  # the plugin's watch latched a trip
+                trip = e.robot.sim.divergence()
+                why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
+                          f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew "
+                          "up; reduce the timestep")
+        return why
 
     @classmethod
     def _finish_batch(cls, envs):
@@ -255,7 +275,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         the observations and the task's reward of the worlds that did not diverge."""
         e0 = envs[0]
         n = len(envs)
-        why = np.array([e._diverged() for e in envs], dtype=object)
+        why = cls._diverged_batch(envs)
         diverged = np.array([w is not None for w in why], dtype=bool)
         ended_by = np.full(n, None, dtype=object)
         ended_by[diverged] = "diverged"
