@@ -27,14 +27,17 @@ says which and ``info["diverged"]`` names the time and the worst crease and bar.
 
 from __future__ import annotations
 
+import math
+
 import gymnasium as gym
 import mujoco
 import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
-from origami_mj.envs._batch import InfoColumns, node_positions
+from origami_mj.envs._batch import InfoColumns, node_positions, node_velocities
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
+from origami_mj.robots.reservoir_robot import ReservoirRobot
 from origami_mj.simulation import divergence, numerical_warnings
 
 
@@ -113,29 +116,44 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         self._u = np.zeros(n)
 
     def _normal_z(self, x) -> float:
+        return float(self._normal_z_batch(x[None])[0])
+
+    def _normal_z_batch(self, x) -> np.ndarray:
+        """(n,) z of the mean facet normal of n bodies' node positions x (n, nodes, 3)."""
         f = self._faces
-        p = x[f[:, 0]]
-        a, b = x[f[:, 1]] - p, x[f[:, 2]] - p
-        # np.cross's products and differences written out (the same numbers; np.cross's
-        # axis handling cost more than the arithmetic on these short arrays)
-        n = np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-                      a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1).sum(axis=0)
-        return float(n[2] / (np.linalg.norm(n) + 1e-300))
+        p = x[:, f[:, 0]]
+        a, b = x[:, f[:, 1]] - p, x[:, f[:, 2]] - p
+        # the cross products written out (np.cross's axis handling cost more than the
+        # arithmetic on these short arrays), each component summed over the facets
+        nx = (a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]).sum(axis=1)
+        ny = (a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]).sum(axis=1)
+        nz = (a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]).sum(axis=1)
+        return nz / (np.sqrt(nx * nx + ny * ny + nz * nz) + 1e-300)
 
     def _world(self):
         return self.robot.model, self.robot.data
 
     def _obs(self) -> np.ndarray:
-        r = self.robot
-        phi = r.data.sensordata[:len(r.sensors)]
-        v = r._masses @ r.sim.node_velocities() / r._masses.sum()
-        x = r.sim.node_positions()
+        return type(self)._obs_batch([self])[0]
+
+    @classmethod
+    def _obs_batch(cls, envs) -> np.ndarray:
+        """(n, obs_dim) observations of the worlds (each world's ``_upright`` set too)."""
+        e0 = envs[0]
+        r0 = e0.robot
+        sims = [e.robot.sim for e in envs]
+        phi = np.stack([s.data.sensordata[:len(r0.sensors)] for s in sims])
+        v = np.matmul(r0._masses, node_velocities(sims)) / r0._masses.sum()
         # kept apart from the observation: a subclass's extra entries come after it
-        self._upright = self._up0 * self._normal_z(x)
-        return np.concatenate([np.asarray(phi) - self._rest, v,
-                               r._anchor_state.astype(float),
-                               [self._upright],
-                               self._extra_obs()]).astype(np.float64)
+        upright = e0._up0 * e0._normal_z_batch(node_positions(sims))
+        for e, u in zip(envs, upright.tolist()):
+            e._upright = u
+        parts = [phi - e0._rest, v, np.stack([e.robot._anchor_state for e in envs]).astype(float),
+                 upright[:, None]]
+        extra = [e._extra_obs() for e in envs]
+        if extra[0].size:
+            parts.append(np.stack(extra))
+        return np.concatenate(parts, axis=1).astype(np.float64)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -238,9 +256,10 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def _after_chunk_batch(cls, envs, j: int, ok) -> None:
         for e, o in zip(envs, ok):
             e._ok = e._ok and bool(o)
-            r = e.robot
-            if e._ok and r.anchors is not None:
-                r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
+        if envs[0].robot.anchors is not None:
+            robots = [e.robot for e in envs if e._ok]
+            if robots:
+                _update_anchors_batch(robots)
 
     def _diverged(self) -> str | None:
         return type(self)._diverged_batch([self])[0]
@@ -308,12 +327,13 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         com = np.zeros((n, 3))
         if alive.size:
             com[alive] = cls._com_batch([envs[i] for i in alive])
+        if alive.size:
+            obs[alive] = cls._obs_batch([envs[i] for i in alive])
         for i in alive:
             e = envs[i]
             c1 = com[i]
             speed[i] = float(np.linalg.norm(c1 - e._c0)) / e.dt
             forward[i] = e.forward_reward_weight * e._progress(e._c0, c1) / e.dt
-            obs[i] = e._obs()
             if e._upright < 0:
                 ended_by[i] = "flipped"
             elif e._upright < e._fall_cos:
@@ -361,3 +381,39 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         if self._viewer is not None:
             self._viewer.close()
             self._viewer = None
+
+
+def _update_anchors_batch(robots) -> None:
+    """What each robot's ``_update_anchors(phi)`` does after a sample period (``phi`` its
+    crease sensors of the period's last step), for robots of one design at once: the same
+    arithmetic (each robot's anchor average is its own matrix-vector product, as there),
+    the rest over all robots with one numpy call per quantity."""
+    r0 = robots[0]
+    a = r0.anchors
+    ns = len(r0.sensors)
+    phi = np.stack([r.data.sensordata[:ns] for r in robots])
+    val = phi if r0._anchor_signed else np.abs(phi - math.pi)
+    excess = np.stack([r._anchor_avg @ v for r, v in zip(robots, val)]) - r0._anchor_rest
+    if type(r0).anchor_switch_signal is not ReservoirRobot.anchor_switch_signal:
+        excess = np.stack([r.anchor_switch_signal(x) for r, x in zip(robots, excess)])
+    if a.on_rate:
+        rate = np.zeros_like(excess)
+        for i, r in enumerate(robots):
+            prev = getattr(r, "_prev_excess", None)
+            r._prev_excess = excess[i]
+            if prev is not None:
+                rate[i] = (excess[i] - prev) / r.sample_period
+        excess = rate
+    x = node_positions([r.sim for r in robots])[:, a.nodes]
+    gap = x[:, :, 2] - r0.scene.ground_height - r0.scene.node_radius
+    was = np.stack([r._anchor_state for r in robots])
+    now = np.where(was, excess > a.release_at, (excess > a.grip_at) & (gap <= a.max_gap))
+    new = now & ~was
+    gripped = new.any(axis=1).tolist()
+    flags = now.astype(np.uint8)
+    for i, r in enumerate(robots):
+        if gripped[i]:
+            # the world end goes where the vertex is: it grips without a jerk
+            r.model.site_pos[r._gsite[new[i]]] = x[i][new[i]]
+        r.data.eq_active[r._eq] = flags[i]
+        r._anchor_state = now[i]
