@@ -14,6 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
+# the worlds' node positions and velocities, all at once (re-exported for the envs)
+from origami_mj.simulation.simulator import node_positions_of as node_positions  # noqa: F401
+from origami_mj.simulation.simulator import node_velocities_of as node_velocities  # noqa: F401
+
 
 class InfoColumns:
     """Step infos of n worlds, one array per key (row i: world i).
@@ -70,23 +74,3 @@ class InfoColumns:
             infos[k] = full
             infos["_" + k] = mask
         return infos
-
-
-def node_positions(sims) -> np.ndarray:
-    """(n, nodes, 3) node positions, m, of n :class:`~origami_mj.simulation.
-    LatticeSimulation` s of one pattern (what each one's ``node_positions`` gives)."""
-    s0 = sims[0]
-    free, adr = s0._free, s0._qadr[s0._free]
-    q = np.stack([s.data.qpos for s in sims])
-    x = np.repeat(s0.pattern.nodes[None], len(sims), axis=0)
-    x[:, free] += q[:, adr]
-    return x
-
-
-def node_velocities(sims) -> np.ndarray:
-    """(n, nodes, 3) node velocities, m/s (what each one's ``node_velocities`` gives)."""
-    s0 = sims[0]
-    free, adr = s0._free, s0._qadr[s0._free]
-    v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
-    v[:, free] = np.stack([s.data.qvel for s in sims])[:, adr]
-    return v

@@ -27,8 +27,6 @@ says which and ``info["diverged"]`` names the time and the worst crease and bar.
 
 from __future__ import annotations
 
-import math
-
 import gymnasium as gym
 import mujoco
 import numpy as np
@@ -37,7 +35,7 @@ from gymnasium import spaces
 from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
 from origami_mj.envs._batch import InfoColumns, node_positions, node_velocities
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
-from origami_mj.robots.reservoir_robot import ReservoirRobot
+from origami_mj.robots.reservoir_robot import update_anchors
 from origami_mj.simulation import divergence, numerical_warnings
 
 
@@ -259,7 +257,8 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         if envs[0].robot.anchors is not None:
             robots = [e.robot for e in envs if e._ok]
             if robots:
-                _update_anchors_batch(robots)
+                ns = len(robots[0].sensors)
+                update_anchors(robots, np.stack([r.data.sensordata[:ns] for r in robots]))
 
     def _diverged(self) -> str | None:
         return type(self)._diverged_batch([self])[0]
@@ -382,38 +381,3 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             self._viewer.close()
             self._viewer = None
 
-
-def _update_anchors_batch(robots) -> None:
-    """What each robot's ``_update_anchors(phi)`` does after a sample period (``phi`` its
-    crease sensors of the period's last step), for robots of one design at once: the same
-    arithmetic (each robot's anchor average is its own matrix-vector product, as there),
-    the rest over all robots with one numpy call per quantity."""
-    r0 = robots[0]
-    a = r0.anchors
-    ns = len(r0.sensors)
-    phi = np.stack([r.data.sensordata[:ns] for r in robots])
-    val = phi if r0._anchor_signed else np.abs(phi - math.pi)
-    excess = np.stack([r._anchor_avg @ v for r, v in zip(robots, val)]) - r0._anchor_rest
-    if type(r0).anchor_switch_signal is not ReservoirRobot.anchor_switch_signal:
-        excess = np.stack([r.anchor_switch_signal(x) for r, x in zip(robots, excess)])
-    if a.on_rate:
-        rate = np.zeros_like(excess)
-        for i, r in enumerate(robots):
-            prev = getattr(r, "_prev_excess", None)
-            r._prev_excess = excess[i]
-            if prev is not None:
-                rate[i] = (excess[i] - prev) / r.sample_period
-        excess = rate
-    x = node_positions([r.sim for r in robots])[:, a.nodes]
-    gap = x[:, :, 2] - r0.scene.ground_height - r0.scene.node_radius
-    was = np.stack([r._anchor_state for r in robots])
-    now = np.where(was, excess > a.release_at, (excess > a.grip_at) & (gap <= a.max_gap))
-    new = now & ~was
-    gripped = new.any(axis=1).tolist()
-    flags = now.astype(np.uint8)
-    for i, r in enumerate(robots):
-        if gripped[i]:
-            # the world end goes where the vertex is: it grips without a jerk
-            r.model.site_pos[r._gsite[new[i]]] = x[i][new[i]]
-        r.data.eq_active[r._eq] = flags[i]
-        r._anchor_state = now[i]

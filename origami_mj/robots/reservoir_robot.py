@@ -43,7 +43,7 @@ from origami_mj.mjcf.builder import build
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.reservoir.readout import LinearReadout
 from origami_mj.reservoir.reservoir import _k_range, feedback_weight
-from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation
+from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation, node_positions_of
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
                                    check_positive, check_real)
@@ -350,24 +350,8 @@ class ReservoirRobot:
 
     # -- the loop -------------------------------------------------------------------------
     def _update_anchors(self, phi, x=None) -> None:
-        a = self.anchors
-        if a is None:
-            return
-        excess = self.anchor_switch_signal(self.anchor_excess_fold(phi))
-        if a.on_rate:
-            prev = getattr(self, "_prev_excess", None)
-            self._prev_excess = excess
-            excess = np.zeros_like(excess) if prev is None else (excess - prev) / self.sample_period
-        x = (self.sim.node_positions() if x is None else x)[a.nodes]
-        gap = x[:, 2] - self.scene.ground_height - self.scene.node_radius
-        was = self._anchor_state
-        now = np.where(was, excess > a.release_at, (excess > a.grip_at) & (gap <= a.max_gap))
-        new = now & ~was
-        if np.any(new):
-            # the world end goes where the vertex is: it grips without a jerk
-            self.model.site_pos[self._gsite[new]] = x[new]
-        self.data.eq_active[self._eq] = now.astype(np.uint8)
-        self._anchor_state = now
+        if self.anchors is not None:
+            update_anchors([self], np.asarray(phi)[None], None if x is None else np.asarray(x)[None])
 
     def run(self, n: int, targets=None, closed_loop: bool = False, record_every: int = 0,
             force=None, switch=None, check_every: int = 100, max_output: float = 1e3) -> RobotRun:
@@ -536,3 +520,37 @@ class ReservoirRobot:
         n = int(round(seconds / self.sample_period))
         return self.run(n, closed_loop=True, record_every=record_every, force=force,
                         switch=switch)
+
+
+def update_anchors(robots, phi, x=None) -> None:
+    """Switch the anchors of robots of one design (with anchors) after a sample period:
+    ``phi`` (n, sensors) their crease sensors, ``x`` (n, nodes, 3) their node positions
+    (None: from their data). A robot grips where its anchor's excess fold passes
+    ``grip_at`` with the vertex on the ground and releases below ``release_at``. One numpy
+    call per quantity for all robots (a vector env's worlds) past each robot's own
+    switching signal, so a batch of one gives what a batch of many does."""
+    r0 = robots[0]
+    a = r0.anchors
+    excess = np.stack([r.anchor_switch_signal(r.anchor_excess_fold(p))
+                       for r, p in zip(robots, np.asarray(phi))])
+    if a.on_rate:
+        rate = np.zeros_like(excess)
+        for i, r in enumerate(robots):
+            prev = getattr(r, "_prev_excess", None)
+            r._prev_excess = excess[i]
+            if prev is not None:
+                rate[i] = (excess[i] - prev) / r.sample_period
+        excess = rate
+    x = (node_positions_of([r.sim for r in robots]) if x is None else x)[:, a.nodes]
+    gap = x[:, :, 2] - r0.scene.ground_height - r0.scene.node_radius
+    was = np.stack([r._anchor_state for r in robots])
+    now = np.where(was, excess > a.release_at, (excess > a.grip_at) & (gap <= a.max_gap))
+    new = now & ~was
+    gripped = new.any(axis=1).tolist()
+    flags = now.astype(np.uint8)
+    for i, r in enumerate(robots):
+        if gripped[i]:
+            # the world end goes where the vertex is: it grips without a jerk
+            r.model.site_pos[r._gsite[new[i]]] = x[i][new[i]]
+        r.data.eq_active[r._eq] = flags[i]
+        r._anchor_state = now[i]

@@ -56,6 +56,25 @@ def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0,
     return out.reshape(len(t), -1)
 
 
+def node_positions_of(sims) -> np.ndarray:
+    """(n, nodes, 3) node positions, m, of n :class:`LatticeSimulation` s of one pattern
+    (what each one's ``node_positions`` gives, for all at once)."""
+    s0 = sims[0]
+    free, adr = s0._free, s0._qadr[s0._free]
+    x = np.repeat(s0.pattern.nodes[None], len(sims), axis=0)
+    x[:, free] += np.stack([s.data.qpos for s in sims])[:, adr]
+    return x
+
+
+def node_velocities_of(sims) -> np.ndarray:
+    """(n, nodes, 3) node velocities, m/s (each one's ``node_velocities``, for all)."""
+    s0 = sims[0]
+    free, adr = s0._free, s0._qadr[s0._free]
+    v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
+    v[:, free] = np.stack([s.data.qvel for s in sims])[:, adr]
+    return v
+
+
 @dataclass
 class Recording:
     """Time series from :meth:`LatticeSimulation.run` (SI units)."""
