@@ -7,7 +7,10 @@ each chunk of every world goes to one ``mujoco.rollout`` call on a persistent th
 (one ``MjData`` per thread; the lattice plugin keeps its state in ``d->plugin_state`` and
 its scratch in ``d->plugin_data``, both per ``MjData``). A single env steps its one world
 through the same code (:mod:`origami_mj.envs._native`), so world i of the vector env with
-seed s + i and the single env with seed s + i produce identical numbers.
+seed s + i and the single env with seed s + i produce identical numbers. The per-world
+bookkeeping (actuator filters, controls, rewards, observations, infos) runs through the
+env class's batched hooks (``NativeStepping._step_worlds``): one numpy call per quantity
+for all live worlds, of which a single env is the batch of one.
 
 Autoreset: ``metadata["autoreset_mode"]`` is ``NEXT_STEP`` by default (Gymnasium 1.x's
 default: the step after a terminal step resets that world and ignores its action) or
