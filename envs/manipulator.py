@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.envs._batch import node_positions
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.manipulator import TRAJECTORIES, OrigamiManipulator
 
@@ -132,27 +133,32 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         self._u = np.zeros(self.n_actuators)
         return self._obs(), {"tip": r.tip_position().tolist()}
 
-    def _finish(self):
-        r = self.robot
-        a = self._a
-        info = {}
-        why = self._diverged()
-        terminated = why is not None
-        if terminated:
-            info["terminated_by"] = "diverged"
-            info["diverged"] = why
-            obs = np.zeros(self.obs_dim)
-            dist = float("nan")
-            reward_dist = 0.0
-        else:
-            obs = self._obs()
-            dist = float(np.linalg.norm(obs[-3:]))
-            reward_dist = -self.distance_reward_weight * dist
-            info["tip"] = r.tip_position().tolist()
-        ctrl = -self.ctrl_cost_weight * float(a @ a)
-        self._k += 1
-        truncated = self._k >= self.n_steps and not terminated
-        info.update({"distance": dist, "reward_distance": reward_dist, "reward_ctrl": ctrl})
-        if self.render_mode == "human":
-            self.render()
-        return obs, reward_dist + ctrl, terminated, truncated, info
+    @classmethod
+    def _outcome_batch(cls, envs, alive, obs, ended_by, info):
+        """Observations, the tip's distance to the target and its reward (the shared
+        divergence and control-cost parts are :meth:`GroundRobotEnv._finish_batch`'s)."""
+        n = len(envs)
+        dist = np.full(n, np.nan)
+        reward = np.zeros(n)
+        tip = np.zeros((n, 3))
+        if alive.size:
+            live = [envs[i] for i in alive]
+            e0 = live[0]
+            r0 = e0.robot
+            # what _obs gives, for all the worlds at once
+            tip[alive] = node_positions([e.robot.sim for e in live])[:, r0.tip_node]
+            ns = len(r0.sensors)
+            phi = np.stack([e.robot.data.sensordata[:ns] for e in live])
+            target = (np.broadcast_to(e0.target, (len(live), 3)) if e0.task == "reach" else
+                      np.stack([e.current_target() for e in live]))
+            o = np.concatenate([phi - e0._rest, tip[alive] - e0.center, target - tip[alive]],
+                               axis=1)
+            obs[alive] = o
+            dist[alive] = np.sqrt(np.sum(o[:, -3:] ** 2, axis=1))
+            reward[alive] = -e0.distance_reward_weight * dist[alive]
+        has_tip = np.zeros(n, dtype=bool)
+        has_tip[alive] = True
+        info.add("tip", tip, mask=has_tip, as_list=True)
+        info.add("distance", dist)
+        info.add("reward_distance", reward)
+        return reward, None
