@@ -35,7 +35,8 @@ _BAD = BAD_WARNINGS
 
 def numerical_warnings(data: mujoco.MjData) -> list[str]:
     """Names of the instability warnings ``data`` has raised since its last reset."""
-    return [mujoco.mjtWarning(w).name for w in BAD_WARNINGS if data.warning[w].number > 0]
+    n = data.warning.number  # one array of every warning's count: 0.6 us, not 1.4 per item
+    return [mujoco.mjtWarning(w).name for w in BAD_WARNINGS if n[int(w)] > 0]
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
