@@ -197,6 +197,18 @@ CLAIMS.append(ManyRuns(
      (_optimize("vanderpol", 300, robust=True), [(lambda o: o["best_mse"], _e)])]))
 
 
+def _optimize72(task: str, robust: bool = False) -> list:
+    return _optimize(task, 72, robust)
+
+
+CLAIMS.append(ManyRuns(
+    "optimized_designs_72",
+    r"\s+".join([r"benchmarks/results/optimize_lissajous_robust`", "prints", _N]) + r"[\s\S]*?"
+    + r"\s+".join([r"benchmarks/results/optimize_modulation`", "prints", _N]),
+    [(_optimize72("lissajous", robust=True), [(lambda o: o["best_mse"], _e)]),
+     (_optimize72("modulation"), [(lambda o: o["best_mse"], _e)])]))
+
+
 def find(text: str, claim: Claim) -> re.Match:
     hits = list(re.finditer(claim.pattern, text))
     if len(hits) != 1:

@@ -56,3 +56,24 @@ def test_modulation_robustness_runs_its_three_checks_on_the_trained_readout():
     with pytest.raises(ValueError, match="task="):
         modulation_robustness(task_api("quadratic", smoke=True).decode(
             task_api("quadratic", smoke=True).x0))
+
+
+def test_modulation_failure_check_needs_a_window_and_a_settling_time():
+    api = task_api("modulation", smoke=True)
+    d = api.decode(api.x0)
+    # 10 s outage + 25 s after: 5 s after settling, one short window, not a vacuous pass
+    out = modulation_robustness(d, 0, seconds=30.0, after=25.0, window=30.0)
+    f = out["failure"]
+    assert "diverged" in f or len(f["ratio"]) == 1
+    with pytest.raises(ValueError, match="after="):
+        modulation_robustness(d, 0, seconds=30.0, after=15.0)
+
+
+def test_study_design_reproduces_a_random_modulation_design():
+    from origami_mj.optimize.encoding import study_design
+
+    d = study_design("modulation", 7, smoke=True)
+    fb = set(d["feedback_creases"][0]) | set(d["feedback_creases"][1])
+    assert d["input_creases"] and not fb & set(d["input_creases"])
+    rec = evaluate(d, 7)
+    assert rec["error"] is None and rec["mse"] is not None

@@ -47,8 +47,8 @@ def robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
     from origami_mj.reservoir.robustness import failure_test, long_run
 
     task = design["task"]
-    if task == "modulation":
-        return modulation_robustness(design, seed=seed, seconds=seconds, after=after)
+    if task == "modulation":  # its own failure phase: the 5 s envelopes need 100 s windows
+        return modulation_robustness(design, seed=seed, seconds=seconds)
     if task not in ("quadratic", "vanderpol", "lissajous"):
         raise ValueError(f"task={task!r} is invalid: the robustness checks are for the "
                          "reservoir tasks quadratic, vanderpol, lissajous, modulation")
@@ -96,6 +96,11 @@ def _on(ratios, tol: float) -> list:
     return [bool(np.all(np.abs(np.asarray(r) - 1.0) <= tol)) for r in ratios]
 
 
+def _all_on(ratios, tol: float) -> bool:
+    """Every window on the cycle, and at least one window (no window proves nothing)."""
+    return len(ratios) > 0 and all(_on(ratios, tol))
+
+
 def modulation_robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
                           failure_seconds: float = 10.0, after: float = 100.0,
                           window: float = 100.0, tol: float = 0.2) -> dict:
@@ -107,6 +112,8 @@ def modulation_robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
 
     if design.get("task") != "modulation":
         raise ValueError(f"task={design.get('task')!r} is invalid: must be 'modulation'")
+    if not (np.isfinite(after) and after > 20.0):
+        raise ValueError(f"after={after!r} is invalid: must be > 20 s (the settling)")
     eps = modulation_epsilon
     res = _trained(design, seed)
     dt = res.sample_period
@@ -122,8 +129,7 @@ def modulation_robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
     try:
         times, z = loop(n_run, float(res.sim.time))
         w = envelope_windows(times, z, eps, dt, window)
-        ok = _on(w["ratio"], tol)
-        out["keeps"] = {**w, "seconds": n_run * dt, "kept": all(ok),
+        out["keeps"] = {**w, "seconds": n_run * dt, "kept": _all_on(w["ratio"], tol),
                         "worst_deviation": _worst(w["ratio"])}
     except DivergenceError as exc:
         out["keeps"] = {"diverged": str(exc), "kept": False}
@@ -133,9 +139,11 @@ def modulation_robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
     try:
         times, z = loop(nf + na, float(res.sim.time), fail)
         settle = nf + int(round(20.0 / dt))  # the outage and 20 s to get back
-        w = envelope_windows(times[settle:], z[settle:], eps, dt, window)
+        # the stretch after settling, as one window if shorter than ``window``
+        w = envelope_windows(times[settle:], z[settle:], eps, dt,
+                             min(window, (nf + na - settle) * dt))
         out["failure"] = {**w, "failure_seconds": nf * dt, "seconds_after": na * dt,
-                          "survived": all(_on(w["ratio"], tol)),
+                          "survived": _all_on(w["ratio"], tol),
                           "worst_deviation": _worst(w["ratio"])}
     except DivergenceError as exc:
         out["failure"] = {"diverged": str(exc), "survived": False}

@@ -146,14 +146,17 @@ def study_design(task: str, reservoir_seed: int, smoke: bool = False) -> dict:
     """A design of the 72-design feedback studies (:mod:`origami_mj.reservoir.studies`:
     the base sheet and material, ``reservoir_seed``'s random feedback creases) in
     :func:`decode`'s format, so both can be scored under the same training-noise seeds.
-    Pattern tasks only."""
+    Modulation: the seed also drew the 15 % input creases (as ``run_modulation`` does)."""
     from origami_mj.patterns import miura_ori
     from origami_mj.reservoir import OrigamiReservoir
 
     d = decode(base_vector(*[protocol(task, smoke)[k] for k in ("rows", "cols")]), task,
                smoke)
+    inputs = 0.15 if task == "modulation" else 0.0
     res = OrigamiReservoir(miura_ori(d["rows"], d["cols"]), n_feedback=2,
-                           seed=reservoir_seed, input_fraction=0.0, material="appendix",
+                           seed=reservoir_seed, input_fraction=inputs, material="appendix",
                            timestep=0.002)
     d["feedback_creases"] = [g.tolist() for g in res.feedback_creases]
+    if task == "modulation":
+        d["input_creases"] = np.asarray(res.input_creases).tolist()
     return d
