@@ -209,6 +209,16 @@ CLAIMS.append(ManyRuns(
      (_optimize72("modulation"), [(lambda o: o["best_mse"], _e)])]))
 
 
+CLAIMS.append(ManyRuns(
+    "optimized_quadruped",
+    r"\s+".join([r"benchmarks/results/optimize_quadruped", "--json`", "prints", "best_speed",
+                 r"(\d\.\d{4})", "m/s"]),
+    [(["optimize", "--task", "quadruped-speed", "--budget", "40", "--workers", "1",
+       "--popsize", "8", "--seed", "0", "--out",
+       os.path.join(HERE, "results", "optimize_quadruped"), "--json"],
+      [(lambda o: o["best_speed"], lambda v: f"{v:.4f}")])]))
+
+
 def find(text: str, claim: Claim) -> re.Match:
     hits = list(re.finditer(claim.pattern, text))
     if len(hits) != 1:

@@ -63,7 +63,7 @@ def plot_progress(records, path, task: str, random_records=None, random_label=No
         ax.axhline(v, color=f"C{i + 2}", ls="--", lw=1, label=f"{label} ({v:.2g})")
     ax.set_xlabel("evaluations")
     if key == "speed":
-        ax.set_ylabel("closed-loop speed along +y, mm/s (best so far)")
+        ax.set_ylabel("closed-loop speed along the travel direction, mm/s (best so far)")
     else:
         ax.set_yscale("log")
         ax.set_ylabel("closed-loop MSE (first 10 s, best so far)")
