@@ -180,12 +180,14 @@ CLAIMS.append(ScriptRun(
       [(_esn("modulation", "tuned_k5"), _e)])]))
 
 
-def _optimize(task: str, budget: int, robust: bool = False) -> list:
-    # the committed CMA-ES runs: a budget equal to the records' count evaluates nothing
-    return ["optimize", "--task", task, "--budget", str(budget), "--workers", "2",
-            "--popsize", "12", "--seed", "0", "--out",
-            os.path.join(HERE, "results", f"optimize_{task}" + ("_robust" if robust else "")),
-            "--json"] + (["--robust"] if robust else [])
+def _optimize(task: str, budget: int, robust: bool = False, popsize: int = 12,
+              workers: int = 2, name: str | None = None) -> list:
+    # the committed CMA-ES runs (in results/optimize_<name>[_robust]): a budget equal to
+    # the records' count evaluates nothing
+    out = f"optimize_{name or task}" + ("_robust" if robust else "")
+    return ["optimize", "--task", task, "--budget", str(budget), "--workers", str(workers),
+            "--popsize", str(popsize), "--seed", "0", "--out",
+            os.path.join(HERE, "results", out), "--json"] + (["--robust"] if robust else [])
 
 
 CLAIMS.append(ManyRuns(
@@ -197,25 +199,19 @@ CLAIMS.append(ManyRuns(
      (_optimize("vanderpol", 300, robust=True), [(lambda o: o["best_mse"], _e)])]))
 
 
-def _optimize72(task: str, robust: bool = False) -> list:
-    return _optimize(task, 72, robust)
-
-
 CLAIMS.append(ManyRuns(
     "optimized_designs_72",
     r"\s+".join([r"benchmarks/results/optimize_lissajous_robust`", "prints", _N]) + r"[\s\S]*?"
     + r"\s+".join([r"benchmarks/results/optimize_modulation`", "prints", _N]),
-    [(_optimize72("lissajous", robust=True), [(lambda o: o["best_mse"], _e)]),
-     (_optimize72("modulation"), [(lambda o: o["best_mse"], _e)])]))
+    [(_optimize("lissajous", 72, robust=True), [(lambda o: o["best_mse"], _e)]),
+     (_optimize("modulation", 72), [(lambda o: o["best_mse"], _e)])]))
 
 
 CLAIMS.append(ManyRuns(
     "optimized_quadruped",
     r"\s+".join([r"benchmarks/results/optimize_quadruped", "--json`", "prints", "best_speed",
                  r"(\d\.\d{4})", "m/s"]),
-    [(["optimize", "--task", "quadruped-speed", "--budget", "40", "--workers", "1",
-       "--popsize", "8", "--seed", "0", "--out",
-       os.path.join(HERE, "results", "optimize_quadruped"), "--json"],
+    [(_optimize("quadruped-speed", 40, popsize=8, workers=1, name="quadruped"),
       [(lambda o: o["best_speed"], lambda v: f"{v:.4f}")])]))
 
 

@@ -108,6 +108,7 @@ def modulation_robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
     ``seed`` (module docstring; every duration in s). Each entry: the windows' envelope
     ratios (:func:`envelope_windows`), the worst window's deviation from 1 and its
     verdict (``kept`` / ``survived`` / ``recovered``); a divergence fails that check."""
+    from origami_mj.reservoir.experiments import MODULATION_INPUT_SCALE
     from origami_mj.reservoir.tasks import modulation_epsilon
 
     if design.get("task") != "modulation":
@@ -117,7 +118,7 @@ def modulation_robustness(design: dict, seed: int = 0, seconds: float = 1000.0,
     eps = modulation_epsilon
     res = _trained(design, seed)
     dt = res.sample_period
-    scale = 0.5  # C.2's u = 0.5 eps, as run_modulation drives it (input_scale)
+    scale = MODULATION_INPUT_SCALE  # the input the readout was trained with (train_design)
 
     def loop(n, t_start, fail=None):
         times, outs, _, _, _ = res.run_closed_loop(

@@ -185,6 +185,10 @@ def _corr(a, b) -> float | None:
     return float(np.corrcoef(a, b)[0, 1])
 
 
+#: C.2's input u = 0.5 epsilon(t) (``xin = 0.5 eps``): run_modulation's default ``input_scale``
+MODULATION_INPUT_SCALE = 0.5
+
+
 def run_modulation(*args, **kwargs) -> dict:
     """Output modulation (5.3.3): :func:`run_modulation_steps` driven to its end on this
     thread (arguments and result as there)."""
@@ -195,7 +199,8 @@ def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500
                    washout: float = 30.0, train: float | None = None,
                    closed_seconds: float = 100.0, material: str = "appendix",
                    timestep: float | None = 0.002, input_weight: float = 0.5,
-                   ridge: float = 0.0, epsilon=None, input_scale: float = 0.5,
+                   ridge: float = 0.0, epsilon=None,
+                   input_scale: float = MODULATION_INPUT_SCALE,
                    sense_input: bool = False, envelope_window: float = 5.0,
                    noise: float = 1e-3, rest_seconds: float = 0.0,
                    recover_tol: float = 0.1, keep_reservoir: bool = False,
