@@ -1,23 +1,24 @@
 """Throughput of the native vector envs (issue 15, item 3), ratios measured in one run.
 
-For each env, with N worlds:
+For each env, with N worlds on ``--threads`` threads:
 
 * ``thread_speedup``: env steps per second of the vector env on ``--threads`` threads
-  over the same on one thread (the target: >= 1.8x on 2 cores);
-* ``python_overhead``: wall time of vector env steps over the wall time spent inside
-  their ``mujoco.rollout`` calls (the raw stepping of the same worlds, states, controls
-  and threads; the target: <= 1.2x at N = 64);
-* ``amdahl_speedup_bound``: the speedup ``--threads`` idle cores would give, from the
-  one-thread run's Python share (serial) and rollout share (parallel): what
-  ``thread_speedup`` measures when the machine is not shared;
-* ``per_world_vs_single``: env steps per second per world of the vector env on
-  ``--threads`` threads over a single env's (this branch's single env steps one world
-  through the same code on the calling thread); ``per_world_cpu_vs_single``: the same
-  from process CPU time, single env over the one-thread vector env (> 1: a world costs
-  less in the vector env).
+  over the same vector env on one thread (the target: >= 1.8x on 2 cores);
+* ``python_overhead``: the vector env's step time over the *raw stepping* of the same
+  worlds: the rollout calls of one step (the same models, initial states and controls,
+  recorded) replayed on MuJoCo's thread pool with the same threads (the target: <= 1.2x
+  at N = 64); ``python_overhead_1thread``: both on one thread; ``python_overhead_inenv``:
+  the step time over the time spent inside its own rollout calls (the definition of the
+  earlier runs; the rollouts run slower inside the env than replayed, their caches
+  disturbed by the Python between them);
+* ``raw_thread_speedup``: the raw stepping on ``--threads`` threads over one thread, the
+  machine's ceiling for ``thread_speedup`` (what threads give without any Python);
+* ``per_world_vs_single``: env steps per second per world of the vector env over a
+  single env's (the single env steps one world through the same code).
 
-Each setting is timed in interleaved rounds and the best round counts (the machine is
-shared).
+The machine is shared, so every setting is timed in each of ``--rounds`` interleaved
+rounds and each ratio is taken within a round (its two timings seconds apart); the
+median over rounds is reported, with the quartiles.
 
     .venv/bin/python benchmarks/vector_throughput.py --num-envs 64 --threads 2 --json out.json
 """
@@ -30,84 +31,107 @@ import os
 import time
 
 import gymnasium as gym
+import mujoco
 import numpy as np
+from mujoco import rollout
 
 import origami_mj.envs  # noqa: F401
+from origami_mj.envs._native import STATE, WorldStepper
 
 IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraCrawler-v0",
        "OrigamiManipulator-v0", "OrigamiQuadruped-v0"]
 
 
-def _best_time(step, n_steps):
-    """(wall, process CPU) seconds per step; CPU counts every thread of the process and
-    not the time the process waits for a core."""
-    t, c = time.perf_counter(), time.process_time()
-    for _ in range(n_steps):
-        step()
-    return (time.perf_counter() - t) / n_steps, (time.process_time() - c) / n_steps
+def _seconds_per_call(f, n):
+    t = time.perf_counter()
+    for _ in range(n):
+        f()
+    return (time.perf_counter() - t) / n
+
+
+class RawReplay:
+    """One vector step's rollout calls, recorded, replayed on a pool of ``nthread``."""
+
+    def __init__(self, venv, actions, nthread: int):
+        st = venv._stepper
+        st.record = []
+        venv.step(actions)
+        self.calls, st.record = st.record, None
+        m = self.calls[0][0][0]
+        self.nthread = nthread
+        self.pool = rollout.Rollout(nthread=nthread)
+        self.datas = [mujoco.MjData(m) for _ in range(max(1, nthread))]
+        ns = mujoco.mj_stateSize(m, STATE)
+        self.bufs = [(np.zeros((len(c[1]), m.nv)), np.empty((len(c[1]), c[2].shape[1], ns)),
+                      np.empty((len(c[1]), c[2].shape[1], m.nsensordata)))
+                     for c in self.calls]
+
+    def __call__(self):
+        for (models, init, ctrl, spec), (warm, state, sens) in zip(self.calls, self.bufs):
+            self.pool.rollout(models, self.datas, init, ctrl, control_spec=spec,
+                              nstep=ctrl.shape[1], initial_warmstart=warm, skip_checks=True,
+                              state=state, sensordata=sens)
+
+    def close(self):
+        self.pool.close()
 
 
 def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
-    """Each setting is timed for ``n_steps`` steps in each of ``rounds`` interleaved
-    rounds; the best round counts (the machine is shared: the best is the least
-    disturbed)."""
     full = f"origami_mj/{env_id}"
     rng = np.random.default_rng(0)
     single = gym.make(full, **kwargs).unwrapped
     single.reset(seed=0)
     a1 = rng.uniform(single.action_space.low, single.action_space.high,
                      single.action_space.shape)
-    # one vector env, stepped on a 1-thread and a ``threads``-thread pool in turn (the
-    # same worlds: building N worlds twice took minutes for the reservoir's settled sheet)
-    from origami_mj.envs._native import WorldStepper
-
+    # one vector env stepped in each thread set-up in turn: the same worlds throughout
     v = gym.make_vec(full, num_envs=num_envs, vectorization_mode="vector_entry_point",
-                     nthread=threads, **kwargs)
+                     nthread=threads, **kwargs).unwrapped
     v.reset(seed=0)
     acts = rng.uniform(v.single_action_space.low, v.single_action_space.high,
                        (num_envs, *v.single_action_space.shape))
+    raw = {1: RawReplay(v, acts, 1), threads: RawReplay(v, acts, threads)}
     steppers = {threads: v._stepper, 1: WorldStepper(v.envs[0]._world()[0], nthread=1)}
 
-    def vec_step(nt):
-        v._stepper = steppers[nt]
-        v.step(acts)
+    def vec(nt):
+        def f():
+            v._stepper = steppers[nt]
+            v.step(acts)
+        return f
 
     settings = {"single": (lambda: single.step(a1), 4 * n_steps),
-                "vector_1": (lambda: vec_step(1), n_steps),
-                "vector_n": (lambda: vec_step(threads), n_steps)}
-    best = {k: np.inf for k in settings}
-    cpu = {k: np.inf for k in settings}
-    overhead = overhead_1 = np.inf
-    stepper, stepper_1 = steppers[threads], steppers[1]
+                "vector_1": (vec(1), n_steps), "vector_n": (vec(threads), n_steps),
+                "raw_1": (raw[1], 2 * n_steps), "raw_n": (raw[threads], 2 * n_steps)}
+    t = {k: [] for k in settings}
+    inenv = []
     for _ in range(rounds):
         for k, (f, n) in settings.items():
             f()  # warm
-            phys0, phys1 = stepper.physics_seconds, stepper_1.physics_seconds
-            t, c = _best_time(f, n)
-            cpu[k] = min(cpu[k], c)
+            p0 = steppers[threads].physics_seconds
+            t[k].append(_seconds_per_call(f, n))
             if k == "vector_n":
-                # the same steps' wall time over the time spent inside mujoco.rollout
-                overhead = min(overhead, t * n / (stepper.physics_seconds - phys0))
-            if k == "vector_1":
-                overhead_1 = min(overhead_1, t * n / (stepper_1.physics_seconds - phys1))
-            best[k] = min(best[k], t)
+                inenv.append(t[k][-1] * n / (steppers[threads].physics_seconds - p0))
+    for r in raw.values():
+        r.close()
     steppers[1].close()
     v.close()
     single.close()
-    return {"env": env_id, "num_envs": num_envs, "threads": threads,
+    t = {k: np.array(x) for k, x in t.items()}
+
+    def stat(x):
+        q = np.percentile(x, [25, 50, 75])
+        return {"median": float(q[1]), "q25": float(q[0]), "q75": float(q[2])}
+
+    return {"env": env_id, "num_envs": num_envs, "threads": threads, "rounds": rounds,
             "loadavg_1min": os.getloadavg()[0],
-            "single_steps_per_s": 1 / best["single"],
-            "vector_steps_per_s_1thread": 1 / best["vector_1"],
-            "vector_steps_per_s": 1 / best["vector_n"],
-            "thread_speedup": best["vector_1"] / best["vector_n"],
-            "python_overhead": overhead,
-            "python_overhead_1thread": overhead_1,
-            # Amdahl: the Python share runs on one core, the rollout share on `threads`
-            "amdahl_speedup_bound": 1.0 / (1 - 1 / overhead_1 + 1 / (overhead_1 * threads)),
-            "per_world_vs_single": best["single"] * num_envs / best["vector_n"],
-            # CPU per world-step, single env over the one-thread vector env's: the
-            # per-world cost without the machine's load in it
-            "per_world_cpu_vs_single": cpu["single"] * num_envs / cpu["vector_1"]}
+            "single_steps_per_s": float(1 / np.median(t["single"])),
+            "vector_steps_per_s_1thread": float(1 / np.median(t["vector_1"])),
+            "vector_steps_per_s": float(1 / np.median(t["vector_n"])),
+            "thread_speedup": stat(t["vector_1"] / t["vector_n"]),
+            "raw_thread_speedup": stat(t["raw_1"] / t["raw_n"]),
+            "python_overhead": stat(t["vector_n"] / t["raw_n"]),
+            "python_overhead_inenv": stat(np.array(inenv)),
+            "python_overhead_1thread": stat(t["vector_1"] / t["raw_1"]),
+            "per_world_vs_single": stat(t["single"] * num_envs / t["vector_n"])}
 
 
 def main(argv=None) -> int:
@@ -116,22 +140,21 @@ def main(argv=None) -> int:
     ap.add_argument("--num-envs", type=int, default=64)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--steps", type=int, default=2, help="vector steps per setting and round")
-    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=9)
     ap.add_argument("--json")
     args = ap.parse_args(argv)
     out = []
     for env_id in args.envs:
         r = measure(env_id, args.num_envs, args.threads, args.steps, args.rounds,
                     {"episode_seconds": 60.0})  # long enough: no truncation while timed
-        print(f"{env_id} N={r['num_envs']}: single {r['single_steps_per_s']:.0f} steps/s; "
-              f"vector {r['vector_steps_per_s']:.0f} vector-steps/s on {args.threads} threads "
-              f"= {r['vector_steps_per_s'] * r['num_envs']:.0f} env steps/s; "
-              f"thread speedup {r['thread_speedup']:.2f}x, python overhead "
-              f"{r['python_overhead']:.2f}x (1 thread {r['python_overhead_1thread']:.2f}x: "
-              f"Amdahl bound on {args.threads} idle cores {r['amdahl_speedup_bound']:.2f}x), "
-              f"per world vs single {r['per_world_vs_single']:.2f}x (CPU per world-step: "
-              f"single / vector {r['per_world_cpu_vs_single']:.2f}x) "
-              f"(load average {r['loadavg_1min']:.1f} on {os.cpu_count()} cores)",
+        def m(k):
+            return f"{r[k]['median']:.2f}x [{r[k]['q25']:.2f}, {r[k]['q75']:.2f}]"
+        print(f"{env_id} N={r['num_envs']}, {args.threads} threads, median [quartiles] of "
+              f"{args.rounds} rounds: thread speedup {m('thread_speedup')} (raw stepping "
+              f"{m('raw_thread_speedup')}); python overhead {m('python_overhead')} (over "
+              f"the in-env rollouts {m('python_overhead_inenv')}; 1 thread {m('python_overhead_1thread')}); per world vs single "
+              f"{m('per_world_vs_single')}; {r['vector_steps_per_s'] * r['num_envs']:.0f} "
+              f"env steps/s (load average {r['loadavg_1min']:.1f} on {os.cpu_count()} cores)",
               flush=True)
         out.append(r)
     if args.json:

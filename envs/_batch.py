@@ -14,9 +14,21 @@ from __future__ import annotations
 
 import numpy as np
 
+# one MjData field of N worlds in one C copy (re-exported for the envs)
+from origami_mj.mjcf.world_states import gather  # noqa: F401
 # the worlds' node positions and velocities, all at once (re-exported for the envs)
 from origami_mj.simulation.simulator import node_positions_of as node_positions  # noqa: F401
 from origami_mj.simulation.simulator import node_velocities_of as node_velocities  # noqa: F401
+
+
+def stack(arrays) -> np.ndarray:
+    """``np.stack(arrays)`` for arrays of one shape (at least 1-D): a concatenation and
+    a reshape, a third of ``np.stack``'s cost for 64 small arrays (it checks and expands
+    every element)."""
+    a0 = arrays[0]
+    if np.ndim(a0) == 0:
+        return np.array(arrays)
+    return np.concatenate(arrays).reshape(len(arrays), *np.shape(a0))
 
 
 class InfoColumns:

@@ -33,7 +33,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
-from origami_mj.envs._batch import InfoColumns, node_positions, node_velocities
+from origami_mj.envs._batch import InfoColumns, gather, node_positions, node_velocities, stack
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
 from origami_mj.robots.reservoir_robot import update_anchors
 from origami_mj.simulation import divergence, numerical_warnings
@@ -140,17 +140,17 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         e0 = envs[0]
         r0 = e0.robot
         sims = [e.robot.sim for e in envs]
-        phi = np.stack([s.data.sensordata[:len(r0.sensors)] for s in sims])
+        phi = gather([s.data for s in sims], "sensordata")[:, :len(r0.sensors)]
         v = np.matmul(r0._masses, node_velocities(sims)) / r0._masses.sum()
         # kept apart from the observation: a subclass's extra entries come after it
         upright = e0._up0 * e0._normal_z_batch(node_positions(sims))
         for e, u in zip(envs, upright.tolist()):
             e._upright = u
-        parts = [phi - e0._rest, v, np.stack([e.robot._anchor_state for e in envs]).astype(float),
+        parts = [phi - e0._rest, v, stack([e.robot._anchor_state for e in envs]).astype(float),
                  upright[:, None]]
         extra = [e._extra_obs() for e in envs]
         if extra[0].size:
-            parts.append(np.stack(extra))
+            parts.append(stack(extra))
         return np.concatenate(parts, axis=1).astype(np.float64)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -209,12 +209,12 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         if type(e0)._inputs is GroundRobotEnv._inputs:
             a = actions
         else:
-            a = np.stack([e._inputs(x) for e, x in zip(envs, actions)])
+            a = stack([e._inputs(x) for e, x in zip(envs, actions)])
         # the whole step's rest-angle setpoints at once: the filter depends only on the
         # command, not on the state
-        act = np.stack([np.asarray(e.robot.actuator_controls(x), dtype=float)
-                        for e, x in zip(envs, a)])
-        u = e0.fold_limit.setpoints(np.stack([e._u for e in envs]), act, r0.feedback_weights,
+        act = stack([np.asarray(e.robot.actuator_controls(x), dtype=float)
+                     for e, x in zip(envs, a)])
+        u = e0.fold_limit.setpoints(stack([e._u for e in envs]), act, r0.feedback_weights,
                                     r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
         # the command itself where the limit did not bind (exact), else the limited one
         z = np.where(u == np.tanh(act), act, to_ctrl(u))
@@ -239,15 +239,15 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
         e0 = envs[0]
         sel = [envs[i] for i in run]
-        rows = np.concatenate([np.stack([e.robot.data.ctrl for e in sel]),
-                               np.stack([e.robot.data.eq_active for e in sel])], axis=1)
+        datas = [e.robot.data for e in sel]
+        rows = np.concatenate([gather(datas, "ctrl"), gather(datas, "eq_active")], axis=1)
         sps, na = e0.robot.steps_per_sample, e0.n_actuators
         if e0.n_chunks == e0.frame_skip:  # chunk j is sample period j
-            rows[:, :na] = np.stack([e._z[j] for e in sel])
+            rows[:, :na] = stack([e._z[j] for e in sel])
             return np.broadcast_to(rows[:, None], (len(sel), sps, rows.shape[1]))
         # the whole step: each period's controls held for its physics steps
         out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
-        out[:, :, :na] = np.repeat(np.stack([e._z for e in sel]), sps, axis=1)
+        out[:, :, :na] = np.repeat(stack([e._z for e in sel]), sps, axis=1)
         return out
 
     @classmethod
@@ -258,7 +258,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             robots = [e.robot for e in envs if e._ok]
             if robots:
                 ns = len(robots[0].sensors)
-                update_anchors(robots, np.stack([r.data.sensordata[:ns] for r in robots]))
+                update_anchors(robots, gather([r.data for r in robots], "sensordata")[:, :ns])
 
     def _diverged(self) -> str | None:
         return type(self)._diverged_batch([self])[0]
@@ -268,10 +268,15 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         """Per world, why its simulation diverged this step (None: healthy)."""
         n = len(envs)
         datas = [e.robot.data for e in envs]
-        finite = (np.isfinite(np.stack([d.qpos for d in datas])).all(axis=1)
-                  & np.isfinite(np.stack([d.qvel for d in datas])).all(axis=1))
+        finite = (np.isfinite(gather(datas, "qpos")).all(axis=1)
+                  & np.isfinite(gather(datas, "qvel")).all(axis=1))
+        # the plugin's watch latched a trip
+        tripped = gather(datas, "plugin_state")[:, envs[0]._record] != 0
+        warned = gather(datas, "warning")[:, :, 1].any(axis=1)  # any warning at all
+        ok = np.array([e._ok for e in envs])
         why = np.full(n, None, dtype=object)
-        for i, (e, d) in enumerate(zip(envs, datas)):
+        for i in np.flatnonzero(~ok | ~finite | tripped | warned).tolist():
+            e, d = envs[i], datas[i]
             if not e._ok:
                 why[i] = ("non-finite state or MuJoCo auto-reset after a numerical warning; "
                           "reduce the timestep")
@@ -279,7 +284,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
                 why[i] = "MuJoCo numerical warning (the state blew up); reduce the timestep"
             elif not finite[i]:
                 why[i] = "non-finite state; reduce the timestep"
-            elif d.plugin_state[e._record] != 0:  # the plugin's watch latched a trip
+            elif tripped[i]:
                 trip = e.robot.sim.divergence()
                 why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
                           f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew "

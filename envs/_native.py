@@ -25,6 +25,7 @@ from mujoco import rollout
 
 from origami_mj.envs._actuation import check_action
 from origami_mj.envs._batch import InfoColumns
+from origami_mj.mjcf.world_states import addresses, end_chunk, get_states
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
@@ -47,8 +48,12 @@ class WorldStepper:
         # the quadruped) though only the last is used: kept between calls, so each chunk
         # does not map, fault in and zero fresh pages
         self._buffers = {}
+        self._addr = None
         #: wall seconds spent inside ``mujoco.rollout`` (the raw physics), for benchmarks
         self.physics_seconds = 0.0
+        #: a list to which each rollout call's (models, initial state, controls,
+        #: control_spec) is appended (None: not recorded), for benchmarks to replay
+        self.record = None
 
     def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL) -> np.ndarray:
         """Advance each (model, data) pair by ``controls[i]`` (nstep, ncontrol); the final
@@ -59,34 +64,38 @@ class WorldStepper:
         if n == 1 and np.all(controls[0] == controls[0, :1]):
             return self._step_direct(models[0], datas[0], controls[0], control_spec)
         init, warm, state_buf, sens_buf = self._buffers_for(n, nstep)
-        get_state = mujoco.mj_getState
-        for m, d, row in zip(models, datas, init):
-            get_state(m, d, row, STATE)
+        # every world's state in one C call each way (world_states.c)
+        maddr, daddr = self._addresses(models, datas)
+        get_states(maddr, daddr, init, STATE)
         kw = dict(control_spec=control_spec, nstep=nstep, initial_warmstart=warm,
                   skip_checks=True, state=state_buf, sensordata=sens_buf)
         controls = np.ascontiguousarray(controls, dtype=np.float64)
-        t0 = time.perf_counter()
+        if self.record is not None:
+            self.record.append((list(models), init.copy(), controls.copy(), control_spec))
+        tic = time.perf_counter()
         if self._pool is None:
             state, sens = rollout.rollout(list(models), self._datas, init, controls, **kw)
         else:
             state, sens = self._pool.rollout(list(models), self._datas, init, controls, **kw)
-        self.physics_seconds += time.perf_counter() - t0
-        last = state[:, -1]
-        t_expect = init[:, 0] + nstep * models[0].opt.timestep
-        ok = (np.all(np.isfinite(last), axis=1) & np.all(np.isfinite(sens[:, -1]), axis=1)
-              & (np.abs(last[:, 0] - t_expect) < 1e-6 * max(1.0, float(np.max(t_expect)))))
-        # the loop runs once per world per chunk: locals, rows and no per-world branching
-        set_state = mujoco.mj_setState
-        copyto = np.copyto
-        last_sens = sens[:, -1]
+        self.physics_seconds += time.perf_counter() - tic
+        # which worlds stayed finite with their clock advanced, and the final state,
+        # sensors and controls of those written back, in one C pass (world_states.c)
+        t0 = init[:, 0]
+        advance = nstep * models[0].opt.timestep
+        tol = 1e-6 * max(1.0, float(np.max(t0)) + advance)
         last_ctrl = controls[:, -1, :models[0].nu] if control_spec & CTRL else None
-        for i in np.flatnonzero(ok).tolist():
-            m, d = models[i], datas[i]
-            set_state(m, d, last[i], STATE)
-            copyto(d.sensordata, last_sens[i])
-            if last_ctrl is not None:
-                copyto(d.ctrl, last_ctrl[i])
+        ok = end_chunk(maddr, daddr, t0, advance, tol, state[:, -1], STATE, sens[:, -1],
+                       last_ctrl)
         return ok
+
+    def _addresses(self, models, datas):
+        """The worlds' mjModel* / mjData* addresses, kept for the last list of worlds (a
+        vector env steps the same worlds chunk after chunk; the kept lists hold each
+        object, and so its address, alive)."""
+        c = self._addr
+        if c is None or c[1] != datas or c[0] != models:  # identity first: a C loop
+            c = self._addr = (list(models), list(datas), addresses(models), addresses(datas))
+        return c[2], c[3]
 
     def _buffers_for(self, n: int, nstep: int):
         """(initial state, zero warm start, state out, sensors out) arrays for n worlds of

@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._batch import node_positions
+from origami_mj.envs._batch import gather, node_positions, stack
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.manipulator import TRAJECTORIES, OrigamiManipulator
 
@@ -148,9 +148,9 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
             # what _obs gives, for all the worlds at once
             tip[alive] = node_positions([e.robot.sim for e in live])[:, r0.tip_node]
             ns = len(r0.sensors)
-            phi = np.stack([e.robot.data.sensordata[:ns] for e in live])
+            phi = gather([e.robot.data for e in live], "sensordata")[:, :ns]
             target = (np.broadcast_to(e0.target, (len(live), 3)) if e0.task == "reach" else
-                      np.stack([e.current_target() for e in live]))
+                      stack([e.current_target() for e in live]))
             o = np.concatenate([phi - e0._rest, tip[alive] - e0.center, target - tip[alive]],
                                axis=1)
             obs[alive] = o

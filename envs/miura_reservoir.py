@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, check_action, to_ctrl
-from origami_mj.envs._batch import InfoColumns
+from origami_mj.envs._batch import InfoColumns, gather, stack
 from origami_mj.envs._native import NativeStepping
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
@@ -210,8 +210,8 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
         e0 = envs[0]
         sel = [envs[i] for i in run]
-        a = np.stack([e._a for e in sel])
-        u = e0.fold_limit.setpoints(np.stack([e._u for e in sel]), a, e0._w,
+        a = stack([e._a for e in sel])
+        u = e0.fold_limit.setpoints(stack([e._u for e in sel]), a, e0._w,
                                     e0.sample_period, 1)[0]
         for e, row in zip(sel, u):
             e._u = row
@@ -229,21 +229,25 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     def _finish_batch(cls, envs):
         e0 = envs[0]
         n = len(envs)
-        a = np.stack([e._a for e in envs])
+        a = stack([e._a for e in envs])
         k = np.array([e._k for e in envs])
         target = e0.targets[k]
+        datas = [e.sim.data for e in envs]
+        # the plugin's watch, checked at every physics step against max_strain
+        tripped = gather(datas, "plugin_state")[:, e0._record] != 0
+        ok = np.array([e._ok for e in envs])
         why = np.full(n, None, dtype=object)
-        for i, e in enumerate(envs):
+        for i in np.flatnonzero(~ok | tripped).tolist():
+            e = envs[i]
             if not e._ok:
                 why[i] = ("non-finite state or MuJoCo auto-reset after a numerical "
                           "warning; reduce the timestep")
-            elif e.sim.data.plugin_state[e._record] != 0:
-                # the plugin's watch, checked at every physics step against max_strain
+            else:
                 trip = e.sim.divergence()
                 why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
                           f"{trip.crease}, worst bar {trip.bar}, strain {trip.strain:+.3g}): "
                           "the sheet blew up; reduce the timestep")
-        terminated = np.array([w is not None for w in why], dtype=bool)
+        terminated = ~ok | tripped
         tracking = -np.sum((a - target) ** 2, axis=1)
         k1 = k + 1
         for e, kk in zip(envs, k1.tolist()):
@@ -256,7 +260,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         info.add("target", e0.targets[np.minimum(k1, e0.n_steps)])
         truncated = (k1 >= e0.n_steps) & ~terminated
         ns = len(e0._sensor_idx)
-        obs = np.stack([e.sim.data.sensordata[:ns] for e in envs]).astype(np.float64)
+        obs = gather(datas, "sensordata")[:, :ns].astype(np.float64)
         for e in envs:
             if e.render_mode == "human":
                 e.render()

@@ -72,3 +72,29 @@ def test_appendix_gravity_is_a_thousandth_of_earths():
     drop = np.max(p.nodes[:, 2] - sim.node_positions()[:, 2])
     assert drop == pytest.approx(0.5 * 9.81e-3 * 0.2 ** 2, rel=0.03)
     assert drop == pytest.approx(0.195 * MM, rel=0.03)
+
+
+def test_settle_remembers_its_result_by_content_and_returns_copies():
+    """A vector env settles the same sheet once per world: the second call is the first
+    one's result (same numbers, no Newton solve), each call gets its own node array, and
+    a sheet differing in one number is solved anew."""
+    import importlib
+
+    settle_mod = importlib.import_module("origami_mj.simulation.settle")
+
+    p = miura_ori(3, 3)
+    scene = Scene(gravity=(0.0, 0.0, -9.81), fixed_axes=appendix_fixed_axes(p))
+    calls = []
+    real = settle_mod._settle
+    settle_mod._SETTLED.clear()
+    try:
+        settle_mod._settle = lambda *a: calls.append(1) or real(*a)
+        a = settle(p, scene)
+        a.nodes[:] = 0.0  # a caller changing its copy
+        b = settle(p, scene)
+        assert len(calls) == 1
+        assert np.array_equal(b.nodes, real(p, scene, 1e-10).nodes)
+        settle(p, scene.replace(gravity=(0.0, 0.0, -9.0)))
+        assert len(calls) == 2
+    finally:
+        settle_mod._settle = real

@@ -9,6 +9,9 @@ settled shape, as Appendix C.1 does before training.
 
 from __future__ import annotations
 
+import hashlib
+import pickle
+from collections import OrderedDict
 from dataclasses import replace
 
 import numpy as np
@@ -24,12 +27,32 @@ from origami_mj.validation import (check_count, check_finite_array, check_memory
 from .simulator import LatticeSimulation
 
 
+# settle's results by the content of their arguments: a vector env builds N identical
+# reservoirs, and the Newton solve is 96 % of building one (1.5 s for the 9 x 9 sheet)
+_SETTLED: OrderedDict[bytes, Equilibrium] = OrderedDict()
+_SETTLED_MAX = 16
+
+
 def settle(pattern: CreasePattern, scene: Scene, tol: float = 1e-10) -> Equilibrium:
     """Static equilibrium of ``pattern`` under ``scene`` (gravity, fixed axes), zero input.
 
-    ``tol``: residual force tolerance, N, in (0, 1).
+    ``tol``: residual force tolerance, N, in (0, 1). Results are remembered by the
+    arguments' content (the last 16), so settling the same sheet again costs nothing;
+    each call returns its own copy of the node positions.
     """
     check_real("tol", tol, 0.0, 1.0, lo_open=True, hi_open=True, unit="N")
+    key = hashlib.sha256(pickle.dumps((pattern, scene, float(tol)), protocol=5)).digest()
+    eq = _SETTLED.get(key)
+    if eq is None:
+        eq = _SETTLED[key] = _settle(pattern, scene, tol)
+        while len(_SETTLED) > _SETTLED_MAX:
+            _SETTLED.popitem(last=False)
+    else:
+        _SETTLED.move_to_end(key)
+    return replace(eq, nodes=eq.nodes.copy())
+
+
+def _settle(pattern: CreasePattern, scene: Scene, tol: float) -> Equilibrium:
     params = lattice_parameters(pattern, scene)
     nfree = int(params.free.sum())
     # Newton on a dense finite-difference Jacobian (and its factorisation)

@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from origami_mj.mjcf.builder import BuiltModel, build
+from origami_mj.mjcf.world_states import gather
 from origami_mj.validation import check_count, check_finite_array, check_memory, check_positive
 
 from . import divergence
@@ -63,7 +64,7 @@ def node_positions_of(sims) -> np.ndarray:
     s0 = sims[0]
     free, adr = s0._free, s0._qadr[s0._free]
     x = np.repeat(s0.pattern.nodes[None], len(sims), axis=0)
-    x[:, free] += np.stack([s.data.qpos for s in sims])[:, adr]
+    x[:, free] += gather([s.data for s in sims], "qpos")[:, adr]
     return x
 
 
@@ -72,7 +73,7 @@ def node_velocities_of(sims) -> np.ndarray:
     s0 = sims[0]
     free, adr = s0._free, s0._qadr[s0._free]
     v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
-    v[:, free] = np.stack([s.data.qvel for s in sims])[:, adr]
+    v[:, free] = gather([s.data for s in sims], "qvel")[:, adr]
     return v
 
 
