@@ -71,7 +71,13 @@ class InfoColumns:
         """Write the columns into Gymnasium's vector info form (``infos[k]``: an array
         over all ``num_envs`` worlds, ``infos["_" + k]``: which have it), these worlds
         being ``rows`` of the vector env."""
+        every = len(rows) == num_envs  # all worlds stepped (rows: 0..n-1, sorted)
         for k, (v, m, _) in self.cols.items():
+            if every and m is None:
+                # the column is the vector info as it stands (a fresh array per step)
+                infos[k] = v
+                infos["_" + k] = np.ones(num_envs, dtype=bool)
+                continue
             if v.dtype == object:
                 full = np.full(num_envs, None, dtype=object)
             else:

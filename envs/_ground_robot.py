@@ -212,8 +212,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             a = stack([e._inputs(x) for e, x in zip(envs, actions)])
         # the whole step's rest-angle setpoints at once: the filter depends only on the
         # command, not on the state
-        act = stack([np.asarray(e.robot.actuator_controls(x), dtype=float)
-                     for e, x in zip(envs, a)])
+        act = type(r0).actuator_controls_batch([e.robot for e in envs], a)
         u = e0.fold_limit.setpoints(stack([e._u for e in envs]), act, r0.feedback_weights,
                                     r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
         # the command itself where the limit did not bind (exact), else the limited one

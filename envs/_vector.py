@@ -104,7 +104,12 @@ class NativeVectorEnv(VectorEnv):
             columns = isinstance(step_infos, InfoColumns)
             if columns:
                 step_infos.scatter(infos, live, n)
-            for k, i in enumerate(live):
+            # per world only where a dict is needed: list infos, or SAME_STEP resets
+            per_world = (live if not columns else
+                         live[(terminated[live] | truncated[live])] if same_step else live[:0])
+            where = {int(i): k for k, i in enumerate(live)} if per_world.size else {}
+            for i in per_world:
+                k = where[int(i)]
                 done = terminated[i] or truncated[i]
                 if columns and not (done and same_step):
                     continue

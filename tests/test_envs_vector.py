@@ -23,11 +23,11 @@ def _singles_step(singles, need, actions):
     out = []
     for i, e in enumerate(singles):
         if need[i]:  # NEXT_STEP autoreset: this step resets and ignores the action
-            o, _ = e.reset()
-            out.append((o, 0.0, False, False))
+            o, info = e.reset()
+            out.append((o, 0.0, False, False, info))
         else:
-            o, r, te, tr, _ = e.step(actions[i])
-            out.append((o, r, te, tr))
+            o, r, te, tr, info = e.step(actions[i])
+            out.append((o, r, te, tr, info))
         need[i] = out[-1][2] or out[-1][3]
     return out
 
@@ -49,10 +49,19 @@ def test_vector_env_equals_single_envs_across_an_autoreset(env_id):
     need, resets = [False] * n, 0
     moved = 0.0
     for t in range(steps):
-        ov, rv, tv, trv, _ = venv.step(acts[t])
-        for i, (o, r, te, tr) in enumerate(_singles_step(singles, need, acts[t])):
+        ov, rv, tv, trv, vinfo = venv.step(acts[t])
+        for i, (o, r, te, tr, info) in enumerate(_singles_step(singles, need, acts[t])):
             np.testing.assert_allclose(ov[i], o, atol=1e-9, rtol=0)
             assert abs(rv[i] - r) <= 1e-9 and tv[i] == te and trv[i] == tr
+            # every info entry of the single env, in Gymnasium's batched form
+            for k, x in info.items():
+                assert vinfo["_" + k][i], (k, i)
+                if isinstance(x, str) or x is None:
+                    assert vinfo[k][i] == x, k
+                else:
+                    np.testing.assert_allclose(np.asarray(vinfo[k][i], dtype=float),
+                                               np.asarray(x, dtype=float), atol=1e-9,
+                                               rtol=0, err_msg=k)
         resets += int(np.sum(tv | trv))
         moved = max(moved, float(np.abs(ov - os_).max()))
     assert resets >= n  # every world crossed an autoreset

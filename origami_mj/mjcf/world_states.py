@@ -60,13 +60,15 @@ class _Fields:
             w0 = self.datas[0].warning
             ptrs = np.fromiter((d.warning.lastinfo.ctypes.data for d in self.datas),
                                dtype=np.uintp, count=len(self.datas))
-            p = self.ptrs[field] = (ptrs, np.dtype(np.int32), (len(w0.number), 2))
+            p = self.ptrs[field] = (ptrs, ptrs.ctypes.data, np.dtype(np.int32),
+                                    (len(w0.number), 2), 8 * len(w0.number))
         if p is None:
             arrays = [getattr(d, field) for d in self.datas]
             a0 = arrays[0]
             if any(a.shape != a0.shape or not a.flags.c_contiguous for a in arrays):
                 raise ValueError(f"gather: field {field!r} differs in shape between worlds")
-            p = self.ptrs[field] = (addresses_of_arrays(arrays), a0.dtype, a0.shape)
+            ptrs = addresses_of_arrays(arrays)
+            p = self.ptrs[field] = (ptrs, ptrs.ctypes.data, a0.dtype, a0.shape, a0.nbytes)
         return p
 
 
@@ -91,12 +93,10 @@ def gather(datas, field: str) -> np.ndarray:
         f = _Fields(datas)
         _RECENT.insert(0, f)
         del _RECENT[_RECENT_MAX:]
-    ptrs, dtype, shape = f.of(field)
+    ptrs, at, dtype, shape, nbytes = f.of(field)
     out = np.empty((len(ptrs), *shape), dtype=dtype)
     if len(ptrs):
-        _library().origami_gather(len(ptrs), ptrs.ctypes.data,
-                                  out.itemsize * int(np.prod(shape, dtype=np.int64)),
-                                  out.ctypes.data)
+        _library().origami_gather(len(ptrs), at, nbytes, out.ctypes.data)
     return out
 
 

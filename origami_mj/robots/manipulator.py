@@ -200,6 +200,14 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
         """The groups' controls: the signals ``z`` plus the constant :attr:`context`."""
         return np.asarray(z, dtype=float) + self.context
 
+    @classmethod
+    def actuator_controls_batch(cls, robots, z: np.ndarray) -> np.ndarray:
+        if cls.actuator_controls is not OrigamiManipulator.actuator_controls:
+            return super().actuator_controls_batch(robots, z)
+        ctx = np.array([np.asarray(r.context, dtype=float) for r in robots])
+        # a scalar context (one per robot) adds to every channel, as it does per robot
+        return np.asarray(z, dtype=float) + (ctx[:, None] if ctx.ndim == 1 else ctx)
+
     # -- the tip -------------------------------------------------------------------------
     def tip_position(self) -> np.ndarray:
         """The ``tip`` site's position, m (from the current qpos)."""

@@ -455,6 +455,16 @@ class ReservoirRobot:
         an external input to the fed-back signal (the crawler's steering), overrides it."""
         return z
 
+    @classmethod
+    def actuator_controls_batch(cls, robots, z: np.ndarray) -> np.ndarray:
+        """(n, actuators) controls of n robots of this class for their outputs ``z``
+        (n, channels), row i what ``robots[i].actuator_controls(z[i])`` gives; one numpy
+        call where the class's rule allows it (a vector env's worlds)."""
+        if cls.actuator_controls is ReservoirRobot.actuator_controls:
+            return np.array(z, dtype=float)
+        return np.array([np.asarray(r.actuator_controls(x), dtype=float)
+                         for r, x in zip(robots, z)])
+
     def _finish_sample(self, z, phi, x=None) -> None:
         """The rest of a sample period after ``mj_step1``: the new controls, the anchors,
         ``mj_passive`` redone (the plugin's rest angles changed with ctrl), ``mj_step2``
