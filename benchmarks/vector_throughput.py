@@ -16,9 +16,10 @@ For each env, with N worlds on ``--threads`` threads:
 * ``per_world_vs_single``: env steps per second per world of the vector env over a
   single env's (the single env steps one world through the same code).
 
-The machine is shared, so every setting is timed in each of ``--rounds`` interleaved
-rounds and each ratio is taken within a round (its two timings seconds apart); the
-median over rounds is reported, with the quartiles.
+The machine is shared, so the settings are timed in ``--rounds`` x ``--steps`` sets, each
+timing every setting once (one vector step, one replay, four single-env steps) back to
+back, and each ratio is taken within a set; the median over the sets is reported, with
+the quartiles.
 
     .venv/bin/python benchmarks/vector_throughput.py --num-envs 64 --threads 2 --json out.json
 """
@@ -98,14 +99,20 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
             v.step(acts)
         return f
 
-    settings = {"single": (lambda: single.step(a1), 4 * n_steps),
-                "vector_1": (vec(1), n_steps), "vector_n": (vec(threads), n_steps),
-                "raw_1": (raw[1], 2 * n_steps), "raw_n": (raw[threads], 2 * n_steps)}
+    settings = {"single": (lambda: single.step(a1), 4), "vector_1": (vec(1), 1),
+                "vector_n": (vec(threads), 1), "raw_1": (raw[1], 1),
+                "raw_n": (raw[threads], 1)}
+    for f, n in settings.values():
+        f()  # warm: buffers, pools, caches
     t = {k: [] for k in settings}
     inenv = []
-    for _ in range(rounds):
-        for k, (f, n) in settings.items():
-            f()  # warm
+    order = list(settings)
+    # each set times every setting once, back to back (a vector step takes milliseconds
+    # to seconds), in an order reversed from one set to the next so that a drift of the
+    # machine's speed does not favour one setting; the ratios are taken within a set
+    for s in range(rounds * n_steps):
+        for k in (order if s % 2 == 0 else order[::-1]):
+            f, n = settings[k]
             p0 = steppers[threads].physics_seconds
             t[k].append(_seconds_per_call(f, n))
             if k == "vector_n":
@@ -121,7 +128,8 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
         q = np.percentile(x, [25, 50, 75])
         return {"median": float(q[1]), "q25": float(q[0]), "q75": float(q[2])}
 
-    return {"env": env_id, "num_envs": num_envs, "threads": threads, "rounds": rounds,
+    return {"env": env_id, "num_envs": num_envs, "threads": threads,
+            "sets": rounds * n_steps,
             "loadavg_1min": os.getloadavg()[0],
             "single_steps_per_s": float(1 / np.median(t["single"])),
             "vector_steps_per_s_1thread": float(1 / np.median(t["vector_1"])),
@@ -139,7 +147,7 @@ def main(argv=None) -> int:
     ap.add_argument("--envs", nargs="+", default=IDS)
     ap.add_argument("--num-envs", type=int, default=64)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--steps", type=int, default=2, help="vector steps per setting and round")
+    ap.add_argument("--steps", type=int, default=4, help="timing sets per round")
     ap.add_argument("--rounds", type=int, default=9)
     ap.add_argument("--json")
     args = ap.parse_args(argv)
@@ -150,7 +158,7 @@ def main(argv=None) -> int:
         def m(k):
             return f"{r[k]['median']:.2f}x [{r[k]['q25']:.2f}, {r[k]['q75']:.2f}]"
         print(f"{env_id} N={r['num_envs']}, {args.threads} threads, median [quartiles] of "
-              f"{args.rounds} rounds: thread speedup {m('thread_speedup')} (raw stepping "
+              f"{r['sets']} sets: thread speedup {m('thread_speedup')} (raw stepping "
               f"{m('raw_thread_speedup')}); python overhead {m('python_overhead')} (over "
               f"the in-env rollouts {m('python_overhead_inenv')}; 1 thread {m('python_overhead_1thread')}); per world vs single "
               f"{m('per_world_vs_single')}; {r['vector_steps_per_s'] * r['num_envs']:.0f} "

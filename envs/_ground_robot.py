@@ -42,6 +42,8 @@ from origami_mj.simulation import divergence, numerical_warnings
 class GroundRobotEnv(NativeStepping, gym.Env):
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
     travel_axis = 0
+    #: whether the reward uses the distance the centre of mass travels in a step
+    rewards_travel = True
 
     def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
                ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
@@ -217,7 +219,9 @@ class GroundRobotEnv(NativeStepping, gym.Env):
                                     r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
         # the command itself where the limit did not bind (exact), else the limited one
         z = np.where(u == np.tanh(act), act, to_ctrl(u))
-        c0 = cls._com_batch(envs)
+        # the step's starting centre of mass, for the locomotion reward (a task whose
+        # reward does not use it, the manipulator's, skips it)
+        c0 = cls._com_batch(envs) if cls.rewards_travel else np.full((len(envs), 3), np.nan)
         for i, e in enumerate(envs):
             e._a = a[i]
             e._c0 = c0[i]

@@ -59,6 +59,8 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
     on every free vertex coordinate), max_strain, max_fold_rate, render_mode, width, height.
     """
 
+    rewards_travel = False  # the tip's distance to the target is the reward
+
     def __init__(self, task: str = "reach", trajectory: str = "circle",
                  size: float | None = None, target=None, reach_offset: float = 0.002,
                  frame_skip: int = 5, episode_seconds: float = 10.0,
