@@ -1,8 +1,13 @@
 """What the one-actuator crawler environments share: the length servo (a speed- and
 force-limited motor, :class:`~origami_mj.envs._actuation.LengthServo`), the forward-speed
 reward, action checks, divergence handling and rendering. A subclass supplies the model
-(``self.model``, ``self.data``), ``self.initial_length`` (m) and the accessors
-``_lengths()``, ``_tail_x()`` and ``_obs()``.
+(``self.model``, ``self.data``), ``self.initial_length`` (m) and where its state is read:
+``_length0`` (the segments' rest lengths, m), ``_length_q`` (the qpos addresses of their
+slide joints; a segment's length is the sum), ``_tail_q`` (the qpos address of the
+tail's x), ``_length_v`` (the dof addresses of the length rates) and ``_touch_groups``
+(per touch entry of the observation, the sensordata addresses it sums). The step is
+batched over worlds (a single env is a batch of one): every quantity is one numpy call
+on the worlds' gathered ``qpos``, ``qvel`` and ``sensordata``.
 
 One env step: the action (a total length, m) is checked against the box (NaN or a wrong
 shape raise ``ValueError``; +-inf and other values outside are clipped to it); the
@@ -25,7 +30,8 @@ from collections import deque
 
 from gymnasium import spaces
 
-from origami_mj.envs._actuation import LengthServo, check_action
+from origami_mj.envs._actuation import LengthServo, check_action, slew
+from origami_mj.envs._batch import InfoColumns, gather
 from origami_mj.envs._native import NativeStepping
 
 
@@ -74,11 +80,42 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     def _world(self):
         return self.model, self.data
 
+    # -- the state, read for a batch of worlds ----------------------------------------
+    @staticmethod
+    def _head_tail_batch(envs, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(head x, tail x) of the worlds, m, from their qpos rows ``q`` (n, nq)."""
+        e0 = envs[0]
+        tail = q[:, e0._tail_q]
+        return tail + (e0._length0 + q[:, e0._length_q]).sum(axis=1), tail
+
+    @classmethod
+    def _obs_batch(cls, envs, q=None) -> np.ndarray:
+        """(n, obs_dim) observations: segment lengths (m), their rates (m/s), touch."""
+        e0 = envs[0]
+        datas = [e.data for e in envs]
+        q = gather(datas, "qpos") if q is None else q
+        sens = gather(datas, "sensordata")
+        touch = [sens[:, g].sum(axis=1) for g in e0._touch_groups]
+        return np.concatenate([e0._length0 + q[:, e0._length_q],
+                               gather(datas, "qvel")[:, e0._length_v],
+                               np.stack(touch, axis=1)], axis=1).astype(np.float64)
+
+    def _lengths(self) -> np.ndarray:
+        """The segments' lengths, m."""
+        return self._length0 + self.data.qpos[self._length_q]
+
+    def _tail_x(self) -> float:
+        return float(self.data.qpos[self._tail_q])
+
     def _head_x(self) -> float:
-        return float(self._tail_x() + self._lengths().sum())
+        return float(self._head_tail_batch([self], self.data.qpos[None])[0][0])
 
     def _positions(self) -> dict:
-        return {"head_x": self._head_x(), "tail_x": float(self._tail_x())}
+        head, tail = self._head_tail_batch([self], self.data.qpos[None])
+        return {"head_x": float(head[0]), "tail_x": float(tail[0])}
+
+    def _obs(self) -> np.ndarray:
+        return self._obs_batch([self])[0]
 
     def _perturb(self) -> None:
         """Reset noise hook (subclasses may randomise the start)."""
@@ -98,43 +135,75 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     def step(self, action):
         return self._native_step(action)
 
+    # -- the step, batched over worlds (a single env is a batch of one) -----------------
     def _prepare(self, action) -> None:
-        self._a = float(check_action(action, self.action_space)[0])
-        self._head0 = self._head_x()
+        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
 
     def _chunk_control(self, j: int) -> np.ndarray:
-        sp = self.servo.setpoints(self._setpoint, self._a - self.initial_length,
-                                  self.frame_skip, self.model.opt.timestep)
-        self._setpoint = float(sp[-1])
-        return sp.reshape(-1, 1)
+        return type(self)._chunk_control_batch([self], [0], j)[0]
 
-    def _after_chunk(self, j: int, ok: bool) -> None:
-        self._ok = ok
+    @classmethod
+    def _prepare_batch(cls, envs, actions) -> None:
+        head0, _ = cls._head_tail_batch(envs, gather([e.data for e in envs], "qpos"))
+        for e, a, h in zip(envs, actions[:, 0].tolist(), head0.tolist()):
+            e._a, e._head0 = a, h
 
-    def _finish(self):
-        a = self._a
-        info = {}
-        terminated = not self._ok
-        if terminated:
-            info["diverged"] = ("non-finite state or MuJoCo auto-reset after a numerical "
-                                "warning; reduce the timestep")
-            forward = 0.0
-        else:
-            forward = (self._head_x() - self._head0) / self.dt
-            self._hist.append(self._head_x())
-        window = (self._hist[-1] - self._hist[0]) / (self.dt * max(1, len(self._hist) - 1))
-        info["head_speed"] = forward
-        info["window_speed"] = float(window)
-        info["unphysical_speed"] = bool(abs(window) > self.speed_flag)
-        forward *= self.forward_reward_weight
-        ctrl = -self.ctrl_cost_weight * (a - self._prev) ** 2 / self.dt
-        self._prev = a
-        self._k += 1
-        info.update({"reward_forward": forward, "reward_ctrl": ctrl,
-                     "setpoint_length": self._setpoint + self.initial_length,
-                     **self._positions()})
-        truncated = self._k >= self.n_steps and not terminated
-        obs = self._obs() if not terminated else np.zeros(self.obs_dim)
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+        e0 = envs[0]
+        sel = [envs[i] for i in run]
+        # the servo's setpoint toward each command at max_speed, every physics step
+        sp = slew(np.array([e._setpoint for e in sel]),
+                  np.array([e._a for e in sel]) - e0.initial_length,
+                  e0.servo.max_speed * e0.model.opt.timestep, e0.frame_skip)  # (steps, n)
+        for e, last in zip(sel, sp[-1].tolist()):
+            e._setpoint = last
+        return np.ascontiguousarray(sp.T)[:, :, None]
+
+    @classmethod
+    def _after_chunk_batch(cls, envs, j: int, ok) -> None:
+        for e, o in zip(envs, ok.tolist()):
+            e._ok = o
+
+    @classmethod
+    def _finish_batch(cls, envs):
+        e0 = envs[0]
+        n = len(envs)
+        q = gather([e.data for e in envs], "qpos")
+        head, tail = cls._head_tail_batch(envs, q)
+        ok = np.array([e._ok for e in envs], dtype=bool)
+        a = np.array([e._a for e in envs])
+        forward = np.where(ok, (head - np.array([e._head0 for e in envs])) / e0.dt, 0.0)
+        window = np.empty(n)
+        for i, e in enumerate(envs):
+            if ok[i]:
+                e._hist.append(float(head[i]))
+            h = e._hist
+            window[i] = (h[-1] - h[0]) / (e.dt * max(1, len(h) - 1))
+        info = InfoColumns(n)
+        why = np.full(n, None, dtype=object)
+        why[~ok] = ("non-finite state or MuJoCo auto-reset after a numerical warning; "
+                    "reduce the timestep")
+        info.add("diverged", why, mask=~ok)
+        info.add("head_speed", forward)
+        info.add("window_speed", window)
+        info.add("unphysical_speed", np.abs(window) > e0.speed_flag)
+        forward = forward * e0.forward_reward_weight
+        prev = np.array([e._prev for e in envs])
+        ctrl = -e0.ctrl_cost_weight * (a - prev) ** 2 / e0.dt
+        k = np.array([e._k for e in envs]) + 1
+        for e, ai, kk in zip(envs, a.tolist(), k.tolist()):
+            e._prev, e._k = ai, kk
+        info.add("reward_forward", forward)
+        info.add("reward_ctrl", ctrl)
+        info.add("setpoint_length", np.array([e._setpoint for e in envs]) + e0.initial_length)
+        info.add("head_x", head)
+        info.add("tail_x", tail)
+        terminated = ~ok
+        truncated = (k >= e0.n_steps) & ~terminated
+        obs = np.zeros((n, e0.obs_dim))
+        if ok.any():
+            obs[ok] = cls._obs_batch([e for e, o in zip(envs, ok) if o], q[ok])
         return obs, forward + ctrl, terminated, truncated, info
 
     def render(self):

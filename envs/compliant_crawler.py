@@ -85,19 +85,14 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
         self._v = [m.joint(n).dofadr[0] for n in ("segI_length", "segII_length")]
         self._touch = [m.sensor(f"pad_{k}").adr[0] for k in ELEMENTS]
         self._L0 = self.crawler._L0
+        # what the batched accessors read (OneActuatorCrawlerEnv): the element lengths are
+        # their rest lengths plus their slide joints, each touch entry is one pad sensor
+        self._length0 = np.array([self._L0["segI"], self._L0["segII"]], dtype=float)
+        self._length_q = np.array([self._q["segI_length"], self._q["segII_length"]])
+        self._tail_q = int(self._q["root_x"])
+        self._length_v = np.array(self._v)
+        self._touch_groups = [np.array([a]) for a in self._touch]
         self._setup(frame_skip, episode_seconds, lo, hi, forward_reward_weight,
                     ctrl_cost_weight, render_mode, width, height, None, max_speed,
                     max_force, speed_flag_factor, speed_window)
 
-    def _lengths(self):
-        q = self.data.qpos
-        return np.array([self._L0["segI"] + q[self._q["segI_length"]],
-                         self._L0["segII"] + q[self._q["segII_length"]]])
-
-    def _tail_x(self) -> float:
-        return float(self.data.qpos[self._q["root_x"]])
-
-    def _obs(self):
-        d = self.data
-        return np.concatenate([self._lengths(), [d.qvel[v] for v in self._v],
-                               d.sensordata[self._touch]]).astype(np.float64)

@@ -93,23 +93,18 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
         n = self.spec_module.n_pads
         self._touch = [slice(m.sensor(f"pad{r}_0").adr[0], m.sensor(f"pad{r}_0").adr[0] + n)
                        for r in (0, self.spec_module.n_segments)]
+        # what the batched accessors read (OneActuatorCrawlerEnv): segment k's length is
+        # its module height plus its slide joint, the touch entries sum each ring's pads
+        self._length0 = np.array(self.spec_module.lengths()[:2], dtype=float)
+        self._length_q = np.array(self._seg_q)
+        self._tail_q = int(self._tail)
+        self._length_v = np.array(self._seg_v)
+        self._touch_groups = [np.arange(s.start, s.stop) for s in self._touch]
         self._setup(frame_skip, episode_seconds, min_length, max_length,
                     forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
                     {"azimuth": 120.0, "elevation": -25.0, "distance": 0.35,
                      **(default_camera_config or {})}, max_speed, max_force,
                     speed_flag_factor, speed_window)
-
-    def _lengths(self):
-        return np.array([self.spec_module.lengths()[k] + self.data.qpos[self._seg_q[k]]
-                         for k in range(2)])
-
-    def _tail_x(self) -> float:
-        return float(self.data.qpos[self._tail])
-
-    def _obs(self) -> np.ndarray:
-        d = self.data
-        return np.concatenate([self._lengths(), [d.qvel[v] for v in self._seg_v],
-                               [d.sensordata[s].sum() for s in self._touch]]).astype(np.float64)
 
     def _perturb(self) -> None:
         if self.reset_noise_scale > 0:

@@ -118,13 +118,17 @@ def get_states(models: np.ndarray, datas: np.ndarray, out: np.ndarray, spec: int
 
 
 def _rows(name: str, a: np.ndarray, n: int) -> int:
-    """The row stride (in numbers) of a float64 (n, k) array whose rows are contiguous."""
-    if a.ndim == 2 and a.shape[0] == n and a.shape[1] == 0 and a.dtype == np.float64:
-        return 0  # nothing to read
-    if (a.ndim != 2 or a.shape[0] != n or a.dtype != np.float64 or a.strides[1] != 8
-            or a.strides[0] % 8):
-        raise ValueError(f"end_chunk: {name} {a.shape} must be float64 ({n}, k) rows with "
-                         "contiguous entries")
+    """The row stride (in numbers) of a float64 (n, k) array whose rows are contiguous
+    (numpy gives a length-1 axis any stride, so those are not checked)."""
+    if a.ndim != 2 or a.shape[0] != n or a.dtype != np.float64:
+        raise ValueError(f"end_chunk: {name} {a.shape} {a.dtype} must be float64 ({n}, k)")
+    if a.shape[1] > 1 and a.strides[1] != 8:
+        raise ValueError(f"end_chunk: {name}'s rows must be contiguous (strides {a.strides})")
+    if n == 1 or a.shape[1] == 0:
+        return 0  # one row, or nothing to read: the stride is never used
+    if a.strides[0] % 8:
+        raise ValueError(f"end_chunk: {name}'s row stride {a.strides[0]} is not a whole "
+                         "number of float64")
     return a.strides[0] // 8
 
 
