@@ -7,12 +7,15 @@ may do bookkeeping in Python (the ground robots switch their anchors every sampl
 period). A single env steps its one world through :class:`WorldStepper` exactly as the
 vector env steps N worlds on a thread pool, so the two agree bit for bit: the state
 (``mjSTATE_FULLPHYSICS``: time, qpos, qvel, act, the lattice plugin's per-``MjData``
-state) goes in and comes out through ``mj_getState``/``mj_setState``, and the solver's
+state) goes in and comes out through ``mj_getState``/``mj_setState``, for all worlds of a
+chunk in one C call each way (:mod:`origami_mj.mjcf.world_states`), and the solver's
 warm start is zero at every chunk's start in both (the thread that runs a world changes
 from call to call, so a carried warm start could not be reproduced).
 
 A world diverged when its state is non-finite or its time did not advance by the
-chunk's steps (MuJoCo's auto-reset after a numerical warning sends it back to t = 0).
+chunk's steps (MuJoCo's auto-reset after a numerical warning sends it back to t = 0);
+the write-back checks every number of every world's final state and sensors for that,
+in C, at every chunk.
 """
 
 from __future__ import annotations
