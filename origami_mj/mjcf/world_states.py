@@ -72,8 +72,11 @@ class _Fields:
         return p
 
 
+# the last few lists of worlds gathered from: a vector env gathers from the same list
+# (or lists of the same objects) at every step. The entries keep their MjData alive, so
+# there are few (a closed env's worlds go when four other lists have been gathered from)
 _RECENT: list[_Fields] = []
-_RECENT_MAX = 8
+_RECENT_MAX = 4
 
 
 def addresses_of_arrays(arrays) -> np.ndarray:
@@ -84,7 +87,7 @@ def gather(datas, field: str) -> np.ndarray:
     """``np.stack([getattr(d, field) for d in datas])`` (a new array) in one C copy.
     ``field="warning"``: (N, mjNWARNING, 2) int32, each warning's (lastinfo, number).
 
-    The field's addresses are looked up once per list of MjData (the last 8 lists are
+    The field's addresses are looked up once per list of MjData (the last 4 lists are
     remembered, compared by identity of their elements)."""
     for f in _RECENT:
         if f.datas == datas:  # identity first: a C loop over the elements
