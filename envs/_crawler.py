@@ -30,7 +30,7 @@ from collections import deque
 
 from gymnasium import spaces
 
-from origami_mj.envs._actuation import LengthServo, check_action, slew
+from origami_mj.envs._actuation import LengthServo, slew
 from origami_mj.envs._batch import InfoColumns, gather
 from origami_mj.envs._native import NativeStepping
 
@@ -136,12 +136,6 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         return self._native_step(action)
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
-    def _prepare(self, action) -> None:
-        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
-
-    def _chunk_control(self, j: int) -> np.ndarray:
-        return type(self)._chunk_control_batch([self], [0], j)[0]
-
     @classmethod
     def _prepare_batch(cls, envs, actions) -> None:
         head0, _ = cls._head_tail_batch(envs, gather([e.data for e in envs], "qpos"))
@@ -159,11 +153,6 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         for e, last in zip(sel, sp[-1].tolist()):
             e._setpoint = last
         return np.ascontiguousarray(sp.T)[:, :, None]
-
-    @classmethod
-    def _after_chunk_batch(cls, envs, j: int, ok) -> None:
-        for e, o in zip(envs, ok.tolist()):
-            e._ok = o
 
     @classmethod
     def _finish_batch(cls, envs):

@@ -32,7 +32,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate, to_ctrl
+from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
 from origami_mj.envs._batch import InfoColumns, gather, node_positions, node_velocities, stack
 from origami_mj.envs._native import CTRL_EQ, NativeStepping
 from origami_mj.robots.reservoir_robot import update_anchors
@@ -197,13 +197,6 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         return np.zeros(0)
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
-    # the per-world hooks are the batched ones on a batch of one
-    def _prepare(self, action) -> None:
-        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
-
-    def _chunk_control(self, j: int) -> np.ndarray:
-        return type(self)._chunk_control_batch([self], [0], j)[0]
-
     @classmethod
     def _prepare_batch(cls, envs, actions) -> None:
         e0 = envs[0]

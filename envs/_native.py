@@ -27,7 +27,6 @@ import numpy as np
 from mujoco import rollout
 
 from origami_mj.envs._actuation import check_action
-from origami_mj.envs._batch import InfoColumns
 from origami_mj.mjcf.world_states import addresses, end_chunk, get_states
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -137,12 +136,11 @@ class WorldStepper:
 class NativeStepping:
     """Mixin: ``step`` through chunks on a :class:`WorldStepper` of the env's own.
 
-    The env provides ``_world()`` -> (model, data), ``n_chunks``, ``control_spec``, and
-    either the per-world hooks ``_prepare(action)``, ``_chunk_control(j)`` -> (nstep,
-    ncontrol), ``_after_chunk(j, ok)`` and ``_finish()`` -> the step's 5-tuple, or the
-    batched class-level hooks below over a list of worlds built from the same arguments
-    (the defaults call the per-world ones). :meth:`_step_worlds` runs them: the vector
-    env for its N worlds, a single env for itself (N = 1), so the two run the same code.
+    The env provides ``_world()`` -> (model, data), ``n_chunks``, ``control_spec`` and
+    the batched class-level hooks below over a list of worlds built from the same
+    arguments. :meth:`_step_worlds` runs them: the vector env for its N worlds, a single
+    env for itself (N = 1), so the two run the same code; ``_prepare`` and
+    ``_chunk_control`` are the hooks on a batch of one.
     """
 
     n_chunks = 1
@@ -158,14 +156,20 @@ class NativeStepping:
         a = check_action(action, self.action_space)
         obs, reward, terminated, truncated, info = self._step_worlds(
             [self], a[None], self._stepper())
-        info = info.world(0) if isinstance(info, InfoColumns) else info[0]
-        return obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]), info
+        return (obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]),
+                info.world(0))
+
+    def _prepare(self, action) -> None:
+        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
+
+    def _chunk_control(self, j: int) -> np.ndarray:
+        return type(self)._chunk_control_batch([self], [0], j)[0]
 
     @classmethod
     def _step_worlds(cls, envs, actions: np.ndarray, stepper: WorldStepper):
         """One env step of the worlds ``envs`` (instances of this class) under their
         checked ``actions`` (n, ...): (obs (n, obs_dim), rewards (n,), terminated (n,),
-        truncated (n,), infos: :class:`InfoColumns` or a list of dicts)."""
+        truncated (n,), infos: :class:`~origami_mj.envs._batch.InfoColumns`)."""
         cls._prepare_batch(envs, actions)
         e0 = envs[0]
         ok = np.ones(len(envs), dtype=bool)
@@ -181,22 +185,22 @@ class NativeStepping:
 
     @classmethod
     def _prepare_batch(cls, envs, actions) -> None:
-        for e, a in zip(envs, actions):
-            e._prepare(a)
+        """Take the worlds' checked ``actions`` (n, ...) for this step."""
+        raise NotImplementedError
 
     @classmethod
     def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
         """(len(run), nstep, ncontrol): chunk j's controls of the worlds ``envs[run]``."""
-        return np.stack([envs[i]._chunk_control(j) for i in run])
+        raise NotImplementedError
 
     @classmethod
     def _after_chunk_batch(cls, envs, j: int, ok: np.ndarray) -> None:
-        for e, o in zip(envs, ok):
-            e._after_chunk(j, bool(o))
+        """After chunk j: ``ok`` (n,) which worlds are still healthy (default: kept)."""
+        for e, o in zip(envs, ok.tolist()):
+            e._ok = o
 
     @classmethod
     def _finish_batch(cls, envs):
-        out = [e._finish() for e in envs]
-        return (np.stack([o[0] for o in out]), np.array([o[1] for o in out], dtype=float),
-                np.array([o[2] for o in out], dtype=bool),
-                np.array([o[3] for o in out], dtype=bool), [o[4] for o in out])
+        """The step's (obs, rewards, terminated, truncated, infos as
+        :class:`~origami_mj.envs._batch.InfoColumns`)."""
+        raise NotImplementedError

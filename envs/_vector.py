@@ -28,7 +28,6 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from origami_mj.envs._actuation import check_actions
-from origami_mj.envs._batch import InfoColumns
 from origami_mj.envs._native import WorldStepper
 
 
@@ -101,26 +100,18 @@ class NativeVectorEnv(VectorEnv):
             obs, rewards[live], terminated[live], truncated[live], step_infos = \
                 type(worlds[0])._step_worlds(worlds, a[live], self._stepper)
             self._obs[live] = obs
-            columns = isinstance(step_infos, InfoColumns)
-            if columns:
-                step_infos.scatter(infos, live, n)
-            # per world only where a dict is needed: list infos, or SAME_STEP resets
-            per_world = (live if not columns else
-                         live[(terminated[live] | truncated[live])] if same_step else live[:0])
-            where = {int(i): k for k, i in enumerate(live)} if per_world.size else {}
-            for i in per_world:
-                k = where[int(i)]
-                done = terminated[i] or truncated[i]
-                if columns and not (done and same_step):
-                    continue
-                info = step_infos.world(k) if columns else step_infos[k]
-                if done and same_step:
-                    # the terminal observation and info; the reset's observation returned
-                    extra = {"final_obs": obs[k], "final_info": dict(info)}
-                    self._obs[i], reset_info = self.envs[i].reset()
-                    extra.update({key: v for key, v in reset_info.items() if key not in info})
-                    info = extra if columns else {**info, **extra}
-                infos = self._add_info(infos, info, i)
+            step_infos.scatter(infos, live, n)
+            # SAME_STEP: the worlds that ended return their reset's observation, with the
+            # terminal observation and info (k: the world's row among the live ones)
+            ended = (np.flatnonzero(terminated[live] | truncated[live]).tolist()
+                     if same_step else ())
+            for k in ended:
+                i = int(live[k])
+                info = step_infos.world(k)
+                extra = {"final_obs": obs[k], "final_info": dict(info)}
+                self._obs[i], reset_info = self.envs[i].reset()
+                extra.update({key: v for key, v in reset_info.items() if key not in info})
+                infos = self._add_info(infos, extra, i)
         for i in np.flatnonzero(self._needs_reset):  # NEXT_STEP: reset, ignore the action
             self._obs[i], info = self.envs[i].reset()
             infos = self._add_info(infos, info, i)

@@ -24,7 +24,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._actuation import FoldRateLimit, check_action, to_ctrl
+from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
 from origami_mj.envs._batch import InfoColumns, gather, stack
 from origami_mj.envs._native import NativeStepping
 from origami_mj.reservoir import tasks as task_lib
@@ -194,13 +194,6 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         return self.sim.model, self.sim.data
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
-    # the per-world hooks are the batched ones on a batch of one
-    def _prepare(self, action) -> None:
-        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
-
-    def _chunk_control(self, j: int) -> np.ndarray:
-        return type(self)._chunk_control_batch([self], [0], j)[0]
-
     @classmethod
     def _prepare_batch(cls, envs, actions) -> None:
         for e, a in zip(envs, actions):
@@ -219,11 +212,6 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         # the command itself where the limit did not bind (exact), else the limited one
         ctrl[:, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
         return np.broadcast_to(ctrl[:, None], (len(sel), e0.frame_skip, ctrl.shape[1]))
-
-    @classmethod
-    def _after_chunk_batch(cls, envs, j: int, ok) -> None:
-        for e, o in zip(envs, ok):
-            e._ok = bool(o)
 
     @classmethod
     def _finish_batch(cls, envs):
