@@ -50,7 +50,6 @@ class WorldStepper:
         # the quadruped) though only the last is used: kept between calls, so each chunk
         # does not map, fault in and zero fresh pages
         self._buffers = {}
-        self._addr = None
         #: wall seconds spent inside ``mujoco.rollout`` (the raw physics), for benchmarks
         self.physics_seconds = 0.0
         #: a list to which each rollout call's (models, initial state, controls,
@@ -67,7 +66,7 @@ class WorldStepper:
             return self._step_direct(models[0], datas[0], controls[0], control_spec)
         init, warm, state_buf, sens_buf = self._buffers_for(n, nstep)
         # every world's state in one C call each way (world_states.c)
-        maddr, daddr = self._addresses(models, datas)
+        maddr, daddr = addresses(models), addresses(datas)  # kept per list of worlds
         get_states(maddr, daddr, init, STATE)
         kw = dict(control_spec=control_spec, nstep=nstep, initial_warmstart=warm,
                   skip_checks=True, state=state_buf, sensordata=sens_buf)
@@ -89,15 +88,6 @@ class WorldStepper:
         ok = end_chunk(maddr, daddr, t0, advance, tol, state[:, -1], STATE, sens[:, -1],
                        last_ctrl)
         return ok
-
-    def _addresses(self, models, datas):
-        """The worlds' mjModel* / mjData* addresses, kept for the last list of worlds (a
-        vector env steps the same worlds chunk after chunk; the kept lists hold each
-        object, and so its address, alive)."""
-        c = self._addr
-        if c is None or c[1] != datas or c[0] != models:  # identity first: a C loop
-            c = self._addr = (list(models), list(datas), addresses(models), addresses(datas))
-        return c[2], c[3]
 
     def _buffers_for(self, n: int, nstep: int):
         """(initial state, zero warm start, state out, sensors out) arrays for n worlds of

@@ -40,47 +40,59 @@ def _library():
     return _lib
 
 
-def addresses(objs) -> np.ndarray:
-    """The ``mjModel*`` / ``mjData*`` addresses of ``objs`` (bindings' objects), uintp."""
-    return np.fromiter((o._address for o in objs), dtype=np.uintp, count=len(objs))
+class _Worlds:
+    """One list of bindings objects (the N worlds' ``MjModel`` or ``MjData``) with their
+    addresses and, for ``MjData``, the addresses of their fields, looked up once. The
+    list's references keep each object, and so each address, alive."""
 
+    def __init__(self, objs):
+        self.objs = list(objs)
+        self.address = np.fromiter((o._address for o in self.objs), dtype=np.uintp,
+                                   count=len(self.objs))
+        self.fields: dict[str, tuple[np.ndarray, int, np.dtype, tuple, int]] = {}
 
-class _Fields:
-    """The field addresses of one list of MjData, kept with the list (its references keep
-    each MjData, and so each address, alive)."""
-
-    def __init__(self, datas):
-        self.datas = list(datas)
-        self.ptrs: dict[str, tuple[np.ndarray, np.dtype, tuple]] = {}
-
-    def of(self, field: str):
-        p = self.ptrs.get(field)
-        if p is None and field == "warning":
-            # mjData.warning: mjNWARNING structs {int lastinfo; int number}, contiguous
-            w0 = self.datas[0].warning
-            ptrs = np.fromiter((d.warning.lastinfo.ctypes.data for d in self.datas),
-                               dtype=np.uintp, count=len(self.datas))
-            p = self.ptrs[field] = (ptrs, ptrs.ctypes.data, np.dtype(np.int32),
-                                    (len(w0.number), 2), 8 * len(w0.number))
+    def field(self, name: str):
+        """(addresses, their array's address, dtype, shape, bytes) of field ``name``."""
+        p = self.fields.get(name)
         if p is None:
-            arrays = [getattr(d, field) for d in self.datas]
-            a0 = arrays[0]
-            if any(a.shape != a0.shape or not a.flags.c_contiguous for a in arrays):
-                raise ValueError(f"gather: field {field!r} differs in shape between worlds")
-            ptrs = addresses_of_arrays(arrays)
-            p = self.ptrs[field] = (ptrs, ptrs.ctypes.data, a0.dtype, a0.shape, a0.nbytes)
+            if name == "warning":
+                # mjData.warning: mjNWARNING structs {int lastinfo; int number}, contiguous
+                n = len(self.objs[0].warning.number)
+                arrays = [d.warning.lastinfo for d in self.objs]
+                dtype, shape, nbytes = np.dtype(np.int32), (n, 2), 8 * n
+            else:
+                arrays = [getattr(d, name) for d in self.objs]
+                a0 = arrays[0]
+                if any(a.shape != a0.shape or not a.flags.c_contiguous for a in arrays):
+                    raise ValueError(f"gather: field {name!r} differs in shape between worlds")
+                dtype, shape, nbytes = a0.dtype, a0.shape, a0.nbytes
+            ptrs = np.fromiter((a.ctypes.data for a in arrays), dtype=np.uintp,
+                               count=len(arrays))
+            p = self.fields[name] = (ptrs, ptrs.ctypes.data, dtype, shape, nbytes)
         return p
 
 
-# the last few lists of worlds gathered from: a vector env gathers from the same list
-# (or lists of the same objects) at every step. The entries keep their MjData alive, so
-# there are few (a closed env's worlds go when four other lists have been gathered from)
-_RECENT: list[_Fields] = []
+# the last few lists of worlds seen: a vector env steps and reads the same list (or lists
+# of the same objects) at every step. The entries keep their objects alive, so there are
+# few (a closed env's worlds go when four other lists have been seen)
+_RECENT: list[_Worlds] = []
 _RECENT_MAX = 4
 
 
-def addresses_of_arrays(arrays) -> np.ndarray:
-    return np.fromiter((a.ctypes.data for a in arrays), dtype=np.uintp, count=len(arrays))
+def _worlds(objs) -> _Worlds:
+    for w in _RECENT:
+        if w.objs == objs:  # identity first: a C loop over the elements
+            return w
+    w = _Worlds(objs)
+    _RECENT.insert(0, w)
+    del _RECENT[_RECENT_MAX:]
+    return w
+
+
+def addresses(objs) -> np.ndarray:
+    """The ``mjModel*`` / ``mjData*`` addresses of ``objs`` (a list of bindings' objects),
+    uintp; remembered for the last 4 lists (compared by identity of their elements)."""
+    return _worlds(objs).address
 
 
 def gather(datas, field: str) -> np.ndarray:
@@ -89,14 +101,7 @@ def gather(datas, field: str) -> np.ndarray:
 
     The field's addresses are looked up once per list of MjData (the last 4 lists are
     remembered, compared by identity of their elements)."""
-    for f in _RECENT:
-        if f.datas == datas:  # identity first: a C loop over the elements
-            break
-    else:
-        f = _Fields(datas)
-        _RECENT.insert(0, f)
-        del _RECENT[_RECENT_MAX:]
-    ptrs, at, dtype, shape, nbytes = f.of(field)
+    ptrs, at, dtype, shape, nbytes = _worlds(datas).field(field)
     out = np.empty((len(ptrs), *shape), dtype=dtype)
     if len(ptrs):
         _library().origami_gather(len(ptrs), at, nbytes, out.ctypes.data)
