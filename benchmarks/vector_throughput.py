@@ -50,22 +50,29 @@ def _seconds_per_call(f, n):
     return (time.perf_counter() - t) / n
 
 
-class RawReplay:
-    """One vector step's rollout calls, recorded, replayed on a pool of ``nthread``."""
+def record_step(venv, actions) -> list:
+    """The rollout calls (models, initial states, controls, control_spec) of one vector
+    step of ``venv`` under ``actions``."""
+    st = venv._stepper
+    st.record = []
+    venv.step(actions)
+    calls, st.record = st.record, None
+    return calls
 
-    def __init__(self, venv, actions, nthread: int):
-        st = venv._stepper
-        st.record = []
-        venv.step(actions)
-        self.calls, st.record = st.record, None
-        m = self.calls[0][0][0]
+
+class RawReplay:
+    """Recorded rollout calls (:func:`record_step`) replayed on a pool of ``nthread``."""
+
+    def __init__(self, calls, nthread: int):
+        self.calls = calls
+        m = calls[0][0][0]
         self.nthread = nthread
         self.pool = rollout.Rollout(nthread=nthread)
         self.datas = [mujoco.MjData(m) for _ in range(max(1, nthread))]
         ns = mujoco.mj_stateSize(m, STATE)
         self.bufs = [(np.zeros((len(c[1]), m.nv)), np.empty((len(c[1]), c[2].shape[1], ns)),
                       np.empty((len(c[1]), c[2].shape[1], m.nsensordata)))
-                     for c in self.calls]
+                     for c in calls]
 
     def __call__(self):
         for (models, init, ctrl, spec), (warm, state, sens) in zip(self.calls, self.bufs):
@@ -90,7 +97,9 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
     v.reset(seed=0)
     acts = rng.uniform(v.single_action_space.low, v.single_action_space.high,
                        (num_envs, *v.single_action_space.shape))
-    raw = {1: RawReplay(v, acts, 1), threads: RawReplay(v, acts, threads)}
+    # the same step's calls for both: one and ``threads`` threads replay identical work
+    calls = record_step(v, acts)
+    raw = {1: RawReplay(calls, 1), threads: RawReplay(calls, threads)}
     steppers = {threads: v._stepper, 1: WorldStepper(v.envs[0]._world()[0], nthread=1)}
 
     def vec(nt):
