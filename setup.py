@@ -17,7 +17,8 @@ MUJOCO_DIR = os.path.dirname(mujoco.__file__)
 lattice_plugin = Extension(
     "origami_mj.mjcf._lattice_plugin",
     sources=["origami_mj/mjcf/native/lattice_plugin.c",
-             "origami_mj/mjcf/native/world_states.c"],
+             "origami_mj/mjcf/native/world_states.c",
+             "origami_mj/mjcf/native/step_worlds.c"],
     include_dirs=[os.path.join(MUJOCO_DIR, "include")],
     library_dirs=[MUJOCO_DIR],
     extra_compile_args=["-O3", "-std=c11", "-fno-math-errno", "-Wall", "-Wno-unused-parameter"],

@@ -1,7 +1,7 @@
 """The vector envs' Python per step, fixed and per world (issue 15, item 3).
 
 Each env's vector env steps on the calling thread (``nthread=0``); the calling thread's
-CPU time per step is split into the part inside ``mujoco.rollout`` (the physics) and the
+CPU time per step is split into the part inside the C stepping (the physics) and the
 rest (the Python: hooks, state copies, infos), for several N. What does not grow with N
 is the fixed cost of the numpy calls; the slope is the cost per world. CPU time of one
 thread is less disturbed by the machine's other tenants than wall time, but the numbers
@@ -23,24 +23,24 @@ import origami_mj.envs  # noqa: F401
 import origami_mj.envs._native as native
 
 
-class _TimedRollout:
-    """``mujoco.rollout`` with the calling thread's CPU time inside it counted."""
+class _TimedStep:
+    """The C stepping (``world_states.step_worlds``) with the calling thread's CPU time
+    inside it counted."""
 
-    def __init__(self, module):
-        self._module, self.seconds = module, 0.0
-        self.Rollout = module.Rollout
+    def __init__(self, f):
+        self._f, self.seconds = f, 0.0
 
-    def rollout(self, *args, **kwargs):
+    def __call__(self, *args, **kwargs):
         c = time.thread_time()
         try:
-            return self._module.rollout(*args, **kwargs)
+            return self._f(*args, **kwargs)
         finally:
             self.seconds += time.thread_time() - c
 
 
 def measure(env_id: str, num_envs: int, rounds: int = 7) -> dict:
-    timed = _TimedRollout(native.rollout)
-    native.rollout, real = timed, native.rollout
+    timed = _TimedStep(native.step_worlds)
+    native.step_worlds, real = timed, native.step_worlds
     try:
         v = gym.make_vec(f"origami_mj/{env_id}", num_envs=num_envs, nthread=0,
                          vectorization_mode="vector_entry_point", episode_seconds=60.0)
@@ -60,7 +60,7 @@ def measure(env_id: str, num_envs: int, rounds: int = 7) -> dict:
             physics.append(ph)
         v.close()
     finally:
-        native.rollout = real
+        native.step_worlds = real
     py, ph = float(np.median(python)), float(np.median(physics))
     return {"env": env_id, "num_envs": num_envs, "python_ms_per_step": 1e3 * py,
             "python_us_per_world": 1e6 * py / num_envs, "physics_ms_per_step": 1e3 * ph,

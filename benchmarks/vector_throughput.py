@@ -5,12 +5,12 @@ For each env, with N worlds on ``--threads`` threads:
 * ``thread_speedup``: env steps per second of the vector env on ``--threads`` threads
   over the same vector env on one thread (the target: >= 1.8x on 2 cores);
 * ``python_overhead``: the vector env's step time over the *raw stepping* of the same
-  worlds: the rollout calls of one step (the same models, initial states and controls,
-  recorded) replayed on MuJoCo's thread pool with the same threads (the target: <= 1.2x
-  at N = 64); ``python_overhead_1thread``: both on one thread; ``python_overhead_inenv``:
-  the step time over the time spent inside its own rollout calls (the definition of the
-  earlier runs; the rollouts run slower inside the env than replayed, their caches
-  disturbed by the Python between them);
+  worlds: the C stepping calls of one step (the same models, initial states and
+  controls, recorded) replayed on copies of the worlds with the same threads (the
+  target: <= 1.2x at N = 64); ``python_overhead_1thread``: both on one thread;
+  ``python_overhead_inenv``: the step time over the time spent inside its own C stepping
+  calls (the definition of the earlier runs; the stepping runs slower inside the env than
+  replayed, its caches disturbed by the Python between the calls);
 * ``raw_thread_speedup``: the raw stepping on ``--threads`` threads over one thread, the
   machine's ceiling for ``thread_speedup`` (what threads give without any Python);
 * ``per_world_vs_single``: env steps per second per world of the vector env over a
@@ -34,10 +34,9 @@ import time
 import gymnasium as gym
 import mujoco
 import numpy as np
-from mujoco import rollout
-
 import origami_mj.envs  # noqa: F401
-from origami_mj.envs._native import STATE, WorldStepper
+from origami_mj.envs._native import INTEGRATION, WorldStepper
+from origami_mj.mjcf.world_states import step_worlds
 
 IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraCrawler-v0",
        "OrigamiManipulator-v0", "OrigamiQuadruped-v0"]
@@ -51,8 +50,8 @@ def _seconds_per_call(f, n):
 
 
 def record_step(venv, actions) -> list:
-    """The rollout calls (models, initial states, controls, control_spec) of one vector
-    step of ``venv`` under ``actions``."""
+    """The chunks (models, initial states under mjSTATE_INTEGRATION, controls,
+    control_spec) of one vector step of ``venv`` under ``actions``."""
     st = venv._stepper
     st.record = []
     venv.step(actions)
@@ -61,27 +60,31 @@ def record_step(venv, actions) -> list:
 
 
 class RawReplay:
-    """Recorded rollout calls (:func:`record_step`) replayed on a pool of ``nthread``."""
+    """Recorded chunks (:func:`record_step`) replayed by the same C stepping on ``nthread``
+    threads, on MjData of their own: :meth:`prepare` (not timed) sets each chunk's
+    worlds to its recorded initial states, a call steps them all. The worlds' addresses
+    are taken once, so a call is the C stepping and nothing else."""
 
     def __init__(self, calls, nthread: int):
         self.calls = calls
-        m = calls[0][0][0]
-        self.nthread = nthread
-        self.pool = rollout.Rollout(nthread=nthread)
-        self.datas = [mujoco.MjData(m) for _ in range(max(1, nthread))]
-        ns = mujoco.mj_stateSize(m, STATE)
-        self.bufs = [(np.zeros((len(c[1]), m.nv)), np.empty((len(c[1]), c[2].shape[1], ns)),
-                      np.empty((len(c[1]), c[2].shape[1], m.nsensordata)))
-                     for c in calls]
+        self.stepper = WorldStepper(calls[0][0][0], nthread=nthread)
+        self.worlds = [[mujoco.MjData(m) for m in c[0]] for c in calls]
+        self.addr = [(np.array([m._address for m in c[0]], dtype=np.uintp),
+                      np.array([d._address for d in ds], dtype=np.uintp))
+                     for c, ds in zip(calls, self.worlds)]
+        self.pool = self.stepper._pool_for(max(len(c[0]) for c in calls))
+
+    def prepare(self):
+        for (models, init, _, _), datas in zip(self.calls, self.worlds):
+            for m, d, x in zip(models, datas, init):
+                mujoco.mj_setState(m, d, x, INTEGRATION)
 
     def __call__(self):
-        for (models, init, ctrl, spec), (warm, state, sens) in zip(self.calls, self.bufs):
-            self.pool.rollout(models, self.datas, init, ctrl, control_spec=spec,
-                              nstep=ctrl.shape[1], initial_warmstart=warm, skip_checks=True,
-                              state=state, sensordata=sens)
+        for (_, _, ctrl, spec), (ma, da) in zip(self.calls, self.addr):
+            step_worlds(self.pool, ma, da, ctrl, spec)
 
     def close(self):
-        self.pool.close()
+        self.stepper.close()
 
 
 def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
@@ -111,8 +114,10 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
     settings = {"single": (lambda: single.step(a1), 4), "vector_1": (vec(1), 1),
                 "vector_n": (vec(threads), 1), "raw_1": (raw[1], 1),
                 "raw_n": (raw[threads], 1)}
-    for f, n in settings.values():
-        f()  # warm: buffers, pools, caches
+    prep = {"raw_1": raw[1].prepare, "raw_n": raw[threads].prepare}
+    for k, (f, n) in settings.items():
+        prep.get(k, lambda: None)()
+        f()  # warm: pools, caches
     t = {k: [] for k in settings}
     inenv = []
     order = list(settings)
@@ -122,6 +127,7 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
     for s in range(rounds * n_steps):
         for k in (order if s % 2 == 0 else order[::-1]):
             f, n = settings[k]
+            prep.get(k, lambda: None)()
             p0 = steppers[threads].physics_seconds
             t[k].append(_seconds_per_call(f, n))
             if k == "vector_n":
@@ -169,7 +175,8 @@ def main(argv=None) -> int:
         print(f"{env_id} N={r['num_envs']}, {args.threads} threads, median [quartiles] of "
               f"{r['sets']} sets: thread speedup {m('thread_speedup')} (raw stepping "
               f"{m('raw_thread_speedup')}); python overhead {m('python_overhead')} (over "
-              f"the in-env rollouts {m('python_overhead_inenv')}; 1 thread {m('python_overhead_1thread')}); per world vs single "
+              f"the in-env stepping {m('python_overhead_inenv')}; 1 thread "
+              f"{m('python_overhead_1thread')}); per world vs single "
               f"{m('per_world_vs_single')}; {r['vector_steps_per_s'] * r['num_envs']:.0f} "
               f"env steps/s (load average {r['loadavg_1min']:.1f} on {os.cpu_count()} cores)",
               flush=True)

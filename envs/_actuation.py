@@ -13,7 +13,8 @@ Two actuator kinds exist in the package:
   crease spring is linear.
 
 Both filters are deterministic functions of (previous setpoint, command), so a batch of
-worlds can precompute each world's control sequence for ``mujoco.rollout``.
+worlds can precompute each world's control sequence for a chunk stepped in C
+(:mod:`origami_mj.envs._native`).
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ One env step: the action (a total length, m) is checked against the box (NaN or 
 shape raise ``ValueError``; +-inf and other values outside are clipped to it); the
 servo's setpoint moves toward it at no more than ``max_speed`` m/s, updated every physics
 step; MuJoCo's ``forcerange`` caps the actuator's force at ``max_force`` N. The physics
-runs through ``mujoco.rollout`` (:mod:`origami_mj.envs._native`), the same path the vector
+is stepped in C (:mod:`origami_mj.envs._native`), the same path the vector
 env uses. ``info["unphysical_speed"]`` is True when the head's mean speed over the last
 ``speed_window`` s (default 1 s) exceeds ``speed_flag_factor * max_speed``: with one end
 anchored the head moves at most at the actuator's speed plus one snap-through jump (a few

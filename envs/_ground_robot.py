@@ -11,10 +11,9 @@ every crease moves at most ``max_fold_rate`` rad/s
 controller's update rate), and the crease moment is bounded because |W tanh(z)| <= |W|.
 The text has no prototype of these robots; the default rate is twice the peak rest-angle
 rate of the robot's own teacher gait (``gait_fold_rate``), an actuator sized for the gait
-with a 2x margin. The physics runs through ``mujoco.rollout``, one chunk per sample
-period with the anchors' ``eq_active`` in the control vector (one chunk per env step
-for a robot without anchors); the anchors and the
-observation read the crease sensors of the period's last physics step (one timestep of
+with a 2x margin. The physics is stepped in C (:mod:`origami_mj.envs._native`), one
+chunk per sample period with the anchors' ``eq_active`` in the control vector (one chunk
+per env step for a robot without anchors); the anchors and the observation read the crease sensors of the period's last physics step (one timestep of
 sensor latency), so the single env and the vector env run the same code.
 ``info["unphysical_speed"]`` flags a centre-of-mass speed above ``max_fold_rate`` times
 the body's largest span: more than folding can move a body that does not slide. Reward: forward speed of the centre of

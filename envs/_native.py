@@ -1,21 +1,22 @@
-"""Stepping worlds through ``mujoco.rollout``: the one code path of every environment.
+"""Stepping worlds in place on C threads: the one code path of every environment.
 
 An env step is a few *chunks*; each chunk is a fixed number of physics steps under a
 control sequence the env computes beforehand (its actuator filter is a deterministic
 function of the command, see :mod:`origami_mj.envs._actuation`). Between chunks the env
 may do bookkeeping in Python (the ground robots switch their anchors every sample
 period). A single env steps its one world through :class:`WorldStepper` exactly as the
-vector env steps N worlds on a thread pool, so the two agree bit for bit: the state
-(``mjSTATE_FULLPHYSICS``: time, qpos, qvel, act, the lattice plugin's per-``MjData``
-state) goes in and comes out through ``mj_getState``/``mj_setState``, for all worlds of a
-chunk in one C call each way (:mod:`origami_mj.mjcf.world_states`), and the solver's
-warm start is zero at every chunk's start in both (the thread that runs a world changes
-from call to call, so a carried warm start could not be reproduced).
+vector env steps N worlds, so the two agree bit for bit: each world's own ``MjData``
+(its state, the lattice plugin's per-``MjData`` state and scratch) is stepped in place by
+one C call for all worlds of a chunk (:func:`origami_mj.mjcf.world_states.step_worlds`,
+on MuJoCo's batch thread pool), with the controls written before every step as
+``mujoco.rollout`` writes them, and the solver's warm start zero at every chunk's start
+(as the earlier rollout-based stepping had it, so results did not change).
 
-A world diverged when its state is non-finite or its time did not advance by the
-chunk's steps (MuJoCo's auto-reset after a numerical warning sends it back to t = 0);
-the write-back checks every number of every world's final state and sensors for that,
-in C, at every chunk.
+A world diverged when its state or sensors are non-finite after the chunk, or its clock
+did not advance by the chunk's steps: MuJoCo's auto-reset after a numerical warning sends
+it back to t = 0, which the C loop checks after every physics step (it stops stepping
+that world there). MuJoCo's warning counters stay in the world's own data, where the
+envs read them.
 """
 
 from __future__ import annotations
@@ -24,98 +25,56 @@ import time
 
 import mujoco
 import numpy as np
-from mujoco import rollout
 
 from origami_mj.envs._actuation import check_action
-from origami_mj.mjcf.world_states import addresses, end_chunk, get_states
+from origami_mj.mjcf.world_states import WorldPool, addresses, get_states, step_worlds
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
 CTRL_EQ = CTRL | int(mujoco.mjtState.mjSTATE_EQ_ACTIVE)
+INTEGRATION = int(mujoco.mjtState.mjSTATE_INTEGRATION)
 
 
 class WorldStepper:
-    """Runs chunks of worlds on ``nthread`` threads (0: the calling thread)."""
+    """Runs chunks of worlds on ``nthread`` threads (0 or 1: the calling thread)."""
 
     def __init__(self, model: mujoco.MjModel, nthread: int = 0):
         self.nthread = int(nthread)
-        # one scratch MjData per thread; the lattice plugin keeps its scratch and state
-        # per MjData, so threads never share it
-        self._datas = [mujoco.MjData(model) for _ in range(max(1, self.nthread))]
-        self._pool = rollout.Rollout(nthread=self.nthread) if self.nthread > 0 else None
-        self._nstate = mujoco.mj_stateSize(model, STATE)
-        self._nsensor = model.nsensordata
-        self._nv = model.nv
-        # rollout writes every step's state and sensors (93 MB at 64 worlds x 80 steps for
-        # the quadruped) though only the last is used: kept between calls, so each chunk
-        # does not map, fault in and zero fresh pages
-        self._buffers = {}
-        #: wall seconds spent inside ``mujoco.rollout`` (the raw physics), for benchmarks
+        self._model = model
+        # MuJoCo's batch pool, made for the largest number of worlds stepped so far
+        self._pool: WorldPool | None = None
+        #: wall seconds spent stepping in C (the raw physics), for benchmarks
         self.physics_seconds = 0.0
-        #: a list to which each rollout call's (models, initial state, controls,
-        #: control_spec) is appended (None: not recorded), for benchmarks to replay
+        #: a list to which each chunk's (models, initial states under mjSTATE_INTEGRATION,
+        #: controls, control_spec) is appended (None: not recorded), for benchmarks to
+        #: replay
         self.record = None
 
     def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL) -> np.ndarray:
-        """Advance each (model, data) pair by ``controls[i]`` (nstep, ncontrol); the final
-        state and last sensor readings are written back into ``datas[i]``. Returns a
-        bool array: True where the world stayed finite and its clock advanced."""
+        """Advance each (model, data) pair in place by ``controls[i]`` (nstep, ncontrol):
+        ``datas[i]`` holds the final state, the last step's sensor readings and the last
+        controls. Returns a bool array: True where the world stayed finite and its clock
+        advanced (the others stopped where that failed)."""
         n = len(datas)
-        nstep = controls.shape[1]
-        if n == 1 and np.all(controls[0] == controls[0, :1]):
-            return self._step_direct(models[0], datas[0], controls[0], control_spec)
-        init, warm, state_buf, sens_buf = self._buffers_for(n, nstep)
-        # every world's state in one C call each way (world_states.c)
         maddr, daddr = addresses(models), addresses(datas)  # kept per list of worlds
-        get_states(maddr, daddr, init, STATE)
-        kw = dict(control_spec=control_spec, nstep=nstep, initial_warmstart=warm,
-                  skip_checks=True, state=state_buf, sensordata=sens_buf)
-        controls = np.ascontiguousarray(controls, dtype=np.float64)
         if self.record is not None:
-            self.record.append((list(models), init.copy(), controls.copy(), control_spec))
+            init = np.empty((n, mujoco.mj_stateSize(models[0], INTEGRATION)))
+            get_states(maddr, daddr, init, INTEGRATION)
+            self.record.append((list(models), init, np.ascontiguousarray(controls, np.float64),
+                                control_spec))
         tic = time.perf_counter()
-        if self._pool is None:
-            state, sens = rollout.rollout(list(models), self._datas, init, controls, **kw)
-        else:
-            state, sens = self._pool.rollout(list(models), self._datas, init, controls, **kw)
+        ok = step_worlds(self._pool_for(n), maddr, daddr, controls, control_spec)
         self.physics_seconds += time.perf_counter() - tic
-        # which worlds stayed finite with their clock advanced, and the final state,
-        # sensors and controls of those written back, in one C pass (world_states.c)
-        t0 = init[:, 0]
-        advance = nstep * models[0].opt.timestep
-        tol = 1e-6 * max(1.0, float(np.max(t0)) + advance)
-        last_ctrl = controls[:, -1, :models[0].nu] if control_spec & CTRL else None
-        ok = end_chunk(maddr, daddr, t0, advance, tol, state[:, -1], STATE, sens[:, -1],
-                       last_ctrl)
         return ok
 
-    def _buffers_for(self, n: int, nstep: int):
-        """(initial state, zero warm start, state out, sensors out) arrays for n worlds of
-        nstep steps: the first n rows of arrays kept per nstep and grown to the largest n
-        asked for (a vector env steps fewer worlds when some await their reset)."""
-        b = self._buffers.get(nstep)
-        if b is None or len(b[0]) < n:
-            b = self._buffers[nstep] = (np.empty((n, self._nstate)), np.zeros((n, self._nv)),
-                                        np.empty((n, nstep, self._nstate)),
-                                        np.empty((n, nstep, self._nsensor)))
-        init, warm, state, sens = (x[:n] for x in b)
-        warm[:] = 0.0  # rollout only reads it; zeroed anyway, it must be zero
-        return init, warm, state, sens
-
-    @staticmethod
-    def _step_direct(m, d, control, control_spec) -> np.ndarray:
-        """One world under a constant control, stepped in place: what ``rollout`` does
-        (zero warm start, the control written before every step), without its copies."""
-        t_expect = d.time + len(control) * m.opt.timestep
-        d.qacc_warmstart[:] = 0.0
-        d.ctrl[:] = control[0, :m.nu]
-        if control_spec & int(mujoco.mjtState.mjSTATE_EQ_ACTIVE):
-            d.eq_active[:] = control[0, m.nu:m.nu + m.neq]
-        mujoco.mj_step(m, d, len(control))
-        # a NaN or inf anywhere makes the sum non-finite
-        total = d.qpos.sum() + d.qvel.sum() + d.sensordata.sum()
-        ok = bool(np.isfinite(total)) and abs(d.time - t_expect) < 1e-6 * max(1.0, t_expect)
-        return np.array([ok])
+    def _pool_for(self, n: int) -> WorldPool | None:
+        if self.nthread <= 1:
+            return None
+        if self._pool is None or self._pool.nworld < n:
+            if self._pool is not None:
+                self._pool.close()
+            self._pool = WorldPool(self._model, n, self.nthread)
+        return self._pool
 
     def close(self):
         if self._pool is not None:

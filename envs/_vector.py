@@ -3,9 +3,10 @@
 ``gym.make_vec("origami_mj/<id>", num_envs=N, vectorization_mode="vector_entry_point")``
 returns a :class:`NativeVectorEnv`. It holds N single envs (their models, data, random
 generators, actuator filters and reward bookkeeping) and steps their physics together:
-each chunk of every world goes to one ``mujoco.rollout`` call on a persistent thread pool
-(one ``MjData`` per thread; the lattice plugin keeps its state in ``d->plugin_state`` and
-its scratch in ``d->plugin_data``, both per ``MjData``). A single env steps its one world
+each chunk of every world is one C call that steps each world's own ``MjData`` in place on
+a persistent thread pool (MuJoCo's batch pool, :mod:`origami_mj.mjcf.world_states`; the
+lattice plugin keeps its state in ``d->plugin_state`` and its scratch in
+``d->plugin_data``, both per ``MjData``). A single env steps its one world
 through the same code (:mod:`origami_mj.envs._native`), so world i of the vector env with
 seed s + i and the single env with seed s + i produce identical numbers. The per-world
 bookkeeping (actuator filters, controls, rewards, observations, infos) runs through the
@@ -37,8 +38,8 @@ class NativeVectorEnv(VectorEnv):
     Args:
         env_cls: an origami_mj env class (one with native stepping).
         num_envs: N worlds.
-        nthread: threads of the rollout pool (default: the machine's cores, at most N;
-            0 steps on the calling thread).
+        nthread: threads of the stepping pool, the calling thread's included (default:
+            the machine's cores, at most N; 0 or 1 steps on the calling thread).
         autoreset_mode: ``AutoresetMode.NEXT_STEP`` (default) or ``SAME_STEP``.
         **kwargs: the env's constructor arguments (the same for every world).
     """
@@ -153,7 +154,7 @@ class SB3VecEnv:
 
     ``env_id``: 'origami_mj/<id>' (a 'module:' prefix is dropped); ``rescale_action``:
     the agent acts in [-1, 1]^n, mapped affinely onto the env's box (as Gymnasium's
-    ``RescaleAction`` does for a single env); ``nthread``: the rollout pool's threads.
+    ``RescaleAction`` does for a single env); ``nthread``: the stepping pool's threads.
     """
 
     def __new__(cls, env_id: str, num_envs: int, seed: int | None = None,

@@ -12,7 +12,7 @@ Actuation: the rest angle of each feedback crease moves at most ``max_fold_rate`
 (:class:`~origami_mj.envs._actuation.FoldRateLimit`, once per sample period), by default
 twice the target signals' own peak rest-angle rate (an actuator sized for the task with a
 2x margin: teacher forcing passes through it unchanged). The physics runs through
-``mujoco.rollout`` (:mod:`origami_mj.envs._native`), the vector env's code path.
+stepped in C (:mod:`origami_mj.envs._native`), the vector env's code path.
 """
 
 from __future__ import annotations

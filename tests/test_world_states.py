@@ -1,12 +1,14 @@
-"""Batched state copies in C (origami_mj/mjcf/world_states.py, native/world_states.c):
-each equals the per-world MuJoCo call or numpy expression it replaces, and a chunk's end
-finds exactly the worlds that went non-finite or whose clock was reset."""
+"""N worlds in one C call (origami_mj/mjcf/world_states.py, native/world_states.c and
+step_worlds.c): the copies equal the per-world MuJoCo call or numpy expression they
+replace, stepping in place equals ``mujoco.rollout``, and a chunk finds exactly the
+worlds that went non-finite or whose clock was reset."""
 
 import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.mjcf.world_states import addresses, end_chunk, gather, get_states
+from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
+                                          step_worlds)
 from origami_mj.mjcf import build
 
 from conftest import driven_scene, sheet
@@ -50,41 +52,69 @@ def test_get_states_and_gather_equal_the_per_world_calls():
     assert np.array_equal(gather(d2, "qpos"), np.stack([d.qpos for d in d2]))
 
 
-def test_end_chunk_flags_non_finite_and_reset_worlds_and_writes_only_healthy_ones():
+def _states(models, datas, spec=STATE):
+    out = np.empty((len(models), mujoco.mj_stateSize(models[0], spec)))
+    get_states(addresses(models), addresses(datas), out, spec)
+    return out
+
+
+@pytest.mark.parametrize("nthread", [0, 2])
+def test_step_worlds_equals_rollout_bit_for_bit(nthread):
+    """Each world stepped in place equals ``mujoco.rollout`` from the same state under the
+    same controls (zero warm start): final state, last sensors and controls; a broadcast
+    control view (every step the same row) reads as its materialised copy."""
+    from mujoco import rollout
+
     models, datas = _worlds(5)
-    ns = mujoco.mj_stateSize(models[0], STATE)
-    ma, da = addresses(models), addresses(datas)
-    init = np.empty((5, ns))
-    get_states(ma, da, init, STATE)
-    final = init.copy()
-    final[:, 1:] = init[::-1, 1:]  # the other worlds' states...
-    final[:, 0] = init[:, 0] + 0.01  # ...with the clock advanced by 0.01 s
-    final[1, 7] = np.nan  # world 1 went non-finite
-    final[3, 0] = 0.0  # world 3 was auto-reset (its clock back at 0)
-    nsens = models[0].nsensordata
-    # strided views, as the stepper passes the last step of rollout's outputs
-    big = np.zeros((5, 3, ns))
-    big[:, -1] = final
-    sens = np.zeros((5, 3, nsens))
-    sens[:, -1] = np.arange(5 * nsens).reshape(5, nsens)
-    sens[4, -1, 0] = np.inf  # world 4's sensors went non-finite
-    ctrl = np.zeros((5, 3, models[0].nu + 2))
-    ctrl[:, -1, :models[0].nu] = 0.25
-    before = [(d.qpos.copy(), d.sensordata.copy(), d.ctrl.copy()) for d in datas]
-    ok = end_chunk(ma, da, init[:, 0], 0.01, 1e-9, big[:, -1], STATE, sens[:, -1],
-                   ctrl[:, -1, :models[0].nu])
-    assert ok.tolist() == [True, False, True, False, False]
-    for w, (m, d) in enumerate(zip(models, datas)):
-        if ok[w]:
-            got = np.empty(ns)
-            mujoco.mj_getState(m, d, got, STATE)
-            assert np.array_equal(got, final[w])
-            assert np.array_equal(d.sensordata, sens[w, -1])
-            assert np.all(d.ctrl == 0.25)
-        else:  # left as it was
-            assert np.array_equal(d.qpos, before[w][0])
-            assert np.array_equal(d.sensordata, before[w][1])
-            assert np.array_equal(d.ctrl, before[w][2])
+    init = _states(models, datas)
+    rng = np.random.default_rng(3)
+    nstep, nu = 7, models[0].nu
+    ctrl = rng.uniform(-1, 1, (5, nstep, nu))
+    held = np.broadcast_to(rng.uniform(-1, 1, (5, 1, nu)), (5, nstep, nu))
+    pool = WorldPool(models[0], 5, nthread) if nthread else None
+    for u in (ctrl, held):
+        state, sens = rollout.rollout(models, [mujoco.MjData(models[0])], init,
+                                      np.ascontiguousarray(u), nstep=nstep,
+                                      initial_warmstart=np.zeros((5, models[0].nv)))
+        ok = step_worlds(pool, addresses(models), addresses(datas), u,
+                         int(mujoco.mjtState.mjSTATE_CTRL))
+        assert ok.all()
+        assert np.array_equal(_states(models, datas), state[:, -1])
+        assert np.array_equal(np.stack([d.sensordata for d in datas]), sens[:, -1])
+        assert np.array_equal(np.stack([d.ctrl for d in datas]), u[:, -1])
+        init = state[:, -1].copy()
+    if pool is not None:
+        pool.close()
+
+
+@pytest.mark.parametrize("nthread", [0, 2])
+def test_step_worlds_flags_non_finite_and_reset_worlds(nthread):
+    """A world whose state goes NaN, that raises MuJoCo's bad-value warning (the builder
+    disables the auto-reset) or that MuJoCo auto-resets (its model re-enables it: the
+    clock goes back to 0 and stepping stops there) is not ok, the warning counted in its
+    own data; the other worlds step on untouched by them."""
+    models, datas = _worlds(4)
+    ref_models, ref_datas = _worlds(4)
+    datas[1].qpos[0] = np.nan
+    datas[2].qvel[0] = 1e12  # past mjMAXVAL: mj_checkVel warns
+    datas[3].qvel[0] = 1e12  # and resets this world
+    models[3].opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
+    t0 = datas[0].time
+    pool = WorldPool(models[0], 4, nthread) if nthread else None
+    u = np.zeros((4, 5, models[0].nu))
+    spec = int(mujoco.mjtState.mjSTATE_CTRL)
+    ok = step_worlds(pool, addresses(models), addresses(datas), u, spec)
+    assert ok.tolist() == [True, False, False, False]
+    dt = models[0].opt.timestep
+    assert datas[3].time == pytest.approx(dt)  # reset to 0, one step, then stopped
+    assert datas[2].time == pytest.approx(t0 + 5 * dt)  # not reset: stepped on
+    for w in (2, 3):
+        assert datas[w].warning[mujoco.mjtWarning.mjWARN_BADQVEL].number > 0
+    assert datas[0].time == pytest.approx(t0 + 5 * dt)
+    step_worlds(None, addresses(ref_models), addresses(ref_datas), u, spec)
+    assert np.array_equal(datas[0].qpos, ref_datas[0].qpos)
+    if pool is not None:
+        pool.close()
 
 
 def test_mismatched_sizes_raise():
@@ -92,9 +122,15 @@ def test_mismatched_sizes_raise():
     ns = mujoco.mj_stateSize(models[0], STATE)
     with pytest.raises(ValueError, match="state size"):
         get_states(addresses(models), addresses(datas), np.empty((2, ns - 1)), STATE)
-    with pytest.raises(ValueError, match="must be float64"):
-        end_chunk(addresses(models), addresses(datas), np.zeros(2), 0.01, 1e-9,
-                  np.zeros((2, ns), dtype=np.float32), STATE, np.zeros((2, 3)))
-    with pytest.raises(ValueError, match="sizes do not match"):
-        end_chunk(addresses(models), addresses(datas), np.zeros(2), 0.0, 1.0,
-                  np.zeros((2, ns)), STATE, np.zeros((2, models[0].nsensordata + 1)))
+    spec = int(mujoco.mjtState.mjSTATE_CTRL)
+    with pytest.raises(ValueError, match="control size"):
+        step_worlds(None, addresses(models), addresses(datas),
+                    np.zeros((2, 3, models[0].nu + 1)), spec)
+    with pytest.raises(ValueError, match="must agree"):
+        step_worlds(None, addresses(models), addresses(datas),
+                    np.zeros((3, 3, models[0].nu)), spec)
+    pool = WorldPool(models[0], 1, 2)
+    with pytest.raises(ValueError, match="exceed the pool"):
+        step_worlds(pool, addresses(models), addresses(datas),
+                    np.zeros((2, 3, models[0].nu)), spec)
+    pool.close()

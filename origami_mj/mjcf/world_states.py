@@ -1,15 +1,18 @@
-"""N worlds' states copied in one C call each way (``native/world_states.c``).
+"""N worlds in one C call: stepped in place on threads, and their fields copied out.
 
-The native stepping of the envs (:mod:`origami_mj.envs._native`) reads every world's
-state into one (N, nstate) array before a ``mujoco.rollout`` chunk and, after it, checks
-each world's health and writes the final states (with the last sensor readings and
-controls) back. One Python call of
-``mj_getState`` / ``mj_setState`` per world cost about 7 us per world per chunk; these
-loop in C over the worlds' ``mjModel*`` / ``mjData*`` addresses instead. 
-:func:`gather` reads one field (``qpos``, ``sensordata``, ...) of N worlds into one
-array the same way, for the envs' batched hooks: ``np.stack([d.qpos for d in datas])``
-costs about 1 us per world in Python, a C copy a few ns. The functions live in the
-lattice plugin's shared library, loaded once by :func:`load_plugin`.
+:func:`step_worlds` steps each world's own ``MjData`` by one chunk of the envs' native
+stepping (:mod:`origami_mj.envs._native`) on a :class:`WorldPool` (MuJoCo's batch
+thread pool, ``mjbatch.h``, used for its threads) and checks every world's health, in
+``native/step_worlds.c``: no state is copied in or out (``mujoco.rollout`` copied every
+world's state into its input array and every step's state out, and the env wrote the
+final state back: about 5 us per world per chunk, a third of the reservoir env's Python
+time at N = 64, gone). :func:`gather` reads one field (``qpos``, ``sensordata``, ...) of
+N worlds into one array, for the envs' batched hooks: ``np.stack([d.qpos for d in
+datas])`` costs about 1 us per world in Python, a C copy a few ns; :func:`get_states`
+reads their states the same way (for the benchmarks' recording of chunks). The worlds
+are given by their ``mjModel*`` / ``mjData*`` addresses (:func:`addresses`, looked up
+once per list). The functions live in the lattice plugin's shared library, loaded once
+by :func:`load_plugin`.
 """
 
 from __future__ import annotations
@@ -29,13 +32,17 @@ def _library():
     global _lib
     if _lib is None:
         lib = ctypes.CDLL(load_plugin())  # the handle MuJoCo loaded: no second copy
-        _L, _D = ctypes.c_int64, ctypes.c_double
+        _L = ctypes.c_int64
         lib.origami_get_states.argtypes = [_I, _P, _P, _P, _I, _I]
-        lib.origami_end_chunk.argtypes = [_I, _P, _P, _P, _L, _D, _D, _P, _I, _L, _I, _P, _I,
-                                          _L, _P, _I, _L, _P]
-        lib.origami_get_states.restype = lib.origami_end_chunk.restype = _I
+        lib.origami_get_states.restype = _I
         lib.origami_gather.argtypes = [_I, _P, _L, _P]
         lib.origami_gather.restype = None
+        lib.origami_pool_make.argtypes = [_P, _I, _I, ctypes.c_char_p, _I]
+        lib.origami_pool_make.restype = _P
+        lib.origami_pool_delete.argtypes = [_P]
+        lib.origami_pool_delete.restype = None
+        lib.origami_step_worlds.argtypes = [_P, _I, _P, _P, _P, _L, _L, _I, _I, _I, _P]
+        lib.origami_step_worlds.restype = _I
         _lib = lib
     return _lib
 
@@ -125,50 +132,57 @@ def get_states(models: np.ndarray, datas: np.ndarray, out: np.ndarray, spec: int
         raise ValueError(f"world {-1 - rc}'s state size under spec {spec} is not {nstate}")
 
 
-def _rows(name: str, a: np.ndarray, n: int) -> int:
-    """The row stride (in numbers) of a float64 (n, k) array whose rows are contiguous
-    (numpy gives a length-1 axis any stride, so those are not checked)."""
-    if a.ndim != 2 or a.shape[0] != n or a.dtype != np.float64:
-        raise ValueError(f"end_chunk: {name} {a.shape} {a.dtype} must be float64 ({n}, k)")
-    if a.shape[1] > 1 and a.strides[1] != 8:
-        raise ValueError(f"end_chunk: {name}'s rows must be contiguous (strides {a.strides})")
-    if n == 1 or a.shape[1] == 0:
-        return 0  # one row, or nothing to read: the stride is never used
-    if a.strides[0] % 8:
-        raise ValueError(f"end_chunk: {name}'s row stride {a.strides[0]} is not a whole "
-                         "number of float64")
-    return a.strides[0] // 8
+class WorldPool:
+    """``nthread`` threads (the caller's included) on which :func:`step_worlds` steps up
+    to ``nworld`` worlds of ``model``'s sizes: MuJoCo's batch thread pool (``mjbatch.h``),
+    used for its threads only."""
+
+    def __init__(self, model, nworld: int, nthread: int):
+        err = ctypes.create_string_buffer(1000)
+        self._model = model  # the batch copies it; kept for the sizes it was made for
+        self.nworld, self.nthread = int(nworld), int(nthread)
+        self._pool = _library().origami_pool_make(model._address, self.nworld, self.nthread,
+                                                  err, len(err))
+        if not self._pool:
+            raise RuntimeError(f"MuJoCo's batch pool: {err.value.decode()}")
+
+    def close(self):
+        if self._pool:
+            _library().origami_pool_delete(self._pool)
+            self._pool = None
+
+    def __del__(self):
+        self.close()
 
 
-def end_chunk(models: np.ndarray, datas: np.ndarray, t0: np.ndarray, advance: float,
-              tol: float, states: np.ndarray, spec: int, sensordata: np.ndarray,
-              ctrl: np.ndarray | None = None) -> np.ndarray:
-    """The end of a rollout chunk of N worlds, in one C pass: which worlds stayed healthy,
-    and those worlds' final state, sensor readings and controls written into their data.
-
-    ``t0`` (N,): the worlds' start times; ``advance``: the chunk's duration, s; a world is
-    healthy when its final ``states[w]`` (time first) and ``sensordata[w]`` are finite and
-    its clock reached ``t0[w] + advance`` to within ``tol`` (MuJoCo's auto-reset after a
-    numerical warning sends it back to 0). ``ctrl`` (optional): the controls to leave in
-    each data. Every array is float64 (N, k) whose rows are contiguous (strided views,
-    e.g. the last step of rollout's outputs, are read in place; ``t0`` may be a column).
-    Returns the bool (N,) healthy mask; unhealthy worlds' data are left as they were."""
+def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
+                controls: np.ndarray, spec: int) -> np.ndarray:
+    """Step world w (``models[w]``/``datas[w]`` from :func:`addresses`) in place by
+    ``controls[w]`` ((nstep, ncontrol) rows; float64 with contiguous rows are read in
+    place, broadcast views included, others copied first; written under ``spec`` before each step, from a
+    zero warm start), on ``pool``'s threads (None: the calling thread). Returns the bool
+    (N,) healthy mask: the world's time, qpos, qvel, act, plugin state and sensors are
+    finite and its clock advanced by the chunk (MuJoCo's auto-reset after a numerical
+    warning sends it back to 0; that world stops stepping there)."""
     n = len(models)
-    if len(datas) != n:
-        raise ValueError(f"end_chunk: {n} models and {len(datas)} datas must agree")
-    s_stride = _rows("states", states, n)
-    sens_stride = _rows("sensordata", sensordata, n)
-    t0 = np.asarray(t0)
-    if t0.shape != (n,) or t0.dtype != np.float64 or t0.strides[0] % 8:
-        raise ValueError(f"end_chunk: t0 {t0.shape} must be float64 ({n},)")
-    nctrl = ctrl_stride = 0
-    if ctrl is not None:
-        ctrl_stride, nctrl = _rows("ctrl", ctrl, n), ctrl.shape[1]
+    if len(datas) != n or controls.ndim != 3 or controls.shape[0] != n:
+        raise ValueError(f"step_worlds: {n} models, {len(datas)} datas and controls "
+                         f"{controls.shape} must agree (controls (N, nstep, ncontrol))")
+    if controls.dtype != np.float64 or (controls.shape[2] > 1 and controls.strides[2] != 8) \
+            or controls.strides[0] % 8 or controls.strides[1] % 8:
+        controls = np.ascontiguousarray(controls, dtype=np.float64)
+    if pool is not None and n > pool.nworld:
+        raise ValueError(f"step_worlds: {n} worlds exceed the pool's {pool.nworld}")
     ok = np.empty(n, dtype=np.uint8)
-    rc = _library().origami_end_chunk(
-        n, _ptr(models), _ptr(datas), _ptr(t0), t0.strides[0] // 8, float(advance),
-        float(tol), _ptr(states), states.shape[1], s_stride, int(spec), _ptr(sensordata),
-        sensordata.shape[1], sens_stride, _ptr(ctrl), nctrl, ctrl_stride, _ptr(ok))
+    if n == 0:
+        return ok.view(bool)
+    rc = _library().origami_step_worlds(
+        pool._pool if pool is not None else None, n, _ptr(models), _ptr(datas),
+        _ptr(controls), controls.strides[0] // 8, controls.strides[1] // 8,
+        controls.shape[2], controls.shape[1], int(spec), _ptr(ok))
+    if rc < -n:
+        raise RuntimeError(f"MuJoCo raised an error in {-1 - n - rc} of {n} worlds' chunk")
     if rc < 0:
-        raise ValueError(f"world {-1 - rc}'s sizes do not match the arrays")
+        raise ValueError(f"world {-1 - rc}'s control size under spec {spec} is not "
+                         f"{controls.shape[2]}")
     return ok.view(bool)

@@ -1,0 +1,121 @@
+// N worlds stepped in place, each in its own mjData, on MuJoCo's batch thread pool: the
+// envs' native stepping (envs/_native.py). A chunk of a world is ``nstep`` calls of
+// mj_step under a control row per step (written with mj_setState under ``control_spec``,
+// as mujoco.rollout writes it), from a zero warm start. Nothing is copied in or out:
+// the world's mjData holds its state, sensors and controls before and after.
+//
+// The thread pool is an mjBatch of MuJoCo's batch API (mjbatch.h), used only for its
+// threads: mjb_apply runs step_one for world w on one of its threads; step_one ignores
+// the batch's own mjData and steps the caller's world w. Built into the lattice plugin's
+// shared library (setup.py), called through ctypes (origami_mj/mjcf/world_states.py).
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <mujoco/mujoco.h>
+#include <mujoco/mjbatch.h>
+
+#define ORIGAMI_EXPORT __attribute__((visibility("default")))
+
+typedef struct {
+  const uintptr_t* models;
+  const uintptr_t* datas;
+  const mjtNum* control;  // world w, step s: control + w * world_stride + s * step_stride
+  int64_t world_stride;
+  int64_t step_stride;
+  int ncontrol;
+  int nstep;
+  int spec;
+  uint8_t* ok;
+} Chunk;
+
+// 0 when x[0 .. n) are all finite (x - x is NaN for NaN and inf, 0 otherwise)
+static mjtNum bad_sum(const mjtNum* x, int n) {
+  mjtNum bad = 0;
+  for (int i = 0; i < n; i++) bad += x[i] - x[i];
+  return bad;
+}
+
+static int bad_numbers(const mjData* d) {
+  return d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number +
+         d->warning[mjWARN_BADQACC].number;
+}
+
+// Chunk of world w: ok[w] = 1 when its time, qpos, qvel, act, plugin state and sensors
+// are finite after the chunk, MuJoCo raised no bad-qpos/qvel/qacc warning in it (a value
+// past mjMAXVAL: the builder disables the auto-reset, so the state stays visible) and its
+// clock advanced by nstep timesteps (to within 1e-6 relative: where the auto-reset is on,
+// it sends the world back to t = 0, and stepping stops there). The control's size is
+// checked by the caller.
+static void step_one(const Chunk* c, int w) {
+  const mjModel* m = (const mjModel*)c->models[w];
+  mjData* d = (mjData*)c->datas[w];
+  const mjtNum* u = c->control + w * c->world_stride;
+  mjtNum t0 = d->time;
+  int warned0 = bad_numbers(d);
+  int reset = 0;
+  mju_zero(d->qacc_warmstart, m->nv);
+  for (int s = 0; s < c->nstep && !reset; s++) {
+    mj_setState(m, d, u + s * c->step_stride, (unsigned int)c->spec);
+    mjtNum before = d->time;
+    mj_step(m, d);
+    reset = !(d->time > before);  // auto-reset (or a clock that stopped)
+  }
+  mjtNum bad = bad_sum(&d->time, 1) + bad_sum(d->qpos, m->nq) + bad_sum(d->qvel, m->nv) +
+               bad_sum(d->act, m->na) + bad_sum(d->plugin_state, m->npluginstate) +
+               bad_sum(d->sensordata, m->nsensordata);
+  mjtNum t1 = t0 + c->nstep * m->opt.timestep;
+  c->ok[w] = !reset && bad == 0 && bad_numbers(d) == warned0 &&
+             fabs(d->time - t1) < 1e-6 * mju_max(1, t1);
+}
+
+static void step_task(const mjModel* m_batch, mjData* d_batch, int w, void* arg) {
+  step_one((const Chunk*)arg, w);
+}
+
+// A pool of nthread threads (the caller's included) for up to nworld worlds of model m;
+// NULL with the reason in error on failure.
+ORIGAMI_EXPORT mjBatch* origami_pool_make(const mjModel* m, int nworld, int nthread,
+                                          char* error, int error_sz) {
+  mjBatchConfig config;
+  mjb_defaultConfig(&config);
+  config.nthread = nthread;
+  config.persistent = 0;  // one (unused) mjData per thread
+  return mjb_makeBatch(m, nworld, &config, error, error_sz);
+}
+
+ORIGAMI_EXPORT void origami_pool_delete(mjBatch* pool) { mjb_deleteBatch(pool); }
+
+// Steps worlds 0 .. n-1 (models[w], datas[w]) by one chunk each (strides in numbers;
+// 0 repeats a row), on pool's threads (NULL:
+// on the calling thread, in order); ok[w] as step_one says. Returns the number of ok
+// worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
+// -1 - n - k when the pool reported k worlds failed with a MuJoCo error (their ok is 0).
+ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* models,
+                                       const uintptr_t* datas, const mjtNum* control,
+                                       int64_t world_stride, int64_t step_stride,
+                                       int ncontrol, int nstep,
+                                       int control_spec, uint8_t* ok) {
+  for (int w = 0; w < n; w++) {
+    if (mj_stateSize((const mjModel*)models[w], (unsigned int)control_spec) != ncontrol) {
+      return -1 - w;
+    }
+  }
+  Chunk c = {models, datas, control, world_stride, step_stride, ncontrol, nstep, control_spec, ok};
+  if (!pool) {
+    for (int w = 0; w < n; w++) step_one(&c, w);
+  } else {
+    // worlds 0 .. n-1 are the pool's first n simulations
+    int ids_stack[256];
+    int* ids = n <= 256 ? ids_stack : (int*)mju_malloc(sizeof(int) * n);
+    for (int w = 0; w < n; w++) ids[w] = w;
+    memset(ok, 0, n);
+    int nfail = mjb_apply(pool, ids, n, step_task, &c, 0);
+    if (ids != ids_stack) mju_free(ids);
+    if (nfail) return -1 - n - nfail;
+  }
+  int nok = 0;
+  for (int w = 0; w < n; w++) nok += ok[w];
+  return nok;
+}
