@@ -89,15 +89,18 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         return tail + (e0._length0 + q[:, e0._length_q]).sum(axis=1), tail
 
     @classmethod
-    def _obs_batch(cls, envs, q=None) -> np.ndarray:
-        """(n, obs_dim) observations: segment lengths (m), their rates (m/s), touch."""
+    def _obs_batch(cls, envs, q=None, step=None) -> np.ndarray:
+        """(n, obs_dim) observations: segment lengths (m), their rates (m/s), touch
+        (``q``: the worlds' qpos rows, if at hand; ``step``: the step of all of them)."""
         e0 = envs[0]
-        datas = [e.data for e in envs]
-        q = gather(datas, "qpos") if q is None else q
-        sens = gather(datas, "sensordata")
+        if step is None:
+            datas = [e.data for e in envs]
+            sens, qvel = gather(datas, "sensordata"), gather(datas, "qvel")
+            q = gather(datas, "qpos") if q is None else q
+        else:
+            sens, qvel = step.field("sensordata"), step.field("qvel")
         touch = [sens[:, g].sum(axis=1) for g in e0._touch_groups]
-        return np.concatenate([e0._length0 + q[:, e0._length_q],
-                               gather(datas, "qvel")[:, e0._length_v],
+        return np.concatenate([e0._length0 + q[:, e0._length_q], qvel[:, e0._length_v],
                                np.stack(touch, axis=1)], axis=1).astype(np.float64)
 
     def _lengths(self) -> np.ndarray:
@@ -136,33 +139,34 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         return self._native_step(action)
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
-    @classmethod
-    def _prepare_batch(cls, envs, actions) -> None:
-        head0, _ = cls._head_tail_batch(envs, gather([e.data for e in envs], "qpos"))
-        for e, a, h in zip(envs, actions[:, 0].tolist(), head0.tolist()):
-            e._a, e._head0 = a, h
+    def step_fields(self) -> tuple:
+        return (("qpos", 0, None), ("qvel", 0, None), ("sensordata", 0, None))
 
     @classmethod
-    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+    def _prepare_batch(cls, envs, step) -> None:
+        step.head0, _ = cls._head_tail_batch(envs, gather(step.datas, "qpos"))
+
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
-        sel = [envs[i] for i in run]
+        sel = envs if len(run) == len(envs) else [envs[i] for i in run]
         # the servo's setpoint toward each command at max_speed, every physics step
         sp = slew(np.array([e._setpoint for e in sel]),
-                  np.array([e._a for e in sel]) - e0.initial_length,
+                  step.actions[run, 0] - e0.initial_length,
                   e0.servo.max_speed * e0.model.opt.timestep, e0.frame_skip)  # (steps, n)
         for e, last in zip(sel, sp[-1].tolist()):
             e._setpoint = last
         return np.ascontiguousarray(sp.T)[:, :, None]
 
     @classmethod
-    def _finish_batch(cls, envs):
+    def _finish_batch(cls, envs, step):
         e0 = envs[0]
         n = len(envs)
-        q = gather([e.data for e in envs], "qpos")
+        q = step.field("qpos")
         head, tail = cls._head_tail_batch(envs, q)
-        ok = np.array([e._ok for e in envs], dtype=bool)
-        a = np.array([e._a for e in envs])
-        forward = np.where(ok, (head - np.array([e._head0 for e in envs])) / e0.dt, 0.0)
+        ok = step.ok
+        a = step.actions[:, 0]
+        forward = np.where(ok, (head - step.head0) / e0.dt, 0.0)
         window = np.empty(n)
         for i, e in enumerate(envs):
             if ok[i]:
@@ -171,8 +175,8 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
             window[i] = (h[-1] - h[0]) / (e.dt * max(1, len(h) - 1))
         info = InfoColumns(n)
         why = np.full(n, None, dtype=object)
-        why[~ok] = ("non-finite state or MuJoCo auto-reset after a numerical warning; "
-                    "reduce the timestep")
+        why[~ok] = ("non-finite state, MuJoCo numerical warning or auto-reset (the "
+                    "state blew up); reduce the timestep")
         info.add("diverged", why, mask=~ok)
         info.add("head_speed", forward)
         info.add("window_speed", window)
@@ -192,7 +196,10 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         truncated = (k >= e0.n_steps) & ~terminated
         obs = np.zeros((n, e0.obs_dim))
         if ok.any():
-            obs[ok] = cls._obs_batch([e for e, o in zip(envs, ok) if o], q[ok])
+            if ok.all():
+                obs[:] = cls._obs_batch(envs, q, step)
+            else:
+                obs[ok] = cls._obs_batch([e for e, o in zip(envs, ok) if o], q[ok])
         return obs, forward + ctrl, terminated, truncated, info
 
     def render(self):

@@ -136,15 +136,20 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         return type(self)._obs_batch([self])[0]
 
     @classmethod
-    def _obs_batch(cls, envs) -> np.ndarray:
-        """(n, obs_dim) observations of the worlds (each world's ``_upright`` set too)."""
+    def _obs_batch(cls, envs, datas=None, x=None, phi=None, qvel=None) -> np.ndarray:
+        """(n, obs_dim) observations of the worlds (each world's ``_upright`` set too;
+        ``datas``, ``x``, ``phi``, ``qvel``: their data list, node positions, sensors and
+        qvel rows, if at hand)."""
         e0 = envs[0]
         r0 = e0.robot
         sims = [e.robot.sim for e in envs]
-        phi = gather([s.data for s in sims], "sensordata")[:, :len(r0.sensors)]
-        v = np.matmul(r0._masses, node_velocities(sims)) / r0._masses.sum()
+        datas = [s.data for s in sims] if datas is None else datas
+        if phi is None:
+            phi = gather(datas, "sensordata", 0, len(r0.sensors))
+        v = np.matmul(r0._masses, node_velocities(sims, datas, qvel)) / r0._masses.sum()
         # kept apart from the observation: a subclass's extra entries come after it
-        upright = e0._up0 * e0._normal_z_batch(node_positions(sims))
+        x = node_positions(sims, datas) if x is None else x
+        upright = e0._up0 * e0._normal_z_batch(x)
         for e, u in zip(envs, upright.tolist()):
             e._upright = u
         parts = [phi - e0._rest, v, stack([e.robot._anchor_state for e in envs]).astype(float),
@@ -196,10 +201,16 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         return np.zeros(0)
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
+    def step_fields(self) -> tuple:
+        ns = len(self.robot.sensors)
+        return (("plugin_state", self._record, self._record + 1), ("warning", 0, None),
+                ("sensordata", 0, ns), ("qpos", 0, None), ("qvel", 0, None))
+
     @classmethod
-    def _prepare_batch(cls, envs, actions) -> None:
+    def _prepare_batch(cls, envs, step) -> None:
         e0 = envs[0]
         r0 = e0.robot
+        actions = step.actions
         if type(e0)._inputs is GroundRobotEnv._inputs:
             a = actions
         else:
@@ -213,72 +224,71 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         z = np.where(u == np.tanh(act), act, to_ctrl(u))
         # the step's starting centre of mass, for the locomotion reward (a task whose
         # reward does not use it, the manipulator's, skips it)
-        c0 = cls._com_batch(envs) if cls.rewards_travel else np.full((len(envs), 3), np.nan)
-        for i, e in enumerate(envs):
-            e._a = a[i]
-            e._c0 = c0[i]
-            e._ok = True
-            e._u = u[-1, i]
-            e._z = z[:, i]
+        step.c0 = (cls._com_batch(envs, datas=step.datas) if cls.rewards_travel else
+                   np.full((len(envs), 3), np.nan))
+        step.a, step.z = a, z  # z: (frame_skip, n, k)
+        # the filter's state, kept per world (rows as views, made in one C loop)
+        for e, ui in zip(envs, list(u[-1])):
+            e._u = ui
 
     @staticmethod
-    def _com_batch(envs, x=None) -> np.ndarray:
+    def _com_batch(envs, x=None, datas=None) -> np.ndarray:
         """(n, 3) centres of mass of the worlds' vertices, m (``x``: their node positions,
-        if at hand)."""
+        if at hand; ``datas``: the worlds' data list, if at hand)."""
         r0 = envs[0].robot
         if x is None:
-            x = node_positions([e.robot.sim for e in envs])
+            x = node_positions([e.robot.sim for e in envs], datas)
         return np.matmul(r0._masses, x) / r0._masses.sum()
 
     @classmethod
-    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+    def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
-        sel = [envs[i] for i in run]
-        datas = [e.robot.data for e in sel]
+        every = len(run) == len(envs)
+        datas = step.datas if every else [step.datas[i] for i in run]
         rows = np.concatenate([gather(datas, "ctrl"), gather(datas, "eq_active")], axis=1)
         sps, na = e0.robot.steps_per_sample, e0.n_actuators
+        z = step.z if every else step.z[:, run]  # (frame_skip, len(run), k)
         if e0.n_chunks == e0.frame_skip:  # chunk j is sample period j
-            rows[:, :na] = stack([e._z[j] for e in sel])
-            return np.broadcast_to(rows[:, None], (len(sel), sps, rows.shape[1]))
+            rows[:, :na] = z[j]
+            return np.broadcast_to(rows[:, None], (len(run), sps, rows.shape[1]))
         # the whole step: each period's controls held for its physics steps
         out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
-        out[:, :, :na] = np.repeat(stack([e._z for e in sel]), sps, axis=1)
+        out[:, :, :na] = np.repeat(z.transpose(1, 0, 2), sps, axis=1)
         return out
 
     @classmethod
-    def _after_chunk_batch(cls, envs, j: int, ok) -> None:
-        for e, o in zip(envs, ok):
-            e._ok = e._ok and bool(o)
+    def _after_chunk_batch(cls, envs, j: int, step) -> None:
         if envs[0].robot.anchors is not None:
-            robots = [e.robot for e in envs if e._ok]
+            ok = step.ok
+            every = bool(ok.all())
+            robots = [e.robot for e in envs] if every else [e.robot for e, o in
+                                                             zip(envs, ok.tolist()) if o]
             if robots:
                 ns = len(robots[0].sensors)
-                update_anchors(robots, gather([r.data for r in robots], "sensordata")[:, :ns])
-
-    def _diverged(self) -> str | None:
-        return type(self)._diverged_batch([self])[0]
+                phi = (step.field("sensordata", 0, ns) if every else
+                       gather([r.data for r in robots], "sensordata", 0, ns))
+                update_anchors(robots, phi)
 
     @classmethod
-    def _diverged_batch(cls, envs) -> np.ndarray:
+    def _diverged_batch(cls, envs, step) -> np.ndarray:
         """Per world, why its simulation diverged this step (None: healthy)."""
         n = len(envs)
-        datas = [e.robot.data for e in envs]
-        finite = (np.isfinite(gather(datas, "qpos")).all(axis=1)
-                  & np.isfinite(gather(datas, "qvel")).all(axis=1))
-        # the plugin's watch latched a trip
-        tripped = gather(datas, "plugin_state")[:, envs[0]._record] != 0
-        warned = gather(datas, "warning")[:, :, 1].any(axis=1)  # any warning at all
-        ok = np.array([e._ok for e in envs])
+        datas = step.datas
+        # a world whose chunks all ended ok has a finite state and sensors and raised no
+        # bad-value warning in them (checked in C for every world, envs/_native.py);
+        # here: the plugin's watch latched a trip, or a warning stands from before
+        rec = envs[0]._record
+        tripped = step.field("plugin_state", rec, rec + 1)[:, 0] != 0
+        warned = step.field("warning")[:, :, 1].any(axis=1)  # any warning at all
+        ok = step.ok
         why = np.full(n, None, dtype=object)
-        for i in np.flatnonzero(~ok | ~finite | tripped | warned).tolist():
+        for i in np.flatnonzero(~ok | tripped | warned).tolist():
             e, d = envs[i], datas[i]
-            if not e._ok:
-                why[i] = ("non-finite state or MuJoCo auto-reset after a numerical warning; "
-                          "reduce the timestep")
+            if not ok[i]:
+                why[i] = ("non-finite state, MuJoCo numerical warning or auto-reset (the "
+                          "state blew up); reduce the timestep")
             elif numerical_warnings(d):
                 why[i] = "MuJoCo numerical warning (the state blew up); reduce the timestep"
-            elif not finite[i]:
-                why[i] = "non-finite state; reduce the timestep"
             elif tripped[i]:
                 trip = e.robot.sim.divergence()
                 why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
@@ -287,23 +297,25 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         return why
 
     @classmethod
-    def _finish_batch(cls, envs):
+    def _finish_batch(cls, envs, step):
         """The step's end for every world: divergence, the episode's end, the control cost
         and the infos as columns; :meth:`_outcome_batch` (what a subclass changes) gives
         the observations and the task's reward of the worlds that did not diverge."""
         e0 = envs[0]
         n = len(envs)
-        why = cls._diverged_batch(envs)
-        diverged = np.array([w is not None for w in why], dtype=bool)
+        why = cls._diverged_batch(envs, step)
+        diverged = why != None  # noqa: E711 (elementwise on the object array)
         ended_by = np.full(n, None, dtype=object)
         ended_by[diverged] = "diverged"
         obs = np.zeros((n, e0.obs_dim))
         info = InfoColumns(n)
         # the task's reward terms before and after the control cost (the sum's order)
-        first, last = cls._outcome_batch(envs, np.flatnonzero(~diverged), obs, ended_by, info)
-        ctrl = -e0.ctrl_cost_weight * np.array([float(e._a @ e._a) for e in envs])
+        first, last = cls._outcome_batch(envs, np.flatnonzero(~diverged), obs, ended_by, info,
+                                         step)
+        a = step.a
+        ctrl = -e0.ctrl_cost_weight * np.einsum("ij,ij->i", a, a)
         reward = first + ctrl if last is None else first + ctrl + last
-        terminated = np.array([b is not None for b in ended_by], dtype=bool)
+        terminated = ended_by != None  # noqa: E711
         info.add("terminated_by", ended_by, mask=terminated)
         info.add("diverged", why, mask=diverged)
         info.add("reward_ctrl", ctrl)
@@ -317,7 +329,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         return obs, reward, terminated, truncated, info
 
     @classmethod
-    def _outcome_batch(cls, envs, alive, obs, ended_by, info):
+    def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):
         """Observations (into ``obs[alive]``), a fall or flip (into ``ended_by``), infos,
         and the reward terms (forward, fall) of a locomotion step."""
         e0 = envs[0]
@@ -325,14 +337,20 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         forward, speed, fall = np.zeros(n), np.zeros(n), np.zeros(n)
         com = np.zeros((n, 3))
         if alive.size:
-            com[alive] = cls._com_batch([envs[i] for i in alive])
-        if alive.size:
-            obs[alive] = cls._obs_batch([envs[i] for i in alive])
+            live = envs if alive.size == n else [envs[i] for i in alive]
+            datas = step.datas if alive.size == n else [step.datas[i] for i in alive]
+            ns = len(e0.robot.sensors)
+            q, qv, phi = (step.field(*f)[alive] for f in
+                          (("qpos", 0, None), ("qvel", 0, None), ("sensordata", 0, ns)))
+            x = node_positions([e.robot.sim for e in live], datas, qpos=q)
+            com[alive] = cls._com_batch(live, x)
+            obs[alive] = cls._obs_batch(live, datas, x, phi, qv)
         for i in alive:
             e = envs[i]
             c1 = com[i]
-            speed[i] = float(np.linalg.norm(c1 - e._c0)) / e.dt
-            forward[i] = e.forward_reward_weight * e._progress(e._c0, c1) / e.dt
+            c0 = step.c0[i]
+            speed[i] = float(np.linalg.norm(c1 - c0)) / e.dt
+            forward[i] = e.forward_reward_weight * e._progress(c0, c1) / e.dt
             if e._upright < 0:
                 ended_by[i] = "flipped"
             elif e._upright < e._fall_cos:
@@ -349,7 +367,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         info.add("unphysical_speed", speed > e0.speed_flag)
         info.add("reward_forward", forward)
         info.add("reward_fall", fall)
-        info.add("anchored", np.array([int(e.robot._anchor_state.sum()) for e in envs]))
+        info.add("anchored", stack([e.robot._anchor_state for e in envs]).sum(axis=1))
         return forward, fall
 
     def render(self):

@@ -12,11 +12,12 @@ on MuJoCo's batch thread pool), with the controls written before every step as
 ``mujoco.rollout`` writes them, and the solver's warm start zero at every chunk's start
 (as the earlier rollout-based stepping had it, so results did not change).
 
-A world diverged when its state or sensors are non-finite after the chunk, or its clock
-did not advance by the chunk's steps: MuJoCo's auto-reset after a numerical warning sends
-it back to t = 0, which the C loop checks after every physics step (it stops stepping
-that world there). MuJoCo's warning counters stay in the world's own data, where the
-envs read them.
+A world diverged when its state or sensors are non-finite after the chunk, MuJoCo
+raised a bad-qpos/qvel/qacc warning during it (a value past ``mjMAXVAL``; the builder
+disables the auto-reset that would follow), or its clock did not advance by the chunk's
+steps (where the auto-reset is on it sends the world back to t = 0: the C loop checks
+after every physics step and stops stepping that world there). MuJoCo's warning
+counters stay in the world's own data, where the envs read them.
 """
 
 from __future__ import annotations
@@ -27,7 +28,8 @@ import mujoco
 import numpy as np
 
 from origami_mj.envs._actuation import check_action
-from origami_mj.mjcf.world_states import WorldPool, addresses, get_states, step_worlds
+from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
+                                          output_table, step_worlds)
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
@@ -43,6 +45,7 @@ class WorldStepper:
         self._model = model
         # MuJoCo's batch pool, made for the largest number of worlds stepped so far
         self._pool: WorldPool | None = None
+        self._worlds = None  # (envs, models, datas) of worlds_of's last list
         #: wall seconds spent stepping in C (the raw physics), for benchmarks
         self.physics_seconds = 0.0
         #: a list to which each chunk's (models, initial states under mjSTATE_INTEGRATION,
@@ -50,11 +53,15 @@ class WorldStepper:
         #: replay
         self.record = None
 
-    def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL) -> np.ndarray:
+    def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL,
+             fields: tuple = ()):
         """Advance each (model, data) pair in place by ``controls[i]`` (nstep, ncontrol):
         ``datas[i]`` holds the final state, the last step's sensor readings and the last
         controls. Returns a bool array: True where the world stayed finite and its clock
-        advanced (the others stopped where that failed)."""
+        advanced (the others stopped where that failed); with ``fields`` ((name, start,
+        stop) each, as :func:`~origami_mj.mjcf.world_states.gather` takes them), also
+        {field: (N, ...) array} of them as each world's chunk left them, copied in C by
+        the thread that stepped it."""
         n = len(datas)
         maddr, daddr = addresses(models), addresses(datas)  # kept per list of worlds
         if self.record is not None:
@@ -62,10 +69,22 @@ class WorldStepper:
             get_states(maddr, daddr, init, INTEGRATION)
             self.record.append((list(models), init, np.ascontiguousarray(controls, np.float64),
                                 control_spec))
+        table = output_table(datas, fields) if fields else None
         tic = time.perf_counter()
-        ok = step_worlds(self._pool_for(n), maddr, daddr, controls, control_spec)
+        out = step_worlds(self._pool_for(n), maddr, daddr, controls, control_spec, table)
         self.physics_seconds += time.perf_counter() - tic
-        return ok
+        return out
+
+    def worlds_of(self, envs) -> tuple[list, list]:
+        """The (models, datas) lists of the envs' worlds (``env._world()``), remembered
+        for the last list of envs (compared by identity of its elements: a vector env
+        steps the same envs at every step, and an env's model and data are its own for
+        its lifetime)."""
+        c = self._worlds
+        if c is None or c[0] != envs:
+            pairs = [e._world() for e in envs]
+            c = self._worlds = (list(envs), [p[0] for p in pairs], [p[1] for p in pairs])
+        return c[1], c[2]
 
     def _pool_for(self, n: int) -> WorldPool | None:
         if self.nthread <= 1:
@@ -82,18 +101,48 @@ class WorldStepper:
             self._pool = None
 
 
+class StepBatch:
+    """One env step of n worlds, handed to every batched hook.
+
+    ``actions`` (n, ...): the worlds' checked actions; ``ok`` (n,) bool: which worlds are
+    still healthy (updated in place after each chunk); ``models``, ``datas``: the worlds'
+    ``MjModel`` and ``MjData`` lists, in the order of the envs. A hook may keep the step's
+    batch arrays on it as attributes of its own (``prepare`` computes a quantity for all
+    worlds, later hooks read it) instead of on each env: after the physics, every env's
+    Python object is cold in the cache, and reading n of them back costs about 1 us each.
+    """
+
+    def __init__(self, actions: np.ndarray, ok: np.ndarray, models: list, datas: list):
+        self.actions, self.ok, self.models, self.datas = actions, ok, models, datas
+        #: the env class's ``step_fields`` as the last chunk left them (copied in C)
+        self.out: dict = {}
+
+    def field(self, name: str, start: int = 0, stop: int | None = None) -> np.ndarray:
+        """(n, ...) ``datas[i].<name>[start:stop]``: the copy the last chunk made where
+        the env class lists it in ``step_fields`` (a field nothing writes between the
+        chunk's end and this read), else gathered now. A fresh array, the caller's."""
+        a = self.out.get((name, start, stop))
+        return gather(self.datas, name, start, stop) if a is None else a
+
+
 class NativeStepping:
     """Mixin: ``step`` through chunks on a :class:`WorldStepper` of the env's own.
 
     The env provides ``_world()`` -> (model, data), ``n_chunks``, ``control_spec`` and
     the batched class-level hooks below over a list of worlds built from the same
-    arguments. :meth:`_step_worlds` runs them: the vector env for its N worlds, a single
-    env for itself (N = 1), so the two run the same code; ``_prepare`` and
-    ``_chunk_control`` are the hooks on a batch of one.
+    arguments, each given the step's :class:`StepBatch`. :meth:`_step_worlds` runs them:
+    the vector env for its N worlds, a single env for itself (N = 1), so the two run the
+    same code; ``_prepare`` and ``_chunk_control`` are the hooks on a batch of one.
     """
 
     n_chunks = 1
     control_spec = CTRL
+
+    def step_fields(self) -> tuple:
+        """The (name, start, stop) fields the hooks read after a chunk (through
+        :meth:`StepBatch.field`), copied out by the C stepping; none by default. Only
+        fields that no hook writes between chunks (not ``ctrl`` or ``eq_active``)."""
+        return ()
 
     def _stepper(self) -> WorldStepper:
         s = getattr(self, "_own_stepper", None)
@@ -109,47 +158,62 @@ class NativeStepping:
                 info.world(0))
 
     def _prepare(self, action) -> None:
-        type(self)._prepare_batch([self], check_action(action, self.action_space)[None])
+        m, d = self._world()
+        self._batch_of_one = StepBatch(check_action(action, self.action_space)[None],
+                                       np.ones(1, dtype=bool), [m], [d])
+        type(self)._prepare_batch([self], self._batch_of_one)
 
     def _chunk_control(self, j: int) -> np.ndarray:
-        return type(self)._chunk_control_batch([self], [0], j)[0]
+        return type(self)._chunk_control_batch([self], np.zeros(1, dtype=np.intp), j,
+                                               self._batch_of_one)[0]
 
     @classmethod
     def _step_worlds(cls, envs, actions: np.ndarray, stepper: WorldStepper):
         """One env step of the worlds ``envs`` (instances of this class) under their
         checked ``actions`` (n, ...): (obs (n, obs_dim), rewards (n,), terminated (n,),
         truncated (n,), infos: :class:`~origami_mj.envs._batch.InfoColumns`)."""
-        cls._prepare_batch(envs, actions)
+        models, datas = stepper.worlds_of(envs)
+        step = StepBatch(actions, np.ones(len(envs), dtype=bool), models, datas)
+        cls._prepare_batch(envs, step)
         e0 = envs[0]
-        ok = np.ones(len(envs), dtype=bool)
+        ok = step.ok
+        fields = e0.step_fields()
         for j in range(e0.n_chunks):
             run = np.flatnonzero(ok)
             if run.size:
-                ctrl = cls._chunk_control_batch(envs, run, j)
-                worlds = [envs[i]._world() for i in run]
-                ok[run] = stepper.step([w[0] for w in worlds], [w[1] for w in worlds], ctrl,
-                                       e0.control_spec)
-            cls._after_chunk_batch(envs, j, ok)
-        return cls._finish_batch(envs)
+                ctrl = cls._chunk_control_batch(envs, run, j, step)
+                if run.size == len(envs):
+                    ms, ds = models, datas
+                else:
+                    ms, ds = [models[i] for i in run], [datas[i] for i in run]
+                if not fields:
+                    ok[run] = stepper.step(ms, ds, ctrl, e0.control_spec)
+                elif run.size == len(envs):  # chunk 0 always, and later ones mostly
+                    ok[:], step.out = stepper.step(ms, ds, ctrl, e0.control_spec, fields)
+                else:  # the other worlds' rows stay as their last chunk left them
+                    ok[run], out = stepper.step(ms, ds, ctrl, e0.control_spec, fields)
+                    for k, a in out.items():
+                        step.out[k][run] = a
+            cls._after_chunk_batch(envs, j, step)
+        return cls._finish_batch(envs, step)
 
     @classmethod
-    def _prepare_batch(cls, envs, actions) -> None:
-        """Take the worlds' checked ``actions`` (n, ...) for this step."""
+    def _prepare_batch(cls, envs, step: StepBatch) -> None:
+        """Take the worlds' checked ``step.actions`` (n, ...) for this step."""
         raise NotImplementedError
 
     @classmethod
-    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+    def _chunk_control_batch(cls, envs, run: np.ndarray, j: int,
+                             step: StepBatch) -> np.ndarray:
         """(len(run), nstep, ncontrol): chunk j's controls of the worlds ``envs[run]``."""
         raise NotImplementedError
 
     @classmethod
-    def _after_chunk_batch(cls, envs, j: int, ok: np.ndarray) -> None:
-        """After chunk j: ``ok`` (n,) which worlds are still healthy (default: kept)."""
-        for e, o in zip(envs, ok.tolist()):
-            e._ok = o
+    def _after_chunk_batch(cls, envs, j: int, step: StepBatch) -> None:
+        """After chunk j (``step.ok``: which worlds are still healthy); default: nothing."""
 
     @classmethod
-    def _finish_batch(cls, envs):
+    def _finish_batch(cls, envs, step: StepBatch):
         """The step's (obs, rewards, terminated, truncated, infos as
         :class:`~origami_mj.envs._batch.InfoColumns`)."""
         raise NotImplementedError

@@ -98,6 +98,9 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
                     {"azimuth": 60.0, "elevation": -15.0, **(default_camera_config or {})},
                     max_fold_rate)
         self.obs_dim = len(r.sensors) + 6
+        # the tip's qpos addresses: three in a row for a free node, read as one slice
+        q = r.sim._qadr[r.tip_node]
+        self._tip_qpos = int(q[0]) if np.all(q == q[0] + np.arange(3)) and q[0] >= 0 else None
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
 
     def _actuator_targets(self, t) -> np.ndarray:
@@ -135,8 +138,14 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         self._u = np.zeros(self.n_actuators)
         return self._obs(), {"tip": r.tip_position().tolist()}
 
+    def step_fields(self) -> tuple:
+        f = (("plugin_state", self._record, self._record + 1), ("warning", 0, None),
+             ("sensordata", 0, len(self.robot.sensors)))
+        a = self._tip_qpos
+        return f + ((("qpos", a, a + 3),) if a is not None else ())
+
     @classmethod
-    def _outcome_batch(cls, envs, alive, obs, ended_by, info):
+    def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):
         """Observations, the tip's distance to the target and its reward (the shared
         divergence and control-cost parts are :meth:`GroundRobotEnv._finish_batch`'s)."""
         n = len(envs)
@@ -148,9 +157,15 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
             e0 = live[0]
             r0 = e0.robot
             # what _obs gives, for all the worlds at once
-            tip[alive] = node_positions([e.robot.sim for e in live])[:, r0.tip_node]
+            datas = step.datas if len(live) == n else [e.robot.data for e in live]
+            a = e0._tip_qpos
+            if a is not None:  # the tip's rest position plus its qpos (what _obs reads)
+                tip[alive] = r0.pattern.nodes[r0.tip_node] + step.field("qpos", a, a + 3)[alive]
+            else:
+                tip[alive] = node_positions([e.robot.sim for e in live], datas,
+                                            [r0.tip_node])[:, 0]
             ns = len(r0.sensors)
-            phi = gather([e.robot.data for e in live], "sensordata")[:, :ns]
+            phi = step.field("sensordata", 0, ns)[alive]
             target = (np.broadcast_to(e0.target, (len(live), 3)) if e0.task == "reach" else
                       stack([e.current_target() for e in live]))
             o = np.concatenate([phi - e0._rest, tip[alive] - e0.center, target - tip[alive]],

@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
-from origami_mj.envs._batch import InfoColumns, gather, stack
+from origami_mj.envs._batch import InfoColumns, stack
 from origami_mj.envs._native import NativeStepping
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
@@ -194,16 +194,19 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         return self.sim.model, self.sim.data
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
-    @classmethod
-    def _prepare_batch(cls, envs, actions) -> None:
-        for e, a in zip(envs, actions):
-            e._a = a
+    def step_fields(self) -> tuple:
+        return (("plugin_state", self._record, self._record + 1),
+                ("sensordata", 0, len(self._sensor_idx)))
 
     @classmethod
-    def _chunk_control_batch(cls, envs, run, j: int) -> np.ndarray:
+    def _prepare_batch(cls, envs, step) -> None:
+        pass  # the hooks read step.actions
+
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
-        sel = [envs[i] for i in run]
-        a = stack([e._a for e in sel])
+        sel = envs if len(run) == len(envs) else [envs[i] for i in run]
+        a = step.actions if len(run) == len(envs) else step.actions[run]
         u = e0.fold_limit.setpoints(stack([e._u for e in sel]), a, e0._w,
                                     e0.sample_period, 1)[0]
         for e, row in zip(sel, u):
@@ -214,22 +217,21 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         return np.broadcast_to(ctrl[:, None], (len(sel), e0.frame_skip, ctrl.shape[1]))
 
     @classmethod
-    def _finish_batch(cls, envs):
+    def _finish_batch(cls, envs, step):
         e0 = envs[0]
         n = len(envs)
-        a = stack([e._a for e in envs])
+        a = step.actions
         k = np.array([e._k for e in envs])
         target = e0.targets[k]
-        datas = [e.sim.data for e in envs]
         # the plugin's watch, checked at every physics step against max_strain
-        tripped = gather(datas, "plugin_state")[:, e0._record] != 0
-        ok = np.array([e._ok for e in envs])
+        tripped = step.field("plugin_state", e0._record, e0._record + 1)[:, 0] != 0
+        ok = step.ok
         why = np.full(n, None, dtype=object)
         for i in np.flatnonzero(~ok | tripped).tolist():
             e = envs[i]
-            if not e._ok:
-                why[i] = ("non-finite state or MuJoCo auto-reset after a numerical "
-                          "warning; reduce the timestep")
+            if not ok[i]:
+                why[i] = ("non-finite state, MuJoCo numerical warning or auto-reset (the "
+                          "state blew up); reduce the timestep")
             else:
                 trip = e.sim.divergence()
                 why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
@@ -248,7 +250,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         info.add("target", e0.targets[np.minimum(k1, e0.n_steps)])
         truncated = (k1 >= e0.n_steps) & ~terminated
         ns = len(e0._sensor_idx)
-        obs = gather(datas, "sensordata")[:, :ns].astype(np.float64)
+        obs = step.field("sensordata", 0, ns)  # a new float64 array
         for e in envs:
             if e.render_mode == "human":
                 e.render()

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
-                                          step_worlds)
+                                          output_table, step_worlds)
 from origami_mj.mjcf import build
 
 from conftest import driven_scene, sheet
@@ -44,6 +44,9 @@ def test_get_states_and_gather_equal_the_per_world_calls():
         got = gather(datas, field)
         ref = np.stack([getattr(d, field) for d in datas])
         assert got.dtype == ref.dtype and np.array_equal(got, ref), field
+    # rows of a field: only those are read
+    assert np.array_equal(gather(datas, "sensordata", 2, 5),
+                          np.stack([d.sensordata[2:5] for d in datas]))
     w = gather(datas, "warning")
     assert np.array_equal(w[:, :, 1], np.stack([d.warning.number for d in datas]))
     assert w[2, 1, 1] == 3 and w[:, :, 1].sum() == 3
@@ -83,6 +86,14 @@ def test_step_worlds_equals_rollout_bit_for_bit(nthread):
         assert np.array_equal(np.stack([d.sensordata for d in datas]), sens[:, -1])
         assert np.array_equal(np.stack([d.ctrl for d in datas]), u[:, -1])
         init = state[:, -1].copy()
+    # the fields copied out after each world's chunk equal what gather reads afterwards
+    fields = (("qpos", 0, None), ("sensordata", 1, 4), ("plugin_state", 2, 3),
+              ("warning", 0, None))
+    ok, out = step_worlds(pool, addresses(models), addresses(datas), ctrl,
+                          int(mujoco.mjtState.mjSTATE_CTRL), output_table(datas, fields))
+    assert ok.all() and list(out) == list(fields)
+    for f in fields:
+        assert np.array_equal(out[f], gather(datas, *f)), f
     if pool is not None:
         pool.close()
 

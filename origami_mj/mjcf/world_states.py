@@ -6,7 +6,9 @@ thread pool, ``mjbatch.h``, used for its threads) and checks every world's healt
 ``native/step_worlds.c``: no state is copied in or out (``mujoco.rollout`` copied every
 world's state into its input array and every step's state out, and the env wrote the
 final state back: about 5 us per world per chunk, a third of the reservoir env's Python
-time at N = 64, gone). :func:`gather` reads one field (``qpos``, ``sensordata``, ...) of
+time at N = 64, gone). After each world's chunk it can copy fields the env reads next out
+of it (an :class:`OutputTable`), on the thread that stepped it, while that core still
+caches them. :func:`gather` reads one field (``qpos``, ``sensordata``, ...) of
 N worlds into one array, for the envs' batched hooks: ``np.stack([d.qpos for d in
 datas])`` costs about 1 us per world in Python, a C copy a few ns; :func:`get_states`
 reads their states the same way (for the benchmarks' recording of chunks). The worlds
@@ -41,7 +43,8 @@ def _library():
         lib.origami_pool_make.restype = _P
         lib.origami_pool_delete.argtypes = [_P]
         lib.origami_pool_delete.restype = None
-        lib.origami_step_worlds.argtypes = [_P, _I, _P, _P, _P, _L, _L, _I, _I, _I, _P]
+        lib.origami_step_worlds.argtypes = [_P, _I, _P, _P, _P, _L, _L, _I, _I, _I, _P, _I,
+                                            _P, _P, _P]
         lib.origami_step_worlds.restype = _I
         _lib = lib
     return _lib
@@ -56,11 +59,24 @@ class _Worlds:
         self.objs = list(objs)
         self.address = np.fromiter((o._address for o in self.objs), dtype=np.uintp,
                                    count=len(self.objs))
-        self.fields: dict[str, tuple[np.ndarray, int, np.dtype, tuple, int]] = {}
+        self.fields: dict[tuple, tuple[np.ndarray, int, np.dtype, tuple, int]] = {}
+        self.tables: dict[tuple, OutputTable] = {}
 
-    def field(self, name: str):
-        """(addresses, their array's address, dtype, shape, bytes) of field ``name``."""
-        p = self.fields.get(name)
+    def field(self, name: str, start: int = 0, stop: int | None = None):
+        """(addresses, their array's address, dtype, shape, bytes) of field ``name``,
+        or of its rows ``start:stop`` (the first axis)."""
+        key = (name, start, stop)
+        p = self.fields.get(key)
+        if p is None and (start, stop) != (0, None):
+            ptrs, _, dtype, shape, nbytes = self.field(name)
+            rows = range(shape[0])[start:stop] if shape else range(0)
+            if not shape or rows.step != 1 or len(rows) == 0:
+                raise ValueError(f"gather: rows {start}:{stop} of field {name!r} (shape "
+                                 f"{shape}) must be a non-empty range")
+            row_bytes = nbytes // shape[0]
+            ptrs = ptrs + np.uintp(rows.start * row_bytes)
+            p = self.fields[key] = (ptrs, ptrs.ctypes.data, dtype, (len(rows), *shape[1:]),
+                                    len(rows) * row_bytes)
         if p is None:
             if name == "warning":
                 # mjData.warning: mjNWARNING structs {int lastinfo; int number}, contiguous
@@ -75,8 +91,46 @@ class _Worlds:
                 dtype, shape, nbytes = a0.dtype, a0.shape, a0.nbytes
             ptrs = np.fromiter((a.ctypes.data for a in arrays), dtype=np.uintp,
                                count=len(arrays))
-            p = self.fields[name] = (ptrs, ptrs.ctypes.data, dtype, shape, nbytes)
+            p = self.fields[key] = (ptrs, ptrs.ctypes.data, dtype, shape, nbytes)
         return p
+
+
+    def outputs(self, fields: tuple) -> "OutputTable":
+        """The :class:`OutputTable` of ``fields`` ((name, start, stop) each) of these
+        worlds, made once per tuple of fields."""
+        t = self.tables.get(fields)
+        if t is None:
+            t = self.tables[fields] = OutputTable(fields, [self.field(*f) for f in fields])
+        return t
+
+
+class OutputTable:
+    """Fields of N worlds that :func:`step_worlds` copies out of each world right after
+    its chunk, on the thread that stepped it (its data still in that core's cache: read
+    later from Python, each world's field costs a cache miss or more, ~15 us per field at
+    64 worlds). ``new()`` gives fresh arrays for one call, keyed by (name, start, stop)."""
+
+    def __init__(self, fields: tuple, specs: list):
+        self.fields = fields
+        self.n = len(specs[0][0]) if specs else 0
+        self.src = (np.concatenate([p[0] for p in specs]) if specs
+                    else np.zeros(0, dtype=np.uintp))
+        self.nbytes = np.array([p[4] for p in specs], dtype=np.int64)
+        self.layout = [(p[2], p[3]) for p in specs]
+
+    def new(self, n: int):
+        """({field: (n, ...) array}, their addresses): rows for the first n worlds."""
+        arrays = {f: np.empty((n, *shape), dtype=dtype)
+                  for f, (dtype, shape) in zip(self.fields, self.layout)}
+        dst = np.fromiter((a.ctypes.data for a in arrays.values()), dtype=np.uintp,
+                          count=len(arrays))
+        return arrays, dst
+
+
+def output_table(datas, fields) -> OutputTable:
+    """The :class:`OutputTable` of ``fields`` (a tuple of (name, start, stop), as
+    :func:`gather` takes them) of the worlds ``datas`` (remembered with the list)."""
+    return _worlds(datas).outputs(tuple(fields))
 
 
 # the last few lists of worlds seen: a vector env steps and reads the same list (or lists
@@ -102,13 +156,15 @@ def addresses(objs) -> np.ndarray:
     return _worlds(objs).address
 
 
-def gather(datas, field: str) -> np.ndarray:
-    """``np.stack([getattr(d, field) for d in datas])`` (a new array) in one C copy.
-    ``field="warning"``: (N, mjNWARNING, 2) int32, each warning's (lastinfo, number).
+def gather(datas, field: str, start: int = 0, stop: int | None = None) -> np.ndarray:
+    """``np.stack([getattr(d, field)[start:stop] for d in datas])`` (a new array) in one
+    C copy that reads only those rows (``sensordata``'s first k sensors, one record of
+    ``plugin_state``). ``field="warning"``: (N, mjNWARNING, 2) int32, each warning's
+    (lastinfo, number).
 
-    The field's addresses are looked up once per list of MjData (the last 4 lists are
-    remembered, compared by identity of their elements)."""
-    ptrs, at, dtype, shape, nbytes = _worlds(datas).field(field)
+    The field's addresses are looked up once per list of MjData and rows (the last 4
+    lists are remembered, compared by identity of their elements)."""
+    ptrs, at, dtype, shape, nbytes = _worlds(datas).field(field, start, stop)
     out = np.empty((len(ptrs), *shape), dtype=dtype)
     if len(ptrs):
         _library().origami_gather(len(ptrs), at, nbytes, out.ctypes.data)
@@ -156,14 +212,16 @@ class WorldPool:
 
 
 def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
-                controls: np.ndarray, spec: int) -> np.ndarray:
+                controls: np.ndarray, spec: int, outputs: OutputTable | None = None):
     """Step world w (``models[w]``/``datas[w]`` from :func:`addresses`) in place by
     ``controls[w]`` ((nstep, ncontrol) rows; float64 with contiguous rows are read in
     place, broadcast views included, others copied first; written under ``spec`` before each step, from a
     zero warm start), on ``pool``'s threads (None: the calling thread). Returns the bool
     (N,) healthy mask: the world's time, qpos, qvel, act, plugin state and sensors are
     finite and its clock advanced by the chunk (MuJoCo's auto-reset after a numerical
-    warning sends it back to 0; that world stops stepping there)."""
+    warning sends it back to 0; that world stops stepping there). With ``outputs`` (an
+    :func:`output_table` of these worlds): (ok, {field: (N, ...) array}), the fields as
+    each world's chunk left them."""
     n = len(models)
     if len(datas) != n or controls.ndim != 3 or controls.shape[0] != n:
         raise ValueError(f"step_worlds: {n} models, {len(datas)} datas and controls "
@@ -174,15 +232,22 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
     if pool is not None and n > pool.nworld:
         raise ValueError(f"step_worlds: {n} worlds exceed the pool's {pool.nworld}")
     ok = np.empty(n, dtype=np.uint8)
+    arrays, dst, nout, src, nbytes = None, None, 0, None, None
+    if outputs is not None:
+        if outputs.n != n:
+            raise ValueError(f"step_worlds: outputs are for {outputs.n} worlds, not {n}")
+        arrays, dst = outputs.new(n)
+        nout, src, nbytes = len(outputs.fields), outputs.src, outputs.nbytes
     if n == 0:
-        return ok.view(bool)
+        return ok.view(bool) if outputs is None else (ok.view(bool), arrays)
     rc = _library().origami_step_worlds(
         pool._pool if pool is not None else None, n, _ptr(models), _ptr(datas),
         _ptr(controls), controls.strides[0] // 8, controls.strides[1] // 8,
-        controls.shape[2], controls.shape[1], int(spec), _ptr(ok))
+        controls.shape[2], controls.shape[1], int(spec), _ptr(ok), nout, _ptr(src),
+        _ptr(nbytes), _ptr(dst))
     if rc < -n:
         raise RuntimeError(f"MuJoCo raised an error in {-1 - n - rc} of {n} worlds' chunk")
     if rc < 0:
         raise ValueError(f"world {-1 - rc}'s control size under spec {spec} is not "
                          f"{controls.shape[2]}")
-    return ok.view(bool)
+    return ok.view(bool) if outputs is None else (ok.view(bool), arrays)

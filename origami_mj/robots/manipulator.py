@@ -204,7 +204,10 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
     def actuator_controls_batch(cls, robots, z: np.ndarray) -> np.ndarray:
         if cls.actuator_controls is not OrigamiManipulator.actuator_controls:
             return super().actuator_controls_batch(robots, z)
-        ctx = np.array([np.asarray(r.context, dtype=float) for r in robots])
+        ctx = [np.asarray(r.context, dtype=float) for r in robots]
+        # one concatenation (np.array of n small arrays checks each one: 3x the cost)
+        ctx = (np.array(ctx) if ctx[0].ndim == 0 else
+               np.concatenate(ctx).reshape(len(ctx), *ctx[0].shape))
         # a scalar context (one per robot) adds to every channel, as it does per robot
         return np.asarray(z, dtype=float) + (ctx[:, None] if ctx.ndim == 1 else ctx)
 

@@ -58,22 +58,34 @@ def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0,
     return out.reshape(len(t), -1)
 
 
-def node_positions_of(sims) -> np.ndarray:
+def node_positions_of(sims, datas=None, nodes=None, qpos=None) -> np.ndarray:
     """(n, nodes, 3) node positions, m, of n :class:`LatticeSimulation` s of one pattern
-    (what each one's ``node_positions`` gives, for all at once)."""
+    (what each one's ``node_positions`` gives, for all at once). ``datas``: the sims'
+    data list, ``qpos``: their (n, nq) qpos rows, if at hand; ``nodes``: only these nodes
+    (indices), in that order."""
     s0 = sims[0]
-    free, adr = s0._free, s0._qadr[s0._free]
-    x = np.repeat(s0.pattern.nodes[None], len(sims), axis=0)
-    x[:, free] += gather([s.data for s in sims], "qpos")[:, adr]
+    q = (gather([s.data for s in sims] if datas is None else datas, "qpos") if qpos is None
+         else qpos)
+    if nodes is None:
+        free, adr, x0 = s0._free, s0._qadr[s0._free], s0.pattern.nodes
+    else:
+        qadr = s0._qadr[nodes]
+        free, x0 = qadr >= 0, s0.pattern.nodes[nodes]
+        adr = qadr[free]
+    x = np.repeat(x0[None], len(sims), axis=0)
+    x[:, free] += q[:, adr]
     return x
 
 
-def node_velocities_of(sims) -> np.ndarray:
-    """(n, nodes, 3) node velocities, m/s (each one's ``node_velocities``, for all)."""
+def node_velocities_of(sims, datas=None, qvel=None) -> np.ndarray:
+    """(n, nodes, 3) node velocities, m/s (each one's ``node_velocities``, for all;
+    ``datas``: the sims' data list, ``qvel``: their (n, nv) qvel rows, if at hand)."""
     s0 = sims[0]
     free, adr = s0._free, s0._qadr[s0._free]
     v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
-    v[:, free] = gather([s.data for s in sims], "qvel")[:, adr]
+    if qvel is None:
+        qvel = gather([s.data for s in sims] if datas is None else datas, "qvel")
+    v[:, free] = qvel[:, adr]
     return v
 
 

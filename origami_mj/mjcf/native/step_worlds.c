@@ -28,6 +28,11 @@ typedef struct {
   int nstep;
   int spec;
   uint8_t* ok;
+  int nout;                  // fields copied out of each world after its chunk:
+  const uintptr_t* out_src;  // field f of world w starts at out_src[f * nworld + w]
+  const int64_t* out_bytes;  // field f has out_bytes[f] bytes
+  const uintptr_t* out_dst;  // and goes to out_dst[f] + w * out_bytes[f]
+  int nworld;
 } Chunk;
 
 // 0 when x[0 .. n) are all finite (x - x is NaN for NaN and inf, 0 otherwise)
@@ -68,6 +73,11 @@ static void step_one(const Chunk* c, int w) {
   mjtNum t1 = t0 + c->nstep * m->opt.timestep;
   c->ok[w] = !reset && bad == 0 && bad_numbers(d) == warned0 &&
              fabs(d->time - t1) < 1e-6 * mju_max(1, t1);
+  // the fields the env reads next, copied while this thread has them in its cache
+  for (int f = 0; f < c->nout; f++) {
+    memcpy((char*)c->out_dst[f] + w * c->out_bytes[f],
+           (const void*)c->out_src[(int64_t)f * c->nworld + w], c->out_bytes[f]);
+  }
 }
 
 static void step_task(const mjModel* m_batch, mjData* d_batch, int w, void* arg) {
@@ -88,21 +98,24 @@ ORIGAMI_EXPORT mjBatch* origami_pool_make(const mjModel* m, int nworld, int nthr
 ORIGAMI_EXPORT void origami_pool_delete(mjBatch* pool) { mjb_deleteBatch(pool); }
 
 // Steps worlds 0 .. n-1 (models[w], datas[w]) by one chunk each (strides in numbers;
-// 0 repeats a row), on pool's threads (NULL:
-// on the calling thread, in order); ok[w] as step_one says. Returns the number of ok
+// 0 repeats a row) on pool's threads (NULL: on the calling thread, in order), and copies
+// nout fields of each out after its chunk (out_*, as in Chunk); ok[w] as step_one says. Returns the number of ok
 // worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
 // -1 - n - k when the pool reported k worlds failed with a MuJoCo error (their ok is 0).
 ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* models,
                                        const uintptr_t* datas, const mjtNum* control,
                                        int64_t world_stride, int64_t step_stride,
                                        int ncontrol, int nstep,
-                                       int control_spec, uint8_t* ok) {
+                                       int control_spec, uint8_t* ok, int nout,
+                                       const uintptr_t* out_src, const int64_t* out_bytes,
+                                       const uintptr_t* out_dst) {
   for (int w = 0; w < n; w++) {
     if (mj_stateSize((const mjModel*)models[w], (unsigned int)control_spec) != ncontrol) {
       return -1 - w;
     }
   }
-  Chunk c = {models, datas, control, world_stride, step_stride, ncontrol, nstep, control_spec, ok};
+  Chunk c = {models, datas, control, world_stride, step_stride, ncontrol, nstep,
+             control_spec, ok, nout, out_src, out_bytes, out_dst, n};
   if (!pool) {
     for (int w = 0; w < n; w++) step_one(&c, w);
   } else {
