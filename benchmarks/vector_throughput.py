@@ -61,9 +61,12 @@ def record_step(venv, actions) -> list:
 
 class RawReplay:
     """Recorded chunks (:func:`record_step`) replayed by the same C stepping on ``nthread``
-    threads, on MjData of their own: :meth:`prepare` (not timed) sets each chunk's
-    worlds to its recorded initial states, a call steps them all. The worlds' addresses
-    are taken once, so a call is the C stepping and nothing else."""
+    threads, on MjData of their own: :meth:`prepare` sets each chunk's worlds to its
+    recorded initial states (once, before the timing), a call steps them all, each call
+    from where the last one left them: the C stepping called back to back, as the env
+    calls it (setting the states before every timed call would leave them in the cache
+    and time a warmer stepping than any loop gets). The worlds' addresses are taken once,
+    so a call is the C stepping and nothing else."""
 
     def __init__(self, calls, nthread: int):
         self.calls = calls
@@ -127,7 +130,6 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
     for s in range(rounds * n_steps):
         for k in (order if s % 2 == 0 else order[::-1]):
             f, n = settings[k]
-            prep.get(k, lambda: None)()
             p0 = steppers[threads].physics_seconds
             t[k].append(_seconds_per_call(f, n))
             if k == "vector_n":

@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._batch import gather, node_positions, stack
+from origami_mj.envs._batch import node_positions, stack
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.manipulator import TRAJECTORIES, OrigamiManipulator
 
