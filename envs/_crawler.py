@@ -32,7 +32,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import LengthServo, slew
 from origami_mj.envs._batch import InfoColumns, gather
-from origami_mj.envs._native import NativeStepping
+from origami_mj.envs._native import UNHEALTHY, NativeStepping
 
 
 class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
@@ -99,6 +99,7 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
             q = gather(datas, "qpos") if q is None else q
         else:
             sens, qvel = step.field("sensordata"), step.field("qvel")
+            q = step.field("qpos") if q is None else q
         touch = [sens[:, g].sum(axis=1) for g in e0._touch_groups]
         return np.concatenate([e0._length0 + q[:, e0._length_q], qvel[:, e0._length_v],
                                np.stack(touch, axis=1)], axis=1).astype(np.float64)
@@ -175,8 +176,7 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
             window[i] = (h[-1] - h[0]) / (e.dt * max(1, len(h) - 1))
         info = InfoColumns(n)
         why = np.full(n, None, dtype=object)
-        why[~ok] = ("non-finite state, MuJoCo numerical warning or auto-reset (the "
-                    "state blew up); reduce the timestep")
+        why[~ok] = UNHEALTHY
         info.add("diverged", why, mask=~ok)
         info.add("head_speed", forward)
         info.add("window_speed", window)

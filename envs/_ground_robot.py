@@ -13,8 +13,9 @@ The text has no prototype of these robots; the default rate is twice the peak re
 rate of the robot's own teacher gait (``gait_fold_rate``), an actuator sized for the gait
 with a 2x margin. The physics is stepped in C (:mod:`origami_mj.envs._native`), one
 chunk per sample period with the anchors' ``eq_active`` in the control vector (one chunk
-per env step for a robot without anchors); the anchors and the observation read the crease sensors of the period's last physics step (one timestep of
-sensor latency), so the single env and the vector env run the same code.
+per env step for a robot without anchors); the anchors and the observation read the
+crease sensors of the period's last physics step (one timestep of sensor latency), so
+the single env and the vector env run the same code.
 ``info["unphysical_speed"]`` flags a centre-of-mass speed above ``max_fold_rate`` times
 the body's largest span: more than folding can move a body that does not slide. Reward: forward speed of the centre of
 mass minus ``ctrl_cost_weight * |a|^2``. Termination: the body flips (its mean facet
@@ -33,7 +34,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
 from origami_mj.envs._batch import InfoColumns, gather, node_positions, node_velocities, stack
-from origami_mj.envs._native import CTRL_EQ, NativeStepping
+from origami_mj.envs._native import CTRL_EQ, UNHEALTHY, NativeStepping
 from origami_mj.robots.reservoir_robot import update_anchors
 from origami_mj.simulation import divergence, numerical_warnings
 
@@ -201,10 +202,14 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         return np.zeros(0)
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
-    def step_fields(self) -> tuple:
-        ns = len(self.robot.sensors)
+    def _health_fields(self) -> tuple:
+        """What every ground robot's step end reads: the plugin's divergence record,
+        the warning counters and the crease sensors."""
         return (("plugin_state", self._record, self._record + 1), ("warning", 0, None),
-                ("sensordata", 0, ns), ("qpos", 0, None), ("qvel", 0, None))
+                ("sensordata", 0, len(self.robot.sensors)))
+
+    def step_fields(self) -> tuple:
+        return self._health_fields() + (("qpos", 0, None), ("qvel", 0, None))
 
     @classmethod
     def _prepare_batch(cls, envs, step) -> None:
@@ -285,8 +290,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         for i in np.flatnonzero(~ok | tripped | warned).tolist():
             e, d = envs[i], datas[i]
             if not ok[i]:
-                why[i] = ("non-finite state, MuJoCo numerical warning or auto-reset (the "
-                          "state blew up); reduce the timestep")
+                why[i] = UNHEALTHY
             elif numerical_warnings(d):
                 why[i] = "MuJoCo numerical warning (the state blew up); reduce the timestep"
             elif tripped[i]:

@@ -36,6 +36,10 @@ CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
 CTRL_EQ = CTRL | int(mujoco.mjtState.mjSTATE_EQ_ACTIVE)
 INTEGRATION = int(mujoco.mjtState.mjSTATE_INTEGRATION)
 
+#: ``info["diverged"]`` of a world whose chunk the C stepping found unhealthy
+UNHEALTHY = ("non-finite state, MuJoCo numerical warning or auto-reset (the state blew up); "
+             "reduce the timestep")
+
 
 class WorldStepper:
     """Runs chunks of worlds on ``nthread`` threads (0 or 1: the calling thread)."""
@@ -186,14 +190,15 @@ class NativeStepping:
                     ms, ds = models, datas
                 else:
                     ms, ds = [models[i] for i in run], [datas[i] for i in run]
-                if not fields:
-                    ok[run] = stepper.step(ms, ds, ctrl, e0.control_spec)
-                elif run.size == len(envs):  # chunk 0 always, and later ones mostly
-                    ok[:], step.out = stepper.step(ms, ds, ctrl, e0.control_spec, fields)
-                else:  # the other worlds' rows stay as their last chunk left them
-                    ok[run], out = stepper.step(ms, ds, ctrl, e0.control_spec, fields)
-                    for k, a in out.items():
-                        step.out[k][run] = a
+                res = stepper.step(ms, ds, ctrl, e0.control_spec, fields)
+                if fields:
+                    res, out = res
+                    if run.size == len(envs):  # chunk 0 always, and later ones mostly
+                        step.out = out
+                    else:  # the other worlds' rows stay as their last chunk left them
+                        for k, a in out.items():
+                            step.out[k][run] = a
+                ok[run] = res
             cls._after_chunk_batch(envs, j, step)
         return cls._finish_batch(envs, step)
 

@@ -139,10 +139,8 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         return self._obs(), {"tip": r.tip_position().tolist()}
 
     def step_fields(self) -> tuple:
-        f = (("plugin_state", self._record, self._record + 1), ("warning", 0, None),
-             ("sensordata", 0, len(self.robot.sensors)))
         a = self._tip_qpos
-        return f + ((("qpos", a, a + 3),) if a is not None else ())
+        return self._health_fields() + ((("qpos", a, a + 3),) if a is not None else ())
 
     @classmethod
     def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):

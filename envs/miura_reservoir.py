@@ -26,7 +26,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
 from origami_mj.envs._batch import InfoColumns, stack
-from origami_mj.envs._native import NativeStepping
+from origami_mj.envs._native import UNHEALTHY, NativeStepping
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
 from origami_mj.reservoir.sheet import baseline_pattern
@@ -230,8 +230,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         for i in np.flatnonzero(~ok | tripped).tolist():
             e = envs[i]
             if not ok[i]:
-                why[i] = ("non-finite state, MuJoCo numerical warning or auto-reset (the "
-                          "state blew up); reduce the timestep")
+                why[i] = UNHEALTHY
             else:
                 trip = e.sim.divergence()
                 why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "

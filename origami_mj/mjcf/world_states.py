@@ -94,7 +94,6 @@ class _Worlds:
             p = self.fields[key] = (ptrs, ptrs.ctypes.data, dtype, shape, nbytes)
         return p
 
-
     def outputs(self, fields: tuple) -> "OutputTable":
         """The :class:`OutputTable` of ``fields`` ((name, start, stop) each) of these
         worlds, made once per tuple of fields."""
@@ -118,9 +117,9 @@ class OutputTable:
         self.nbytes = np.array([p[4] for p in specs], dtype=np.int64)
         self.layout = [(p[2], p[3]) for p in specs]
 
-    def new(self, n: int):
-        """({field: (n, ...) array}, their addresses): rows for the first n worlds."""
-        arrays = {f: np.empty((n, *shape), dtype=dtype)
+    def new(self):
+        """({field: (n, ...) array}, their addresses), fresh for one call."""
+        arrays = {f: np.empty((self.n, *shape), dtype=dtype)
                   for f, (dtype, shape) in zip(self.fields, self.layout)}
         dst = np.fromiter((a.ctypes.data for a in arrays.values()), dtype=np.uintp,
                           count=len(arrays))
@@ -214,12 +213,13 @@ class WorldPool:
 def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
                 controls: np.ndarray, spec: int, outputs: OutputTable | None = None):
     """Step world w (``models[w]``/``datas[w]`` from :func:`addresses`) in place by
-    ``controls[w]`` ((nstep, ncontrol) rows; float64 with contiguous rows are read in
-    place, broadcast views included, others copied first; written under ``spec`` before each step, from a
-    zero warm start), on ``pool``'s threads (None: the calling thread). Returns the bool
-    (N,) healthy mask: the world's time, qpos, qvel, act, plugin state and sensors are
-    finite and its clock advanced by the chunk (MuJoCo's auto-reset after a numerical
-    warning sends it back to 0; that world stops stepping there). With ``outputs`` (an
+    ``controls[w]`` ((nstep, ncontrol) rows written under ``spec`` before each step, from
+    a zero warm start; float64 with contiguous rows are read in place, broadcast views
+    included, others copied first), on ``pool``'s threads (None: the calling thread).
+    Returns the bool (N,) healthy mask: the world's time, qpos, qvel, act, plugin state
+    and sensors are finite, MuJoCo raised no bad-qpos/qvel/qacc warning in the chunk, and
+    its clock advanced by the chunk (where MuJoCo's auto-reset is on it sends the world
+    back to 0; that world stops stepping there). With ``outputs`` (an
     :func:`output_table` of these worlds): (ok, {field: (N, ...) array}), the fields as
     each world's chunk left them."""
     n = len(models)
@@ -236,7 +236,7 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
     if outputs is not None:
         if outputs.n != n:
             raise ValueError(f"step_worlds: outputs are for {outputs.n} worlds, not {n}")
-        arrays, dst = outputs.new(n)
+        arrays, dst = outputs.new()
         nout, src, nbytes = len(outputs.fields), outputs.src, outputs.nbytes
     if n == 0:
         return ok.view(bool) if outputs is None else (ok.view(bool), arrays)
