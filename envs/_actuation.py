@@ -53,7 +53,12 @@ def check_action(action, space, name: str = "action") -> np.ndarray:
     if np.isnan(a).any():
         raise ValueError(f"{name}={a.tolist()} is invalid: NaN; must be in the box "
                          f"[{space.low.tolist()}, {space.high.tolist()}]")
-    return np.clip(a, space.low, space.high)
+    return _clip(a, space)
+
+
+def _clip(a: np.ndarray, space) -> np.ndarray:
+    # np.clip's values, at a third of its cost for an array bound
+    return np.minimum(np.maximum(a, space.low), space.high)
 
 
 def check_actions(actions, space, n: int, name: str = "actions") -> np.ndarray:
@@ -66,12 +71,11 @@ def check_actions(actions, space, n: int, name: str = "actions") -> np.ndarray:
     if a.shape != (n, *space.shape):
         raise ValueError(f"{name} has shape {a.shape}: must have shape {(n, *space.shape)} "
                          f"({n} worlds), each in [{space.low.tolist()}, {space.high.tolist()}]")
-    bad = np.isnan(a.reshape(n, -1)).any(axis=1)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
+    if np.isnan(a).any():
+        i = int(np.flatnonzero(np.isnan(a.reshape(n, -1)).any(axis=1))[0])
         raise ValueError(f"{name}[{i}]={a[i].tolist()} is invalid: NaN; must be in the box "
                          f"[{space.low.tolist()}, {space.high.tolist()}]")
-    return np.clip(a, space.low, space.high)
+    return _clip(a, space)
 
 
 def slew(start, target, max_step: float, n: int) -> np.ndarray:

@@ -33,10 +33,17 @@ from gymnasium import spaces
 from origami_mj.envs._actuation import LengthServo, slew
 from origami_mj.envs._batch import InfoColumns, gather
 from origami_mj.envs._native import UNHEALTHY, NativeStepping
+from origami_mj.envs._world_rows import WorldRow
 
 
 class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
+    # the step count, the last commanded length (m) and the servo's setpoint (its length
+    # offset from initial_length, m), per world (rows a vector env's worlds share, see
+    # envs/_world_rows.py)
+    _k = WorldRow(np.int64)
+    _prev = WorldRow()
+    _setpoint = WorldRow()
     obs_dim = 0
     track_body: str | None = None
 
@@ -150,13 +157,12 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     @classmethod
     def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
-        sel = envs if len(run) == len(envs) else [envs[i] for i in run]
+        sel = None if len(run) == len(envs) else run
+        rows = step.rows("_setpoint")
         # the servo's setpoint toward each command at max_speed, every physics step
-        sp = slew(np.array([e._setpoint for e in sel]),
-                  step.actions[run, 0] - e0.initial_length,
+        sp = slew(rows.get(sel), step.actions[run, 0] - e0.initial_length,
                   e0.servo.max_speed * e0.model.opt.timestep, e0.frame_skip)  # (steps, n)
-        for e, last in zip(sel, sp[-1].tolist()):
-            e._setpoint = last
+        rows.set(sp[-1], sel)
         return np.ascontiguousarray(sp.T)[:, :, None]
 
     @classmethod
@@ -182,14 +188,14 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
         info.add("window_speed", window)
         info.add("unphysical_speed", np.abs(window) > e0.speed_flag)
         forward = forward * e0.forward_reward_weight
-        prev = np.array([e._prev for e in envs])
-        ctrl = -e0.ctrl_cost_weight * (a - prev) ** 2 / e0.dt
-        k = np.array([e._k for e in envs]) + 1
-        for e, ai, kk in zip(envs, a.tolist(), k.tolist()):
-            e._prev, e._k = ai, kk
+        prevs, steps = step.rows("_prev"), step.rows("_k")
+        ctrl = -e0.ctrl_cost_weight * (a - prevs.get()) ** 2 / e0.dt
+        k = steps.get() + 1
+        prevs.set(a)
+        steps.set(k)
         info.add("reward_forward", forward)
         info.add("reward_ctrl", ctrl)
-        info.add("setpoint_length", np.array([e._setpoint for e in envs]) + e0.initial_length)
+        info.add("setpoint_length", step.rows("_setpoint").get() + e0.initial_length)
         info.add("head_x", head)
         info.add("tail_x", tail)
         terminated = ~ok

@@ -35,6 +35,7 @@ from gymnasium import spaces
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
 from origami_mj.envs._batch import InfoColumns, gather, node_positions, node_velocities, stack
 from origami_mj.envs._native import CTRL_EQ, UNHEALTHY, NativeStepping
+from origami_mj.envs._world_rows import WorldRow
 from origami_mj.robots.reservoir_robot import update_anchors
 from origami_mj.simulation import divergence, numerical_warnings
 
@@ -44,6 +45,10 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     travel_axis = 0
     #: whether the reward uses the distance the centre of mass travels in a step
     rewards_travel = True
+    # the actuators' rest-angle set-points (rad) and the step count, per world (rows a
+    # vector env's worlds share, see envs/_world_rows.py)
+    _u = WorldRow()
+    _k = WorldRow(np.int64)
 
     def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
                ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
@@ -113,7 +118,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         self._faces = faces
         self._up0 = np.sign(self._normal_z(r.sim.node_positions())) or 1.0
         self._free = r.built.node_qpos_address() >= 0
-        self._u = np.zeros(n)
+        self._u = np.zeros(self.n_actuators)
 
     def _normal_z(self, x) -> float:
         return float(self._normal_z_batch(x[None])[0])
@@ -222,8 +227,10 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             a = stack([e._inputs(x) for e, x in zip(envs, actions)])
         # the whole step's rest-angle setpoints at once: the filter depends only on the
         # command, not on the state
-        act = type(r0).actuator_controls_batch([e.robot for e in envs], a)
-        u = e0.fold_limit.setpoints(stack([e._u for e in envs]), act, r0.feedback_weights,
+        robots = step.memo("robots", lambda: [e.robot for e in envs])
+        act = type(r0).actuator_controls_batch(robots, a)
+        rows = step.rows("_u")
+        u = e0.fold_limit.setpoints(rows.get(), act, r0.feedback_weights,
                                     r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
         # the command itself where the limit did not bind (exact), else the limited one
         z = np.where(u == np.tanh(act), act, to_ctrl(u))
@@ -232,9 +239,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         step.c0 = (cls._com_batch(envs, datas=step.datas) if cls.rewards_travel else
                    np.full((len(envs), 3), np.nan))
         step.a, step.z = a, z  # z: (frame_skip, n, k)
-        # the filter's state, kept per world (rows as views, made in one C loop)
-        for e, ui in zip(envs, list(u[-1])):
-            e._u = ui
+        rows.set(u[-1])  # the filter's state, per world
 
     @staticmethod
     def _com_batch(envs, x=None, datas=None) -> np.ndarray:
@@ -323,13 +328,10 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         info.add("terminated_by", ended_by, mask=terminated)
         info.add("diverged", why, mask=diverged)
         info.add("reward_ctrl", ctrl)
-        k = np.array([e._k for e in envs]) + 1
-        for e, kk in zip(envs, k.tolist()):
-            e._k = kk
+        steps = step.rows("_k")
+        k = steps.get() + 1
+        steps.set(k)
         truncated = (k >= e0.n_steps) & ~terminated
-        for e in envs:
-            if e.render_mode == "human":
-                e.render()
         return obs, reward, terminated, truncated, info
 
     @classmethod

@@ -28,6 +28,7 @@ import mujoco
 import numpy as np
 
 from origami_mj.envs._actuation import check_action
+from origami_mj.envs._world_rows import Rows
 from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
                                           output_table, step_worlds)
 
@@ -49,7 +50,7 @@ class WorldStepper:
         self._model = model
         # MuJoCo's batch pool, made for the largest number of worlds stepped so far
         self._pool: WorldPool | None = None
-        self._worlds = None  # (envs, models, datas) of worlds_of's last list
+        self._worlds = None  # (envs, models, datas, memo) of worlds_of's last list
         #: wall seconds spent stepping in C (the raw physics), for benchmarks
         self.physics_seconds = 0.0
         #: a list to which each chunk's (models, initial states under mjSTATE_INTEGRATION,
@@ -79,16 +80,17 @@ class WorldStepper:
         self.physics_seconds += time.perf_counter() - tic
         return out
 
-    def worlds_of(self, envs) -> tuple[list, list]:
-        """The (models, datas) lists of the envs' worlds (``env._world()``), remembered
-        for the last list of envs (compared by identity of its elements: a vector env
-        steps the same envs at every step, and an env's model and data are its own for
-        its lifetime)."""
+    def worlds_of(self, envs) -> tuple[list, list, dict]:
+        """The (models, datas) lists of the envs' worlds (``env._world()``) and a dict
+        for what the hooks derive from the list alone (:meth:`StepBatch.memo`),
+        remembered for the last list of envs (compared by identity of its elements: a
+        vector env steps the same envs at every step, and an env's model and data are its
+        own for its lifetime)."""
         c = self._worlds
         if c is None or c[0] != envs:
             pairs = [e._world() for e in envs]
-            c = self._worlds = (list(envs), [p[0] for p in pairs], [p[1] for p in pairs])
-        return c[1], c[2]
+            c = self._worlds = (list(envs), [p[0] for p in pairs], [p[1] for p in pairs], {})
+        return c[1], c[2], c[3]
 
     def _pool_for(self, n: int) -> WorldPool | None:
         if self.nthread <= 1:
@@ -116,10 +118,28 @@ class StepBatch:
     Python object is cold in the cache, and reading n of them back costs about 1 us each.
     """
 
-    def __init__(self, actions: np.ndarray, ok: np.ndarray, models: list, datas: list):
+    def __init__(self, envs: list, actions: np.ndarray, ok: np.ndarray, models: list,
+                 datas: list, memo: dict | None = None):
+        self.envs = envs
         self.actions, self.ok, self.models, self.datas = actions, ok, models, datas
         #: the env class's ``step_fields`` as the last chunk left them (copied in C)
         self.out: dict = {}
+        self._memo = {} if memo is None else memo
+
+    def memo(self, key, make):
+        """``make()``, computed once per list of envs (the stepper keeps it with the
+        list): for what depends only on which envs these are (their robots, a table of
+        their :class:`~origami_mj.envs._world_rows.WorldRow` state), not on their state."""
+        v = self._memo.get(key)
+        if v is None:
+            v = self._memo[key] = make()
+        return v
+
+    def rows(self, name: str) -> Rows:
+        """The envs' :class:`~origami_mj.envs._world_rows.WorldRow` attribute ``name``
+        as one :class:`~origami_mj.envs._world_rows.Rows` table (a vector env's worlds
+        share it: read and written in one numpy call each)."""
+        return self.memo(("rows", name), lambda: Rows.of(self.envs, name))
 
     def field(self, name: str, start: int = 0, stop: int | None = None) -> np.ndarray:
         """(n, ...) ``datas[i].<name>[start:stop]``: the copy the last chunk made where
@@ -163,7 +183,7 @@ class NativeStepping:
 
     def _prepare(self, action) -> None:
         m, d = self._world()
-        self._batch_of_one = StepBatch(check_action(action, self.action_space)[None],
+        self._batch_of_one = StepBatch([self], check_action(action, self.action_space)[None],
                                        np.ones(1, dtype=bool), [m], [d])
         type(self)._prepare_batch([self], self._batch_of_one)
 
@@ -176,8 +196,8 @@ class NativeStepping:
         """One env step of the worlds ``envs`` (instances of this class) under their
         checked ``actions`` (n, ...): (obs (n, obs_dim), rewards (n,), terminated (n,),
         truncated (n,), infos: :class:`~origami_mj.envs._batch.InfoColumns`)."""
-        models, datas = stepper.worlds_of(envs)
-        step = StepBatch(actions, np.ones(len(envs), dtype=bool), models, datas)
+        models, datas, memo = stepper.worlds_of(envs)
+        step = StepBatch(envs, actions, np.ones(len(envs), dtype=bool), models, datas, memo)
         cls._prepare_batch(envs, step)
         e0 = envs[0]
         ok = step.ok
@@ -200,7 +220,10 @@ class NativeStepping:
                             step.out[k][run] = a
                 ok[run] = res
             cls._after_chunk_batch(envs, j, step)
-        return cls._finish_batch(envs, step)
+        result = cls._finish_batch(envs, step)
+        for e in step.memo("human", lambda: [e for e in envs if e.render_mode == "human"]):
+            e.render()  # 'human' mode: the viewer shows every step
+        return result
 
     @classmethod
     def _prepare_batch(cls, envs, step: StepBatch) -> None:

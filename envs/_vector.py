@@ -11,7 +11,13 @@ through the same code (:mod:`origami_mj.envs._native`), so world i of the vector
 seed s + i and the single env with seed s + i produce identical numbers. The per-world
 bookkeeping (actuator filters, controls, rewards, observations, infos) runs through the
 env class's batched hooks (``NativeStepping._step_worlds``): one numpy call per quantity
-for all live worlds, of which a single env is the batch of one.
+for all live worlds, of which a single env is the batch of one. The small state each
+world carries from step to step (its actuator filter's set-points, its step count) is a
+row of one array that the N envs share (:mod:`origami_mj.envs._world_rows`), read and
+written for all worlds at once.
+
+A vector env is not thread-safe: step (and reset) it from one Python thread at a time;
+nothing locks its worlds.
 
 Autoreset: ``metadata["autoreset_mode"]`` is ``NEXT_STEP`` by default (Gymnasium 1.x's
 default: the step after a terminal step resets that world and ignores its action) or
@@ -30,6 +36,7 @@ from gymnasium.vector.utils import batch_space
 
 from origami_mj.envs._actuation import check_actions
 from origami_mj.envs._native import WorldStepper
+from origami_mj.envs._world_rows import share_rows
 
 
 class NativeVectorEnv(VectorEnv):
@@ -54,6 +61,7 @@ class NativeVectorEnv(VectorEnv):
                              "NEXT_STEP or SAME_STEP")
         self.num_envs = int(num_envs)
         self.envs = [env_cls(**kwargs) for _ in range(self.num_envs)]
+        share_rows(self.envs)  # their per-world state: rows of one array each
         e0 = self.envs[0]
         self.single_action_space = e0.action_space
         self.single_observation_space = e0.observation_space
@@ -97,7 +105,7 @@ class NativeVectorEnv(VectorEnv):
         live = np.flatnonzero(~self._needs_reset)
         if live.size:
             # every live world at once through the env class's batched hooks
-            worlds = [self.envs[i] for i in live]
+            worlds = self.envs if live.size == n else [self.envs[i] for i in live.tolist()]
             obs, rewards[live], terminated[live], truncated[live], step_infos = \
                 type(worlds[0])._step_worlds(worlds, a[live], self._stepper)
             self._obs[live] = obs

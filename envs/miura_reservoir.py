@@ -25,8 +25,9 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
-from origami_mj.envs._batch import InfoColumns, stack
+from origami_mj.envs._batch import InfoColumns
 from origami_mj.envs._native import UNHEALTHY, NativeStepping
+from origami_mj.envs._world_rows import WorldRow
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
 from origami_mj.reservoir.sheet import baseline_pattern
@@ -103,6 +104,10 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    # the rest-angle set-points (rad) and the step count, per world (rows a vector env's
+    # worlds share, see envs/_world_rows.py)
+    _u = WorldRow()
+    _k = WorldRow(np.int64)
 
     def __init__(self, task: str = "van_der_pol", rows: int = 9, cols: int = 9,
                  a: float = 0.016, b: float = 0.010, sector_deg: float = 50.0,
@@ -205,23 +210,26 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     @classmethod
     def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
-        sel = envs if len(run) == len(envs) else [envs[i] for i in run]
-        a = step.actions if len(run) == len(envs) else step.actions[run]
-        u = e0.fold_limit.setpoints(stack([e._u for e in sel]), a, e0._w,
+        every = len(run) == len(envs)
+        a = step.actions if every else step.actions[run]
+        rows = step.rows("_u")
+        u = e0.fold_limit.setpoints(rows.get(None if every else run), a, e0._w,
                                     e0.sample_period, 1)[0]
-        for e, row in zip(sel, u):
-            e._u = row
-        ctrl = np.zeros((len(sel), e0.sim.model.nu))
+        rows.set(u, None if every else run)
+        ctrl = np.zeros((len(run), 1, e0.sim.model.nu))
         # the command itself where the limit did not bind (exact), else the limited one
-        ctrl[:, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
-        return np.broadcast_to(ctrl[:, None], (len(sel), e0.frame_skip, ctrl.shape[1]))
+        ctrl[:, 0, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
+        # one row for every physics step of the chunk (a stride-0 view)
+        return np.lib.stride_tricks.as_strided(
+            ctrl, (len(run), e0.frame_skip, ctrl.shape[2]), (ctrl.strides[0], 0, 8))
 
     @classmethod
     def _finish_batch(cls, envs, step):
         e0 = envs[0]
         n = len(envs)
         a = step.actions
-        k = np.array([e._k for e in envs])
+        steps = step.rows("_k")
+        k = steps.get()
         target = e0.targets[k]
         # the plugin's watch, checked at every physics step against max_strain
         tripped = step.field("plugin_state", e0._record, e0._record + 1)[:, 0] != 0
@@ -239,8 +247,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         terminated = ~ok | tripped
         tracking = -np.sum((a - target) ** 2, axis=1)
         k1 = k + 1
-        for e, kk in zip(envs, k1.tolist()):
-            e._k = kk
+        steps.set(k1)
         info = InfoColumns(n)
         info.add("rewarded_target", target)
         info.add("time", k * e0.sample_period)
@@ -250,9 +257,6 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         truncated = (k1 >= e0.n_steps) & ~terminated
         ns = len(e0._sensor_idx)
         obs = step.field("sensordata", 0, ns)  # a new float64 array
-        for e in envs:
-            if e.render_mode == "human":
-                e.render()
         return obs, tracking, terminated, truncated, info
 
     def _obs(self) -> np.ndarray:
