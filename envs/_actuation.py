@@ -157,4 +157,4 @@ def gait_fold_rate(target_fn, weights, period: float, n: int = 2000) -> float:
 
 def to_ctrl(u: np.ndarray) -> np.ndarray:
     """The command z whose tanh is ``u`` (the plugin applies W tanh(ctrl))."""
-    return np.arctanh(np.clip(u, -1 + 1e-15, 1 - 1e-15))
+    return np.arctanh(np.minimum(np.maximum(u, -1 + 1e-15), 1 - 1e-15))

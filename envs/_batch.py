@@ -31,6 +31,17 @@ def stack(arrays) -> np.ndarray:
     return np.concatenate(arrays).reshape(len(arrays), *np.shape(a0))
 
 
+def hold_rows(rows: np.ndarray, nstep: int) -> np.ndarray:
+    """(n, nstep, k) read-only view of the C-contiguous float64 ``rows`` (n, k): each
+    world's control row held for ``nstep`` physics steps (stride 0, nothing copied; the
+    ndarray constructor costs a sixth of ``np.broadcast_to``)."""
+    rows = np.ascontiguousarray(rows, dtype=np.float64)
+    n, k = rows.shape
+    view = np.ndarray((n, nstep, k), np.float64, rows, 0, (rows.strides[0], 0, 8))
+    view.flags.writeable = False
+    return view
+
+
 class InfoColumns:
     """Step infos of n worlds, one array per key (row i: world i).
 

@@ -33,7 +33,8 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
-from origami_mj.envs._batch import InfoColumns, gather, node_positions, node_velocities, stack
+from origami_mj.envs._batch import (InfoColumns, gather, hold_rows, node_positions,
+                                    node_velocities, stack)
 from origami_mj.envs._native import CTRL_EQ, UNHEALTHY, NativeStepping
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.robots.reservoir_robot import update_anchors
@@ -260,7 +261,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         z = step.z if every else step.z[:, run]  # (frame_skip, len(run), k)
         if e0.n_chunks == e0.frame_skip:  # chunk j is sample period j
             rows[:, :na] = z[j]
-            return np.broadcast_to(rows[:, None], (len(run), sps, rows.shape[1]))
+            return hold_rows(rows, sps)
         # the whole step: each period's controls held for its physics steps
         out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
         out[:, :, :na] = np.repeat(z.transpose(1, 0, 2), sps, axis=1)

@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
-from origami_mj.envs._batch import InfoColumns
+from origami_mj.envs._batch import InfoColumns, hold_rows
 from origami_mj.envs._native import UNHEALTHY, NativeStepping
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.reservoir import tasks as task_lib
@@ -216,12 +216,10 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         u = e0.fold_limit.setpoints(rows.get(None if every else run), a, e0._w,
                                     e0.sample_period, 1)[0]
         rows.set(u, None if every else run)
-        ctrl = np.zeros((len(run), 1, e0.sim.model.nu))
+        ctrl = np.zeros((len(run), e0.sim.model.nu))
         # the command itself where the limit did not bind (exact), else the limited one
-        ctrl[:, 0, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
-        # one row for every physics step of the chunk (a stride-0 view)
-        return np.lib.stride_tricks.as_strided(
-            ctrl, (len(run), e0.frame_skip, ctrl.shape[2]), (ctrl.strides[0], 0, 8))
+        ctrl[:, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
+        return hold_rows(ctrl, e0.frame_skip)  # the same row at every physics step
 
     @classmethod
     def _finish_batch(cls, envs, step):
@@ -234,8 +232,9 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         # the plugin's watch, checked at every physics step against max_strain
         tripped = step.field("plugin_state", e0._record, e0._record + 1)[:, 0] != 0
         ok = step.ok
+        terminated = ~ok | tripped
         why = np.full(n, None, dtype=object)
-        for i in np.flatnonzero(~ok | tripped).tolist():
+        for i in np.flatnonzero(terminated).tolist():
             e = envs[i]
             if not ok[i]:
                 why[i] = UNHEALTHY
@@ -244,8 +243,8 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
                 why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
                           f"{trip.crease}, worst bar {trip.bar}, strain {trip.strain:+.3g}): "
                           "the sheet blew up; reduce the timestep")
-        terminated = ~ok | tripped
-        tracking = -np.sum((a - target) ** 2, axis=1)
+        err = a - target
+        tracking = -np.einsum("ij,ij->i", err, err)
         k1 = k + 1
         steps.set(k1)
         info = InfoColumns(n)
