@@ -151,7 +151,7 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         reward = np.zeros(n)
         tip = np.zeros((n, 3))
         if alive.size:
-            live = [envs[i] for i in alive]
+            live = envs if alive.size == n else [envs[i] for i in alive.tolist()]
             e0 = live[0]
             r0 = e0.robot
             # what _obs gives, for all the worlds at once
@@ -164,12 +164,14 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
                                             [r0.tip_node])[:, 0]
             ns = len(r0.sensors)
             phi = step.field("sensordata", 0, ns)[alive]
-            target = (np.broadcast_to(e0.target, (len(live), 3)) if e0.task == "reach" else
+            # reach: one target for every world (broadcast in the subtraction below)
+            target = (e0.target if e0.task == "reach" else
                       stack([e.current_target() for e in live]))
             o = np.concatenate([phi - e0._rest, tip[alive] - e0.center, target - tip[alive]],
                                axis=1)
             obs[alive] = o
-            dist[alive] = np.sqrt(np.sum(o[:, -3:] ** 2, axis=1))
+            gap = o[:, -3:]
+            dist[alive] = np.sqrt(np.einsum("ij,ij->i", gap, gap))
             reward[alive] = -e0.distance_reward_weight * dist[alive]
         has_tip = np.zeros(n, dtype=bool)
         has_tip[alive] = True
