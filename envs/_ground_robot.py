@@ -300,10 +300,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
             elif numerical_warnings(d):
                 why[i] = "MuJoCo numerical warning (the state blew up); reduce the timestep"
             elif tripped[i]:
-                trip = e.robot.sim.divergence()
-                why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, "
-                          f"worst bar {trip.bar}, strain {trip.strain:+.3g}): the lattice blew "
-                          "up; reduce the timestep")
+                why[i] = divergence.brief(e.robot.sim.divergence(), "lattice")
         return why
 
     @classmethod

@@ -110,9 +110,9 @@ class WorldStepper:
 class StepBatch:
     """One env step of n worlds, handed to every batched hook.
 
-    ``actions`` (n, ...): the worlds' checked actions; ``ok`` (n,) bool: which worlds are
-    still healthy (updated in place after each chunk); ``models``, ``datas``: the worlds'
-    ``MjModel`` and ``MjData`` lists, in the order of the envs. A hook may keep the step's
+    ``envs``: the step's envs; ``actions`` (n, ...): their checked actions; ``ok`` (n,)
+    bool: which worlds are still healthy (updated in place after each chunk); ``models``,
+    ``datas``: the worlds' ``MjModel`` and ``MjData`` lists, in the order of the envs. A hook may keep the step's
     batch arrays on it as attributes of its own (``prepare`` computes a quantity for all
     worlds, later hooks read it) instead of on each env: after the physics, every env's
     Python object is cold in the cache, and reading n of them back costs about 1 us each.

@@ -11,8 +11,8 @@ Teacher forcing is ``action = info["target"]``; the closed loop is
 Actuation: the rest angle of each feedback crease moves at most ``max_fold_rate`` rad/s
 (:class:`~origami_mj.envs._actuation.FoldRateLimit`, once per sample period), by default
 twice the target signals' own peak rest-angle rate (an actuator sized for the task with a
-2x margin: teacher forcing passes through it unchanged). The physics runs through
-stepped in C (:mod:`origami_mj.envs._native`), the vector env's code path.
+2x margin: teacher forcing passes through it unchanged). The physics is stepped in C
+(:mod:`origami_mj.envs._native`), the vector env's code path.
 """
 
 from __future__ import annotations
@@ -210,12 +210,11 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     @classmethod
     def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
-        every = len(run) == len(envs)
-        a = step.actions if every else step.actions[run]
+        sel = None if len(run) == len(envs) else run
+        a = step.actions if sel is None else step.actions[sel]
         rows = step.rows("_u")
-        u = e0.fold_limit.setpoints(rows.get(None if every else run), a, e0._w,
-                                    e0.sample_period, 1)[0]
-        rows.set(u, None if every else run)
+        u = e0.fold_limit.setpoints(rows.get(sel), a, e0._w, e0.sample_period, 1)[0]
+        rows.set(u, sel)
         ctrl = np.zeros((len(run), e0.sim.model.nu))
         # the command itself where the limit did not bind (exact), else the limited one
         ctrl[:, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
@@ -239,10 +238,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
             if not ok[i]:
                 why[i] = UNHEALTHY
             else:
-                trip = e.sim.divergence()
-                why[i] = (f"{trip.reason} at t = {trip.time:.6g} s (worst crease "
-                          f"{trip.crease}, worst bar {trip.bar}, strain {trip.strain:+.3g}): "
-                          "the sheet blew up; reduce the timestep")
+                why[i] = divergence.brief(e.sim.divergence(), "sheet")
         err = a - target
         tracking = -np.einsum("ij,ij->i", err, err)
         k1 = k + 1

@@ -121,3 +121,13 @@ def test_non_finite_input_is_refused_before_stepping():
     with pytest.raises(DivergenceError, match="non-finite"):
         sim.step(5)
     assert mujoco.mj_stateSize(sim.model, mujoco.mjtState.mjSTATE_PLUGIN) == 3 * p.n_hinges + 8
+
+
+def test_brief_names_cause_time_worst_crease_bar_and_strain():
+    from origami_mj.simulation.divergence import Trip, brief
+
+    trip = Trip(reason="bar strain past max_strain", time=0.0125, crease=7, bar=3,
+                strain=0.61, excursion=0.2)
+    assert brief(trip, "sheet") == (
+        "bar strain past max_strain at t = 0.0125 s (worst crease 7, worst bar 3, strain "
+        "+0.61): the sheet blew up; reduce the timestep")

@@ -99,6 +99,13 @@ def first_trip(model: mujoco.MjModel, states: np.ndarray) -> tuple[int, Trip] | 
     return row, trip_of(np.asarray(states).reshape(-1, states.shape[-1])[row, k:k + NFIELDS])
 
 
+def brief(trip: Trip, body: str) -> str:
+    """One line for an env's ``info["diverged"]``: the cause, the time, the worst crease
+    and bar and the strain; ``body`` names what blew up ('sheet', 'lattice')."""
+    return (f"{trip.reason} at t = {trip.time:.6g} s (worst crease {trip.crease}, worst bar "
+            f"{trip.bar}, strain {trip.strain:+.3g}): the {body} blew up; reduce the timestep")
+
+
 def describe(trip: Trip, pattern, model: mujoco.MjModel, integrator: str) -> str:
     """A sentence naming the time, the cause, the worst bar and the worst crease."""
     kind = "fold crease" if pattern.hinge_kind[trip.crease] == 0 else "facet hinge"
