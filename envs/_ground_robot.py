@@ -46,10 +46,13 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     travel_axis = 0
     #: whether the reward uses the distance the centre of mass travels in a step
     rewards_travel = True
-    # the actuators' rest-angle set-points (rad) and the step count, per world (rows a
-    # vector env's worlds share, see envs/_world_rows.py)
+    # the actuators' rest-angle set-points (rad), the step count, the episode's forward
+    # reward so far and the z of the body's mean facet normal (1 upright, < 0 flipped),
+    # per world (rows a vector env's worlds share, see envs/_world_rows.py)
     _u = WorldRow()
     _k = WorldRow(np.int64)
+    _gained = WorldRow()
+    _upright = WorldRow()
 
     def _setup(self, frame_skip, episode_seconds, action_limit, forward_reward_weight,
                ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width, height,
@@ -118,6 +121,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         faces = r.pattern.faces
         self._faces = faces
         self._up0 = np.sign(self._normal_z(r.sim.node_positions())) or 1.0
+        self._upright = 1.0  # until the first observation measures it
         self._free = r.built.node_qpos_address() >= 0
         self._u = np.zeros(self.n_actuators)
 
@@ -127,29 +131,35 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def _normal_z_batch(self, x) -> np.ndarray:
         """(n,) z of the mean facet normal of n bodies' node positions x (n, nodes, 3)."""
         f = self._faces
-        p = x[:, f[:, 0]]
-        a, b = x[:, f[:, 1]] - p, x[:, f[:, 2]] - p
+        # coordinates first (3, n, nodes): every array below is contiguous, half the cost
+        # of the same arithmetic on (n, facets, 3) slices
+        xt = np.ascontiguousarray(np.moveaxis(x, -1, 0))
+        p = xt[:, :, f[:, 0]]
+        a, b = xt[:, :, f[:, 1]] - p, xt[:, :, f[:, 2]] - p
         # the cross products written out (np.cross's axis handling cost more than the
         # arithmetic on these short arrays), each component summed over the facets
-        nx = (a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]).sum(axis=1)
-        ny = (a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]).sum(axis=1)
-        nz = (a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]).sum(axis=1)
+        nx = (a[1] * b[2] - a[2] * b[1]).sum(axis=1)
+        ny = (a[2] * b[0] - a[0] * b[2]).sum(axis=1)
+        nz = (a[0] * b[1] - a[1] * b[0]).sum(axis=1)
         return nz / (np.sqrt(nx * nx + ny * ny + nz * nz) + 1e-300)
 
     def _world(self):
         return self.robot.model, self.robot.data
 
     def _obs(self) -> np.ndarray:
-        return type(self)._obs_batch([self])[0]
+        obs, upright = type(self)._obs_batch([self], [self.robot.sim])
+        self._upright = upright[0]
+        return obs[0]
 
     @classmethod
-    def _obs_batch(cls, envs, datas=None, x=None, phi=None, qvel=None) -> np.ndarray:
-        """(n, obs_dim) observations of the worlds (each world's ``_upright`` set too;
-        ``datas``, ``x``, ``phi``, ``qvel``: their data list, node positions, sensors and
-        qvel rows, if at hand)."""
+    def _obs_batch(cls, envs, sims, datas=None, x=None, phi=None, qvel=None,
+                   anchored=None) -> tuple[np.ndarray, np.ndarray]:
+        """(n, obs_dim) observations of the worlds and (n,) the z of their mean facet
+        normals (``sims``: their robots' simulations; ``datas``, ``x``, ``phi``, ``qvel``,
+        ``anchored``: their data list, node positions, sensors, qvel rows and anchor
+        states, if at hand)."""
         e0 = envs[0]
         r0 = e0.robot
-        sims = [e.robot.sim for e in envs]
         datas = [s.data for s in sims] if datas is None else datas
         if phi is None:
             phi = gather(datas, "sensordata", 0, len(r0.sensors))
@@ -157,14 +167,13 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         # kept apart from the observation: a subclass's extra entries come after it
         x = node_positions(sims, datas) if x is None else x
         upright = e0._up0 * e0._normal_z_batch(x)
-        for e, u in zip(envs, upright.tolist()):
-            e._upright = u
-        parts = [phi - e0._rest, v, stack([e.robot._anchor_state for e in envs]).astype(float),
-                 upright[:, None]]
-        extra = [e._extra_obs() for e in envs]
-        if extra[0].size:
-            parts.append(stack(extra))
-        return np.concatenate(parts, axis=1).astype(np.float64)
+        if anchored is None:
+            anchored = stack([e.robot._anchor_state for e in envs])
+        parts = [phi - e0._rest, v, anchored.astype(float), upright[:, None]]
+        extra = cls._extra_obs_batch(envs)
+        if extra is not None:
+            parts.append(extra)
+        return np.concatenate(parts, axis=1).astype(np.float64), upright
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -200,12 +209,34 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         e.g. a steering command, applies those and strips them here)."""
         return a
 
+    @classmethod
+    def _inputs_batch(cls, envs, actions: np.ndarray) -> np.ndarray:
+        """(n, channels) :meth:`_inputs` of the worlds' checked actions (n, ...)."""
+        if cls._inputs is GroundRobotEnv._inputs:
+            return actions
+        return stack([e._inputs(x) for e, x in zip(envs, actions)])
+
     def _progress(self, c0: np.ndarray, c1: np.ndarray) -> float:
         """Distance made good over the step (m): along the travel axis by default."""
-        return float(c1[self.travel_axis] - c0[self.travel_axis])
+        return float(self._progress_batch([self], c0[None], c1[None])[0])
+
+    @classmethod
+    def _progress_batch(cls, envs, c0: np.ndarray, c1: np.ndarray) -> np.ndarray:
+        """(n,) :meth:`_progress` of n worlds from their centres of mass (n, 3) before
+        and after the step (a subclass that changes one changes both)."""
+        ax = envs[0].travel_axis
+        return c1[:, ax] - c0[:, ax]
 
     def _extra_obs(self) -> np.ndarray:
         return np.zeros(0)
+
+    @classmethod
+    def _extra_obs_batch(cls, envs) -> np.ndarray | None:
+        """(n, k) the worlds' :meth:`_extra_obs` (None: none, k = 0)."""
+        if cls._extra_obs is GroundRobotEnv._extra_obs:
+            return None
+        extra = [e._extra_obs() for e in envs]
+        return stack(extra) if extra[0].size else None
 
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
     def _health_fields(self) -> tuple:
@@ -222,10 +253,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         e0 = envs[0]
         r0 = e0.robot
         actions = step.actions
-        if type(e0)._inputs is GroundRobotEnv._inputs:
-            a = actions
-        else:
-            a = stack([e._inputs(x) for e, x in zip(envs, actions)])
+        a = cls._inputs_batch(envs, actions)
         # the whole step's rest-angle setpoints at once: the filter depends only on the
         # command, not on the state
         robots = step.memo("robots", lambda: [e.robot for e in envs])
@@ -271,14 +299,18 @@ class GroundRobotEnv(NativeStepping, gym.Env):
     def _after_chunk_batch(cls, envs, j: int, step) -> None:
         if envs[0].robot.anchors is not None:
             ok = step.ok
-            every = bool(ok.all())
-            robots = [e.robot for e in envs] if every else [e.robot for e, o in
-                                                             zip(envs, ok.tolist()) if o]
+            step.anchored = None  # the worlds' anchor states, where all were switched
+            if ok.all():
+                robots = step.memo("robots", lambda: [e.robot for e in envs])
+                sims = step.memo("sims", lambda: [r.sim for r in robots])
+                ns = len(robots[0].sensors)
+                x = node_positions(sims, step.datas, qpos=step.field("qpos"))
+                step.anchored = update_anchors(robots, step.field("sensordata", 0, ns), x)
+                return
+            robots = [e.robot for e, o in zip(envs, ok.tolist()) if o]
             if robots:
                 ns = len(robots[0].sensors)
-                phi = (step.field("sensordata", 0, ns) if every else
-                       gather([r.data for r in robots], "sensordata", 0, ns))
-                update_anchors(robots, phi)
+                update_anchors(robots, gather([r.data for r in robots], "sensordata", 0, ns))
 
     @classmethod
     def _diverged_batch(cls, envs, step) -> np.ndarray:
@@ -340,30 +372,42 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         n = len(envs)
         forward, speed, fall = np.zeros(n), np.zeros(n), np.zeros(n)
         com = np.zeros((n, 3))
+        anchored = getattr(step, "anchored", None)
+        if anchored is None:
+            anchored = stack([e.robot._anchor_state for e in envs])
         if alive.size:
-            live = envs if alive.size == n else [envs[i] for i in alive]
-            datas = step.datas if alive.size == n else [step.datas[i] for i in alive]
+            every = alive.size == n
+            sel = None if every else alive
+            live = envs if every else [envs[i] for i in alive]
+            datas = step.datas if every else [step.datas[i] for i in alive]
+            sims = step.memo("sims", lambda: [e.robot.sim for e in envs])
+            sims = sims if every else [sims[i] for i in alive]
             ns = len(e0.robot.sensors)
             q, qv, phi = (step.field(*f)[alive] for f in
                           (("qpos", 0, None), ("qvel", 0, None), ("sensordata", 0, ns)))
-            x = node_positions([e.robot.sim for e in live], datas, qpos=q)
-            com[alive] = cls._com_batch(live, x)
-            obs[alive] = cls._obs_batch(live, datas, x, phi, qv)
-        for i in alive:
-            e = envs[i]
-            c1 = com[i]
-            c0 = step.c0[i]
-            speed[i] = float(np.linalg.norm(c1 - c0)) / e.dt
-            forward[i] = e.forward_reward_weight * e._progress(c0, c1) / e.dt
-            if e._upright < 0:
-                ended_by[i] = "flipped"
-            elif e._upright < e._fall_cos:
-                ended_by[i] = "fell"
-        for i, e in enumerate(envs):
-            e._gained += forward[i]
-            if e.fall_forfeits_progress and ended_by[i] in ("fell", "flipped"):
-                # a fall gives back what the episode gained: diving forward never pays
-                fall[i] = -max(0.0, e._gained)
+            x = node_positions(sims, datas, qpos=q)
+            c1 = cls._com_batch(live, x)
+            com[alive] = c1
+            obs[alive], upright = cls._obs_batch(live, sims, datas, x, phi, qv, anchored[alive])
+            step.rows("_upright").set(upright, sel)
+            c0 = step.c0[alive]
+            d = c1 - c0
+            speed[alive] = np.sqrt(np.einsum("ij,ij->i", d, d)) / e0.dt
+            forward[alive] = e0.forward_reward_weight * cls._progress_batch(live, c0, c1) / e0.dt
+            is_alive = np.zeros(n, dtype=bool)
+            is_alive[alive] = True
+            up = np.zeros(n)
+            up[alive] = upright
+            flipped = is_alive & (up < 0)
+            fell = is_alive & ~flipped & (up < e0._fall_cos)
+            ended_by[flipped] = "flipped"
+            ended_by[fell] = "fell"
+        gains = step.rows("_gained")
+        gained = gains.get() + forward
+        gains.set(gained)
+        if e0.fall_forfeits_progress and alive.size:
+            # a fall gives back what the episode gained: diving forward never pays
+            fall = np.where(flipped | fell, -np.maximum(0.0, gained), 0.0)
         has_com = np.zeros(n, dtype=bool)
         has_com[alive] = True
         info.add("com", com, mask=has_com, as_list=True)
@@ -371,7 +415,7 @@ class GroundRobotEnv(NativeStepping, gym.Env):
         info.add("unphysical_speed", speed > e0.speed_flag)
         info.add("reward_forward", forward)
         info.add("reward_fall", fall)
-        info.add("anchored", stack([e.robot._anchor_state for e in envs]).sum(axis=1))
+        info.add("anchored", anchored.sum(axis=1))
         return forward, fall
 
     def render(self):

@@ -106,17 +106,29 @@ class MiuraCrawlerEnv(GroundRobotEnv):
         self.robot.turn = float(a[-1])
         return a[:-1]
 
-    def _progress(self, c0, c1) -> float:
-        if self.target_heading is None:
-            return super()._progress(c0, c1)
-        th = self.target_heading + 0.5 * np.pi  # from +x
-        return float((c1[0] - c0[0]) * np.cos(th) + (c1[1] - c0[1]) * np.sin(th))
+    @classmethod
+    def _inputs_batch(cls, envs, actions):
+        if envs[0].target_heading is None:  # the worlds of one env share its arguments
+            return actions
+        return super()._inputs_batch(envs, actions)
+
+    @classmethod
+    def _progress_batch(cls, envs, c0, c1):
+        e0 = envs[0]
+        if e0.target_heading is None:
+            return super()._progress_batch(envs, c0, c1)
+        th = e0.target_heading + 0.5 * np.pi  # from +x
+        return (c1[:, 0] - c0[:, 0]) * np.cos(th) + (c1[:, 1] - c0[:, 1]) * np.sin(th)
 
     def _extra_obs(self):
         if self.target_heading is None:
             return np.zeros(0)
         err = self.target_heading - self.heading()
         return np.array([np.sin(err), np.cos(err)])
+
+    @classmethod
+    def _extra_obs_batch(cls, envs):
+        return None if envs[0].target_heading is None else super()._extra_obs_batch(envs)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         self.robot.turn = 0.0

@@ -119,6 +119,10 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
         w = 2.0 * np.pi * self.robot.frequency * self.robot.data.time
         return np.array([np.sin(w), np.cos(w)])
 
+    @classmethod
+    def _extra_obs_batch(cls, envs):
+        return super()._extra_obs_batch(envs) if envs[0].phase_observation else None
+
     def teacher_action(self):
         """The gait signals at the current time (teacher forcing)."""
         return self.robot.targets([self.robot.data.time])[0]

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
-                                          output_table, step_worlds)
+                                          output_table, scatter, step_worlds)
 from origami_mj.mjcf import build
 
 from conftest import driven_scene, sheet
@@ -53,6 +53,24 @@ def test_get_states_and_gather_equal_the_per_world_calls():
     # a later list of other worlds (the address cache is per list): their own values
     m2, d2 = _worlds(2, seed=1)
     assert np.array_equal(gather(d2, "qpos"), np.stack([d.qpos for d in d2]))
+
+
+def test_scatter_writes_each_worlds_row_and_checks_the_shape():
+    models, datas = _worlds(3)
+    eq = np.array([[1], [0], [1]], dtype=np.uint8)[:, :0]  # the sheet has no equality
+    scatter(datas, "eq_active", eq)  # zero columns: nothing to write, no error
+    q = np.random.default_rng(5).normal(0, 1e-3, (3, models[0].nq))
+    scatter(datas, "qpos", q)
+    for d, row in zip(datas, q):
+        assert np.array_equal(d.qpos, row)
+    rows = np.arange(3 * 2, dtype=float).reshape(3, 2)
+    scatter(datas, "qvel", rows, 1, 3)  # rows 1:3 only
+    assert np.array_equal(gather(datas, "qvel", 1, 3), rows)
+    assert np.array_equal(gather(datas, "qpos"), q)  # the other fields untouched
+    with pytest.raises(ValueError, match="must be"):
+        scatter(datas, "qpos", q[:2])
+    with pytest.raises(ValueError, match="warning"):
+        scatter(datas, "warning", np.zeros((3, 8, 2), dtype=np.int32))
 
 
 def _states(models, datas, spec=STATE):

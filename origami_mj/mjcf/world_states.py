@@ -9,8 +9,9 @@ final state back: about 5 us per world per chunk, a third of the reservoir env's
 time at N = 64, gone). After each world's chunk it can copy fields the env reads next out
 of it (an :class:`OutputTable`), on the thread that stepped it, while that core still
 caches them. :func:`gather` reads one field (``qpos``, ``sensordata``, ...) of
-N worlds into one array, for the envs' batched hooks: ``np.stack([d.qpos for d in
-datas])`` costs about 1 us per world in Python, a C copy a few ns; :func:`get_states`
+N worlds into one array, for the envs' batched hooks, and :func:`scatter` writes one
+(the anchors' ``eq_active``): ``np.stack([d.qpos for d in datas])`` costs about 1 us
+per world in Python, a C copy a few ns; :func:`get_states`
 reads their states the same way (for the benchmarks' recording of chunks). The worlds
 are given by their ``mjModel*`` / ``mjData*`` addresses (:func:`addresses`, looked up
 once per list). The functions live in the lattice plugin's shared library, loaded once
@@ -39,6 +40,8 @@ def _library():
         lib.origami_get_states.restype = _I
         lib.origami_gather.argtypes = [_I, _P, _L, _P]
         lib.origami_gather.restype = None
+        lib.origami_scatter.argtypes = [_I, _P, _L, _P]
+        lib.origami_scatter.restype = None
         lib.origami_pool_make.argtypes = [_P, _I, _I, ctypes.c_char_p, _I]
         lib.origami_pool_make.restype = _P
         lib.origami_pool_delete.argtypes = [_P]
@@ -168,6 +171,21 @@ def gather(datas, field: str, start: int = 0, stop: int | None = None) -> np.nda
     if len(ptrs):
         _library().origami_gather(len(ptrs), at, nbytes, out.ctypes.data)
     return out
+
+
+def scatter(datas, field: str, values, start: int = 0, stop: int | None = None) -> None:
+    """``getattr(d, field)[start:stop] = values[i]`` for each ``d = datas[i]``, in one C
+    copy: :func:`gather`'s inverse. ``values`` (N, ...) must have the rows' shape; it is
+    converted to the field's dtype (``warning`` cannot be written)."""
+    if field == "warning":
+        raise ValueError("scatter: field 'warning' is MuJoCo's to write")
+    ptrs, at, dtype, shape, nbytes = _worlds(datas).field(field, start, stop)
+    v = np.ascontiguousarray(values, dtype=dtype)
+    if v.shape != (len(ptrs), *shape):
+        raise ValueError(f"scatter: values of shape {v.shape} for field {field!r} of "
+                         f"{len(ptrs)} worlds: must be {(len(ptrs), *shape)}")
+    if len(ptrs):
+        _library().origami_scatter(len(ptrs), at, nbytes, v.ctypes.data)
 
 
 def _ptr(a) -> int | None:

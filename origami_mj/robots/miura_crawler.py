@@ -179,6 +179,24 @@ class MiuraCrawler(ReservoirRobot):
         seg = [self._ctrl_sign * zk[self._ctrl_channel] for zk in halves]
         return np.column_stack(seg).ravel()
 
+    @classmethod
+    def actuator_controls_batch(cls, robots, z: np.ndarray) -> np.ndarray:
+        if cls.actuator_controls is not MiuraCrawler.actuator_controls:
+            return super().actuator_controls_batch(robots, z)
+        z = np.asarray(z, dtype=float)
+        r0 = robots[0]
+        u = np.array([r._turn for r in robots])
+        left = right = z
+        if u.any():  # the same arithmetic as actuator_controls, row by row
+            au = np.abs(u)[:, None]
+            mixed = (1.0 - au) * z + au * z[:, ::-1]
+            left = np.where((u > 0)[:, None], mixed, z)
+            right = np.where((u < 0)[:, None], mixed, z)
+        out = np.empty((len(z), 2 * len(r0._ctrl_channel)))
+        out[:, 0::2] = r0._ctrl_sign * left[:, r0._ctrl_channel]
+        out[:, 1::2] = r0._ctrl_sign * right[:, r0._ctrl_channel]
+        return out
+
     def anchor_switch_signal(self, excess: np.ndarray) -> np.ndarray:
         """The anchors' switching signal (rad): each anchor's excess fold e, except the
         inner half's while a turn input acts, which get cos(a) e + sin(a) (de/dt) / omega,
@@ -200,6 +218,15 @@ class MiuraCrawler(ReservoirRobot):
         led = math.cos(a) * excess + math.sin(a) * rate / (2.0 * math.pi * self.frequency)
         inner = self._anchor_left if u > 0 else ~self._anchor_left
         return np.where(inner, led, excess)
+
+    @classmethod
+    def anchor_switch_signals(cls, robots, excess: np.ndarray) -> np.ndarray:
+        if cls.anchor_switch_signal is not MiuraCrawler.anchor_switch_signal or any(
+                r._turn != 0.0 and r.turn_anchor_lead != 0.0 for r in robots):
+            return super().anchor_switch_signals(robots, excess)
+        for r, e in zip(robots, excess):  # no turn: the identity, each sample remembered
+            r._prev_anchor_excess = e  # a row of the caller's fresh array
+        return excess
 
     def reset(self) -> None:
         super().reset()

@@ -43,6 +43,7 @@ from origami_mj.mjcf.builder import build
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.reservoir.readout import LinearReadout
 from origami_mj.reservoir.reservoir import _k_range, feedback_weight
+from origami_mj.mjcf.world_states import gather, scatter
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation, node_positions_of
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
@@ -312,6 +313,15 @@ class ReservoirRobot:
             rest_s = rest[self.sensors]
             self._anchor_ref = rest_s if signed else np.abs(rest_s - math.pi)
             self._anchor_rest = self._anchor_avg @ self._anchor_ref
+            # the averages as sums over each anchor's own creases (sensor columns, weights,
+            # each anchor's first entry): a fixed order of additions per anchor, so a
+            # batch of robots gives each one what it alone gives (a matrix product's order
+            # may change with the batch's size)
+            nz = [np.flatnonzero(row) for row in self._anchor_avg]
+            self._anchor_cols = np.concatenate(nz)
+            self._anchor_w = self._anchor_avg[np.repeat(np.arange(na), [len(c) for c in nz]),
+                                              self._anchor_cols]
+            self._anchor_first = np.cumsum([0] + [len(c) for c in nz[:-1]])
             m = self.model
             self._eq = np.array([m.equality(f"anchor{a}").id for a in self.anchors.nodes])
             self._gsite = np.array([m.site(f"ground{a}").id for a in self.anchors.nodes])
@@ -330,16 +340,30 @@ class ReservoirRobot:
 
     def anchor_excess_fold(self, phi) -> np.ndarray:
         """Per anchor: mean |phi - pi| of its creases minus the rest value (or the signed
-        mean change, see :class:`AnchorSet`), rad."""
-        phi = np.asarray(phi)
-        val = phi if self._anchor_signed else np.abs(phi - math.pi)
-        return self._anchor_avg @ val - self._anchor_rest
+        mean change, see :class:`AnchorSet`), rad, for the sensor angles ``phi``."""
+        return self.anchor_excess_folds(np.asarray(phi, dtype=float)[None])[0]
+
+    def anchor_excess_folds(self, phi: np.ndarray) -> np.ndarray:
+        """(n, anchors) :meth:`anchor_excess_fold` of n rows of sensor angles (n robots of
+        this design), in one numpy call per quantity."""
+        val = phi[:, self._anchor_cols]
+        if not self._anchor_signed:
+            val = np.abs(val - math.pi)
+        return np.add.reduceat(val * self._anchor_w, self._anchor_first, axis=1) - self._anchor_rest
 
     def anchor_switch_signal(self, excess: np.ndarray) -> np.ndarray:
         """The per-anchor signal (rad) compared with ``grip_at`` / ``release_at``, from
         the excess folds of one sample; the identity here (a subclass may filter it, e.g.
         the crawler's turning anchors). Called once per sample period."""
         return excess
+
+    @classmethod
+    def anchor_switch_signals(cls, robots, excess: np.ndarray) -> np.ndarray:
+        """(n, anchors) each robot's :meth:`anchor_switch_signal` of its row of ``excess``
+        (robots of this class); the identity at no cost where the class keeps it."""
+        if cls.anchor_switch_signal is ReservoirRobot.anchor_switch_signal:
+            return excess
+        return np.stack([r.anchor_switch_signal(e) for r, e in zip(robots, excess)])
 
     def reset(self) -> None:
         self.sim.reset()
@@ -532,35 +556,44 @@ class ReservoirRobot:
                         switch=switch)
 
 
-def update_anchors(robots, phi, x=None) -> None:
+def update_anchors(robots, phi, x=None) -> np.ndarray:
     """Switch the anchors of robots of one design (with anchors) after a sample period:
     ``phi`` (n, sensors) their crease sensors, ``x`` (n, nodes, 3) their node positions
     (None: from their data). A robot grips where its anchor's excess fold passes
     ``grip_at`` with the vertex on the ground and releases below ``release_at``. One numpy
     call per quantity for all robots (a vector env's worlds) past each robot's own
-    switching signal, so a batch of one gives what a batch of many does."""
+    switching signal, and one C copy of their ``eq_active``, so a batch of one gives what
+    a batch of many does. Returns the (n, anchors) bool anchor states (each robot's
+    ``_anchor_state`` is its row)."""
     r0 = robots[0]
     a = r0.anchors
-    excess = np.stack([r.anchor_switch_signal(r.anchor_excess_fold(p))
-                       for r, p in zip(robots, np.asarray(phi))])
+    n = len(robots)
+    excess = type(r0).anchor_switch_signals(robots, r0.anchor_excess_folds(np.asarray(phi)))
     if a.on_rate:
-        rate = np.zeros_like(excess)
-        for i, r in enumerate(robots):
-            prev = getattr(r, "_prev_excess", None)
-            r._prev_excess = excess[i]
-            if prev is not None:
-                rate[i] = (excess[i] - prev) / r.sample_period
+        prev = [getattr(r, "_prev_excess", None) for r in robots]
+        for r, e in zip(robots, excess):
+            r._prev_excess = e  # a row of this call's array, which nothing writes later
+        if all(p is not None for p in prev):
+            rate = (excess - np.concatenate(prev).reshape(excess.shape)) / r0.sample_period
+        else:
+            rate = np.zeros_like(excess)
+            for i, p in enumerate(prev):
+                if p is not None:
+                    rate[i] = (excess[i] - p) / r0.sample_period
         excess = rate
     x = (node_positions_of([r.sim for r in robots]) if x is None else x)[:, a.nodes]
     gap = x[:, :, 2] - r0.scene.ground_height - r0.scene.node_radius
-    was = np.stack([r._anchor_state for r in robots])
+    was = np.concatenate([r._anchor_state for r in robots]).reshape(n, len(a.nodes))
     now = np.where(was, excess > a.release_at, (excess > a.grip_at) & (gap <= a.max_gap))
     new = now & ~was
-    gripped = new.any(axis=1).tolist()
-    flags = now.astype(np.uint8)
-    for i, r in enumerate(robots):
-        if gripped[i]:
-            # the world end goes where the vertex is: it grips without a jerk
-            r.model.site_pos[r._gsite[new[i]]] = x[i][new[i]]
-        r.data.eq_active[r._eq] = flags[i]
-        r._anchor_state = now[i]
+    datas = [r.data for r in robots]
+    for i in np.flatnonzero(new.any(axis=1)).tolist():
+        r = robots[i]
+        # the world end goes where the vertex is: it grips without a jerk
+        r.model.site_pos[r._gsite[new[i]]] = x[i][new[i]]
+    eq = gather(datas, "eq_active")
+    eq[:, r0._eq] = now
+    scatter(datas, "eq_active", eq)
+    for r, s in zip(robots, now):
+        r._anchor_state = s
+    return now

@@ -66,6 +66,9 @@ def node_positions_of(sims, datas=None, nodes=None, qpos=None) -> np.ndarray:
     s0 = sims[0]
     q = (gather([s.data for s in sims] if datas is None else datas, "qpos") if qpos is None
          else qpos)
+    if nodes is None and s0._qblock is not None:
+        # the same sum as below (x0 + the node's qpos), a third of its cost
+        return s0.pattern.nodes + q[:, s0._qblock].reshape(len(q), -1, 3)
     if nodes is None:
         free, adr, x0 = s0._free, s0._qadr[s0._free], s0.pattern.nodes
     else:
@@ -81,10 +84,12 @@ def node_velocities_of(sims, datas=None, qvel=None) -> np.ndarray:
     """(n, nodes, 3) node velocities, m/s (each one's ``node_velocities``, for all;
     ``datas``: the sims' data list, ``qvel``: their (n, nv) qvel rows, if at hand)."""
     s0 = sims[0]
-    free, adr = s0._free, s0._qadr[s0._free]
-    v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
     if qvel is None:
         qvel = gather([s.data for s in sims] if datas is None else datas, "qvel")
+    if s0._qblock is not None:
+        return np.array(qvel[:, s0._qblock].reshape(len(qvel), -1, 3))  # a new array
+    free, adr = s0._free, s0._qadr[s0._free]
+    v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
     v[:, free] = qvel[:, adr]
     return v
 
@@ -127,6 +132,11 @@ class LatticeSimulation:
         self.data = mujoco.MjData(self.model)
         self._qadr = built.node_qpos_address()
         self._free = self._qadr >= 0
+        # every node free, its coordinates one block of qpos (and of qvel) in node order:
+        # the batched accessors then read the block instead of indexing node by node
+        adr = self._qadr.ravel()
+        self._qblock = (slice(int(adr[0]), int(adr[0]) + adr.size) if self._free.all()
+                        and np.array_equal(adr, adr[0] + np.arange(adr.size)) else None)
         self._lattice = built.lattice_model()
         self._state_adr = int(self.model.plugin_stateadr[0])
         self._nh = built.pattern.n_hinges

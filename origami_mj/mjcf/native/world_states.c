@@ -1,6 +1,7 @@
-// Batched copies out of N worlds' mjData into contiguous arrays, for the envs' batched
-// hooks (envs/_batch.py) and the benchmarks' recording of chunks (envs/_native.py): one
-// call for N worlds instead of N Python calls of mj_getState or N numpy copies.
+// Batched copies between N worlds' mjData and contiguous arrays, for the envs' batched
+// hooks (envs/_batch.py), the robots' anchor switching and the benchmarks' recording of
+// chunks (envs/_native.py): one call for N worlds instead of N Python calls of
+// mj_getState or N numpy copies.
 //
 // Worlds are given as arrays of mjModel* and mjData* addresses (the bindings'
 // ``_address``); every world's state has ``nstate`` numbers under ``spec``, checked.
@@ -31,4 +32,11 @@ ORIGAMI_EXPORT int origami_get_states(int n, const uintptr_t* models, const uint
 // by the caller (each mjData's arrays stay where they are for its lifetime).
 ORIGAMI_EXPORT void origami_gather(int n, const uintptr_t* ptrs, int64_t nbytes, char* out) {
   for (int i = 0; i < n; i++) memcpy(out + (size_t)i * nbytes, (const void*)ptrs[i], nbytes);
+}
+
+// The nbytes at ptrs[i] = in[i * nbytes ...], i < n: origami_gather's inverse (one field
+// of N worlds written from one array, e.g. the anchors' eq_active).
+ORIGAMI_EXPORT void origami_scatter(int n, const uintptr_t* ptrs, int64_t nbytes,
+                                    const char* in) {
+  for (int i = 0; i < n; i++) memcpy((void*)ptrs[i], in + (size_t)i * nbytes, nbytes);
 }
