@@ -142,8 +142,18 @@ class FoldRateLimit:
 
     def setpoints(self, u_prev, z, weights, dt: float, n: int) -> np.ndarray:
         """The tanh-space setpoints of ``n`` successive periods of ``dt`` s, (n, k)."""
-        max_du = self.max_rate * dt / np.maximum(np.abs(weights), 1e-12)
-        return slew(u_prev, np.tanh(z), max_du, n)
+        return slew(u_prev, np.tanh(z), self.max_step(weights, dt), n)
+
+    def slew_one(self, u_prev: np.ndarray, target: np.ndarray, weights,
+                 dt: float) -> np.ndarray:
+        """``setpoints(u_prev, z, weights, dt, 1)[0]`` from ``target = tanh(z)``: the
+        same numbers in fewer numpy calls (``u_prev``, ``target``: float64 arrays)."""
+        k = self.max_step(weights, dt)
+        return u_prev + np.maximum(np.minimum(target - u_prev, k), -k)
+
+    def max_step(self, weights, dt: float) -> np.ndarray:
+        """The largest change of u = tanh(z) in ``dt`` s, per weight."""
+        return self.max_rate * dt / np.maximum(np.abs(weights), 1e-12)
 
 
 def gait_fold_rate(target_fn, weights, period: float, n: int = 2000) -> float:

@@ -78,16 +78,20 @@ class InfoColumns:
                 out[k] = x
         return out
 
-    def scatter(self, infos: dict, rows: np.ndarray, num_envs: int) -> dict:
+    def scatter(self, infos: dict, rows: np.ndarray | None, num_envs: int) -> dict:
         """Write the columns into Gymnasium's vector info form (``infos[k]``: an array
         over all ``num_envs`` worlds, ``infos["_" + k]``: which have it), these worlds
-        being ``rows`` of the vector env."""
-        every = len(rows) == num_envs  # all worlds stepped (rows: 0..n-1, sorted)
+        being ``rows`` of the vector env (None: all of them, in order)."""
+        every = rows is None or len(rows) == num_envs  # all stepped (rows: 0..n-1, sorted)
+        if rows is None and any(m is not None for _, m, _ in self.cols.values()):
+            rows = np.arange(num_envs)
+        # the "_k" masks of the columns every world has: rows of one array
+        full_masks = iter(np.ones((len(self.cols), num_envs), dtype=bool))
         for k, (v, m, _) in self.cols.items():
             if every and m is None:
                 # the column is the vector info as it stands (a fresh array per step)
                 infos[k] = v
-                infos["_" + k] = np.ones(num_envs, dtype=bool)
+                infos["_" + k] = next(full_masks)
                 continue
             if v.dtype == object:
                 full = np.full(num_envs, None, dtype=object)

@@ -97,6 +97,8 @@ class NativeVectorEnv(VectorEnv):
     def step(self, actions):
         a = check_actions(actions, self.single_action_space, self.num_envs)
         n = self.num_envs
+        if not self._needs_reset.any():
+            return self._step_all(a)
         rewards = np.zeros(n)
         terminated = np.zeros(n, dtype=bool)
         truncated = np.zeros(n, dtype=bool)
@@ -126,6 +128,32 @@ class NativeVectorEnv(VectorEnv):
             infos = self._add_info(infos, info, i)
         if not same_step:
             self._needs_reset = terminated | truncated
+        return self._obs.copy(), rewards, terminated, truncated, infos
+
+    def _step_all(self, a):
+        """:meth:`step` where every world is live (most steps): the batched hooks'
+        arrays are the step's own, nothing is scattered into them."""
+        n = self.num_envs
+        obs, rewards, terminated, truncated, step_infos = \
+            type(self.envs[0])._step_worlds(self.envs, a, self._stepper)
+        # the hooks' fresh arrays, as the general path's dtypes (no copy where they are)
+        rewards = np.asarray(rewards, dtype=np.float64)
+        terminated = np.asarray(terminated, dtype=bool)
+        truncated = np.asarray(truncated, dtype=bool)
+        infos = step_infos.scatter({}, None, n)
+        self._obs = np.asarray(obs, dtype=np.float64)  # the step's own (e.g. the C copy)
+        ended = terminated | truncated
+        if self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP:
+            if ended.any():
+                self._obs = obs.copy()  # the terminal rows go to final_obs
+                for i in np.flatnonzero(ended).tolist():
+                    info = step_infos.world(i)
+                    extra = {"final_obs": obs[i], "final_info": dict(info)}
+                    self._obs[i], reset_info = self.envs[i].reset()
+                    extra.update({key: v for key, v in reset_info.items() if key not in info})
+                    infos = self._add_info(infos, extra, i)
+        else:
+            self._needs_reset = ended
         return self._obs.copy(), rewards, terminated, truncated, infos
 
     def call(self, name, *args, **kwargs):

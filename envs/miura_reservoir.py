@@ -213,11 +213,12 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         sel = None if len(run) == len(envs) else run
         a = step.actions if sel is None else step.actions[sel]
         rows = step.rows("_u")
-        u = e0.fold_limit.setpoints(rows.get(sel), a, e0._w, e0.sample_period, 1)[0]
+        target = np.tanh(a)
+        u = e0.fold_limit.slew_one(rows.get(sel), target, e0._w, e0.sample_period)
         rows.set(u, sel)
         ctrl = np.zeros((len(run), e0.sim.model.nu))
         # the command itself where the limit did not bind (exact), else the limited one
-        ctrl[:, e0._fb] = np.where(u == np.tanh(a), a, to_ctrl(u))
+        ctrl[:, e0._fb] = np.where(u == target, a, to_ctrl(u))
         return hold_rows(ctrl, e0.frame_skip)  # the same row at every physics step
 
     @classmethod
@@ -232,13 +233,6 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         tripped = step.field("plugin_state", e0._record, e0._record + 1)[:, 0] != 0
         ok = step.ok
         terminated = ~ok | tripped
-        why = np.full(n, None, dtype=object)
-        for i in np.flatnonzero(terminated).tolist():
-            e = envs[i]
-            if not ok[i]:
-                why[i] = UNHEALTHY
-            else:
-                why[i] = divergence.brief(e.sim.divergence(), "sheet")
         err = a - target
         tracking = -np.einsum("ij,ij->i", err, err)
         k1 = k + 1
@@ -246,7 +240,12 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         info = InfoColumns(n)
         info.add("rewarded_target", target)
         info.add("time", k * e0.sample_period)
-        info.add("diverged", why, mask=terminated)
+        if terminated.any():  # the key only where a world has it, as in a single env
+            why = np.full(n, None, dtype=object)
+            for i in np.flatnonzero(terminated).tolist():
+                why[i] = (UNHEALTHY if not ok[i] else
+                          divergence.brief(envs[i].sim.divergence(), "sheet"))
+            info.add("diverged", why, mask=terminated)
         info.add("reward_tracking", tracking)
         info.add("target", e0.targets[np.minimum(k1, e0.n_steps)])
         truncated = (k1 >= e0.n_steps) & ~terminated
