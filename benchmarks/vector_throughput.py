@@ -13,13 +13,15 @@ For each env, with N worlds on ``--threads`` threads:
   replayed, its caches disturbed by the Python between the calls);
 * ``raw_thread_speedup``: the raw stepping on ``--threads`` threads over one thread, the
   machine's ceiling for ``thread_speedup`` (what threads give without any Python);
+* ``speedup_of_raw``: ``thread_speedup`` over ``raw_thread_speedup``, set by set: what
+  share of the machine's ceiling the env gets (the other tenants slow both alike);
 * ``per_world_vs_single``: env steps per second per world of the vector env over a
   single env's (the single env steps one world through the same code).
 
 The machine is shared, so the settings are timed in ``--rounds`` x ``--steps`` sets, each
 timing every setting once (one vector step, one replay, four single-env steps) back to
 back, and each ratio is taken within a set; the median over the sets is reported, with
-the quartiles.
+the quartiles; every set's seconds per call are in the JSON (``seconds_per_set``).
 
     .venv/bin/python benchmarks/vector_throughput.py --num-envs 64 --threads 2 --json out.json
 """
@@ -153,10 +155,14 @@ def measure(env_id, num_envs, threads, n_steps, rounds, kwargs):
             "vector_steps_per_s": float(1 / np.median(t["vector_n"])),
             "thread_speedup": stat(t["vector_1"] / t["vector_n"]),
             "raw_thread_speedup": stat(t["raw_1"] / t["raw_n"]),
+            # the env's share of the machine's ceiling, set by set: the other tenants
+            # slow both settings of a set alike, so this moves less than either
+            "speedup_of_raw": stat((t["vector_1"] / t["vector_n"]) / (t["raw_1"] / t["raw_n"])),
             "python_overhead": stat(t["vector_n"] / t["raw_n"]),
             "python_overhead_inenv": stat(np.array(inenv)),
             "python_overhead_1thread": stat(t["vector_1"] / t["raw_1"]),
-            "per_world_vs_single": stat(t["single"] * num_envs / t["vector_n"])}
+            "per_world_vs_single": stat(t["single"] * num_envs / t["vector_n"]),
+            "seconds_per_set": {k: x.tolist() for k, x in t.items()}}
 
 
 def main(argv=None) -> int:
@@ -176,7 +182,8 @@ def main(argv=None) -> int:
             return f"{r[k]['median']:.2f}x [{r[k]['q25']:.2f}, {r[k]['q75']:.2f}]"
         print(f"{env_id} N={r['num_envs']}, {args.threads} threads, median [quartiles] of "
               f"{r['sets']} sets: thread speedup {m('thread_speedup')} (raw stepping "
-              f"{m('raw_thread_speedup')}); python overhead {m('python_overhead')} (over "
+              f"{m('raw_thread_speedup')}; the env's share of it {m('speedup_of_raw')});"
+              f" python overhead {m('python_overhead')} (over "
               f"the in-env stepping {m('python_overhead_inenv')}; 1 thread "
               f"{m('python_overhead_1thread')}); per world vs single "
               f"{m('per_world_vs_single')}; {r['vector_steps_per_s'] * r['num_envs']:.0f} "
