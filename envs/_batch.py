@@ -86,7 +86,7 @@ class InfoColumns:
         if rows is None and any(m is not None for _, m, _ in self.cols.values()):
             rows = np.arange(num_envs)
         # the "_k" masks of the columns every world has: rows of one array
-        full_masks = iter(np.ones((len(self.cols), num_envs), dtype=bool))
+        full_masks = iter(np.ones((len(self.cols), num_envs), dtype=bool)) if every else None
         for k, (v, m, _) in self.cols.items():
             if every and m is None:
                 # the column is the vector info as it stands (a fresh array per step)

@@ -96,14 +96,16 @@ class NativeVectorEnv(VectorEnv):
 
     def step(self, actions):
         a = check_actions(actions, self.single_action_space, self.num_envs)
-        n = self.num_envs
         if not self._needs_reset.any():
             return self._step_all(a)
+        # NEXT_STEP only (SAME_STEP resets a world in the step that ends it, so none ever
+        # waits here): the worlds that ended last step reset and ignore their action, the
+        # others step
+        n = self.num_envs
         rewards = np.zeros(n)
         terminated = np.zeros(n, dtype=bool)
         truncated = np.zeros(n, dtype=bool)
         infos = {}
-        same_step = self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
         live = np.flatnonzero(~self._needs_reset)
         if live.size:
             # every live world at once through the env class's batched hooks
@@ -112,27 +114,17 @@ class NativeVectorEnv(VectorEnv):
                 type(worlds[0])._step_worlds(worlds, a[live], self._stepper)
             self._obs[live] = obs
             step_infos.scatter(infos, live, n)
-            # SAME_STEP: the worlds that ended return their reset's observation, with the
-            # terminal observation and info (k: the world's row among the live ones)
-            ended = (np.flatnonzero(terminated[live] | truncated[live]).tolist()
-                     if same_step else ())
-            for k in ended:
-                i = int(live[k])
-                info = step_infos.world(k)
-                extra = {"final_obs": obs[k], "final_info": dict(info)}
-                self._obs[i], reset_info = self.envs[i].reset()
-                extra.update({key: v for key, v in reset_info.items() if key not in info})
-                infos = self._add_info(infos, extra, i)
-        for i in np.flatnonzero(self._needs_reset):  # NEXT_STEP: reset, ignore the action
+        for i in np.flatnonzero(self._needs_reset):
             self._obs[i], info = self.envs[i].reset()
             infos = self._add_info(infos, info, i)
-        if not same_step:
-            self._needs_reset = terminated | truncated
+        self._needs_reset = terminated | truncated
         return self._obs.copy(), rewards, terminated, truncated, infos
 
     def _step_all(self, a):
-        """:meth:`step` where every world is live (most steps): the batched hooks'
-        arrays are the step's own, nothing is scattered into them."""
+        """:meth:`step` where every world is live (every step under SAME_STEP, most under
+        NEXT_STEP): the batched hooks' arrays are the step's own, nothing is scattered
+        into them. SAME_STEP: the worlds that ended return their reset's observation,
+        with the terminal observation and info."""
         n = self.num_envs
         obs, rewards, terminated, truncated, step_infos = \
             type(self.envs[0])._step_worlds(self.envs, a, self._stepper)
