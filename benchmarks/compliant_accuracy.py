@@ -26,7 +26,7 @@ from tqdm import tqdm
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json, save_figure
-from origami_mj.robots.compliant_crawler import (
+from origami_mj.robots.compliant_crawler.robot import (
     ACCURACY_PRESETS,
     compliant_analysis,
     design_crawler,
@@ -60,7 +60,7 @@ def run(direction, integrator, dt):
 
 
 def cycle_jumps_all(res):
-    from origami_mj.robots.compliant_crawler import cycle_jumps
+    from origami_mj.robots.compliant_crawler.robot import cycle_jumps
 
     return cycle_jumps(res, skip_first=False)
 

@@ -30,7 +30,7 @@ from tqdm import tqdm
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json, save_figure
-from origami_mj.robots.compliant_crawler import (
+from origami_mj.robots.compliant_crawler.robot import (
     QS_BIDIRECTIONAL,
     compliant_analysis,
     design_crawler,

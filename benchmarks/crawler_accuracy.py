@@ -23,8 +23,8 @@ import numpy as np
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json, save_figure
-from origami_mj.mjcf.kresling_module import KreslingModuleSpec
-from origami_mj.robots.kresling_crawler import (KRESLING_CRAWLER_PRESETS, KreslingCrawler,
+from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec
+from origami_mj.robots.kresling_crawler.robot import (KRESLING_CRAWLER_PRESETS, KreslingCrawler,
                                                 gait_analysis)
 from origami_mj.simulation import DivergenceError
 

@@ -32,7 +32,7 @@ import time
 
 import numpy as np
 
-from origami_mj.robots.miura_crawler import MiuraCrawler
+from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 from origami_mj.robots.reservoir_robot import phase_aligned_mse
 from origami_mj.robots.windows import window_slices
 

@@ -17,7 +17,7 @@ import numpy as np
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json
-from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
+from origami_mj.mjcf.builder import compile_model, mjcf_xml
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
 
 from lattice_speed import step_cost  # noqa: E402
@@ -43,7 +43,7 @@ def main():
         "+ ground contact (flex-plane)": base.replace(contact=True, ground_height=ground,
                                                       gravity=(0.0, 0.0, -9.81)),
     }
-    models = {k: _compile_quietly(mjcf_xml(p, s)) for k, s in variants.items()}
+    models = {k: compile_model(mjcf_xml(p, s)) for k, s in variants.items()}
     times = {k: [] for k in models}
     for _ in range(args.rounds):
         for k, m in models.items():

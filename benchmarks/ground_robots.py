@@ -34,10 +34,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 def _robot(name, **kw):
     if name == "crawler":
-        from origami_mj.robots.miura_crawler import MiuraCrawler
+        from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
         return MiuraCrawler(**kw)
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     # the text's design (appendix material, 1 ms): the walking design's cost is in
     # benchmarks/quadruped_walking.py

@@ -27,8 +27,8 @@ from origami_mj.atomic import atomic_write_json
 from origami_mj.mechanics.kresling_energy import KreslingSegment
 from origami_mj.mechanics.settle import static_equilibrium
 from origami_mj.mjcf.builder import build, lattice_parameters
-from origami_mj.mjcf.kresling_lattice import kresling_lattice_pattern, kresling_lattice_scene
-from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
+from origami_mj.robots.kresling_crawler.lattice_model import kresling_lattice_pattern, kresling_lattice_scene
+from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 K = 10.0

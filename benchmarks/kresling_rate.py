@@ -26,8 +26,8 @@ from tqdm import tqdm
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import save_figure
-from origami_mj.mjcf.kresling_module import KreslingModuleSpec
-from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis, quasi_static_cycle
+from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec
+from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis, quasi_static_cycle
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "results")

@@ -36,7 +36,7 @@ from mujoco import rollout
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json, save_figure
-from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
+from origami_mj.mjcf.builder import compile_model, mjcf_xml
 from origami_mj.mjcf.presets import PRESETS, input_sampling
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
 
@@ -59,7 +59,7 @@ def compile_variant(p, scene, variant):
         xml = re.sub(r"<extension>.*</extension>", "", xml, flags=re.S)
     else:
         xml = mjcf_xml(p, scene, hinge_forces=(variant == "full"))
-    return _compile_quietly(xml)
+    return compile_model(xml)
 
 
 SAMPLING = {"midpoint": 0.5, "start": 0.0}

@@ -33,7 +33,7 @@ import time
 import numpy as np
 
 from origami_mj.atomic import append_line, atomic_write_json
-from origami_mj.robots.manipulator import OrigamiManipulator
+from origami_mj.robots.manipulator.robot import OrigamiManipulator
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "manipulator")
 
@@ -93,7 +93,7 @@ def steady_figure8(seconds: float = 600.0, seeds=(0, 1, 2)) -> dict:
     """The figure-eight (its default :data:`SIGNAL_NOISE`) for ``seconds`` of closed loop
     after training and ``seconds`` from total rest, the relative error per 60 s window of
     each (the rest run's from its start), seeds 0-2 (steady_figure8.json)."""
-    from origami_mj.robots.manipulator import _slice_run
+    from origami_mj.robots.manipulator.robot import slice_run
 
     rows = []
     for s in seeds:
@@ -102,7 +102,7 @@ def steady_figure8(seconds: float = 600.0, seeds=(0, 1, 2)) -> dict:
                                      window_seconds=60.0)
         n = int(round(60.0 / r.sample_period))
         rest = [{"start": a * r.sample_period, "stop": (a + n) * r.sample_period,
-                 **r.path_error(_slice_run(rc, a, a + n))}
+                 **r.path_error(slice_run(rc, a, a + n))}
                 for a in range(0, len(rc.time) - n + 1, n)]
         rows.append({"seed": s, **{k: rep[k] for k in (
             "relative_error", "rest_relative_error", "recovered", "recovery_seconds",
@@ -158,7 +158,7 @@ def accuracy(steps=(0.005, 0.0025, 0.002, 0.001, 0.0005), ref_step=0.00025) -> d
 def figure8(noises=(1e-4, 3e-4, 1e-3)) -> dict:
     """The figure-eight's closed loop (80 s) and from rest (180 s) per training noise
     (state noise only: no noise in the physics, as before ``signal_noise``)."""
-    from origami_mj.robots.manipulator import _slice_run
+    from origami_mj.robots.manipulator.robot import slice_run
 
     rows = []
     for nz in noises:
@@ -166,7 +166,7 @@ def figure8(noises=(1e-4, 3e-4, 1e-3)) -> dict:
         rep, tr, cl, rc = r.experiment("figure8", closed_seconds=80.0, rest_seconds=180.0,
                                        noise=nz, signal_noise=0.0)
         n4 = int(round(4.0 / r.sample_period))
-        w4 = [r.path_error(_slice_run(cl, a, a + n4), window=None)["relative_error"]
+        w4 = [r.path_error(slice_run(cl, a, a + n4), window=None)["relative_error"]
               for a in range(0, len(cl.time) - n4 + 1, n4)]
         rows.append({"noise": nz, "relative_error": rep["relative_error"],
                      "first_4s": w4[0], "last_4s": w4[-1], "worst_4s": max(w4),
@@ -221,7 +221,7 @@ def shared_readout(offset=(0.0, 0.0, 0.0), seed: int = 0, seconds: float = 60.0)
     u, and circle -> figure-eight by switching u after ``seconds`` (relative error per
     10 s window after the switch)."""
     from origami_mj.reservoir.readout import LinearReadout
-    from origami_mj.robots.manipulator import SIGNAL_NOISE, TRAIN_NOISE, _slice_run
+    from origami_mj.robots.manipulator.robot import SIGNAL_NOISE, TRAIN_NOISE, slice_run
 
     r = OrigamiManipulator(seed=seed)
     offset = np.asarray(offset, dtype=float)
@@ -245,7 +245,7 @@ def shared_readout(offset=(0.0, 0.0, 0.0), seed: int = 0, seconds: float = 60.0)
 
     def windows(run, traj):
         r.teacher = designs[traj]
-        return [r.path_error(_slice_run(run, a, a + n10), window=None)["relative_error"]
+        return [r.path_error(slice_run(run, a, a + n10), window=None)["relative_error"]
                 for a in range(0, len(run.time) - n10 + 1, n10)]
 
     out = {"offset": offset.tolist(), "seed": seed}

@@ -49,7 +49,7 @@ def _designed(env_id, u):
 
     if env_id in CRAWLERS:
         if env_id == "KreslingCrawler-v0":
-            from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+            from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis
 
             c = KreslingCrawler(cycle_period=4.0)
             ref = gait_analysis(c.run(cycles=3))["mean_speed"]
@@ -57,7 +57,7 @@ def _designed(env_id, u):
             def at(period):
                 return KreslingCrawler(cycle_period=period)
         else:
-            from origami_mj.robots.compliant_crawler import compliant_analysis, design_crawler
+            from origami_mj.robots.compliant_crawler.robot import compliant_analysis, design_crawler
 
             c = u.crawler
             ref = compliant_analysis(c.run(cycles=3))["mean_speed"]
@@ -76,11 +76,11 @@ def gait_demand(env_id):
     import mujoco
 
     if env_id == "KreslingCrawler-v0":
-        from origami_mj.robots.kresling_crawler import KreslingCrawler
+        from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
         cs = [KreslingCrawler(cycle_period=4.0)]
     else:
-        from origami_mj.robots.compliant_crawler import design_crawler
+        from origami_mj.robots.compliant_crawler.robot import design_crawler
 
         cs = [design_crawler(d) for d in ("forward", "backward")]
     out = []

@@ -20,7 +20,8 @@ def main(argv=None):
                    choices=["crawler-speed", "quadruped-speed"])
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args(argv)
-    from origami_mj.optimize import crawler, quadruped
+    from origami_mj.robots.miura_crawler import design_task as crawler
+    from origami_mj.robots.quadruped import design_task as quadruped
 
     out = {}
     for task in a.tasks:

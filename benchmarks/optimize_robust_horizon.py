@@ -51,7 +51,7 @@ def _trained(design, seed):
 
 
 def measure(run, key, seconds, after):
-    from origami_mj.reservoir.robustness import _on_cycle, failure_test, long_run
+    from origami_mj.reservoir.robustness import on_cycle, failure_test, long_run
 
     rec = next(r for r in load_evaluations(run) if r["key"] == key)
     d = rec["design"]
@@ -63,7 +63,7 @@ def measure(run, key, seconds, after):
     c2 = time.process_time()
     lr = long_run(res, seconds, d["task"])
     c3 = time.process_time()
-    on = _on_cycle(lr.amplitude, lr.period, lr.target_amplitude, lr.target_period, lr.tol)
+    on = on_cycle(lr.amplitude, lr.period, lr.target_amplitude, lr.target_period, lr.tol)
     win = float(lr.window_start[1] - lr.window_start[0])
     verdicts = {}
     for k in range(2, len(on) + 1):  # stays_on_cycle needs two windows on the cycle

@@ -24,7 +24,7 @@ import numpy as np
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json, save_figure
-from origami_mj.robots.quadruped import OrigamiQuadruped
+from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 from origami_mj.robots.reservoir_robot import phase_lags
 from origami_mj.simulation import DivergenceError
 

@@ -90,7 +90,7 @@ def _append(path, row) -> None:
 
 
 def teacher_row(label, kw, seconds) -> dict:
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     kw = dict(kw)
     scale = np.asarray(kw.pop("_scale", 1.0))
@@ -119,7 +119,7 @@ def teacher_row(label, kw, seconds) -> dict:
 
 
 def closed_row(label, gait, seconds, switch=None, push=0.0) -> dict:
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     robot = OrigamiQuadruped(gait=gait)
     rep, _, _ = robot.experiment(closed_seconds=seconds, switch_to=switch, push=push)
@@ -142,7 +142,7 @@ def markdown(mode, rows) -> str:
     out = ["| run | closed loop | mm/s | body lengths/s | heading change (max excursion) | "
            "phase-aligned MSE | leg lag errors (rad) | body clearance | real time |",
            "|---|---|---|---|---|---|---|---|---|"]
-    from origami_mj.robots.quadruped import expected_lags
+    from origami_mj.robots.quadruped.robot import expected_lags
 
     for r in rows:
         err = np.abs(np.angle(np.exp(1j * (np.asarray(r["phase_lags"])

@@ -3,7 +3,7 @@
 For the 9 x 9 reservoir's 64 worlds (``MiuraReservoir-v0``'s vector env), per world and
 chunk, on the calling thread:
 
-* ``check_us_per_world``: :func:`~origami_mj.mjcf.world_states.step_worlds` of a chunk of
+* ``check_us_per_world``: :func:`~origami_mj.simulation.world_states.step_worlds` of a chunk of
   0 steps: the call and the health check alone (every number of the world's time, qpos,
   qvel, act, plugin state and sensors tested for finiteness, its warning counters and
   clock compared);
@@ -29,7 +29,7 @@ import numpy as np
 from mujoco import rollout
 
 import origami_mj.envs  # noqa: F401
-from origami_mj.mjcf.world_states import addresses, get_states, step_worlds
+from origami_mj.simulation.world_states import addresses, get_states, step_worlds
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 CTRL = int(mujoco.mjtState.mjSTATE_CTRL)

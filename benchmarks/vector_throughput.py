@@ -38,7 +38,7 @@ import mujoco
 import numpy as np
 import origami_mj.envs  # noqa: F401
 from origami_mj.envs._native import INTEGRATION, WorldStepper
-from origami_mj.mjcf.world_states import step_worlds
+from origami_mj.simulation.world_states import step_worlds
 
 IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraCrawler-v0",
        "OrigamiManipulator-v0", "OrigamiQuadruped-v0"]

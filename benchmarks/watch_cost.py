@@ -35,7 +35,7 @@ from mujoco import rollout
 
 import origami_mj  # noqa: F401  (registers the plugin with the watch)
 from origami_mj.atomic import atomic_write_json
-from origami_mj.mjcf.builder import _compile_quietly, mjcf_xml
+from origami_mj.mjcf.builder import compile_model, mjcf_xml
 from origami_mj.mjcf.plugin import PLUGIN_NAME
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
 
@@ -120,7 +120,7 @@ def main(argv=None) -> int:
             mujoco.mj_loadPluginLibrary(build_twin(tmp, name, watch=key == "watch"))
         for label, scene in scenes.items():
             xml = mjcf_xml(p, scene)
-            models = {k: _compile_quietly(xml.replace(f'"{PLUGIN_NAME}"', f'"{name}"'))
+            models = {k: compile_model(xml.replace(f'"{PLUGIN_NAME}"', f'"{name}"'))
                       for k, name in TWINS.items()}
             times = {k: [] for k in models}
             for k, m in models.items():  # warm up

@@ -7,7 +7,7 @@ may do bookkeeping in Python (the ground robots switch their anchors every sampl
 period). A single env steps its one world through :class:`WorldStepper` exactly as the
 vector env steps N worlds, so the two agree bit for bit: each world's own ``MjData``
 (its state, the lattice plugin's per-``MjData`` state and scratch) is stepped in place by
-one C call for all worlds of a chunk (:func:`origami_mj.mjcf.world_states.step_worlds`,
+one C call for all worlds of a chunk (:func:`origami_mj.simulation.world_states.step_worlds`,
 on MuJoCo's batch thread pool), with the controls written before every step as
 ``mujoco.rollout`` writes them, and the solver's warm start zero at every chunk's start
 (as the earlier rollout-based stepping had it, so results did not change).
@@ -29,7 +29,7 @@ import numpy as np
 
 from origami_mj.envs._actuation import check_action
 from origami_mj.envs._world_rows import Rows
-from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
+from origami_mj.simulation.world_states import (WorldPool, addresses, gather, get_states,
                                           output_table, step_worlds)
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -64,7 +64,7 @@ class WorldStepper:
         ``datas[i]`` holds the final state, the last step's sensor readings and the last
         controls. Returns a bool array: True where the world stayed finite and its clock
         advanced (the others stopped where that failed); with ``fields`` ((name, start,
-        stop) each, as :func:`~origami_mj.mjcf.world_states.gather` takes them), also
+        stop) each, as :func:`~origami_mj.simulation.world_states.gather` takes them), also
         {field: (N, ...) array} of them as each world's chunk left them, copied in C by
         the thread that stepped it."""
         n = len(datas)

@@ -4,7 +4,7 @@
 returns a :class:`NativeVectorEnv`. It holds N single envs (their models, data, random
 generators, actuator filters and reward bookkeeping) and steps their physics together:
 each chunk of every world is one C call that steps each world's own ``MjData`` in place on
-a persistent thread pool (MuJoCo's batch pool, :mod:`origami_mj.mjcf.world_states`; the
+a persistent thread pool (MuJoCo's batch pool, :mod:`origami_mj.simulation.world_states`; the
 lattice plugin keeps its state in ``d->plugin_state`` and its scratch in
 ``d->plugin_data``, both per ``MjData``). A single env steps its one world
 through the same code (:mod:`origami_mj.envs._native`), so world i of the vector env with

@@ -1,6 +1,6 @@
 """``origami_mj/CompliantCrawler-v0``: the Chapter 4 compliant crawler, one actuator.
 
-The robot is :class:`origami_mj.robots.compliant_crawler.CompliantCrawler`'s model (a
+The robot is :class:`origami_mj.robots.compliant_crawler.robot.CompliantCrawler`'s model (a
 bistable slider-crank and a nested tristable mechanism in series, pad anchors on B-1,
 B-2 and Segment II, ground contact). The agent commands only the total length; which
 mechanism snaps and where the robot anchors is the mechanics' business.
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from origami_mj.envs._crawler import OneActuatorCrawlerEnv
-from origami_mj.robots.compliant_crawler import ELEMENTS, design_crawler
+from origami_mj.robots.compliant_crawler.robot import ELEMENTS, design_crawler
 
 
 class CompliantCrawlerEnv(OneActuatorCrawlerEnv):

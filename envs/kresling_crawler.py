@@ -1,6 +1,6 @@
 """``origami_mj/KreslingCrawler-v0``: the one-actuator multistable Kresling crawler in a pipe.
 
-The robot is :class:`origami_mj.robots.kresling_crawler.KreslingCrawler`'s model: two
+The robot is :class:`origami_mj.robots.kresling_crawler.robot.KreslingCrawler`'s model: two
 bistable generalized Kresling segments (Table 3.1), foldable anchors whose pads reach the
 pipe wall below each segment's cut-off length, and one position actuator on the total
 length. The agent commands only that total length; which segment moves and where the
@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from origami_mj.envs._crawler import OneActuatorCrawlerEnv
-from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
+from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
 
 
 class KreslingCrawlerEnv(OneActuatorCrawlerEnv):

@@ -1,6 +1,6 @@
 """``origami_mj/OrigamiManipulator-v0``: the hanging Miura-strip manipulator (issue 17).
 
-The robot is :class:`origami_mj.robots.manipulator.OrigamiManipulator`: a 3 x 9 Miura
+The robot is :class:`origami_mj.robots.manipulator.robot.OrigamiManipulator`: a 3 x 9 Miura
 strip clamped at its top edge, hanging under gravity, three feedback crease groups, the
 end-effector a site ``tip`` at its free lower corner. The agent plays the part of the
 readout: its action is what the closed loop would feed back.
@@ -16,7 +16,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._batch import node_positions, stack
 from origami_mj.envs._ground_robot import GroundRobotEnv
-from origami_mj.robots.manipulator import TRAJECTORIES, OrigamiManipulator
+from origami_mj.robots.manipulator.robot import TRAJECTORIES, OrigamiManipulator
 
 TASKS = ("reach", "track")
 

@@ -1,6 +1,6 @@
 """``origami_mj/MiuraCrawler-v0``: the reservoir Miura crawler of Section 5.6.1, on the ground.
 
-The robot is :class:`origami_mj.robots.miura_crawler.MiuraCrawler`: two 3 x 9 Miura strips
+The robot is :class:`origami_mj.robots.miura_crawler.robot.MiuraCrawler`: two 3 x 9 Miura strips
 joined by a stiff ridge, four feedback groups driven by two signals (front and back in
 antiphase), anchors on the bottom creases that grip while folded. The agent plays the
 part of the readout: its action is what the closed loop would feed back.
@@ -12,7 +12,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._ground_robot import GroundRobotEnv
-from origami_mj.robots.miura_crawler import MiuraCrawler
+from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
 
 class MiuraCrawlerEnv(GroundRobotEnv):

@@ -1,6 +1,6 @@
 """``origami_mj/OrigamiQuadruped-v0``: the arc-Miura quadruped of Section 5.6.2 on the ground.
 
-The robot is :class:`origami_mj.robots.quadruped.OrigamiQuadruped`: four mirror-symmetric
+The robot is :class:`origami_mj.robots.quadruped.robot.OrigamiQuadruped`: four mirror-symmetric
 4 x 7 arc-Miura legs on a Miura body with a bridge. By default its walking design: two
 feedback crease groups per leg (swing, lift), 10 mg vertices under Earth's gravity on
 friction 0.4, 0.125 ms steps; ``design="text"`` gives Section 5.6.2's one group per leg on
@@ -14,7 +14,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._ground_robot import GroundRobotEnv
-from origami_mj.robots.quadruped import OrigamiQuadruped
+from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
 
 class OrigamiQuadrupedEnv(GroundRobotEnv):

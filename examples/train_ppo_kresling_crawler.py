@@ -140,7 +140,7 @@ def designed_action(env_id: str, u):
     Kresling / compliant triangle wave of ``origami-mj crawl``, or the ground robots'
     teacher signals), or None for envs without one."""
     if "KreslingCrawler" in env_id:
-        from origami_mj.robots.kresling_crawler import KreslingCrawler
+        from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
         c = KreslingCrawler(cycle_period=4.0)
         return lambda k, obs: [float(c.commanded_length((k + 1) * u.dt))]

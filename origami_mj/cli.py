@@ -286,7 +286,7 @@ def _ground_robot(args) -> int:
 
         return _report(run_manipulator(args, view), args.json)
     if args.name == "crawler":
-        from origami_mj.robots.miura_crawler import TURN_INPUTS, MiuraCrawler
+        from origami_mj.robots.miura_crawler.robot import TURN_INPUTS, MiuraCrawler
 
         if args.friction is not None:
             common["friction"] = args.friction
@@ -299,7 +299,7 @@ def _ground_robot(args) -> int:
         out, tr, cl = robot.experiment(train_seconds=train, closed_seconds=seconds,
                                        record_every=record, turn=TURN_INPUTS[args.turn])
     else:
-        from origami_mj.robots.quadruped import OrigamiQuadruped
+        from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
         qkw = {} if args.friction is None else {"friction": args.friction}
         if args.preset is not None:
@@ -369,7 +369,7 @@ def cmd_robot(args) -> int:
 
     if args.name in ("crawler", "quadruped", "manipulator"):
         return _with_gl_fallback(_ground_robot, args) if args.video else _ground_robot(args)
-    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis
 
     t0 = time.perf_counter()
     if args.cycle_period is None:
@@ -381,7 +381,7 @@ def cmd_robot(args) -> int:
         track = ("ring1", 0.35)
         g = gait_analysis(rec)
     else:
-        from origami_mj.robots.compliant_crawler import compliant_analysis, design_crawler
+        from origami_mj.robots.compliant_crawler.robot import compliant_analysis, design_crawler
 
         design = "bidirectional" if getattr(args, "design", "per-direction") == "bidirectional" else None
         crawler = design_crawler(args.direction, cycle_period=args.cycle_period, design=design,

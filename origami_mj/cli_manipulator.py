@@ -89,7 +89,7 @@ class TracePanel:
 
 def run_manipulator(args, view: dict) -> dict:
     """Run the experiment of ``args`` (and its video); the report dict."""
-    from origami_mj.robots.manipulator import OrigamiManipulator
+    from origami_mj.robots.manipulator.robot import OrigamiManipulator
 
     t0 = time.perf_counter()
     robot = OrigamiManipulator(grouping=args.grouping, seed=args.seed)

@@ -18,11 +18,11 @@ def default_models() -> dict[str, str]:
     import numpy as np
 
     from origami_mj.mjcf.builder import mjcf_xml
-    from origami_mj.mjcf.kresling_module import KreslingModuleSpec, kresling_module_xml
+    from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, kresling_module_xml
     from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
-    from origami_mj.robots.compliant_crawler import design_crawler
-    from origami_mj.robots.miura_crawler import MiuraCrawler
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.compliant_crawler.robot import design_crawler
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     p = baseline_pattern()
     sheet = baseline_scene(p, np.random.default_rng(0), gravity=False, draw_facets=True)

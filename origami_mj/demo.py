@@ -108,7 +108,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
         summary["outputs"]["video_wall_seconds"] = time.perf_counter() - t0
 
     summary["kresling_crawler"] = _crawler_demo(out_dir, video)
-    summary["vanderpol_closed_loop"] = _vanderpol_demo(out_dir)
+    summary["vanderpol_closed_loop"] = vanderpol_demo(out_dir)
     summary["quadruped_trot"] = _trot_demo(out_dir, video)
 
     atomic_write_json(os.path.join(out_dir, "summary.json"), summary)
@@ -118,7 +118,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
 
 def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
     """The one-actuator Kresling crawler in its pipe: gait numbers and a video."""
-    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis
 
     crawler = KreslingCrawler()
     rec = crawler.run(cycles=cycles)
@@ -138,7 +138,7 @@ def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
     return out
 
 
-def _vanderpol_demo(out_dir: str, seed: int | None = None) -> dict:
+def vanderpol_demo(out_dir: str, seed: int | None = None) -> dict:
     """Pattern generation (5.3.2): the sheet's readout fed back generates Van der Pol.
 
     ``seed``: the reservoir design (default: the best of the 72-design study, BEST_SEEDS).
@@ -165,7 +165,7 @@ def _trot_demo(out_dir: str, video: bool, train_seconds: float | None = None,
                closed_seconds: float = 8.0) -> dict:
     """The reservoir quadruped: teacher-forced trot, then the closed loop walks by itself
     on friction (the walking design's default training time)."""
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     robot = OrigamiQuadruped(gait="trot")
     train_seconds = robot.train_seconds if train_seconds is None else train_seconds

@@ -9,8 +9,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.robots.miura_crawler import MiuraCrawler
-from origami_mj.robots.quadruped import OrigamiQuadruped
+from origami_mj.robots.miura_crawler.robot import MiuraCrawler
+from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 from origami_mj.robots.reservoir_robot import update_anchors
 
 

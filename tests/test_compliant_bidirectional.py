@@ -162,12 +162,12 @@ def test_bidirectional_design_has_both_cycles(design_paths):
 
 @pytest.mark.parametrize("direction, sign", [("forward", 1), ("backward", -1)])
 def test_bidirectional_design_crawls_both_ways_in_mujoco(direction, sign):
-    from origami_mj.robots.compliant_crawler import (
+    from origami_mj.robots.compliant_crawler.robot import (
         QS_BIDIRECTIONAL,
         design_crawler,
         gait_analysis,
     )
-    from origami_mj.robots.compliant_crawler import compliant_analysis
+    from origami_mj.robots.compliant_crawler.robot import compliant_analysis
 
     cr = design_crawler(direction, cycle_period=8.0, design="bidirectional")
     res = cr.run(3)

@@ -9,12 +9,12 @@ from origami_mj.mechanics.compliant import (
     module_paths,
     table_4_1_module,
 )
-from origami_mj.mjcf.compliant_module import (
+from origami_mj.robots.compliant_crawler.model import (
     CompliantModuleSpec,
     build_compliant_module,
     crank_qpos,
 )
-from origami_mj.robots.compliant_crawler import (
+from origami_mj.robots.compliant_crawler.robot import (
     QS_CYCLES,
     CompliantCrawler,
     design_crawler,
@@ -201,7 +201,7 @@ def test_robot_cli_runs_the_compliant_crawler_backward():
 # ---- accuracy presets, slip at the anchor switches, jumps per cycle ----------------------
 
 def test_accuracy_presets():
-    from origami_mj.robots.compliant_crawler import ACCURACY_PRESETS
+    from origami_mj.robots.compliant_crawler.robot import ACCURACY_PRESETS
 
     default = design_crawler("forward", design="bidirectional")
     balanced = design_crawler("forward", design="bidirectional", preset="balanced")
@@ -224,7 +224,7 @@ def test_accuracy_presets():
 
 
 def test_compliant_analysis_slips_and_jumps():
-    from origami_mj.robots.compliant_crawler import QS_BIDIRECTIONAL, compliant_analysis
+    from origami_mj.robots.compliant_crawler.robot import QS_BIDIRECTIONAL, compliant_analysis
 
     cr = design_crawler("forward", cycle_period=8.0, design="bidirectional", preset="fast")
     res = cr.run(2)

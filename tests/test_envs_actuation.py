@@ -82,7 +82,7 @@ def test_force_limit_binds_on_the_designed_gait():
     """With a 0.3 N force limit the Kresling servo cannot drive the module through the
     designed triangle wave (it needs ~2.4 N): the length lags the setpoint by centimetres
     and the crawler goes nowhere, while the default 5 N tracks within a millimetre."""
-    from origami_mj.robots.kresling_crawler import KreslingCrawler
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
     c = KreslingCrawler(cycle_period=4.0)
     res = []
@@ -105,7 +105,7 @@ def test_force_limit_binds_on_the_designed_gait():
 def test_unphysical_speed_flag():
     """The designed triangle gait is never flagged; with the limits lifted, bang-bang
     chatter moves the head faster than the servo could and is."""
-    from origami_mj.robots.kresling_crawler import KreslingCrawler
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
     c = KreslingCrawler(cycle_period=4.0)
     e = gym.make("origami_mj/KreslingCrawler-v0", episode_seconds=6.0).unwrapped

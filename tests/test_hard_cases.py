@@ -96,8 +96,8 @@ def test_past_the_stable_step_fails_loudly(integrator, dt):
 
 
 def test_kresling_snap_through_at_fast_actuation_agrees_with_a_finer_step():
-    from origami_mj.mjcf.kresling_module import KreslingModuleSpec
-    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+    from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis
 
     runs = {}
     for dt in (2e-4, 5e-5):
@@ -115,7 +115,7 @@ def test_kresling_snap_through_at_fast_actuation_agrees_with_a_finer_step():
 
 
 def test_long_crawler_run_stays_periodic():
-    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis
 
     g = gait_analysis(KreslingCrawler().run(cycles=6))
     gaits = np.array(g["gait_lengths"])
@@ -126,7 +126,7 @@ def test_long_crawler_run_stays_periodic():
 def test_kresling_crawler_hundred_cycles_at_the_fast_preset_stays_on_its_limit_cycle():
     """A long run (100 cycles, 400 s) at the fast preset: no warning, no drift, and the
     gait agrees with the balanced (4x finer) step."""
-    from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis
 
     rec = KreslingCrawler(preset="fast").run(cycles=100)  # raises DivergenceError on trouble
     g = gait_analysis(rec)

@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.robots.compliant_crawler import (
+from origami_mj.robots.compliant_crawler.robot import (
     ACCURACY_PRESETS,
     compliant_analysis,
     design_crawler,

@@ -102,7 +102,7 @@ def test_sizes_that_would_exhaust_memory_are_refused_with_the_estimate():
 
 def test_robots_and_reservoir_check_their_arguments():
     from origami_mj.reservoir.reservoir import OrigamiReservoir
-    from origami_mj.robots.kresling_crawler import KreslingCrawler
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
     with pytest.raises(ValueError, match="cycle_period=inf"):
         KreslingCrawler(cycle_period=math.inf)

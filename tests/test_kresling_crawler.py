@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from origami_mj.mechanics.kresling_energy import KreslingSegment
-from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
+from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
 from origami_mj.patterns.kresling import TABLE_3_1_SEGMENTS
-from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis, quasi_static_cycle
+from origami_mj.robots.kresling_crawler.robot import KreslingCrawler, gait_analysis, quasi_static_cycle
 
 
 def module(**kw):

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from origami_mj.robots.manipulator import (SIGNAL_NOISE, TRAIN_NOISE, OrigamiManipulator,
-                                           _slice_run, manipulator_pattern,
+from origami_mj.robots.manipulator.robot import (SIGNAL_NOISE, TRAIN_NOISE, OrigamiManipulator,
+                                           slice_run, manipulator_pattern,
                                            phase_aligned_path_error)
 
 
@@ -183,5 +183,5 @@ def test_switch_by_the_readout_input_moves_the_tip_to_the_figure_eight():
     # the input changed the orbit: before the switch the tip was far from the figure-eight
     n = int(round(30.0 / robot.sample_period))
     robot.teacher = cl.extra["designs"]["figure8"]
-    before = robot.path_error(_slice_run(cl, n // 2, n))["relative_error"]
+    before = robot.path_error(slice_run(cl, n // 2, n))["relative_error"]
     assert before > 0.2

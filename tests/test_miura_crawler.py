@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from origami_mj.patterns.miura_crawler import anchor_creases, miura_crawler
-from origami_mj.robots.miura_crawler import MiuraCrawler
+from origami_mj.robots.miura_crawler.pattern import anchor_creases, miura_crawler
+from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 from origami_mj.robots.reservoir_robot import phase_lags
 
 
@@ -131,7 +131,7 @@ def test_the_turn_input_turns_left_and_right():
     """The inner half's reversed wave and early anchors: the body yaws towards it
     (counter-clockwise for a left input) at >= 30 deg/min (measured ~33 in these 20 s),
     while the straight gait keeps its heading."""
-    from origami_mj.robots.miura_crawler import TURN_INPUTS
+    from origami_mj.robots.miura_crawler.robot import TURN_INPUTS
 
     left, _ = _teacher_forced_heading(TURN_INPUTS["left"])
     right, _ = _teacher_forced_heading(TURN_INPUTS["right"])

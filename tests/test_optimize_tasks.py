@@ -86,7 +86,7 @@ def test_random_search_draws_uniform_designs_and_resumes(tmp_path):
 
 
 def test_crawler_gait_is_kept_within_the_actuator_limit():
-    from origami_mj.optimize import crawler
+    from origami_mj.robots.miura_crawler import design_task as crawler
 
     base = crawler.decode(crawler.base_vector())
     robot, rate, limit = crawler.build(base)
@@ -136,7 +136,7 @@ def test_crawler_speed_task_scores_the_closed_loop_speed(tmp_path, capsys):
 
 
 def test_quadruped_speed_task_walks_the_base_trot(tmp_path):
-    from origami_mj.optimize import quadruped
+    from origami_mj.robots.quadruped import design_task as quadruped
 
     base = quadruped.decode(quadruped.base_vector(), smoke=True)
     assert base["frequency_requested"] == pytest.approx(1.5)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from origami_mj.patterns.pattern import FOLD
-from origami_mj.patterns.quadruped import arc_miura_quadruped
+from origami_mj.robots.quadruped.pattern import arc_miura_quadruped
 
 CASES = [{}, {"rows": 4}, {"leg_columns": 3, "rows": 5, "body_columns": 1, "bridge_rows": 1},
          {"fold_angle": 0.6 * math.pi, "body_columns": 5}]

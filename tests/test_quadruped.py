@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.robots.quadruped import (
+from origami_mj.robots.quadruped.robot import (
     DESIGNS,
     GAITS,
     OrigamiQuadruped,

@@ -237,8 +237,8 @@ def test_robot_video_options_fail_before_the_run(tmp_path, args):
 def test_robot_panels_plot_the_right_quantities():
     """The quadruped's panel plots leg creases against targets, the crawler's its travel."""
     from origami_mj.rendering.panels import robot_panel
-    from origami_mj.robots.miura_crawler import MiuraCrawler
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     for robot, labels in ((OrigamiQuadruped(seed=0), ["leg 1 crease", "its target",
                                                         "leg 2 crease", "its target"]),

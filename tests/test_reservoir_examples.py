@@ -67,9 +67,9 @@ def test_reservoir_cli_reports_closed_loop_mse_as_json():
 def test_demo_van_der_pol_closed_loop_meets_the_dissertation(tmp_path):
     # the demo's design (the best of the 72-design study) at full size: the closed loop
     # beats the text's 2.03e-5 over the first 10 s and recovers the cycle from rest
-    from origami_mj.demo import _vanderpol_demo
+    from origami_mj.demo import vanderpol_demo
 
-    out = _vanderpol_demo(str(tmp_path))
+    out = vanderpol_demo(str(tmp_path))
     assert out["diverged"] is None
     assert out["mse"] < out["dissertation_best_mse"] == 2.03e-5
     assert out["recovered"] is True

@@ -101,7 +101,7 @@ def test_bad_input_raises():
 # ---- physics: the compliant crawler's pads slip more with less friction ------------------
 
 def test_low_friction_pads_slip_more():
-    from origami_mj.robots.compliant_crawler import compliant_analysis, design_crawler
+    from origami_mj.robots.compliant_crawler.robot import compliant_analysis, design_crawler
 
     out = {}
     for mu in (0.1, 0.01, 0.003):

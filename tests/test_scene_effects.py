@@ -59,7 +59,7 @@ def test_ground_contact_holds_a_falling_sheet():
 def test_ground_robot_scenes_compile_only_their_effects():
     """Point contact: a sphere per vertex and the plane, no flex; anchors are the only
     equalities, compiled inactive; no ground means no geoms, no equalities, contact off."""
-    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
     r = MiuraCrawler()
     m, d = r.model, r.data
@@ -80,7 +80,7 @@ def test_ground_robot_scenes_compile_only_their_effects():
 
 
 def test_frictionless_ground_is_condim_1():
-    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
     m = MiuraCrawler(friction=0.0, anchors=False).model
     assert np.all(m.geom_condim[[m.geom(f"foot{a}").id for a in range(3)]] == 1)

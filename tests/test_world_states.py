@@ -1,4 +1,4 @@
-"""N worlds in one C call (origami_mj/mjcf/world_states.py, native/world_states.c and
+"""N worlds in one C call (origami_mj/simulation/world_states.py, native/world_states.c and
 step_worlds.c): the copies equal the per-world MuJoCo call or numpy expression they
 replace, stepping in place equals ``mujoco.rollout``, and a chunk finds exactly the
 worlds that went non-finite or whose clock was reset."""
@@ -7,7 +7,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from origami_mj.mjcf.world_states import (WorldPool, addresses, gather, get_states,
+from origami_mj.simulation.world_states import (WorldPool, addresses, gather, get_states,
                                           output_table, scatter, step_worlds)
 from origami_mj.mjcf import build
 

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from ..patterns.kresling import (_check_design, kresling_geometry, kresling_height_squared,
+from ..patterns.kresling import (check_kresling_design, kresling_geometry, kresling_height_squared,
                                  kresling_mountain_squared, kresling_twist_roots)
 from ..patterns.pattern import require
 
@@ -62,7 +62,7 @@ class KreslingSegment:
     contracted_length: float
 
     def __post_init__(self):
-        _check_design(self.n_sides, self.side_length, self.angle_ratio, self.contracted_length,
+        check_kresling_design(self.n_sides, self.side_length, self.angle_ratio, self.contracted_length,
                       lambda_name="angle_ratio", allow_lambda_one=True)
         # the pattern layer's geometry (Eqs. 3.1-3.9, 3.12), computed once
         object.__setattr__(self, "_geometry", kresling_geometry(

@@ -238,7 +238,7 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
 _EXPECTED_WARNING = "is not rigid and has no equality constraints or passive forces"
 
 
-def _compile_quietly(xml: str) -> mujoco.MjModel:
+def compile_model(xml: str) -> mujoco.MjModel:
     """Compile, dropping only MuJoCo's warning that the drawing flex has no physics.
 
     The flex is deliberately physics-free (the plugin supplies every force); any other
@@ -296,7 +296,7 @@ def build(pattern: CreasePattern, scene: Scene | None = None,
     load_plugin()
     params = lattice_parameters(pattern, scene)
     xml = mjcf_xml(pattern, scene, params, draw_facets=draw_facets)
-    model = _compile_quietly(xml)
+    model = compile_model(xml)
     for a in (0, pattern.n_nodes - 1):  # the plugin's node numbering relies on this
         if model.body(f"node{a}").id != a + 1:
             raise RuntimeError("node bodies must be bodies 1..n in node order")

@@ -76,7 +76,7 @@ def envelope_windows(times, outputs, epsilon, dt: float, window: float = 100.0,
     over the window of the envelope ratio per output (``ratio``, list of [r1, r2]), and
     the correlation of the two envelopes over the whole run (``envelope_corr``).
     """
-    from origami_mj.reservoir.experiments import _corr, amplitude_envelope
+    from origami_mj.reservoir.experiments import correlation, amplitude_envelope
     from origami_mj.reservoir.tasks import quadratic_limit_cycle
 
     times = np.asarray(times, dtype=float)
@@ -89,7 +89,7 @@ def envelope_windows(times, outputs, epsilon, dt: float, window: float = 100.0,
     n = max(1, int(round(window / dt)))
     wins = [np.median(ratio[i:i + n], axis=0).tolist() for i in range(0, len(z) - n // 2, n)]
     return {"window_s": n * dt, "ratio": wins,
-            "envelope_corr": [_corr(env[:, i], env_ref[:, i]) for i in range(2)]}
+            "envelope_corr": [correlation(env[:, i], env_ref[:, i]) for i in range(2)]}
 
 
 def _on(ratios, tol: float) -> list:

@@ -42,12 +42,12 @@ class TaskAPI:
 def task_api(task: str, smoke: bool = False, input_seed: int = 0) -> TaskAPI:
     """The :class:`TaskAPI` of ``task`` (one of :data:`TASKS`)."""
     if task == "crawler-speed":
-        from . import crawler
+        from origami_mj.robots.miura_crawler import design_task as crawler
 
         return TaskAPI(len(crawler.GENES), crawler.base_vector(),
                        lambda x: crawler.decode(x, smoke), crawler.evaluate, "speed")
     if task == "quadruped-speed":
-        from . import quadruped
+        from origami_mj.robots.quadruped import design_task as quadruped
 
         return TaskAPI(len(quadruped.GENES), quadruped.base_vector(),
                        lambda x: quadruped.decode(x, smoke), quadruped.evaluate, "speed")

@@ -85,7 +85,7 @@ from origami_mj.validation import check_angle, check_count, check_length, check_
 from .pattern import FACET, FOLD, CreasePattern, build_topology, require
 
 
-def _check_params(l1, b1, sector_angle1, sector_angle2):
+def check_arc_miura_params(l1, b1, sector_angle1, sector_angle2):
     check_length("l1", l1)
     check_length("b1", b1)
     check_angle("sector_angle1", sector_angle1, 0.0, math.pi / 2)
@@ -106,7 +106,7 @@ def arc_miura_cell(
     ``f_l`` is the long facet diagonal used for the triangulation, ``f_min`` the short
     one (joining the obtuse corners of an l2 facet), as in the appendix.
     """
-    _check_params(l1, b1, sector_angle1, sector_angle2)
+    check_arc_miura_params(l1, b1, sector_angle1, sector_angle2)
     g1, g2 = sector_angle1, sector_angle2
     b2 = b1 * math.sin(g1) / math.sin(g2)
     v1, v2 = b1 * math.cos(g1), b2 * math.cos(g2)
@@ -137,7 +137,7 @@ def arc_miura_fold(
     columns) in m, and the arc angles ``zeta_a2``, ``zeta_b1`` (rad). Needs
     fold_dihedral in (0, pi): the flat sheet (pi) has infinite radii.
     """
-    _check_params(l1, b1, sector_angle1, sector_angle2)
+    check_arc_miura_params(l1, b1, sector_angle1, sector_angle2)
     require(0 < fold_dihedral < math.pi, "fold_dihedral", fold_dihedral,
             "in (0, pi) rad for a folded arc (pi is flat)")
     cell = arc_miura_cell(l1, b1, sector_angle1, sector_angle2)

@@ -84,7 +84,7 @@ TABLE_3_1_SEGMENTS: tuple[dict, dict] = (
 _DESIGN_KEYS = ("n_sides", "side_length", "lambda_ratio", "contracted_length")
 
 
-def _check_design(n_sides, side_length, lambda_ratio, contracted_length, prefix="", *,
+def check_kresling_design(n_sides, side_length, lambda_ratio, contracted_length, prefix="", *,
                   lambda_name="lambda_ratio", allow_lambda_one=False):
     """Validate a design (shared with :class:`origami_mj.mechanics.KreslingSegment`).
 
@@ -163,7 +163,7 @@ def kresling_geometry(
         range of Region A, Section 3.2.3), ``critical_length`` (L*_(0) of Eq. 3.12 for
         lambda < 0.5, else None) and ``bistable`` (lambda > 0.5).
     """
-    _check_design(n_sides, side_length, lambda_ratio, contracted_length,
+    check_kresling_design(n_sides, side_length, lambda_ratio, contracted_length,
                   allow_lambda_one=allow_lambda_one)
     n, p, lam, l0 = int(n_sides), float(side_length), float(lambda_ratio), float(contracted_length)
     phi = math.pi / n
@@ -230,7 +230,7 @@ def _segment_state(params: Mapping, state: int, prefix: str) -> tuple[dict, floa
     missing = [k for k in _DESIGN_KEYS if k not in params]
     require(not missing, prefix.rstrip("."), dict(params),
             f"a mapping with keys {_DESIGN_KEYS} (missing: {missing})")
-    _check_design(*(params[k] for k in _DESIGN_KEYS), prefix=prefix)
+    check_kresling_design(*(params[k] for k in _DESIGN_KEYS), prefix=prefix)
     require(state in (0, 1) and not isinstance(state, bool), prefix + "state", state,
             "0 (fully contracted) or 1 (fully extended)")
     g = kresling_geometry(*(params[k] for k in _DESIGN_KEYS))
@@ -406,7 +406,7 @@ def kresling_segment(
             chirality, "+1 or -1")
     require(state in (0, 1) and not isinstance(state, bool), "state", state,
             "0 (fully contracted) or 1 (fully extended)")
-    _check_design(n_sides, side_length, lambda_ratio, contracted_length)
+    check_kresling_design(n_sides, side_length, lambda_ratio, contracted_length)
     if state == 0:
         require(contracted_length > 0, "contracted_length", contracted_length,
                 "> 0 m for state 0 (the traditional Kresling is flat there)")

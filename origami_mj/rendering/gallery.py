@@ -153,7 +153,7 @@ def _robot_loop(robot, warm: float, seconds: float, fps: float, small: bool):
 
 
 def quadruped_trot(out: str, small: bool = False) -> dict:
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     robot = OrigamiQuadruped(gait="trot", seed=0)
     run, qpos, qt, fps = _robot_loop(robot, 0.2 if small else 4.0, 0.1 if small else 2.0,
@@ -171,7 +171,7 @@ def quadruped_trot(out: str, small: bool = False) -> dict:
 
 
 def miura_crawler(out: str, small: bool = False) -> dict:
-    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
     robot = MiuraCrawler(seed=0)
     run, qpos, qt, fps = _robot_loop(robot, 0.2 if small else 2.0, 0.1 if small else 6.0,
@@ -188,7 +188,7 @@ def miura_crawler(out: str, small: bool = False) -> dict:
 
 
 def kresling_crawler(out: str, small: bool = False) -> dict:
-    from origami_mj.robots.kresling_crawler import KreslingCrawler
+    from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
     from .style import crawler_twin
     from .video import write_model_video

@@ -23,7 +23,7 @@ def robot_panel(robot, run, width: int, height: int, t0: float | None = None,
         sel &= t >= t0 - 1e-12
     if t1 is not None:
         sel &= t <= t1 + 1e-12
-    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
     if isinstance(robot, MiuraCrawler):
         ax = robot.travel_axis

@@ -152,11 +152,11 @@ def styled_model(xml: str, style: RenderStyle, floor_z: float | None = None):
     """Compile ``xml`` with ``style`` added: a drawing twin of any MJCF model (same qpos
     layout). The key light and floor are placed from the model's own ``stat`` centre
     and extent; ``floor_z`` (m) overrides the floor height."""
-    from origami_mj.mjcf.builder import _compile_quietly
+    from origami_mj.mjcf.builder import compile_model
 
-    plain = _compile_quietly(xml)
+    plain = compile_model(xml)
     center, extent = np.array(plain.stat.center), float(plain.stat.extent)
-    twin = _compile_quietly(style_xml(xml, style, center, extent, floor_z))
+    twin = compile_model(style_xml(xml, style, center, extent, floor_z))
     if twin.nq != plain.nq:
         raise RuntimeError("the styled twin's qpos layout differs from the model's")
     return twin
@@ -171,7 +171,7 @@ def crawler_twin(crawler, style: RenderStyle | None = None):
     style = RenderStyle() if style is None else style
     spec = crawler.spec
     if hasattr(spec, "pipe_radius"):  # the Kresling module
-        from origami_mj.mjcf.kresling_module import build_kresling_module
+        from origami_mj.robots.kresling_crawler.model import build_kresling_module
 
         _, xml = build_kresling_module(dataclasses.replace(spec, drawing=True))
         floor = None if spec.pipe_radius is None else -spec.pipe_radius - 0.004

@@ -158,9 +158,9 @@ class FrameRenderer:
         self.style = RenderStyle() if style is None else style
         self.color_by = color_by
         self.width, self.height = int(width), int(height)
-        from origami_mj.mjcf.builder import _compile_quietly
+        from origami_mj.mjcf.builder import compile_model
 
-        self.model = _compile_quietly(_twin_xml(built, self.style, color_by))
+        self.model = compile_model(_twin_xml(built, self.style, color_by))
         if self.model.nq != built.model.nq:
             raise RuntimeError("the drawing twin's qpos layout differs from the model's")
         self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, width)

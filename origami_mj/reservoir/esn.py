@@ -31,11 +31,13 @@ wrapper in the tests (same weights, same predictions).
 
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
 
 from origami_mj.simulation.simulator import DivergenceError
+from origami_mj.validation import check_real
 
 from .readout import LinearReadout, combined_mse, mse, test_scores, washout_split
 from .reservoir import ClosedLoopResult, TrainResult
@@ -44,17 +46,6 @@ from .tasks import PATTERN_TASKS, emulation_targets, pattern_target, sample_time
 __all__ = ["EchoStateNetwork", "compare_with_origami", "esn_emulation", "esn_pattern"]
 
 EMULATION_NAMES = ("2nd_order", "10th_order", "volterra")
-
-
-def _check(name, value, lo=None, hi=None, lo_open=False):
-    ok = np.isfinite(value)
-    if ok and lo is not None:
-        ok = value > lo if lo_open else value >= lo
-    if ok and hi is not None:
-        ok = value <= hi
-    if not ok:
-        rng = f"{'(' if lo_open else '['}{lo}, {hi if hi is not None else 'inf'}]"
-        raise ValueError(f"{name}={value!r} is invalid: must be finite and in {rng}")
 
 
 class EchoStateNetwork:
@@ -85,13 +76,13 @@ class EchoStateNetwork:
         for name, v in (("n_inputs", n_inputs), ("n_feedback", n_feedback)):
             if int(v) != v or v < 0:
                 raise ValueError(f"{name}={v!r} is invalid: must be an integer >= 0")
-        _check("spectral_radius", spectral_radius, 0, None, lo_open=True)
-        _check("leak_rate", leak_rate, 0, 1, lo_open=True)
-        _check("density", density, 0, 1, lo_open=True)
-        _check("sample_period", sample_period, 0, None, lo_open=True)
+        check_real("spectral_radius", spectral_radius, 0, math.inf, lo_open=True)
+        check_real("leak_rate", leak_rate, 0, 1, lo_open=True)
+        check_real("density", density, 0, 1, lo_open=True)
+        check_real("sample_period", sample_period, 0, math.inf, lo_open=True)
         for name, v in (("input_scaling", input_scaling), ("feedback_scaling", feedback_scaling),
                         ("bias_scaling", bias_scaling)):
-            _check(name, v, 0)
+            check_real(name, v, 0, math.inf)
         n = int(n_reservoir)
         self.n_reservoir, self.n_inputs, self.n_feedback = n, int(n_inputs), int(n_feedback)
         self.leak_rate = float(leak_rate)
@@ -191,7 +182,7 @@ class EchoStateNetwork:
         """
         if self.readout is None:
             raise RuntimeError("the ESN is not trained: call train() first")
-        _check("seconds", seconds, 0, None, lo_open=True)
+        check_real("seconds", seconds, 0, math.inf, lo_open=True)
         n = int(round(seconds / self.sample_period))
         u = self._input_samples(inputs, n)
         W = self.readout.weights

@@ -29,13 +29,14 @@ states and predictions (tests/test_reservoir_esn_reservoirpy.py).
 from __future__ import annotations
 
 import functools
+import math
 import time
 
 import numpy as np
 
 from origami_mj.simulation.simulator import DivergenceError
+from origami_mj.validation import check_real
 
-from .esn import _check
 from .readout import combined_mse, mse, test_scores, washout_split
 from .tasks import PATTERN_TASKS, modulation_epsilon, pattern_target, quadratic_limit_cycle
 from .tasks import sample_times
@@ -93,15 +94,15 @@ class ReservoirPyESN:
                 raise ValueError(f"{name}={v!r} is invalid: must be an integer >= 0")
         if n_inputs + n_feedback < 1:
             raise ValueError("n_inputs + n_feedback must be >= 1: the reservoir needs an input")
-        _check("spectral_radius", spectral_radius, 0, None, lo_open=True)
-        _check("leak_rate", leak_rate, 0, 1, lo_open=True)
-        _check("sample_period", sample_period, 0, None, lo_open=True)
+        check_real("spectral_radius", spectral_radius, 0, math.inf, lo_open=True)
+        check_real("leak_rate", leak_rate, 0, 1, lo_open=True)
+        check_real("sample_period", sample_period, 0, math.inf, lo_open=True)
         for name, v in (("rc_connectivity", rc_connectivity),
                         ("input_connectivity", input_connectivity)):
-            _check(name, v, 0, 1, lo_open=True)
+            check_real(name, v, 0, 1, lo_open=True)
         for name, v in (("input_scaling", input_scaling), ("feedback_scaling", feedback_scaling),
                         ("bias_scaling", bias_scaling), ("ridge", ridge), ("noise", noise)):
-            _check(name, v, 0)
+            check_real(name, v, 0, math.inf)
         self.n_reservoir, self.n_inputs, self.n_feedback = int(n_reservoir), int(n_inputs), \
             int(n_feedback)
         self.sample_period, self.noise, self.seed = float(sample_period), float(noise), int(seed)
@@ -200,7 +201,7 @@ class ReservoirPyESN:
 
         if not self.trained:
             raise RuntimeError("the ESN is not trained: call train() first")
-        _check("seconds", seconds, 0, None, lo_open=True)
+        check_real("seconds", seconds, 0, math.inf, lo_open=True)
         n = int(round(seconds / self.sample_period))
         u = self._inputs(inputs, n)
         z0 = self.readout.run(self.reservoir.state["out"][None])[0]

@@ -178,7 +178,7 @@ def amplitude_envelope(y, dt: float, window: float = 5.0) -> np.ndarray:
     return out[:, 0] if one else out
 
 
-def _corr(a, b) -> float | None:
+def correlation(a, b) -> float | None:
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if np.std(a) == 0 or np.std(b) == 0:
         return None
@@ -278,8 +278,8 @@ def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500
         env = amplitude_envelope(zc, dt, envelope_window)
         env_ref = amplitude_envelope(ref, dt, envelope_window)
         e = np.asarray(eps(cl.time), dtype=float)
-        out["envelope_corr_reference"] = [_corr(env[:, i], env_ref[:, i]) for i in range(2)]
-        out["envelope_corr_epsilon"] = [_corr(env[:, i], e) for i in range(2)]
+        out["envelope_corr_reference"] = [correlation(env[:, i], env_ref[:, i]) for i in range(2)]
+        out["envelope_corr_epsilon"] = [correlation(env[:, i], e) for i in range(2)]
         series = {"closed_time": cl.time, "closed_output": zc, "closed_reference": ref,
                   "epsilon": e, "envelope": env, "envelope_reference": env_ref}
         if sense_input:
@@ -291,7 +291,7 @@ def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500
                 "mse_constant_predictor": float(np.mean((u_train_mean - uc) ** 2)),
                 "mse_zero_predictor": float(np.mean(uc ** 2)),
                 "mse_teacher_forcing_test": float(tr.mse_test[2]),
-                "corr_closed_loop": _corr(sensed, uc)}
+                "corr_closed_loop": correlation(sensed, uc)}
             series.update(sensed_input=sensed, input=uc)
         out["_series"] = series
     except DivergenceError as exc:

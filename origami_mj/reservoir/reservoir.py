@@ -118,7 +118,7 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
     return float(min(np.mean(w), cap if keep_in_range else math.pi - 1e-9))
 
 
-def _k_range(k_range) -> tuple[float, float]:
+def check_stiffness_range(k_range) -> tuple[float, float]:
     try:
         lo, hi = (float(v) for v in k_range)
     except (TypeError, ValueError):
@@ -283,7 +283,7 @@ class OrigamiReservoir:
         self._input_channel = 0 if len(self.input_creases) else None
         self._fb_channels = np.arange(len(groups)) + (1 if len(self.input_creases) else 0)
         fixed = appendix_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
-        k_range = None if crease_k_range is None else _k_range(crease_k_range)
+        k_range = None if crease_k_range is None else check_stiffness_range(crease_k_range)
         if material == "table":
             kwargs = {"gravity": EARTH_GRAVITY}
         elif material == "appendix":

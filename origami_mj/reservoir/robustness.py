@@ -182,7 +182,7 @@ class LongRunResult:
         }
 
 
-def _on_cycle(amp, period, target_amp, target_period, tol):
+def on_cycle(amp, period, target_amp, target_period, tol):
     return (np.isfinite(period) & np.all(np.abs(amp / target_amp - 1) <= tol, axis=-1)
             & (np.abs(period / target_period - 1) <= tol))
 
@@ -228,7 +228,7 @@ def long_run(reservoir, seconds: float = 1000.0, task: str = "vanderpol",
         pers.append(p)
         errs.append(shifted_mse(out[s:s + nw], ref, P)[0])
     amps, pers, errs = np.array(amps), np.array(pers), np.array(errs)
-    on = _on_cycle(amps, pers, target_amp, target_period, tol)
+    on = on_cycle(amps, pers, target_amp, target_period, tol)
     rec = None
     if on[-1]:
         i = len(on) - 1

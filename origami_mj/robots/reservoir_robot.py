@@ -42,8 +42,8 @@ import numpy as np
 from origami_mj.mjcf.builder import build
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.reservoir.readout import LinearReadout
-from origami_mj.reservoir.reservoir import _k_range, feedback_weight
-from origami_mj.mjcf.world_states import gather, scatter
+from origami_mj.reservoir.reservoir import check_stiffness_range, feedback_weight
+from origami_mj.simulation.world_states import gather, scatter
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation, node_positions_of
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
@@ -195,7 +195,7 @@ class ReservoirRobot:
         preset: 'fast', 'balanced' or 'reference' (:data:`ROBOT_PRESETS`) overrides
             ``timestep``.
         stiffness_scale: multiplies every hinge stiffness of the appendix material (a
-            standing robot may need it: see :class:`~origami_mj.robots.quadruped.
+            standing robot may need it: see :class:`~origami_mj.robots.quadruped.robot.
             OrigamiQuadruped`).
         crease_scale: a factor on the fold creases' stiffness, scalar or one per fold
             crease in pattern order (applied last, e.g. the crawler's stiff ridge).
@@ -234,7 +234,7 @@ class ReservoirRobot:
                 kw = appendix_scene_kwargs()  # Table 5.1's uniform k_b, one per crease
                 kw["crease_k"] = [kw["crease_k"]] * len(folds)
             else:
-                lo, hi = _k_range(crease_k_range)
+                lo, hi = check_stiffness_range(crease_k_range)
                 kw = appendix_scene_kwargs(rng.uniform(lo, hi, len(folds)))
             if stiffness_scale != 1.0:
                 # every hinge (fold, facet, actuated) stiffer by the same factor

@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from origami_mj.mjcf.builder import BuiltModel, build
-from origami_mj.mjcf.world_states import gather
+from origami_mj.simulation.world_states import gather
 from origami_mj.validation import check_count, check_finite_array, check_memory, check_positive
 
 from . import divergence

@@ -54,7 +54,7 @@ The others sit at 0.1 mm, one grid step. The reason:
 So Figure 4.2's order would need b -> c to overshoot an existing local minimum: dynamics
 (inertia), not the quasi-static model of Appendix B.
 
-MuJoCo (:mod:`origami_mj.robots.compliant_crawler`, ``design="bidirectional"``): the same
+MuJoCo (:mod:`origami_mj.robots.compliant_crawler.robot`, ``design="bidirectional"``): the same
 robot crawls +28.2 mm/cycle through Cycle-1's range and -14.0 mm/cycle through Cycle-2's.
 
 Units: lengths m, angles rad, stiffness N m/rad, energy J, force N.

@@ -1,7 +1,7 @@
 """The reservoir-driven arc-Miura quadruped of Section 5.6.2, walking on the ground in MuJoCo.
 
 Four mirror-symmetric arc-Miura legs on a Miura body with a bridge
-(:func:`~origami_mj.patterns.quadruped.arc_miura_quadruped`). The reservoir is trained by
+(:func:`~origami_mj.robots.quadruped.pattern.arc_miura_quadruped`). The reservoir is trained by
 teacher forcing on the gait signals of Eqs. 5.21-5.23 (the text: 120 s of training), then
 runs in closed loop. Legs: 1 front-left, 2 front-right, 3 rear-left, 4 rear-right
 (front = +x, the travel direction). The text's signals, x_1..x_4 on legs FL, RL, FR, RR
@@ -51,7 +51,7 @@ from origami_mj.mjcf.scene import EARTH_GRAVITY
 from origami_mj.reservoir.readout import mse
 from origami_mj.validation import check_positive
 
-from .reservoir_robot import (
+from origami_mj.robots.reservoir_robot import (
     ROBOT_PRESETS,
     AnchorSet,
     FeedbackChannel,
@@ -185,7 +185,7 @@ class OrigamiQuadruped(ReservoirRobot):
                  stance_sign: float = -1.0, on_rate: bool = True,
                  stiffness_scale: float = 10.0, timestep=None, preset: str | None = None,
                  pattern_kwargs: dict | None = None, **robot_kwargs):
-        from origami_mj.patterns.quadruped import arc_miura_quadruped
+        from origami_mj.robots.quadruped.pattern import arc_miura_quadruped
 
         if gait not in GAITS:
             raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
@@ -407,7 +407,7 @@ class OrigamiQuadruped(ReservoirRobot):
         their errors against the gait's (rad), each window with its start and stop (s)."""
         from types import SimpleNamespace
 
-        from .windows import windowed_report
+        from origami_mj.robots.windows import windowed_report
 
         stop = len(run.time) if stop is None else stop
         part = SimpleNamespace(time=run.time[start:stop], outputs=run.outputs[start:stop])

@@ -1,6 +1,6 @@
 """The ``quadruped-speed`` task: CMA-ES over the walking quadruped's design (Section 5.6.2).
 
-The design is what :class:`~origami_mj.robots.quadruped.OrigamiQuadruped`'s walking
+The design is what :class:`~origami_mj.robots.quadruped.robot.OrigamiQuadruped`'s walking
 design lets vary (the unit box [0, 1]^D, linear or logarithmic per gene):
 
 ====================  =====================  ============================================
@@ -34,8 +34,8 @@ import math
 
 import numpy as np
 
-from .encoding import check_vector, from_unit, to_unit
-from .robot_common import clamp_frequency, closed_loop_checks, evaluate_robot, gait_rate
+from origami_mj.optimize.encoding import check_vector, from_unit, to_unit
+from origami_mj.robots.speed_task import clamp_frequency, closed_loop_checks, evaluate_robot, gait_rate
 
 __all__ = ["GENES", "base_vector", "decode", "evaluate", "protocol"]
 
@@ -74,7 +74,7 @@ def decode(x, smoke: bool = False) -> dict:
 
 
 def _quadruped(design: dict, seed: int, frequency: float):
-    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
     return OrigamiQuadruped(gait=design["gait"], frequency=frequency,
                             feedback_weights=design["swing_weight"],

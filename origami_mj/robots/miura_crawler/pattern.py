@@ -31,8 +31,8 @@ import math
 
 import numpy as np
 
-from .miura import miura_node_order, miura_ori
-from .pattern import FOLD, CreasePattern, require
+from origami_mj.patterns.miura import miura_node_order, miura_ori
+from origami_mj.patterns.pattern import FOLD, CreasePattern, require
 
 STRIP_COLUMNS = 3
 SEGMENTS = 4

@@ -40,7 +40,7 @@ import numpy as np
 from origami_mj.patterns.kresling import TABLE_3_1_SEGMENTS, kresling_geometry
 from origami_mj.patterns.pattern import require
 
-from .builder import _compile_quietly
+from origami_mj.mjcf.builder import compile_model
 
 
 @dataclass
@@ -446,4 +446,4 @@ def build_kresling_module(spec: KreslingModuleSpec | None = None):
     """Compile the module; returns (model, xml)."""
     spec = spec or KreslingModuleSpec()
     xml = kresling_module_xml(spec)
-    return _compile_quietly(xml), xml
+    return compile_model(xml), xml

@@ -65,7 +65,7 @@ from origami_mj.mechanics.compliant import (
 )
 from origami_mj.patterns.pattern import require
 
-from .builder import _compile_quietly
+from origami_mj.mjcf.builder import compile_model
 
 __all__ = [
     "INTEGRATORS",
@@ -108,7 +108,7 @@ class CompliantModuleSpec:
     gravity: m/s^2.
     timestep: s.
     integrator: MuJoCo integrator name, one of :data:`INTEGRATORS` (default
-        "implicitfast"; see :data:`origami_mj.robots.compliant_crawler.ACCURACY_PRESETS`
+        "implicitfast"; see :data:`origami_mj.robots.compliant_crawler.robot.ACCURACY_PRESETS`
         for measured error and speed of each).
     noslip_iterations: MuJoCo's noslip post-processing iterations (default 20; 0: off).
         MuJoCo's soft static friction lets a loaded pad creep: without noslip the
@@ -375,4 +375,4 @@ def build_compliant_module(spec: CompliantModuleSpec | None = None):
     """Compile the module; returns (model, xml)."""
     spec = spec or CompliantModuleSpec()
     xml = compliant_module_xml(spec)
-    return _compile_quietly(xml), xml
+    return compile_model(xml), xml

@@ -3,7 +3,7 @@
 The only input is the commanded total length of the two-segment driving module, a
 triangle wave between ``min_length`` and ``max_length``; the segment lengths, the
 snap-throughs between them and the switching of the anchoring from tail to head emerge
-from the model (:mod:`origami_mj.mjcf.kresling_module`): bistable segments, anchors whose
+from the model (:mod:`origami_mj.robots.kresling_crawler.model`): bistable segments, anchors whose
 radial reach follows their segment's length, contact and friction with the pipe.
 
 :meth:`KreslingCrawler.run` steps through ``mujoco.rollout`` (the loop in C) and returns
@@ -22,13 +22,13 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from origami_mj.mjcf.kresling_module import KreslingModuleSpec, build_kresling_module
+from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
 from origami_mj.patterns.pattern import require
 from origami_mj.simulation.simulator import DivergenceError, numerical_warnings
 from origami_mj.validation import (check_count, check_length, check_memory, check_positive,
                                    check_real)
 
-from .slip import holding_anchor, switch_slips
+from origami_mj.robots.slip import holding_anchor, switch_slips
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 

@@ -1,6 +1,6 @@
 """The reservoir-driven Miura crawler of Section 5.6.1, on the ground in MuJoCo.
 
-Two 3 x 9 Miura strips joined by a stiff ridge (:func:`~origami_mj.patterns.miura_crawler.
+Two 3 x 9 Miura strips joined by a stiff ridge (:func:`~origami_mj.robots.miura_crawler.pattern.
 miura_crawler`), four segments along the travel direction +y. Two fed-back signals,
 harmonic with a pi/2 phase difference, drive four feedback groups: signal A folds
 segment 0 (rear) with +W and segment 2 with -W, signal B segment 1 with +W and segment 3
@@ -32,11 +32,11 @@ import time
 
 import numpy as np
 
-from origami_mj.patterns.miura_crawler import anchor_creases, miura_crawler
+from origami_mj.robots.miura_crawler.pattern import anchor_creases, miura_crawler
 from origami_mj.reservoir.readout import mse
 from origami_mj.validation import check_positive
 
-from .reservoir_robot import (
+from origami_mj.robots.reservoir_robot import (
     AnchorSet,
     FeedbackChannel,
     ReservoirRobot,
@@ -44,7 +44,7 @@ from .reservoir_robot import (
     phase_aligned_mse,
     phase_lags,
 )
-from .windows import windowed_report
+from origami_mj.robots.windows import windowed_report
 
 __all__ = ["TURN_INPUTS", "MiuraCrawler"]
 

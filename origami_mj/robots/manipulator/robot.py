@@ -53,12 +53,12 @@ from origami_mj.patterns.miura import miura_node_order, miura_ori
 from origami_mj.patterns.pattern import CreasePattern
 from origami_mj.validation import check_count, check_positive
 
-# the training noise per path and _slice_run (benchmarks/manipulator.py) live with the
+# the training noise per path and slice_run (benchmarks/manipulator.py) live with the
 # experiments; re-exported here, where users import the manipulator from
-from .manipulator_experiments import (SIGNAL_NOISE, TRAIN_NOISE, ManipulatorExperiments,  # noqa: F401
-                                      _slice_run)
-from .manipulator_harmonics import coefficient, detrend, path_plane, synthesise
-from .reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
+from origami_mj.robots.manipulator.experiments import (SIGNAL_NOISE, TRAIN_NOISE, ManipulatorExperiments,  # noqa: F401
+                                      slice_run)
+from origami_mj.robots.manipulator.harmonics import coefficient, detrend, path_plane, synthesise
+from origami_mj.robots.reservoir_robot import FeedbackChannel, ReservoirRobot, RobotRun
 
 __all__ = ["GROUPINGS", "SIGNAL_NOISE", "TRAIN_NOISE", "TRAJECTORIES", "OrigamiManipulator",
            "manipulator_pattern", "phase_aligned_path_error"]

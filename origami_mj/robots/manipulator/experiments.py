@@ -1,6 +1,6 @@
 """The manipulator's experiments: the 5.3.2 protocol on one path, and the switch between
 two paths by an input (:class:`ManipulatorExperiments`, a mixin of
-:class:`~origami_mj.robots.manipulator.OrigamiManipulator`), with the per-path training
+:class:`~origami_mj.robots.manipulator.robot.OrigamiManipulator`), with the per-path training
 noise they default to. Units: SI (m, s, rad).
 """
 
@@ -15,7 +15,7 @@ import numpy as np
 from origami_mj.reservoir.readout import mse
 from origami_mj.validation import check_positive
 
-from .reservoir_robot import RobotRun
+from origami_mj.robots.reservoir_robot import RobotRun
 
 __all__ = ["SIGNAL_NOISE", "TRAIN_NOISE", "ManipulatorExperiments"]
 
@@ -83,7 +83,7 @@ class ManipulatorExperiments:
         nwin = max(1, int(closed_seconds // window_seconds))
         span = closed_seconds / nwin
         for w in range(nwin):
-            sub = _slice_run(cl, int(round(w * span / self.sample_period)),
+            sub = slice_run(cl, int(round(w * span / self.sample_period)),
                              int(round((w + 1) * span / self.sample_period)))
             windows.append({"start": w * span, "stop": (w + 1) * span,
                             **self.path_error(sub)})
@@ -98,7 +98,7 @@ class ManipulatorExperiments:
             "relative_error": err["relative_error"],
             "out_of_plane_rms": err["out_of_plane_rms"],
             "design_relative_error": d["design_relative_error"],
-            "train_relative_error": self.path_error(_slice_run(tr, nw, len(tr.time)))[
+            "train_relative_error": self.path_error(slice_run(tr, nw, len(tr.time)))[
                 "relative_error"],
             "mse": float(np.mean(mse(self.teacher_signals(cl.time), cl.outputs))),
             "train_mse": float(np.mean(mse(tr.extra["clean_targets"][nw:], tr.readout[nw:]))),
@@ -124,7 +124,7 @@ class ManipulatorExperiments:
             # when it got there: the start of the first 10 s window from which every
             # window is within the tolerance
             nw10 = int(round(10.0 / self.sample_period))
-            errs = [self.path_error(_slice_run(rc, a, a + nw10), window=None)["relative_error"]
+            errs = [self.path_error(slice_run(rc, a, a + nw10), window=None)["relative_error"]
                     for a in range(0, len(rc.time) - nw10 + 1, nw10)]
             good = [all(e <= tolerance for e in errs[i:]) for i in range(len(errs))]
             report["recovery_seconds"] = (10.0 * good.index(True)
@@ -204,11 +204,11 @@ class ManipulatorExperiments:
             switch = {n1 + j: Wa + (Wb - Wa) * (j + 1) / nb for j in range(nb)}
             cl = self.run(n1 + n2, closed_loop=True, switch=switch, record_every=record_every)
         self.teacher = designs[first]
-        e1 = self.path_error(_slice_run(cl, 0, n1))
+        e1 = self.path_error(slice_run(cl, 0, n1))
         self.teacher = designs[second]
-        e2 = self.path_error(_slice_run(cl, n1 + nk, n1 + n2))
+        e2 = self.path_error(slice_run(cl, n1 + nk, n1 + n2))
         n10 = int(round(10.0 / self.sample_period))
-        windows = [self.path_error(_slice_run(cl, a, a + n10), window=None)["relative_error"]
+        windows = [self.path_error(slice_run(cl, a, a + n10), window=None)["relative_error"]
                    for a in range(n1, n1 + n2 - n10 + 1, n10)]
         self.readout = readouts[second]
         report = {"robot": "manipulator", "first": first, "second": second,
@@ -226,7 +226,7 @@ class ManipulatorExperiments:
         return report, cl
 
 
-def _slice_run(run: RobotRun, a: int, b: int) -> RobotRun:
+def slice_run(run: RobotRun, a: int, b: int) -> RobotRun:
     """The samples [a, b) of ``run`` (time and the tip; enough for :meth:`path_error`)."""
     sub = replace(run, time=run.time[a:b], outputs=run.outputs[a:b])
     sub.extra = {"tip": run.extra["tip"][a:b]}

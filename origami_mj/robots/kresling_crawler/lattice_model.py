@@ -1,7 +1,7 @@
 """The full-lattice fidelity of a Kresling segment: the crease pattern in the bar-and-hinge
 model, with triangulated rigid end caps, set up to match the reduced truss model.
 
-The reduced model (:mod:`origami_mj.mjcf.kresling_module`) keeps valley creases
+The reduced model (:mod:`origami_mj.robots.kresling_crawler.model`) keeps valley creases
 inextensible and stores the energy K/2 eps^2 in the mountain creases. Here every crease is
 an elastic bar of the lattice plugin: mountain bars with EA_m = K / (N B_g) (Hookean), so
 that N of them store K/2 (b/B_g - 1)^2 exactly, and valley bars, polygon edges and cap
@@ -18,7 +18,7 @@ import numpy as np
 from origami_mj.patterns.kresling import kresling_segment
 from origami_mj.patterns.pattern import FACET, FOLD, CreasePattern, build_topology
 
-from .scene import Scene
+from origami_mj.mjcf.scene import Scene
 
 
 def kresling_lattice_pattern(n_sides=8, side_length=0.030, lambda_ratio=0.8,

@@ -45,7 +45,7 @@ Node order: leg1, leg2, leg3, leg4 (the legs' own nodes, crest column excluded, 
 (column, row) order from the tip), then the body strip (column-major, rows
 bottom-up, bridge rows included). Legs: leg1 front-left, leg2 front-right,
 leg3 rear-left, leg4 rear-right (front = +x, left = +y). The gaits' signals map onto them
-by :data:`origami_mj.robots.quadruped.TEXT_LEG_ORDER` (the trot pairs the diagonal legs 1 &
+by :data:`origami_mj.robots.quadruped.robot.TEXT_LEG_ORDER` (the trot pairs the diagonal legs 1 &
 4, the bound the front legs 1 & 2).
 """
 
@@ -57,8 +57,8 @@ import numpy as np
 
 from origami_mj.validation import check_angle, check_length, check_pattern_size
 
-from .arc_miura import _check_params, arc_miura, arc_miura_cell, arc_miura_flat_nodes
-from .pattern import FACET, FOLD, CreasePattern, build_topology, require
+from origami_mj.patterns.arc_miura import check_arc_miura_params, arc_miura, arc_miura_cell, arc_miura_flat_nodes
+from origami_mj.patterns.pattern import FACET, FOLD, CreasePattern, build_topology, require
 
 
 def _int_param(val, name, lo, odd=False):
@@ -155,7 +155,7 @@ def arc_miura_quadruped(
     _int_param(bridge_rows, "bridge_rows", 1, odd=True)
     check_pattern_size(f"leg_columns={leg_columns}, rows={rows}: a quadruped",
                        (2 * leg_columns + body_columns + 1) * (2 * rows + bridge_rows))
-    _check_params(l1, b1, sector_angle1, sector_angle2)
+    check_arc_miura_params(l1, b1, sector_angle1, sector_angle2)
     check_angle("fold_angle", fold_angle, 0.0, math.pi,
                 note=" (pi is flat, where the legs do not hang)")
     check_length("a", a)

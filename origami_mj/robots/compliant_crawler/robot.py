@@ -1,7 +1,7 @@
 """The compliant bidirectional crawler of Chapter 4 on the ground, driven by one actuator.
 
 The only input is the commanded total length of the driving module
-(:mod:`origami_mj.mjcf.compliant_module`: Segment I the nested tristable, Segment II the
+(:mod:`origami_mj.robots.compliant_crawler.model`: Segment I the nested tristable, Segment II the
 bistable, as closed MuJoCo linkages with hinge stiffnesses K2, K3), a triangle wave over
 the length range of one actuation cycle of Figure 4.2(b), passing each of the cycle's two
 jumps by ``margin`` (:func:`cycle_range`):
@@ -36,9 +36,9 @@ jumps within 1 mm of the quasi-static total lengths; about 15x real time.
 
 :meth:`CompliantCrawler.run` steps through ``mujoco.rollout`` and returns a
 :class:`CompliantRecord`: the shared
-:class:`~origami_mj.robots.kresling_crawler.CrawlerRecord` (``lengths`` = (Segment I,
+:class:`~origami_mj.robots.kresling_crawler.robot.CrawlerRecord` (``lengths`` = (Segment I,
 Segment II), tail force = B-1 + B-2 pads, head force = Segment II pad) plus the inner
-lengths and per-anchor pad forces; :func:`~origami_mj.robots.kresling_crawler.gait_analysis`
+lengths and per-anchor pad forces; :func:`~origami_mj.robots.kresling_crawler.robot.gait_analysis`
 gives the snap-throughs, anchor switches and head displacement per cycle;
 :func:`compliant_analysis` adds the slip of the holding pads at each anchor switch
 (:mod:`origami_mj.robots.slip`) and the jump of each half cycle (:func:`cycle_jumps`).
@@ -72,7 +72,7 @@ from origami_mj.mechanics.compliant import (
     reversal_cycles,
     table_4_1_module,
 )
-from origami_mj.mjcf.compliant_module import (
+from origami_mj.robots.compliant_crawler.model import (
     ELEMENTS,
     CompliantModuleSpec,
     build_compliant_module,
@@ -80,8 +80,8 @@ from origami_mj.mjcf.compliant_module import (
 from origami_mj.patterns.pattern import require
 from origami_mj.validation import check_count, check_length, check_positive, check_real
 
-from .kresling_crawler import CrawlerRecord, gait_analysis, rollout_command
-from .slip import holding_anchor, switch_slips
+from origami_mj.robots.kresling_crawler.robot import CrawlerRecord, gait_analysis, rollout_command
+from origami_mj.robots.slip import holding_anchor, switch_slips
 
 __all__ = [
     "ACCURACY_PRESETS",

@@ -1,6 +1,6 @@
 """The ``crawler-speed`` task: CMA-ES over the Miura crawler's design (Section 5.6.1).
 
-The design is what the text lets vary in :class:`~origami_mj.robots.miura_crawler.
+The design is what the text lets vary in :class:`~origami_mj.robots.miura_crawler.robot.
 MiuraCrawler` (the unit box [0, 1]^D, linear or logarithmic per gene):
 
 =====================  ======================  ==========================================
@@ -42,8 +42,8 @@ import math
 
 import numpy as np
 
-from .encoding import check_vector, from_unit, to_unit
-from .robot_common import (FAILED_FITNESS, clamp_frequency, closed_loop_checks, evaluate_robot,
+from origami_mj.optimize.encoding import check_vector, from_unit, to_unit
+from origami_mj.robots.speed_task import (FAILED_FITNESS, clamp_frequency, closed_loop_checks, evaluate_robot,
                            gait_rate)
 
 __all__ = ["FAILED_FITNESS", "GENES", "base_vector", "decode", "evaluate", "protocol"]
@@ -89,7 +89,7 @@ def decode(x, smoke: bool = False) -> dict:
 
 
 def _crawler(design: dict, seed: int, frequency: float, weights=None):
-    from origami_mj.robots.miura_crawler import MiuraCrawler
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 
     return MiuraCrawler(frequency=frequency, amplitude=design["amplitude"],
                         ridge_stiffness=design["ridge_stiffness"], grip_at=design["grip_at"],
