@@ -30,7 +30,7 @@ import time
 
 import numpy as np
 
-from origami_mj.cli_types import count
+from origami_mj.cli.common import count
 
 
 def _hash_work(rounds: int) -> None:

@@ -20,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 import origami_mj.envs  # noqa: F401
-from origami_mj.cli_types import count
+from origami_mj.cli.common import count
 
 CONFIGS = {"default": {}, "training": {"fall_tilt": 0.5, "phase_observation": True}}
 

@@ -20,7 +20,7 @@ import numpy as np
 from mujoco import rollout
 
 import origami_mj.envs  # noqa: F401  (registers the envs)
-from origami_mj.cli_types import count
+from origami_mj.cli.common import count
 from origami_mj.simulation.simulator import STATE
 
 

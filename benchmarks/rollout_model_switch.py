@@ -27,7 +27,7 @@ import numpy as np
 from mujoco import rollout
 
 import origami_mj.envs  # noqa: F401
-from origami_mj.cli_types import count
+from origami_mj.cli.common import count
 from origami_mj.envs._native import STATE
 
 

@@ -32,7 +32,7 @@ from mujoco import rollout
 
 import origami_mj.envs  # noqa: F401
 from origami_mj.envs._native import STATE, WorldStepper
-from origami_mj.cli_types import count
+from origami_mj.cli.common import count
 
 
 class _FreshBuffers(WorldStepper):

@@ -36,7 +36,8 @@ from origami_mj.optimize import load_evaluations
 from origami_mj.optimize.plots import best_so_far, plot_progress
 from origami_mj.optimize.runner import best_record
 from origami_mj.optimize.tasks import ROBOT_TASKS
-from origami_mj.reservoir.studies import _json_safe, load_results
+from origami_mj.json_safe import json_safe
+from origami_mj.reservoir.studies import load_results
 
 
 def main(argv=None) -> dict:
@@ -106,7 +107,7 @@ def main(argv=None) -> dict:
 
         report["robustness"] = robustness(best["design"], seed=config["seed"],
                                           seconds=a.check_seconds)
-    report = _json_safe(report)
+    report = json_safe(report)
     atomic_write_json(os.path.join(a.run, "report.json"), report, indent=1)
     if a.json:
         print(json.dumps({k: v for k, v in report.items() if k != "best_design"}, indent=1))
@@ -156,7 +157,7 @@ def _robot_report(a, recs, config) -> dict:
         recs, os.path.join(a.run, "best_so_far.png"), config["task"], random_records=rand,
         random_label=f"random search ({len(rand)} uniform designs)" if rand else None,
         label=config["optimizer"])
-    report = _json_safe(report)
+    report = json_safe(report)
     atomic_write_json(os.path.join(a.run, "report.json"), report, indent=1)
     if a.json:
         print(json.dumps({k: v for k, v in report.items() if k != "best_design"}, indent=1))

@@ -27,6 +27,7 @@ import numpy as np
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json, save_figure
+from origami_mj.json_safe import json_safe
 from origami_mj.reservoir.robustness import (
     failure_test,
     long_run,
@@ -39,15 +40,6 @@ from origami_mj.reservoir.tasks import PATTERN_TASKS
 from origami_mj.simulation.simulator import DivergenceError
 
 
-def _json_safe(x):
-    """NaN / inf -> None, recursively (strict JSON)."""
-    if isinstance(x, dict):
-        return {k: _json_safe(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_json_safe(v) for v in x]
-    if isinstance(x, float) and not np.isfinite(x):
-        return None
-    return x
 
 
 def plot(runs, failures, path, dt):
@@ -168,7 +160,7 @@ def main(argv=None):
                     "recovered")
             print(f"failure test, {label}: " + ", ".join(f"{k} {entry.get(k)}" for k in keys),
                   flush=True)
-    summary = _json_safe(summary)
+    summary = json_safe(summary)
     plot(runs, failures, os.path.join(args.out, "robustness.png"), dt)
     atomic_write_json(os.path.join(args.out, "robustness_summary.json"), summary, indent=1)
     if args.json:

@@ -29,6 +29,7 @@ import time
 import numpy as np
 
 from origami_mj.atomic import append_line, atomic_path, atomic_write_json, prepare_output
+from origami_mj.json_safe import json_text
 
 from .backends import make_pool
 from .tasks import PATTERN_TASKS, TASKS, RandomSearch, task_api
@@ -201,7 +202,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
                 i = todo[j]
                 rec = {"key": keys[i], "generation": generation, "candidate": i,
                        "x": pending[i], "design": designs[j], "seed": seed, **res}
-                append_line(log, json.dumps(_json_safe(rec)))  # never half a record
+                append_line(log, json_text(rec))  # never half a record
                 done[rec["key"]] = rec
                 records.append(rec)
                 bar.update(1)
@@ -242,8 +243,3 @@ def summary(out: str, records: list[dict], wall_seconds: float) -> dict:
             "best_design": best["design"] if best else None,
             "optimizer": config["optimizer"], "out": out, "wall_seconds": wall_seconds}
 
-
-def _json_safe(x):
-    from origami_mj.reservoir.studies import _json_safe as safe
-
-    return safe(x)

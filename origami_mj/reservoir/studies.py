@@ -62,6 +62,7 @@ from dataclasses import replace
 import numpy as np
 
 from origami_mj.atomic import append_line, save_figure
+from origami_mj.json_safe import json_text
 
 __all__ = ["BEST_SEEDS", "STUDIES", "TASKS", "design_key", "evaluate_design", "load_results",
            "make_designs", "perturb_vertices", "plot_study", "run_study", "summarize"]
@@ -359,23 +360,13 @@ def run_study(designs, results_path, workers: int | None = None, backend: str = 
     with tqdm(total=len(designs), initial=len(designs) - len(todo), desc="designs",
               disable=not progress) as bar:
         for rec in _results(todo, workers, backend):
-            append_line(results_path, json.dumps(_json_safe(rec)))  # never half a record
+            append_line(results_path, json_text(rec))  # never half a record
             done[rec["key"]] = rec
             bar.update(1)
             bar.set_postfix_str(f"{rec['id']}: {rec['wall_seconds']:.1f} s")
     return [done[k] for k in keys]
 
 
-def _json_safe(x):
-    if isinstance(x, dict):
-        return {k: _json_safe(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_json_safe(v) for v in x]
-    if isinstance(x, np.generic):
-        x = x.item()
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
 
 
 def _records(results) -> list[dict]:

@@ -14,10 +14,11 @@ Rerunning the same command with a larger ``--budget`` resumes the run in ``--out
 
 from __future__ import annotations
 
-import json
 import os
 
-from origami_mj.cli_types import count
+from origami_mj.json_safe import json_text
+
+from .common import count
 
 
 def register(sub) -> None:
@@ -89,7 +90,7 @@ def cmd_optimize(args) -> int:
                                       os.path.join(args.out, "best_so_far.png"), args.task,
                                       label=out["optimizer"])
     if args.json:
-        print(json.dumps(out, indent=1))
+        print(json_text(out, indent=1))
     else:
         print(f"{out['task']}: {out['evaluations']} evaluations ({out['failed']} failed, "
               f"{out['rejected']} rejected), "

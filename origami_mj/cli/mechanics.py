@@ -10,21 +10,11 @@ Eq. 3.11 at the barrier top (times the sheet stiffness K, J, for an energy).
 
 from __future__ import annotations
 
-import json
-import math
+from origami_mj.json_safe import json_safe
+
+from .common import add_json, count, report
 
 
-def _clean(v):
-    """JSON-safe copy: NaN/inf -> None, numpy scalars/arrays -> Python."""
-    if isinstance(v, dict):
-        return {k: _clean(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_clean(x) for x in v]
-    if hasattr(v, "tolist"):
-        return _clean(v.tolist())
-    if isinstance(v, float) and not math.isfinite(v):
-        return None
-    return v
 
 
 def kresling_summary(n_sides: int, side_length: float, angle_ratio: float, l0: float) -> dict:
@@ -36,7 +26,7 @@ def kresling_summary(n_sides: int, side_length: float, angle_ratio: float, l0: f
     lb, eb = seg.energy_barrier()
     out.update(bistable=bool(seg.is_bistable), stable_lengths=list(seg.stable_lengths),
                energy_barrier=float(eb), barrier_length=lb)
-    return _clean(out)
+    return json_safe(out)
 
 
 def parse_segment(text: str):
@@ -78,7 +68,7 @@ def cycle_summary(segments, n_increments: int = 400) -> dict:
                           "total_length": 0.5 * float(path.total_length[j - 1] + path.total_length[j]),
                           "before": [float(v) for v in path.lengths[j - 1]],
                           "after": [float(v) for v in path.lengths[j]]})
-    return _clean({
+    return json_safe({
         "segments": [s.describe() for s in segments],
         "increments": n_increments,
         "total_length_range": [float(up.total_length[0]), float(up.total_length[-1])],
@@ -92,16 +82,9 @@ def cycle_summary(segments, n_increments: int = 400) -> dict:
     })
 
 
-def _print(out: dict, as_json: bool) -> None:
-    if as_json:
-        print(json.dumps(out, indent=2))
-    else:
-        for k, v in out.items():
-            print(f"{k:>26}: {v}")
-
 
 def cmd_kresling(args) -> int:
-    _print(kresling_summary(args.sides, args.side_length, args.angle_ratio, args.l0), args.json)
+    report(kresling_summary(args.sides, args.side_length, args.angle_ratio, args.l0), args.json)
     return 0
 
 
@@ -120,7 +103,7 @@ def cmd_cycle(args) -> int:
 
         # the path actually written (".png" is added to a name without an extension)
         out["plot"] = fig_actuation_cycle(args.plot, segments=segs)["path"]
-    _print(out, args.json)
+    report(out, args.json)
     return 0
 
 
@@ -129,7 +112,7 @@ def cmd_figures(args) -> int:
 
     res = write_all(args.out, quick=args.quick)
     if args.json:
-        print(json.dumps(_clean(res), indent=2))
+        report(res, True)
     else:
         for path in res["files"]:
             print(path)
@@ -138,15 +121,13 @@ def cmd_figures(args) -> int:
 
 def register(sub) -> None:
     """Add this module's sub-commands to the ``origami-mj`` sub-parser ``sub``."""
-    from origami_mj.cli_types import count
-
     # plain int/float here: KreslingSegment checks them with the names of Eq. 3.1-3.9
     pk = sub.add_parser("kresling", help="stable lengths and energy barrier of a Kresling segment")
     pk.add_argument("--sides", type=int, default=8, help="polygon sides N (>= 3)")
     pk.add_argument("--side-length", type=float, default=0.030, help="polygon side P, m")
     pk.add_argument("--angle-ratio", type=float, default=0.8, help="lambda in (0, 1]")
     pk.add_argument("--l0", type=float, default=0.015, help="length at state (0), m (>= 0)")
-    pk.add_argument("--json", action="store_true")
+    add_json(pk)
     pk.set_defaults(func=cmd_kresling)
 
     pc = sub.add_parser("cycle", help="equilibrium paths and actuation cycle of serial Kresling segments")
@@ -155,11 +136,11 @@ def register(sub) -> None:
     pc.add_argument("--increments", type=count(2, 100000), default=400,
                     help="total-length increments per sweep")
     pc.add_argument("--plot", metavar="PNG", help="write the Figure 3.3(b) actuation-cycle plot here")
-    pc.add_argument("--json", action="store_true")
+    add_json(pc)
     pc.set_defaults(func=cmd_cycle)
 
     pf = sub.add_parser("figures", help="write the quasi-static figures (Chapters 2-4) as PNG")
     pf.add_argument("--out", default="out/figures", help="folder for the PNG files")
     pf.add_argument("--quick", action="store_true", help="coarse grids (seconds)")
-    pf.add_argument("--json", action="store_true")
+    add_json(pf)
     pf.set_defaults(func=cmd_figures)

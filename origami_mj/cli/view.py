@@ -9,9 +9,9 @@ from __future__ import annotations
 import argparse
 import math
 
-from .creases import COLOR_BY
-from .framing import check_size, parse_camera
-from .style import QUALITIES, named_style
+from origami_mj.rendering.creases import COLOR_BY
+from origami_mj.rendering.framing import check_size, parse_camera
+from origami_mj.rendering.style import QUALITIES, named_style
 
 OVERLAYS = ("none", "time", "plot")
 

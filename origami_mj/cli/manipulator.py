@@ -1,4 +1,4 @@
-"""``origami-mj robot manipulator``: the reservoir-driven origami manipulator (issue 17).
+"""``origami-mj robot manipulator``: the reservoir-driven origami manipulator (Section 5.6).
 
 Prints the closed loop's tip error against the target path (``tip_rms_error`` m,
 ``path_size`` m, ``relative_error``), ``recovered`` (the closed loop from total rest
@@ -12,41 +12,57 @@ import time
 
 import numpy as np
 
+from .common import nonnegative, positive
+
 __all__ = ["TracePanel", "add_manipulator_args", "run_manipulator"]
 
 
+#: the options that only apply to a switch between paths (``--switch-path``)
+SWITCH_ONLY = ("cue_seconds", "after_seconds", "switch_settle")
+
+
 def add_manipulator_args(pb) -> None:
-    """The manipulator's options on the ``robot`` parser (``--seconds``,
-    ``--train-seconds``, ``--seed``, ``--video``, ``--json`` are shared)."""
+    """The manipulator's own options on its ``robot manipulator`` parser."""
     pb.add_argument("--trajectory", choices=["circle", "figure8"], default="circle",
-                    help="manipulator: the tip's path")
-    pb.add_argument("--size", type=float, default=None,
-                    help="manipulator: the path's diameter (circle) or width (figure8), m "
+                    help="the tip's path")
+    pb.add_argument("--size", type=positive, default=None,
+                    help="the path's diameter (circle) or width (figure8), m "
                          "(default 4 mm / 5 mm)")
-    pb.add_argument("--rest-seconds", type=float, default=180.0,
-                    help="manipulator: seconds of the closed loop from total rest (the "
+    pb.add_argument("--rest-seconds", type=positive, default=180.0,
+                    help="seconds of the closed loop from total rest (the "
                          "recovery check; the circle recovers in 20-30 s, BENCHMARKS.md)")
     pb.add_argument("--switch-path", choices=["circle", "figure8"], default=None,
-                    help="manipulator: after --seconds on --trajectory, the input switches "
+                    help="after --seconds on --trajectory, the input switches "
                          "the loop to this path: a context input u selects the readout "
                          "(one per path), no teacher signal after the switch")
-    pb.add_argument("--cue-seconds", type=float, default=0.0,
-                    help="manipulator --switch-path: the input is instead a cue of this "
+    pb.add_argument("--cue-seconds", type=nonnegative, default=None,
+                    help="with --switch-path: the input is instead a cue of this "
                          "many seconds of the new path's teacher signals (0: the context "
                          "input alone)")
-    pb.add_argument("--after-seconds", type=float, default=None,
-                    help="manipulator --switch-path: seconds of closed loop after the switch "
+    pb.add_argument("--after-seconds", type=positive, default=None,
+                    help="with --switch-path: seconds of closed loop after the switch "
                          "(default: --seconds)")
-    pb.add_argument("--switch-settle", type=float, default=None,
-                    help="manipulator --switch-path: seconds after the switch before the new "
+    pb.add_argument("--switch-settle", type=nonnegative, default=None,
+                    help="with --switch-path: seconds after the switch before the new "
                          "path's error is measured (default 10; the figure-eight needs "
                          "~60 s without a cue, BENCHMARKS.md)")
-    pb.add_argument("--signal-noise", type=float, default=None,
-                    help="manipulator: noise in the physics during teacher forcing (RMS, "
+    pb.add_argument("--signal-noise", type=nonnegative, default=None,
+                    help="noise in the physics during teacher forcing (RMS, "
                          "units of the group signals; default per path: circle 0, "
                          "figure8 0.003, which makes it recover from rest)")
     pb.add_argument("--grouping", default="left-center-right",
-                    help="manipulator: feedback groups (OrigamiManipulator GROUPINGS)")
+                    help="feedback groups (OrigamiManipulator GROUPINGS)")
+    pb.set_defaults(check=check_manipulator_args)
+
+
+def check_manipulator_args(args) -> None:
+    """Refuse the switch's options without ``--switch-path`` (they would be ignored)."""
+    if args.switch_path is None:
+        for name in SWITCH_ONLY:
+            if getattr(args, name) is not None:
+                flag = "--" + name.replace("_", "-")
+                raise ValueError(f"{flag}={getattr(args, name)!r} is invalid without "
+                                 "--switch-path: it applies to a switch between paths")
 
 
 class TracePanel:
@@ -102,7 +118,7 @@ def run_manipulator(args, view: dict) -> dict:
                              "switch trains each path with its default (SIGNAL_NOISE)")
         rep, cl = robot.switch_experiment(args.trajectory, args.switch_path,
                                           train_seconds=train, part_seconds=seconds,
-                                          cue_seconds=args.cue_seconds, record_every=record,
+                                          cue_seconds=args.cue_seconds or 0.0, record_every=record,
                                           after_seconds=args.after_seconds,
                                           switch_settle_seconds=args.switch_settle)
         if args.video:
