@@ -14,7 +14,7 @@ worlds on C threads (:class:`origami_mj.envs._vector.NativeVectorEnv`), and
 | ``origami_mj/CompliantCrawler-v0`` | the one-actuator compliant bidirectional crawler (Chapter 4) |
 | ``origami_mj/MiuraCrawler-v0`` | the reservoir Miura crawler on the ground (5.6.1), feedback signals as actions |
 | ``origami_mj/OrigamiQuadruped-v0`` | the arc-Miura quadruped on the ground (5.6.2), four leg signals as actions |
-| ``origami_mj/OrigamiManipulator-v0`` | the hanging Miura-strip manipulator (issue 17): reach a point or track a path with its tip |
+| ``origami_mj/OrigamiManipulator-v0`` | the hanging Miura-strip manipulator (Section 5.6): reach a point or track a path with its tip |
 """
 
 from gymnasium.envs.registration import register, registry

@@ -1,4 +1,4 @@
-"""``origami_mj/OrigamiManipulator-v0``: the hanging Miura-strip manipulator (issue 17).
+"""``origami_mj/OrigamiManipulator-v0``: the hanging Miura-strip manipulator (Section 5.6).
 
 The robot is :class:`origami_mj.robots.manipulator.robot.OrigamiManipulator`: a 3 x 9 Miura
 strip clamped at its top edge, hanging under gravity, three feedback crease groups, the

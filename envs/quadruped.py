@@ -81,14 +81,12 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     trot tilts at most 0.03 rad over 8 s. A fall's centre-of-mass travel along x counts as
     progress (-270 of a random episode's -968 with flips only; a forward fall pays).
     fall_forfeits_progress: a fall or flip costs the episode's forward reward so far, if
-    positive (``info["reward_fall"]``; default True). Measured: PPO from scratch with
-    ``fall_tilt=0.5`` alone learned to dive, 21-48 mm forward in 1.5-1.8 s and down, a
-    return of 421-961 against the 8 s trot's 869; with the forfeit a fall never scores
-    above standing still, so both are on by default (a reward a dive can game teaches
-    nothing). The learnable configuration (``benchmarks/learning_curves.py``): these
-    defaults plus ``phase_observation=True``. frame_skip:
-    keep 5 (50 ms, 13 decisions per 1.5 Hz cycle); held for 100 ms the teacher's own
-    signals walk 2.95 mm/s instead of 5.47.
+    positive (``info["reward_fall"]``; default True). Without the forfeit a policy can
+    score by diving forward; with it a fall never scores above standing still, so both
+    are on by default (a reward a dive can game teaches nothing; the lab log has the PPO
+    runs). The learnable configuration (``benchmarks/learning_curves.py``): these
+    defaults plus ``phase_observation=True``. frame_skip: keep 5 (50 ms, 13 decisions
+    per 1.5 Hz cycle); a longer hold slows the teacher's own gait.
     """
 
     travel_axis = 0

@@ -1,5 +1,4 @@
-"""``origami-mj optimize``: CMA-ES over the reservoir's or a robot's physical design
-(issue 16).
+"""``origami-mj optimize``: CMA-ES over the reservoir's or a robot's physical design.
 
     origami-mj optimize --task quadratic --budget 300 --workers 2 --out out/opt_quadratic --json
     origami-mj optimize --task vanderpol --budget 300 --backend ray --ray-address auto --out DIR

@@ -1,7 +1,7 @@
 """MJCF generation: a crease pattern plus a scene become a MuJoCo model.
 
-Structure of the generated model (see ``shared/notes/mujoco-findings.md`` for the
-measurements behind each choice):
+Structure of the generated model (the lab log, ``BENCHMARKS.md``, has the measurements
+behind each choice):
 
 * one body per vertex, children of the world, bodies 1..n in node order, each with up
   to three world-aligned slide joints (nv = 3 per free node; a fixed axis is a missing

@@ -1,4 +1,4 @@
-"""Design optimisation of the origami reservoir (issue 16; Chapter 6's "optimum
+"""Design optimisation of the origami reservoir (Chapter 6's "optimum
 actuator-sensor network distribution"): CMA-ES over crease placement, geometry, material
 and feedback weights, resumable, on local processes or Ray.
 

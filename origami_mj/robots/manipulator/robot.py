@@ -116,7 +116,7 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
             (1.0 = every crease of the group); the others are passive sensor creases.
         feedback_selection: how that share is picked: 'spread' (evenly along the strip,
             the default) or 'random' (a seeded random subset, as 5.3.2's 30 %).
-        frequency: the path's frequency, Hz (0.5-1 Hz in the issue; 0.5 default).
+        frequency: the path's frequency, Hz (0.5-1 Hz is the useful range; 0.5 default).
         node_mass: kg per vertex (1 g; the appendix's 10 g makes the strip's folding so
             slow that its tip moves at 0.5 Hz a fifth as far as held still: measured,
             BENCHMARKS.md). Mass sets only the time scale of this model (its damping

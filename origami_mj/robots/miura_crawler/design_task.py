@@ -4,7 +4,7 @@ The design is what the text lets vary in :class:`~origami_mj.robots.miura_crawle
 MiuraCrawler` (the unit box [0, 1]^D, linear or logarithmic per gene):
 
 =====================  ======================  ==========================================
-gene                   range                   base (the issue 9 crawler)
+gene                   range                   base (the default crawler)
 =====================  ======================  ==========================================
 a / b                  1 - 3                   1.1 (a = 11 mm fixed: sets the size)
 sector angle           30 - 75 deg             50 deg
@@ -28,7 +28,7 @@ through the per-segment weights. The gait must stay within the env's actuator li
 fold faster gets its frequency lowered to the limit (``frequency_requested`` keeps the
 gene's value).
 
-One evaluation is the issue 9 protocol (:meth:`MiuraCrawler.experiment`: 100 s of
+One evaluation is the crawler's protocol (:meth:`MiuraCrawler.experiment`: 100 s of
 teacher forcing with 1e-2 rad state noise, 15 s washout, 60 s of closed loop); the score
 is the closed loop's mean speed along +y (``speed``, m/s; the base design, seed 0:
 1.07 mm/s). The failure rules (divergence, a flip, an unphysical speed, a closed
@@ -72,7 +72,7 @@ def protocol(smoke: bool = False) -> dict:
 
 
 def base_vector() -> np.ndarray:
-    """The issue 9 crawler in the unit box."""
+    """The default crawler's design in the unit box."""
     return np.array([to_unit(GENES, g[0], BASE[g[0]]) for g in GENES])
 
 

@@ -4,7 +4,7 @@ The design is what :class:`~origami_mj.robots.quadruped.robot.OrigamiQuadruped`'
 design lets vary (the unit box [0, 1]^D, linear or logarithmic per gene):
 
 ====================  =====================  ============================================
-gene                  range                  base (the issue 9 trot)
+gene                  range                  base (the walking trot)
 ====================  =====================  ============================================
 fold angle            0.7 pi - 0.9 pi        0.8 pi (the arc-Miura's fold)
 stiffness scale       3 - 30, log            10 (x Table 5.1's uniform k_b)
@@ -20,7 +20,7 @@ The gait is the trot (Eq. 5.22); the feedback crease groups are the walking desi
 the crawler (:mod:`.robot_common`), the teacher gait is kept within the env's actuator
 limit (``OrigamiQuadruped-v0``'s ``max_fold_rate``, twice the base gait's peak rate: a
 design that would fold faster gets its frequency lowered) and the same checks fail an
-evaluation. One evaluation is the issue 9 protocol (20 s of teacher forcing with the
+evaluation. One evaluation is the walking protocol (20 s of teacher forcing with the
 growing targets and 1e-2 rad state noise, 1 s washout, 20 s of closed loop, 0.125 ms
 steps); the score is the closed loop's mean speed along +x (m/s; the base, seed 0:
 4.6 mm/s). It is expensive: the gram-scale robot under Earth's gravity needs 0.125 ms
@@ -59,7 +59,7 @@ def protocol(smoke: bool = False) -> dict:
 
 
 def base_vector() -> np.ndarray:
-    """The issue 9 walking trot in the unit box."""
+    """The default walking trot's design in the unit box."""
     return np.array([to_unit(GENES, g[0], BASE[g[0]]) for g in GENES])
 
 
