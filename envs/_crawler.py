@@ -1,6 +1,6 @@
 """What the one-actuator crawler environments share: the length servo (a speed- and
 force-limited motor, :class:`~origami_mj.envs._actuation.LengthServo`), the forward-speed
-reward, action checks, divergence handling and rendering. A subclass supplies the model
+reward, action checks and divergence handling (rendering: :class:`~origami_mj.envs._base.OrigamiEnv`). A subclass supplies the model
 (``self.model``, ``self.data``), ``self.initial_length`` (m) and where its state is read:
 ``_length0`` (the segments' rest lengths, m), ``_length_q`` (the qpos addresses of their
 slide joints; a segment's length is the sum), ``_tail_q`` (the qpos address of the
@@ -23,21 +23,24 @@ slid or flew (a simulation artefact or a gait no prototype could walk).
 
 from __future__ import annotations
 
-import gymnasium as gym
-import mujoco
-import numpy as np
 from collections import deque
 
+import mujoco
+import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import LengthServo, slew
+from origami_mj.envs._base import OrigamiEnv
 from origami_mj.envs._batch import InfoColumns, gather
-from origami_mj.envs._native import UNHEALTHY, NativeStepping
+from origami_mj.envs._native import UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
+from origami_mj.validation import check_count, check_positive, check_real
 
 
-class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
+class OneActuatorCrawlerEnv(OrigamiEnv):
+    """The base of the one-actuator crawler envs (see the module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 25}
     # the step count, the last commanded length (m) and the servo's setpoint (its length
     # offset from initial_length, m), per world (rows a vector env's worlds share, see
     # envs/_world_rows.py)
@@ -47,39 +50,30 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
     obs_dim = 0
     track_body: str | None = None
 
-    def _setup(self, frame_skip, episode_seconds, min_length, max_length,
+    def _setup(self, *, frame_skip, episode_seconds, min_length, max_length,
                forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
                camera_config=None, max_speed=0.024, max_force=5.0,
                speed_flag_factor=2.0, speed_window=1.0):
-        if int(frame_skip) != frame_skip or frame_skip < 1:
-            raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
-        if not 0 < min_length < max_length:
-            raise ValueError(f"min_length={min_length!r} is invalid: must be in "
-                             f"(0, max_length={max_length!r})")
-        if not episode_seconds > 0:
-            raise ValueError(f"episode_seconds={episode_seconds!r} is invalid: must be > 0")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or 'rgb_array'")
-        if not (np.isfinite(speed_flag_factor) and speed_flag_factor > 0):
-            raise ValueError(f"speed_flag_factor={speed_flag_factor!r} is invalid: must be > 0")
-        self.servo = LengthServo(float(max_speed), float(max_force))
+        """Check and keep the crawler env's arguments (after the subclass built its model)."""
+        self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
+                          width=width, height=height, camera_config=camera_config,
+                          forward_reward_weight=forward_reward_weight,
+                          ctrl_cost_weight=ctrl_cost_weight)
+        self.frame_skip = check_count("frame_skip", frame_skip, 1)
+        check_positive("max_length", max_length, unit="m")
+        check_real("min_length", min_length, 0.0, max_length, lo_open=True, hi_open=True,
+                   unit="m (0 < min_length < max_length)")
+        self.servo = LengthServo(check_positive("max_speed", max_speed, unit="m/s"),
+                                 check_positive("max_force", max_force, unit="N"))
         self.servo.apply_to(self.model)
-        self.speed_flag = float(speed_flag_factor) * self.servo.max_speed
-        if not (np.isfinite(speed_window) and speed_window > 0):
-            raise ValueError(f"speed_window={speed_window!r} is invalid: must be > 0 s")
-        self.frame_skip = int(frame_skip)
+        self.speed_flag = check_positive("speed_flag_factor", speed_flag_factor) * self.servo.max_speed
+        check_positive("speed_window", speed_window, unit="s")
         self.dt = self.frame_skip * self.model.opt.timestep
-        self.n_steps = int(round(episode_seconds / self.dt))
+        self.n_steps = self._episode_steps(episode_seconds, self.dt)
         self._window = max(1, int(round(speed_window / self.dt)))
         self._hist = deque(maxlen=self._window + 1)
-        self.forward_reward_weight = float(forward_reward_weight)
-        self.ctrl_cost_weight = float(ctrl_cost_weight)
         self.action_space = spaces.Box(min_length, max_length, (1,), dtype=np.float64)
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
-        self.render_mode = render_mode
-        self.width, self.height = int(width), int(height)
-        self.camera_config = dict(camera_config or {})
-        self._renderer = None
         self._k = 0
         self._prev = self.initial_length
         self._setpoint = 0.0  # the servo's length offset from initial_length, m
@@ -208,32 +202,10 @@ class OneActuatorCrawlerEnv(NativeStepping, gym.Env):
                 obs[ok] = cls._obs_batch([e for e, o in zip(envs, ok) if o], q[ok])
         return obs, forward + ctrl, terminated, truncated, info
 
-    def render(self):
-        if self.render_mode != "rgb_array":
-            return None
-        if self._renderer is None:
-            # a scene may draw from a twin with the same qpos layout (drawing-only parts)
-            self._render_model = getattr(self, "render_model", None) or self.model
-            self._render_data = (self.data if self._render_model is self.model
-                                 else mujoco.MjData(self._render_model))
-            self._renderer = mujoco.Renderer(self._render_model, self.height, self.width)
-            self._camera = mujoco.MjvCamera()
-            mujoco.mjv_defaultFreeCamera(self._render_model, self._camera)
-            for k, v in self.camera_config.items():
-                setattr(self._camera, k, v)
-        rm, rd = self._render_model, self._render_data
-        if rd is not self.data:
-            rd.qpos[:] = self.data.qpos
-            mujoco.mj_kinematics(rm, rd)
-        if self.track_body:
-            self._camera.lookat[:] = rd.xpos[rm.body(self.track_body).id]
-        self._renderer.update_scene(rd, camera=self._camera)
-        return self._renderer.render().copy()
+    def _frame_renderer(self):
+        from origami_mj.rendering.model_frames import ModelFrameRenderer
 
-    def close(self):
-        stepper = getattr(self, "_own_stepper", None)
-        if stepper is not None:
-            stepper.close()
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        # a scene may draw from a twin with the same qpos layout (drawing-only parts)
+        return ModelFrameRenderer(self.model, self.width, self.height, self.camera_config,
+                                  render_model=getattr(self, "render_model", None),
+                                  track_body=self.track_body)

@@ -60,12 +60,12 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     design: 'forward' (the Cycle-1 design) or 'backward' (the Cycle-2 design).
     frame_skip: simulator steps per env step (0.5 ms each: 40 ms by default).
     episode_seconds, min_length, max_length (m; None: from the design),
-    forward_reward_weight, ctrl_cost_weight, render_mode ('rgb_array'), width, height.
+    forward_reward_weight, ctrl_cost_weight, render_mode ('rgb_array' or 'human'), width, height.
     """
 
     obs_dim = 7
 
-    def __init__(self, design: str = "forward", frame_skip: int = 80,
+    def __init__(self, *, design: str = "forward", frame_skip: int = 80,
                  episode_seconds: float = 24.0, min_length: float | None = None,
                  max_length: float | None = None, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, render_mode: str | None = None,
@@ -78,8 +78,8 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
         self.crawler = design_crawler(design)
         self.model, self.data = self.crawler.model, self.crawler.data
         self.initial_length = self.crawler.initial_length
-        lo = self.crawler.min_length - 0.01 if min_length is None else float(min_length)
-        hi = self.crawler.max_length + 0.01 if max_length is None else float(max_length)
+        lo = self.crawler.min_length - 0.01 if min_length is None else min_length
+        hi = self.crawler.max_length + 0.01 if max_length is None else max_length
         m = self.model
         self._q = {n: m.joint(n).qposadr[0] for n in ("root_x", "segI_length", "segII_length")}
         self._v = [m.joint(n).dofadr[0] for n in ("segI_length", "segII_length")]
@@ -92,7 +92,10 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
         self._tail_q = int(self._q["root_x"])
         self._length_v = np.array(self._v)
         self._touch_groups = [np.array([a]) for a in self._touch]
-        self._setup(frame_skip, episode_seconds, lo, hi, forward_reward_weight,
-                    ctrl_cost_weight, render_mode, width, height, None, max_speed,
-                    max_force, speed_flag_factor, speed_window)
+        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds, min_length=lo,
+                    max_length=hi, forward_reward_weight=forward_reward_weight,
+                    ctrl_cost_weight=ctrl_cost_weight, render_mode=render_mode, width=width,
+                    height=height, camera_config=None, max_speed=max_speed,
+                    max_force=max_force, speed_flag_factor=speed_flag_factor,
+                    speed_window=speed_window)
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from origami_mj.envs._crawler import OneActuatorCrawlerEnv
 from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
+from origami_mj.validation import check_real
 
 
 class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
@@ -64,13 +65,13 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     frame_skip: simulator steps per env step (0.5 ms each by default: 40 ms per env step).
     episode_seconds, min_length, max_length (m), forward_reward_weight,
     ctrl_cost_weight, reset_noise_scale (m, on the tail position),
-    default_camera_config, render_mode ('rgb_array'), width, height.
+    default_camera_config, render_mode ('rgb_array' or 'human'), width, height.
     """
 
     obs_dim = 6
     track_body = "ring1"
 
-    def __init__(self, spec: KreslingModuleSpec | None = None, frame_skip: int = 80,
+    def __init__(self, *, spec: KreslingModuleSpec | None = None, frame_skip: int = 80,
                  episode_seconds: float = 20.0, min_length: float = 0.035,
                  max_length: float = 0.095, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, reset_noise_scale: float = 0.0,
@@ -85,7 +86,8 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                 dataclasses.replace(self.spec_module, drawing=True))
         self.data = mujoco.MjData(self.model)
         self.initial_length = float(sum(self.spec_module.lengths()))
-        self.reset_noise_scale = float(reset_noise_scale)
+        self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0,
+                                            unit="m")
         m = self.model
         self._seg_q = [m.joint(f"seg{k}_length").qposadr[0] for k in range(2)]
         self._seg_v = [m.joint(f"seg{k}_length").dofadr[0] for k in range(2)]
@@ -100,11 +102,15 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
         self._tail_q = int(self._tail)
         self._length_v = np.array(self._seg_v)
         self._touch_groups = [np.arange(s.start, s.stop) for s in self._touch]
-        self._setup(frame_skip, episode_seconds, min_length, max_length,
-                    forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
-                    {"azimuth": 120.0, "elevation": -25.0, "distance": 0.35,
-                     **(default_camera_config or {})}, max_speed, max_force,
-                    speed_flag_factor, speed_window)
+        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
+                    min_length=min_length, max_length=max_length,
+                    forward_reward_weight=forward_reward_weight,
+                    ctrl_cost_weight=ctrl_cost_weight, render_mode=render_mode, width=width,
+                    height=height,
+                    camera_config={"azimuth": 120.0, "elevation": -25.0, "distance": 0.35,
+                                   **(default_camera_config or {})},
+                    max_speed=max_speed, max_force=max_force,
+                    speed_flag_factor=speed_flag_factor, speed_window=speed_window)
 
     def _perturb(self) -> None:
         if self.reset_noise_scale > 0:

@@ -15,13 +15,13 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._batch import node_positions, stack
-from origami_mj.envs._ground_robot import GroundRobotEnv
+from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.robots.manipulator.robot import TRAJECTORIES, OrigamiManipulator
 
 TASKS = ("reach", "track")
 
 
-class OrigamiManipulatorEnv(GroundRobotEnv):
+class OrigamiManipulatorEnv(ReservoirRobotEnv):
     """Move the tip to a point (``task='reach'``) or along a path (``task='track'``).
 
     ## Action space
@@ -59,9 +59,7 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
     on every free vertex coordinate), max_strain, max_fold_rate, render_mode, width, height.
     """
 
-    rewards_travel = False  # the tip's distance to the target is the reward
-
-    def __init__(self, task: str = "reach", trajectory: str = "circle",
+    def __init__(self, *, task: str = "reach", trajectory: str = "circle",
                  size: float | None = None, target=None, reach_offset: float = 0.002,
                  frame_skip: int = 5, episode_seconds: float = 10.0,
                  action_limit: float = 2.0, distance_reward_weight: float = 1000.0,
@@ -92,11 +90,14 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
         if target.shape != (3,) or not np.all(np.isfinite(target)):
             raise ValueError(f"target={target!r} is invalid: must be 3 finite values, m")
         self.target = target
-        self.distance_reward_weight = float(distance_reward_weight)
-        self._setup(frame_skip, episode_seconds, action_limit, 0.0, ctrl_cost_weight,
-                    reset_noise_scale, max_strain, render_mode, width, height,
-                    {"azimuth": 60.0, "elevation": -15.0, **(default_camera_config or {})},
-                    max_fold_rate)
+        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
+                    action_limit=action_limit, ctrl_cost_weight=ctrl_cost_weight,
+                    distance_reward_weight=distance_reward_weight,
+                    reset_noise_scale=reset_noise_scale, max_strain=max_strain,
+                    render_mode=render_mode, width=width, height=height,
+                    camera_config={"azimuth": 60.0, "elevation": -15.0,
+                                   **(default_camera_config or {})},
+                    max_fold_rate=max_fold_rate)
         self.obs_dim = len(r.sensors) + 6
         # the tip's qpos addresses: three in a row for a free node, read as one slice
         q = r.sim._qadr[r.tip_node]
@@ -126,16 +127,9 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
                                self.current_target() - tip]).astype(np.float64)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
-        super(GroundRobotEnv, self).reset(seed=seed)
+        self._reset_robot(seed)
         r = self.robot
-        r.reset()
-        if self.reset_noise_scale > 0:
-            idx = r.built.node_qpos_address()[self._free]
-            r.data.qpos[idx] += self.np_random.uniform(-self.reset_noise_scale,
-                                                       self.reset_noise_scale, len(idx))
         mujoco.mj_forward(r.model, r.data)
-        self._k = 0
-        self._u = np.zeros(self.n_actuators)
         return self._obs(), {"tip": r.tip_position().tolist()}
 
     def step_fields(self) -> tuple:
@@ -145,7 +139,7 @@ class OrigamiManipulatorEnv(GroundRobotEnv):
     @classmethod
     def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):
         """Observations, the tip's distance to the target and its reward (the shared
-        divergence and control-cost parts are :meth:`GroundRobotEnv._finish_batch`'s)."""
+        divergence and control-cost parts are :meth:`ReservoirRobotEnv._finish_batch`'s)."""
         n = len(envs)
         dist = np.full(n, np.nan)
         reward = np.zeros(n)

@@ -13,6 +13,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.miura_crawler.robot import MiuraCrawler
+from origami_mj.validation import check_real
 
 
 class MiuraCrawlerEnv(GroundRobotEnv):
@@ -70,7 +71,7 @@ class MiuraCrawlerEnv(GroundRobotEnv):
 
     travel_axis = 1
 
-    def __init__(self, frame_skip: int = 5, episode_seconds: float = 20.0,
+    def __init__(self, *, frame_skip: int = 5, episode_seconds: float = 20.0,
                  action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
@@ -78,17 +79,17 @@ class MiuraCrawlerEnv(GroundRobotEnv):
                  max_fold_rate: float | None = None, target_heading: float | None = None,
                  **crawler_kwargs):
         self.robot = MiuraCrawler(**crawler_kwargs)
-        self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
-                    ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
-                    height, {"azimuth": 30.0, "elevation": -30.0,
-                             **(default_camera_config or {})}, max_fold_rate)
+        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
+                    action_limit=action_limit, forward_reward_weight=forward_reward_weight,
+                    ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
+                    max_strain=max_strain, render_mode=render_mode, width=width,
+                    height=height,
+                    camera_config={"azimuth": 30.0, "elevation": -30.0,
+                                   **(default_camera_config or {})},
+                    max_fold_rate=max_fold_rate)
         self.target_heading = None
         if target_heading is not None:
-            th = float(target_heading)
-            if not np.isfinite(th):
-                raise ValueError(f"target_heading={target_heading!r} is invalid: must be a "
-                                 "finite angle in rad (or None)")
-            self.target_heading = th
+            self.target_heading = check_real("target_heading", target_heading, unit="rad")
             box = self.action_space
             self.action_space = spaces.Box(np.r_[box.low, -1.0], np.r_[box.high, 1.0],
                                            dtype=np.float64)
@@ -100,17 +101,15 @@ class MiuraCrawlerEnv(GroundRobotEnv):
         """The body's heading, rad counter-clockwise from its initial direction (+y)."""
         return float(self.robot.body_yaw(self.robot.data.qpos)[0] - 0.5 * np.pi)
 
-    def _inputs(self, a):
-        if self.target_heading is None:
-            return a
-        self.robot.turn = float(a[-1])
-        return a[:-1]
-
     @classmethod
     def _inputs_batch(cls, envs, actions):
+        """With a target heading the action's last entry is the turn input: applied to
+        each world's robot and stripped from the feedback signals."""
         if envs[0].target_heading is None:  # the worlds of one env share its arguments
             return actions
-        return super()._inputs_batch(envs, actions)
+        for e, turn in zip(envs, actions[:, -1].tolist()):
+            e.robot.turn = float(turn)
+        return actions[:, :-1]
 
     @classmethod
     def _progress_batch(cls, envs, c0, c1):
@@ -120,15 +119,13 @@ class MiuraCrawlerEnv(GroundRobotEnv):
         th = e0.target_heading + 0.5 * np.pi  # from +x
         return (c1[:, 0] - c0[:, 0]) * np.cos(th) + (c1[:, 1] - c0[:, 1]) * np.sin(th)
 
-    def _extra_obs(self):
-        if self.target_heading is None:
-            return np.zeros(0)
-        err = self.target_heading - self.heading()
-        return np.array([np.sin(err), np.cos(err)])
-
     @classmethod
     def _extra_obs_batch(cls, envs):
-        return None if envs[0].target_heading is None else super()._extra_obs_batch(envs)
+        """(sin, cos) of each world's heading error, with a target heading."""
+        if envs[0].target_heading is None:
+            return None
+        err = np.array([e.target_heading - e.heading() for e in envs])
+        return np.stack([np.sin(err), np.cos(err)], axis=1)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         self.robot.turn = 0.0

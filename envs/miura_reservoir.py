@@ -19,19 +19,20 @@ from __future__ import annotations
 
 import math
 
-import gymnasium as gym
 import mujoco
 import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
+from origami_mj.envs._base import OrigamiEnv, check_max_strain
 from origami_mj.envs._batch import InfoColumns, hold_rows
-from origami_mj.envs._native import UNHEALTHY, NativeStepping
+from origami_mj.envs._native import UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.reservoir import tasks as task_lib
 from origami_mj.reservoir.reservoir import OrigamiReservoir
 from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.simulation import divergence
+from origami_mj.validation import check_count, check_positive, check_real, require
 
 # name -> (number of fed-back outputs, target function of time (T,) -> (T, k), has input)
 TASKS = {
@@ -43,7 +44,7 @@ TASKS = {
 DEFAULT_CAMERA_CONFIG = {"azimuth": 60.0, "elevation": -35.0, "zoom": 1.0}
 
 
-class MiuraReservoirEnv(NativeStepping, gym.Env):
+class MiuraReservoirEnv(OrigamiEnv):
     """Drive the origami reservoir's feedback creases toward a target signal.
 
     ## Action space
@@ -109,7 +110,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
     _u = WorldRow()
     _k = WorldRow(np.int64)
 
-    def __init__(self, task: str = "van_der_pol", rows: int = 9, cols: int = 9,
+    def __init__(self, *, task: str = "van_der_pol", rows: int = 9, cols: int = 9,
                  a: float = 0.016, b: float = 0.010, sector_deg: float = 50.0,
                  fold_deg: float = 60.0, layout_seed: int = 0, material: str = "appendix",
                  preset: str = "fast", timestep: float | None = None,
@@ -118,15 +119,13 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
                  feedback_margin: float = 0.2, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
                  max_fold_rate: float | None = None, max_strain: float = 0.5):
-        if task not in TASKS:
-            raise ValueError(f"task={task!r} is invalid: must be one of {tuple(TASKS)}")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode={render_mode!r} is invalid: must be None or one of "
-                             f"{self.metadata['render_modes']}")
-        if not episode_seconds > 0:
-            raise ValueError(f"episode_seconds={episode_seconds!r} is invalid: must be > 0")
-        if not reset_noise_scale >= 0:
-            raise ValueError(f"reset_noise_scale={reset_noise_scale!r} is invalid: must be >= 0")
+        require(task in TASKS, "task", task, f"one of {tuple(TASKS)}")
+        self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
+                          width=width, height=height,
+                          camera_config={**DEFAULT_CAMERA_CONFIG, **(default_camera_config or {})})
+        self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0,
+                                            unit="m")
+        self.max_strain = check_max_strain(max_strain)
         from origami_mj.patterns.miura import miura_ori
 
         pattern = (baseline_pattern() if (rows, cols, a, b, sector_deg, fold_deg) ==
@@ -140,8 +139,7 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         if frame_skip is not None:
             from origami_mj.mjcf.presets import PRESETS
 
-            if int(frame_skip) != frame_skip or frame_skip < 1:
-                raise ValueError(f"frame_skip={frame_skip!r} is invalid: must be an integer >= 1")
+            check_count("frame_skip", frame_skip, 1)
             sample_period = frame_skip * (timestep or PRESETS[preset]["timestep"])
         self.reservoir = OrigamiReservoir(pattern, n_feedback=n_out, seed=layout_seed,
                                           input_creases=[], preset=preset, timestep=timestep,
@@ -149,13 +147,12 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
                                           feedback_margin=feedback_margin)
         self.sample_period = self.reservoir.sample_period
         self.frame_skip = self.reservoir.steps_per_sample
-        self.n_steps = int(round(episode_seconds / self.sample_period))
+        self.n_steps = self._episode_steps(episode_seconds, self.sample_period)
         t = np.arange(self.n_steps + 1) * self.sample_period
         self.targets = np.asarray(self._target_fn(t), dtype=float).reshape(len(t), n_out)
         ranges = [(float(col.min()), float(col.max())) for col in self.targets.T]
         self.reservoir.set_feedback_weights(None, ranges)
         self.sim = self.reservoir.sim
-        self.reset_noise_scale = float(reset_noise_scale)
         self.action_space = spaces.Box(-5.0, 5.0, (n_out,), dtype=np.float64)
         n_s = len(self.reservoir.sensors)
         self.observation_space = spaces.Box(-np.inf, np.inf, (n_s,), dtype=np.float64)
@@ -166,17 +163,13 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         self.target_fold_rate = float(np.abs(np.diff(u, axis=0)).max() / self.sample_period)
         if max_fold_rate is None:
             max_fold_rate = 2.0 * self.target_fold_rate
-        self.fold_limit = FoldRateLimit(float(max_fold_rate))
-        self.max_strain = float(max_strain)
+        self.fold_limit = FoldRateLimit(check_positive("max_fold_rate", max_fold_rate,
+                                                       unit="rad/s"))
         # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
         self.sim.model.numeric("origami_max_strain").data[0] = self.max_strain
         # the plugin's divergence status in data.plugin_state (0: healthy)
         self._record = divergence.record_offset(self.sim.model)
         self._u = np.zeros(n_out)
-        self.render_mode = render_mode
-        self.width, self.height = int(width), int(height)
-        self.camera_config = {**DEFAULT_CAMERA_CONFIG, **(default_camera_config or {})}
-        self._renderer = None
         self._k = 0
 
     # -- gymnasium API ----------------------------------------------------------------
@@ -258,31 +251,9 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         # last physics step; after reset, of the reset state (reset runs mj_forward)
         return self.sim.data.sensordata[:len(self._sensor_idx)].astype(np.float64)
 
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self.render_mode == "human":
-            return self._render_human()
+    def _frame_renderer(self):
         from origami_mj.rendering.video import FrameRenderer
 
-        if self._renderer is None:
-            c = self.camera_config
-            self._renderer = FrameRenderer(self.sim.built, self.width, self.height,
-                                           azimuth=c["azimuth"], elevation=c["elevation"],
-                                           zoom=c["zoom"])
-        return self._renderer.render_qpos(self.sim.data.qpos)
-
-    def _render_human(self):
-        from origami_mj.rendering.video import launch_viewer
-
-        if self._renderer is None:
-            self._renderer = launch_viewer(self.sim.model, self.sim.data)  # no display: raises
-        self._renderer.sync()
-
-    def close(self):
-        stepper = getattr(self, "_own_stepper", None)
-        if stepper is not None:
-            stepper.close()
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        c = self.camera_config
+        return FrameRenderer(self.sim.built, self.width, self.height, azimuth=c["azimuth"],
+                             elevation=c["elevation"], zoom=c["zoom"])

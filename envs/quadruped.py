@@ -91,7 +91,7 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     travel_axis = 0
 
-    def __init__(self, frame_skip: int = 5, episode_seconds: float = 20.0,
+    def __init__(self, *, frame_skip: int = 5, episode_seconds: float = 20.0,
                  action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,
@@ -100,26 +100,28 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                  fall_tilt: float = 0.5, fall_forfeits_progress: bool = True,
                  **quadruped_kwargs):
         self.robot = OrigamiQuadruped(**quadruped_kwargs)
-        self._setup(frame_skip, episode_seconds, action_limit, forward_reward_weight,
-                    ctrl_cost_weight, reset_noise_scale, max_strain, render_mode, width,
-                    height, {"azimuth": 150.0, "elevation": -20.0,
-                             **(default_camera_config or {})}, max_fold_rate, fall_tilt,
-                    fall_forfeits_progress)
+        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
+                    action_limit=action_limit, forward_reward_weight=forward_reward_weight,
+                    ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
+                    max_strain=max_strain, render_mode=render_mode, width=width,
+                    height=height,
+                    camera_config={"azimuth": 150.0, "elevation": -20.0,
+                                   **(default_camera_config or {})},
+                    max_fold_rate=max_fold_rate, fall_tilt=fall_tilt,
+                    fall_forfeits_progress=fall_forfeits_progress)
         self.phase_observation = bool(phase_observation)
         if self.phase_observation:
             self.obs_dim += 2
             self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,),
                                                 dtype=np.float64)
 
-    def _extra_obs(self) -> np.ndarray:
-        if not self.phase_observation:
-            return np.zeros(0)
-        w = 2.0 * np.pi * self.robot.frequency * self.robot.data.time
-        return np.array([np.sin(w), np.cos(w)])
-
     @classmethod
     def _extra_obs_batch(cls, envs):
-        return super()._extra_obs_batch(envs) if envs[0].phase_observation else None
+        """The gait clock (sin, cos of the gait's phase) of each world, if observed."""
+        if not envs[0].phase_observation:  # the worlds of one env share its arguments
+            return None
+        w = np.array([2.0 * np.pi * e.robot.frequency * e.robot.data.time for e in envs])
+        return np.stack([np.sin(w), np.cos(w)], axis=1)
 
     def teacher_action(self):
         """The gait signals at the current time (teacher forcing)."""

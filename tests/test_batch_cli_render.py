@@ -7,12 +7,11 @@ import sys
 
 import mujoco
 import numpy as np
-import pytest
 
 from origami_mj.mjcf import build
 from origami_mj.simulation import LatticeSimulation, rollout_many
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, needs_gl, sheet
 
 
 def test_batch_rollout_equals_one_at_a_time():
@@ -57,17 +56,9 @@ def test_exported_mjcf_loads_after_import(tmp_path):
     assert np.all(np.isfinite(data.qpos))
 
 
-def _gl_available():
-    try:
-        from origami_mj.rendering import FrameRenderer
-        p = sheet(3, 3)
-        with FrameRenderer(build(p, driven_scene(p)), 32, 24):
-            return True
-    except Exception:  # noqa: BLE001
-        return False
 
 
-@pytest.mark.skipif(not _gl_available(), reason="no OpenGL (run ./run test for set-up)")
+@needs_gl
 def test_headless_render_gives_frames_of_the_requested_size(tmp_path):
     from origami_mj.rendering import FrameRenderer, write_video
 

@@ -15,7 +15,7 @@ from origami_mj.mjcf import ActuatedCreases, Scene, build
 from origami_mj.patterns import appendix_fixed_axes, miura_ori
 from origami_mj.simulation import DivergenceError, LatticeSimulation, rollout_many
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 
 def readme_sim(dt, integrator="Euler", **kw):

@@ -9,7 +9,7 @@ import pytest
 from origami_mj.mjcf import ActuatedCreases, Scene, build
 from origami_mj.simulation import LatticeSimulation
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 
 def test_folded_sheet_keeps_its_rest_shape():

@@ -4,6 +4,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
+from helpers import needs_gl
 
 ENV = "origami_mj.envs:origami_mj/MiuraReservoir-v0"
 SMALL = dict(rows=5, cols=5, episode_seconds=0.5)
@@ -60,12 +61,9 @@ def test_bad_arguments_name_themselves():
         gym.make(ENV, task="juggling", **SMALL)
 
 
-def _gl():
-    from test_batch_cli_render import _gl_available
-    return _gl_available()
 
 
-@pytest.mark.skipif(not _gl(), reason="no OpenGL")
+@needs_gl
 def test_render_gives_frames_of_the_requested_size():
     e = gym.make(ENV, render_mode="rgb_array", width=160, height=120, **SMALL)
     e.reset(seed=0)

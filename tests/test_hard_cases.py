@@ -8,7 +8,7 @@ import pytest
 from origami_mj.mjcf import build
 from origami_mj.simulation import DivergenceError, LatticeSimulation, numerical_warnings
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 
 def drive(p, scene, T, freq=5.0, amp=2.0):

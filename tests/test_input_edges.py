@@ -11,7 +11,7 @@ from origami_mj.mjcf import ActuatedCreases, Scene, build
 from origami_mj.patterns import arc_miura, kresling_segment, miura_ori
 from origami_mj.simulation import LatticeSimulation, rest_pattern, rollout_many
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 
 def test_check_every_zero_is_refused_not_a_hang():

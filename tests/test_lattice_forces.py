@@ -8,7 +8,7 @@ from origami_mj.mechanics.lattice import dihedral_angles, dihedral_gradients
 from origami_mj.mjcf import build
 from origami_mj.simulation import LatticeSimulation
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 
 def perturbed(pattern, rng, scale=3e-4):

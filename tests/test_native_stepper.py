@@ -50,7 +50,7 @@ def test_plugin_rebinds_models_with_the_same_config_but_not_their_masses():
     from origami_mj.mjcf import build
     from origami_mj.simulation import LatticeSimulation
 
-    from conftest import driven_scene, sheet
+    from helpers import driven_scene, sheet
 
     p = sheet(5, 5)
     scene = driven_scene(p, sensors=p.groups["fold"])

@@ -26,7 +26,7 @@ from origami_mj.patterns import kresling_segment, miura_ori
 from origami_mj.simulation import DivergenceError, LatticeSimulation, rest_pattern
 from origami_mj.validation import check_count, check_real
 
-from conftest import sheet
+from helpers import sheet
 
 FAST = settings(max_examples=int(os.environ.get("HYPOTHESIS_EXAMPLES", 25)), deadline=None,
                 derandomize=True,

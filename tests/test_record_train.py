@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 import pytest
+from helpers import needs_gl
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESERVOIR = "origami_mj/MiuraReservoir-v0"
@@ -15,12 +16,6 @@ SMALL = {RESERVOIR: dict(rows=5, cols=5, episode_seconds=0.05),
          CRAWLER: dict(episode_seconds=0.4)}
 
 
-def _gl():
-    from test_batch_cli_render import _gl_available
-    return _gl_available()
-
-
-needs_gl = pytest.mark.skipif(not _gl(), reason="no OpenGL (run ./run test for set-up)")
 
 
 def _read_frames(path):

@@ -17,19 +17,9 @@ from origami_mj.rendering.creases import ROLE_RGBA, bar_roles, role_counts
 from origami_mj.rendering.framing import check_size, fit_distance, parse_camera
 from origami_mj.rendering.style import PLAIN, RenderStyle
 from origami_mj.reservoir.sheet import baseline_pattern, baseline_scene
+from helpers import needs_gl as gl
 
 
-def _gl_available():
-    try:
-        from origami_mj.rendering import FrameRenderer
-        p = baseline_pattern(3, 3)
-        with FrameRenderer(build(p, baseline_scene(p, np.random.default_rng(0))), 16, 12):
-            return True
-    except Exception:  # noqa: BLE001
-        return False
-
-
-gl = pytest.mark.skipif(not _gl_available(), reason="no OpenGL (run ./run test for set-up)")
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,7 @@ import numpy as np
 from origami_mj.mjcf import ActuatedCreases, Scene, build
 from origami_mj.simulation import LatticeSimulation
 
-from conftest import sheet
+from helpers import sheet
 
 D = mujoco.mjtDisableBit
 

@@ -6,7 +6,7 @@ import pytest
 from origami_mj.mjcf import ActuatedCreases, Scene, build
 from origami_mj.simulation import LatticeSimulation, controls_from_function
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 
 @pytest.mark.parametrize("kwargs,name", [

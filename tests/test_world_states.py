@@ -11,7 +11,7 @@ from origami_mj.simulation.world_states import (WorldPool, addresses, gather, ge
                                           output_table, scatter, step_worlds)
 from origami_mj.mjcf import build
 
-from conftest import driven_scene, sheet
+from helpers import driven_scene, sheet
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 

@@ -16,6 +16,8 @@ import time
 
 import numpy as np
 
+from origami_mj.robots.posture import mean_normal_z
+
 __all__ = ["FAILED_FITNESS", "clamp_frequency", "closed_loop_checks", "evaluate_robot",
            "gait_rate"]
 
@@ -44,13 +46,6 @@ def clamp_frequency(robot, limit: float) -> float:
     return rate
 
 
-def _normal_z(robot) -> float:
-    x = robot.sim.node_positions()
-    f = robot.pattern.faces
-    n = np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]).sum(axis=0)
-    return float(n[2] / (np.linalg.norm(n) + 1e-300))
-
-
 def closed_loop_checks(robot, report: dict, cl, limit: float) -> dict:
     """The record of a closed loop ``cl`` (``report`` from the robot's ``experiment``):
     ``speed`` (m/s, the report's ``mean_speed``), the checked quantities, and ``failed``
@@ -64,7 +59,7 @@ def closed_loop_checks(robot, report: dict, cl, limit: float) -> dict:
     span = float(np.ptp(robot.pattern.nodes, axis=0).max())
     u = np.tanh(np.array([robot.actuator_controls(z) for z in cl.outputs])) * w
     cmd_rate = float(np.abs(np.diff(u, axis=0)).max() / robot.sample_period)
-    up = _normal_z(robot)
+    up = mean_normal_z(robot.sim.node_positions(), robot.pattern.faces)
     out = {"speed": report["mean_speed"], "displacement": report["displacement"],
            "frequency": robot.frequency, "feedback_weights": w.tolist(),
            "max_fold_rate": limit, "closed_loop_fold_rate": cmd_rate,

@@ -1,0 +1,125 @@
+"""The one base of every origami_mj environment: its checked common arguments, its native
+stepping, one rendering path and one way to close and to pickle.
+
+A concrete env derives from one of the family bases built on :class:`OrigamiEnv`
+(:class:`~origami_mj.envs._crawler.OneActuatorCrawlerEnv`,
+:class:`~origami_mj.envs._reservoir_robot_env.ReservoirRobotEnv` and its
+:class:`~origami_mj.envs._ground_robot.GroundRobotEnv`,
+:class:`~origami_mj.envs.miura_reservoir.MiuraReservoirEnv`), which give the batched
+step hooks of :class:`~origami_mj.envs._native.NativeStepping` (a single env is a batch
+of one world). What every env shares is here:
+
+* :meth:`OrigamiEnv._init_common` checks the arguments every env takes (episode length,
+  render mode and size, reward weights) through :mod:`origami_mj.validation`, so a bad
+  value is a ``ValueError`` naming the argument, its value and the valid range;
+* :meth:`OrigamiEnv.render` and :meth:`OrigamiEnv.close`: ``rgb_array`` frames from the
+  family's frame renderer (:meth:`OrigamiEnv._frame_renderer`) and ``human`` through
+  MuJoCo's passive viewer, for every env;
+* pickling: an env pickles as its constructor's keyword arguments and unpickles as a new
+  env made from them, not yet reset (Gymnasium's ``EzPickle`` semantics), so envs cross
+  process boundaries (``AsyncVectorEnv``, SB3's ``SubprocVecEnv``, Ray).
+"""
+
+from __future__ import annotations
+
+import functools
+
+import gymnasium as gym
+
+from origami_mj.envs._native import NativeStepping
+from origami_mj.validation import MAX_FRAME, check_count, check_positive, check_real, require
+
+__all__ = ["OrigamiEnv", "check_max_strain"]
+
+
+def check_max_strain(value) -> float:
+    """``max_strain``: a bar's |l/L0 - 1| past which the episode ends as diverged; > 0, or
+    ``math.inf`` to disable the bound."""
+    return check_positive("max_strain", value, allow_inf=True)
+
+
+class OrigamiEnv(NativeStepping, gym.Env):
+    """What every origami_mj env shares (see the module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
+
+    def __init_subclass__(cls, **kwargs):
+        """Record each env's constructor arguments (for pickling) as it is made."""
+        super().__init_subclass__(**kwargs)
+        if "__init__" not in cls.__dict__:
+            return
+        init = cls.__init__
+
+        @functools.wraps(init)
+        def recording_init(self, *args, **kw):
+            if not hasattr(self, "_init_kwargs"):  # the outermost class's arguments
+                require(not args, "positional arguments", args,
+                        "keyword arguments only (every env argument is keyword-only)")
+                self._init_kwargs = dict(kw)
+            init(self, *args, **kw)
+
+        cls.__init__ = recording_init
+
+    def __getstate__(self) -> dict:
+        return {"init_kwargs": self._init_kwargs}
+
+    def __setstate__(self, state: dict) -> None:
+        type(self).__init__(self, **state["init_kwargs"])
+
+    def _init_common(self, *, episode_seconds: float, render_mode: str | None, width: int,
+                     height: int, camera_config: dict | None = None,
+                     **weights: float) -> None:
+        """Check and keep the arguments every env has; ``weights``: the env's reward
+        weights by name (finite)."""
+        check_positive("episode_seconds", episode_seconds, unit="s")
+        modes = self.metadata["render_modes"]
+        require(render_mode is None or render_mode in modes, "render_mode", render_mode,
+                f"None or one of {modes}")
+        self.width = check_count("width", width, 1, MAX_FRAME)
+        self.height = check_count("height", height, 1, MAX_FRAME)
+        for name, w in weights.items():
+            setattr(self, name, check_real(name, w))
+        self.render_mode = render_mode
+        self.camera_config = dict(camera_config or {})
+        self._renderer = None
+        self._viewer = None
+
+    @staticmethod
+    def _episode_steps(episode_seconds: float, dt: float) -> int:
+        """Env steps in ``episode_seconds`` of ``dt`` s each (at least one)."""
+        return max(1, int(round(episode_seconds / dt)))
+
+    # -- rendering: one path for every env ---------------------------------------------
+    def _frame_renderer(self):
+        """A renderer with ``render_qpos(qpos) -> (h, w, 3) uint8`` and ``close()`` for
+        this env's ``rgb_array`` frames (made on the first :meth:`render`)."""
+        raise NotImplementedError
+
+    def render(self):
+        """``rgb_array``: the current frame, (height, width, 3) uint8; ``human``: sync
+        MuJoCo's passive viewer (needs a display); None without a render mode."""
+        if self.render_mode is None:
+            return None
+        model, data = self._world()
+        if self.render_mode == "human":
+            from origami_mj.rendering.video import launch_viewer
+
+            if self._viewer is None:
+                self._viewer = launch_viewer(model, data)  # no display: RenderError
+            self._viewer.sync()
+            return None
+        if self._renderer is None:
+            self._renderer = self._frame_renderer()
+        return self._renderer.render_qpos(data.qpos)
+
+    def close(self):
+        """Free the env's C threads, renderer and viewer (safe to call twice)."""
+        stepper = getattr(self, "_own_stepper", None)
+        if stepper is not None:
+            stepper.close()
+        for name in ("_renderer", "_viewer"):
+            thing = getattr(self, name, None)
+            if thing is not None:
+                thing.close()
+                setattr(self, name, None)
+

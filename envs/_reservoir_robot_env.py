@@ -1,0 +1,253 @@
+"""What the reservoir-driven robots' environments share (Miura crawler, quadruped, manipulator).
+
+A subclass builds ``self.robot`` (a :class:`~origami_mj.robots.reservoir_robot.
+ReservoirRobot`) and calls :meth:`ReservoirRobotEnv._setup`. The action is the feedback
+signals z, one per channel, held for ``frame_skip`` sample periods of the robot (10 ms
+each; anchors switch every period).
+
+Actuation: each channel's rest angles are phi0 + W tanh(z) (Eq. 5.12); the rest angle of
+every crease moves at most ``max_fold_rate`` rad/s
+(:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied once per sample period, the
+controller's update rate), and the crease moment is bounded because |W tanh(z)| <= |W|.
+The text has no prototype of these robots; the default rate is twice the peak rest-angle
+rate of the robot's own teacher gait (``gait_fold_rate``), an actuator sized for the gait
+with a 2x margin. The physics is stepped in C (:mod:`origami_mj.envs._native`), one
+chunk per sample period with the anchors' ``eq_active`` in the control vector (one chunk
+per env step for a robot without anchors); the anchors and the observation read the
+crease sensors of the period's last physics step (one timestep of sensor latency), so
+the single env and the vector env run the same code.
+
+The step's end (:meth:`ReservoirRobotEnv._finish_batch`) finds the worlds that diverged
+(a MuJoCo numerical warning, a non-finite state, or the plugin's per-step watch: a bar
+strained past ``max_strain``, a crease past the scene's ``max_excursion``;
+``info["diverged"]`` names the time and the worst crease and bar), charges the control
+cost ``ctrl_cost_weight * |a|^2`` and hands the rest to the task's
+:meth:`ReservoirRobotEnv._outcome_batch`: locomotion on the ground
+(:class:`~origami_mj.envs._ground_robot.GroundRobotEnv`) or the manipulator's reach.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
+from origami_mj.envs._base import OrigamiEnv, check_max_strain
+from origami_mj.envs._batch import InfoColumns, gather, hold_rows, node_positions
+from origami_mj.envs._native import CTRL_EQ, UNHEALTHY
+from origami_mj.envs._world_rows import WorldRow
+from origami_mj.robots.reservoir_robot import update_anchors
+from origami_mj.simulation import divergence, numerical_warnings
+from origami_mj.validation import check_count, check_positive, check_real
+
+
+class ReservoirRobotEnv(OrigamiEnv):
+    """The base of the reservoir-driven robots' envs (see the module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
+    # the actuators' rest-angle set-points (rad) and the step count, per world (rows a
+    # vector env's worlds share, see envs/_world_rows.py)
+    _u = WorldRow()
+    _k = WorldRow(np.int64)
+
+    def _setup(self, *, frame_skip, episode_seconds, action_limit, ctrl_cost_weight,
+               reset_noise_scale, max_strain, render_mode, width, height, camera_config,
+               max_fold_rate=None, **weights):
+        """Check and keep the arguments every reservoir robot's env has (``weights``:
+        the task's reward weights by name)."""
+        self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
+                          width=width, height=height, camera_config=camera_config,
+                          ctrl_cost_weight=ctrl_cost_weight, **weights)
+        self.frame_skip = check_count("frame_skip", frame_skip, 1)
+        check_positive("action_limit", action_limit)
+        self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0,
+                                            unit="m")
+        self.max_strain = check_max_strain(max_strain)
+        r = self.robot
+        # the limits act on the actuators (a robot may drive several per output, the
+        # crawler one per segment and half): the teacher gait's actuator controls
+        self.n_actuators = len(r.feedback_weights)
+        self.gait_fold_rate = gait_fold_rate(self._actuator_targets, r.feedback_weights,
+                                             1.0 / r.frequency)
+        if max_fold_rate is None:
+            max_fold_rate = 2.0 * self.gait_fold_rate
+        self.fold_limit = FoldRateLimit(check_positive("max_fold_rate", max_fold_rate,
+                                                       unit="rad/s"))
+        # one chunk per sample period where the anchors switch between periods; a robot
+        # without anchors has nothing to do between them: one chunk holds the whole step,
+        # one state round trip per world instead of frame_skip (the solver's warm start
+        # then carries over between periods instead of starting at zero: no difference
+        # without constraints, as in the manipulator)
+        self.n_chunks = self.frame_skip if r.anchors is not None else 1
+        self.control_spec = CTRL_EQ
+        self.dt = self.frame_skip * r.sample_period
+        self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
+        self.n_steps = self._episode_steps(episode_seconds, self.dt)
+        # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
+        r.model.numeric("origami_max_strain").data[0] = self.max_strain
+        # the plugin's divergence status in data.plugin_state (0: healthy)
+        self._record = divergence.record_offset(r.model)
+        self.action_space = spaces.Box(-float(action_limit), float(action_limit),
+                                       (r.n_channels,), dtype=np.float64)
+        self._k = 0
+        self._rest = r.rest_angles[r.sensors]
+        self._free = r.built.node_qpos_address() >= 0
+        self._u = np.zeros(self.n_actuators)
+
+    def _world(self):
+        return self.robot.model, self.robot.data
+
+    def _frame_renderer(self):
+        from origami_mj.rendering.video import FrameRenderer
+
+        # the camera tracks the body's centre
+        return FrameRenderer(self.robot.built, self.width, self.height, **self.camera_config)
+
+    def _reset_robot(self, seed) -> None:
+        """Reset the robot, displace its free vertices by the reset noise, zero the
+        episode's counters (the subclass finishes with ``mj_forward``)."""
+        gym.Env.reset(self, seed=seed)
+        r = self.robot
+        r.reset()
+        if self.reset_noise_scale > 0:
+            idx = r.built.node_qpos_address()[self._free]
+            r.data.qpos[idx] += self.np_random.uniform(-self.reset_noise_scale,
+                                                       self.reset_noise_scale, len(idx))
+        self._k = 0
+        self._u = np.zeros(self.n_actuators)
+
+    def _actuator_targets(self, t) -> np.ndarray:
+        """(T, actuators) controls of the robot's teacher signals at times ``t``."""
+        z = np.asarray(self.robot.targets(t), dtype=float)
+        return np.array([self.robot.actuator_controls(row) for row in z])
+
+    def step(self, action):
+        return self._native_step(action)
+
+    @classmethod
+    def _inputs_batch(cls, envs, actions: np.ndarray) -> np.ndarray:
+        """(n, channels) feedback signals of the worlds' checked actions (n, ...): the
+        actions themselves (an env with external inputs, e.g. a steering command, applies
+        those and strips them here)."""
+        return actions
+
+    # -- the step, batched over worlds (a single env is a batch of one) -----------------
+    def _health_fields(self) -> tuple:
+        """What every reservoir robot's step end reads: the plugin's divergence record,
+        the warning counters and the crease sensors."""
+        return (("plugin_state", self._record, self._record + 1), ("warning", 0, None),
+                ("sensordata", 0, len(self.robot.sensors)))
+
+    def step_fields(self) -> tuple:
+        return self._health_fields()
+
+    @classmethod
+    def _prepare_batch(cls, envs, step) -> None:
+        e0 = envs[0]
+        r0 = e0.robot
+        a = cls._inputs_batch(envs, step.actions)
+        # the whole step's rest-angle setpoints at once: the filter depends only on the
+        # command, not on the state
+        robots = step.memo("robots", lambda: [e.robot for e in envs])
+        act = type(r0).actuator_controls_batch(robots, a)
+        rows = step.rows("_u")
+        u = e0.fold_limit.setpoints(rows.get(), act, r0.feedback_weights,
+                                    r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
+        # the command itself where the limit did not bind (exact), else the limited one
+        z = np.where(u == np.tanh(act), act, to_ctrl(u))
+        step.a, step.z = a, z  # z: (frame_skip, n, k)
+        rows.set(u[-1])  # the filter's state, per world
+
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
+        e0 = envs[0]
+        every = len(run) == len(envs)
+        datas = step.datas if every else [step.datas[i] for i in run]
+        rows = np.concatenate([gather(datas, "ctrl"), gather(datas, "eq_active")], axis=1)
+        sps, na = e0.robot.steps_per_sample, e0.n_actuators
+        z = step.z if every else step.z[:, run]  # (frame_skip, len(run), k)
+        if e0.n_chunks == e0.frame_skip:  # chunk j is sample period j
+            rows[:, :na] = z[j]
+            return hold_rows(rows, sps)
+        # the whole step: each period's controls held for its physics steps
+        out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
+        out[:, :, :na] = np.repeat(z.transpose(1, 0, 2), sps, axis=1)
+        return out
+
+    @classmethod
+    def _after_chunk_batch(cls, envs, j: int, step) -> None:
+        if envs[0].robot.anchors is not None:
+            ok = step.ok
+            step.anchored = None  # the worlds' anchor states, where all were switched
+            if ok.all():
+                robots = step.memo("robots", lambda: [e.robot for e in envs])
+                sims = step.memo("sims", lambda: [r.sim for r in robots])
+                ns = len(robots[0].sensors)
+                x = node_positions(sims, step.datas, qpos=step.field("qpos"))
+                step.anchored = update_anchors(robots, step.field("sensordata", 0, ns), x)
+                return
+            robots = [e.robot for e, o in zip(envs, ok.tolist()) if o]
+            if robots:
+                ns = len(robots[0].sensors)
+                update_anchors(robots, gather([r.data for r in robots], "sensordata", 0, ns))
+
+    @classmethod
+    def _diverged_batch(cls, envs, step) -> np.ndarray:
+        """Per world, why its simulation diverged this step (None: healthy)."""
+        n = len(envs)
+        datas = step.datas
+        # a world whose chunks all ended ok has a finite state and sensors and raised no
+        # bad-value warning in them (checked in C for every world, envs/_native.py);
+        # here: the plugin's watch latched a trip, or a warning stands from before
+        rec = envs[0]._record
+        tripped = step.field("plugin_state", rec, rec + 1)[:, 0] != 0
+        warned = step.field("warning")[:, :, 1].any(axis=1)  # any warning at all
+        ok = step.ok
+        why = np.full(n, None, dtype=object)
+        for i in np.flatnonzero(~ok | tripped | warned).tolist():
+            e, d = envs[i], datas[i]
+            if not ok[i]:
+                why[i] = UNHEALTHY
+            elif numerical_warnings(d):
+                why[i] = "MuJoCo numerical warning (the state blew up); reduce the timestep"
+            elif tripped[i]:
+                why[i] = divergence.brief(e.robot.sim.divergence(), "lattice")
+        return why
+
+    @classmethod
+    def _finish_batch(cls, envs, step):
+        """The step's end for every world: divergence, the episode's end, the control cost
+        and the infos as columns; :meth:`_outcome_batch` (what a subclass changes) gives
+        the observations and the task's reward of the worlds that did not diverge."""
+        e0 = envs[0]
+        n = len(envs)
+        why = cls._diverged_batch(envs, step)
+        diverged = why != None  # noqa: E711 (elementwise on the object array)
+        ended_by = np.full(n, None, dtype=object)
+        ended_by[diverged] = "diverged"
+        obs = np.zeros((n, e0.obs_dim))
+        info = InfoColumns(n)
+        # the task's reward terms before and after the control cost (the sum's order)
+        first, last = cls._outcome_batch(envs, np.flatnonzero(~diverged), obs, ended_by, info,
+                                         step)
+        a = step.a
+        ctrl = -e0.ctrl_cost_weight * np.einsum("ij,ij->i", a, a)
+        reward = first + ctrl if last is None else first + ctrl + last
+        terminated = ended_by != None  # noqa: E711
+        info.add("terminated_by", ended_by, mask=terminated)
+        info.add("diverged", why, mask=diverged)
+        info.add("reward_ctrl", ctrl)
+        steps = step.rows("_k")
+        k = steps.get() + 1
+        steps.set(k)
+        truncated = (k >= e0.n_steps) & ~terminated
+        return obs, reward, terminated, truncated, info
+
+    @classmethod
+    def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):
+        """The task's part of the step's end for the worlds ``alive`` (indices of those
+        that did not diverge): observations into ``obs[alive]``, an episode end into
+        ``ended_by``, infos, and the reward terms (first, last) summed as
+        first + ctrl + last (last may be None)."""
+        raise NotImplementedError

@@ -1,0 +1,53 @@
+"""What several test files share: small sheets and scenes, and whether OpenGL renders here.
+
+Imported as a module (``from helpers import sheet``); pytest puts this folder on the path.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+
+import origami_mj  # noqa: F401  (registers the plugin)
+from origami_mj.mjcf import ActuatedCreases, Scene
+from origami_mj.patterns import appendix_fixed_axes, miura_ori
+
+
+def sheet(n=5, m=5, fold_deg=60.0, **kw):
+    """A small Table 5.1-like Miura sheet (a = 16 mm, b = 10 mm, sector 50 deg)."""
+    return miura_ori(n, m, a=0.016, b=0.010, sector_angle=math.radians(50),
+                     fold_angle=math.radians(fold_deg), **kw)
+
+
+def driven_scene(pattern, n_act=None, weight=0.5, seed=0, **kw):
+    """A scene with the appendix's fixed axes and a random sixth of the folds driven."""
+    rng = np.random.default_rng(seed)
+    folds = pattern.groups["fold"]
+    n_act = n_act or max(1, len(folds) // 6)
+    act = np.sort(rng.choice(folds, n_act, replace=False))
+    base = dict(fixed_axes=appendix_fixed_axes(pattern),
+                actuation=[ActuatedCreases("input", act, weight)], draw_facets=False)
+    base.update(kw)
+    return Scene(**base)
+
+
+@functools.lru_cache(maxsize=1)
+def gl_available() -> bool:
+    """Whether an OpenGL context can be made here (probed once per process)."""
+    try:
+        from origami_mj.mjcf.builder import build
+        from origami_mj.rendering import FrameRenderer
+
+        p = sheet(3, 3)
+        with FrameRenderer(build(p, driven_scene(p)), 16, 12):
+            return True
+    except Exception:  # noqa: BLE001 - any backend failure means no rendering here
+        return False
+
+
+#: skip a test that renders where no OpenGL context can be made
+needs_gl = pytest.mark.skipif("not __import__('helpers').gl_available()",
+                              reason="no OpenGL (run ./run test for set-up)")
