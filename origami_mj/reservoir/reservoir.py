@@ -27,13 +27,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import mujoco
 import numpy as np
 
 from origami_mj.mjcf.builder import build, lattice_parameters
-from origami_mj.mjcf.presets import EULER_FAMILY, apply_preset, input_sampling
+from origami_mj.mjcf.presets import apply_preset, input_sampling
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.patterns.miura import appendix_fixed_axes
+from origami_mj.simulation.closed_loop import SampleLoop
 from origami_mj.simulation.settle import rest_pattern, settle
 from origami_mj.simulation.simulator import (
     DivergenceError,
@@ -529,10 +529,8 @@ class OrigamiReservoir:
         produced, ``shadow`` the readout on the true angles, ``fed`` the feedback applied
         over [t_j, t_j + T_s), and the true sensor angles (None unless ``keep_states``).
 
-        Stepping: for the Euler family ``mj_step1`` (sensors at t_j), the readout, the new
-        ctrl, ``mj_passive`` redone (the plugin's rest angles phi0 + W tanh(ctrl) were
-        evaluated with the previous ctrl), ``mj_step2`` and k - 1 more steps; otherwise a
-        block of k steps and ``mj_forward``.
+        Stepping: :class:`~origami_mj.simulation.closed_loop.SampleLoop` (the readout sees
+        the sensors at t_j; the period's steps hold the new ctrl).
         """
         if self.readout is None:
             raise RuntimeError("the reservoir is not trained: call train() first")
@@ -542,7 +540,7 @@ class OrigamiReservoir:
         width = len(self.sensors) * (2 if keep_states else 1) + 3 * self.readout.weights.shape[1]
         check_memory(f"a closed loop of {n} samples", 8.0 * n * width)
         sim = self.sim
-        m, d = sim.model, sim.data
+        d = sim.data
         k = self.steps_per_sample
         W = self.readout.weights
         w0, w1 = W[0], W[1:]
@@ -571,13 +569,8 @@ class OrigamiReservoir:
         fed = np.empty((n, nfb))
         states = np.empty((n, ns)) if keep_states else None
         buf = sbuf = None  # delayed states [phi(j), ..., phi(j-tau)]: as seen / true
-        split = self._scene.integrator in EULER_FAMILY
-        if not split:
-            mujoco.mj_forward(m, d)
-        good = sim.get_state()
-        for j in range(n):
-            if split:
-                mujoco.mj_step1(m, d)
+        loop = SampleLoop(sim, k, check_every)
+        for j in loop.periods(n):
             phi = d.sensordata[:ns].copy()
             seen = phi * keep if fail[j] else phi
             if tau:
@@ -593,28 +586,13 @@ class OrigamiReservoir:
             if states is not None:
                 states[j] = phi
             if not (np.all(np.isfinite(z)) and np.all(np.abs(z) <= max_output)):
-                sim.set_state(good)
-                raise DivergenceError(
+                raise loop.stop(DivergenceError(
                     f"closed loop diverged at t = {times[j]:.6g} s: output {z.tolist()} "
-                    f"left |z| <= {max_output:g}", float(times[j]), None)
+                    f"left |z| <= {max_output:g}", float(times[j]), None))
             zf = np.zeros(nfb) if fail[j] else z[:nfb]
             fed[j] = zf
             if nfb:
                 d.ctrl[fb] = zf
             if u is not None:
                 d.ctrl[ic] = u[j]
-            if split:
-                # so this step sees z*(t_j), as the teacher forcing's first step sees z(t_j)
-                mujoco.mj_passive(m, d)
-                mujoco.mj_step2(m, d)
-                if k > 1:
-                    mujoco.mj_step(m, d, k - 1)
-            else:
-                mujoco.mj_step(m, d, k)
-                mujoco.mj_forward(m, d)
-            if (j + 1) % check_every == 0:
-                sim._check(good)  # raises DivergenceError (state restored) on blow-up
-                good = sim.get_state()
-        if split:
-            mujoco.mj_forward(m, d)
         return times, outputs, shadow, fed, states

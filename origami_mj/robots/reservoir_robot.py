@@ -36,7 +36,6 @@ import math
 import time
 from dataclasses import dataclass, field
 
-import mujoco
 import numpy as np
 
 from origami_mj.mjcf.builder import build
@@ -44,6 +43,7 @@ from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.reservoir.readout import LinearReadout
 from origami_mj.reservoir.reservoir import check_stiffness_range, feedback_weight
 from origami_mj.simulation.world_states import gather, scatter
+from origami_mj.simulation.closed_loop import SampleLoop
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation, node_positions_of
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
@@ -420,14 +420,12 @@ class ReservoirRobot:
         min_height = np.empty(n)
         anodes = None if self.anchors is None else self.anchors.nodes
         qpos, qtime = [], []
-        good = sim.get_state()
         t0 = time.perf_counter()
-        for j in range(n):
+        loop = SampleLoop(sim, self.steps_per_sample, check_every)
+        before = None if force is None else (lambda j: force(times[j], self))
+        for j in loop.periods(n, before=before, after=self._after_sample, final="check"):
             if switch and j in switch:
                 W = np.asarray(switch[j], dtype=float)
-            if force is not None:
-                force(times[j], self)
-            mujoco.mj_step1(m, d)
             phi = d.sensordata[:ns].copy()
             states[j] = phi
             x = self.sim.node_positions()
@@ -439,20 +437,15 @@ class ReservoirRobot:
                 shadow[j] = (W[0] + phi @ W[1:])[:nch]
             z = shadow[j] if closed_loop else targets[j, :nch]
             if not (np.all(np.isfinite(z)) and np.all(np.abs(z) <= max_output)):
-                sim.set_state(good)
-                raise DivergenceError(f"closed loop diverged at t = {times[j]:.6g} s: output "
-                                      f"{z.tolist()} left |z| <= {max_output:g}",
-                                      float(times[j]), None)
+                raise loop.stop(DivergenceError(
+                    f"closed loop diverged at t = {times[j]:.6g} s: output {z.tolist()} "
+                    f"left |z| <= {max_output:g}", float(times[j]), None))
             outputs[j] = z
             if record_every and j % record_every == 0:
                 qpos.append(d.qpos.copy())
                 qtime.append(times[j])
-            self._finish_sample(z, phi, x)
+            self._set_sample_controls(z, phi, x)
             anchored[j] = self._anchor_state
-            if (j + 1) % check_every == 0:
-                sim._check(good)
-                good = sim.get_state()
-        sim._check(good)
         return RobotRun(time=times, outputs=outputs, readout=shadow,
                         targets=None if closed_loop else targets, states=states, com=com,
                         anchored=anchored, anchor_pos=anchor_pos, min_height=min_height,
@@ -463,14 +456,13 @@ class ReservoirRobot:
         """Hold the channel signals ``z`` for ``n`` sample periods (anchors switched every
         period); returns the sensor angles at the last period's start. No divergence
         check: callers check ``data.warning`` / finiteness (the environments do)."""
-        m, d = self.model, self.data
         ns = len(self.sensors)
         z = np.asarray(z, dtype=float).reshape(-1)
         phi = None
-        for _ in range(int(n)):
-            mujoco.mj_step1(m, d)
-            phi = d.sensordata[:ns].copy()
-            self._finish_sample(z, phi)
+        loop = SampleLoop(self.sim, self.steps_per_sample, check_every=None)
+        for _ in loop.periods(int(n), after=self._after_sample, final=None):
+            phi = self.data.sensordata[:ns].copy()
+            self._set_sample_controls(z, phi)
         return phi
 
     def actuator_controls(self, z) -> np.ndarray:
@@ -489,18 +481,16 @@ class ReservoirRobot:
         return np.array([np.asarray(r.actuator_controls(x), dtype=float)
                          for r, x in zip(robots, z)])
 
-    def _finish_sample(self, z, phi, x=None) -> None:
-        """The rest of a sample period after ``mj_step1``: the new controls, the anchors,
-        ``mj_passive`` redone (the plugin's rest angles changed with ctrl), ``mj_step2``
-        and the period's remaining steps."""
-        m, d = self.model, self.data
+    def _set_sample_controls(self, z, phi, x=None) -> None:
+        """A sample period's controls for the outputs ``z`` and its anchors' states from
+        the sensors ``phi`` (and node positions ``x``) at its start, which the
+        :class:`~origami_mj.simulation.closed_loop.SampleLoop` then holds."""
         u = self.actuator_controls(z)
-        d.ctrl[:len(u)] = u
+        self.data.ctrl[:len(u)] = u
         self._update_anchors(phi, x)
-        mujoco.mj_passive(m, d)
-        mujoco.mj_step2(m, d)
-        if self.steps_per_sample > 1:
-            mujoco.mj_step(m, d, self.steps_per_sample - 1)
+
+    def _after_sample(self, j: int) -> None:
+        """After sample period j's steps (a robot that logs its state then overrides it)."""
 
     def train(self, target_fn, seconds: float = 100.0, washout: float = 15.0,
               noise: float = 1e-3, ridge: float = 0.0, record_every: int = 0,

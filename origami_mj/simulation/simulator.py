@@ -266,7 +266,7 @@ class LatticeSimulation:
             chunk = min(left, self.check_every)
             good = self.get_state()
             mujoco.mj_step(self.model, self.data, chunk)
-            self._check(good, earlier)
+            self.check_health(good, earlier)
             earlier = good
             left -= chunk
 
@@ -397,7 +397,7 @@ class LatticeSimulation:
         # unwrap along time from the continuous angles at the start of the run
         return np.unwrap(np.vstack([reference[None], raw]), axis=0)[1:]
 
-    def _check(self, good_state: np.ndarray, earlier: np.ndarray | None = None) -> None:
+    def check_health(self, good_state: np.ndarray, earlier: np.ndarray | None = None) -> None:
         """Raise DivergenceError (state restored to ``good_state``) if the plugin's watch
         tripped, MuJoCo warned or the state is not finite.
 

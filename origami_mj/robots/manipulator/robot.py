@@ -216,11 +216,11 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
         """The ``tip`` site's position, m (from the current qpos)."""
         return self.sim.node_positions()[self.tip_node]
 
-    def _finish_sample(self, z, phi, x=None) -> None:
-        if self._tip_log is not None:
+    def _set_sample_controls(self, z, phi, x=None) -> None:
+        if self._tip_log is not None:  # the tip at the sample's start
             xt = self.sim.node_positions()[self.tip_node] if x is None else x[self.tip_node]
             self._tip_log.append(xt.copy())
-        super()._finish_sample(z, phi, x)
+        super()._set_sample_controls(z, phi, x)
 
     def run(self, n, *args, **kwargs) -> RobotRun:
         """:meth:`ReservoirRobot.run`, with the tip's positions (T, 3), m, at each sample's

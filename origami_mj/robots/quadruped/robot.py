@@ -380,8 +380,7 @@ class OrigamiQuadruped(ReservoirRobot):
             return self.targets(t, gait) * np.atleast_1d(env)[:, None]
         return f
 
-    def _finish_sample(self, z, phi, x=None) -> None:
-        super()._finish_sample(z, phi, x)
+    def _after_sample(self, j: int) -> None:
         if self._track is not None:
             # after the sample's steps: the heading and the body's clearance it ended with
             xs = self.sim.node_positions()
