@@ -25,7 +25,6 @@ its own outputs (tested to 1e-12 rad).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -45,122 +44,17 @@ from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_indices, check_memory, check_positive,
                                    check_real)
 
+from origami_mj.simulation.batch import run_steps
+
+from .feedback import check_stiffness_range, feedback_weight
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
+from .results import ClosedLoopResult, TrainResult
 from .sheet import baseline_pattern
 
 __all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight",
            "run_steps"]
 
 TWO_PI = 2.0 * math.pi
-
-
-def run_steps(steps):
-    """Drive a generator of ``(LatticeSimulation, controls)`` requests (such as
-    :meth:`OrigamiReservoir.teacher_forcing`) to its end, each request through
-    ``sim.run(controls)`` (its exception thrown back in); returns the generator's value."""
-    reply, error = None, None
-    while True:
-        try:
-            sim, ctrl = steps.throw(error) if error is not None else steps.send(reply)
-        except StopIteration as stop:
-            return stop.value
-        try:
-            reply, error = sim.run(ctrl), None
-        except Exception as exc:  # noqa: BLE001  (raised where sim.run was called)
-            reply, error = None, exc
-
-
-def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
-                    keep_in_range: bool = False) -> float:
-    """One feedback weight W_fb (rad, > 0) for a group of creases with these rest angles.
-
-    Appendix C.2's rule, given the target's range (zmin, zmax): a crease whose rest angle
-    phi0 is above pi gets w = (2 pi - margin - phi0) / tanh(zmax) (it reaches 2 pi - margin
-    at z = zmax), one below pi gets w = (margin - phi0) / tanh(zmin), and the group uses
-    the mean. The mean keeps the *average* crease within [margin, 2 pi - margin] over the
-    target's range; creases whose phi0 is nearer 0 or 2 pi than average go further (on the
-    9x9 baseline sheet at 60 deg, to about -0.06 rad and 2 pi + 0.08 rad at the target's
-    extremes). The lattice plugin measures unwrapped crease angles, so a rest angle just
-    past 0 or 2 pi is a strong push to fold flat, not a discontinuity.
-
-    ``keep_in_range=True`` caps the weight at min over the group of
-    min(phi0, 2 pi - phi0) - margin, so every rest angle phi0 + W tanh(z) stays within
-    [margin, 2 pi - margin] for every z. That is not C.2's rule, and it costs the closed
-    loop: on the baseline sheet it cuts the weight from ~1.5 to 0.86 rad and raises the
-    quadratic limit cycle's MSE about 5x (BENCHMARKS.md). Without ``z_range`` the cap is
-    returned either way. The weight is always below pi (Scene's limit on |W|).
-    """
-    phi0 = np.asarray(rest_angles, dtype=float).ravel()
-    if phi0.size == 0:
-        raise ValueError("rest_angles is empty: a feedback group needs creases")
-    if not np.all((phi0 > 0) & (phi0 < TWO_PI)):
-        raise ValueError("rest_angles is invalid: must lie in (0, 2 pi)")
-    if not np.isfinite(margin) or margin < 0:
-        raise ValueError(f"margin={margin!r} is invalid: must be >= 0 and finite")
-    cap = float(np.min(np.minimum(phi0, TWO_PI - phi0)) - margin)
-    cap = min(cap, math.pi - 1e-9)  # Scene's |W| < pi
-    if cap <= 0:
-        raise ValueError(f"margin={margin!r} is invalid: a rest angle is within the margin "
-                         "of 0 or 2 pi, no positive weight keeps it in range")
-    if z_range is None:
-        return cap
-    zmin, zmax = (float(v) for v in z_range)
-    if not (np.isfinite(zmin) and np.isfinite(zmax)) or zmin >= zmax:
-        raise ValueError(f"z_range={z_range!r} is invalid: must be finite (zmin, zmax), zmin < zmax")
-    w = []
-    for p in phi0:
-        if p > math.pi and zmax > 0:
-            w.append((TWO_PI - margin - p) / math.tanh(zmax))
-        elif p < math.pi and zmin < 0:
-            w.append((margin - p) / math.tanh(zmin))
-    if not w:
-        return cap
-    return float(min(np.mean(w), cap if keep_in_range else math.pi - 1e-9))
-
-
-def check_stiffness_range(k_range) -> tuple[float, float]:
-    try:
-        lo, hi = (float(v) for v in k_range)
-    except (TypeError, ValueError):
-        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be (lo, hi) with "
-                         "0 < lo <= hi, appendix units") from None
-    if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo <= hi):
-        raise ValueError(f"crease_k_range={k_range!r} is invalid: must be (lo, hi) with "
-                         "0 < lo <= hi, appendix units")
-    return lo, hi
-
-
-@dataclass
-class TrainResult:
-    """Teacher-forced training of a readout (SI units, angles in rad)."""
-
-    time: np.ndarray            # (T,) s, sample times
-    states: np.ndarray          # (T, N_s) sensor crease angles, noise-free
-    targets: np.ndarray         # (T, k)
-    outputs: np.ndarray         # (T, k) readout on the noise-free states
-    train: slice                # rows used for the fit
-    test: slice                 # rows held out
-    mse_train: np.ndarray       # (k,)
-    mse_test: np.ndarray        # (k,)
-    nmse_test: np.ndarray       # (k,)
-    mse_test_combined: float    # 2-norm over the outputs' test MSEs
-    readout: LinearReadout = field(repr=False)
-
-    def summary(self) -> dict:
-        return {"mse_train": self.mse_train.tolist(), "mse_test": self.mse_test.tolist(),
-                "nmse_test": self.nmse_test.tolist(),
-                "mse_test_combined": self.mse_test_combined,
-                "n_train": int(self.train.stop - self.train.start),
-                "n_test": int(self.test.stop - self.test.start)}
-
-
-@dataclass
-class ClosedLoopResult:
-    """A closed-loop run: the readout's outputs fed back every sample period."""
-
-    time: np.ndarray     # (T,) s, sample instants
-    outputs: np.ndarray  # (T, k) z*(t_j)
-    states: np.ndarray   # (T, N_s) crease angles at t_j
 
 
 class OrigamiReservoir:

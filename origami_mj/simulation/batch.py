@@ -90,3 +90,19 @@ def _raise_on_divergence(models, state: np.ndarray) -> None:
             reason=t.reason)
     raise DivergenceError(f"batch rows {bad} diverged (non-finite state): reduce the timestep",
                           0.0, None, reason="non-finite state")
+
+
+def run_steps(steps):
+    """Drive a generator of ``(LatticeSimulation, controls)`` requests (such as
+    :meth:`~origami_mj.reservoir.reservoir.OrigamiReservoir.teacher_forcing`) to its end, each request through
+    ``sim.run(controls)`` (its exception thrown back in); returns the generator's value."""
+    reply, error = None, None
+    while True:
+        try:
+            sim, ctrl = steps.throw(error) if error is not None else steps.send(reply)
+        except StopIteration as stop:
+            return stop.value
+        try:
+            reply, error = sim.run(ctrl), None
+        except Exception as exc:  # noqa: BLE001  (raised where sim.run was called)
+            reply, error = None, exc
