@@ -57,7 +57,7 @@ import numpy as np
 
 from origami_mj.validation import check_angle, check_length, check_pattern_size
 
-from origami_mj.patterns.arc_miura import check_arc_miura_params, arc_miura, arc_miura_cell, arc_miura_flat_nodes
+from origami_mj.patterns.arc_miura import check_arc_miura_params, arc_miura, arc_miura_flat_nodes
 from origami_mj.patterns.pattern import FACET, FOLD, CreasePattern, build_topology, require
 
 

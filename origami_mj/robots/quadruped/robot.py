@@ -47,12 +47,10 @@ import time
 
 import numpy as np
 
-from origami_mj.mjcf.scene import EARTH_GRAVITY
 from origami_mj.reservoir.readout import mse
 from origami_mj.validation import check_positive
 
 from origami_mj.robots.reservoir_robot import (
-    ROBOT_PRESETS,
     AnchorSet,
     FeedbackChannel,
     ReservoirRobot,
@@ -61,84 +59,11 @@ from origami_mj.robots.reservoir_robot import (
     phase_lags,
 )
 
-__all__ = ["DESIGNS", "GAITS", "TEXT_LEG_ORDER", "OrigamiQuadruped", "gait_signals", "lift_signals"]
+from .designs import DESIGNS, PAPER_NODE_MASS
+from .gaits import GAITS, TEXT_LEG_ORDER, expected_lags, gait_signals, lift_signals
 
-TEXT_LEG_ORDER = (1, 3, 2, 4)
-"""Which of our legs (1 FL, 2 FR, 3 RL, 4 RR) carries the text's x_1 .. x_4. The text does
-not number its legs. Reading x_1..x_4 as front-left, rear-left, front-right, rear-right is
-the one order in which Eq. 5.22 is a trot (diagonal pairs in phase) *and* Eq. 5.23 a bound
-(front pair, then rear pair); Eq. 5.21 is then the lateral-sequence walk (FL, RL, FR, RR a
-quarter cycle apart). Read as FL, FR, RL, RR (before 2026-12-17 here) Eq. 5.23 is a pace:
-left pair against right pair, which yaws the walking robot ~40 deg in 20 s."""
-
-_TEXT_OFFSETS = {
-    "walk": (0.0, 1.5 * math.pi, math.pi, 0.5 * math.pi),   # Eq. 5.21
-    "trot": (0.0, math.pi, math.pi, 0.0),                   # Eq. 5.22
-    "bound": (0.0, math.pi, 0.0, math.pi),                  # Eq. 5.23
-}
-GAITS = {g: tuple(off[TEXT_LEG_ORDER.index(k)] for k in (1, 2, 3, 4))
-         for g, off in _TEXT_OFFSETS.items()}
-"""Phase offsets of our legs 1-4 (FL, FR, RL, RR) in Eqs. 5.21-5.23 (rad):
-x_k = sin(2 pi f t + offset_k), the text's x_j mapped by :data:`TEXT_LEG_ORDER`."""
-
-
-def gait_signals(gait: str, t, frequency: float = 1.0) -> np.ndarray:
-    """(T, 4) leg signals of ``gait`` at times ``t`` (s)."""
-    if gait not in GAITS:
-        raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
-    t = np.asarray(t, dtype=float)
-    w = 2.0 * math.pi * frequency
-    return np.column_stack([np.sin(w * t + p) for p in GAITS[gait]])
-
-
-def lift_signals(gait: str, t, frequency: float = 1.0,
-                 lift_phase: float = -0.5 * math.pi) -> np.ndarray:
-    """(T, 4) lift-group signals of legs 1-4: each leg's swing signal shifted by
-    ``-lift_phase`` (front legs 1, 2) or ``+lift_phase`` (rear legs 3, 4), rad. The shift
-    flips front to back because the rear legs are the front legs mirrored in x: the same
-    swing signal moves their feet the other way along x."""
-    if gait not in GAITS:
-        raise ValueError(f"gait={gait!r} is invalid: must be one of {tuple(GAITS)}")
-    t = np.asarray(t, dtype=float)
-    w = 2.0 * math.pi * frequency
-    return np.column_stack([np.sin(w * t + p + (-1.0 if k < 2 else 1.0) * lift_phase)
-                            for k, p in enumerate(GAITS[gait])])
-
-
-PAPER_NODE_MASS = 1e-5
-"""kg per vertex of the walking design (10 mg; 1.8 g for the 180 vertices: the weight of a
-card robot of this size, ~0.014 m^2 of 130 g/m^2 card)."""
-
-DESIGNS = {
-    "walking": {"leg_creases": "swing_lift", "frequency": 1.5, "feedback_weights": 1.0,
-                "lift_weight": 0.5, "lift_phase": 0.25 * math.pi,
-                "node_mass": PAPER_NODE_MASS, "gravity": EARTH_GRAVITY,
-                "presets": {"fast": 1.25e-4, "balanced": 1e-4, "reference": 5e-5},
-                "crease_k_range": None,
-                "timestep": 1.25e-4, "train_seconds": 20.0, "train_noise": 1e-2},
-    "text": {"leg_creases": "hip", "frequency": 1.0, "feedback_weights": 0.5,
-             "lift_weight": None, "lift_phase": None, "node_mass": None, "gravity": None,
-             "presets": ROBOT_PRESETS, "timestep": 1e-3, "train_seconds": 120.0,
-             "train_noise": 1e-3,
-             "crease_k_range": (0.005, 0.5)},
-}
-"""The quadruped's designs: feedback crease groups per leg, gait frequency (Hz), feedback
-weights W (rad) of the swing and lift groups, the lift signal's phase (rad), the vertex
-mass (kg; None: the appendix material's 10 g) and gravity (m/s^2; None: the appendix's),
-the timestep (s) and its presets, the teacher-forcing time (s) the CLI uses and its
-state noise (rad; 1e-2 for the walking design: at the text's 1e-3 its closed loop ran
-0.7 % fast, 1.511 Hz, and its phase-aligned MSE per 30 s was 0.09 against 0.011), and the
-fold creases' stiffness draw (None: Table 5.1's uniform k_b, so the robot is mirror
-symmetric left/right and a symmetric gait walks straight; C.1's random draw turned the
-walking bound by -36 deg in 20 s). See the
-module docstring; the levers' contributions are measured in BENCHMARKS.md ("Quadruped
-walking")."""
-
-
-def expected_lags(gait: str) -> np.ndarray:
-    """Lags of legs 2-4 behind leg 1 in ``gait`` (rad in (-pi, pi], positive = trails)."""
-    return np.angle(np.exp(-1j * np.array(GAITS[gait][1:])))
-
+__all__ = ["DESIGNS", "GAITS", "PAPER_NODE_MASS", "TEXT_LEG_ORDER", "OrigamiQuadruped",
+           "expected_lags", "gait_signals", "lift_signals"]
 
 class OrigamiQuadruped(ReservoirRobot):
     """The Section 5.6.2 quadruped.
