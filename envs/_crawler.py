@@ -31,7 +31,8 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import LengthServo, slew
 from origami_mj.envs._base import OrigamiEnv
-from origami_mj.envs._batch import InfoColumns, gather
+from origami_mj.envs._info_columns import InfoColumns
+from origami_mj.simulation.world_states import gather
 from origami_mj.envs._native import UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.validation import check_count, check_positive, check_real

@@ -22,9 +22,11 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._batch import gather, node_positions, node_velocities, stack
+from origami_mj.envs._info_columns import stack
 from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.envs._world_rows import WorldRow
+from origami_mj.simulation.simulator import node_positions_of, node_velocities_of
+from origami_mj.simulation.world_states import gather
 from origami_mj.robots.posture import mean_normal_z
 from origami_mj.validation import check_real
 
@@ -76,9 +78,9 @@ class GroundRobotEnv(ReservoirRobotEnv):
         datas = [s.data for s in sims] if datas is None else datas
         if phi is None:
             phi = gather(datas, "sensordata", 0, len(r0.sensors))
-        v = np.matmul(r0._masses, node_velocities(sims, datas, qvel)) / r0._masses.sum()
+        v = np.matmul(r0._masses, node_velocities_of(sims, datas, qvel)) / r0._masses.sum()
         # kept apart from the observation: a subclass's extra entries come after it
-        x = node_positions(sims, datas) if x is None else x
+        x = node_positions_of(sims, datas) if x is None else x
         upright = e0._up0 * mean_normal_z(x, e0._faces)
         if anchored is None:
             anchored = stack([e.robot._anchor_state for e in envs])
@@ -129,7 +131,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
         if at hand; ``datas``: the worlds' data list, if at hand)."""
         r0 = envs[0].robot
         if x is None:
-            x = node_positions([e.robot.sim for e in envs], datas)
+            x = node_positions_of([e.robot.sim for e in envs], datas)
         return np.matmul(r0._masses, x) / r0._masses.sum()
 
     @classmethod
@@ -153,7 +155,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
             ns = len(e0.robot.sensors)
             q, qv, phi = (step.field(*f)[alive] for f in
                           (("qpos", 0, None), ("qvel", 0, None), ("sensordata", 0, ns)))
-            x = node_positions(sims, datas, qpos=q)
+            x = node_positions_of(sims, datas, qpos=q)
             c1 = cls._com_batch(live, x)
             com[alive] = c1
             obs[alive], upright = cls._obs_batch(live, sims, datas, x, phi, qv, anchored[alive])

@@ -195,7 +195,7 @@ class NativeStepping:
     def _step_worlds(cls, envs, actions: np.ndarray, stepper: WorldStepper):
         """One env step of the worlds ``envs`` (instances of this class) under their
         checked ``actions`` (n, ...): (obs (n, obs_dim), rewards (n,), terminated (n,),
-        truncated (n,), infos: :class:`~origami_mj.envs._batch.InfoColumns`)."""
+        truncated (n,), infos: :class:`~origami_mj.envs._info_columns.InfoColumns`)."""
         models, datas, memo = stepper.worlds_of(envs)
         step = StepBatch(envs, actions, np.ones(len(envs), dtype=bool), models, datas, memo)
         cls._prepare_batch(envs, step)
@@ -243,5 +243,5 @@ class NativeStepping:
     @classmethod
     def _finish_batch(cls, envs, step: StepBatch):
         """The step's (obs, rewards, terminated, truncated, infos as
-        :class:`~origami_mj.envs._batch.InfoColumns`)."""
+        :class:`~origami_mj.envs._info_columns.InfoColumns`)."""
         raise NotImplementedError

@@ -34,9 +34,11 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
 from origami_mj.envs._base import OrigamiEnv, check_max_strain
-from origami_mj.envs._batch import InfoColumns, gather, hold_rows, node_positions
+from origami_mj.envs._info_columns import InfoColumns, hold_rows
 from origami_mj.envs._native import CTRL_EQ, UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
+from origami_mj.simulation.simulator import node_positions_of
+from origami_mj.simulation.world_states import gather
 from origami_mj.robots.reservoir_robot import update_anchors
 from origami_mj.simulation import divergence, numerical_warnings
 from origami_mj.validation import check_count, check_positive, check_real
@@ -184,7 +186,7 @@ class ReservoirRobotEnv(OrigamiEnv):
                 robots = step.memo("robots", lambda: [e.robot for e in envs])
                 sims = step.memo("sims", lambda: [r.sim for r in robots])
                 ns = len(robots[0].sensors)
-                x = node_positions(sims, step.datas, qpos=step.field("qpos"))
+                x = node_positions_of(sims, step.datas, qpos=step.field("qpos"))
                 step.anchored = update_anchors(robots, step.field("sensordata", 0, ns), x)
                 return
             robots = [e.robot for e, o in zip(envs, ok.tolist()) if o]

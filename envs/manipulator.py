@@ -14,7 +14,8 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._batch import node_positions, stack
+from origami_mj.envs._info_columns import stack
+from origami_mj.simulation.simulator import node_positions_of
 from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.robots.manipulator.robot import TRAJECTORIES, OrigamiManipulator
 
@@ -154,7 +155,7 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
             if a is not None:  # the tip's rest position plus its qpos (what _obs reads)
                 tip[alive] = r0.pattern.nodes[r0.tip_node] + step.field("qpos", a, a + 3)[alive]
             else:
-                tip[alive] = node_positions([e.robot.sim for e in live], datas,
+                tip[alive] = node_positions_of([e.robot.sim for e in live], datas,
                                             [r0.tip_node])[:, 0]
             ns = len(r0.sensors)
             phi = step.field("sensordata", 0, ns)[alive]

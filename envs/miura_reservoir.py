@@ -25,7 +25,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
 from origami_mj.envs._base import OrigamiEnv, check_max_strain
-from origami_mj.envs._batch import InfoColumns, hold_rows
+from origami_mj.envs._info_columns import InfoColumns, hold_rows
 from origami_mj.envs._native import UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.reservoir import tasks as task_lib

@@ -1,5 +1,5 @@
 """--backend threads: a generation's designs in one process, their teacher forcing stepped
-together through one ``mujoco.rollout`` over their models (origami_mj.optimize.batched).
+together through one ``mujoco.rollout`` over their models (origami_mj.optimize.shared_teacher_forcing).
 
 The records must be the process backend's to the last bit (same chunks from the same
 states); only ``wall_seconds`` differs. Smoke protocol (5x5 sheet, 30 s of training).
@@ -10,7 +10,7 @@ import pytest
 
 from origami_mj.cli import main
 from origami_mj.optimize import load_evaluations, optimize
-from origami_mj.optimize.batched import evaluate_batch
+from origami_mj.optimize.shared_teacher_forcing import evaluate_batch
 from origami_mj.optimize.tasks import task_api
 
 RUN = dict(task="quadratic", smoke=True, popsize=3, seed=4, progress=False)

@@ -6,7 +6,7 @@ import MuJoCo and the plugin once. Results do not depend on the backend: each ev
 is a pure function of its design and seed (the runner orders them by index before the
 optimiser sees them).
 
-Threads (``backend='threads'``, :mod:`.batched`): the designs handed over together (a
+Threads (``backend='threads'``, :mod:`.shared_teacher_forcing`): the designs handed over together (a
 generation's pending candidates) are evaluated in one process, their teacher forcing
 stepped together through ``mujoco.rollout`` on ``workers`` threads; ``processes`` > 1
 splits them over that many processes, each batching its share (results then come back
@@ -65,13 +65,13 @@ class _Processes(_Serial):
 
 
 def _batch(steps, items, nthread):
-    from .batched import evaluate_batch
+    from .shared_teacher_forcing import evaluate_batch
 
     return list(evaluate_batch(steps, items, nthread))
 
 
 class _Threads(_Processes):
-    """:func:`.batched.evaluate_batch` on ``threads`` threads, in this process or split
+    """:func:`.shared_teacher_forcing.evaluate_batch` on ``threads`` threads, in this process or split
     over ``processes`` worker processes (round robin, so each gets a similar share)."""
 
     batched = True  # imap_unordered takes a generator function (TaskAPI.evaluate_steps)
@@ -81,7 +81,7 @@ class _Threads(_Processes):
         self.pool = ProcessPoolExecutor(max_workers=processes) if processes > 1 else None
 
     def imap_unordered(self, steps, items):
-        from .batched import evaluate_batch
+        from .shared_teacher_forcing import evaluate_batch
 
         if self.pool is None:
             yield from evaluate_batch(steps, list(items), self.threads)

@@ -63,7 +63,7 @@ def evaluate(design: dict, seed: int = 0, robust: dict | None = None) -> dict:
     """
     from threadpoolctl import threadpool_limits
 
-    from origami_mj.simulation.batch import run_steps
+    from origami_mj.simulation.rollouts import run_steps
 
     with threadpool_limits(limits=1):
         return run_steps(evaluate_steps(design, seed, robust))
@@ -116,7 +116,7 @@ def train_design(design: dict, seed: int, keep_reservoir: bool = False) -> dict:
     ``keep_reservoir``: with the trained reservoir as ``out['_reservoir']``, left at the
     end of the scored closed loop (the robustness checks run on that readout). The
     caller sets BLAS's threads (one, for :func:`evaluate`'s bits)."""
-    from origami_mj.simulation.batch import run_steps
+    from origami_mj.simulation.rollouts import run_steps
 
     return run_steps(train_design_steps(design, seed, keep_reservoir))
 
@@ -141,7 +141,7 @@ def train_design_steps(design: dict, seed: int, keep_reservoir: bool = False):
 def evaluate_steps(design: dict, seed: int = 0, robust: dict | None = None):
     """:func:`evaluate` as a generator of teacher-forcing requests (see
     :func:`~origami_mj.reservoir.experiments.run_pattern_steps`), returning the record:
-    :mod:`.batched` steps many designs' teacher forcing together. The caller sets BLAS's
+    :mod:`.shared_teacher_forcing` steps many designs' teacher forcing together. The caller sets BLAS's
     threads (:func:`evaluate` runs it on one)."""
     t0 = time.perf_counter()
     rec = {"mse": None, "mse_per_output": None, "failed": True, "diverged": None,

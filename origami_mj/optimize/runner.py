@@ -163,7 +163,7 @@ def optimize(task: str, budget: int, out: str, workers: int = 1, backend: str = 
         workers: evaluations in parallel ('threads': rollout threads per process).
             backend: 'process', 'threads' (a generation's designs in ``processes``
             processes, their teacher forcing stepped together on ``workers`` rollout
-            threads, :mod:`.batched`; the reservoir tasks) or 'ray' (``address``: an
+            threads, :mod:`.shared_teacher_forcing`; the reservoir tasks) or 'ray' (``address``: an
             existing Ray cluster, see :mod:`.backends`). seed: seeds CMA-ES's sampler and
             the training noise. smoke: a 5x5 sheet with 30 s of training (tests).
         popsize: CMA-ES's lambda (default 4 + 3 ln D, cma's).

@@ -31,7 +31,7 @@ class TaskAPI:
     rows: int | None = None   # the reservoir sheet (pattern / modulation tasks)
     cols: int | None = None
     #: ``evaluate`` as a generator of teacher-forcing requests (the 'threads' backend,
-    #: :mod:`.batched`); None where the task has none (the robot tasks)
+    #: :mod:`.shared_teacher_forcing`); None where the task has none (the robot tasks)
     evaluate_steps: Callable | None = None
 
     @property

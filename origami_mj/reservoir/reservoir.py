@@ -44,7 +44,7 @@ from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_indices, check_memory, check_positive,
                                    check_real)
 
-from origami_mj.simulation.batch import run_steps
+from origami_mj.simulation.rollouts import run_steps
 
 from .feedback import check_stiffness_range, feedback_weight
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
@@ -292,7 +292,7 @@ class OrigamiReservoir:
         """The teacher forcing as a generator: yields ``(self.sim, controls)`` per chunk
         (the (steps, nu) controls of one ``LatticeSimulation.run``), is sent that run's
         Recording (or has its exception thrown in), returns the state matrix. So a driver
-        can step many reservoirs' chunks together (:mod:`origami_mj.optimize.batched`);
+        can step many reservoirs' chunks together (:mod:`origami_mj.optimize.shared_teacher_forcing`);
         :func:`run_steps` is the one-reservoir driver.
 
         Args:

@@ -1,6 +1,6 @@
 """Simulation of built origami models: stepping, rollouts, batches, settling."""
 
-from .batch import initial_state, rollout_many
+from .rollouts import initial_state, rollout_many
 from .divergence import Trip
 from .settle import dynamic_settle, rest_pattern, settle
 from .simulator import (BAD_WARNINGS, DivergenceError, LatticeSimulation, Recording,

@@ -10,7 +10,7 @@ MuJoCo's silent auto-reset, so a blow-up stays visible). On divergence the state
 restored to the last good chunk and :class:`DivergenceError` names the time, the worst
 crease and the worst bar. :meth:`run` records crease angles under an open-loop control
 sequence through ``mujoco.rollout`` (the loop in C, no Python per step);
-:mod:`origami_mj.simulation.batch` runs many designs or inputs at once.
+:mod:`origami_mj.simulation.rollouts` runs many designs or inputs at once.
 """
 
 from __future__ import annotations
@@ -299,7 +299,7 @@ class LatticeSimulation:
     def prepare_run(self, controls=None, nstep: int | None = None):
         """The first half of :meth:`run`: (per-step controls (nstep, nu), the start state,
         the continuous angle reference at the start), checked. A batched driver
-        (:mod:`origami_mj.optimize.batched`) rolls several designs' runs out together and
+        (:mod:`origami_mj.optimize.shared_teacher_forcing`) rolls several designs' runs out together and
         hands each one's rows to :meth:`finish_run`."""
         m = self.model
         if callable(controls):

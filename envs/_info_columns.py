@@ -14,11 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 
-# one MjData field of N worlds in one C copy (re-exported for the envs)
-from origami_mj.simulation.world_states import gather  # noqa: F401
-# the worlds' node positions and velocities, all at once (re-exported for the envs)
-from origami_mj.simulation.simulator import node_positions_of as node_positions  # noqa: F401
-from origami_mj.simulation.simulator import node_velocities_of as node_velocities  # noqa: F401
 
 
 def stack(arrays) -> np.ndarray:
