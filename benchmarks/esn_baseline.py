@@ -21,7 +21,7 @@ then closed loop, ``combined_mse`` over the first 10 s of a 20 s loop):
 
 Results go to ``OUT/<task>/seeds.jsonl`` as each finishes; a rerun skips what is there
 (and resumes the search). The summary sets them beside the origami's 72 random designs
-(``benchmarks/results/study_feedback*``, BENCHMARKS "Reservoir feedback-crease designs"),
+(``benchmarks/results/study_feedback*``, docs/lab-log.md "Reservoir feedback-crease designs"),
 printed and written to ``OUT/summary.json``.
 """
 
@@ -95,7 +95,7 @@ def _bmw(st) -> str:
 
 
 def markdown(summary) -> str:
-    """The BENCHMARKS tables: per task the origami's 72 designs and the ESN's seeds, then
+    """The lab log's tables (docs/lab-log.md): per task the origami's 72 designs and the ESN's seeds, then
     the settings each search found."""
     tuned = [k for k in ("tuned", "tuned_k5") if any(k in s for s in summary["tasks"].values())]
     head = {}
@@ -159,7 +159,7 @@ def main(argv=None) -> int:
     p.add_argument("--smoke", action="store_true",
                    help="20 units, 30 s series, budget 10, one seed, OUT under /tmp")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.add_argument("--markdown", action="store_true", help="print the BENCHMARKS table")
+    p.add_argument("--markdown", action="store_true", help="print the lab log table (docs/lab-log.md)")
     a = p.parse_args(argv)
     protocol = {}
     if a.smoke:

@@ -36,7 +36,7 @@ sys.path.insert(0, ROOT)
 from origami_mj.atomic import append_line, atomic_write_json, save_figure  # noqa: E402
 
 # Reference speeds (m/s) measured outside the envs, with the command that prints them:
-# the Miura crawler's reservoir closed loop, seed 0, 60 s (BENCHMARKS.md, "Closed loop
+# the Miura crawler's reservoir closed loop, seed 0, 60 s (docs/lab-log.md, "Closed loop
 # (`origami-mj robot crawler --json`)": +64 mm in 60 s), and the quadruped's reservoir trot
 # of issue 9, seed 0, 20 s (`origami-mj robot quadruped --json`, README: 4.6 mm/s).
 CLOSED_LOOP = {"miura": (1.07e-3, "reservoir closed loop (origami-mj robot crawler)"),

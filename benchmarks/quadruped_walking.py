@@ -128,7 +128,7 @@ def closed_row(label, gait, seconds, switch=None, push=0.0) -> dict:
 
 
 def markdown(mode, rows) -> str:
-    """The BENCHMARKS.md table of ``rows`` (as measured; nothing is run)."""
+    """The docs/lab-log.md table of ``rows`` (as measured; nothing is run)."""
     if mode == "ablation":
         out = ["| lever (walking design, trot, unless stated) | mm/s | body lengths/s | heading "
                "change | body clearance (min) | CoM low / start | step | real time |",
@@ -183,7 +183,7 @@ def main(argv=None) -> int:
                          "long: closed-loop s (600)")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--markdown", action="store_true",
-                    help="print the BENCHMARKS.md table of the rows measured so far (runs nothing)")
+                    help="print the docs/lab-log.md table of the rows measured so far (runs nothing)")
     args = ap.parse_args(argv)
     os.makedirs(RESULTS, exist_ok=True)
     path = os.path.join(RESULTS, f"quadruped_walking_{args.mode}.jsonl")

@@ -5,7 +5,7 @@
     .venv/bin/python examples/reservoir_robustness.py --smoke
 
 For each ``--tasks`` pattern (quadratic limit cycle, Van der Pol, Lissajous), the best of the
-72 seeded feedback-crease designs of ``BENCHMARKS.md`` (``BEST_SEEDS``; ``--seed`` picks one
+72 seeded feedback-crease designs of ``docs/lab-log.md`` (``BEST_SEEDS``; ``--seed`` picks one
 seed for every task instead), a two-group feedback reservoir (appendix material, 2 ms
 steps, all fold creases as sensors) is trained (100 s of teacher forcing, washout 15 s,
 fit on 51 s) and run in closed loop from total rest for ``--seconds`` (the dissertation:

@@ -25,7 +25,7 @@ def add_manipulator_args(pb) -> None:
                          "(default 4 mm / 5 mm)")
     pb.add_argument("--rest-seconds", type=float, default=180.0,
                     help="manipulator: seconds of the closed loop from total rest (the "
-                         "recovery check; the circle recovers in 20-30 s, BENCHMARKS.md)")
+                         "recovery check; the circle recovers in 20-30 s, docs/lab-log.md)")
     pb.add_argument("--switch-path", choices=["circle", "figure8"], default=None,
                     help="manipulator: after --seconds on --trajectory, the input switches "
                          "the loop to this path: a context input u selects the readout "
@@ -40,7 +40,7 @@ def add_manipulator_args(pb) -> None:
     pb.add_argument("--switch-settle", type=float, default=None,
                     help="manipulator --switch-path: seconds after the switch before the new "
                          "path's error is measured (default 10; the figure-eight needs "
-                         "~60 s without a cue, BENCHMARKS.md)")
+                         "~60 s without a cue, docs/lab-log.md)")
     pb.add_argument("--signal-noise", type=float, default=None,
                     help="manipulator: noise in the physics during teacher forcing (RMS, "
                          "units of the group signals; default per path: circle 0, "

@@ -100,7 +100,7 @@ def test_cycle_table_3_1_module_jumps_and_gait(capsys):
 def test_figures_command_writes_every_png(tmp_path, capsys):
     from origami_mj.mechanics.figures import FIGURES
 
-    # (no wall-time bound: the project keeps timings out of unit tests, see BENCHMARKS.md)
+    # (no wall-time bound: the project keeps timings out of unit tests, see docs/lab-log.md)
     assert main(["figures", "--out", str(tmp_path), "--quick"]) == 0
     printed = capsys.readouterr().out.split()
     for name in FIGURES:

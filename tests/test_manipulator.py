@@ -59,7 +59,7 @@ def test_short_closed_loop_tracks_the_circle():
     rep, tr, cl, rc = robot.experiment("circle", train_seconds=40.0, washout=10.0,
                                        closed_seconds=10.0, from_rest=False)
     assert rep["train_relative_error"] < 0.02
-    # loose: the short run's closed loop stays near the path (the full run: BENCHMARKS.md)
+    # loose: the short run's closed loop stays near the path (the full run: docs/lab-log.md)
     assert rep["relative_error"] < 0.1
     # the tip really circles: it sweeps about the path's size in the plane
     q = (cl.extra["tip"] - robot.teacher["center"]) @ robot.teacher["plane"][:2].T

@@ -1,7 +1,7 @@
 """Named accuracy presets: integrator, timestep and input sampling, with measured cost.
 
 Measured on the 9x9 Table 5.1 baseline (17 input creases driven at 5 Hz, 112 sensors,
-2 s, one core) by ``benchmarks/lattice_speed.py``; see BENCHMARKS.md for the table this
+2 s, one core) by ``benchmarks/lattice_speed.py``; see docs/lab-log.md for the table this
 comes from. The stable step scales with sqrt(m / EA): for stiffer bars or lighter nodes
 scale ``timestep`` accordingly (the simulator raises DivergenceError past it).
 

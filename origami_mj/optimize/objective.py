@@ -16,7 +16,7 @@ signal at zero, continuing from the end of the scored closed loop, then
 ``rest_seconds`` (:func:`~origami_mj.reservoir.robustness.long_run`: every window of five
 target periods from the recovery on within 20 % of the target's amplitudes and period,
 and the last two windows on it). The 10 s MSE alone rewards designs whose cycle has a
-small basin (BENCHMARKS.md). Rule: a design that fails either check keeps its MSE in the
+small basin (docs/lab-log.md). Rule: a design that fails either check keeps its MSE in the
 log but is ``rejected`` and its fitness is log10(MSE) + :data:`ROBUST_PENALTY` (3
 decades: a rejected 1e-6 ranks with a robust 1e-3, below the random designs' median
 ~5e-5, yet rejected designs still rank among themselves), capped at FAILED_FITNESS.

@@ -24,7 +24,7 @@ evaluation. One evaluation is the issue 9 protocol (20 s of teacher forcing with
 growing targets and 1e-2 rad state noise, 1 s washout, 20 s of closed loop, 0.125 ms
 steps); the score is the closed loop's mean speed along +x (m/s; the base, seed 0:
 4.6 mm/s). It is expensive: the gram-scale robot under Earth's gravity needs 0.125 ms
-steps (BENCHMARKS.md gives the measured cost per evaluation).
+steps (docs/lab-log.md gives the measured cost per evaluation).
 """
 
 from __future__ import annotations

@@ -28,7 +28,7 @@ class RenderStyle:
         model has a ground plane already, which then gets the checker material.
     grid: side of one floor square, m (> 0, finite).
     sky: a light vertical gradient behind the model instead of black.
-    shadows: the key light casts shadows (costly in software GL; see BENCHMARKS.md).
+    shadows: the key light casts shadows (costly in software GL; see docs/lab-log.md).
     samples: multisample anti-aliasing samples (0 = off; costly in software GL).
     """
 

@@ -22,7 +22,7 @@ columns; later columns are readout-only). All random draws come from one
   number of readout states on the same targets, and reports both MSEs.
 
 This ESN has hand-picked settings and is not the field's reference: the comparison that
-README and BENCHMARKS report is :mod:`.esn_reservoirpy` (ReservoirPy, extra ``esn``) tuned
+README and the lab log (docs/lab-log.md) report is :mod:`.esn_reservoirpy` (ReservoirPy, extra ``esn``) tuned
 by :mod:`.esn_search` (CMA-ES). ReservoirPy expresses everything used here; this numpy
 version stays as the dependency-free fallback of the core install, for the emulation rows
 of ``benchmarks/esn_numpy_baseline.py`` and as the independent check of the ReservoirPy

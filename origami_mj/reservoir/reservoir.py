@@ -87,7 +87,7 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
     min(phi0, 2 pi - phi0) - margin, so every rest angle phi0 + W tanh(z) stays within
     [margin, 2 pi - margin] for every z. That is not C.2's rule, and it costs the closed
     loop: on the baseline sheet it cuts the weight from ~1.5 to 0.86 rad and raises the
-    quadratic limit cycle's MSE about 5x (BENCHMARKS.md). Without ``z_range`` the cap is
+    quadratic limit cycle's MSE about 5x (docs/lab-log.md). Without ``z_range`` the cap is
     returned either way. The weight is always below pi (Scene's limit on |W|).
     """
     phi0 = np.asarray(rest_angles, dtype=float).ravel()

@@ -82,7 +82,7 @@ KB_RANGE = (0.005, 0.5)          # appendix units (Table 5.4)
 FRACTIONS = (0.2, 0.3, 0.4, 0.5)
 FOLD_ANGLES = (50.0, 60.0, 70.0)
 # reservoir seed of the best of the 72-design feedback studies per task, with C.2's feedback
-# weight (benchmarks/results/study_feedback*, BENCHMARKS.md)
+# weight (benchmarks/results/study_feedback*, docs/lab-log.md)
 BEST_SEEDS = {"quadratic": 54, "vanderpol": 14, "lissajous": 41, "modulation": 45}
 
 

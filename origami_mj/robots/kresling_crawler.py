@@ -33,7 +33,7 @@ from .slip import holding_anchor, switch_slips
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 #: Accuracy presets of the crawler scene, measured by ``benchmarks/crawler_accuracy.py``
-#: (two cycles of the default scenario against RK4 at 25 us; BENCHMARKS.md has the table).
+#: (two cycles of the default scenario against RK4 at 25 us; docs/lab-log.md has the table).
 KRESLING_CRAWLER_PRESETS = {
     "fast": {"integrator": "implicitfast", "timestep": 2.5e-3},
     "balanced": {"integrator": "implicitfast", "timestep": 5e-4},

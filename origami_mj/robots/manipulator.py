@@ -34,7 +34,7 @@ oscillators: from total rest they ran at their own frequencies and never locked
 (31 % off the path after 180 s). Teacher forcing with noise in the physics (the group
 signals plus low-passed noise, :data:`SIGNAL_NOISE`; the readout fitted to the clean
 signals) shows the readout states off the cycle and what brings them back: the loop
-then recovers from rest (BENCHMARKS.md). The switch between paths by an input: see
+then recovers from rest (docs/lab-log.md). The switch between paths by an input: see
 :meth:`OrigamiManipulator.switch_experiment`.
 
 Units: SI (m, s, rad). Errors: the tip's RMS distance to the target path at the best
@@ -69,7 +69,7 @@ GROUPINGS = ("left-center-right", "left-right-tip", "thirds", "left-right", "bas
 'left-center-right' (default: across the width), 'left-right-tip' (the upper half's
 left and right creases and the lower half), 'thirds' (along the length), and the
 two-group 'left-right' / 'base-tip' (two groups cannot cancel the tip's motion out of
-the path's plane: BENCHMARKS.md compares them). ``feedback_fraction`` of each group's
+the path's plane: docs/lab-log.md compares them). ``feedback_fraction`` of each group's
 creases are fed back, the rest are passive sensors."""
 
 
@@ -119,7 +119,7 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
         frequency: the path's frequency, Hz (0.5-1 Hz in the issue; 0.5 default).
         node_mass: kg per vertex (1 g; the appendix's 10 g makes the strip's folding so
             slow that its tip moves at 0.5 Hz a fifth as far as held still: measured,
-            BENCHMARKS.md). Mass sets only the time scale of this model (its damping
+            docs/lab-log.md). Mass sets only the time scale of this model (its damping
             2 zeta sqrt(EA m / l) scales with sqrt(m)): 1 g at 0.5 Hz is the appendix
             strip at 0.16 Hz. Stiffer hinges instead (``stiffness_scale``) overpower the
             appendix's soft bars: at 10x they stretch past 20 % (measured).
@@ -425,5 +425,5 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
 
     def default_size(self, trajectory: str) -> float:
         """The default path size, m: 4 mm circle diameter, 5 mm figure-eight width
-        (inside the 3 x 9 strip's workspace at 0.5 Hz, see BENCHMARKS.md)."""
+        (inside the 3 x 9 strip's workspace at 0.5 Hz, see docs/lab-log.md)."""
         return 0.004 if self._check_trajectory(trajectory) == "circle" else 0.005

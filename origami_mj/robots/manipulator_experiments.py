@@ -21,12 +21,12 @@ __all__ = ["SIGNAL_NOISE", "TRAIN_NOISE", "ManipulatorExperiments"]
 
 TRAIN_NOISE = {"circle": 5e-3, "figure8": 1e-4}
 """The training states' white noise (rad) per path: the lever of the closed loop's
-accuracy against its robustness (BENCHMARKS.md; C.2's own is 1e-3)."""
+accuracy against its robustness (docs/lab-log.md; C.2's own is 1e-3)."""
 SIGNAL_NOISE = {"circle": 0.0, "figure8": 0.003}
 """Noise in the physics during teacher forcing per path (RMS, units of the group signals
 z, low-passed at 0.5 s: :meth:`ReservoirRobot.train`'s ``signal_noise``). The figure-eight
 needs it: without it the closed loop's f and 2f motions are two loosely coupled
-oscillators, and from rest they never lock into the figure-eight (BENCHMARKS.md)."""
+oscillators, and from rest they never lock into the figure-eight (docs/lab-log.md)."""
 
 
 class ManipulatorExperiments:
@@ -150,7 +150,7 @@ class ManipulatorExperiments:
         quadruped's gait switch): one readout with the context u among its inputs,
         [1, phi, u, u phi], trained on both paths is the same map. No teacher signal
         after the switch: the second cycle's basin reaches the first's states once the
-        figure-eight's readout was trained with noise in the physics (BENCHMARKS.md). The
+        figure-eight's readout was trained with noise in the physics (docs/lab-log.md). The
         loop starts on ``first``'s cycle (``settle_seconds`` of its teacher forcing), runs
         ``part_seconds`` on it, then the input switches. Report:
         ``first_relative_error`` (the first part against its path) and
@@ -161,7 +161,7 @@ class ManipulatorExperiments:
         ``cue_seconds`` > 0: the input is instead a cue, the second path's teacher
         signals fed to the groups for that long (open loop) before the loop closes on
         the second readout (faster: the figure-eight takes ~50-100 s to settle without
-        it, a 10 s cue puts it there at once, BENCHMARKS.md).
+        it, a 10 s cue puts it there at once, docs/lab-log.md).
         """
         self._check_trajectory(first)
         self._check_trajectory(second)

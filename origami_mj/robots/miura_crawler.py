@@ -21,7 +21,7 @@ inner half's wave weakens into a standing wave while the outer half keeps crawli
 the body yaws towards the inner half. While turning, the inner half's anchors also switch
 ``turn_anchor_lead`` of a period early (a robot's setae on one side set and lifted early,
 :meth:`MiuraCrawler.anchor_switch_signal`): with both, ~35 deg per minute, twice the
-blend's best alone (BENCHMARKS.md).
+blend's best alone (docs/lab-log.md).
 Heading: :meth:`MiuraCrawler.body_yaw`.
 """
 
@@ -52,7 +52,7 @@ TURN_INPUTS = {"left": 1.0, "right": -1.0, "none": 0.0}
 """The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs. 1: the inner half's
 wave runs the other way, and its anchors grip and let go ``turn_anchor_lead`` (pi/4) of a
 period early (:meth:`MiuraCrawler.anchor_switch_signal`): ~36 deg per 60 s either way in
-closed loop (seeds 0-2, BENCHMARKS.md), where the blend alone (u = 0.6) gave ~18."""
+closed loop (seeds 0-2, docs/lab-log.md), where the blend alone (u = 0.6) gave ~18."""
 
 
 class MiuraCrawler(ReservoirRobot):
@@ -205,7 +205,7 @@ class MiuraCrawler(ReservoirRobot):
         sin(omega t + a): the inner anchors grip and release a / (2 pi) of a period (1/8,
         0.25 s at 0.5 Hz) before the outer half's, on the same crease. Buildable as a
         switched anchor (a retractable claw or setae, an electroadhesive pad) whose switch
-        reads the crease's angle through a lead filter. Teacher forced (BENCHMARKS.md),
+        reads the crease's angle through a lead filter. Teacher forced (docs/lab-log.md),
         leads of 30-60 deg turn fastest; -45 and +135 deg stall the crawl.
         """
         prev, self._prev_anchor_excess = self._prev_anchor_excess, np.array(excess)
@@ -280,7 +280,7 @@ class MiuraCrawler(ReservoirRobot):
         ``noise``: the training states' white noise, rad. The text's appendix adds 1e-3;
         with it this crawler's closed loop runs 0.1-0.3 % fast and its phase-aligned MSE
         per minute grows 6x over 600 s (the frequency error grows); 1e-2 makes the readout
-        robust to the states the closed loop visits and the loop holds (BENCHMARKS.md).
+        robust to the states the closed loop visits and the loop holds (docs/lab-log.md).
 
         Report (SI): ``mse`` closed-loop output against the reference signals continued
         in time (no phase alignment) over the whole closed loop; ``mse_first_10s``;

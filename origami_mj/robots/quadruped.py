@@ -131,7 +131,7 @@ state noise (rad; 1e-2 for the walking design: at the text's 1e-3 its closed loo
 fold creases' stiffness draw (None: Table 5.1's uniform k_b, so the robot is mirror
 symmetric left/right and a symmetric gait walks straight; C.1's random draw turned the
 walking bound by -36 deg in 20 s). See the
-module docstring; the levers' contributions are measured in BENCHMARKS.md ("Quadruped
+module docstring; the levers' contributions are measured in docs/lab-log.md ("Quadruped
 walking")."""
 
 

@@ -48,7 +48,7 @@ def controls_from_function(u, nstep: int, timestep: float, t0: float = 0.0,
     MuJoCo holds ``ctrl`` constant over a step. ``sampling='midpoint'`` evaluates u at
     t0 + (k + 1/2) dt, which makes that hold second-order accurate (the right choice for
     RK4); ``'start'`` evaluates it at t0 + k dt, which suits semi-implicit Euler (see
-    :mod:`origami_mj.mjcf.presets` and BENCHMARKS.md for the measurements).
+    :mod:`origami_mj.mjcf.presets` and docs/lab-log.md for the measurements).
     """
     offsets = {"midpoint": 0.5, "start": 0.0}
     if sampling not in offsets:
