@@ -101,11 +101,13 @@ def _print(out: dict, as_json: bool) -> None:
 
 
 def cmd_kresling(args) -> int:
+    """``origami-mj kresling``: a Kresling segment's stable lengths and energy barrier."""
     _print(kresling_summary(args.sides, args.side_length, args.angle_ratio, args.l0), args.json)
     return 0
 
 
 def cmd_cycle(args) -> int:
+    """``origami-mj cycle``: the jumps of a module's equilibrium path and its gait length."""
     segs = [parse_segment(s) for s in (args.segment or [])]
     if args.plot:
         from origami_mj.atomic import prepare_output
@@ -125,6 +127,7 @@ def cmd_cycle(args) -> int:
 
 
 def cmd_figures(args) -> int:
+    """``origami-mj figures``: every quasi-static figure as PNG into ``--out``."""
     from origami_mj.mechanics.figures import write_all
 
     res = write_all(args.out, quick=args.quick)

@@ -65,6 +65,7 @@ def register(sub) -> None:
 
 
 def cmd_optimize(args) -> int:
+    """``origami-mj optimize``: CMA-ES (or random) search of a design, resumable."""
     from origami_mj.optimize.runner import optimize
 
     robust = None

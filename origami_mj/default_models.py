@@ -44,6 +44,7 @@ def _drawn(robot) -> str:
 
 
 def write_default_models(folder: str = "assets") -> list[str]:
+    """Write every default model's MJCF into ``folder`` (atomically); returns the paths written."""
     paths = []
     for name, xml in default_models().items():
         paths.append(atomic_write_text(os.path.join(folder, name), xml))

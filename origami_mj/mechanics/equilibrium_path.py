@@ -72,6 +72,7 @@ class Segment:
         self.bounds = (lo, hi)
 
     def grad(self, l: float) -> float:
+        """dE/dl at ``l`` (m): the given gradient, else central differences of the energy."""
         if self.gradient is not None:
             return float(self.gradient(l))
         h = 1e-7 * (self.bounds[1] - self.bounds[0])
@@ -80,6 +81,7 @@ class Segment:
         return (float(self.energy(b)) - float(self.energy(a))) / (b - a)
 
     def curv(self, l: float) -> float:
+        """d2E/dl2 at ``l`` (m): the given curvature, else central differences of :meth:`grad`."""
         if self.curvature is not None:
             return float(self.curvature(l))
         h = 1e-5 * (self.bounds[1] - self.bounds[0])

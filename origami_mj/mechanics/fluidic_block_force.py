@@ -478,9 +478,13 @@ class BlockForceModel:
                 "stiffness_scale", self.stiffness_scale, "a positive factor")
 
     def pattern(self) -> CreasePattern:
+        """The Miura tube crease pattern of this module at its rest fold angle."""
         return miura_tube(self.n_cells, self.a, self.b, self.sector_angle, self.rest_fold_angle)
 
     def stiffness(self, pattern=None) -> dict:
+        """Bar and hinge stiffnesses of ``pattern`` (default: :meth:`pattern`) from Appendix A's
+        material, bars and facet hinges scaled by ``stiffness_scale``; a dict of arrays
+        (bars N, hinges N m/rad)."""
         p = self.pattern() if pattern is None else pattern
         st = appendix_a_stiffness(p, self.a, self.b, self.sector_angle, self.E, self.nu,
                                   self.t_f, self.sf, self.k_crease_per_length)

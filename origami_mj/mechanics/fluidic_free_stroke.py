@@ -155,6 +155,7 @@ class FluidicModule:
         return 1.0 if self.volume_model == "geometric" else 0.5
 
     def volume(self, fold_angle):
+        """Enclosed volume at ``fold_angle`` (rad), m^3, under the module's ``volume_model``."""
         return self._vscale() * tube_module(self.a, self.b, self.sector_angle, fold_angle,
                                             self.n_cells)["volume"]
 

@@ -119,6 +119,8 @@ class LatticeModel:
 
     # -- pieces ---------------------------------------------------------------------
     def bar_lengths(self, x):
+        """Bar lengths (m) and bar vectors (m, node 1 minus node 0) at node positions
+        ``x`` (n, 3), m."""
         d = x[self.bars[:, 1]] - x[self.bars[:, 0]]
         return np.linalg.norm(d, axis=1), d
 

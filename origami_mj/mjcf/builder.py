@@ -50,6 +50,8 @@ class LatticeParameters:
     free: np.ndarray          # (n, 3) bool, False where an axis is fixed
 
     def lattice_model(self, pattern: CreasePattern, scene: Scene) -> LatticeModel:
+        """The numpy reference model (:class:`~origami_mj.mechanics.lattice.LatticeModel`) with
+        these parameters and the scene's damping, gravity and force laws."""
         return LatticeModel(
             pattern.bars, self.bar_rest, self.bar_ea, pattern.hinges, self.hinge_k,
             self.hinge_rest, self.hinge_l0, self.masses, scene.damping_ratio,
@@ -273,9 +275,11 @@ class BuiltModel:
 
     @property
     def n_channels(self) -> int:
+        """Number of actuation channels (the scene's actuated crease groups)."""
         return len(self.scene.actuation)
 
     def lattice_model(self) -> LatticeModel:
+        """The numpy reference model of this built model (same forces as the plugin)."""
         return self.params.lattice_model(self.pattern, self.scene)
 
     def node_qpos_address(self) -> np.ndarray:

@@ -178,6 +178,7 @@ class CompliantModuleSpec:
 
     @property
     def mechanisms(self) -> dict:
+        """The module's mechanisms by body name: the outer and two inner linkages and Segment II."""
         m = self.module
         return {"outer": m.tristable.outer, "inner1": m.tristable.inner,
                 "inner2": m.tristable.inner, "segII": m.bistable}

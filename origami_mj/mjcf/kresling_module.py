@@ -141,18 +141,25 @@ class KreslingModuleSpec:
 
     @property
     def n_segments(self) -> int:
+        """Number of Kresling segments in the module."""
         return len(self.segments)
 
     def lengths(self, states=None) -> list[float]:
+        """Each segment's height (m) in the stable state ``states`` gives it (0 or 1 per
+        segment: the geometry's ``height0`` or ``height1``; default the spec's ``states``)."""
         states = self.states if states is None else states
         return [g["height1"] if s else g["height0"] for g, s in zip(self.geometry, states)]
 
     def twists(self, states=None) -> list[float]:
+        """Each segment's twist (rad, signed by its chirality) in its stable state (``states``
+        as in :meth:`lengths`)."""
         states = self.states if states is None else states
         return [c * (g["twist1"] if s else g["twist0"])
                 for g, s, c in zip(self.geometry, states, self.chirality)]
 
     def mountain_stiffness(self, k: int) -> float:
+        """Spring stiffness of each mountain crease of segment ``k``, N/m: the segment's
+        stiffness (J) over its number of sides and the squared mountain crease length."""
         g = self.geometry[k]
         K = float(np.broadcast_to(np.asarray(self.stiffness, dtype=float),
                                   (self.n_segments,))[k])

@@ -41,6 +41,7 @@ class ActuatedCreases:
     weight: float | np.ndarray = 0.5
 
     def weights(self) -> np.ndarray:
+        """The rest-angle weight W of each crease of the group, rad (one per hinge)."""
         return np.broadcast_to(np.asarray(self.weight, dtype=float), (len(self.hinges),)).copy()
 
 
@@ -120,6 +121,7 @@ class Scene:
     max_excursion: float = DEFAULT_MAX_EXCURSION
 
     def replace(self, **changes) -> "Scene":
+        """A copy of this scene with the given fields changed."""
         return replace(self, **changes)
 
     def validate(self, pattern) -> None:

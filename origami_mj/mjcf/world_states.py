@@ -220,6 +220,7 @@ class WorldPool:
             raise RuntimeError(f"MuJoCo's batch pool: {err.value.decode()}")
 
     def close(self):
+        """Free the native pool of world states (idempotent)."""
         if self._pool:
             _library().origami_pool_delete(self._pool)
             self._pool = None

@@ -36,6 +36,7 @@ class TaskAPI:
 
     @property
     def maximise(self) -> bool:
+        """True when the task's metric is maximised (speed), False when minimised (MSE)."""
         return self.metric == "speed"
 
 
@@ -72,7 +73,9 @@ class RandomSearch:
         self.rng = np.random.default_rng(seed)
 
     def ask(self):
+        """``popsize`` designs drawn uniformly from the unit cube (the encoding's box)."""
         return list(self.rng.uniform(size=(self.popsize, self.dim)))
 
     def tell(self, solutions, fitnesses) -> None:
+        """Ignore the scores: random search does not adapt (CMA-ES's interface)."""
         return None

@@ -64,14 +64,17 @@ class CreasePattern:
 
     @property
     def n_nodes(self) -> int:
+        """Number of nodes (vertices)."""
         return len(self.nodes)
 
     @property
     def n_bars(self) -> int:
+        """Number of bars (edges)."""
         return len(self.bars)
 
     @property
     def n_hinges(self) -> int:
+        """Number of hinges (fold creases and facet diagonals)."""
         return len(self.hinges)
 
     @property

@@ -44,6 +44,7 @@ PAPER_RGBA = (0.92, 0.88, 0.78, 1.0)
 
 
 def check_color_by(color_by: str) -> str:
+    """Return ``color_by`` if it is one of :data:`COLOR_BY`, else raise ``ValueError``."""
     if color_by not in COLOR_BY:
         raise ValueError(f"color_by={color_by!r} is invalid: must be one of {COLOR_BY}")
     return color_by
@@ -126,6 +127,8 @@ class FacetEnergy:
         self.nb = nb
 
     def rest_angles(self, ctrl=None) -> np.ndarray:
+        """Each hinge's rest angle (rad): the model's, plus W tanh(u) (Eq. 5.12) on actuated
+        hinges when the controls ``ctrl`` are given."""
         rest = self.params.hinge_rest.copy()
         if ctrl is None:
             return rest

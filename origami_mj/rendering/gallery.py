@@ -78,6 +78,8 @@ def _reservoir(n_feedback: int, seconds: float):
 
 
 def reservoir_roles(out: str, small: bool = False) -> dict:
+    """Write the gallery's reservoir-roles picture into folder ``out`` (``small``: a tiny one);
+    returns its file, frame count, model fraction and caption."""
     res, built, t, u, rec = _reservoir(2, 0.3 if small else 1.5)
     k = len(t) - 1
     p = built.params
@@ -115,6 +117,8 @@ def reservoir_roles(out: str, small: bool = False) -> dict:
 
 
 def reservoir_strain(out: str, small: bool = False) -> dict:
+    """Write the gallery's strain-coloured reservoir animation into ``out`` (``small``: a
+    tiny one); returns its file, frame count, model fraction and caption."""
     res, built, t, u, rec = _reservoir(0, 0.2 if small else 2.0)
     fps = 10.0 if small else 20.0
     stride = max(1, int(round(1.0 / (fps * (t[1] - t[0])))))
@@ -153,6 +157,8 @@ def _robot_loop(robot, warm: float, seconds: float, fps: float, small: bool):
 
 
 def quadruped_trot(out: str, small: bool = False) -> dict:
+    """Write the gallery's trotting-quadruped animation into ``out`` (``small``: a tiny one);
+    returns its file, frame count, model fraction and caption."""
     from origami_mj.robots.quadruped import OrigamiQuadruped
 
     robot = OrigamiQuadruped(gait="trot", seed=0)
@@ -171,6 +177,8 @@ def quadruped_trot(out: str, small: bool = False) -> dict:
 
 
 def miura_crawler(out: str, small: bool = False) -> dict:
+    """Write the gallery's Miura-crawler animation into ``out`` (``small``: a tiny one);
+    returns its file, frame count, model fraction and caption."""
     from origami_mj.robots.miura_crawler import MiuraCrawler
 
     robot = MiuraCrawler(seed=0)
@@ -188,6 +196,8 @@ def miura_crawler(out: str, small: bool = False) -> dict:
 
 
 def kresling_crawler(out: str, small: bool = False) -> dict:
+    """Write the gallery's Kresling-crawler animation into ``out`` (``small``: a tiny one);
+    returns its file, frame count, model fraction and caption."""
     from origami_mj.robots.kresling_crawler import KreslingCrawler
 
     from .style import crawler_twin

@@ -17,6 +17,8 @@ OVERLAYS = ("none", "time", "plot")
 
 
 def add_view_args(p: argparse.ArgumentParser, fps: bool = True) -> None:
+    """Add the view options (``--width``, ``--height``, ``--fps`` unless ``fps=False``,
+    ``--camera``, ``--color-by``, ``--quality``, ``--overlay``) to parser ``p``."""
     p.add_argument("--width", type=int, default=640, help="frame width, pixels")
     p.add_argument("--height", type=int, default=480, help="frame height, pixels")
     if fps:

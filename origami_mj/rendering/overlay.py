@@ -128,6 +128,7 @@ class Overlay:
     label: str = ""
 
     def apply(self, k: int, view: np.ndarray) -> np.ndarray:
+        """Frame ``k``'s ``view`` with the time stamp and the plot panel drawn on, as configured."""
         t = float(self.times[k])
         if self.time_stamp:
             view = stamp(view, f"{self.label}t = {t:5.2f} s")

@@ -47,6 +47,7 @@ class RenderStyle:
                              "in [0, 16]")
 
     def replace(self, **changes) -> "RenderStyle":
+        """A copy of this style with the given fields changed."""
         return replace(self, **changes)
 
 

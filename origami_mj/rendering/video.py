@@ -313,6 +313,7 @@ class FrameRenderer:
         return self._fraction()
 
     def close(self) -> None:
+        """Release the MuJoCo renderer and its GL context."""
         self.renderer.close()
 
     def __enter__(self):

@@ -50,6 +50,7 @@ class FrameWriter:
         return self
 
     def append(self, frame: np.ndarray) -> None:
+        """Append one RGB frame (height, width, 3; converted to uint8)."""
         self._writer.append_data(np.asarray(frame, dtype=np.uint8))
         self.frames += 1
 

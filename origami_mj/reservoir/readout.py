@@ -130,11 +130,13 @@ class LinearReadout:
 
     @property
     def bias(self) -> np.ndarray:
+        """The fitted bias row of the readout, one per output."""
         self._require_fit()
         return self.weights[0]
 
     @property
     def n_outputs(self) -> int:
+        """Number of outputs of the fitted readout."""
         self._require_fit()
         return self.weights.shape[1]
 

@@ -147,6 +147,7 @@ class TrainResult:
     readout: LinearReadout = field(repr=False)
 
     def summary(self) -> dict:
+        """The MSEs and sample counts as a JSON-ready dict."""
         return {"mse_train": self.mse_train.tolist(), "mse_test": self.mse_test.tolist(),
                 "nmse_test": self.nmse_test.tolist(),
                 "mse_test_combined": self.mse_test_combined,
@@ -326,10 +327,12 @@ class OrigamiReservoir:
     # -- set-up ---------------------------------------------------------------------------
     @property
     def n_inputs(self) -> int:
+        """Number of input channels: 1 with an input crease group, else 0."""
         return 1 if self._input_channel is not None else 0
 
     @property
     def n_channels(self) -> int:
+        """Number of actuation channels: inputs plus feedback groups."""
         return self.n_inputs + self.n_feedback
 
     def set_feedback_weights(self, weights=None, z_range=None) -> np.ndarray:
@@ -356,6 +359,7 @@ class OrigamiReservoir:
 
     @property
     def scene(self) -> Scene:
+        """The MuJoCo scene the reservoir's sheet is built with."""
         return self._scene
 
     def actuated_rest_angles(self, z) -> np.ndarray:

@@ -280,6 +280,7 @@ class FailureResult:
     metrics: dict
 
     def summary(self) -> dict:
+        """The failure test's metrics as a JSON-ready dict."""
         return dict(self.metrics)
 
 

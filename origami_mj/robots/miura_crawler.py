@@ -229,6 +229,7 @@ class MiuraCrawler(ReservoirRobot):
         return excess
 
     def reset(self) -> None:
+        """Back to the initial state, anchors released and the anchor filters cleared."""
         super().reset()
         self._prev_anchor_excess = None
 

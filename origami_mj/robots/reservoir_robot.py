@@ -70,6 +70,8 @@ class FeedbackChannel:
     signs: np.ndarray | None = None
 
     def sign_array(self) -> np.ndarray:
+        """The +1/-1 sign of each crease of the channel (all +1 without ``signs``); raises
+        ``ValueError`` unless there is one +1 or -1 per crease."""
         if self.signs is None:
             return np.ones(len(self.hinges))
         s = np.asarray(self.signs, dtype=float)
@@ -102,6 +104,8 @@ class AnchorSet:
     fold state; ``grip_at`` / ``release_at`` are then rates."""
 
     def validate(self, pattern) -> None:
+        """Raise ``ValueError`` unless the anchors fit ``pattern``: one crease list per node, each
+        within the pattern, ``release_at <= grip_at`` and ``max_gap >= 0`` m."""
         if len(self.nodes) != len(self.creases):
             raise ValueError(f"anchors: {len(self.nodes)} nodes but {len(self.creases)} "
                              "crease lists: one list per node")
@@ -331,6 +335,7 @@ class ReservoirRobot:
     # -- accessors ------------------------------------------------------------------------
     @property
     def n_channels(self) -> int:
+        """Number of feedback channels (actuated crease groups)."""
         return len(self.channels)
 
     def com(self) -> np.ndarray:
@@ -366,6 +371,7 @@ class ReservoirRobot:
         return np.stack([r.anchor_switch_signal(e) for r, e in zip(robots, excess)])
 
     def reset(self) -> None:
+        """Back to the initial state with every anchor released."""
         self.sim.reset()
         if self.anchors is not None:
             self.data.eq_active[self._eq] = 0

@@ -144,15 +144,18 @@ class LatticeSimulation:
 
     @classmethod
     def from_pattern(cls, pattern, scene=None, **kwargs) -> "LatticeSimulation":
+        """Build ``pattern`` in ``scene`` and wrap it (``kwargs`` go to the constructor)."""
         return cls(build(pattern, scene), **kwargs)
 
     # -- state ------------------------------------------------------------------------
     @property
     def time(self) -> float:
+        """Simulated time, s."""
         return float(self.data.time)
 
     @property
     def pattern(self):
+        """The crease pattern the model was built from."""
         return self.built.pattern
 
     def reset(self) -> None:

@@ -159,6 +159,7 @@ class GridModulePath:
         self.n_range = (self.start(0)[2], self.start(-1)[2])
 
     def total_length(self, n):
+        """The module's total length at grid index ``n``, m."""
         return 2 * self.x0 + self.y0 + n * self.h
 
     def segments(self, i, j, n):
@@ -166,6 +167,8 @@ class GridModulePath:
         return (2 * self.x0 + (i + j) * self.h, self.y0 + (n - i - j) * self.h)
 
     def descend(self, i, j, n):
+        """Relax grid state (i, j) at fixed total-length index ``n`` by steepest descent over
+        the 8 neighbours; returns the (i, j) of the local energy minimum reached."""
         ein, eout, e2, ni, nk = self._ein, self._eout, self._e2, self.ni, self.nk
         k = n - i - j
         e = ein[i] + ein[j] + eout[i + j] + e2[k] if 0 <= k < nk else math.inf

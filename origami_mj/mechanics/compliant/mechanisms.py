@@ -302,6 +302,7 @@ class NestedTristable:
 
     @property
     def length_range(self) -> tuple[float, float]:
+        """(L_min, L_max), m: the lengths both the outer and the two inner mechanisms reach."""
         o, i = self.outer.length_range, self.inner.length_range
         return max(o[0], 2 * i[0]), min(o[1], 2 * i[1])
 
@@ -346,6 +347,7 @@ class NestedTristable:
         return sorted(out)
 
     def stable_lengths(self) -> tuple[float, ...]:
+        """The lengths L of :meth:`stable_states`, in increasing order, m."""
         return tuple(q[0] for q in self.stable_states())
 
 

@@ -1,0 +1,92 @@
+"""The documentation: the site builds strictly, and every public name has a docstring.
+
+The site's API reference is generated from the docstrings (``docs/hooks/api_pages.py``
+walks the packages), so a public function without one is a hole in it.
+"""
+
+import importlib
+import importlib.util
+import inspect
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+#: ``origami_mj/cli.py`` is being split into the package ``origami_mj/cli/`` (the project's
+#: restructuring), whose commands get their docstrings there; until then its handlers are
+#: the only names allowed without one. The test fails if one of them gains a docstring or
+#: disappears, so the list cannot outlive them.
+PENDING = {f"origami_mj.cli.{n}" for n in (
+    "cmd_pattern", "cmd_export", "cmd_export_all", "cmd_render", "cmd_gallery", "cmd_demo",
+    "cmd_robot", "cmd_record", "cmd_viewer_plugin", "main")}
+
+
+def _api_pages():
+    spec = importlib.util.spec_from_file_location(
+        "api_pages", os.path.join(ROOT, "docs", "hooks", "api_pages.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _method(obj):
+    if isinstance(obj, (staticmethod, classmethod)):
+        return obj.__func__
+    if isinstance(obj, property):
+        return obj.fget
+    return obj
+
+
+def undocumented() -> list[str]:
+    """Public functions, classes and methods (defined in a public module, not inherited)
+    without a docstring. An override inherits its base's docstring, as in the site."""
+    missing = []
+    for name in _api_pages().public_modules():
+        mod = importlib.import_module(name)
+        for attr, obj in vars(mod).items():
+            if attr.startswith("_") or getattr(obj, "__module__", None) != name:
+                continue
+            if inspect.isfunction(obj) and not inspect.getdoc(obj):
+                missing.append(f"{name}.{attr}")
+            if not inspect.isclass(obj):
+                continue
+            if not obj.__doc__:
+                missing.append(f"{name}.{attr}")
+            for meth, member in vars(obj).items():
+                if meth.startswith("_") or not inspect.isfunction(_method(member)):
+                    continue
+                if not inspect.getdoc(getattr(obj, meth)):
+                    missing.append(f"{name}.{attr}.{meth}")
+    return missing
+
+
+def test_public_modules_are_found_by_walking_the_packages():
+    names = _api_pages().public_modules()
+    for expected in ("origami_mj", "origami_mj.envs", "origami_mj.simulation",
+                     "origami_mj.units"):
+        assert expected in names
+    assert not [n for n in names if any(p.startswith("_") for p in n.split("."))]
+
+
+def test_every_public_function_class_and_method_has_a_docstring():
+    missing = set(undocumented())
+    offenders = sorted(missing - PENDING)
+    assert not offenders, f"{len(offenders)} public names without a docstring:\n" + \
+        "\n".join(offenders)
+    stale = sorted(PENDING - missing)
+    assert not stale, f"documented or gone, remove from PENDING: {stale}"
+
+
+def test_the_docs_site_builds_strictly(tmp_path):
+    """``mkdocs build --strict``: a broken internal link, a missing anchor, an absolute
+    link, a page left out of the navigation or a module mkdocstrings cannot collect is an
+    error."""
+    env = dict(os.environ, NO_MKDOCS_2_WARNING="1")
+    res = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-q",
+                          "-f", os.path.join(ROOT, "mkdocs.yml"), "-d", str(tmp_path / "site")],
+                         capture_output=True, text=True, cwd=ROOT, env=env)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "WARNING" not in res.stderr, res.stderr
+    assert (tmp_path / "site" / "api" / "origami_mj.envs" / "index.html").exists()
+    assert (tmp_path / "site" / "lab-log" / "index.html").exists()
