@@ -83,7 +83,7 @@ def test_the_docs_site_builds_strictly(tmp_path):
     link, a page left out of the navigation or a module mkdocstrings cannot collect is an
     error."""
     env = dict(os.environ, NO_MKDOCS_2_WARNING="1")
-    res = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-q",
+    res = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict",
                           "-f", os.path.join(ROOT, "mkdocs.yml"), "-d", str(tmp_path / "site")],
                          capture_output=True, text=True, cwd=ROOT, env=env)
     assert res.returncode == 0, res.stdout + res.stderr
