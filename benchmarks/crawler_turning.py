@@ -32,6 +32,7 @@ import time
 
 import numpy as np
 
+from origami_mj.atomic import atomic_write_json
 from origami_mj.robots.miura_crawler import MiuraCrawler
 from origami_mj.robots.reservoir_robot import phase_aligned_mse
 from origami_mj.robots.windows import window_slices
@@ -162,11 +163,7 @@ def main(argv=None) -> int:
         res["levers"] = levers(args.seconds)
     if args.part in ("all", "windows"):
         res["windows"] = windows(args.closed_seconds)
-    os.makedirs(os.path.dirname(args.out), exist_ok=True)
-    tmp = args.out + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(res, f, indent=2)
-    os.replace(tmp, args.out)
+    atomic_write_json(args.out, res, indent=2)  # with provenance under benchmarks/results
     if args.json:
         print(json.dumps(res, indent=2))
     return 0

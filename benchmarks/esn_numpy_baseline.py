@@ -25,6 +25,7 @@ import numpy as np
 from tqdm import tqdm
 
 import origami_mj  # noqa: F401  (registers the plugin)
+from origami_mj.atomic import append_line
 from origami_mj.reservoir.esn import compare_with_origami
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -58,8 +59,7 @@ def main(argv=None) -> int:
         rec = {"task": task, "seed": seed, "n_states": c["n_states"], "mse": c["mse"],
                "origami_wall_seconds": c["origami"]["wall_seconds"],
                "esn_wall_seconds": c["esn"].get("wall_seconds")}
-        with open(a.out, "a") as f:
-            f.write(json.dumps(rec) + "\n")
+        append_line(a.out, json.dumps(rec))
         done[(task, seed)] = rec
     summary = {}
     for task in a.tasks:

@@ -25,7 +25,7 @@ import numpy as np
 from tqdm import tqdm
 
 import origami_mj  # noqa: F401
-from origami_mj.atomic import save_figure
+from origami_mj.atomic import append_line, save_figure
 from origami_mj.mjcf.kresling_module import KreslingModuleSpec
 from origami_mj.robots.kresling_crawler import KreslingCrawler, gait_analysis, quasi_static_cycle
 
@@ -119,8 +119,7 @@ def main():
     for T, margin in tqdm(todo, desc="runs"):
         r = one_period(T, margin)
         done[(T, margin)] = r
-        with open(args.out, "a") as f:
-            f.write(json.dumps(r) + "\n")
+        append_line(args.out, json.dumps(r))
     qs = quasi_static()
     rows = [done[(p, m)] for m in args.cutoff_margins for p in args.periods]
     plot(rows, qs, os.path.splitext(args.out)[0] + ".png")

@@ -37,6 +37,7 @@ import gymnasium as gym
 import numpy as np
 
 import origami_mj.envs  # noqa: F401  (registers the envs)
+from origami_mj.atomic import atomic_write_json
 
 CRAWLERS = ("KreslingCrawler-v0", "CompliantCrawler-v0")
 
@@ -206,10 +207,7 @@ def main(argv=None) -> int:
                  if "designed_gait_at_top_speed" in res else ""), flush=True)
         out.append(res)
     if args.json:
-        tmp = args.json + ".tmp"
-        with open(tmp, "w") as f:
-            json.dump(out, f, indent=1)
-        os.replace(tmp, args.json)
+        atomic_write_json(args.json, out, indent=1)
     return 0
 
 

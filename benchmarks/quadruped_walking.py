@@ -83,10 +83,9 @@ def _done(path) -> dict:
 
 def _append(path, row) -> None:
     # one complete line per finished row: an interrupted study keeps what it finished
-    with open(path, "a") as fh:
-        fh.write(json.dumps(row) + "\n")
-        fh.flush()
-        os.fsync(fh.fileno())
+    from origami_mj.atomic import append_line
+
+    append_line(path, json.dumps(row))  # one write + fsync, with provenance under results/
 
 
 def teacher_row(label, kw, seconds) -> dict:

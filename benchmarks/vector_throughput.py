@@ -37,6 +37,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 import origami_mj.envs  # noqa: F401
+from origami_mj.atomic import atomic_write_json
 from origami_mj.envs._native import INTEGRATION, WorldStepper
 from origami_mj.mjcf.world_states import step_worlds
 
@@ -191,11 +192,8 @@ def main(argv=None) -> int:
               flush=True)
         out.append(r)
     if args.json:
-        tmp = args.json + ".tmp"
-        with open(tmp, "w") as f:
-            json.dump({"cpu_count": os.cpu_count(), "loadavg": os.getloadavg(),
-                       "results": out}, f, indent=1)
-        os.replace(tmp, args.json)
+        atomic_write_json(args.json, {"cpu_count": os.cpu_count(), "loadavg": os.getloadavg(),
+                                      "results": out}, indent=1)
     return 0
 
 

@@ -9,6 +9,10 @@ interrupt (Ctrl-C) part-way leaves the previous file, or none, and removes the t
         imageio.mimwrite(tmp, frames)
     atomic_write_text("assets/model.xml", xml)
     append_line("results.jsonl", json.dumps(record))
+
+A JSON object written by :func:`atomic_write_json` or :func:`append_line` into
+``benchmarks/results/`` also records where it was measured (commit, MuJoCo version, date,
+cores, load average: :func:`origami_mj.provenance.provenance`, under ``"provenance"``).
 """
 
 from __future__ import annotations
@@ -17,6 +21,8 @@ import json
 import os
 import tempfile
 from contextlib import contextmanager
+
+from origami_mj.provenance import is_result_file, with_provenance
 
 __all__ = ["append_line", "atomic_path", "atomic_write_json", "atomic_write_text",
            "prepare_output", "save_figure"]
@@ -81,6 +87,8 @@ def atomic_write_text(path: str, text: str) -> str:
 def atomic_write_json(path: str, obj, **dump_kwargs) -> str:
     """``json.dump`` ``obj`` to ``path`` atomically (``indent=2`` unless given)."""
     dump_kwargs.setdefault("indent", 2)
+    if is_result_file(path):
+        obj = with_provenance(obj)
     return atomic_write_text(path, json.dumps(obj, **dump_kwargs) + "\n")
 
 
@@ -93,7 +101,10 @@ def append_line(path: str, line: str) -> str:
     line left by an older writer is ended here before the new record). Constant cost per
     record, unlike rewriting the log through a temporary file.
     """
-    data = (line.rstrip("\n") + "\n").encode()
+    line = line.rstrip("\n")
+    if is_result_file(path) and line.startswith("{"):
+        line = json.dumps(with_provenance(json.loads(line)))
+    data = (line + "\n").encode()
     prepare_output(path)
     fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o666)
     try:
