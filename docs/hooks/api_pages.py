@@ -4,7 +4,8 @@ Nothing here lists a module: every module of ``origami_mj`` (the folder ``origam
 of ``origami_mj.envs`` (the folder ``envs/``) whose dotted name has no part starting with
 an underscore gets a page ``api/<dotted.name>.md`` holding ``::: dotted.name``, which
 mkdocstrings renders from the docstrings. A module that moves or appears shows up at the
-next build; one that disappears leaves no broken link.
+next build; one that disappears leaves no broken link. The top-level RESULTS.md becomes the
+page ``results.md``, so that strict mode checks its links into the lab log.
 """
 
 from __future__ import annotations
@@ -49,7 +50,11 @@ def on_config(config):
 
 
 def on_files(files, config):
-    """Add one generated page per public module."""
+    """Add one generated page per public module, and RESULTS.md as ``results.md``."""
+    with open(os.path.join(ROOT, "RESULTS.md")) as f:
+        # its links into the lab log, relative to the repository root there, are siblings here
+        results = f.read().replace("](docs/lab-log.md", "](lab-log.md")
+    files.append(File.generated(config, "results.md", content=results))
     for name in public_modules():
         files.append(File.generated(config, _page(name), content=_content(name)))
     return files
