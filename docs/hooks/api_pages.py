@@ -44,7 +44,7 @@ def _content(name: str) -> str:
 
 def on_config(config):
     """Append the generated API section to the navigation."""
-    pages = [{name: _page(name)} for name in public_modules()]
+    pages = ["api/index.md"] + [{name: _page(name)} for name in public_modules()]
     config["nav"] = list(config["nav"] or []) + [{"API reference": pages}]
     return config
 
@@ -55,6 +55,11 @@ def on_files(files, config):
         # its links into the lab log, relative to the repository root there, are siblings here
         results = f.read().replace("](docs/lab-log.md", "](lab-log.md")
     files.append(File.generated(config, "results.md", content=results))
+    index = ["# API reference", "",
+             "Generated from the docstrings of every public module (units are SI: m, kg, s, N, "
+             "rad, unless a name says otherwise).", ""]
+    index += [f"- [`{name}`]({name}.md)" for name in public_modules()]
+    files.append(File.generated(config, "api/index.md", content="\n".join(index) + "\n"))
     for name in public_modules():
         files.append(File.generated(config, _page(name), content=_content(name)))
     return files
