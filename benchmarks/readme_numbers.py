@@ -1,13 +1,14 @@
-"""The README's numbers, regenerated from the commands printed beside them.
+"""The README's and the docs' numbers, regenerated from the commands printed beside them.
 
     .venv/bin/python benchmarks/readme_numbers.py            # check: exit 1 on drift
     .venv/bin/python benchmarks/readme_numbers.py --write    # rewrite the README's numbers
     .venv/bin/python benchmarks/readme_numbers.py --only compliant_backward
 
-Each claim names the README sentence (a regular expression whose groups are the numbers),
+Each claim names the sentence (a regular expression whose groups are the numbers) in the
+README or in the docs page it moved to (``DOCS``),
 the ``origami-mj ... --json`` command that prints them and how each number is read off
 its output, with the README's formatting. ``--write`` puts the fresh values in place
-(atomically); the check compares the formatted strings, so a claim drifts when the
+(atomically, in each file); the check compares the formatted strings, so a claim drifts when the
 command no longer prints what the README says at the README's precision.
 ``tests/test_readme.py`` checks that every claim still finds its sentence and re-runs the
 quick ones.
@@ -26,7 +27,8 @@ from statistics import median
 from typing import Callable
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-README = os.path.join(HERE, "..", "README.md")
+ROOT = os.path.dirname(HERE)
+README = os.path.join(ROOT, "README.md")
 
 
 def _mm(v: float) -> str:
@@ -215,43 +217,92 @@ CLAIMS.append(ManyRuns(
       [(lambda o: o["best_speed"], lambda v: f"{v:.4f}")])]))
 
 
+class ResultFile(Claim):
+    """A claim read from a committed result file that a benchmark script writes (the README
+    names the script beside the number): ``read`` takes the file's JSON."""
+
+    def __init__(self, name, pattern, path, read):
+        super().__init__(name, pattern, [], read, quick=True)
+        self.path = path
+
+    def values(self) -> list[str]:
+        with open(os.path.join(HERE, "results", self.path)) as f:
+            out = json.load(f)
+        return [fmt(get(out)) for get, fmt in self.read]
+
+
+_ENVS = ("MiuraReservoir-v0", "KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraCrawler-v0",
+         "OrigamiQuadruped-v0")
+CLAIMS.append(ResultFile(  # the README's env table, steps/s column (benchmarks/env_throughput.py)
+    "env_steps_per_s",
+    r"[\s\S]*?".join(rf"`origami_mj/{e}` \|(?:[^|\n]*\|){{3}} (\d+) \|" for e in _ENVS),
+    "env_throughput.json",
+    [((lambda o, e=e: o[f"origami_mj/{e}"]["env_steps_per_s"]), lambda v: f"{v:.0f}")
+     for e in _ENVS]))
+
+#: claims whose sentence moved from the README to a docs page (path from the repository root)
+DOCS = {
+    "kresling_crawler_gait": "docs/guide/robots/kresling-crawler.md",
+    "compliant_per_direction": "docs/guide/robots/compliant-crawler.md",
+    "compliant_bidirectional": "docs/guide/robots/compliant-crawler.md",
+    "miura_crawler": "docs/guide/robots/miura-crawler.md",
+    "miura_crawler_turn": "docs/guide/robots/miura-crawler.md",
+    "quadruped_gaits": "docs/guide/robots/quadruped.md",
+    "esn_baseline": "docs/guide/reservoir.md",
+    "optimized_designs": "docs/guide/optimize.md",
+    "optimized_designs_72": "docs/guide/optimize.md",
+    "optimized_quadruped": "docs/guide/optimize.md",
+}
+
+
+def doc_of(claim: Claim) -> str:
+    """The file that holds the claim's sentence: the README, or the docs page in ``DOCS``."""
+    return os.path.join(ROOT, DOCS[claim.name]) if claim.name in DOCS else README
+
+
 def find(text: str, claim: Claim) -> re.Match:
     hits = list(re.finditer(claim.pattern, text))
     if len(hits) != 1:
-        raise ValueError(f"claim {claim.name!r}: its README sentence matches {len(hits)} "
+        raise ValueError(f"claim {claim.name!r}: its sentence in {doc_of(claim)} matches {len(hits)} "
                          f"times (pattern {claim.pattern!r}), must match once")
     return hits[0]
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--write", action="store_true", help="rewrite the README's numbers")
+    ap.add_argument("--write", action="store_true", help="rewrite the numbers in place")
     ap.add_argument("--only", action="append", help="claim name (repeatable)")
     ap.add_argument("--quick", action="store_true", help="only the claims that take seconds")
     args = ap.parse_args(argv)
-    with open(README) as f:
-        text = f.read()
+    texts = {}
     drift = 0
     for claim in CLAIMS:
         if (args.only and claim.name not in args.only) or (args.quick and not claim.quick):
             continue
+        path = doc_of(claim)
+        if path not in texts:
+            with open(path) as f:
+                texts[path] = f.read()
+        text = texts[path]
         m = find(text, claim)
         fresh = claim.values()
         old = list(m.groups())
         same = fresh == old
         drift += not same
-        print(f"{claim.name}: README {old}, now {fresh}{'' if same else '  <- drift'}")
+        where = os.path.relpath(path, ROOT)
+        print(f"{claim.name}: {where} {old}, now {fresh}{'' if same else '  <- drift'}")
         if not same and args.write:
             start, end = m.span()
             piece = text[start:end]
             for k in range(len(old) - 1, -1, -1):  # right to left keeps the offsets
                 a, b = m.span(k + 1)
                 piece = piece[:a - start] + fresh[k] + piece[b - start:]
-            text = text[:start] + piece + text[end:]
+            texts[path] = text[:start] + piece + text[end:]
     if args.write:
         from origami_mj.atomic import atomic_write_text
 
-        atomic_write_text(README, text)
+        for path, text in texts.items():
+            atomic_write_text(path, text)
     return 1 if drift and not args.write else 0
 
 

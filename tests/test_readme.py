@@ -26,20 +26,24 @@ def _readme_numbers():
     return mod
 
 
+def _text(mod, claim) -> str:
+    with open(mod.doc_of(claim)) as f:
+        return f.read()
+
+
 def test_every_readme_number_claim_finds_its_sentence():
-    """benchmarks/readme_numbers.py regenerates these numbers; each sentence must stay
-    findable (exactly once) so that the script can check and rewrite it."""
+    """benchmarks/readme_numbers.py regenerates these numbers, in the README or the docs
+    page each moved to; each sentence must stay findable (exactly once) so that the script
+    can check and rewrite it."""
     mod = _readme_numbers()
-    with open(mod.README) as f:
-        text = f.read()
     for claim in mod.CLAIMS:
-        assert all(g for g in mod.find(text, claim).groups())
+        assert all(g for g in mod.find(_text(mod, claim), claim).groups()), claim.name
+    assert any(mod.doc_of(c) == mod.README for c in mod.CLAIMS)  # the README keeps some
 
 
 def test_quick_readme_numbers_match_a_fresh_run():
     mod = _readme_numbers()
-    with open(mod.README) as f:
-        text = f.read()
     for claim in mod.CLAIMS:
         if claim.quick:
-            assert claim.values() == list(mod.find(text, claim).groups()), claim.name
+            assert claim.values() == list(mod.find(_text(mod, claim), claim).groups()), \
+                claim.name
