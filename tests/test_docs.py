@@ -90,3 +90,20 @@ def test_the_docs_site_builds_strictly(tmp_path):
     assert "WARNING" not in res.stderr, res.stderr
     assert (tmp_path / "site" / "api" / "origami_mj.envs" / "index.html").exists()
     assert (tmp_path / "site" / "lab-log" / "index.html").exists()
+
+
+def test_top_level_documents_link_to_files_that_exist():
+    """README.md, RESULTS.md and CHANGELOG.md are read on GitHub, outside the site: each of
+    their relative links and pictures must name a file of the repository."""
+    import re
+
+    missing = []
+    for doc in ("README.md", "RESULTS.md", "CHANGELOG.md"):
+        with open(os.path.join(ROOT, doc)) as f:
+            text = f.read()
+        for target in re.findall(r"\]\(([^)\s]+)\)", text):
+            if "://" in target or target.startswith("#"):
+                continue
+            if not os.path.exists(os.path.join(ROOT, target.split("#")[0])):
+                missing.append(f"{doc}: {target}")
+    assert not missing, missing

@@ -20,18 +20,24 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 PACKAGES = {"origami_mj": "origami_mj", "origami_mj.envs": "envs"}
 
 
+def _walk(package: str, path: str):
+    # the folder's modules and subpackages, recursively, without importing anything (the
+    # build reads the source; it needs neither the plugin built nor the package installed)
+    for info in pkgutil.iter_modules([path]):
+        name = f"{package}.{info.name}"
+        yield name
+        if info.ispkg:
+            yield from _walk(name, os.path.join(path, info.name))
+
+
 def public_modules() -> list[str]:
     """Dotted names of every public module and package under :data:`PACKAGES`, sorted."""
     names = set()
     for package, folder in PACKAGES.items():
-        path = os.path.join(ROOT, folder)
         names.add(package)
-        for info in pkgutil.walk_packages([path], prefix=package + "."):
-            if info.name == "origami_mj.envs" or any(p.startswith("_") for p in info.name.split(".")):
-                continue
-            names.add(info.name)
-    # walk_packages lists origami_mj's own folder only: origami_mj.envs comes from envs/
-    return sorted(names)
+        names.update(_walk(package, os.path.join(ROOT, folder)))
+    # origami_mj's folder has no envs/ (setuptools maps origami_mj.envs to the folder envs/)
+    return sorted(n for n in names if not any(p.startswith("_") for p in n.split(".")))
 
 
 def _page(name: str) -> str:
