@@ -33,7 +33,10 @@ plugins:
           options:
             extensions:
               - docs/hooks/griffe_envs.py:EnvsUnderOrigami
-            docstring_style: sphinx
+            docstring_style: google
+            docstring_options:
+              warn_missing_types: false
+              warn_unknown_params: false  # docstrings group parameters ("a, b: ..."), one row here
             show_source: false
             show_root_heading: true
             show_root_full_path: true
