@@ -12,7 +12,9 @@ interrupt (Ctrl-C) part-way leaves the previous file, or none, and removes the t
 
 A JSON object written by :func:`atomic_write_json` or :func:`append_line` into
 ``benchmarks/results/`` also records where it was measured (commit, MuJoCo version, date,
-cores, load average: :func:`origami_mj.provenance.provenance`, under ``"provenance"``).
+cores, load average: :func:`origami_mj.provenance.provenance`, under ``"provenance"``); a
+result file rewritten with the same content is left as it is, with the provenance of the
+run that made its numbers.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ import os
 import tempfile
 from contextlib import contextmanager
 
-from origami_mj.provenance import is_result_file, with_provenance
+from origami_mj.provenance import is_result_file, same_result, with_provenance
 
 __all__ = ["append_line", "atomic_path", "atomic_write_json", "atomic_write_text",
            "prepare_output", "save_figure"]
@@ -88,6 +90,8 @@ def atomic_write_json(path: str, obj, **dump_kwargs) -> str:
     """``json.dump`` ``obj`` to ``path`` atomically (``indent=2`` unless given)."""
     dump_kwargs.setdefault("indent", 2)
     if is_result_file(path):
+        if same_result(path, obj):
+            return path  # the same numbers again (a summary rebuilt): keep when they were made
         obj = with_provenance(obj)
     return atomic_write_text(path, json.dumps(obj, **dump_kwargs) + "\n")
 

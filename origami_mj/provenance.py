@@ -4,18 +4,21 @@ Numbers from a shared machine are only comparable with their circumstances, so e
 result file under ``benchmarks/results/`` carries them: :func:`origami_mj.atomic.atomic_write_json`
 and :func:`origami_mj.atomic.append_line` add :func:`provenance` as the key ``"provenance"``
 of each JSON object they write there (:func:`is_result_file`). Other files are written as
-given.
+given, and a result file rewritten with the same content keeps the provenance of the run
+that made it (:func:`same_result`).
 """
 
 from __future__ import annotations
 
 import datetime
 import functools
+import json
 import os
 import platform
 import subprocess
 
-__all__ = ["KEY", "RESULTS_DIR", "is_result_file", "provenance", "with_provenance"]
+__all__ = ["KEY", "RESULTS_DIR", "is_result_file", "provenance", "same_result",
+           "with_provenance"]
 
 #: the key a result record's metadata is stored under
 KEY = "provenance"
@@ -70,6 +73,24 @@ def is_result_file(path: str) -> bool:
     """True when ``path`` lies inside :data:`RESULTS_DIR` (a committed benchmark result)."""
     full = os.path.abspath(os.fspath(path))
     return os.path.commonpath([full, RESULTS_DIR]) == RESULTS_DIR
+
+
+def same_result(path: str, obj) -> bool:
+    """True when the JSON file ``path`` already holds ``obj``, provenance aside (a summary
+    rebuilt from the same records): rewriting it would date old numbers as new."""
+    try:
+        with open(path) as f:
+            old = json.load(f)
+    except (OSError, ValueError):
+        return False
+    def text(o):  # compared as JSON text: tuples are lists there, and NaN equals NaN
+        o = {k: v for k, v in o.items() if k != KEY} if isinstance(o, dict) else o
+        return json.dumps(o, sort_keys=True)
+
+    try:
+        return text(old) == text(obj)
+    except (TypeError, ValueError):  # not JSON-serialisable: the write will say so
+        return False
 
 
 def with_provenance(obj):

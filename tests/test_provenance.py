@@ -41,3 +41,19 @@ def test_writers_add_it_inside_the_results_folder_only(tmp_path, monkeypatch):
     atomic_write_json(str(results / "e.json"), [1, 2])
     assert json.loads((results / "d.json").read_text()) == {"provenance": "given"}
     assert json.loads((results / "e.json").read_text()) == [1, 2]
+
+
+def test_a_result_rewritten_unchanged_keeps_its_provenance(tmp_path, monkeypatch):
+    """A summary rebuilt from the same records is not dated as a new measurement."""
+    results = tmp_path / "results"
+    monkeypatch.setattr(provenance, "RESULTS_DIR", str(results))
+    path = results / "summary.json"
+    path.parent.mkdir()
+    path.write_text(json.dumps({"mse": [1e-7, (2, 3)]}))  # an old file, no provenance
+    atomic_write_json(str(path), {"mse": [1e-7, (2, 3)]})
+    assert json.loads(path.read_text()) == {"mse": [1e-7, [2, 3]]}
+    atomic_write_json(str(path), {"mse": [2e-7, (2, 3)]})  # new numbers: new provenance
+    first = json.loads(path.read_text())
+    assert first["mse"][0] == 2e-7 and "provenance" in first
+    atomic_write_json(str(path), {"mse": [2e-7, (2, 3)]})
+    assert json.loads(path.read_text()) == first
