@@ -32,7 +32,8 @@ plugins:
           paths: [.]
           options:
             extensions:
-              - docs/hooks/griffe_envs.py:EnvsUnderOrigami
+              - docs/hooks/griffe_extensions.py:EnvsUnderOrigami
+              - docs/hooks/griffe_extensions.py:SphinxRolesAsCode
             docstring_style: google
             docstring_options:
               warn_missing_types: false
