@@ -23,6 +23,7 @@ def register(sub) -> None:
 
 
 def cmd_demo(args) -> int:
+    """Run the demo; print its summary (JSON, or a sentence per part)."""
     from origami_mj.demo import run_demo
 
     summary = run_demo(out_dir=args.out, seconds=args.seconds, seed=args.seed,

@@ -84,11 +84,13 @@ def cycle_summary(segments, n_increments: int = 400) -> dict:
 
 
 def cmd_kresling(args) -> int:
+    """``origami-mj kresling``: a Kresling segment's stable lengths and energy barrier."""
     report(kresling_summary(args.sides, args.side_length, args.angle_ratio, args.l0), args.json)
     return 0
 
 
 def cmd_cycle(args) -> int:
+    """``origami-mj cycle``: the jumps of a module's equilibrium path and its gait length."""
     segs = [parse_segment(s) for s in (args.segment or [])]
     if args.plot:
         from origami_mj.atomic import prepare_output
@@ -108,6 +110,7 @@ def cmd_cycle(args) -> int:
 
 
 def cmd_figures(args) -> int:
+    """``origami-mj figures``: every quasi-static figure as PNG into ``--out``."""
     from origami_mj.mechanics.figures import write_all
 
     res = write_all(args.out, quick=args.quick)

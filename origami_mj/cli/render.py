@@ -65,6 +65,7 @@ def register(sub) -> None:
 
 
 def cmd_render(args) -> int:
+    """Simulate the sheet (or an MJCF file) and write its video or still."""
     return with_gl_fallback(_render, args)
 
 
@@ -164,6 +165,7 @@ def _render_overlay(args, built, t, u, rec, idx):
 
 
 def cmd_gallery(args) -> int:
+    """Write the README's pictures; print each file's frames and size."""
     return with_gl_fallback(_gallery, args)
 
 
@@ -182,6 +184,7 @@ def _gallery(args) -> int:
 
 
 def cmd_record(args) -> int:
+    """Write a video of an env driven by a policy; print what was written."""
     return with_gl_fallback(_record, args)
 
 

@@ -86,6 +86,8 @@ from .pattern import FACET, FOLD, CreasePattern, build_topology, require
 
 
 def check_arc_miura_params(l1, b1, sector_angle1, sector_angle2):
+    """Raise ``ValueError`` naming the first arc-Miura parameter out of its range (lengths
+    l1, b1 in m; sector angles in rad)."""
     check_length("l1", l1)
     check_length("b1", b1)
     check_angle("sector_angle1", sector_angle1, 0.0, math.pi / 2)

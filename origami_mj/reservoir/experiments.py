@@ -179,6 +179,7 @@ def amplitude_envelope(y, dt: float, window: float = 5.0) -> np.ndarray:
 
 
 def correlation(a, b) -> float | None:
+    """Pearson correlation of two equally long series (None when either is constant)."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if np.std(a) == 0 or np.std(b) == 0:
         return None

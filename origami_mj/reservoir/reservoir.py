@@ -220,10 +220,12 @@ class OrigamiReservoir:
     # -- set-up ---------------------------------------------------------------------------
     @property
     def n_inputs(self) -> int:
+        """Number of input channels: 1 with an input crease group, else 0."""
         return 1 if self._input_channel is not None else 0
 
     @property
     def n_channels(self) -> int:
+        """Number of actuation channels: inputs plus feedback groups."""
         return self.n_inputs + self.n_feedback
 
     def set_feedback_weights(self, weights=None, z_range=None) -> np.ndarray:
@@ -250,6 +252,7 @@ class OrigamiReservoir:
 
     @property
     def scene(self) -> Scene:
+        """The MuJoCo scene the reservoir's sheet is built with."""
         return self._scene
 
     def actuated_rest_angles(self, z) -> np.ndarray:

@@ -28,6 +28,7 @@ class TrainResult:
     readout: LinearReadout = field(repr=False)
 
     def summary(self) -> dict:
+        """The MSEs and sample counts as a JSON-ready dict."""
         return {"mse_train": self.mse_train.tolist(), "mse_test": self.mse_test.tolist(),
                 "nmse_test": self.nmse_test.tolist(),
                 "mse_test_combined": self.mse_test_combined,

@@ -183,6 +183,8 @@ class LongRunResult:
 
 
 def on_cycle(amp, period, target_amp, target_period, tol):
+    """Whether each window is on the target cycle: its amplitudes and period within the
+    relative tolerance ``tol`` of the target's (a finite period required)."""
     return (np.isfinite(period) & np.all(np.abs(amp / target_amp - 1) <= tol, axis=-1)
             & (np.abs(period / target_period - 1) <= tol))
 
@@ -280,6 +282,7 @@ class FailureResult:
     metrics: dict
 
     def summary(self) -> dict:
+        """The failure test's metrics as a JSON-ready dict."""
         return dict(self.metrics)
 
 

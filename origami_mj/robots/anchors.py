@@ -41,6 +41,8 @@ class AnchorSet:
     fold state; ``grip_at`` / ``release_at`` are then rates."""
 
     def validate(self, pattern) -> None:
+        """Raise ``ValueError`` unless the anchors fit ``pattern``: one crease list per node, each
+        within the pattern, ``release_at <= grip_at`` and ``max_gap >= 0`` m."""
         if len(self.nodes) != len(self.creases):
             raise ValueError(f"anchors: {len(self.nodes)} nodes but {len(self.creases)} "
                              "crease lists: one list per node")

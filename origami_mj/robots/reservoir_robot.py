@@ -72,6 +72,8 @@ class FeedbackChannel:
     signs: np.ndarray | None = None
 
     def sign_array(self) -> np.ndarray:
+        """The +1/-1 sign of each crease of the channel (all +1 without ``signs``); raises
+        ``ValueError`` unless there is one +1 or -1 per crease."""
         if self.signs is None:
             return np.ones(len(self.hinges))
         s = np.asarray(self.signs, dtype=float)
@@ -267,6 +269,7 @@ class ReservoirRobot:
     # -- accessors ------------------------------------------------------------------------
     @property
     def n_channels(self) -> int:
+        """Number of feedback channels (actuated crease groups)."""
         return len(self.channels)
 
     def com(self) -> np.ndarray:
@@ -302,6 +305,7 @@ class ReservoirRobot:
         return np.stack([r.anchor_switch_signal(e) for r, e in zip(robots, excess)])
 
     def reset(self) -> None:
+        """Back to the initial state with every anchor released."""
         self.sim.reset()
         if self.anchors is not None:
             self.data.eq_active[self._eq] = 0

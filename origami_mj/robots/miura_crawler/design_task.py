@@ -32,7 +32,7 @@ One evaluation is the crawler's protocol (:meth:`MiuraCrawler.experiment`: 100 s
 teacher forcing with 1e-2 rad state noise, 15 s washout, 60 s of closed loop); the score
 is the closed loop's mean speed along +y (``speed``, m/s; the base design, seed 0:
 1.07 mm/s). The failure rules (divergence, a flip, an unphysical speed, a closed
-loop folding faster than the actuator limit) are :mod:`.robot_common`'s.
+loop folding faster than the actuator limit) are :mod:`origami_mj.robots.speed_task`'s.
 """
 
 from __future__ import annotations

@@ -17,14 +17,14 @@ gait frequency        0.75 - 2.5 Hz          1.5 Hz
 
 The gait is the trot (Eq. 5.22); the feedback crease groups are the walking design's
 (each leg's swing and lift groups), so placement enters through the two weights. As for
-the crawler (:mod:`.robot_common`), the teacher gait is kept within the env's actuator
+the crawler (:mod:`origami_mj.robots.speed_task`), the teacher gait is kept within the env's actuator
 limit (``OrigamiQuadruped-v0``'s ``max_fold_rate``, twice the base gait's peak rate: a
 design that would fold faster gets its frequency lowered) and the same checks fail an
 evaluation. One evaluation is the walking protocol (20 s of teacher forcing with the
 growing targets and 1e-2 rad state noise, 1 s washout, 20 s of closed loop, 0.125 ms
 steps); the score is the closed loop's mean speed along +x (m/s; the base, seed 0:
 4.6 mm/s). It is expensive: the gram-scale robot under Earth's gravity needs 0.125 ms
-steps (BENCHMARKS.md gives the measured cost per evaluation).
+steps (docs/lab-log.md gives the measured cost per evaluation).
 """
 
 from __future__ import annotations
