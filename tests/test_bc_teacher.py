@@ -19,6 +19,7 @@ def test_discounted_returns_stop_at_episode_ends():
     assert g[:, 0] == pytest.approx([1.5, 1.0, 1.5, 1.0])
 
 
+@pytest.mark.slow
 def test_cloned_policy_commands_the_teacher_signals():
     """After cloning, the PPO policy's deterministic action, mapped onto the env's box,
     is the teacher's gait signal on the teacher's states (the clock makes it a function

@@ -114,6 +114,7 @@ def design_paths():
     return mod, module_paths(mod, 100)
 
 
+@pytest.mark.slow
 def test_bidirectional_design_four_jumps(design_paths):
     _mod, P = design_paths
     strict = bidirectional_cycles(P)
@@ -145,6 +146,7 @@ def _seed(P, sweep, extends_I):
     return p.lengths[j], p.total_length[j]
 
 
+@pytest.mark.slow
 def test_bidirectional_design_has_both_cycles(design_paths):
     mod, P = design_paths
     # Cycle-1 seeded at b -> c (compress first), Cycle-2 at d -> e (compress first)

@@ -98,6 +98,7 @@ def printed():
     return mod, cyc, s
 
 
+@pytest.mark.slow
 def test_snap_throughs_near_quasi_static_jumps(printed):
     _mod, cyc, s = printed
     span = cyc.points["f"]["total_length"] - cyc.points["a"]["total_length"]

@@ -83,6 +83,7 @@ def test_bad_kwargs():
         gym.make("origami_mj/MiuraCrawler-v0", render_mode="movie")
 
 
+@pytest.mark.slow
 def test_quadruped_teacher_gait_moves_the_body():
     env = gym.make("origami_mj/OrigamiQuadruped-v0", episode_seconds=10.0)
     u = env.unwrapped

@@ -37,6 +37,7 @@ def test_phase_observation_is_the_gait_clock_the_teacher_is_linear_in():
     plain.close()
 
 
+@pytest.mark.slow
 def test_fall_tilt_ends_a_falling_episode_before_it_flips():
     """Random full-range actions (seeded) topple the body: with fall_tilt = 0.5 rad the
     episode ends 'fell' at the first step whose tilt exceeds 0.5 rad, while fall_tilt = pi/2

@@ -123,6 +123,7 @@ def test_long_crawler_run_stays_periodic():
     assert np.ptp(gaits[1:]) < 0.002  # m: the limit cycle repeats
 
 
+@pytest.mark.slow
 def test_kresling_crawler_hundred_cycles_at_the_fast_preset_stays_on_its_limit_cycle():
     """A long run (100 cycles, 400 s) at the fast preset: no warning, no drift, and the
     gait agrees with the balanced (4x finer) step."""

@@ -42,6 +42,7 @@ def long_runs(request):
     return direction, out
 
 
+@pytest.mark.slow
 def test_long_run_finite_no_warnings_bounded(long_runs):
     _direction, runs = long_runs
     cr, res, _g = runs["fast"]

@@ -60,6 +60,7 @@ def crawl():
     return c, rec, gait_analysis(rec)
 
 
+@pytest.mark.slow
 def test_snap_throughs_emerge_and_match_the_quasi_static_jumps(crawl):
     _, rec, g = crawl
     big = [e for e in g["snap_throughs"] if max(abs(x) for x in e["segment_change"]) > 0.015]

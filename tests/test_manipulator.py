@@ -44,6 +44,7 @@ def test_base_does_not_move_and_tip_site_follows_its_node():
     assert np.allclose(robot.data.site_xpos[robot.model.site("tip").id], robot.tip_position())
 
 
+@pytest.mark.slow
 def test_workspace_contains_the_target_path(designed):
     """Teacher forcing with the designed signals puts the tip on the 4 mm circle."""
     d = designed.teacher
@@ -54,6 +55,7 @@ def test_workspace_contains_the_target_path(designed):
     assert np.abs(designed.teacher_signals(t)).max() < 2.5
 
 
+@pytest.mark.slow
 def test_short_closed_loop_tracks_the_circle():
     robot = OrigamiManipulator()
     rep, tr, cl, rc = robot.experiment("circle", train_seconds=40.0, washout=10.0,
@@ -154,6 +156,7 @@ def test_signal_noise_drives_the_physics_and_the_readout_fits_the_clean_signals(
         designed.train(designed.teacher_signals, seconds=2.0, washout=1.0, signal_noise=-0.1)
 
 
+@pytest.mark.slow
 def test_figure_eight_from_total_rest_needs_noise_in_the_physics():
     """Trained with noise in the physics the loop started from total rest locks into the
     figure-eight; trained without it (the same design) it stays on another orbit."""
@@ -171,6 +174,7 @@ def test_figure_eight_from_total_rest_needs_noise_in_the_physics():
     assert err[0.0] > 0.2
 
 
+@pytest.mark.slow
 def test_switch_by_the_readout_input_moves_the_tip_to_the_figure_eight():
     robot = OrigamiManipulator(seed=0)
     rep, cl = robot.switch_experiment("circle", "figure8", part_seconds=30.0,

@@ -161,6 +161,7 @@ def printed_paths():
     return module_paths(table_4_1_module(), 80)
 
 
+@pytest.mark.slow
 def test_printed_table_gives_two_jumps_only(printed_paths):
     p = printed_paths
     for path in (p.stretch, p.compress):
@@ -176,6 +177,7 @@ def test_printed_table_gives_two_jumps_only(printed_paths):
     assert up["after"][0] < up["before"][0] and up["after"][1] > up["before"][1]
 
 
+@pytest.mark.slow
 def test_printed_table_has_one_unidirectional_cycle(printed_paths):
     from origami_mj.mechanics.compliant import reversal_cycle
     dn = printed_paths.compress

@@ -17,6 +17,7 @@ def _seed(paths, direction, pick):
     return p.lengths[j], p.total_length[j]
 
 
+@pytest.mark.slow
 def test_cycle_1_forward():
     mod = table_4_1_module(**CYCLE_DESIGNS["cycle_1_forward"])
     P = module_paths(mod, N_INC)
@@ -34,6 +35,7 @@ def test_cycle_1_forward():
     assert cyc.gait_length == pytest.approx(0.040, abs=0.002)  # 40 mm with this model
 
 
+@pytest.mark.slow
 def test_cycle_2_backward():
     mod = table_4_1_module(**CYCLE_DESIGNS["cycle_2_backward"])
     P = module_paths(mod, N_INC)

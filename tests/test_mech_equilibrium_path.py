@@ -74,6 +74,7 @@ def test_actuation_cycle_and_gait_length(module_paths):
     assert cyc.cutoff_lengths[0] == pytest.approx(cyc.points["c"]["lengths"][0])
 
 
+@pytest.mark.slow
 def test_increment_refinement_converges():
     up, down = stretch_and_compress([TABLE_3_1["I"], TABLE_3_1["II"]], 200)
     coarse = actuation_cycle(up, down).gait_length

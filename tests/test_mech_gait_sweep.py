@@ -11,6 +11,7 @@ from origami_mj.mechanics import gait_sweep as gs
 N_INC = 100
 
 
+@pytest.mark.slow
 def test_gait_rises_with_lambda_II_and_equal_ratios_fail():
     lo = gs.gait_point(0.8, 0.55, 0.015, n_increments=N_INC)
     hi = gs.gait_point(0.8, 0.7, 0.015, n_increments=N_INC)

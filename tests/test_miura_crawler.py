@@ -42,6 +42,7 @@ def test_pattern_layout():
     assert np.allclose(p.nodes[nodes, 2], p.nodes[:, 2].min())  # they are on the ground
 
 
+@pytest.mark.slow
 def test_anchored_vertices_do_not_slide(trained):
     robot, report, tr, cl = trained
     intervals = _grip_intervals(tr.anchored)
@@ -127,6 +128,7 @@ def _teacher_forced_heading(turn, seconds=20.0, **kwargs):
     return math.degrees(yaw[-per:].mean() - yaw[:per].mean()), rec.com[-1] - rec.com[0]
 
 
+@pytest.mark.slow
 def test_the_turn_input_turns_left_and_right():
     """The inner half's reversed wave and early anchors: the body yaws towards it
     (counter-clockwise for a left input) at >= 30 deg/min (measured ~33 in these 20 s),

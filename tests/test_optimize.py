@@ -88,6 +88,7 @@ def test_two_then_resume_to_three_equals_the_straight_run(straight, tmp_path):
     _same(recs, straight[2])  # the restored CMA-ES asked the same third design
 
 
+@pytest.mark.slow
 def test_ray_backend_equals_process_backend(straight, tmp_path):
     pytest.importorskip("ray", reason="the cluster extra; ./run test installs it")
     out = str(tmp_path / "ray")

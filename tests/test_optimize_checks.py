@@ -25,6 +25,7 @@ def test_checks_train_the_readout_the_optimiser_scored():
     assert other["mse"] != rec["mse"]
 
 
+@pytest.mark.slow
 def test_envelope_windows_measure_the_amplitude_against_the_modulated_ode():
     dt = 0.01
     t = 200.0 + np.arange(int(300.0 / dt)) * dt  # absolute times: epsilon switches inside
@@ -42,6 +43,7 @@ def test_envelope_windows_measure_the_amplitude_against_the_modulated_ode():
     assert np.max(np.abs(np.asarray(wc["ratio"]) - 1.0)) > 0.1
 
 
+@pytest.mark.slow
 def test_modulation_robustness_runs_its_three_checks_on_the_trained_readout():
     api = task_api("modulation", smoke=True)
     d = api.decode(api.x0)

@@ -26,6 +26,7 @@ def _smoke_design(draw):
                   "quadratic", smoke=True)
 
 
+@pytest.mark.slow
 def test_robust_objective_penalises_a_design_that_does_not_recover_from_rest():
     d = _smoke_design(4)  # a 5x5 design that holds the cycle after training, not from rest
     plain = evaluate(d, 3)
@@ -44,6 +45,7 @@ def test_robust_objective_penalises_a_design_that_does_not_recover_from_rest():
     assert good["fitness"] == pytest.approx(math.log10(good["mse"]))
 
 
+@pytest.mark.slow
 def test_robust_run_resumes_and_refuses_another_objective(tmp_path):
     run = dict(task="quadratic", smoke=True, popsize=2, seed=3, progress=False)
     out = str(tmp_path / "robust")
@@ -70,6 +72,7 @@ def test_robust_run_resumes_and_refuses_another_objective(tmp_path):
                  **{k: v for k, v in run.items() if k != "task"})
 
 
+@pytest.mark.slow
 def test_random_search_draws_uniform_designs_and_resumes(tmp_path):
     run = dict(task="quadratic", smoke=True, popsize=2, seed=5, progress=False,
                search="random")
@@ -135,6 +138,7 @@ def test_crawler_speed_task_scores_the_closed_loop_speed(tmp_path, capsys):
         assert len(rep["other_seeds"]["base_design_speed"]) == 1
 
 
+@pytest.mark.slow
 def test_quadruped_speed_task_walks_the_base_trot(tmp_path):
     from origami_mj.robots.quadruped import design_task as quadruped
 

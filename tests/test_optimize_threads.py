@@ -32,6 +32,7 @@ def _designs():
     return api, out
 
 
+@pytest.mark.slow
 def test_batched_evaluation_equals_one_at_a_time_to_the_bit():
     api, designs = _designs()
     alone = [api.evaluate(d, 7) for d in designs]
@@ -54,6 +55,7 @@ def process_run(tmp_path_factory):
 
 
 @pytest.mark.parametrize("processes", [1, 2])
+@pytest.mark.slow
 def test_threads_backend_equals_process_backend(process_run, tmp_path, processes):
     out = str(tmp_path / "threads")
     s = optimize(budget=4, out=out, workers=2, backend="threads", processes=processes, **RUN)
@@ -62,6 +64,7 @@ def test_threads_backend_equals_process_backend(process_run, tmp_path, processes
     assert {r["key"]: _strip(r) for r in recs} == process_run  # generation 1 was told the same
 
 
+@pytest.mark.slow
 def test_threads_backend_resumes(process_run, tmp_path):
     out = str(tmp_path / "resume")
     assert optimize(budget=2, out=out, workers=2, backend="threads", **RUN)["evaluations"] == 2

@@ -13,6 +13,10 @@ sys.path.insert(0, os.path.join(ROOT, "examples"))
 ENV = "origami_mj/KreslingCrawler-v0"
 
 
+# every test here runs a long closed loop or training: the slow tier
+pytestmark = pytest.mark.slow
+
+
 class _Sweep:
     """A policy object with SB3's predict(): the action sweeps [-1, 1] with the step."""
 

@@ -242,6 +242,7 @@ def test_rest_pattern_accepts_finite_shapes_and_refuses_the_rest(scale, where, b
 @FAST
 @given(rows=st.one_of(st.integers(-3, 12), st.just(10 ** 6)),
        a=st.sampled_from(["0.016", "0", "-1", "nan", "inf", "1e300", "x", "1e-3"]))
+@pytest.mark.slow
 def test_cli_pattern_prints_counts_or_one_error_line(rows, a):
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):

@@ -18,6 +18,10 @@ from origami_mj.robots.quadruped.robot import (
 )
 
 
+# every test here runs a long closed loop or training: the slow tier
+pytestmark = pytest.mark.slow
+
+
 def _wrapped(a, b):
     return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b)))))
 

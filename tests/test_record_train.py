@@ -111,6 +111,7 @@ def test_train_reservoir_env_smoke(tmp_path):
 
 
 @needs_gl
+@pytest.mark.slow
 def test_train_ppo_kresling_crawler_smoke(tmp_path):
     pytest.importorskip("stable_baselines3")
     s = _smoke("train_ppo_kresling_crawler.py", tmp_path)
@@ -120,6 +121,7 @@ def test_train_ppo_kresling_crawler_smoke(tmp_path):
 
 
 @needs_gl
+@pytest.mark.slow
 def test_train_ppo_quadruped_smoke(tmp_path):
     pytest.importorskip("stable_baselines3")
     s = _smoke("train_ppo_quadruped.py", tmp_path)
@@ -128,6 +130,7 @@ def test_train_ppo_quadruped_smoke(tmp_path):
 
 
 @needs_gl
+@pytest.mark.slow
 def test_train_ppo_miura_crawler_smoke(tmp_path):
     pytest.importorskip("stable_baselines3")
     s = _smoke("train_ppo_miura_crawler.py", tmp_path)

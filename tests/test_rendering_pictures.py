@@ -179,6 +179,7 @@ def test_overlay_puts_a_plot_beside_the_view(tmp_path, sheet):
 
 
 @gl
+@pytest.mark.slow
 def test_gallery_small_mode_writes_its_files(tmp_path):
     out = tmp_path / "docs"
     cmd = [sys.executable, "-m", "origami_mj.cli", "gallery", "--out", str(out), "--small",

@@ -64,6 +64,7 @@ def test_reservoir_cli_reports_closed_loop_mse_as_json():
     assert ("mse" in res and res["mse"] >= 0) or "diverged" in res
 
 
+@pytest.mark.slow
 def test_demo_van_der_pol_closed_loop_meets_the_dissertation(tmp_path):
     # the demo's design (the best of the 72-design study) at full size: the closed loop
     # beats the text's 2.03e-5 over the first 10 s and recovers the cycle from rest
@@ -77,6 +78,7 @@ def test_demo_van_der_pol_closed_loop_meets_the_dissertation(tmp_path):
 
 
 @pytest.mark.parametrize("task", ["emulation", "modulation", "hybrid"])
+@pytest.mark.slow
 def test_reservoir_cli_runs_every_task(task):
     import subprocess
     import sys

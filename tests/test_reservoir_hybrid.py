@@ -48,6 +48,7 @@ def test_the_quadratic_cycle_shrinks_as_epsilon_grows():
     assert amp[0] > amp[1] > amp[2] and amp[0] - amp[2] > 0.5
 
 
+@pytest.mark.slow
 def test_modulated_closed_loop_amplitude_follows_epsilon():
     out = run_modulation(baseline_pattern(5, 5), **KW)
     assert out["diverged"] is None and out["task"] == "modulation"
@@ -67,6 +68,7 @@ def test_modulated_closed_loop_amplitude_follows_epsilon():
     assert np.isfinite(out["mse"])   # phase drift dominates it on a 5x5 sheet (~0.25)
 
 
+@pytest.mark.slow
 def test_hybrid_senses_the_input_while_generating_the_modulated_cycle(hybrid):
     out = hybrid
     assert out["diverged"] is None and out["task"] == "hybrid"

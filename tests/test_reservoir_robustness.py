@@ -70,6 +70,7 @@ def test_without_a_failure_the_loop_is_the_reservoirs_closed_loop(all_sensors):
 
 
 @pytest.mark.parametrize("setup", ["all_sensors", "feedback_sensors"])
+@pytest.mark.slow
 def test_recovers_the_limit_cycle_from_total_rest_and_stays_on_it(setup, request):
     res, end = request.getfixturevalue(setup)
     run = long_run(res, LONG_SECONDS, "vanderpol", window=20.0, tol=0.2)
@@ -149,6 +150,7 @@ def test_invalid_long_run_parameters_are_named(all_sensors):
         pattern_reservoir(baseline_pattern(3, 3), sensors="none")
 
 
+@pytest.mark.slow
 def test_example_smoke(tmp_path):
     import importlib.util
     import json

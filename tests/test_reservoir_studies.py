@@ -79,6 +79,7 @@ def test_vertex_perturbation_is_correlated_and_sized_by_chi():
         perturb_vertices(p, rng, chi=1e-3, length=0.0)
 
 
+@pytest.mark.slow
 def test_results_are_deterministic_per_seed():
     d0, d1 = make_designs("feedback", 2, **TINY)
     a, b, c = evaluate_design(d0), evaluate_design(dict(d0)), evaluate_design(d1)
@@ -88,6 +89,7 @@ def test_results_are_deterministic_per_seed():
     assert a["wall_seconds"] > 0 and a["key"] == design_key(d0)
 
 
+@pytest.mark.slow
 def test_an_interrupted_study_resumes_with_only_the_missing_designs(tmp_path, monkeypatch):
     designs = make_designs("stiffness", 4, **TINY)
     path = tmp_path / "results.jsonl"
@@ -121,6 +123,7 @@ def test_an_interrupted_study_resumes_with_only_the_missing_designs(tmp_path, mo
     assert calls == ["stiffness-000"]
 
 
+@pytest.mark.slow
 def test_process_pool_matches_the_serial_results(tmp_path):
     designs = make_designs("mass", 2, **TINY)
     par = run_study(designs, tmp_path / "par.jsonl", workers=2, progress=False)
@@ -130,6 +133,7 @@ def test_process_pool_matches_the_serial_results(tmp_path):
     assert all(not r["failed"] for r in par)
 
 
+@pytest.mark.slow
 def test_ray_backend_when_installed(tmp_path):
     pytest.importorskip("ray")
     designs = make_designs("feedback", 2, **TINY)
@@ -153,6 +157,7 @@ def _fake(study, i, mse, **design):
             "failed": mse is None, "wall_seconds": 1.0 + i}
 
 
+@pytest.mark.slow
 def test_figures_and_summary_from_a_results_file(tmp_path):
     rng = np.random.default_rng(0)
     recs = [_fake("feedback", i, float(10 ** rng.uniform(-7, -4))) for i in range(6)]
@@ -179,6 +184,7 @@ def test_figures_and_summary_from_a_results_file(tmp_path):
         plot_study([], tmp_path / "x.png")
 
 
+@pytest.mark.slow
 def test_design_study_example_smoke_writes_results_figure_and_resumes(tmp_path, capsys):
     import importlib.util
     import pathlib

@@ -65,6 +65,7 @@ def test_rows_of_envs_made_apart_are_read_and_written_one_by_one():
 
 @pytest.mark.parametrize("env_id", ["origami_mj/MiuraReservoir-v0",
                                     "origami_mj/KreslingCrawler-v0"])
+@pytest.mark.slow
 def test_a_vector_envs_worlds_share_their_rows_through_steps_and_resets(env_id):
     v = gym.make_vec(env_id, num_envs=3, vectorization_mode="vector_entry_point", nthread=0)
     venv = v.unwrapped
