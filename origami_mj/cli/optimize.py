@@ -17,7 +17,7 @@ import os
 
 from origami_mj.json_safe import json_text
 
-from .common import count
+from .common import count, nonnegative, positive
 
 
 def register(sub) -> None:
@@ -52,9 +52,9 @@ def register(sub) -> None:
                    help="robust objective (pattern tasks): a design that fails the closed "
                         "loop from rest (and the failure test, if --failure-after > 0) gets "
                         "log10(MSE) + 3; a run cannot change objective on resume")
-    p.add_argument("--rest-seconds", type=float, default=None,
+    p.add_argument("--rest-seconds", type=positive, default=None,
                    help="--robust: closed loop from rest, s (default 70)")
-    p.add_argument("--failure-after", type=float, default=None,
+    p.add_argument("--failure-after", type=nonnegative, default=None,
                    help="--robust: the failure test's after phase, s (default 30; 0: no failure "
                         "test)")
     p.add_argument("--out", required=True, help="the run's folder")
