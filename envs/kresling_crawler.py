@@ -22,50 +22,99 @@ from origami_mj.validation import check_real
 class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     """Crawl forward in a pipe by commanding one total length.
 
-    ## Action space
-    ``Box(min_length, max_length, (1,), float64)``: the commanded total length of the
-    driving module, m (a position actuator tracks it).
+    ## Description
+    The multistable Kresling crawler of Chapter 3 (Sections 3.2-3.4), the model of
+    :class:`origami_mj.robots.kresling_crawler.robot.KreslingCrawler`
+    (:func:`~origami_mj.robots.kresling_crawler.model.build_kresling_module`): two bistable
+    generalized Kresling segments (Table 3.1) between three rings, with foldable anchors
+    (Section 3.4.1) whose pads reach the wall of the pipe (47.5 mm inner radius by default)
+    below each segment's cut-off length, and one position actuator on the robot's total
+    length. The agent commands only that total length; which segment snaps and where the
+    robot anchors is the mechanics' business. It crawls along +x.
+
+    ## Action Space
+    ``Box(min_length, max_length, (1,), float64)`` (default ``Box(0.035, 0.095, (1,))``).
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 | commanded total length of the two segments | m |
 
     The command goes to a length servo with a speed and a force limit
-    (:class:`~origami_mj.envs._actuation.LengthServo`): the servo's setpoint moves toward
-    it at no more than ``max_speed`` (default 24 mm/s) and the actuator's force is capped
-    at ``max_force`` (default 5 N), as the text's stepper-driven spring winch (Section 3.4,
-    Table 3.3) would. NaN or a wrong shape raise ``ValueError``; +-inf and values outside
-    the box are clipped to it.
+    (:class:`~origami_mj.envs._actuation.LengthServo`), as the text's stepper-driven spring
+    winch (Section 3.4, Table 3.3) would: the servo's setpoint moves toward the commanded
+    length at no more than ``max_speed`` m/s (default 24 mm/s), updated every physics step,
+    and MuJoCo's ``forcerange`` caps the actuator's force at ``max_force`` N (default 5 N).
+    The action is held for ``frame_skip`` physics steps. NaN, a non-numeric value or a wrong
+    shape raise ``ValueError``; +-inf and values outside the box are clipped to it (the
+    control cost is charged on the clipped action).
 
-    ## Observation space
+    ## Observation Space
     ``Box(-inf, inf, (6,), float64)``:
 
     | index | meaning | unit |
     |---|---|---|
     | 0, 1 | length of Segment I, Segment II | m |
-    | 2, 3 | their rates | m/s |
-    | 4, 5 | normal force on the tail / head anchor pads (touch sensors) | N |
+    | 2, 3 | rate of change of those lengths | m/s |
+    | 4, 5 | normal force on the tail / head anchor's pads (sum of their touch sensors) | N |
+
+    The observation of a step that diverged is zeros.
 
     ## Rewards
-    ``reward = forward_reward_weight * (head_x' - head_x) / dt - ctrl_cost_weight * (a - a_prev)^2 / dt``:
-    the head's forward speed along the pipe minus a cost on fast length changes; both
-    terms are in ``info`` (``reward_forward``, ``reward_ctrl``) with ``head_x``, ``tail_x``.
+    ``reward = reward_forward + reward_ctrl`` with
+    ``reward_forward = forward_reward_weight * (head_x' - head_x) / dt`` (the head's mean
+    speed along +x over the step, m/s; the head's x is the tail ring's x plus the segments'
+    lengths) and ``reward_ctrl = -ctrl_cost_weight * (a - a_prev)^2 / dt`` (a cost on fast
+    length commands; a_prev is the previous step's command, ``initial_length`` after
+    ``reset``); dt = ``frame_skip`` x timestep (40 ms by default). ``forward_reward_weight``
+    is reward per m/s, ``ctrl_cost_weight`` reward per m^2/s.
 
-    ``info["unphysical_speed"]`` flags a step at which the head's mean speed over the
-    last ``speed_window`` s (``info["window_speed"]``, m/s) exceeds
-    ``speed_flag_factor * max_speed``: faster than the actuator can move an anchored body,
-    so the body slid or flew. ``info["head_speed"]`` is the step's own head speed.
+    ``info`` holds ``reward_forward``, ``reward_ctrl``, ``head_speed`` (m/s, the unweighted
+    speed), ``head_x`` and ``tail_x`` (m), ``setpoint_length`` (the servo's setpoint, m),
+    ``window_speed`` (the head's mean speed over the last ``speed_window`` s, m/s) and
+    ``unphysical_speed``: True when ``abs(window_speed)`` exceeds
+    ``speed_flag_factor * max_speed``, faster than the actuator can move an anchored body
+    (the body slid or flew).
 
-    ## Episode end
-    Truncated after ``episode_seconds``; terminated if the simulation diverges
-    (``info["diverged"]``).
+    ## Starting State
+    ``reset`` restores the model's initial state (``mujoco.mj_resetData``): each segment at
+    rest in its stable state of ``spec.states`` (by default Segment I contracted, Segment II
+    extended: ``initial_length`` = 51.7 mm), the servo's setpoint at ``initial_length``.
+    With ``reset_noise_scale`` > 0 the tail ring's x is displaced by a normal draw
+    N(0, reset_noise_scale^2) (m) from the env's ``np_random`` (seeded by
+    ``reset(seed=...)``). ``info`` holds ``head_x`` and ``tail_x`` (m).
+
+    ## Episode End
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, at least one).
+    Terminated when the simulation diverges (a non-finite state, a MuJoCo numerical warning
+    or a clock that was reset); ``info["diverged"]`` then says why (the key is present only
+    on such a step).
 
     ## Arguments
-    max_speed (m/s), max_force (N): the servo's limits (the defaults: the designed gait's
-    2 x 48 mm / 4 s; about 2x its 2.4 N peak force, a 5 V geared stepper on a winch;
-    :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED` = 10.4 mm/s is Table 3.3's
-    prototype pace). speed_flag_factor, speed_window (s): see ``info["unphysical_speed"]``.
-    spec: a :class:`KreslingModuleSpec` (default: Table 3.1 module in a 47.5 mm pipe).
-    frame_skip: simulator steps per env step (0.5 ms each by default: 40 ms per env step).
-    episode_seconds, min_length, max_length (m), forward_reward_weight,
-    ctrl_cost_weight, reset_noise_scale (m, on the tail position),
-    default_camera_config, render_mode ('rgb_array' or 'human'), width, height.
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``spec`` | KreslingModuleSpec or None | None | the robot (:class:`~origami_mj.robots.kresling_crawler.model.KreslingModuleSpec`); None: its defaults, the Table 3.1 segments in a pipe of 47.5 mm inner radius, 0.5 ms implicitfast steps |
+    | ``frame_skip`` | int | 80 | physics steps per env step (>= 1; 80 x 0.5 ms = 40 ms by default) |
+    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
+    | ``min_length`` | float | 0.035 | lower bound of the action box, m (0 < min_length < max_length) |
+    | ``max_length`` | float | 0.095 | upper bound of the action box, m (> 0) |
+    | ``forward_reward_weight`` | float | 1.0 | weight of the head's speed, reward per m/s (finite) |
+    | ``ctrl_cost_weight`` | float | 0.1 | weight of the command-rate cost, reward per m^2/s (finite) |
+    | ``reset_noise_scale`` | float | 0.0 | std of the tail's x displacement at reset, m (>= 0) |
+    | ``default_camera_config`` | dict or None | None | ``mujoco.MjvCamera`` attributes over ``{'azimuth': 120.0, 'elevation': -25.0, 'distance': 0.35}`` (degrees, degrees, m); the camera tracks the middle ring |
+    | ``render_mode`` | str or None | None | ``'rgb_array'`` (frames) or ``'human'`` (MuJoCo's passive viewer, needs a display) |
+    | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
+    | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
+    | ``max_speed`` | float | 0.024 | the servo's speed limit, m/s (> 0; 24 mm/s: the designed gait's 2 x 48 mm per 4 s cycle; :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED`, 10.4 mm/s, is Table 3.3's prototype pace) |
+    | ``max_force`` | float | 5.0 | the servo's force limit, N (> 0; the order of a 5 V geared stepper on a winch drum; the lab log, BENCHMARKS.md, has the forces the gait draws) |
+    | ``speed_flag_factor`` | float | 2.0 | ``info["unphysical_speed"]`` flags a window speed above this times ``max_speed`` (> 0) |
+    | ``speed_window`` | float | 1.0 | the averaging window of ``info["window_speed"]``, s (> 0) |
+
+    ## Version History
+    * v0: initial version
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
+    * v0, unreleased: ``render_mode='human'`` (MuJoCo's passive viewer) besides ``'rgb_array'``.
+    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192]), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy is a new env, not yet reset.
     """
 
     obs_dim = 6

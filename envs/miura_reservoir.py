@@ -1,18 +1,9 @@
 """``origami_mj/MiuraReservoir-v0``: the Table 5.1 origami reservoir as a Gymnasium env.
 
-The sheet is the settled 9 x 9 Miura-ori of Table 5.1 with its feedback crease groups
-(one per target output) and, for tasks with an input, input creases, built by
-:class:`origami_mj.reservoir.OrigamiReservoir`. One env step is one reservoir sample
-period (10 ms by default): the action is held on the actuated creases for that long
-(rest angle phi0 + W tanh(a), Eqs. 5.12-5.13), then the sensor crease angles are observed.
-Teacher forcing is ``action = info["target"]``; the closed loop is
-``action = readout(observation)``.
-
-Actuation: the rest angle of each feedback crease moves at most ``max_fold_rate`` rad/s
-(:class:`~origami_mj.envs._actuation.FoldRateLimit`, once per sample period), by default
-twice the target signals' own peak rest-angle rate (an actuator sized for the task with a
-2x margin: teacher forcing passes through it unchanged). The physics is stepped in C
-(:mod:`origami_mj.envs._native`), the vector env's code path.
+One env step is one reservoir sample period of the settled 9 x 9 Miura-ori
+(:class:`origami_mj.reservoir.OrigamiReservoir`): the action drives its feedback crease
+groups, the observation is its sensor crease angles; see :class:`MiuraReservoirEnv`.
+The physics is stepped in C (:mod:`origami_mj.envs._native`), the vector env's code path.
 """
 
 from __future__ import annotations
@@ -47,61 +38,104 @@ DEFAULT_CAMERA_CONFIG = {"azimuth": 60.0, "elevation": -35.0, "zoom": 1.0}
 class MiuraReservoirEnv(OrigamiEnv):
     """Drive the origami reservoir's feedback creases toward a target signal.
 
-    ## Action space
-    ``Box(-5, 5, (n_outputs,), float64)``: the signal z sent to each feedback crease group
-    (its rest angles become phi0 + W_fb tanh(z)). W_fb is fixed at construction by
-    Appendix C.2's rule: the group's mean of the weights that take each crease to within
-    ``feedback_margin`` of 0 or 2 pi at the target's extreme
-    (:func:`origami_mj.reservoir.feedback_weight`).
+    ## Description
+    The sheet is the Miura-ori reservoir of Chapter 5 (Table 5.1: 9 x 9 vertices, a = 16 mm,
+    b = 10 mm, sector angle 50 deg, fold angle 60 deg), built by
+    :class:`origami_mj.reservoir.OrigamiReservoir`: settled under gravity, the settled shape
+    adopted as its stress-free rest state, and run with gravity off (Appendix C.1). A seeded
+    random ~30 % of its fold creases (Table 5.1; ``layout_seed``) form the feedback crease
+    groups, one per output of the task's target signal (Section 5.3.2, pattern generation;
+    no input creases); every fold crease is a sensor. The agent plays the part of the
+    readout (Eq. 5.16): each step it sends one signal z per group, whose creases get the
+    rest angle phi0 + W_fb tanh(z) (Eqs. 5.12-5.13) for one sample period. Teacher forcing
+    is ``action = info["target"]``; the closed loop is ``action = readout(observation)``.
+
+    ## Action Space
+    ``Box(-5, 5, (n_outputs,), float64)``, n_outputs = 2 for every task in ``TASKS``.
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. n_outputs-1 | feedback signal z_g of group g | - (argument of tanh) |
+    | 0 .. n_outputs-1 | feedback signal z_g of group g (its creases' rest angles become phi0 + W_fb tanh(z_g)) | - (argument of tanh) |
 
-    The rest angles follow the command at no more than ``max_fold_rate`` rad/s. NaN or a
-    wrong shape raise ``ValueError``; +-inf and values outside the box are clipped to it
-    (the reward is measured on the clipped action).
+    W_fb (rad, one per group) is fixed at construction by Appendix C.2's rule
+    (:func:`origami_mj.reservoir.feedback_weight`): the group's mean of the weights that take
+    each crease to within ``feedback_margin`` of 0 or 2 pi at the target's extremes over the
+    episode (t in [0, episode_seconds]), kept below pi.
 
-    ## Observation space
-    ``Box(-inf, inf, (n_sensors,), float64)``: the sensor crease angles (continuous
-    through 0 / 2 pi), 112 fold creases for the 9 x 9 sheet.
+    The action is held for one sample period (``sample_period``, 10 ms by default). The
+    actuator is rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied
+    once per sample period): the rest angle of every feedback crease moves at most
+    ``max_fold_rate`` rad/s toward the commanded one; by default twice the target signals'
+    own peak rest-angle rate (``env.target_fold_rate``), so teacher forcing passes through
+    it unchanged. NaN, a non-numeric value or a wrong shape raise ``ValueError``; +-inf and
+    values outside the box are clipped to it, and the reward is measured on the clipped
+    action.
+
+    ## Observation Space
+    ``Box(-inf, inf, (n_sensors,), float64)``; n_sensors is the number of fold creases
+    (112 for the 9 x 9 sheet).
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. n_sensors-1 | dihedral angle of sensor crease i (Eqs. 5.5-5.6) | rad |
+    | 0 .. n_sensors-1 | dihedral angle of fold crease i, in hinge order (Eqs. 5.5-5.6; continuous through 0 / 2 pi, not relative to the rest angle) | rad |
 
-    After a step, the angles are those the plugin's sensor read at the step's last physics
-    step (one integrator step, 2 ms by default, of sensor latency).
+    After a step the angles are what the plugin's sensor read at the step's last physics
+    step (one integrator step of sensor latency, 2 ms by default); after ``reset``, those
+    of the reset state.
 
     ## Rewards
-    ``reward = -sum_g (a_g - z_g(t))^2``: minus the squared error between the signal sent
-    and the target at this sample; ``info["reward_tracking"]`` holds it and
-    ``info["rewarded_target"]`` the target it was measured against. ``info["target"]``
-    (after ``reset`` and after every step) is the target of the *next* action, so teacher
-    forcing is ``action = info["target"]``.
+    ``reward = -sum_g (a_g - z_g(t_k))^2``: minus the squared error between the (clipped)
+    signal sent and the target at the step's start time t_k (dimensionless; this env has no
+    reward weights). ``info["reward_tracking"]`` holds it, ``info["rewarded_target"]`` the
+    target it was measured against and ``info["time"]`` t_k (s). ``info["target"]`` (after
+    ``reset`` and after every step) is the target of the *next* action.
 
-    ## Episode end
-    Truncated after ``episode_seconds``; terminated when the simulation diverges, with
-    ``info["diverged"]`` saying why.
+    ## Starting State
+    ``reset`` returns the sheet to its settled rest state (the stress-free state, zero
+    velocity, t = 0, zero controls) and the rate limiter to the rest angles phi0. With
+    ``reset_noise_scale`` > 0 every free node coordinate is then displaced by an independent
+    normal draw N(0, reset_noise_scale^2) (m), from the env's ``np_random`` (seeded by
+    ``reset(seed=...)``). ``info`` holds ``target`` (the first action's target) and
+    ``time`` (0.0).
+
+    ## Episode End
+    Truncated after ``episode_seconds`` (round(episode_seconds / sample_period) steps, at
+    least one). Terminated when the simulation diverges: a non-finite state, a MuJoCo
+    numerical warning or a clock that was reset, or the lattice plugin's per-step watch (a bar strained
+    past ``max_strain``, a crease farther than the scene's ``max_excursion`` from its rest
+    angle); ``info["diverged"]`` then says why (the key is present only on such a step).
 
     ## Arguments
-    task: one of ``TASKS`` ('van_der_pol', 'quadratic_limit_cycle', 'lissajous').
-    rows, cols, a, b, sector_deg, fold_deg: the Miura pattern (m, degrees).
-    layout_seed: seed of the random choice of feedback creases: a design, not an episode.
-    material: 'appendix' (default: the dissertation code's numbers mapped to SI with the
-        same dynamics, whose sub-hertz folding modes make the closed loop work) or
-        'table' (Table 5.1 read literally in SI, ~30x faster modes: the sheet then
-        follows its feedback quasi-statically and the closed loop does not hold a cycle).
-    preset: 'fast' (Euler) or 'balanced' (RK4); timestep overrides the preset's step
-        (default: 2 ms for the appendix material, the preset's for 'table').
-    sample_period: s per env step (a multiple of the preset's timestep).
-    frame_skip: optional alias: integrator steps per env step (overrides sample_period).
-    episode_seconds: truncation time, s.
-    reset_noise_scale: std of a random node displacement at reset, m (0: exact rest).
-    feedback_margin: margin of the W_fb rule, rad.
-    max_fold_rate: rest-angle rate limit, rad/s (None: twice the targets' peak rate).
-    max_strain: a bar strained past this (|l/L0 - 1|) ends the episode as diverged.
-    default_camera_config, render_mode ('rgb_array' or 'human'), width, height: rendering.
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``task`` | str | ``'van_der_pol'`` | target signal, one of ``TASKS``: ``'van_der_pol'``, ``'quadratic_limit_cycle'``, ``'lissajous'`` |
+    | ``rows`` | int | 9 | vertices along y (the straight-crease direction) |
+    | ``cols`` | int | 9 | vertices along x (the zig-zag direction) |
+    | ``a`` | float | 0.016 | length of the straight creases, m |
+    | ``b`` | float | 0.010 | length of the zig-zag creases, m |
+    | ``sector_deg`` | float | 50.0 | sector angle gamma, degrees |
+    | ``fold_deg`` | float | 60.0 | fold angle theta of the unsettled sheet, degrees |
+    | ``layout_seed`` | int | 0 | seed of the random choice of feedback creases (a design, not an episode) |
+    | ``material`` | str | ``'appendix'`` | ``'appendix'``: the dissertation code's numbers mapped to SI with the same dynamics (sub-hertz folding modes); ``'table'``: Table 5.1 read literally in SI (faster modes: the sheet follows its feedback quasi-statically) |
+    | ``preset`` | str | ``'fast'`` | integrator preset: ``'fast'`` (Euler), ``'balanced'`` or ``'reference'`` (RK4) |
+    | ``timestep`` | float or None | None | integrator step, s; None: 2 ms for ``'appendix'``, the preset's for ``'table'`` |
+    | ``sample_period`` | float | 0.01 | s per env step, a whole multiple of the timestep |
+    | ``frame_skip`` | int or None | None | integrator steps per env step; overrides ``sample_period`` when given |
+    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
+    | ``reset_noise_scale`` | float | 0.0 | std of the normal node displacement at reset, m (>= 0; 0: exact rest) |
+    | ``feedback_margin`` | float | 0.2 | margin of the W_fb rule, rad |
+    | ``default_camera_config`` | dict or None | None | camera over ``{'azimuth': 60.0, 'elevation': -35.0, 'zoom': 1.0}`` (degrees, degrees, -) |
+    | ``render_mode`` | str or None | None | ``'rgb_array'`` (frames) or ``'human'`` (MuJoCo's passive viewer, needs a display) |
+    | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
+    | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
+    | ``max_fold_rate`` | float or None | None | rest-angle rate limit, rad/s (> 0); None: twice the targets' peak rate |
+    | ``max_strain`` | float | 0.5 | a bar whose strain abs(l/L0 - 1) exceeds this ends the episode as diverged (> 0, or ``math.inf``: no bound) |
+
+    ## Version History
+    * v0: initial version
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy is a new env, not yet reset.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
