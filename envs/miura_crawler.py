@@ -19,54 +19,151 @@ from origami_mj.validation import check_real
 class MiuraCrawlerEnv(GroundRobotEnv):
     """Crawl forward (+y) by folding the feedback crease groups.
 
-    ## Action space
-    ``Box(-action_limit, action_limit, (2,), float64)``: the feedback signals z of the two
-    channels (dimensionless; the creases' rest angles become phi0 +- W tanh(z), W in rad,
-    + on the rear half, - on the front half). Held for ``frame_skip`` periods of 10 ms.
-    Teacher forcing is ``action = crawler.targets(t)`` (two sines pi/2 apart).
-
-    The rest angles move at most ``max_fold_rate`` rad/s (default: twice the teacher
-    gait's peak rest-angle rate, ``env.gait_fold_rate``; the text has no prototype of this
-    robot). NaN or a wrong shape raise ``ValueError``; +-inf and values outside the box
-    are clipped to it. ``info["unphysical_speed"]`` flags a centre-of-mass speed
-    (``info["com_speed"]``) above ``max_fold_rate`` times the body's largest span.
+    ## Description
+    The reservoir-driven Miura crawler of Section 5.6.1 on flat ground,
+    :class:`origami_mj.robots.miura_crawler.robot.MiuraCrawler`: two 3 x 9 Miura strips
+    joined by a stiff ridge, four segments along the travel direction +y, each segment's
+    fold creases on either half one actuator (8 actuators), driven by two signals:
+    signal 0 folds segment 0 (rear) with +W and segment 2 with -W, signal 1 segment 1
+    with +W and segment 3 with -W, so that the harmonic teacher signals make a fold wave
+    as the earthworm's. Vertices on the bottom creases of the interior rows are anchors:
+    one grips (a MuJoCo connect equality) when its crease is folded more than
+    ``grip_at`` beyond rest while the vertex touches the ground, and lets go below
+    ``release_at``; every other contact is Coulomb friction. The agent plays the part of
+    the readout (Eq. 5.16): its action is what the closed loop would feed back.
+    ``teacher_action()`` returns the teacher signals at the current time (two sines pi/2
+    apart, ``robot.targets``).
 
     With ``target_heading`` (rad, counter-clockwise seen from above, 0 = the crawler's
-    initial direction +y) the action has a third entry, the turn input u in [-1, 1]
-    (:attr:`MiuraCrawler.turn`: positive turns left), the observation two more entries,
-    and the forward reward is the progress along the target direction.
+    initial direction +y) the task is to crawl in that direction: the action gets a
+    third entry, the turn input of :attr:`MiuraCrawler.turn`, and the observation two
+    more.
 
-    ## Observation space
-    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (82 + 3 + 18 + 1 = 104 by default):
+    ## Action Space
+    ``Box(-action_limit, action_limit, (2,), float64)`` (default ``Box(-2, 2, (2,))``); with
+    ``target_heading``, ``Box([-a, -a, -1], [a, a, 1], (3,), float64)``, a = ``action_limit``.
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles (the reservoir state) | rad |
-    | N_s .. N_s+2 | centre-of-mass velocity | m/s |
-    | next N_a | anchor states (1 gripping) | - |
-    | next | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
-    | last 2 (``target_heading`` only) | sin, cos of the target heading minus the body's | - |
+    | 0 | feedback signal z_0: segment 0's creases get rest angles phi0 + W tanh(z_0), segment 2's phi0 - W tanh(z_0) (W in rad) | - (argument of tanh) |
+    | 1 | feedback signal z_1: the same for segments 1 (+W) and 3 (-W) | - |
+    | 2 (``target_heading`` only) | turn input u in [-1, 1] (positive turns left; not in the control cost) | - |
+
+    The action is held for ``frame_skip`` sample periods (10 ms each by default). The
+    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied
+    once per sample period): every actuated crease's rest angle moves at most
+    ``max_fold_rate`` rad/s toward the commanded one (by default twice the teacher gait's
+    peak rest-angle rate, ``env.gait_fold_rate``: the text has no prototype of this robot);
+    the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a non-numeric value
+    or a wrong shape raise ``ValueError``; +-inf and values outside the box are clipped to it
+    (the control cost is charged on the clipped action).
+
+    ## Observation Space
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)``: N_s = 82 sensor creases and N_a = 18
+    anchors by default (shape (104,)); with ``target_heading`` two more entries (106).
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. N_s-1 | sensor (fold) crease angles at the step's last physics step minus their rest angles: the reservoir state | rad |
+    | N_s .. N_s+2 | velocity of the vertices' centre of mass (x, y, z) | m/s |
+    | next N_a | anchor states (1 gripping, 0 released) | - |
+    | next | z of the body's mean facet normal, signed so that the rest state is +1 (< 0: flipped) | - |
+    | last 2 (``target_heading`` only) | sin, cos of the target heading minus the body's heading | - |
 
     ## Rewards
-    ``reward = forward_reward_weight * v_y - ctrl_cost_weight * |a|^2``, with ``v_y`` the
-    centre of mass's mean speed over the step along +y (along the target heading when
-    one is given; the turn input is not in the control cost); in ``info`` as ``reward_forward``,
-    ``reward_ctrl``, with ``com`` (m) and ``anchored`` (count).
+    ``reward = reward_forward + reward_ctrl + reward_fall``:
 
-    ## Episode end
-    Truncated after ``episode_seconds``; terminated when the body flips
-    (``info["terminated_by"] = "flipped"``) or diverges (``"diverged"``, with the reason
-    in ``info["diverged"]``).
+    * ``reward_forward = forward_reward_weight * v``, v the centre of mass's mean speed over
+      the step along +y (along the target heading when one is given), m/s;
+    * ``reward_ctrl = -ctrl_cost_weight * |z|^2``, z the step's (clipped) feedback signals
+      (without the turn input);
+    * ``reward_fall`` is 0 in this env (a fall forfeits nothing).
+
+    ``info`` holds the three terms and ``com`` (the centre of mass, m; absent on a diverged
+    step), ``com_speed`` (its speed over the step, m/s), ``anchored`` (the number of anchors
+    gripping) and ``unphysical_speed``: True when ``com_speed`` exceeds ``max_fold_rate``
+    times the body's largest span, more than folding can move a body that does not slide.
+
+    ## Starting State
+    ``reset`` returns the robot to its stress-free reference state at rest (t = 0, zero
+    controls, every anchor released; the pattern is lifted so its lowest vertex's
+    contact sphere touches the ground, and gravity loads it from there) and the rate
+    limiter to the rest angles. With ``reset_noise_scale`` > 0 every free vertex
+    coordinate is displaced by an independent uniform draw U(-reset_noise_scale,
+    reset_noise_scale) (m) from the env's ``np_random`` (seeded by ``reset(seed=...)``),
+    and then, if the lowest vertex's contact sphere went below the ground, the body is
+    raised until it touches it. The anchors are then switched from the reset state's
+    crease angles. ``info`` holds ``com``, the centre of mass (3 floats, m). The turn
+    input is reset to 0.
+
+    ## Episode End
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt = ``frame_skip``
+    sample periods; 400 by default). Terminated when the body flips (its mean facet normal
+    turns below the horizontal: ``info["terminated_by"] = "flipped"``) or the simulation
+    diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset, or the
+    lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease farther than
+    the scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] = "diverged"``
+    and ``info["diverged"]`` says why (both keys are present only on a step that ends the
+    episode); the observation of that step is zeros.
 
     ## Arguments
-    frequency, ridge_stiffness, anchors, grip_at, release_at, friction, rows,
-    strip_columns, pattern_kwargs, material, seed, timestep, sample_period: the robot's
-    (see :class:`MiuraCrawler`). frame_skip (sample periods per step), episode_seconds,
-    action_limit, forward_reward_weight (s/m: 1000 makes 1 mm/s worth 1 per step),
-    ctrl_cost_weight, reset_noise_scale (m, uniform on every vertex coordinate),
-    max_strain, default_camera_config (FrameRenderer kwargs: azimuth, elevation, zoom),
-    render_mode ('rgb_array' headless, 'human' with a display), width, height.
-    max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
+    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
+    | ``action_limit`` | float | 2.0 | the action box's bound on each feedback signal, dimensionless (> 0) |
+    | ``forward_reward_weight`` | float | 1000.0 | weight of the forward speed, reward per m/s (finite; 1000 makes 1 mm/s worth 1 per step) |
+    | ``ctrl_cost_weight`` | float | 0.01 | weight of the control cost, reward per unit of z^2 (finite) |
+    | ``reset_noise_scale`` | float | 0.0 | half-width of the uniform vertex displacement at reset, m (>= 0) |
+    | ``max_strain`` | float | 0.5 | a bar whose strain abs(l/L0 - 1) exceeds this ends the episode as diverged (> 0, or ``math.inf``: no bound) |
+    | ``default_camera_config`` | dict or None | None | FrameRenderer keyword arguments (``azimuth``, ``elevation`` in degrees, ``zoom``, ``style``, ``color_by``, ``fill``, ``strain_scale``) over ``{'azimuth': 30.0, 'elevation': -30.0}`` |
+    | ``render_mode`` | str or None | None | ``'rgb_array'`` (frames, headless) or ``'human'`` (MuJoCo's passive viewer, needs a display) |
+    | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
+    | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
+    | ``max_fold_rate`` | float or None | None | the rest-angle actuators' rate limit, rad/s (> 0); None: twice ``env.gait_fold_rate`` |
+    | ``target_heading`` | float or None | None | direction to crawl in, rad counter-clockwise from +y (finite); None: +y, no turn input |
+
+    Robot arguments (passed to :class:`~origami_mj.robots.miura_crawler.robot.MiuraCrawler`
+    through ``**crawler_kwargs``, and by it to
+    :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`):
+
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``frequency`` | float | 0.5 | frequency of the harmonic teacher signals, Hz (> 0) |
+    | ``ridge_stiffness`` | float | 10.0 | factor on the fold stiffness of the ridge's creases (> 0) |
+    | ``anchors`` | bool | True | False leaves every vertex to friction alone (then N_a = 0) |
+    | ``grip_at`` | float | 0.02 | an anchor grips when its crease is folded this far beyond rest, rad |
+    | ``release_at`` | float | -0.02 | an anchor releases below this, rad (<= ``grip_at``) |
+    | ``friction`` | float | 0.05 | ground friction coefficient of the vertices (>= 0) |
+    | ``rows`` | int | 9 | vertex rows along the body ((rows - 1) / 2 segments, an even number) |
+    | ``strip_columns`` | int | 3 | vertex columns of each strip |
+    | ``pattern_kwargs`` | dict or None | None | other arguments of :func:`~origami_mj.robots.miura_crawler.pattern.miura_crawler` |
+    | ``turn_anchor_lead`` | float | pi/4 | phase lead of the inner half's anchor switching while a turn input acts, rad of the gait's cycle (in [-pi, pi]) |
+    | ``amplitude`` | float | 1.0 | amplitude of the teacher signals z (> 0) |
+    | ``sensors`` | hinge indices or None | None | ReservoirRobot's: the hinges read as the reservoir state (the observation's crease angles); None: every fold crease |
+    | ``material`` | str | ``'appendix'`` | ReservoirRobot's: ``'appendix'`` (Appendix C.1/C.2's numbers in SI) or ``'table'`` (Table 5.1 in SI, Earth gravity) |
+    | ``seed`` | int | 0 | ReservoirRobot's: seeds C.1's random fold-crease stiffness draw (and the readout noise) |
+    | ``feedback_weights`` | float, sequence or None | None | ReservoirRobot's: W per feedback channel, rad; None: the in-range cap of :func:`~origami_mj.reservoir.feedback_weight` (the largest W that keeps every rest angle in [weight_margin, 2 pi - weight_margin]) |
+    | ``gravity`` | 3 floats or None | None | ReservoirRobot's: gravity vector, m/s^2; None: the material's |
+    | ``node_radius`` | float | 5e-4 | ReservoirRobot's: radius of each vertex's contact sphere, m |
+    | ``contact`` | bool | True | ReservoirRobot's: False drops the ground and the anchors (the robot in free fall) |
+    | ``timestep`` | float | 0.002 | ReservoirRobot's: integrator step, s |
+    | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
+    | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
+    | ``preset`` | str or None | None | ReservoirRobot's: ``'fast'`` (5 ms), ``'balanced'`` (2 ms) or ``'reference'`` (0.5 ms): overrides ``timestep`` |
+    | ``stiffness_scale`` | float | 1.0 | ReservoirRobot's: factor on every hinge stiffness of the appendix material (> 0) |
+    | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
+    | ``crease_k_range`` | (lo, hi) or None | (0.005, 0.5) | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; None: Table 5.1's uniform k_b |
+    | ``**scene_kwargs`` |  |  | ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex; the appendix material's 0.01) |
+
+    MiuraCrawler sets ReservoirRobot's ``anchors``, ``friction`` and ``crease_scale`` itself
+    (``crease_scale`` is not an argument here).
+
+    ## Version History
+    * v0: initial version
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``, ``target_heading`` a finite number in rad), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments (the robot's included); the copy is a new env, not yet reset.
     """
 
     travel_axis = 1
