@@ -20,73 +20,155 @@ from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 class OrigamiQuadrupedEnv(GroundRobotEnv):
     """Walk forward (+x) by driving the four legs' feedback creases.
 
-    ## Action space
-    ``Box(-action_limit, action_limit, (C,), float64)``: the signals z of the feedback
-    groups, C = 8 for the walking design (swing groups of legs 1-4, then their lift
-    groups), 4 for ``design="text"`` (legs 1 front-left, 2 front-right, 3 rear-left, 4
-    rear-right); each group's creases get rest angles phi0 + s W tanh(z) (W in rad). Held
-    for ``frame_skip`` periods of 10 ms. ``teacher_action()`` returns the gait signals of
-    Eqs. 5.21-5.23 (and the lift signals) at the current time.
+    ## Description
+    The arc-Miura quadruped of Section 5.6.2 (Appendix C.3) on flat ground,
+    :class:`origami_mj.robots.quadruped.robot.OrigamiQuadruped`: four mirror-symmetric 4 x 7
+    arc-Miura legs (1 front-left, 2 front-right, 3 rear-left, 4 rear-right; front = +x,
+    left = +y) on a Miura body with a bridge. By default its ``'walking'`` design: two
+    feedback crease groups per leg (swing: the creases where the leg joins the body; lift:
+    the tip's straight and the middle column's zig-zag creases), 10 mg vertices under
+    Earth's gravity, 0.125 ms steps; ``design='text'`` gives Section 5.6.2's one group per
+    leg on the appendix material (1 ms steps). Both stand on friction 0.4 with hinges 10x
+    the appendix material's stiffness (``stiffness_scale``). The agent commands the groups' signals, the part the reservoir's
+    readout plays in closed loop (Eq. 5.16). ``teacher_action()`` returns the teacher
+    signals at the current time: the gait's leg signals of Eqs. 5.21-5.23 (``gait``,
+    default ``'trot'``) and, for the walking design, the lift signals.
 
-    The rest angles move at most ``max_fold_rate`` rad/s (default: twice the teacher
-    gait's peak rest-angle rate, ``env.gait_fold_rate``; the text has no prototype of this
-    robot). NaN or a wrong shape raise ``ValueError``; +-inf and values outside the box
-    are clipped to it. ``info["unphysical_speed"]`` flags a centre-of-mass speed
-    (``info["com_speed"]``) above ``max_fold_rate`` times the body's largest span.
-
-    ## Observation space
-    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)`` (253 + 3 + 0 + 1 = 257 by default: no
-    anchors; 16 with ``anchors=True``):
+    ## Action Space
+    ``Box(-action_limit, action_limit, (C,), float64)``: C = 8 for the walking design
+    (default ``Box(-2, 2, (8,))``), 4 for ``design='text'``.
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. N_s-1 | fold-crease angles (at the step's last physics step) minus their rest angles | rad |
-    | N_s .. N_s+2 | centre-of-mass velocity | m/s |
-    | next N_a | foot anchor states (1 gripping) | - |
-    | next | z of the body's mean facet normal (1 upright, < 0 flipped) | - |
-    | last 2 (``phase_observation=True``) | sin, cos of 2 pi f t (f: the gait frequency, 1.5 Hz) | - |
+    | 0 .. 3 | feedback signal z of leg 1-4's swing group (the only group with ``design='text'``): its creases' rest angles become phi0 + s W tanh(z), s = +-1 per crease, W in rad | - (argument of tanh) |
+    | 4 .. 7 (walking design) | feedback signal z of leg 1-4's lift group | - |
 
-    ``phase_observation=True`` appends a gait clock: sin and cos of 2 pi f t at the robot's
-    gait frequency ``robot.frequency`` (t: the simulation time since reset). It is what a
-    central pattern generator gives a legged controller, and what the reservoir's own
-    oscillation gives the closed-loop readout here; the teacher's signals (Eqs. 5.21-5.23)
-    are linear in it (sin(wt + p) = cos p sin wt + sin p cos wt).
+    The action is held for ``frame_skip`` sample periods (10 ms each by default). The
+    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied
+    once per sample period): every actuated crease's rest angle moves at most
+    ``max_fold_rate`` rad/s toward the commanded one (by default twice the teacher gait's
+    peak rest-angle rate, ``env.gait_fold_rate``: the text has no prototype of this robot);
+    the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a non-numeric value
+    or a wrong shape raise ``ValueError``; +-inf and values outside the box are clipped to it
+    (the control cost is charged on the clipped action).
+
+    ## Observation Space
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)``: N_s = 253 sensor creases and N_a = 0
+    anchors by default (shape (257,)); 16 foot anchors with ``anchors=True`` (273); with
+    ``phase_observation=True`` two more entries.
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. N_s-1 | sensor (fold) crease angles at the step's last physics step minus their rest angles: the reservoir state | rad |
+    | N_s .. N_s+2 | velocity of the vertices' centre of mass (x, y, z) | m/s |
+    | next N_a | foot anchor states (1 gripping, 0 released) | - |
+    | next | z of the body's mean facet normal, signed so that the rest state is +1 (< 0: flipped) | - |
+    | last 2 (``phase_observation=True``) | sin, cos of 2 pi f t, f = ``robot.frequency`` (the gait frequency, 1.5 Hz walking, 1 Hz text), t the simulation time since reset | - |
+
+    ``phase_observation=True`` appends a gait clock, what a central pattern generator gives a
+    legged controller; the teacher's signals are linear in it
+    (sin(wt + p) = cos p sin wt + sin p cos wt).
 
     ## Rewards
-    ``reward = forward_reward_weight * v_x - ctrl_cost_weight * |a|^2`` (``v_x``: the centre
-    of mass's mean speed over the step along +x; 1000 s/m makes it mm/s per step), plus
-    the fall term below; terms in ``info`` as ``reward_forward``, ``reward_ctrl``,
-    ``reward_fall``, with ``com`` (m) and ``anchored`` (feet gripping). Per 8 s episode
-    (``benchmarks/quadruped_reward_terms.py``): the teacher trot +876 forward, -6 ctrl;
-    zero action 0; uniform random actions -1223 .. +41 forward (they drift the body
-    backward and flip it in 3 of 5 episodes), -3 .. -17 ctrl.
+    ``reward = reward_forward + reward_ctrl + reward_fall``:
 
-    ## Episode end
-    Truncated after ``episode_seconds``; terminated when the body flips
-    (``info["terminated_by"] = "flipped"``), tilts past ``fall_tilt`` (``"fell"``) or the
-    simulation diverges (``"diverged"``).
+    * ``reward_forward = forward_reward_weight * v_x``, v_x the centre of mass's mean speed
+      over the step along +x, m/s;
+    * ``reward_ctrl = -ctrl_cost_weight * |z|^2``, z the step's (clipped) action;
+    * ``reward_fall``: with ``fall_forfeits_progress`` (the default), on the step that ends
+      the episode by a flip or a fall, minus the episode's forward reward so far (this
+      step's included) where that is positive; otherwise 0. Without it a policy can score
+      by diving forward.
+
+    ``info`` holds the three terms and ``com`` (the centre of mass, m; absent on a diverged
+    step), ``com_speed`` (its speed over the step, m/s), ``anchored`` (the number of feet
+    gripping) and ``unphysical_speed``: True when ``com_speed`` exceeds ``max_fold_rate``
+    times the body's largest span, more than folding can move a body that does not slide.
+    The lab log, BENCHMARKS.md, has the reward terms of the teacher gait and of random
+    actions.
+
+    ## Starting State
+    ``reset`` returns the robot to its stress-free reference state at rest (t = 0, zero
+    controls, every anchor released; the pattern is lifted so its lowest vertex's
+    contact sphere touches the ground, and gravity loads it from there) and the rate
+    limiter to the rest angles. With ``reset_noise_scale`` > 0 every free vertex
+    coordinate is displaced by an independent uniform draw U(-reset_noise_scale,
+    reset_noise_scale) (m) from the env's ``np_random`` (seeded by ``reset(seed=...)``),
+    and then, if the lowest vertex's contact sphere went below the ground, the body is
+    raised until it touches it. The anchors are then switched from the reset state's
+    crease angles. ``info`` holds ``com``, the centre of mass (3 floats, m).
+
+    ## Episode End
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt = ``frame_skip``
+    sample periods; 400 by default). Terminated when the body flips (its mean facet normal
+    turns below the horizontal: ``info["terminated_by"] = "flipped"``), tilts more than
+    ``fall_tilt`` from vertical (``"fell"``), or the simulation diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset, or the
+    lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease farther than
+    the scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] = "diverged"``
+    and ``info["diverged"]`` says why (both keys are present only on a step that ends the
+    episode); the observation of that step is zeros.
 
     ## Arguments
-    gait (for ``teacher_action``), design, frequency, leg_creases, feedback_weights,
-    lift_weight, lift_phase, anchors, grip_at, release_at, friction, stance_sign, on_rate,
-    pattern_kwargs, material, seed, timestep, preset, sample_period: the robot's (see
-    :class:`OrigamiQuadruped`). frame_skip (sample periods
-    per step), episode_seconds, action_limit, forward_reward_weight (s/m),
-    ctrl_cost_weight, reset_noise_scale (m), max_strain, default_camera_config
-    (FrameRenderer kwargs), render_mode ('rgb_array' headless, 'human'), width, height.
-    max_fold_rate (rad/s): the rest-angle actuators' rate limit (None: 2x the gait's).
-    phase_observation: append the gait clock (above; default False).
-    fall_tilt (rad, in (0, pi/2]): end the episode when the body's mean facet normal tilts
-    more than this from vertical (default 0.5; pi/2: only a flip ends it). The teacher
-    trot tilts at most 0.03 rad over 8 s. A fall's centre-of-mass travel along x counts as
-    progress (-270 of a random episode's -968 with flips only; a forward fall pays).
-    fall_forfeits_progress: a fall or flip costs the episode's forward reward so far, if
-    positive (``info["reward_fall"]``; default True). Without the forfeit a policy can
-    score by diving forward; with it a fall never scores above standing still, so both
-    are on by default (a reward a dive can game teaches nothing; the lab log has the PPO
-    runs). The learnable configuration (``benchmarks/learning_curves.py``): these
-    defaults plus ``phase_observation=True``. frame_skip: keep 5 (50 ms, 13 decisions
-    per 1.5 Hz cycle); a longer hold slows the teacher's own gait.
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
+    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
+    | ``action_limit`` | float | 2.0 | the action box's bound on each feedback signal, dimensionless (> 0) |
+    | ``forward_reward_weight`` | float | 1000.0 | weight of the forward speed, reward per m/s (finite; 1000 makes 1 mm/s worth 1 per step) |
+    | ``ctrl_cost_weight`` | float | 0.01 | weight of the control cost, reward per unit of z^2 (finite) |
+    | ``reset_noise_scale`` | float | 0.0 | half-width of the uniform vertex displacement at reset, m (>= 0) |
+    | ``max_strain`` | float | 0.5 | a bar whose strain abs(l/L0 - 1) exceeds this ends the episode as diverged (> 0, or ``math.inf``: no bound) |
+    | ``default_camera_config`` | dict or None | None | FrameRenderer keyword arguments (``azimuth``, ``elevation`` in degrees, ``zoom``, ``style``, ``color_by``, ``fill``, ``strain_scale``) over ``{'azimuth': 150.0, 'elevation': -20.0}`` |
+    | ``render_mode`` | str or None | None | ``'rgb_array'`` (frames, headless) or ``'human'`` (MuJoCo's passive viewer, needs a display) |
+    | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
+    | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
+    | ``max_fold_rate`` | float or None | None | the rest-angle actuators' rate limit, rad/s (> 0); None: twice ``env.gait_fold_rate`` |
+    | ``phase_observation`` | bool | False | append the gait clock (sin, cos of 2 pi f t) to the observation |
+    | ``fall_tilt`` | float | 0.5 | the episode ends when the body's mean facet normal tilts more than this from vertical, rad (in (0, pi/2]; pi/2: only a flip ends it) |
+    | ``fall_forfeits_progress`` | bool | True | a fall or flip costs the episode's forward reward so far, if positive (``reward_fall``) |
+
+    Robot arguments (passed to :class:`~origami_mj.robots.quadruped.robot.OrigamiQuadruped`
+    through ``**quadruped_kwargs``, and by it to
+    :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`); "by ``design``": the
+    default comes from :data:`~origami_mj.robots.quadruped.designs.DESIGNS`:
+
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``gait`` | str | ``'trot'`` | ``'walk'``, ``'trot'`` or ``'bound'``: the teacher signals of ``teacher_action()`` |
+    | ``design`` | str | ``'walking'`` | ``'walking'`` or ``'text'``: the defaults of the arguments below given as None |
+    | ``frequency`` | float or None | None | gait frequency, Hz (> 0); None by ``design``: 1.5 walking, 1.0 text |
+    | ``leg_creases`` | str or None | None | ``'swing_lift'`` (two groups per leg), ``'hip'`` (the swing group alone) or ``'fold'`` (all folded creases of the leg, one group); None by ``design``: ``'swing_lift'`` walking, ``'hip'`` text |
+    | ``feedback_weights`` | float, 4 floats, ``'cap'`` or None | None | W of the swing (or only) groups, rad (> 0, scalar or one per leg; ``'cap'``: the in-range cap, one-group designs only); None by ``design``: 1.0 walking, 0.5 text |
+    | ``lift_weight`` | float or None | None | W of the lift groups, rad (> 0; ``'swing_lift'`` only); None: 0.5 |
+    | ``lift_phase`` | float or None | None | a front leg's lift signal is its swing signal shifted by ``-lift_phase``, a rear leg's by ``+lift_phase``, rad (``'swing_lift'`` only); None: pi/4 |
+    | ``friction`` | float | 0.4 | Coulomb coefficient of the vertices on the ground (>= 0) |
+    | ``anchors`` | bool | False | True adds ideal foot anchors (connect equalities switched on the legs' fold rate) |
+    | ``grip_at`` | float | 0.05 | foot anchors' grip threshold (rad/s with ``on_rate``, else rad) |
+    | ``release_at`` | float | -0.05 | foot anchors' release threshold (same unit, <= ``grip_at``) |
+    | ``stance_sign`` | float | -1.0 | +1 or -1: the sense of the stance half-cycle |
+    | ``on_rate`` | bool | True | switch the foot anchors on the fold rate (else on the fold) |
+    | ``stiffness_scale`` | float | 10.0 | hinge stiffness over the appendix material's (> 0) |
+    | ``timestep`` | float or None | None | integrator step, s; None by ``design``: 1.25e-4 walking, 1e-3 text |
+    | ``preset`` | str or None | None | ``'fast'``, ``'balanced'`` or ``'reference'``: the design's timestep preset (walking: 1.25e-4, 1e-4, 5e-5 s; text: 5e-3, 2e-3, 5e-4 s); overrides ``timestep`` |
+    | ``pattern_kwargs`` | dict or None | None | arguments of :func:`~origami_mj.robots.quadruped.pattern.arc_miura_quadruped` |
+    | ``sensors`` | hinge indices or None | None | ReservoirRobot's: the hinges read as the reservoir state (the observation's crease angles); None: every fold crease |
+    | ``material`` | str | ``'appendix'`` | ReservoirRobot's: ``'appendix'`` (Appendix C.1/C.2's numbers in SI) or ``'table'`` (Table 5.1 in SI, Earth gravity) |
+    | ``seed`` | int | 0 | ReservoirRobot's: seeds C.1's random fold-crease stiffness draw (and the readout noise) |
+    | ``gravity`` | 3 floats or None | by ``design`` | ReservoirRobot's: ReservoirRobot's: gravity vector, m/s^2; ``'walking'``: Earth's (0, 0, -9.81), ``'text'``: None, the material's |
+    | ``node_radius`` | float | 5e-4 | ReservoirRobot's: radius of each vertex's contact sphere, m |
+    | ``contact`` | bool | True | ReservoirRobot's: False drops the ground and the anchors (the robot in free fall) |
+    | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
+    | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
+    | ``crease_scale`` | float or sequence | 1.0 | ReservoirRobot's: factor on the fold creases' stiffness, scalar or one per fold crease (> 0) |
+    | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
+    | ``crease_k_range`` | (lo, hi) or None | by ``design`` | ReservoirRobot's: ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; ``'walking'``: None (Table 5.1's uniform k_b, a left/right mirror-symmetric robot), ``'text'``: (0.005, 0.5) |
+    | ``**scene_kwargs`` |  |  | ReservoirRobot's: ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex; ``'walking'``: 1e-5, ``'text'``: the appendix material's 0.01) |
+
+    ## Version History
+    * v0: initial version
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments (the robot's included); the copy is a new env, not yet reset.
     """
 
     travel_axis = 0
