@@ -13,7 +13,7 @@ worlds on C threads (:class:`origami_mj.envs._vector.NativeVectorEnv`), and
 | ``origami_mj/KreslingCrawler-v0`` | the one-actuator multistable Kresling crawler in a pipe |
 | ``origami_mj/CompliantCrawler-v0`` | the one-actuator compliant bidirectional crawler (Chapter 4) |
 | ``origami_mj/MiuraCrawler-v0`` | the reservoir Miura crawler on the ground (5.6.1), feedback signals as actions |
-| ``origami_mj/OrigamiQuadruped-v0`` | the arc-Miura quadruped on the ground (5.6.2), four leg signals as actions |
+| ``origami_mj/OrigamiQuadruped-v0`` | the arc-Miura quadruped on the ground (5.6.2), the legs' feedback signals as actions (8 by default, 4 with ``design='text'``) |
 | ``origami_mj/OrigamiManipulator-v0`` | the hanging Miura-strip manipulator (Section 5.6): reach a point or track a path with its tip |
 """
 

@@ -24,39 +24,135 @@ TASKS = ("reach", "track")
 class OrigamiManipulatorEnv(ReservoirRobotEnv):
     """Move the tip to a point (``task='reach'``) or along a path (``task='track'``).
 
-    ## Action space
-    ``Box(-action_limit, action_limit, (3,), float64)``: the feedback signals z of the
-    three groups (dimensionless; each group's rest angles become phi0 + W tanh(z), W in
-    rad), held for ``frame_skip`` periods of 10 ms; the rest angles move at most
-    ``max_fold_rate`` rad/s (default: twice the peak rate of unit harmonic signals at the
-    robot's frequency). NaN or a wrong shape raise ``ValueError``.
+    ## Description
+    The hanging Miura-strip manipulator of Section 5.6 (its opening and Chapter 6.2 name a
+    manipulator without a design),
+    :class:`origami_mj.robots.manipulator.robot.OrigamiManipulator`: a Miura strip of 3 x 9
+    vertices (the crawler's strip of Section 5.6.1) hanging under gravity from its clamped
+    top edge (every vertex of that row fixed in x, y and z), the end-effector a MuJoCo site
+    ``tip`` at its free lower corner, on the appendix material with 1 g vertices. Its fold
+    creases across the width form three feedback groups (left, centre, right; 30 % of each
+    group's creases are fed back, as Section 5.3.2's reservoir, the others are passive
+    sensors). The agent plays the part of the readout (Eq. 5.16): its action is what the
+    closed loop would feed back. With ``task='track'`` the constructor designs the path and
+    its teacher signals (:meth:`OrigamiManipulator.design`, which runs simulations first);
+    ``env.robot.teacher_signals(t)`` are those signals.
 
-    ## Observation space
-    ``Box(-inf, inf, (N_s + 6,), float64)``:
+    ## Action Space
+    ``Box(-action_limit, action_limit, (G,), float64)``: G = 3 feedback groups by
+    default (``Box(-2, 2, (3,))``; 2 with the groupings ``'left-right'`` and
+    ``'base-tip'``).
 
     | index | meaning | unit |
     |---|---|---|
-    | 0 .. N_s-1 | fold-crease angles minus their rest angles | rad |
-    | N_s .. N_s+2 | tip position minus the tip's gravity-settled rest position | m |
+    | 0 .. G-1 | feedback signal z_g of group g: its creases' rest angles become phi0 + W_g tanh(z_g + c_g), W_g in rad, c = ``robot.context`` (zero by default) | - (argument of tanh) |
+
+    The action is held for ``frame_skip`` sample periods (10 ms each by default). The
+    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`,
+    applied once per sample period): every actuated crease's rest angle moves at most
+    ``max_fold_rate`` rad/s toward the commanded one (by default twice
+    ``env.gait_fold_rate``, the peak rest-angle rate of unit harmonic signals 120 deg
+    apart at the robot's frequency; a designed path's teacher signals stay below it);
+    the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a non-numeric
+    value or a wrong shape raise ``ValueError``; +-inf and values outside the box are
+    clipped to it (the control cost is charged on the clipped action).
+
+    ## Observation Space
+    ``Box(-inf, inf, (N_s + 6,), float64)``: N_s = 22 sensor (fold) creases by default
+    (shape (28,)).
+
+    | index | meaning | unit |
+    |---|---|---|
+    | 0 .. N_s-1 | sensor crease angles at the step's last physics step minus their rest angles | rad |
+    | N_s .. N_s+2 | tip position minus ``env.center``: for ``'reach'`` the tip's gravity-settled position (zero signals held 20 s), for ``'track'`` the designed path's centre | m |
     | N_s+3 .. N_s+5 | target minus tip | m |
 
     ## Rewards
-    ``reward = -distance_reward_weight * |tip - target| - ctrl_cost_weight * |a|^2``
-    (``distance_reward_weight`` in 1/m: 1000 makes 1 mm worth -1 per step); the target
-    is ``target`` (reach; default the rest tip moved ``reach_offset`` m along x) or the
-    designed path's point at the step's end time (track; :meth:`OrigamiManipulator.
-    target_path`, designed at construction, ~10 s). ``info``: ``distance`` (m), ``tip``.
+    ``reward = reward_distance + reward_ctrl``:
 
-    ## Episode end
-    Truncated after ``episode_seconds``; terminated when the simulation diverges
-    (``info["terminated_by"] = "diverged"``).
+    * ``reward_distance = -distance_reward_weight * |target - tip|`` (m); the target is
+      ``env.target`` (``'reach'``) or the designed path's point at the step's end time
+      (``'track'``: :meth:`OrigamiManipulator.target_path`);
+    * ``reward_ctrl = -ctrl_cost_weight * |z|^2``, z the step's (clipped) action.
+
+    ``info`` holds both terms, ``distance`` (m; NaN on a diverged step) and ``tip`` (m;
+    absent on a diverged step).
+
+    ## Starting State
+    ``reset`` returns the strip to its stress-free reference state at rest (hanging
+    straight, t = 0, zero controls; gravity then loads it from there, so the tip sinks
+    toward its settled position) and the rate limiter to the rest angles. With
+    ``reset_noise_scale`` > 0 every free vertex coordinate (the clamped row is fixed) is
+    displaced by an independent uniform draw U(-reset_noise_scale, reset_noise_scale) (m)
+    from the env's ``np_random`` (seeded by ``reset(seed=...)``). ``info`` holds ``tip``,
+    the tip's position (3 floats, m).
+
+    ## Episode End
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt = ``frame_skip``
+    sample periods; 200 by default). Terminated when the simulation diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset, or the
+    lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease farther than
+    the scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] = "diverged"``
+    and ``info["diverged"]`` says why (both keys are present only on a step that ends the
+    episode); the observation of that step is zeros.
 
     ## Arguments
-    task ('reach' or 'track'), trajectory and size (track: the path, see
-    :meth:`OrigamiManipulator.design`), target ((3,) m, reach), reach_offset (m), the
-    robot's keywords (seed, grouping, frequency, ...), frame_skip, episode_seconds,
-    action_limit, distance_reward_weight, ctrl_cost_weight, reset_noise_scale (m, uniform
-    on every free vertex coordinate), max_strain, max_fold_rate, render_mode, width, height.
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``task`` | str | ``'reach'`` | ``'reach'`` (hold the tip at a point) or ``'track'`` (follow a designed path) |
+    | ``trajectory`` | str | ``'circle'`` | the path of ``'track'``: ``'circle'`` or ``'figure8'`` (checked for either task) |
+    | ``size`` | float or None | None | the path's diameter (circle) or width (figure-eight), m (> 0; ``'track'`` only); None: 4 mm circle, 5 mm figure-eight |
+    | ``target`` | 3 floats or None | None | the point of ``'reach'``, m (finite); None: the rest tip moved ``reach_offset`` along x |
+    | ``reach_offset`` | float | 0.002 | x offset of the default reach target from the rest tip, m (abs <= 0.01; checked where ``target`` is None) |
+    | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
+    | ``episode_seconds`` | float | 10.0 | truncation time, s (> 0) |
+    | ``action_limit`` | float | 2.0 | the action box's bound on each feedback signal, dimensionless (> 0) |
+    | ``distance_reward_weight`` | float | 1000.0 | weight of the tip's distance to the target, reward per m (finite; 1000 makes 1 mm worth -1 per step) |
+    | ``ctrl_cost_weight`` | float | 0.01 | weight of the control cost, reward per unit of z^2 (finite) |
+    | ``reset_noise_scale`` | float | 0.0 | half-width of the uniform vertex displacement at reset, m (>= 0) |
+    | ``max_strain`` | float | 0.5 | a bar whose strain abs(l/L0 - 1) exceeds this ends the episode as diverged (> 0, or ``math.inf``: no bound) |
+    | ``default_camera_config`` | dict or None | None | FrameRenderer keyword arguments (``azimuth``, ``elevation`` in degrees, ``zoom``, ``style``, ``color_by``, ``fill``, ``strain_scale``) over ``{'azimuth': 60.0, 'elevation': -15.0}`` |
+    | ``render_mode`` | str or None | None | ``'rgb_array'`` (frames, headless) or ``'human'`` (MuJoCo's passive viewer, needs a display) |
+    | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
+    | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
+    | ``max_fold_rate`` | float or None | None | the rest-angle actuators' rate limit, rad/s (> 0); None: twice ``env.gait_fold_rate``, the peak rate of unit harmonic signals |
+
+    Robot arguments (passed to
+    :class:`~origami_mj.robots.manipulator.robot.OrigamiManipulator` through
+    ``**robot_kwargs``, and by it to :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`;
+    ``contact``, ``fixed_axes`` and ``sites`` are set by the manipulator and refused):
+
+    | name | type | default | meaning (with units) |
+    |---|---|---|---|
+    | ``columns`` | int | 3 | vertices across the strip (>= 3) |
+    | ``rows`` | int | 9 | vertices along the strip (>= 3) |
+    | ``grouping`` | str | ``'left-center-right'`` | how the fold creases split into feedback groups, one of ``GROUPINGS``: ``'left-center-right'``, ``'left-right-tip'``, ``'thirds'``, ``'left-right'``, ``'base-tip'`` |
+    | ``feedback_fraction`` | float | 0.3 | share of each group's creases that are fed back, in (0, 1] |
+    | ``feedback_selection`` | str | ``'spread'`` | how that share is picked: ``'spread'`` (evenly along the strip) or ``'random'`` (seeded) |
+    | ``frequency`` | float | 0.5 | the path's frequency (and the default rate limit's), Hz, in (0, 5] |
+    | ``node_mass`` | float | 1e-3 | kg per vertex |
+    | ``sensors`` | hinge indices or None | None | ReservoirRobot's: the hinges read as the reservoir state (the observation's crease angles); None: every fold crease |
+    | ``material`` | str | ``'appendix'`` | ReservoirRobot's: ``'appendix'`` (Appendix C.1/C.2's numbers in SI) or ``'table'`` (Table 5.1 in SI, Earth gravity) |
+    | ``seed`` | int | 0 | ReservoirRobot's: seeds C.1's random fold-crease stiffness draw (and the readout noise) |
+    | ``feedback_weights`` | float, sequence or None | None | ReservoirRobot's: W per feedback channel, rad; None: the in-range cap of :func:`~origami_mj.reservoir.feedback_weight` (the largest W that keeps every rest angle in [weight_margin, 2 pi - weight_margin]) |
+    | ``gravity`` | 3 floats or None | None | ReservoirRobot's: gravity vector, m/s^2; None: the material's |
+    | ``friction`` | float | 0.5 | ReservoirRobot's: ReservoirRobot's: ground friction coefficient (no effect here: the manipulator has no ground) |
+    | ``node_radius`` | float | 5e-4 | ReservoirRobot's: ReservoirRobot's: radius of each vertex's contact sphere, m (no contact here) |
+    | ``contact`` | bool | True | ReservoirRobot's: False drops the ground and the anchors (the robot in free fall) |
+    | ``timestep`` | float | 0.002 | ReservoirRobot's: integrator step, s |
+    | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
+    | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
+    | ``preset`` | str or None | None | ReservoirRobot's: ``'fast'`` (5 ms), ``'balanced'`` (2 ms) or ``'reference'`` (0.5 ms): overrides ``timestep`` |
+    | ``stiffness_scale`` | float | 1.0 | ReservoirRobot's: factor on every hinge stiffness of the appendix material (> 0) |
+    | ``crease_scale`` | float or sequence | 1.0 | ReservoirRobot's: factor on the fold creases' stiffness, scalar or one per fold crease (> 0) |
+    | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
+    | ``crease_k_range`` | (lo, hi) or None | (0.005, 0.5) | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; None: Table 5.1's uniform k_b |
+    | ``**scene_kwargs`` |  |  | ReservoirRobot's: ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields |
+
+    ## Version History
+    * v0: initial version
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments (the robot's included); the copy is a new env, not yet reset.
     """
 
     def __init__(self, *, task: str = "reach", trajectory: str = "circle",
