@@ -25,28 +25,30 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     ## Description
     The multistable Kresling crawler of Chapter 3 (Sections 3.2-3.4), the model of
     :class:`origami_mj.robots.kresling_crawler.robot.KreslingCrawler`
-    (:func:`~origami_mj.robots.kresling_crawler.model.build_kresling_module`): two bistable
-    generalized Kresling segments (Table 3.1) between three rings, with foldable anchors
-    (Section 3.4.1) whose pads reach the wall of the pipe (47.5 mm inner radius by default)
-    below each segment's cut-off length, and one position actuator on the robot's total
-    length. The agent commands only that total length; which segment snaps and where the
-    robot anchors is the mechanics' business. It crawls along +x.
+    (:func:`~origami_mj.robots.kresling_crawler.model.build_kresling_module`): two
+    bistable generalized Kresling segments (Table 3.1) between three rings, with
+    foldable anchors (Section 3.4.1) whose pads reach the wall of the pipe (47.5 mm
+    inner radius by default) below each segment's cut-off length, and one position
+    actuator on the robot's total length. The agent commands only that total length;
+    which segment snaps and where the robot anchors is the mechanics' business. It
+    crawls along +x.
 
     ## Action Space
-    ``Box(min_length, max_length, (1,), float64)`` (default ``Box(0.035, 0.095, (1,))``).
+    ``Box(min_length, max_length, (1,), float64)`` (default ``Box(0.035, 0.095,
+    (1,))``).
 
     | index | meaning | unit |
     |---|---|---|
     | 0 | commanded total length of the two segments | m |
 
     The command goes to a length servo with a speed and a force limit
-    (:class:`~origami_mj.envs._actuation.LengthServo`), as the text's stepper-driven spring
-    winch (Section 3.4, Table 3.3) would: the servo's setpoint moves toward the commanded
-    length at no more than ``max_speed`` m/s (default 24 mm/s), updated every physics step,
-    and MuJoCo's ``forcerange`` caps the actuator's force at ``max_force`` N (default 5 N).
-    The action is held for ``frame_skip`` physics steps. NaN, a non-numeric value or a wrong
-    shape raise ``ValueError``; +-inf and values outside the box are clipped to it (the
-    control cost is charged on the clipped action).
+    (:class:`~origami_mj.envs._actuation.LengthServo`), as the text's stepper-driven
+    spring winch (Section 3.4, Table 3.3) would: the servo's setpoint moves toward the
+    commanded length at no more than ``max_speed`` m/s (default 24 mm/s), updated every
+    physics step, and MuJoCo's ``forcerange`` caps the actuator's force at ``max_force``
+    N (default 5 N). The action is held for ``frame_skip`` physics steps. NaN, a
+    non-numeric value or a wrong shape raise ``ValueError``; +-inf and values outside
+    the box are clipped to it (the control cost is charged on the clipped action).
 
     ## Observation Space
     ``Box(-inf, inf, (6,), float64)``:
@@ -60,34 +62,34 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     The observation of a step that diverged is zeros.
 
     ## Rewards
-    ``reward = reward_forward + reward_ctrl`` with
-    ``reward_forward = forward_reward_weight * (head_x' - head_x) / dt`` (the head's mean
-    speed along +x over the step, m/s; the head's x is the tail ring's x plus the segments'
-    lengths) and ``reward_ctrl = -ctrl_cost_weight * (a - a_prev)^2 / dt`` (a cost on fast
-    length commands; a_prev is the previous step's command, ``initial_length`` after
-    ``reset``); dt = ``frame_skip`` x timestep (40 ms by default). ``forward_reward_weight``
-    is reward per m/s, ``ctrl_cost_weight`` reward per m^2/s.
+    ``reward = reward_forward + reward_ctrl`` with ``reward_forward =
+    forward_reward_weight * (head_x' - head_x) / dt`` (the head's mean speed along +x
+    over the step, m/s; the head's x is the tail ring's x plus the segments' lengths)
+    and ``reward_ctrl = -ctrl_cost_weight * (a - a_prev)^2 / dt`` (a cost on fast length
+    commands; a_prev is the previous step's command, ``initial_length`` after
+    ``reset``); dt = ``frame_skip`` x timestep (40 ms by default).
+    ``forward_reward_weight`` is reward per m/s, ``ctrl_cost_weight`` reward per m^2/s.
 
-    ``info`` holds ``reward_forward``, ``reward_ctrl``, ``head_speed`` (m/s, the unweighted
-    speed), ``head_x`` and ``tail_x`` (m), ``setpoint_length`` (the servo's setpoint, m),
-    ``window_speed`` (the head's mean speed over the last ``speed_window`` s, m/s) and
-    ``unphysical_speed``: True when ``abs(window_speed)`` exceeds
-    ``speed_flag_factor * max_speed``, faster than the actuator can move an anchored body
-    (the body slid or flew).
+    ``info`` holds ``reward_forward``, ``reward_ctrl``, ``head_speed`` (m/s, the
+    unweighted speed), ``head_x`` and ``tail_x`` (m), ``setpoint_length`` (the servo's
+    setpoint, m), ``window_speed`` (the head's mean speed over the last ``speed_window``
+    s, m/s) and ``unphysical_speed``: True when ``abs(window_speed)`` exceeds
+    ``speed_flag_factor * max_speed``, faster than the actuator can move an anchored
+    body (the body slid or flew).
 
     ## Starting State
-    ``reset`` restores the model's initial state (``mujoco.mj_resetData``): each segment at
-    rest in its stable state of ``spec.states`` (by default Segment I contracted, Segment II
-    extended: ``initial_length`` = 51.7 mm), the servo's setpoint at ``initial_length``.
-    With ``reset_noise_scale`` > 0 the tail ring's x is displaced by a normal draw
-    N(0, reset_noise_scale^2) (m) from the env's ``np_random`` (seeded by
+    ``reset`` restores the model's initial state (``mujoco.mj_resetData``): each segment
+    at rest in its stable state of ``spec.states`` (by default Segment I contracted,
+    Segment II extended: ``initial_length`` = 51.7 mm), the servo's setpoint at
+    ``initial_length``. With ``reset_noise_scale`` > 0 the tail ring's x is displaced by
+    a normal draw N(0, reset_noise_scale^2) (m) from the env's ``np_random`` (seeded by
     ``reset(seed=...)``). ``info`` holds ``head_x`` and ``tail_x`` (m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, at least one).
-    Terminated when the simulation diverges (a non-finite state, a MuJoCo numerical warning
-    or a clock that was reset); ``info["diverged"]`` then says why (the key is present only
-    on such a step).
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, at least
+    one). Terminated when the simulation diverges (a non-finite state, a MuJoCo
+    numerical warning or a clock that was reset); ``info["diverged"]`` then says why
+    (the key is present only on such a step).
 
     ## Arguments
     | name | type | default | meaning (with units) |
@@ -105,16 +107,21 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
     | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
     | ``max_speed`` | float | 0.024 | the servo's speed limit, m/s (> 0; 24 mm/s: the designed gait's 2 x 48 mm per 4 s cycle; :data:`~origami_mj.envs._actuation.PROTOTYPE_MEAN_SPEED`, 10.4 mm/s, is Table 3.3's prototype pace) |
-    | ``max_force`` | float | 5.0 | the servo's force limit, N (> 0; the order of a 5 V geared stepper on a winch drum; the lab log, BENCHMARKS.md, has the forces the gait draws) |
+    | ``max_force`` | float | 5.0 | the servo's force limit, N (> 0; the order of a 5 V geared stepper on a winch drum; the lab log, docs/lab-log.md, has the forces the gait draws) |
     | ``speed_flag_factor`` | float | 2.0 | ``info["unphysical_speed"]`` flags a window speed above this times ``max_speed`` (> 0) |
     | ``speed_window`` | float | 1.0 | the averaging window of ``info["window_speed"]``, s (> 0) |
 
     ## Version History
     * v0: initial version
-    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
-    * v0, unreleased: ``render_mode='human'`` (MuJoCo's passive viewer) besides ``'rgb_array'``.
-    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192]), a bad value is a ``ValueError``.
-    * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy is a new env, not yet reset.
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument
+      is a ``ValueError``).
+    * v0, unreleased: ``render_mode='human'`` (MuJoCo's passive viewer) besides
+      ``'rgb_array'``.
+    * v0, unreleased: the common arguments are checked at construction (reward weights
+      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      8192]), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy
+      is a new env, not yet reset.
     """
 
     obs_dim = 6

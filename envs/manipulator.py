@@ -25,17 +25,18 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     """Move the tip to a point (``task='reach'``) or along a path (``task='track'``).
 
     ## Description
-    The hanging Miura-strip manipulator of Section 5.6 (its opening and Chapter 6.2 name a
-    manipulator without a design),
-    :class:`origami_mj.robots.manipulator.robot.OrigamiManipulator`: a Miura strip of 3 x 9
-    vertices (the crawler's strip of Section 5.6.1) hanging under gravity from its clamped
-    top edge (every vertex of that row fixed in x, y and z), the end-effector a MuJoCo site
-    ``tip`` at its free lower corner, on the appendix material with 1 g vertices. Its fold
-    creases across the width form three feedback groups (left, centre, right; 30 % of each
-    group's creases are fed back, as Section 5.3.2's reservoir, the others are passive
-    sensors). The agent plays the part of the readout (Eq. 5.16): its action is what the
-    closed loop would feed back. With ``task='track'`` the constructor designs the path and
-    its teacher signals (:meth:`OrigamiManipulator.design`, which runs simulations first);
+    The hanging Miura-strip manipulator of Section 5.6 (its opening and Chapter 6.2 name
+    a manipulator without a design),
+    :class:`origami_mj.robots.manipulator.robot.OrigamiManipulator`: a Miura strip of 3
+    x 9 vertices (the crawler's strip of Section 5.6.1) hanging under gravity from its
+    clamped top edge (every vertex of that row fixed in x, y and z), the end-effector a
+    MuJoCo site ``tip`` at its free lower corner, on the appendix material with 1 g
+    vertices. Its fold creases across the width form three feedback groups (left,
+    centre, right; 30 % of each group's creases are fed back, as Section 5.3.2's
+    reservoir, the others are passive sensors). The agent plays the part of the readout
+    (Eq. 5.16): its action is what the closed loop would feed back. With
+    ``task='track'`` the constructor designs the path and its teacher signals
+    (:meth:`OrigamiManipulator.design`, which runs simulations first);
     ``env.robot.teacher_signals(t)`` are those signals.
 
     ## Action Space
@@ -83,17 +84,19 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     straight, t = 0, zero controls; gravity then loads it from there, so the tip sinks
     toward its settled position) and the rate limiter to the rest angles. With
     ``reset_noise_scale`` > 0 every free vertex coordinate (the clamped row is fixed) is
-    displaced by an independent uniform draw U(-reset_noise_scale, reset_noise_scale) (m)
-    from the env's ``np_random`` (seeded by ``reset(seed=...)``). ``info`` holds ``tip``,
-    the tip's position (3 floats, m).
+    displaced by an independent uniform draw U(-reset_noise_scale, reset_noise_scale)
+    (m) from the env's ``np_random`` (seeded by ``reset(seed=...)``). ``info`` holds
+    ``tip``, the tip's position (3 floats, m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt = ``frame_skip``
-    sample periods; 200 by default). Terminated when the simulation diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset, or the
-    lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease farther than
-    the scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] = "diverged"``
-    and ``info["diverged"]`` says why (both keys are present only on a step that ends the
-    episode); the observation of that step is zeros.
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
+    ``frame_skip`` sample periods; 200 by default). Terminated when the simulation
+    diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset,
+    or the lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease
+    farther than the scene's ``max_excursion`` from its rest angle):
+    ``info["terminated_by"] = "diverged"`` and ``info["diverged"]`` says why (both keys
+    are present only on a step that ends the episode); the observation of that step is
+    zeros.
 
     ## Arguments
     | name | type | default | meaning (with units) |
@@ -118,8 +121,9 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
 
     Robot arguments (passed to
     :class:`~origami_mj.robots.manipulator.robot.OrigamiManipulator` through
-    ``**robot_kwargs``, and by it to :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`;
-    ``contact``, ``fixed_axes`` and ``sites`` are set by the manipulator and refused):
+    ``**robot_kwargs``, and by it to
+    :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`; ``contact``,
+    ``fixed_axes`` and ``sites`` are set by the manipulator and refused):
 
     | name | type | default | meaning (with units) |
     |---|---|---|---|
@@ -150,9 +154,13 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
 
     ## Version History
     * v0: initial version
-    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
-    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
-    * v0, unreleased: the env pickles as its constructor's keyword arguments (the robot's included); the copy is a new env, not yet reset.
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument
+      is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (reward weights
+      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments (the
+      robot's included); the copy is a new env, not yet reset.
     """
 
     def __init__(self, *, task: str = "reach", trajectory: str = "circle",

@@ -40,8 +40,9 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     more.
 
     ## Action Space
-    ``Box(-action_limit, action_limit, (2,), float64)`` (default ``Box(-2, 2, (2,))``); with
-    ``target_heading``, ``Box([-a, -a, -1], [a, a, 1], (3,), float64)``, a = ``action_limit``.
+    ``Box(-action_limit, action_limit, (2,), float64)`` (default ``Box(-2, 2, (2,))``);
+    with ``target_heading``, ``Box([-a, -a, -1], [a, a, 1], (3,), float64)``, a =
+    ``action_limit``.
 
     | index | meaning | unit |
     |---|---|---|
@@ -50,17 +51,18 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | 2 (``target_heading`` only) | turn input u in [-1, 1] (positive turns left; not in the control cost) | - |
 
     The action is held for ``frame_skip`` sample periods (10 ms each by default). The
-    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied
-    once per sample period): every actuated crease's rest angle moves at most
-    ``max_fold_rate`` rad/s toward the commanded one (by default twice the teacher gait's
-    peak rest-angle rate, ``env.gait_fold_rate``: the text has no prototype of this robot);
-    the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a non-numeric value
-    or a wrong shape raise ``ValueError``; +-inf and values outside the box are clipped to it
-    (the control cost is charged on the clipped action).
+    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`,
+    applied once per sample period): every actuated crease's rest angle moves at most
+    ``max_fold_rate`` rad/s toward the commanded one (by default twice the teacher
+    gait's peak rest-angle rate, ``env.gait_fold_rate``: the text has no prototype of
+    this robot); the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a
+    non-numeric value or a wrong shape raise ``ValueError``; +-inf and values outside
+    the box are clipped to it (the control cost is charged on the clipped action).
 
     ## Observation Space
-    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)``: N_s = 82 sensor creases and N_a = 18
-    anchors by default (shape (104,)); with ``target_heading`` two more entries (106).
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)``: N_s = 82 sensor creases and N_a =
+    18 anchors by default (shape (104,)); with ``target_heading`` two more entries
+    (106).
 
     | index | meaning | unit |
     |---|---|---|
@@ -73,16 +75,17 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     ## Rewards
     ``reward = reward_forward + reward_ctrl + reward_fall``:
 
-    * ``reward_forward = forward_reward_weight * v``, v the centre of mass's mean speed over
-      the step along +y (along the target heading when one is given), m/s;
-    * ``reward_ctrl = -ctrl_cost_weight * |z|^2``, z the step's (clipped) feedback signals
-      (without the turn input);
+    * ``reward_forward = forward_reward_weight * v``, v the centre of mass's mean speed
+      over the step along +y (along the target heading when one is given), m/s;
+    * ``reward_ctrl = -ctrl_cost_weight * |z|^2``, z the step's (clipped) feedback
+      signals (without the turn input);
     * ``reward_fall`` is 0 in this env (a fall forfeits nothing).
 
-    ``info`` holds the three terms and ``com`` (the centre of mass, m; absent on a diverged
-    step), ``com_speed`` (its speed over the step, m/s), ``anchored`` (the number of anchors
-    gripping) and ``unphysical_speed``: True when ``com_speed`` exceeds ``max_fold_rate``
-    times the body's largest span, more than folding can move a body that does not slide.
+    ``info`` holds the three terms and ``com`` (the centre of mass, m; absent on a
+    diverged step), ``com_speed`` (its speed over the step, m/s), ``anchored`` (the
+    number of anchors gripping) and ``unphysical_speed``: True when ``com_speed``
+    exceeds ``max_fold_rate`` times the body's largest span, more than folding can move
+    a body that does not slide.
 
     ## Starting State
     ``reset`` returns the robot to its stress-free reference state at rest (t = 0, zero
@@ -97,14 +100,15 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     input is reset to 0.
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt = ``frame_skip``
-    sample periods; 400 by default). Terminated when the body flips (its mean facet normal
-    turns below the horizontal: ``info["terminated_by"] = "flipped"``) or the simulation
-    diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset, or the
-    lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease farther than
-    the scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] = "diverged"``
-    and ``info["diverged"]`` says why (both keys are present only on a step that ends the
-    episode); the observation of that step is zeros.
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
+    ``frame_skip`` sample periods; 400 by default). Terminated when the body flips (its
+    mean facet normal turns below the horizontal: ``info["terminated_by"] = "flipped"``)
+    or the simulation diverges: a non-finite state, a MuJoCo numerical warning or a
+    clock that was reset, or the lattice plugin's per-step watch (a bar strained past
+    ``max_strain``, a crease farther than the scene's ``max_excursion`` from its rest
+    angle): ``info["terminated_by"] = "diverged"`` and ``info["diverged"]`` says why
+    (both keys are present only on a step that ends the episode); the observation of
+    that step is zeros.
 
     ## Arguments
     | name | type | default | meaning (with units) |
@@ -123,8 +127,9 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | ``max_fold_rate`` | float or None | None | the rest-angle actuators' rate limit, rad/s (> 0); None: twice ``env.gait_fold_rate`` |
     | ``target_heading`` | float or None | None | direction to crawl in, rad counter-clockwise from +y (finite); None: +y, no turn input |
 
-    Robot arguments (passed to :class:`~origami_mj.robots.miura_crawler.robot.MiuraCrawler`
-    through ``**crawler_kwargs``, and by it to
+    Robot arguments (passed to
+    :class:`~origami_mj.robots.miura_crawler.robot.MiuraCrawler` through
+    ``**crawler_kwargs``, and by it to
     :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`):
 
     | name | type | default | meaning (with units) |
@@ -156,14 +161,19 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | ``crease_k_range`` | (lo, hi) or None | (0.005, 0.5) | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; None: Table 5.1's uniform k_b |
     | ``**scene_kwargs`` |  |  | ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex; the appendix material's 0.01) |
 
-    MiuraCrawler sets ReservoirRobot's ``anchors``, ``friction`` and ``crease_scale`` itself
-    (``crease_scale`` is not an argument here).
+    MiuraCrawler sets ReservoirRobot's ``anchors``, ``friction`` and ``crease_scale``
+    itself (``crease_scale`` is not an argument here).
 
     ## Version History
     * v0: initial version
-    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
-    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``, ``target_heading`` a finite number in rad), a bad value is a ``ValueError``.
-    * v0, unreleased: the env pickles as its constructor's keyword arguments (the robot's included); the copy is a new env, not yet reset.
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument
+      is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (reward weights
+      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      8192], ``max_strain`` > 0 or ``math.inf``, ``target_heading`` a finite number in
+      rad), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments (the
+      robot's included); the copy is a new env, not yet reset.
     """
 
     travel_axis = 1

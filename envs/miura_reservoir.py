@@ -39,16 +39,17 @@ class MiuraReservoirEnv(OrigamiEnv):
     """Drive the origami reservoir's feedback creases toward a target signal.
 
     ## Description
-    The sheet is the Miura-ori reservoir of Chapter 5 (Table 5.1: 9 x 9 vertices, a = 16 mm,
-    b = 10 mm, sector angle 50 deg, fold angle 60 deg), built by
-    :class:`origami_mj.reservoir.OrigamiReservoir`: settled under gravity, the settled shape
-    adopted as its stress-free rest state, and run with gravity off (Appendix C.1). A seeded
-    random ~30 % of its fold creases (Table 5.1; ``layout_seed``) form the feedback crease
-    groups, one per output of the task's target signal (Section 5.3.2, pattern generation;
-    no input creases); every fold crease is a sensor. The agent plays the part of the
-    readout (Eq. 5.16): each step it sends one signal z per group, whose creases get the
-    rest angle phi0 + W_fb tanh(z) (Eqs. 5.12-5.13) for one sample period. Teacher forcing
-    is ``action = info["target"]``; the closed loop is ``action = readout(observation)``.
+    The sheet is the Miura-ori reservoir of Chapter 5 (Table 5.1: 9 x 9 vertices, a = 16
+    mm, b = 10 mm, sector angle 50 deg, fold angle 60 deg), built by
+    :class:`origami_mj.reservoir.OrigamiReservoir`: settled under gravity, the settled
+    shape adopted as its stress-free rest state, and run with gravity off (Appendix
+    C.1). A seeded random ~30 % of its fold creases (Table 5.1; ``layout_seed``) form
+    the feedback crease groups, one per output of the task's target signal (Section
+    5.3.2, pattern generation; no input creases); every fold crease is a sensor. The
+    agent plays the part of the readout (Eq. 5.16): each step it sends one signal z per
+    group, whose creases get the rest angle phi0 + W_fb tanh(z) (Eqs. 5.12-5.13) for one
+    sample period. Teacher forcing is ``action = info["target"]``; the closed loop is
+    ``action = readout(observation)``.
 
     ## Action Space
     ``Box(-5, 5, (n_outputs,), float64)``, n_outputs = 2 for every task in ``TASKS``.
@@ -58,18 +59,18 @@ class MiuraReservoirEnv(OrigamiEnv):
     | 0 .. n_outputs-1 | feedback signal z_g of group g (its creases' rest angles become phi0 + W_fb tanh(z_g)) | - (argument of tanh) |
 
     W_fb (rad, one per group) is fixed at construction by Appendix C.2's rule
-    (:func:`origami_mj.reservoir.feedback_weight`): the group's mean of the weights that take
-    each crease to within ``feedback_margin`` of 0 or 2 pi at the target's extremes over the
-    episode (t in [0, episode_seconds]), kept below pi.
+    (:func:`origami_mj.reservoir.feedback_weight`): the group's mean of the weights that
+    take each crease to within ``feedback_margin`` of 0 or 2 pi at the target's extremes
+    over the episode (t in [0, episode_seconds]), kept below pi.
 
     The action is held for one sample period (``sample_period``, 10 ms by default). The
-    actuator is rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied
-    once per sample period): the rest angle of every feedback crease moves at most
-    ``max_fold_rate`` rad/s toward the commanded one; by default twice the target signals'
-    own peak rest-angle rate (``env.target_fold_rate``), so teacher forcing passes through
-    it unchanged. NaN, a non-numeric value or a wrong shape raise ``ValueError``; +-inf and
-    values outside the box are clipped to it, and the reward is measured on the clipped
-    action.
+    actuator is rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`,
+    applied once per sample period): the rest angle of every feedback crease moves at
+    most ``max_fold_rate`` rad/s toward the commanded one; by default twice the target
+    signals' own peak rest-angle rate (``env.target_fold_rate``), so teacher forcing
+    passes through it unchanged. NaN, a non-numeric value or a wrong shape raise
+    ``ValueError``; +-inf and values outside the box are clipped to it, and the reward
+    is measured on the clipped action.
 
     ## Observation Space
     ``Box(-inf, inf, (n_sensors,), float64)``; n_sensors is the number of fold creases
@@ -80,30 +81,32 @@ class MiuraReservoirEnv(OrigamiEnv):
     | 0 .. n_sensors-1 | dihedral angle of fold crease i, in hinge order (Eqs. 5.5-5.6; continuous through 0 / 2 pi, not relative to the rest angle) | rad |
 
     After a step the angles are what the plugin's sensor read at the step's last physics
-    step (one integrator step of sensor latency, 2 ms by default); after ``reset``, those
-    of the reset state.
+    step (one integrator step of sensor latency, 2 ms by default); after ``reset``,
+    those of the reset state.
 
     ## Rewards
-    ``reward = -sum_g (a_g - z_g(t_k))^2``: minus the squared error between the (clipped)
-    signal sent and the target at the step's start time t_k (dimensionless; this env has no
-    reward weights). ``info["reward_tracking"]`` holds it, ``info["rewarded_target"]`` the
-    target it was measured against and ``info["time"]`` t_k (s). ``info["target"]`` (after
-    ``reset`` and after every step) is the target of the *next* action.
+    ``reward = -sum_g (a_g - z_g(t_k))^2``: minus the squared error between the
+    (clipped) signal sent and the target at the step's start time t_k (dimensionless;
+    this env has no reward weights). ``info["reward_tracking"]`` holds it,
+    ``info["rewarded_target"]`` the target it was measured against and ``info["time"]``
+    t_k (s). ``info["target"]`` (after ``reset`` and after every step) is the target of
+    the *next* action.
 
     ## Starting State
     ``reset`` returns the sheet to its settled rest state (the stress-free state, zero
     velocity, t = 0, zero controls) and the rate limiter to the rest angles phi0. With
-    ``reset_noise_scale`` > 0 every free node coordinate is then displaced by an independent
-    normal draw N(0, reset_noise_scale^2) (m), from the env's ``np_random`` (seeded by
-    ``reset(seed=...)``). ``info`` holds ``target`` (the first action's target) and
-    ``time`` (0.0).
+    ``reset_noise_scale`` > 0 every free node coordinate is then displaced by an
+    independent normal draw N(0, reset_noise_scale^2) (m), from the env's ``np_random``
+    (seeded by ``reset(seed=...)``). ``info`` holds ``target`` (the first action's
+    target) and ``time`` (0.0).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / sample_period) steps, at
-    least one). Terminated when the simulation diverges: a non-finite state, a MuJoCo
-    numerical warning or a clock that was reset, or the lattice plugin's per-step watch (a bar strained
-    past ``max_strain``, a crease farther than the scene's ``max_excursion`` from its rest
-    angle); ``info["diverged"]`` then says why (the key is present only on such a step).
+    Truncated after ``episode_seconds`` (round(episode_seconds / sample_period) steps,
+    at least one). Terminated when the simulation diverges: a non-finite state, a MuJoCo
+    numerical warning or a clock that was reset, or the lattice plugin's per-step watch
+    (a bar strained past ``max_strain``, a crease farther than the scene's
+    ``max_excursion`` from its rest angle); ``info["diverged"]`` then says why (the key
+    is present only on such a step).
 
     ## Arguments
     | name | type | default | meaning (with units) |
@@ -133,9 +136,13 @@ class MiuraReservoirEnv(OrigamiEnv):
 
     ## Version History
     * v0: initial version
-    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
-    * v0, unreleased: the common arguments are checked at construction (``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
-    * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy is a new env, not yet reset.
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument
+      is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction
+      (``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192],
+      ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy
+      is a new env, not yet reset.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}

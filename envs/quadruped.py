@@ -22,17 +22,18 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     ## Description
     The arc-Miura quadruped of Section 5.6.2 (Appendix C.3) on flat ground,
-    :class:`origami_mj.robots.quadruped.robot.OrigamiQuadruped`: four mirror-symmetric 4 x 7
-    arc-Miura legs (1 front-left, 2 front-right, 3 rear-left, 4 rear-right; front = +x,
-    left = +y) on a Miura body with a bridge. By default its ``'walking'`` design: two
-    feedback crease groups per leg (swing: the creases where the leg joins the body; lift:
-    the tip's straight and the middle column's zig-zag creases), 10 mg vertices under
-    Earth's gravity, 0.125 ms steps; ``design='text'`` gives Section 5.6.2's one group per
-    leg on the appendix material (1 ms steps). Both stand on friction 0.4 with hinges 10x
-    the appendix material's stiffness (``stiffness_scale``). The agent commands the groups' signals, the part the reservoir's
-    readout plays in closed loop (Eq. 5.16). ``teacher_action()`` returns the teacher
-    signals at the current time: the gait's leg signals of Eqs. 5.21-5.23 (``gait``,
-    default ``'trot'``) and, for the walking design, the lift signals.
+    :class:`origami_mj.robots.quadruped.robot.OrigamiQuadruped`: four mirror-symmetric 4
+    x 7 arc-Miura legs (1 front-left, 2 front-right, 3 rear-left, 4 rear-right; front =
+    +x, left = +y) on a Miura body with a bridge. By default its ``'walking'`` design:
+    two feedback crease groups per leg (swing: the creases where the leg joins the body;
+    lift: the tip's straight and the middle column's zig-zag creases), 10 mg vertices
+    under Earth's gravity, 0.125 ms steps; ``design='text'`` gives Section 5.6.2's one
+    group per leg on the appendix material (1 ms steps). Both stand on friction 0.4 with
+    hinges 10x the appendix material's stiffness (``stiffness_scale``). The agent
+    commands the groups' signals, the part the reservoir's readout plays in closed loop
+    (Eq. 5.16). ``teacher_action()`` returns the teacher signals at the current time:
+    the gait's leg signals of Eqs. 5.21-5.23 (``gait``, default ``'trot'``) and, for the
+    walking design, the lift signals.
 
     ## Action Space
     ``Box(-action_limit, action_limit, (C,), float64)``: C = 8 for the walking design
@@ -44,18 +45,18 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | 4 .. 7 (walking design) | feedback signal z of leg 1-4's lift group | - |
 
     The action is held for ``frame_skip`` sample periods (10 ms each by default). The
-    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`, applied
-    once per sample period): every actuated crease's rest angle moves at most
-    ``max_fold_rate`` rad/s toward the commanded one (by default twice the teacher gait's
-    peak rest-angle rate, ``env.gait_fold_rate``: the text has no prototype of this robot);
-    the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a non-numeric value
-    or a wrong shape raise ``ValueError``; +-inf and values outside the box are clipped to it
-    (the control cost is charged on the clipped action).
+    actuators are rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`,
+    applied once per sample period): every actuated crease's rest angle moves at most
+    ``max_fold_rate`` rad/s toward the commanded one (by default twice the teacher
+    gait's peak rest-angle rate, ``env.gait_fold_rate``: the text has no prototype of
+    this robot); the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a
+    non-numeric value or a wrong shape raise ``ValueError``; +-inf and values outside
+    the box are clipped to it (the control cost is charged on the clipped action).
 
     ## Observation Space
-    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)``: N_s = 253 sensor creases and N_a = 0
-    anchors by default (shape (257,)); 16 foot anchors with ``anchors=True`` (273); with
-    ``phase_observation=True`` two more entries.
+    ``Box(-inf, inf, (N_s + 3 + N_a + 1,), float64)``: N_s = 253 sensor creases and N_a
+    = 0 anchors by default (shape (257,)); 16 foot anchors with ``anchors=True`` (273);
+    with ``phase_observation=True`` two more entries.
 
     | index | meaning | unit |
     |---|---|---|
@@ -65,27 +66,27 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | next | z of the body's mean facet normal, signed so that the rest state is +1 (< 0: flipped) | - |
     | last 2 (``phase_observation=True``) | sin, cos of 2 pi f t, f = ``robot.frequency`` (the gait frequency, 1.5 Hz walking, 1 Hz text), t the simulation time since reset | - |
 
-    ``phase_observation=True`` appends a gait clock, what a central pattern generator gives a
-    legged controller; the teacher's signals are linear in it
-    (sin(wt + p) = cos p sin wt + sin p cos wt).
+    ``phase_observation=True`` appends a gait clock, what a central pattern generator
+    gives a legged controller; the teacher's signals are linear in it (sin(wt + p) = cos
+    p sin wt + sin p cos wt).
 
     ## Rewards
     ``reward = reward_forward + reward_ctrl + reward_fall``:
 
-    * ``reward_forward = forward_reward_weight * v_x``, v_x the centre of mass's mean speed
-      over the step along +x, m/s;
+    * ``reward_forward = forward_reward_weight * v_x``, v_x the centre of mass's mean
+      speed over the step along +x, m/s;
     * ``reward_ctrl = -ctrl_cost_weight * |z|^2``, z the step's (clipped) action;
-    * ``reward_fall``: with ``fall_forfeits_progress`` (the default), on the step that ends
-      the episode by a flip or a fall, minus the episode's forward reward so far (this
-      step's included) where that is positive; otherwise 0. Without it a policy can score
-      by diving forward.
+    * ``reward_fall``: with ``fall_forfeits_progress`` (the default), on the step that
+      ends the episode by a flip or a fall, minus the episode's forward reward so far
+      (this step's included) where that is positive; otherwise 0. Without it a policy
+      can score by diving forward.
 
-    ``info`` holds the three terms and ``com`` (the centre of mass, m; absent on a diverged
-    step), ``com_speed`` (its speed over the step, m/s), ``anchored`` (the number of feet
-    gripping) and ``unphysical_speed``: True when ``com_speed`` exceeds ``max_fold_rate``
-    times the body's largest span, more than folding can move a body that does not slide.
-    The lab log, BENCHMARKS.md, has the reward terms of the teacher gait and of random
-    actions.
+    ``info`` holds the three terms and ``com`` (the centre of mass, m; absent on a
+    diverged step), ``com_speed`` (its speed over the step, m/s), ``anchored`` (the
+    number of feet gripping) and ``unphysical_speed``: True when ``com_speed`` exceeds
+    ``max_fold_rate`` times the body's largest span, more than folding can move a body
+    that does not slide. The lab log, docs/lab-log.md, has the reward terms of the
+    teacher gait and of random actions.
 
     ## Starting State
     ``reset`` returns the robot to its stress-free reference state at rest (t = 0, zero
@@ -99,14 +100,16 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     crease angles. ``info`` holds ``com``, the centre of mass (3 floats, m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt = ``frame_skip``
-    sample periods; 400 by default). Terminated when the body flips (its mean facet normal
-    turns below the horizontal: ``info["terminated_by"] = "flipped"``), tilts more than
-    ``fall_tilt`` from vertical (``"fell"``), or the simulation diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset, or the
-    lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease farther than
-    the scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] = "diverged"``
-    and ``info["diverged"]`` says why (both keys are present only on a step that ends the
-    episode); the observation of that step is zeros.
+    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
+    ``frame_skip`` sample periods; 400 by default). Terminated when the body flips (its
+    mean facet normal turns below the horizontal: ``info["terminated_by"] =
+    "flipped"``), tilts more than ``fall_tilt`` from vertical (``"fell"``), or the
+    simulation diverges: a non-finite state, a MuJoCo numerical warning or a clock that
+    was reset, or the lattice plugin's per-step watch (a bar strained past
+    ``max_strain``, a crease farther than the scene's ``max_excursion`` from its rest
+    angle): ``info["terminated_by"] = "diverged"`` and ``info["diverged"]`` says why
+    (both keys are present only on a step that ends the episode); the observation of
+    that step is zeros.
 
     ## Arguments
     | name | type | default | meaning (with units) |
@@ -127,8 +130,9 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | ``fall_tilt`` | float | 0.5 | the episode ends when the body's mean facet normal tilts more than this from vertical, rad (in (0, pi/2]; pi/2: only a flip ends it) |
     | ``fall_forfeits_progress`` | bool | True | a fall or flip costs the episode's forward reward so far, if positive (``reward_fall``) |
 
-    Robot arguments (passed to :class:`~origami_mj.robots.quadruped.robot.OrigamiQuadruped`
-    through ``**quadruped_kwargs``, and by it to
+    Robot arguments (passed to
+    :class:`~origami_mj.robots.quadruped.robot.OrigamiQuadruped` through
+    ``**quadruped_kwargs``, and by it to
     :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`); "by ``design``": the
     default comes from :data:`~origami_mj.robots.quadruped.designs.DESIGNS`:
 
@@ -166,9 +170,13 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     ## Version History
     * v0: initial version
-    * v0, unreleased: every constructor argument is keyword-only (a positional argument is a ``ValueError``).
-    * v0, unreleased: the common arguments are checked at construction (reward weights finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
-    * v0, unreleased: the env pickles as its constructor's keyword arguments (the robot's included); the copy is a new env, not yet reset.
+    * v0, unreleased: every constructor argument is keyword-only (a positional argument
+      is a ``ValueError``).
+    * v0, unreleased: the common arguments are checked at construction (reward weights
+      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: the env pickles as its constructor's keyword arguments (the
+      robot's included); the copy is a new env, not yet reset.
     """
 
     travel_axis = 0
