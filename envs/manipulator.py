@@ -53,10 +53,10 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     applied once per sample period): every actuated crease's rest angle moves at most
     ``max_fold_rate`` rad/s toward the commanded one (by default twice
     ``env.gait_fold_rate``, the peak rest-angle rate of unit harmonic signals 120 deg
-    apart at the robot's frequency; a designed path's teacher signals stay below it);
-    the crease moment is bounded because abs(W tanh(z)) <= abs(W). NaN, a non-numeric
-    value or a wrong shape raise ``ValueError``; +-inf and values outside the box are
-    clipped to it (the control cost is charged on the clipped action).
+    apart at the robot's frequency); the crease moment is bounded because abs(W tanh(z))
+    <= abs(W). NaN, a non-numeric value or a wrong shape raise ``ValueError``; +-inf and
+    values outside the box are clipped to it (the control cost is charged on the clipped
+    action).
 
     ## Observation Space
     ``Box(-inf, inf, (N_s + 6,), float64)``: N_s = 22 sensor (fold) creases by default
