@@ -141,7 +141,6 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     | ``gravity`` | 3 floats or None | None | ReservoirRobot's: gravity vector, m/s^2; None: the material's |
     | ``friction`` | float | 0.5 | ReservoirRobot's: ReservoirRobot's: ground friction coefficient (no effect here: the manipulator has no ground) |
     | ``node_radius`` | float | 5e-4 | ReservoirRobot's: ReservoirRobot's: radius of each vertex's contact sphere, m (no contact here) |
-    | ``contact`` | bool | True | ReservoirRobot's: False drops the ground and the anchors (the robot in free fall) |
     | ``timestep`` | float | 0.002 | ReservoirRobot's: integrator step, s |
     | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
     | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
