@@ -47,6 +47,10 @@ class CreasePattern:
         groups: named subsets of hinge indices (crease groups), e.g. 'long_creases'.
         node_sets: named subsets of node indices, e.g. 'left_edge'.
         name: a short description used in model names.
+        target_angles: (nh,) commanded dihedral angle phi of each hinge (rad, the
+            convention of :meth:`fold_angles`: pi flat), NaN where a hinge has no
+            command; None (the generators) means the reference state is the target.
+            Imported FOLD files fill it from ``edges_foldAngle``.
     """
 
     nodes: np.ndarray
@@ -61,6 +65,7 @@ class CreasePattern:
     groups: dict[str, np.ndarray] = field(default_factory=dict)
     node_sets: dict[str, np.ndarray] = field(default_factory=dict)
     name: str = "pattern"
+    target_angles: np.ndarray | None = None
 
     @property
     def n_nodes(self) -> int:
@@ -127,6 +132,9 @@ class CreasePattern:
         if not np.all(np.isfinite(lengths)):
             raise ValueError(f"bars of non-finite length in the pattern (longest "
                              f"{np.max(lengths)!r} m): its lengths overflow float64")
+        if self.target_angles is not None and np.shape(self.target_angles) != (self.n_hinges,):
+            raise ValueError(f"target_angles has shape {np.shape(self.target_angles)}: must be "
+                             f"({self.n_hinges},), one per hinge")
         for name, idx in self.groups.items():
             if len(idx) and (np.min(idx) < 0 or np.max(idx) >= self.n_hinges):
                 raise ValueError(f"crease group {name!r} has hinge index out of range")
