@@ -19,3 +19,5 @@ from .mjcf.plugin import load_plugin as _load_plugin  # noqa: E402
 _load_plugin()
 
 __version__ = "0.1.0"
+
+from .mechanics.folding import fold  # noqa: E402  (origami_mj.fold: fold any pattern)

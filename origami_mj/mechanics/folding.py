@@ -33,226 +33,24 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import LinearOperator, gmres, splu
 
-from .lattice import dihedral_angles, dihedral_gradients
+from .bar_hinge_newton import (FoldingModel, SparseAssembly, factor, held_nodes, newton,
+                               tangent)
+from .lattice import dihedral_angles
 
-FD_REL_STEP = 1e-6  # central-difference step of the hinge Hessian, x the mean bar length
-GMRES_RTOL = 1e-3   # relative residual of an inexact Newton step with a lagged factor
-GMRES_ITER = 8      # GMRES iterations before the Hessian is factorised afresh
-
-
-@dataclass
-class FoldingModel:
-    """Stiffnesses and rest state of one pattern for the folding solver (SI units)."""
-
-    bars: np.ndarray         # (nb, 2)
-    bar_rest: np.ndarray     # (nb,) m
-    bar_ea: np.ndarray       # (nb,) N
-    bar_law: str             # 'current' (Eq. 5.3) or 'rest' (Hookean)
-    hinges: np.ndarray       # (nh, 4)
-    hinge_stiff: np.ndarray  # (nh,) K = k_b L0, N m/rad
-    facet: np.ndarray        # (nh,) bool
-    n_nodes: int
-    exact_hinges: bool = False  # add K (phi - phi0) d2(phi) to the hinge Hessian
-
-    # -- energy pieces -------------------------------------------------------------
-    def bar_terms(self, x):
-        d = x[self.bars[:, 1]] - x[self.bars[:, 0]]
-        l = np.linalg.norm(d, axis=1)
-        l0, ea = self.bar_rest, self.bar_ea
-        if self.bar_law == "current":
-            energy = ea * (l - l0 - l0 * np.log(l / l0))
-            force, dforce = ea * (l - l0) / l, ea * l0 / l ** 2
-        else:
-            energy = 0.5 * ea / l0 * (l - l0) ** 2
-            force, dforce = ea / l0 * (l - l0), ea / l0
-        return energy, force, dforce, d, l
-
-    def energies(self, x, rest, ref):
-        """(bar energies (nb,), hinge energies (nh,), phi (nh,)), J and rad."""
-        e_bar = self.bar_terms(x)[0]
-        phi = dihedral_angles(x, self.hinges, ref)
-        return e_bar, 0.5 * self.hinge_stiff * (phi - rest) ** 2, phi
-
-    def energy(self, x, rest, ref) -> float:
-        e_bar, e_hinge, _ = self.energies(x, rest, ref)
-        return float(e_bar.sum() + e_hinge.sum())
-
-    # -- gradient and Hessian blocks -----------------------------------------------
-    def gradient_and_blocks(self, x, rest, ref, gauss_newton=False, blocks=True):
-        """Energy gradient (n, 3) and the element Hessian blocks (bars (nb,6,6), hinges
-        (nh,12,12)); ``gauss_newton`` drops the parts that can be indefinite, and
-        ``blocks=False`` returns the gradient alone."""
-        n = self.n_nodes
-        _, force, dforce, d, l = self.bar_terms(x)
-        u = d / l[:, None]
-        fb = force[:, None] * u
-        grad = np.zeros((n, 3))
-        for c in range(3):
-            grad[:, c] = (np.bincount(self.bars[:, 1], fb[:, c], n)
-                          - np.bincount(self.bars[:, 0], fb[:, c], n))
-        phi = dihedral_angles(x, self.hinges, ref)
-        g = dihedral_gradients(x, self.hinges).reshape(-1, 12)
-        moment = self.hinge_stiff * (phi - rest)
-        gh = moment[:, None] * g
-        hin = self.hinges
-        for a in range(4):
-            for c in range(3):
-                grad[:, c] += np.bincount(hin[:, a], gh[:, 3 * a + c], n)
-        if not blocks:
-            return grad
-        uu = u[:, :, None] * u[:, None, :]
-        tension = force / l if not gauss_newton else np.zeros_like(l)
-        blk = dforce[:, None, None] * uu + (tension[:, None, None]
-                                            * (np.eye(3)[None] - uu))
-        bar_h = np.block([[blk, -blk], [-blk, blk]])
-        hinge_h = self.hinge_stiff[:, None, None] * g[:, :, None] * g[:, None, :]
-        if self.exact_hinges and not gauss_newton:
-            hinge_h += moment[:, None, None] * self._angle_hessian(x)
-        return grad, bar_h, hinge_h
-
-    def _angle_hessian(self, x):
-        """d2 phi / dx2 of every hinge, (nh, 12, 12): central differences of the analytic
-        gradient (Eqs. 5.7-5.9), all 24 perturbed copies of every hinge in one call."""
-        nh = len(self.hinges)
-        step = FD_REL_STEP * float(np.mean(self.bar_rest))
-        local = x[self.hinges].reshape(nh, 12)
-        shift = np.concatenate([np.eye(12), -np.eye(12)]) * step  # (24, 12)
-        pert = (local[None, :, :] + shift[:, None, :]).reshape(-1, 3)  # (24 nh 4, 3)
-        quads = np.arange(24 * nh * 4).reshape(-1, 4)
-        g = dihedral_gradients(pert, quads).reshape(2, 12, nh, 12)
-        hess = ((g[0] - g[1]) / (2 * step)).transpose(1, 2, 0)  # (nh, 12 grad, 12 coord)
-        return 0.5 * (hess + hess.transpose(0, 2, 1))
-
-
-class SparseAssembly:
-    """Scatter of element blocks into the reduced (free-coordinate) Hessian, CSC."""
-
-    def __init__(self, bars, hinges, free_index, n_free):
-        dof_b = (3 * bars[:, :, None] + np.arange(3)).reshape(-1, 6)
-        dof_h = (3 * hinges[:, :, None] + np.arange(3)).reshape(-1, 12)
-        rows = np.concatenate([np.repeat(dof_b, 6, axis=1).ravel(),
-                               np.repeat(dof_h, 12, axis=1).ravel()])
-        cols = np.concatenate([np.tile(dof_b, 6).ravel(), np.tile(dof_h, 12).ravel()])
-        r, c = free_index[rows], free_index[cols]
-        self.keep = np.flatnonzero((r >= 0) & (c >= 0))
-        lin = c[self.keep].astype(np.int64) * n_free + r[self.keep]  # column-major: CSC
-        uniq, self.inverse = np.unique(lin, return_inverse=True)
-        self.indices = (uniq % n_free).astype(np.int32)
-        col_of = uniq // n_free
-        self.indptr = np.searchsorted(col_of, np.arange(n_free + 1)).astype(np.int32)
-        self.n = n_free
-
-    def matrix(self, bar_blocks, hinge_blocks) -> sp.csc_matrix:
-        data = np.concatenate([bar_blocks.ravel(), hinge_blocks.ravel()])[self.keep]
-        vals = np.bincount(self.inverse, data, len(self.indices))
-        return sp.csc_matrix((vals, self.indices, self.indptr), shape=(self.n, self.n))
-
-
-def _held_nodes(nodes, faces) -> np.ndarray:
-    """The nodes of the face nearest the centroid: held to remove rigid-body motion."""
-    centres = nodes[faces].mean(axis=1)
-    f = int(np.argmin(np.linalg.norm(centres - nodes.mean(axis=0), axis=1)))
-    return np.asarray(faces[f], dtype=int)
-
-
-@dataclass
-class NewtonResult:
-    x: np.ndarray
-    residual: float   # max |energy gradient| on a free coordinate, N
-    iterations: int
-    converged: bool
-    factor: object = None  # the last factorised Hessian (SuperLU), for the predictor
-
-
-def newton(model: FoldingModel, asm: SparseAssembly, free: np.ndarray, x0, rest, tol,
-           max_iter=30, max_step=None, lu=None) -> NewtonResult:
-    """Minimise the energy over the free coordinates from ``x0`` (rest angles ``rest``).
-
-    ``lu``: a factorised Hessian of a nearby state; while it keeps the preconditioned
-    GMRES solve short, the Hessian is not factorised again.
-    """
-    x = np.array(x0, dtype=float)
-    ref = dihedral_angles(x, model.hinges, rest)
-    res = math.inf
-    for it in range(max_iter + 1):
-        grad, bh, hh = model.gradient_and_blocks(x, rest, ref)
-        g = grad.ravel()[free]
-        res = float(np.max(np.abs(g))) if len(g) else 0.0
-        if res <= tol or it == max_iter:
-            break
-        dx, lu = _direction(asm, bh, hh, g, model, x, rest, ref, lu)
-        if max_step is not None:
-            big = float(np.max(np.abs(dx)))
-            if big > max_step:
-                dx *= max_step / big
-        e0, slope = model.energy(x, rest, ref), float(g @ dx)
-        alpha = 1.0
-        while alpha > 1e-6:
-            trial = x.copy()
-            trial.ravel()[free] += alpha * dx
-            e1 = model.energy(trial, rest, ref)
-            if np.isfinite(e1) and e1 <= e0 + 1e-4 * alpha * slope:
-                break
-            alpha *= 0.5
-        else:
-            break  # no decrease along the step: give up (the caller halves the step)
-        x = trial
-        ref = dihedral_angles(x, model.hinges, ref)
-    return NewtonResult(x, res, it, res <= tol, lu)
-
-
-def _direction(asm, bh, hh, g, model, x, rest, ref, lu=None):
-    """Newton direction and the factor used: GMRES preconditioned by ``lu`` while that
-    converges in a few iterations, else a new factorisation; Gauss-Newton where the
-    full Hessian gives no descent."""
-    mat = asm.matrix(bh, hh)
-    if lu is not None:
-        pre = LinearOperator(mat.shape, lu.solve)
-        dx, info = gmres(mat, -g, rtol=GMRES_RTOL, restart=GMRES_ITER, maxiter=1, M=pre)
-        if info == 0 and np.all(np.isfinite(dx)) and g @ dx < 0:
-            return dx, lu
-    try:
-        lu = factor(mat)
-        dx = lu.solve(-g)
-        if np.all(np.isfinite(dx)) and g @ dx < 0:
-            return dx, lu
-    except RuntimeError:  # a singular factor
-        pass
-    _, bh, hh = model.gradient_and_blocks(x, rest, ref, gauss_newton=True)
-    mat = asm.matrix(bh, hh)
-    shift = 1e-8 * float(np.max(np.abs(mat.diagonal())))
-    lu = factor(mat + shift * sp.identity(asm.n, format="csc"))
-    return lu.solve(-g), lu
-
-
-def factor(mat: sp.csc_matrix):
-    """Sparse LU of a symmetric matrix (minimum-degree ordering of A^T + A)."""
-    return splu(mat, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                options={"SymmetricMode": True})
-
-
-def tangent(model: FoldingModel, lu, free, x, rate, ref) -> np.ndarray:
-    """dx/ds along the equilibrium path where the rest angles move at ``rate`` (rad per
-    unit s): H dx/ds = sum_h K_h grad(phi_h) d(phi0_h)/ds."""
-    g = dihedral_gradients(x, model.hinges).reshape(-1, 12)
-    w = (model.hinge_stiff * rate)[:, None] * g
-    rhs = np.zeros((model.n_nodes, 3))
-    for a in range(4):
-        for c in range(3):
-            rhs[:, c] += np.bincount(model.hinges[:, a], w[:, 3 * a + c], model.n_nodes)
-    out = np.zeros(3 * model.n_nodes)
-    out[free] = lu.solve(rhs.ravel()[free])
-    return out.reshape(-1, 3)
-
-
+#: axial rigidity of the bars when folding, N: 10 x the Scene's (Table 5.1) so the
+#: facets are nearly inextensible, as a fold slider assumes; with the Scene's EA the
+#: creases of a locked pattern (the square twist) squash its facets by ~10 %, here <1 %
+FOLD_BAR_EA = 1e3
 #: the largest change of any crease's rest angle in one continuation step, rad
 MAX_ANGLE_STEP = 0.5
+#: a corrector that fails at steps below SNAP_STEP x the first step is a snap-through:
+#: the minimisation continues for up to SNAP_ITER Newton iterations
+SNAP_STEP = 0.2
+SNAP_ITER = 300
 #: path-parameter step of the predictor's curvature (central differences)
 PREDICTOR_EPS = 1e-3
 #: fold angles (rad) past which the continuation runs linear in phi, not tan(rho/2)
@@ -261,13 +59,14 @@ TAN_PATH_LIMIT = math.radians(175.0)
 PATH_TOL = 1e-6
 
 
-def folding_model(pattern, bar_ea=100.0, crease_k=0.2525, facet_k=10.0, driven_k=1.0,
+def folding_model(pattern, bar_ea=FOLD_BAR_EA, crease_k=0.2525, facet_k=10.0, driven_k=1.0,
                   bar_law="current", exact_hinges=False):
     """The solver's model of ``pattern`` and which hinges are driven.
 
-    Stiffnesses per unit length (N/rad) and EA (N) default to the Scene's (Table 5.1):
-    driven creases (those with a target) ``driven_k``, other fold creases ``crease_k``,
-    facets ``facet_k``; K = k_b L0 (the conservative hinge law).
+    Stiffnesses per unit length (N/rad) default to the Scene's (Table 5.1): driven
+    creases (those with a target) ``driven_k``, other fold creases ``crease_k``, facets
+    ``facet_k``; K = k_b L0 (the conservative hinge law). Bars: ``bar_ea`` (N,
+    default FOLD_BAR_EA) under ``bar_law``.
     """
     from origami_mj.patterns.pattern import FACET, FOLD
     from origami_mj.validation import check_positive, check_real
@@ -331,7 +130,7 @@ def fold(pattern, percent: float = 100.0, *, start=None, tol: float = 1e-9,
     phi_start = dihedral_angles(x0, pattern.hinges, rest_ref)
     command = np.where(driven, math.pi + percent / 100.0 * (target - math.pi), rest_ref)
     rest_at, rate_at = rest_path(phi_start, command, driven, rest_ref)
-    held = _held_nodes(pattern.nodes, pattern.faces)
+    held = held_nodes(pattern.nodes, pattern.faces)
     free_mask = np.ones((pattern.n_nodes, 3), dtype=bool)
     free_mask[held] = False
     free = np.flatnonzero(free_mask.ravel())
@@ -416,10 +215,17 @@ def _continuation(model, asm, free, x0, rest_at, rate_at, tols, max_step, n_step
     lu = _factor_at(model, asm, x, rest_at(0.0), ref)
     while s < 1.0:
         s_new = min(1.0, s + ds)
+        rest = rest_at(s_new)
         guess = predictor(model, lu, free, x, s, s_new - s, rest_at, rate_at, ref)
-        r = newton(model, asm, free, guess, rest_at(s_new), tols[s_new == 1.0],
-                   max_step=max_step, lu=lu)
+        if not model.energy(guess, rest, ref) < model.energy(x, rest, ref):
+            guess = x  # past a limit point the prediction is no better than staying
+        r = newton(model, asm, free, guess, rest, tols[s_new == 1.0], max_step=max_step,
+                   lu=lu)
         iters += r.iterations
+        if not r.converged and ds < SNAP_STEP / n_steps:  # the sheet snaps: minimise on
+            r = newton(model, asm, free, r.x, rest, tols[s_new == 1.0], max_iter=SNAP_ITER,
+                       exact_after=0)
+            iters += r.iterations
         if not r.converged:
             ds *= 0.5
             if ds < 1e-4:
