@@ -9,10 +9,11 @@ from .miura_crawler import miura_crawler
 from .quadruped import arc_miura_quadruped
 from .fold_import import from_fold
 from .fold_export import to_fold
+from .square_twist import square_twist_fold
 
 __all__ = ["FACET", "FOLD", "CreasePattern", "build_topology", "appendix_fixed_axes",
            "miura_cell", "miura_ori",
            "TABLE_3_1_SEGMENTS", "kresling_folding", "kresling_geometry",
            "kresling_segment", "kresling_stack",
            "arc_miura", "arc_miura_cell", "arc_miura_flat_nodes", "arc_miura_fold",
-           "miura_crawler", "arc_miura_quadruped", "from_fold", "to_fold"]
+           "miura_crawler", "arc_miura_quadruped", "from_fold", "to_fold", "square_twist_fold"]
