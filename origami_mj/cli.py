@@ -673,6 +673,9 @@ def main(argv=None) -> int:
     from origami_mj.cli_optimize import register as register_optimize
 
     register_optimize(sub)
+    from origami_mj.cli_fold import add_fold_commands
+
+    add_fold_commands(sub, pp_sub, pe_sub)
 
     args = parser.parse_args(argv)  # a bad argument: one line (Parser.error), exit 2
     try:

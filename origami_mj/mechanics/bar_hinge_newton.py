@@ -25,6 +25,16 @@ EXACT_AFTER = 6     # Newton iterations on the Gauss-Newton hinge Hessian before
 GMRES_ITER = 8      # GMRES iterations before the Hessian is factorised afresh
 
 
+def _stretch_energy(d: np.ndarray) -> np.ndarray:
+    """d - ln(1 + d), the Eq. 5.3 bar energy per EA L0 at strain d, without the
+    cancellation of the direct form at small strain (a series below 1e-3)."""
+    small = np.abs(d) < 1e-3
+    ds = np.where(small, d, 0.0)
+    series = ds * ds * (0.5 - ds * (1.0 / 3.0 - ds * (0.25 - ds / 5.0)))
+    dl = np.where(small, 0.0, d)
+    return np.where(small, series, dl - np.log1p(dl))
+
+
 @dataclass
 class FoldingModel:
     """Stiffnesses and rest state of one pattern for the folding solver (SI units)."""
@@ -45,7 +55,7 @@ class FoldingModel:
         l = np.linalg.norm(d, axis=1)
         l0, ea = self.bar_rest, self.bar_ea
         if self.bar_law == "current":
-            energy = ea * (l - l0 - l0 * np.log(l / l0))
+            energy = ea * l0 * _stretch_energy(l / l0 - 1.0)
             force, dforce = ea * (l - l0) / l, ea * l0 / l ** 2
         else:
             energy = 0.5 * ea / l0 * (l - l0) ** 2

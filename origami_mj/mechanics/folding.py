@@ -56,7 +56,7 @@ PREDICTOR_EPS = 1e-3
 #: fold angles (rad) past which the continuation runs linear in phi, not tan(rho/2)
 TAN_PATH_LIMIT = math.radians(175.0)
 #: force tolerance of the intermediate continuation steps, x the bars' EA
-PATH_TOL = 1e-6
+PATH_TOL = 1e-4
 
 
 def folding_model(pattern, bar_ea=FOLD_BAR_EA, crease_k=0.2525, facet_k=10.0, driven_k=1.0,

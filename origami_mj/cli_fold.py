@@ -1,0 +1,167 @@
+"""The ``origami-mj`` commands of FOLD files: fold one, describe one, export a generator's.
+
+    origami-mj fold FILE.fold --percent 50 [--frame K] [--scale S] [--out OUT.fold]
+                              [--video OUT.mp4] [--json]
+    origami-mj pattern fold FILE.fold [--frame K] [--scale S] [--json]
+    origami-mj export fold miura|kresling|arc-miura|quadruped|crawler --out FILE.fold
+
+``--out`` and ``--video`` are written atomically; bad input is one line on stderr and a
+non-zero exit (through ``origami_mj.cli.main``'s handler). Lengths in metres.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import warnings
+
+import numpy as np
+
+from origami_mj.atomic import atomic_write_json, prepare_output
+from origami_mj.cli_types import count, positive
+
+#: the generators ``export fold`` writes, with their default parameters
+GENERATORS = ("miura", "kresling", "arc-miura", "quadruped", "crawler")
+
+
+def _percent(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be a number in "
+                                         "[0, 100]") from None
+    if not (math.isfinite(v) and 0.0 <= v <= 100.0):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be a number in [0, 100]")
+    return v
+
+
+def _frame_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", help="a FOLD 1.2 file (.fold, JSON)")
+    p.add_argument("--frame", type=count(0), help="frame index (default: the creasePattern "
+                   "frame, else 0)")
+    p.add_argument("--scale", type=positive, help="metres per file unit (default: the "
+                   "file's frame_unit)")
+    p.add_argument("--lenient", action="store_true", help="warn, not fail, where a fold "
+                   "angle's sign contradicts its assignment")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def add_fold_commands(subparsers, pattern_kinds=None, export_kinds=None) -> None:
+    """Register ``fold`` (and ``pattern fold``, ``export fold`` where those exist)."""
+    pf = subparsers.add_parser("fold", help="fold a FOLD crease pattern to a percent of its "
+                               "fold angles (quasi-static bar-and-hinge mechanics)")
+    _frame_args(pf)
+    pf.add_argument("--percent", type=_percent, default=100.0,
+                    help="percent of the target fold angles, in [0, 100]")
+    pf.add_argument("--out", help="write the folded state as FOLD (the input's order)")
+    pf.add_argument("--video", help="an .mp4/.gif of the fold, facets coloured by strain")
+    pf.add_argument("--frames", type=count(2, 600), default=30, help="video frames")
+    pf.set_defaults(func=cmd_fold)
+    if pattern_kinds is not None:
+        pp = pattern_kinds.add_parser("fold", help="counts, groups and bounding box (m) of a "
+                                      "FOLD file")
+        _frame_args(pp)
+        pp.set_defaults(func=cmd_pattern_fold)
+    if export_kinds is not None:
+        pe = export_kinds.add_parser("fold", help="write a generator's pattern as FOLD 1.2")
+        pe.add_argument("pattern", choices=GENERATORS)
+        pe.add_argument("--out", required=True, help="the .fold file to write")
+        pe.set_defaults(func=cmd_export_fold)
+
+
+def _load(args):
+    """The pattern of ``args.file``; warnings become one line each on stderr."""
+    from origami_mj.patterns import from_fold
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        pattern = from_fold(args.file, frame=args.frame, scale=args.scale,
+                            strict=not args.lenient)
+    for w in caught:
+        print(f"origami-mj: warning: {' '.join(str(w.message).split())}", file=sys.stderr)
+    return pattern
+
+
+def describe(pattern) -> dict:
+    """Counts, groups (hinge counts), node sets and bounding box (m) of a pattern."""
+    lo, hi = pattern.nodes.min(axis=0), pattern.nodes.max(axis=0)
+    return {
+        "name": pattern.name,
+        "vertices": int(pattern.n_nodes),
+        "bars": int(pattern.n_bars),
+        "faces": int(len(pattern.faces)),
+        "fold_creases": int(len(pattern.fold_creases)),
+        "facet_hinges": int(len(pattern.facet_hinges)),
+        "groups": {k: int(len(v)) for k, v in pattern.groups.items()},
+        "node_sets": {k: int(len(v)) for k, v in pattern.node_sets.items()},
+        "bounding_box_m": {"min": lo.tolist(), "max": hi.tolist(), "size": (hi - lo).tolist()},
+    }
+
+
+def _print(summary: dict, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(summary))
+        return
+    for k, v in summary.items():
+        print(f"{k:>22}: {v}")
+
+
+def cmd_pattern_fold(args) -> int:
+    _print(describe(_load(args)), args.json)
+    return 0
+
+
+def cmd_fold(args) -> int:
+    from origami_mj.mechanics.folding import fold
+    from origami_mj.patterns import to_fold
+
+    for path in (args.out, args.video):
+        if path:
+            prepare_output(path)  # a bad output path fails before any work
+    pattern = _load(args)
+    report = fold(pattern, args.percent)
+    if args.out:
+        atomic_write_json(args.out, to_fold(pattern, positions=report["positions"],
+                                            angles=report["angles"]), indent=None)
+    if args.video:
+        write_fold_video(args.video, pattern, args.percent, args.frames)
+    summary = {k: v for k, v in report.items() if k not in ("positions", "angles")}
+    summary.update(file=args.file, out=args.out, video=args.video)
+    _print(summary, args.json)
+    return 0 if report["converged"] else 1
+
+
+def write_fold_video(path: str, pattern, percent: float, frames: int) -> str:
+    """A video of the fold from flat to ``percent``, facets coloured by their strain
+    energy (bars and facet bending; the creases' own energy is left out, as Origami
+    Simulator's strain view)."""
+    from origami_mj.mechanics.folding import FOLD_BAR_EA, fold
+    from origami_mj.mjcf import Scene, build
+    from origami_mj.rendering.video import write_video
+
+    built = build(pattern, Scene(crease_k=0.0, actuated_k=0.0, bar_ea=FOLD_BAR_EA,
+                                 damping_ratio=0.0))
+    adr = built.node_qpos_address()
+    x, qpos = pattern.nodes.copy(), []
+    for p in np.linspace(0.0, percent, frames):
+        x = fold(pattern, float(p), start=x)["positions"]
+        q = np.zeros(built.model.nq)
+        free = adr >= 0
+        q[adr[free]] = (x - pattern.nodes)[free]
+        qpos.append(q)
+    return write_video(path, built, np.array(qpos), fps=15.0, color_by="strain")
+
+
+def cmd_export_fold(args) -> int:
+    from origami_mj import patterns
+    from origami_mj.patterns import to_fold
+
+    make = {"miura": patterns.miura_ori, "kresling": patterns.kresling_stack,
+            "arc-miura": patterns.arc_miura, "quadruped": patterns.arc_miura_quadruped,
+            "crawler": patterns.miura_crawler}[args.pattern]
+    prepare_output(args.out)
+    atomic_write_json(args.out, to_fold(make()), indent=None)
+    print(args.out)
+    return 0
