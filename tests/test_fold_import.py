@@ -173,9 +173,38 @@ def test_custom_edge_properties_become_groups():
     assert p.groups["drive"].tolist() == [0]
 
 
-def test_a_cut_edge_is_refused_naming_it():
-    with pytest.raises(ValueError, match=r"edges_assignment\[4\] = 'C'.*\[0, 2\]"):
-        from_fold(square(edges_assignment=["B"] * 4 + ["C"]))
+def test_a_cut_separates_the_sheet_duplicating_its_vertices():
+    cut = from_fold(square(edges_assignment=["B"] * 4 + ["C"]))
+    assert cut.n_nodes == 6 and cut.n_hinges == 0 and cut.n_bars == 6
+    np.testing.assert_array_equal(cut.nodes[4:], cut.nodes[[0, 2]])  # the copies
+    assert len({frozenset(f) for f in cut.faces.tolist()} & {frozenset((0, 1, 2))}) == 1
+    # a slit from the border to the middle of a 2 x 2 grid: the border vertex splits,
+    # the slit's inner end does not
+    coords = [[x, y] for y in range(3) for x in range(3)]
+    edges, letters = [], []
+    for y in range(3):
+        for x in range(2):
+            edges.append([3 * y + x, 3 * y + x + 1])
+            letters.append("B" if y != 1 else "M")
+    for x in range(3):
+        for y in range(2):
+            edges.append([3 * y + x, 3 * y + x + 3])
+            letters.append("B" if x != 1 else ("C" if y == 0 else "V"))
+    doc = {"frame_unit": "m", "vertices_coords": coords, "edges_vertices": edges,
+           "edges_assignment": letters}
+    p = from_fold(doc)
+    assert p.n_nodes == 10 and p.nodes[9].tolist() == [1.0, 0.0, 0.0]
+    assert len(p.groups["mountain"]) == 2 and len(p.groups["valley"]) == 1
+    assert p.bars[:len(edges)].tolist() != edges  # the far side's edges use the copy
+    faces_with = lambda v: {i for i, f in enumerate(p.faces.tolist()) if v in f}
+    assert faces_with(1) and faces_with(9) and not faces_with(1) & faces_with(9)
+
+
+def test_a_cut_on_the_border_is_refused_naming_it():
+    doc = square(edges_assignment=["C", "B", "B", "B", "V"])
+    with pytest.raises(ValueError, match=r"edges_assignment\[0\] = 'C' on "
+                                         r"edges_vertices\[0\] = \[0, 1\]"):
+        from_fold(doc)
 
 
 def test_reads_a_file(tmp_path):

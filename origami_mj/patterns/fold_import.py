@@ -20,6 +20,7 @@ import warnings
 
 import numpy as np
 
+from .fold_cuts import separate_cuts
 from .fold_format import fitted_scale, frame_scale, load_document, read_arrays, select_frame
 from .pattern import FACET, FOLD, CreasePattern
 from .triangulate import ear_clip, planar_faces, polygon_plane, signed_area
@@ -211,7 +212,11 @@ def from_fold(path_or_dict, *, frame=None, scale=None, default_fold_angle=None,
     missing fields, arrays of different lengths, indices out of range, self-loops,
     duplicate edges, non-finite coordinates, zero-area faces, an edge of more than two
     faces or of none, a face side that is not an edge, an unknown assignment, a cut
-    (``C``) edge, or a file past the memory bound.
+    (``C``) edge inside a single face, or a file past the memory bound.
+
+    Cut (``C``) edges separate the sheet (:mod:`~origami_mj.patterns.fold_cuts`): the
+    vertices along a cut are duplicated, the copies appended after the file's vertices,
+    and each cut becomes two ``B`` edges (the second appended after the file's edges).
     """
     doc, label = load_document(path_or_dict)
     props, _ = select_frame(doc, frame)
@@ -223,12 +228,6 @@ def from_fold(path_or_dict, *, frame=None, scale=None, default_fold_angle=None,
 
         default_deg = math.degrees(check_angle("default_fold_angle", default_fold_angle,
                                                0.0, math.pi, hi_open=False))
-    cuts = [e for e, a in enumerate(arr.assignment) if a == "C"]
-    if cuts:
-        e = cuts[0]
-        raise ValueError(f"edges_assignment[{e}] = 'C' (a cut along edges_vertices[{e}] = "
-                         f"{arr.edges[e].tolist()}) is not supported: split the sheet "
-                         "there, giving each side its own vertices and B edges")
     s = frame_scale(props, scale) or fitted_scale(arr.coords)
     nodes = arr.coords * s
     if arr.faces is None:
@@ -241,6 +240,8 @@ def from_fold(path_or_dict, *, frame=None, scale=None, default_fold_angle=None,
         faces = arr.faces
     faces = _orient(faces, nodes, arr.planar)
     _check_sides(faces, arr.edges)
+    if "C" in arr.assignment:
+        faces, nodes = separate_cuts(arr, faces, nodes)
     tris, diagonals = _triangulate(faces, nodes, arr.planar)
     return _pattern(arr, nodes, tris, diagonals, default_deg, strict, label)
 
