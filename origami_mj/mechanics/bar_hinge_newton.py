@@ -14,15 +14,13 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import LinearOperator, gmres, splu
+from scipy.sparse.linalg import splu
 
 from .lattice import dihedral_angles, dihedral_gradients
 
 FD_REL_STEP = 1e-6  # central-difference step of the hinge Hessian, x the mean bar length
-GMRES_RTOL = 1e-3   # relative residual of an inexact Newton step with a lagged factor
 MAX_TURN = 0.5      # rad: the most a hinge may turn in one Newton step
 EXACT_AFTER = 6     # Newton iterations on the Gauss-Newton hinge Hessian before the full one
-GMRES_ITER = 8      # GMRES iterations before the Hessian is factorised afresh
 
 
 def _stretch_energy(d: np.ndarray) -> np.ndarray:
@@ -162,11 +160,10 @@ class NewtonResult:
 
 
 def newton(model: FoldingModel, asm: SparseAssembly, free: np.ndarray, x0, rest, tol,
-           max_iter=30, max_step=None, lu=None, exact_after=EXACT_AFTER) -> NewtonResult:
+           max_iter=30, max_step=None, exact_after=EXACT_AFTER) -> NewtonResult:
     """Minimise the energy over the free coordinates from ``x0`` (rest angles ``rest``).
 
-    ``lu``: a factorised Hessian of a nearby state; while it keeps the preconditioned
-    GMRES solve short, the Hessian is not factorised again. After ``exact_after``
+    After ``exact_after``
     iterations the hinges' full Hessian is used (where the creases stay far from their
     commands, Gauss-Newton converges only linearly).
     """
@@ -179,7 +176,7 @@ def newton(model: FoldingModel, asm: SparseAssembly, free: np.ndarray, x0, rest,
         res = float(np.max(np.abs(g))) if len(g) else 0.0
         if res <= tol or it == max_iter:
             break
-        dx, lu = _direction(asm, bh, hh, g, model, x, rest, ref, lu)
+        dx, lu = _direction(asm, bh, hh, g, model, x, rest, ref)
         if max_step is not None:
             big = float(np.max(np.abs(dx)))
             if big > max_step:
@@ -203,18 +200,11 @@ def newton(model: FoldingModel, asm: SparseAssembly, free: np.ndarray, x0, rest,
     return NewtonResult(x, res, it, res <= tol, lu)
 
 
-def _direction(asm, bh, hh, g, model, x, rest, ref, lu=None):
-    """Newton direction and the factor used: GMRES preconditioned by ``lu`` while that
-    converges in a few iterations, else a new factorisation; Gauss-Newton where the
-    full Hessian gives no descent."""
-    mat = asm.matrix(bh, hh)
-    if lu is not None:
-        pre = LinearOperator(mat.shape, lu.solve)
-        dx, info = gmres(mat, -g, rtol=GMRES_RTOL, restart=GMRES_ITER, maxiter=1, M=pre)
-        if info == 0 and np.all(np.isfinite(dx)) and g @ dx < 0:
-            return dx, lu
+def _direction(asm, bh, hh, g, model, x, rest, ref):
+    """Newton direction and the factor used; Gauss-Newton where the full Hessian gives
+    no descent (or is singular)."""
     try:
-        lu = factor(mat)
+        lu = factor(asm.matrix(bh, hh))
         dx = lu.solve(-g)
         if np.all(np.isfinite(dx)) and g @ dx < 0:
             return dx, lu

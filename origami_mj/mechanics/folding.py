@@ -18,9 +18,8 @@ in the commanded fold, each step solved by Newton's method on the sparse Hessian
   (``exact_hinges``). The six rigid-body motions are removed by holding the nodes of
   the face nearest the sheet's centroid. Factorised by SuperLU (minimum degree).
 * Path: a second-order predictor (tangent and curvature of the equilibrium path from
-  the Hessian factorised at the last converged state), then Newton steps
-  (preconditioned GMRES on that factor while it suffices, else a fresh factorisation)
-  with a backtracking line search on the energy. From the flat state the first
+  the Hessian factorised at the last converged state), then Newton steps with a
+  backtracking line search on the energy. From the flat state the first
   tangent is out of plane, in the direction the creases' commands push the sheet, so
   the flat state's singularity needs no perturbation. A step whose corrector fails is
   halved.
@@ -206,8 +205,8 @@ def predictor(model, lu, free, x, s, ds, rest_at, rate_at, ref, eps=PREDICTOR_EP
 
 def _continuation(model, asm, free, x0, rest_at, rate_at, tols, max_step, n_steps, bar):
     """Follow the equilibrium from s = 0 to 1: a second-order predictor from the Hessian
-    factorised at each converged state, Newton's corrector (preconditioned by that
-    factor), the step halved where the corrector fails.
+    factorised at each converged state, Newton's corrector, the step halved where the
+    corrector fails.
 
     Returns (x, converged, steps, iterations)."""
     x, s, ds, steps, iters = x0, 0.0, 1.0 / n_steps, 0, 0
@@ -219,8 +218,7 @@ def _continuation(model, asm, free, x0, rest_at, rate_at, tols, max_step, n_step
         guess = predictor(model, lu, free, x, s, s_new - s, rest_at, rate_at, ref)
         if not model.energy(guess, rest, ref) < model.energy(x, rest, ref):
             guess = x  # past a limit point the prediction is no better than staying
-        r = newton(model, asm, free, guess, rest, tols[s_new == 1.0], max_step=max_step,
-                   lu=lu)
+        r = newton(model, asm, free, guess, rest, tols[s_new == 1.0], max_step=max_step)
         iters += r.iterations
         if not r.converged and ds < SNAP_STEP / n_steps:  # the sheet snaps: minimise on
             r = newton(model, asm, free, r.x, rest, tols[s_new == 1.0], max_iter=SNAP_ITER,
