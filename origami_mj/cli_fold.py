@@ -3,7 +3,7 @@
     origami-mj fold FILE.fold --percent 50 [--frame K] [--scale S] [--out OUT.fold]
                               [--video OUT.mp4] [--json]
     origami-mj pattern fold FILE.fold [--frame K] [--scale S] [--json]
-    origami-mj export fold miura|kresling|arc-miura|quadruped|crawler --out FILE.fold
+    origami-mj export fold miura|kresling|arc-miura|quadruped|crawler|square-twist --out F.fold
 
 ``--out`` and ``--video`` are written atomically; bad input is one line on stderr and a
 non-zero exit (through ``origami_mj.cli.main``'s handler). Lengths in metres.
@@ -23,7 +23,7 @@ from origami_mj.atomic import atomic_write_json, prepare_output
 from origami_mj.cli_types import count, positive
 
 #: the generators ``export fold`` writes, with their default parameters
-GENERATORS = ("miura", "kresling", "arc-miura", "quadruped", "crawler")
+GENERATORS = ("miura", "kresling", "arc-miura", "quadruped", "crawler", "square-twist")
 
 
 def _percent(text: str) -> float:
@@ -56,7 +56,8 @@ def add_fold_commands(subparsers, pattern_kinds=None, export_kinds=None) -> None
     pf.add_argument("--percent", type=_percent, default=100.0,
                     help="percent of the target fold angles, in [0, 100]")
     pf.add_argument("--out", help="write the folded state as FOLD (the input's order)")
-    pf.add_argument("--video", help="an .mp4/.gif of the fold, facets coloured by strain")
+    pf.add_argument("--video", help="an .mp4/.gif of the fold (or a .png still of the "
+                    "folded state), facets coloured by strain")
     pf.add_argument("--frames", type=count(2, 600), default=30, help="video frames")
     pf.set_defaults(func=cmd_fold)
     if pattern_kinds is not None:
@@ -117,6 +118,8 @@ def cmd_fold(args) -> int:
     from origami_mj.mechanics.folding import fold
     from origami_mj.patterns import to_fold
 
+    if args.video and not args.video.lower().endswith((".mp4", ".gif", ".png")):
+        raise ValueError(f"--video {args.video!r} is invalid: must end in .mp4, .gif or .png")
     for path in (args.out, args.video):
         if path:
             prepare_output(path)  # a bad output path fails before any work
@@ -134,12 +137,12 @@ def cmd_fold(args) -> int:
 
 
 def write_fold_video(path: str, pattern, percent: float, frames: int) -> str:
-    """A video of the fold from flat to ``percent``, facets coloured by their strain
-    energy (bars and facet bending; the creases' own energy is left out, as Origami
-    Simulator's strain view)."""
+    """A video of the fold from flat to ``percent`` (a ``.png`` path: a still of the
+    folded state), facets coloured by their strain energy (bars and facet bending; the
+    creases' own energy is left out, as in Origami Simulator's strain view)."""
     from origami_mj.mechanics.folding import FOLD_BAR_EA, fold
     from origami_mj.mjcf import Scene, build
-    from origami_mj.rendering.video import write_video
+    from origami_mj.rendering.video import render_still, write_video
 
     built = build(pattern, Scene(crease_k=0.0, actuated_k=0.0, bar_ea=FOLD_BAR_EA,
                                  damping_ratio=0.0))
@@ -151,6 +154,8 @@ def write_fold_video(path: str, pattern, percent: float, frames: int) -> str:
         free = adr >= 0
         q[adr[free]] = (x - pattern.nodes)[free]
         qpos.append(q)
+    if path.lower().endswith(".png"):
+        return render_still(path, built, qpos[-1], color_by="strain")
     return write_video(path, built, np.array(qpos), fps=15.0, color_by="strain")
 
 
@@ -160,7 +165,9 @@ def cmd_export_fold(args) -> int:
 
     make = {"miura": patterns.miura_ori, "kresling": patterns.kresling_stack,
             "arc-miura": patterns.arc_miura, "quadruped": patterns.arc_miura_quadruped,
-            "crawler": patterns.miura_crawler}[args.pattern]
+            "crawler": patterns.miura_crawler,
+            "square-twist": lambda: patterns.from_fold(patterns.square_twist_fold(3)),
+            }[args.pattern]
     prepare_output(args.out)
     atomic_write_json(args.out, to_fold(make()), indent=None)
     print(args.out)

@@ -46,6 +46,16 @@ def test_pattern_fold_json_counts_groups_and_box(tmp_path, capsys):
     assert out["bounding_box_m"]["size"] == pytest.approx([0.01, 0.01, 0.0])
 
 
+def test_a_png_still_of_the_folded_state(tmp_path, capsys):
+    from PIL import Image
+
+    out = tmp_path / "still.png"
+    assert main(["fold", str(square_file(tmp_path)), "--percent", "80", "--video", str(out),
+                 "--frames", "2"]) == 0
+    img = np.asarray(Image.open(out))
+    assert img.shape[:2] == (480, 640) and img.std() > 5  # a picture, not a blank frame
+
+
 def test_export_fold_of_a_generator_round_trips(tmp_path, capsys):
     out = tmp_path / "miura.fold"
     assert main(["export", "fold", "miura", "--out", str(out)]) == 0
