@@ -36,8 +36,8 @@ import time
 import numpy as np
 import scipy.sparse as sp
 
-from .bar_hinge_newton import (FoldingModel, SparseAssembly, factor, held_nodes, newton,
-                               tangent)
+from .bar_hinge_newton import (EXACT_AFTER, FoldingModel, SparseAssembly,  # noqa: F401
+                               factor, held_nodes, newton, tangent)
 from .lattice import dihedral_angles
 
 #: axial rigidity of the bars when folding, N: 10 x the Scene's (Table 5.1) so the
@@ -103,8 +103,9 @@ def fold(pattern, percent: float = 100.0, *, start=None, tol: float = 1e-9,
             bars' strain is about tol at convergence).
         max_angle_step: the largest change of a rest angle per continuation step, rad.
         progress: a progress bar over the continuation.
-        **material: ``bar_ea``, ``crease_k``, ``facet_k``, ``driven_k``, ``bar_law`` of
-            :func:`folding_model`.
+        **material: ``bar_ea``, ``crease_k``, ``facet_k``, ``driven_k``, ``bar_law``,
+            ``exact_hinges`` of :func:`folding_model` (without ``exact_hinges`` each
+            Newton solve switches to the full hinge Hessian after EXACT_AFTER steps).
 
     Returns a report dict: counts ``vertices``, ``edges`` (bars), ``faces``, ``creases``,
     ``facet_hinges``; ``percent``; ``max_strain`` (largest |l/L0 - 1| of a bar);
