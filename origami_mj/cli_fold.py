@@ -6,7 +6,8 @@
     origami-mj export fold miura|kresling|arc-miura|quadruped|crawler|square-twist --out F.fold
 
 ``--out`` and ``--video`` are written atomically; bad input is one line on stderr and a
-non-zero exit (through ``origami_mj.cli.main``'s handler). Lengths in metres.
+non-zero exit (through ``origami_mj.cli.main``'s handler); ``fold`` exits 1 when the
+solver did not converge (its report says ``"converged": false``). Lengths in metres.
 """
 
 from __future__ import annotations
