@@ -2,6 +2,7 @@
 
     origami-mj pattern miura --rows 9 --cols 9 --a 0.016 --b 0.010 --sector-deg 50 --fold-deg 60 --json
     origami-mj export miura --out assets/miura_9x9.xml
+    origami-mj fold FILE.fold --percent 50 --out folded.fold --json   # any FOLD crease pattern
     origami-mj render miura --seconds 2 --out out/miura.mp4
     origami-mj gallery --out docs
     origami-mj demo [--out out/demo] [--seconds 4] [--json]
@@ -23,11 +24,11 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import demo, mechanics, optimize, patterns, render, reservoir, robots
+from . import demo, fold, mechanics, optimize, patterns, render, reservoir, robots
 from .common import EXPECTED_ERRORS, Parser, one_line
 
 #: the command families, in the order ``--help`` lists them
-COMMAND_MODULES = (patterns, render, demo, robots, reservoir, mechanics, optimize)
+COMMAND_MODULES = (patterns, fold, render, demo, robots, reservoir, mechanics, optimize)
 
 
 def build_parser() -> Parser:

@@ -69,6 +69,10 @@ def register(sub) -> None:
     pea.add_argument("--out", default="assets", help="the folder to write into")
     pea.set_defaults(func=cmd_export_all)
 
+    from .fold import add_file_commands
+
+    add_file_commands(pp_sub, pe_sub)  # pattern fold FILE, export fold PATTERN
+
     pv = sub.add_parser("viewer-plugin", help="make `python -m mujoco.viewer` load the plugin")
     pv.set_defaults(func=cmd_viewer_plugin)
 
