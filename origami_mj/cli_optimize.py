@@ -58,6 +58,9 @@ def register(sub) -> None:
                    help="--robust: the failure test's after phase, s (default 30; 0: no failure "
                         "test)")
     p.add_argument("--out", required=True, help="the run's folder")
+    p.add_argument("--repair", action="store_true",
+                   help="resume a damaged folder: keep this run's good records, set the "
+                        "rest aside (*.rejected) and rebuild the optimiser state")
     p.add_argument("--plot", action="store_true", help="write DIR/best_so_far.png")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--json", action="store_true")
@@ -78,7 +81,7 @@ def cmd_optimize(args) -> int:
                        backend=args.backend, seed=args.seed, smoke=args.smoke,
                        address=args.ray_address, popsize=args.popsize,
                        progress=not args.no_progress, robust=robust, search=args.search,
-                       processes=args.processes)
+                       processes=args.processes, repair=args.repair)
     except ImportError as exc:  # Ray asked for but not installed
         raise RuntimeError(str(exc)) from None
     if args.plot:
@@ -89,7 +92,7 @@ def cmd_optimize(args) -> int:
                                       os.path.join(args.out, "best_so_far.png"), args.task,
                                       label=out["optimizer"])
     if args.json:
-        print(json.dumps(out, indent=1))
+        print(json.dumps(out, indent=1, allow_nan=False))
     else:
         print(f"{out['task']}: {out['evaluations']} evaluations ({out['failed']} failed, "
               f"{out['rejected']} rejected), "
