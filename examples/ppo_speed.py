@@ -21,6 +21,8 @@ from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import sync_envs_normalization
 
 from origami_mj.atomic import atomic_write_text
+from origami_mj.run_folder import (OUT_HINT, RunFolderError, finite_number, load_pickle,
+                                   read_records, set_aside)
 
 
 def horizon_steps(vec_env) -> int | None:
@@ -64,20 +66,20 @@ def evaluate_speed(model, env, episodes: int, forward_reward_weight: float) -> d
             "unphysical_steps": int(acc["flags"]), "ended_early": int(acc["early"])}
 
 
-def read_history(path: str, max_timesteps: int | None = None) -> list[dict]:
+def _history_problem(row: dict):
+    if not isinstance(row.get("timesteps"), int) or isinstance(row.get("timesteps"), bool):
+        return "lacks an integer 'timesteps' field"
+    if not finite_number(row.get("mean_reward")):
+        return "lacks a finite 'mean_reward' field"
+    return None
+
+
+def read_history(path: str, max_timesteps: int | None = None, repair: bool = False) -> list[dict]:
     """The evaluations already in ``path`` (jsonl), those after ``max_timesteps`` dropped
-    (they came after the checkpoint a resumed run starts from)."""
-    if not os.path.exists(path):
-        return []
-    rows = []
-    with open(path) as f:
-        for line in f:
-            line = line.strip()
-            if line:
-                row = json.loads(line)
-                if max_timesteps is None or row["timesteps"] <= max_timesteps:
-                    rows.append(row)
-    return rows
+    (they came after the checkpoint a resumed run starts from). A bad line is a
+    :class:`~origami_mj.run_folder.RunFolderError` (``repair``: set aside)."""
+    rows = read_records(path, _history_problem, key="timesteps", repair=repair)
+    return [r for r in rows if max_timesteps is None or r["timesteps"] <= max_timesteps]
 
 
 class SpeedEvalCallback(BaseCallback):
@@ -127,16 +129,55 @@ class WallClockLimit(BaseCallback):
         return True
 
 
-def latest_checkpoint(folder: str, name: str):
+def checkpoint_problem(model_zip: str, norm_pkl: str):
+    """What is wrong with a saved (model zip, VecNormalize pickle) pair: (file, problem),
+    or None when both load."""
+    import zipfile
+
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    try:
+        with zipfile.ZipFile(model_zip) as z:
+            if z.testzip() is not None or "data" not in z.namelist():
+                return model_zip, "is a zip file but not a whole SB3 model"
+    except (zipfile.BadZipFile, OSError, EOFError) as exc:
+        return model_zip, f"is not a model (truncated or not a zip file: {exc})"
+    try:
+        load_pickle(norm_pkl, lambda o: None if isinstance(o, VecNormalize) else
+                    f"holds a pickled {type(o).__name__}, not a VecNormalize", "")
+    except RunFolderError as exc:
+        return norm_pkl, exc.problem
+    return None
+
+
+def latest_checkpoint(folder: str, name: str, repair: bool = False):
     """(steps, model zip, VecNormalize pkl) of the newest complete checkpoint that
-    ``CheckpointCallback(name_prefix=name, save_vecnormalize=True)`` wrote, or None."""
-    best = None
+    ``CheckpointCallback(name_prefix=name, save_vecnormalize=True)`` wrote, or None.
+
+    A newest checkpoint that does not load (truncated, garbage, another object) is a
+    :class:`~origami_mj.run_folder.RunFolderError` naming the file; with ``repair`` its
+    files are set aside (``*.rejected``) and the next newest is tried."""
+    found = []
     for path in glob.glob(os.path.join(folder, f"{name}_*_steps.zip")):
         m = re.fullmatch(rf"{re.escape(name)}_(\d+)_steps\.zip", os.path.basename(path))
         norm = os.path.join(folder, f"{name}_vecnormalize_{m.group(1)}_steps.pkl") if m else ""
-        if m and os.path.exists(norm) and (best is None or int(m.group(1)) > best[0]):
-            best = (int(m.group(1)), path, norm)
-    return best
+        if m and os.path.exists(norm):
+            found.append((int(m.group(1)), path, norm))
+    found.sort(reverse=True)
+    for i, (steps, path, norm) in enumerate(found):
+        bad = checkpoint_problem(path, norm)
+        if bad is None:
+            return steps, path, norm
+        if not repair:
+            older = next((c[0] for c in found[i + 1:] if checkpoint_problem(*c[1:]) is None),
+                         None)
+            hint = f"the newest good one, {older} steps" if older is not None else \
+                "none is good: training starts over"
+            raise RunFolderError(bad[0], bad[1], f"rerun with --repair to set it aside and "
+                                 f"resume from {hint}, or {OUT_HINT}")
+        set_aside(path)
+        set_aside(norm)
+    return None
 
 
 def rollout_speed(env, act, seed: int, skip_steps: int = 0) -> dict:

@@ -18,7 +18,9 @@ C.2; closed loop for ``--closed-seconds``; C.2's closed-loop MSE of the first 10
 5.17) on ``--workers`` local processes (or Ray with
 ``--backend ray``). Every finished design is appended to ``OUT/results.jsonl`` at once
 with its wall time; rerunning the same command resumes (designs already in the file are
-skipped). Writes ``OUT/study.png`` and ``OUT/summary.json``. Levers: ``--ridge``
+skipped); ``OUT/manifest.json`` names the study, task and settings, and a rerun with other
+ones, or a damaged results file, stops with one line saying what to do (``--repair`` keeps
+the good records and sets the rest aside). Writes ``OUT/study.png`` and ``OUT/summary.json``. Levers: ``--ridge``
 (readout lambda; 0 = Eq. 5.15's pseudo-inverse), ``--noise`` (training-state noise, the
 text's 1e-3 rad), ``--preset`` / ``--timestep`` (integrator: 'fast' = Euler, 'balanced' =
 RK4, with the step in s; default Euler 2 ms), ``--feedback-in-range`` (the capped
@@ -31,10 +33,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 import time
 
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json
+from origami_mj.run_folder import RunFolderError, check_out, open_manifest
 from origami_mj.reservoir.studies import (
     STUDIES,
     TASKS,
@@ -80,6 +84,8 @@ def main(argv=None) -> dict:
     p.add_argument("--chi-fraction", type=float, default=0.4,
                    help="vertex perturbation chi / a (Table 5.4: 0.4)")
     p.add_argument("--smoke", action="store_true", help="3 designs, 5x5 sheet, 30 s: seconds")
+    p.add_argument("--repair", action="store_true",
+                   help="resume a damaged folder: keep the good records, set the rest aside")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     a = p.parse_args(argv)
@@ -95,16 +101,23 @@ def main(argv=None) -> dict:
         rows = cols = 5
         n = 3 if a.study != "geometry" else 12
         fields.update(train_seconds=30.0, washout=5.0, train=20.0, closed_seconds=10.0)
-    out = a.out or os.path.join("out", f"study_{a.study}" + ("_smoke" if a.smoke else ""))
-    os.makedirs(out, exist_ok=True)
+    out = check_out(a.out) if a.out is not None else \
+        os.path.join("out", f"study_{a.study}" + ("_smoke" if a.smoke else ""))
     designs = make_designs(a.study, n, task=a.task, rows=rows, cols=cols,
                            base_seed=a.base_seed, chi_fraction=a.chi_fraction, **fields)
     if a.smoke and a.study == "geometry":
         designs = designs[::4]
+    os.makedirs(out, exist_ok=True)
     t0 = time.perf_counter()
     results_path = os.path.join(out, "results.jsonl")
+    # what makes the study what it is (more --designs extend it; workers do not matter)
+    identity = {"study": a.study, "task": a.task, "rows": rows, "cols": cols,
+                "base_seed": a.base_seed, "chi_fraction": a.chi_fraction, "smoke": a.smoke,
+                "fields": fields}
+    open_manifest(os.path.join(out, "manifest.json"), "design_study", identity, identity,
+                  data_files=[results_path], repair=a.repair)
     records = run_study(designs, results_path, workers=a.workers, backend=a.backend,
-                        progress=not a.no_progress)
+                        progress=not a.no_progress, repair=a.repair)
     figure = plot_study(records, os.path.join(out, "study.png"))
     summary = {"study": a.study, "task": a.task, "designs": len(designs),
                "results": results_path, "figure": figure,
@@ -112,9 +125,9 @@ def main(argv=None) -> dict:
                "summary": summarize(records)[a.study],
                "per_design": [{"id": r["id"], "mse": r["mse"], "failed": r["failed"],
                                "wall_seconds": r["wall_seconds"]} for r in records]}
-    atomic_write_json(os.path.join(out, "summary.json"), summary, indent=1)
+    atomic_write_json(os.path.join(out, "summary.json"), summary, indent=1, allow_nan=False)
     if a.json:
-        print(json.dumps(summary, indent=1))
+        print(json.dumps(summary, indent=1, allow_nan=False))
     else:
         s = summary["summary"]
         print(f"{a.study}: {s['designs']} designs, {s['failed']} failed, MSE mean "
@@ -127,4 +140,7 @@ def main(argv=None) -> dict:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except RunFolderError as exc:  # one line saying which file and what to do
+        sys.exit(f"reservoir_design_study.py: error: {exc}")

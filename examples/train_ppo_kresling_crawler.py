@@ -16,7 +16,9 @@ saved next to the model). ``CheckpointCallback`` writes
 return and its mean forward speed, with the steps ``info["unphysical_speed"]`` flagged
 (``evaluations.jsonl``, ``best_model.zip``; ``ppo_speed.py``). ``--max-wall-seconds`` stops
 training early (the rest still runs); ``--resume`` continues from the newest checkpoint in
-``--out``. At the end the final
+``--out`` (``--repair``: a damaged checkpoint or evaluation log is set aside, the newest
+good checkpoint resumed); ``--out/manifest.json`` names the env and the settings a resume
+must keep. At the end the final
 policy is evaluated against the random policy and recorded to ``ppo_crawler.mp4`` through
 :func:`origami_mj.rendering.record.record`, and the learning curve is plotted
 (``learning_curve.png``). Everything goes to ``--out``. ``train_ppo_quadruped.py`` runs
@@ -101,6 +103,9 @@ def parse_args(argv=None):
     p.add_argument("--bc-epochs", type=int, default=200)
     p.add_argument("--resume", action="store_true",
                    help="continue from the newest checkpoint in --out/checkpoints, if any")
+    p.add_argument("--repair", action="store_true",
+                   help="--resume a damaged folder: set a bad checkpoint or evaluation line "
+                        "aside (*.rejected) and resume from the newest good checkpoint")
     args = p.parse_args(argv)
     if args.smoke:
         args.n_envs = 2
@@ -165,18 +170,56 @@ def designed_return(env_id: str, env_kwargs: dict, seed: int) -> dict:
     return out
 
 
+# the settings a resumed run must share with the run in its folder
+IDENTITY = ("env", "seed", "n_envs", "episode_seconds", "env_kwargs", "n_steps",
+            "batch_size", "learning_rate", "ent_coef", "log_std_init", "bc_seconds",
+            "bc_epochs", "smoke")
+
+
+def open_run(args, env_id: str, name: str):
+    """Check (or write) ``--out/manifest.json``: a resume into another run's folder, or
+    one whose checkpoints have no manifest, stops (RunFolderError)."""
+    from origami_mj.run_folder import open_manifest
+
+    want = {"env": env_id.split(":")[-1], "name": name,
+            **{k: getattr(args, k) for k in IDENTITY if k != "env"}}
+    data = [os.path.join(args.out, "checkpoints"), os.path.join(args.out, f"{name}.zip")]
+    return open_manifest(os.path.join(args.out, "manifest.json"), "ppo", want,
+                         ("name",) + IDENTITY, data_files=data if args.resume else (),
+                         repair=args.repair)
+
+
 def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
          default_out: str = "out/train_ppo_kresling_crawler") -> int:
+    """Train (see the module docstring); a run folder that cannot be resumed as asked is
+    one line on stderr and exit status 2."""
+    from origami_mj.run_folder import RunFolderError
+
+    try:  # a bad argument or run folder: one line
+        return _train(argv, env_id, name, default_out)
+    except (RunFolderError, ValueError) as exc:
+        print(f"{os.path.basename(sys.argv[0]) or 'train_ppo'}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _train(argv, env_id, name, default_out) -> int:
+    from origami_mj.run_folder import RunFolderError, check_out
+
     args = parse_args(argv)
     if args.out == "out/train_ppo_kresling_crawler":
         args.out = default_out
+    check_out(args.out)
+    if args.repair and not args.resume:
+        raise ValueError("--repair is invalid without --resume")
     ENV_ID = env_id  # noqa: N806 (the env this run trains on)
     t0 = time.perf_counter()
     import torch
     from stable_baselines3 import PPO
     import gymnasium as gym
-    from ppo_speed import (SpeedEvalCallback, WallClockLimit, evaluate_speed,
-                           latest_checkpoint, read_history, rollout_speed)
+    from ppo_speed import (SpeedEvalCallback, WallClockLimit, checkpoint_problem,
+                           evaluate_speed, latest_checkpoint, read_history, rollout_speed)
+
+    from origami_mj.run_folder import OUT_HINT, set_aside
     from stable_baselines3.common.callbacks import CheckpointCallback
     from stable_baselines3.common.vec_env import (DummyVecEnv, VecMonitor, VecNormalize,
                                                   sync_envs_normalization)
@@ -185,15 +228,24 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
 
     torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
     os.makedirs(args.out, exist_ok=True)
+    open_run(args, ENV_ID, name)
     env_kwargs = {**args.env_kwargs, "episode_seconds": args.episode_seconds}
 
     probe = gym.make(ENV_ID, **env_kwargs).unwrapped
     weight = probe.forward_reward_weight  # reward_forward / weight = forward speed, m/s
     probe.close()
     ckpt_dir = os.path.join(args.out, "checkpoints")
-    resume = latest_checkpoint(ckpt_dir, name) if args.resume else None
+    resume = latest_checkpoint(ckpt_dir, name, args.repair) if args.resume else None
     final_zip = os.path.join(args.out, f"{name}.zip")
     final_norm = os.path.join(args.out, "vecnormalize.pkl")
+    bad = (checkpoint_problem(final_zip, final_norm) if args.resume
+           and os.path.exists(final_zip) and os.path.exists(final_norm) else None)
+    if bad and args.repair:
+        set_aside(final_zip)
+        set_aside(final_norm)
+    elif bad:
+        raise RunFolderError(*bad, "rerun with --repair to set it aside and resume from "
+                             f"the newest good checkpoint, or {OUT_HINT}")
     if args.resume and os.path.exists(final_zip) and os.path.exists(final_norm):
         # a finished run: its final model (saved before its VecNormalize) is the newest
         n = PPO.load(final_zip, device="cpu").num_timesteps
@@ -217,7 +269,10 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
                                      save_vecnormalize=True)
     log_path = os.path.join(args.out, "evaluations.jsonl")
     if resume:
-        model = PPO.load(resume[1], env=train_env, device="cpu")
+        try:
+            model = PPO.load(resume[1], env=train_env, device="cpu")
+        except (ValueError, KeyError) as exc:  # e.g. another env's spaces
+            raise RunFolderError(resume[1], f"is not a model of this run ({exc})") from None
     else:
         model = PPO("MlpPolicy", train_env, n_steps=args.n_steps, batch_size=args.batch_size,
                     n_epochs=1 if args.smoke else 10, gamma=0.99,
@@ -236,7 +291,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         with open(os.path.join(args.out, "bc.json")) as f:
             bc = json.load(f)
     t_train = time.perf_counter()
-    history = read_history(log_path, resume[0]) if resume else []
+    history = read_history(log_path, resume[0], args.repair) if resume else []
     evaluation = SpeedEvalCallback(eval_env, per_env(args.eval_freq), args.eval_episodes,
                                    weight, log_path, history, t0=t_train)
     callbacks = [checkpoints, evaluation]
@@ -298,7 +353,7 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
         "steady": steady,
         "random_policy_mean_reward": random_r,
         "designed_gait": gait,
-        "best_eval_mean_reward": float(evaluation.best),
+        "best_eval_mean_reward": float(evaluation.best) if evaluation.history else None,
         "eval_history": {k: [h[k] for h in evaluation.history] for k in
                          ("timesteps", "mean_reward", "mean_speed", "unphysical_steps",
                           "wall_seconds")},
@@ -327,16 +382,17 @@ def main(argv=None, env_id: str = ENV_ID, name: str = "ppo_crawler",
 
     summary["curve"] = plot_curve(summary, os.path.join(args.out, "learning_curve.png"))
     summary["wall_seconds"] = time.perf_counter() - t0
-    atomic_write_json(os.path.join(args.out, "summary.json"), summary, indent=2)
+    atomic_write_json(os.path.join(args.out, "summary.json"), summary, indent=2,
+                      allow_nan=False)
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print(json.dumps(summary, indent=2, allow_nan=False))
     else:
         print(f"PPO on {summary['env']}: {summary['total_timesteps']} steps in "
               f"{train_seconds:.1f} s ({summary['steps_per_second']:.0f} steps/s, "
               f"{args.n_envs} envs)")
         print(f"final eval return {mean_r:.4g} +- {std_r:.2g} over {args.eval_episodes} "
               f"episodes (random policy: {random_r:.4g}; "
-              f"best eval {summary['best_eval_mean_reward']:.4g}"
+              f"best eval {float(summary['best_eval_mean_reward'] or np.nan):.4g}"
               + (f"; designed gait {gait['return']:.4g}" if gait else "") + ")")
         print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.jsonl"
               f"{f', {name}.mp4' if not args.no_video else ''}, learning_curve.png, "

@@ -131,8 +131,8 @@ def open_manifest(path: str, kind: str, want: dict, compare, *, data_files=(),
         present = [os.path.basename(f) for f in data_files if os.path.exists(f)]
         if present and not repair:
             raise RunFolderError(path, f"{problem}, but the folder holds {', '.join(present)}",
-                                 "rerun with --repair to write it anew and keep this run's "
-                                 f"records (another run's are set aside), or {OUT_HINT}")
+                                 "rerun with --repair to write it anew for this run (the "
+                                 f"records are checked against it), or {OUT_HINT}")
         if os.path.exists(path):
             set_aside(path)
         atomic_write_json(path, fresh)

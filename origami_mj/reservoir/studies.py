@@ -62,6 +62,7 @@ from dataclasses import replace
 import numpy as np
 
 from origami_mj.atomic import append_line, save_figure
+from origami_mj.run_folder import finite_number, read_records
 
 __all__ = ["BEST_SEEDS", "STUDIES", "TASKS", "design_key", "evaluate_design", "load_results",
            "make_designs", "perturb_vertices", "plot_study", "run_study", "summarize"]
@@ -276,32 +277,34 @@ def evaluate_design(design: dict) -> dict:
 
 
 # -- running --------------------------------------------------------------------------------
-def load_results(path) -> dict:
-    """{key: record} from a JSON-lines results file (missing file: empty).
+def load_results(path, repair: bool = False) -> dict:
+    """{key: record} from a JSON-lines results file (missing file: empty), in file order.
 
-    A truncated last line (the study was killed while writing) is dropped from the file,
-    so appending goes on cleanly.
+    Every record is checked: its ``key``, ``design`` and ``failed`` fields, and the key
+    must be its design's hash (:func:`design_key`), so a record cannot stand for another
+    design. A bad line raises :class:`~origami_mj.run_folder.RunFolderError` naming it
+    (``repair``: the bad lines are set aside in ``path.rejected``, the good ones kept). A
+    torn last line (the study was killed while writing) is set aside, so appending goes
+    on cleanly.
     """
-    if not os.path.exists(path):
-        return {}
-    with open(path, "rb") as f:
-        data = f.read()
-    out, good_end, pos = {}, 0, 0
-    for line in data.splitlines(keepends=True):
-        pos += len(line)
-        try:
-            rec = json.loads(line)
-        except json.JSONDecodeError:
-            if line.strip() and pos == len(data):
-                break  # a partial final line
-            continue
-        if line.endswith(b"\n"):
-            out[rec["key"]] = rec
-            good_end = pos
-    if good_end != len(data):
-        with open(path, "r+b") as f:
-            f.truncate(good_end)
-    return out
+    return {r["key"]: r for r in read_records(os.fspath(path), _result_problem,
+                                              repair=repair)}
+
+
+def _result_problem(r: dict):
+    """What is wrong with one results record (None: nothing)."""
+    for k, ok in (("key", lambda v: isinstance(v, str)), ("design", lambda v: isinstance(v, dict)),
+                  ("failed", lambda v: isinstance(v, bool))):
+        if k not in r:
+            return f"lacks its {k!r} field"
+        if not ok(r[k]):
+            return f"has {k}={r[k]!r}, not a valid value"
+    if r.get("mse") is not None and not finite_number(r["mse"]):
+        return f"has mse={r['mse']!r}, not a finite number or null"
+    if design_key(r["design"]) != r["key"]:
+        return (f"has key={r['key']!r}, but its design hashes to {design_key(r['design'])!r} "
+                "(edited, or not a design-study record)")
+    return None
 
 
 def _ray_results(designs, workers):
@@ -333,14 +336,15 @@ def _results(designs, workers, backend):
 
 
 def run_study(designs, results_path, workers: int | None = None, backend: str = "process",
-              progress: bool = True) -> list[dict]:
+              progress: bool = True, repair: bool = False) -> list[dict]:
     """Evaluate every design not yet in ``results_path``; return all records in design order.
 
     Each finished design is appended to the JSON-lines file immediately (flushed and
     synced), so a killed study loses at most the designs in flight; a rerun with the same
     designs computes only the missing ones. ``workers``: processes (default: the local
     cores); ``backend``: 'process' (``concurrent.futures``), 'ray' (needs ``ray``) or
-    'serial'.
+    'serial'. ``repair``: set the file's bad lines aside instead of stopping
+    (:func:`load_results`).
     """
     from tqdm.auto import tqdm
 
@@ -354,12 +358,13 @@ def run_study(designs, results_path, workers: int | None = None, backend: str = 
     if backend == "ray":
         import ray  # noqa: F401  (fail early, before any work, when Ray is missing)
     os.makedirs(os.path.dirname(os.path.abspath(results_path)), exist_ok=True)
-    done = load_results(results_path)
+    done = load_results(results_path, repair=repair)
     todo = [d for d, k in zip(designs, keys) if k not in done]
     with tqdm(total=len(designs), initial=len(designs) - len(todo), desc="designs",
               disable=not progress) as bar:
         for rec in _results(todo, workers, backend):
-            append_line(results_path, json.dumps(_json_safe(rec)))  # never half a record
+            # never half a record, never a NaN (JSON has none)
+            append_line(results_path, json.dumps(_json_safe(rec), allow_nan=False))
             done[rec["key"]] = rec
             bar.update(1)
             bar.set_postfix_str(f"{rec['id']}: {rec['wall_seconds']:.1f} s")
@@ -380,8 +385,7 @@ def _json_safe(x):
 
 def _records(results) -> list[dict]:
     if isinstance(results, (str, os.PathLike)):
-        with open(results) as f:
-            return [json.loads(line) for line in f if line.strip().endswith("}")]
+        return list(load_results(results).values())
     return list(results)
 
 
