@@ -139,9 +139,10 @@ def checkpoint_problem(model_zip: str, norm_pkl: str):
     try:
         with zipfile.ZipFile(model_zip) as z:
             if z.testzip() is not None or "data" not in z.namelist():
-                return model_zip, "is a zip file but not a whole SB3 model"
+                return model_zip, ("is not a whole SB3 model (truncated, or a zip of "
+                                   "something else)")
     except (zipfile.BadZipFile, OSError, EOFError) as exc:
-        return model_zip, f"is not a model (truncated or not a zip file: {exc})"
+        return model_zip, f"is not a whole SB3 model (truncated or not a zip file: {exc})"
     try:
         load_pickle(norm_pkl, lambda o: None if isinstance(o, VecNormalize) else
                     f"holds a pickled {type(o).__name__}, not a VecNormalize", "")

@@ -387,12 +387,14 @@ def _train(argv, env_id, name, default_out) -> int:
     if args.json:
         print(json.dumps(summary, indent=2, allow_nan=False))
     else:
+        best = summary["best_eval_mean_reward"]
+        best_text = "none" if best is None else f"{best:.4g}"
         print(f"PPO on {summary['env']}: {summary['total_timesteps']} steps in "
               f"{train_seconds:.1f} s ({summary['steps_per_second']:.0f} steps/s, "
               f"{args.n_envs} envs)")
         print(f"final eval return {mean_r:.4g} +- {std_r:.2g} over {args.eval_episodes} "
               f"episodes (random policy: {random_r:.4g}; "
-              f"best eval {float(summary['best_eval_mean_reward'] or np.nan):.4g}"
+              f"best eval {best_text}"
               + (f"; designed gait {gait['return']:.4g}" if gait else "") + ")")
         print(f"wrote {args.out}/ (model, vecnormalize.pkl, checkpoints/, evaluations.jsonl"
               f"{f', {name}.mp4' if not args.no_video else ''}, learning_curve.png, "
