@@ -31,6 +31,7 @@ import os
 
 import gymnasium as gym
 import numpy as np
+from gymnasium.error import ResetNeeded
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
@@ -75,6 +76,7 @@ class NativeVectorEnv(VectorEnv):
         self._stepper = WorldStepper(e0._world()[0], nthread=self.nthread)
         self._needs_reset = np.zeros(self.num_envs, dtype=bool)
         self._obs = np.zeros((self.num_envs, *e0.observation_space.shape))
+        self._was_reset = False  # a step before the first reset is refused, as a single env's
 
     # -- gymnasium API ------------------------------------------------------------------
     def reset(self, *, seed=None, options=None):
@@ -92,9 +94,12 @@ class NativeVectorEnv(VectorEnv):
             self._obs[i], info = env.reset(seed=s, options=options)
             infos = self._add_info(infos, info, i)
         self._needs_reset[:] = False
+        self._was_reset = True
         return self._obs.copy(), infos
 
     def step(self, actions):
+        if not self._was_reset:
+            raise ResetNeeded("Cannot call env.step() before calling env.reset()")
         a = check_actions(actions, self.single_action_space, self.num_envs)
         if not self._needs_reset.any():
             return self._step_all(a)
@@ -211,8 +216,15 @@ class SB3VecEnv:
                 return obs
 
             def step_async(self, actions):
-                a = np.asarray(actions, dtype=np.float64).reshape(
-                    (self.num_envs, *self.action_space.shape))
+                if not self.venv._was_reset:
+                    raise ResetNeeded("Cannot call env.step() before calling env.reset()")
+                shape = (self.num_envs, *self.action_space.shape)
+                try:  # SB3 may pass (n,) for a one-element box: the same numbers
+                    a = np.asarray(actions, dtype=np.float64)
+                    a = a.reshape(shape) if a.size == np.prod(shape) else a
+                except (TypeError, ValueError):
+                    a = actions  # check_actions names what it should be
+                a = check_actions(a, self.action_space, self.num_envs)
                 if rescale_action:
                     a = self._lo + (np.clip(a, -1.0, 1.0) + 1.0) * 0.5 * (self._hi - self._lo)
                 self._actions = a

@@ -228,7 +228,9 @@ class MiuraReservoirEnv(NativeStepping, gym.Env):
         a = step.actions
         steps = step.rows("_k")
         k = steps.get()
-        target = e0.targets[k]
+        # past the horizon (stepped on after truncation, as the other envs allow) the
+        # target holds its last value
+        target = e0.targets[np.minimum(k, e0.n_steps)]
         # the plugin's watch, checked at every physics step against max_strain
         tripped = step.field("plugin_state", e0._record, e0._record + 1)[:, 0] != 0
         ok = step.ok

@@ -21,6 +21,7 @@ by :func:`load_plugin`.
 from __future__ import annotations
 
 import ctypes
+import weakref
 
 import numpy as np
 
@@ -214,18 +215,19 @@ class WorldPool:
         err = ctypes.create_string_buffer(1000)
         self._model = model  # the batch copies it; kept for the sizes it was made for
         self.nworld, self.nthread = int(nworld), int(nthread)
-        self._pool = _library().origami_pool_make(model._address, self.nworld, self.nthread,
-                                                  err, len(err))
+        lib = _library()
+        self._pool = lib.origami_pool_make(model._address, self.nworld, self.nthread,
+                                           err, len(err))
         if not self._pool:
             raise RuntimeError(f"MuJoCo's batch pool: {err.value.decode()}")
+        # freed when collected, by close(), or at interpreter exit before the modules are
+        # torn down (a __del__ then finds the module's globals gone); the delete function
+        # is bound now, so the finalizer needs nothing else
+        self._free = weakref.finalize(self, lib.origami_pool_delete, self._pool)
 
     def close(self):
-        if self._pool:
-            _library().origami_pool_delete(self._pool)
-            self._pool = None
-
-    def __del__(self):
-        self.close()
+        self._free()  # once: later calls do nothing
+        self._pool = None
 
 
 def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
