@@ -60,7 +60,7 @@ def cmd_pattern(args) -> int:
     pattern = _miura(args)
     summary = pattern.summary()
     if args.json:
-        print(json.dumps(summary))
+        print(json.dumps(summary, allow_nan=False))
     else:
         for k, v in summary.items():
             print(f"{k:>13}: {v}")
@@ -217,7 +217,7 @@ def _gallery(args) -> int:
 
     records = make_gallery(args.out, small=args.small, only=args.only)
     if args.json:
-        print(json.dumps(records, indent=2))
+        print(json.dumps(records, indent=2, allow_nan=False))
     else:
         for r in records:
             fill = ("" if r["model_fraction"] is None else
@@ -232,7 +232,7 @@ def cmd_demo(args) -> int:
     summary = run_demo(out_dir=args.out, seconds=args.seconds, seed=args.seed,
                        video=not args.no_video)
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print(json.dumps(summary, indent=2, allow_nan=False))
     else:
         p, s, sim = summary["pattern"], summary["settle"], summary["simulation"]
         print(f"9x9 Miura reservoir: {p['nodes']} nodes, {p['bars']} bars, "
@@ -348,7 +348,7 @@ def _robot_view(args) -> dict:
 def _report(out: dict, as_json: bool) -> int:
     """Print a command's numbers: JSON, or one aligned ``key: value`` line each."""
     if as_json:
-        print(json.dumps(out, indent=2))
+        print(json.dumps(out, indent=2, allow_nan=False))
     else:
         width = max(len(k) for k in out)
         for k, v in out.items():
@@ -456,7 +456,7 @@ def _record(args) -> int:
     out = record(args.env_id, args.policy, args.out, steps=args.steps, seconds=args.seconds,
                  fps=args.fps, seed=args.seed, **kwargs)
     if args.json:
-        print(json.dumps(out, indent=2))
+        print(json.dumps(out, indent=2, allow_nan=False))
     else:
         print(f"wrote {out['path']}: {out['frames']} frames of {out['frame_shape'][1]}x"
               f"{out['frame_shape'][0]} at {out['fps']:g} fps, {out['steps']} steps, "
@@ -494,7 +494,7 @@ def cmd_reservoir(args) -> int:
         res = public(run_pattern(args.task, pattern=pattern, seed=args.seed,
                                  closed_seconds=args.closed_seconds, **train, **material))
     if args.json:
-        print(json.dumps(res, indent=2, default=float))
+        print(json.dumps(res, indent=2, default=float, allow_nan=False))
     else:
         for k, v in res.items():
             print(f"{k:>22}: {v}")

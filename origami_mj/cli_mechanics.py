@@ -94,7 +94,7 @@ def cycle_summary(segments, n_increments: int = 400) -> dict:
 
 def _print(out: dict, as_json: bool) -> None:
     if as_json:
-        print(json.dumps(out, indent=2))
+        print(json.dumps(_clean(out), indent=2, allow_nan=False))
     else:
         for k, v in out.items():
             print(f"{k:>26}: {v}")
@@ -129,7 +129,7 @@ def cmd_figures(args) -> int:
 
     res = write_all(args.out, quick=args.quick)
     if args.json:
-        print(json.dumps(_clean(res), indent=2))
+        print(json.dumps(_clean(res), indent=2, allow_nan=False))
     else:
         for path in res["files"]:
             print(path)

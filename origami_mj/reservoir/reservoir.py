@@ -240,11 +240,15 @@ class OrigamiReservoir:
         if feedback_creases is None:
             groups = []
             if self.n_feedback:
+                # a group needs one crease at least: too many groups is n_feedback's fault
+                check_count("n_feedback", self.n_feedback, 0, len(pool))
                 n_fb = math.ceil(feedback_fraction * len(folds))
                 per = max(1, n_fb // self.n_feedback)
                 if per * self.n_feedback > len(pool):
                     raise ValueError(f"feedback_fraction={feedback_fraction!r} is invalid: "
-                                     "not enough fold creases left after the inputs")
+                                     f"with input_fraction={input_fraction!r} it needs "
+                                     f"{per * self.n_feedback} fold creases, and "
+                                     f"{len(pool)} are left after the inputs")
                 groups = [np.sort(pool[g * per:(g + 1) * per]) for g in range(self.n_feedback)]
         else:
             groups = [np.sort(check_indices(f"feedback_creases[{i}]", g, nh, "hinge"))

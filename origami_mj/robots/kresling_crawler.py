@@ -31,6 +31,7 @@ from origami_mj.validation import (check_count, check_length, check_memory, chec
 from .slip import holding_anchor, switch_slips
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+MIN_STEPS_PER_CYCLE = 50  # the shortest cycle_period, in timesteps
 
 #: Accuracy presets of the crawler scene, measured by ``benchmarks/crawler_accuracy.py``
 #: (two cycles of the default scenario against RK4 at 25 us; BENCHMARKS.md has the table).
@@ -85,6 +86,11 @@ class KreslingCrawler:
         check_real("min_length", min_length, 0.0, max_length, lo_open=True, hi_open=True,
                    unit="m (below max_length)")
         check_positive("cycle_period", cycle_period, unit="s")
+        # a cycle must be resolved by the integrator (and by the 2 ms records after it)
+        shortest = MIN_STEPS_PER_CYCLE * self.spec.timestep
+        check_real("cycle_period", cycle_period, shortest, unit=(
+            f"s: at least {MIN_STEPS_PER_CYCLE} timesteps of {self.spec.timestep:g} s, so "
+            "that the triangle wave is resolved"))
         # Section 3.4.3: two identical segments snap together, not in turn: no cycle
         require(len({tuple(sorted(seg.items())) for seg in self.spec.segments}) > 1,
                 "spec.segments", self.spec.segments,

@@ -13,7 +13,7 @@ from dataclasses import replace
 import numpy as np
 
 from origami_mj.reservoir.readout import mse
-from origami_mj.validation import check_positive
+from origami_mj.validation import check_positive, check_real
 
 from .reservoir_robot import RobotRun
 
@@ -171,8 +171,11 @@ class ManipulatorExperiments:
                              f"settle_seconds + two periods")
         after_seconds = part_seconds if after_seconds is None else after_seconds
         skip = settle_seconds if switch_settle_seconds is None else switch_settle_seconds
-        if not (math.isfinite(after_seconds) and math.isfinite(skip) and skip >= 0
-                and after_seconds >= skip + 2.0 / self.frequency):
+        check_real("cue_seconds", cue_seconds, 0.0, unit="s (0: no cue)")
+        # the settle time's own range first: a bad one is its fault, not after_seconds'
+        check_real("settle_seconds" if switch_settle_seconds is None
+                   else "switch_settle_seconds", skip, 0.0, unit="s")
+        if not (math.isfinite(after_seconds) and after_seconds >= skip + 2.0 / self.frequency):
             raise ValueError(f"after_seconds={after_seconds!r} is invalid: must be >= "
                              f"switch_settle_seconds={skip!r} + two periods")
         t0 = time.perf_counter()

@@ -58,7 +58,15 @@ def _settle(pattern: CreasePattern, scene: Scene, tol: float) -> Equilibrium:
     # Newton on a dense finite-difference Jacobian (and its factorisation)
     check_memory(f"settle's Jacobian ({nfree} free coordinates)", 16.0 * nfree * nfree)
     lattice = params.lattice_model(pattern, scene)
-    return static_equilibrium(lattice, pattern.nodes, params.free, tol=tol)
+    try:
+        return static_equilibrium(lattice, pattern.nodes, params.free, tol=tol)
+    except np.linalg.LinAlgError:  # a singular stiffness: a motion nothing resists
+        raise ValueError(
+            f"scene.fixed_axes={scene.fixed_axes!r} is invalid for settle: the sheet has a "
+            "rigid-body mode (it can translate or rotate freely, so its stiffness matrix "
+            "is singular and no static equilibrium exists under the load); fix some node "
+            "axes, e.g. Scene(fixed_axes={'x': [i], 'y': [i, j], 'z': [i, j, k]}) for "
+            "three nodes i, j, k not on one line") from None
 
 
 def dynamic_settle(pattern: CreasePattern, scene: Scene, duration: float = 10.0) -> np.ndarray:
