@@ -126,7 +126,10 @@ def open_manifest(path: str, kind: str, want: dict, compare, *, data_files=(),
     read as schema 0 with these defaults filled in.
     """
     have, problem = (None, "is missing") if not os.path.exists(path) else _read_json_object(path)
-    fresh = {"kind": kind, "schema": SCHEMA, "library": library_version(), **want}
+    if have is not None:
+        if "kind" not in have and legacy is not None:
+            have = {**legacy, **have, "kind": kind, "schema": have.get("schema", 0)}
+        have, problem = _manifest_problem(path, have, kind, compare)
     if have is None:
         present = [os.path.basename(f) for f in data_files if os.path.exists(f)]
         if present and not repair:
@@ -135,28 +138,34 @@ def open_manifest(path: str, kind: str, want: dict, compare, *, data_files=(),
                                  f"records are checked against it), or {OUT_HINT}")
         if os.path.exists(path):
             set_aside(path)
+        fresh = {"kind": kind, "schema": SCHEMA, "library": library_version(), **want}
         atomic_write_json(path, fresh)
         return fresh
-    found = have.get("kind")
-    if found is None and legacy is not None:
-        have = {**legacy, **have, "kind": kind}
-        have.setdefault("schema", 0)
-    elif found != kind:
-        raise RunFolderError(path, f"is not a {kind} run's manifest (kind={found!r})")
-    schema = have.get("schema")
-    if not isinstance(schema, int) or isinstance(schema, bool) or schema < 0:
-        raise RunFolderError(path, f"has schema={schema!r}, not a run-folder schema (an "
-                             "integer)", f"rerun with --repair to write it anew, or {OUT_HINT}")
-    if schema > SCHEMA:
-        raise RunFolderError(path, f"was written by a newer origami_mj (schema {schema}; "
-                             f"this one reads up to {SCHEMA})",
-                             f"upgrade origami_mj, or {OUT_HINT}")
     for k in compare:
         if have.get(k) != want.get(k):
             raise RunFolderError(path, f"holds a run with {k}={have.get(k)!r}, not "
                                  f"{want.get(k)!r}",
                                  f"resume with that run's settings, or {OUT_HINT}")
     return have
+
+
+def _manifest_problem(path, have: dict, kind: str, compare):
+    """(manifest, None), or (None, why it is no manifest); another kind's or a newer
+    schema's manifest is a RunFolderError (a repair must not overwrite it)."""
+    if "kind" not in have:
+        return None, "holds no 'kind': not a run manifest"
+    if have["kind"] != kind:
+        raise RunFolderError(path, f"is not a {kind} run's manifest (kind={have['kind']!r})")
+    schema = have.get("schema")
+    if not isinstance(schema, int) or isinstance(schema, bool) or schema < 0:
+        return None, f"has schema={schema!r}, not a run-folder schema (an integer >= 0)"
+    if schema > SCHEMA:
+        raise RunFolderError(path, f"was written by a newer origami_mj (schema {schema}; "
+                             f"this one reads up to {SCHEMA})", f"upgrade origami_mj, or {OUT_HINT}")
+    lacking = [k for k in compare if k not in have]
+    if lacking:
+        return None, f"lacks its {lacking[0]!r} entry: not a whole run manifest"
+    return have, None
 
 
 def _parse(line: bytes):
@@ -191,7 +200,7 @@ def read_records(path: str, check, *, key: str = "key", repair: bool = False) ->
             continue
         rec = _parse(line)
         if isinstance(rec, dict):
-            problem = check(rec)
+            problem = check(rec) if key in rec else f"lacks its {key!r} field"
             if problem is None and rec.get(key) in seen:
                 problem = f"repeats {key}={rec[key]!r} of line {seen[rec[key]]}"
         else:

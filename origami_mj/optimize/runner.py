@@ -17,8 +17,9 @@ in one folder:
 version), every record carries the run's id, and a resume checks the three files against
 each other: a damaged, foreign or missing file stops it with one line naming the file
 (``repair=True`` keeps the good records, sets the rest aside and rebuilds the optimiser's
-state by replaying the log's generations; the sampler is seeded, so the replay asks the
-logged designs again). Rerunning with a larger ``budget`` loads the pickle, evaluates only the candidates of the
+state by replaying the log's generations: the sampler is seeded, so on the machine and
+version that wrote the log the replay asks the logged designs again and the state is the
+lost one; elsewhere it is told the logged designs and goes on from an equivalent state). Rerunning with a larger ``budget`` loads the pickle, evaluates only the candidates of the
 pending generation that are not in the log, tells the generation once complete and goes
 on; a killed run loses only the evaluations in flight. The candidates are told in
 candidate order, so the backend and the number of workers do not change the result.
@@ -30,6 +31,7 @@ import json
 import os
 import pickle
 import time
+import warnings
 
 import numpy as np
 
@@ -185,7 +187,7 @@ def _log_problem(generation, pending, done, popsize):
 
 
 def _mismatch(keys, pending, done):
-    """The keys whose record holds another design than the optimiser asked."""
+    """The keys whose record holds another design than the optimiser asked for."""
     return [k for k, x in zip(keys, pending) if k in done and done[k]["x"] != x]
 
 
@@ -219,19 +221,27 @@ def _state(out, config, x0, done, repair):
 
 
 def _replay(out, config, x0, done):
-    """A fresh optimiser told every complete generation of the log in order (the seeded
-    sampler asks the logged designs again); records it does not ask are set aside."""
-    es, generation = _fresh(config, x0), 0
+    """A fresh optimiser told every complete generation of the log in order; the seeded
+    sampler asks the logged designs again where the log was written by this code on
+    this machine (the state is then the lost one exactly), and the logged designs are
+    told in any case. Records after the first incomplete generation are set aside (they
+    followed a generation the log no longer completes)."""
+    es, generation, exact = _fresh(config, x0), 0, True
     while True:
-        pending = [np.asarray(x).tolist() for x in es.ask()]
-        keys = _keys(generation, len(pending))
-        _drop(out, done, _mismatch(keys, pending, done))
+        keys = _keys(generation, config["popsize"])
+        asked = [np.asarray(x).tolist() for x in es.ask()]
+        exact = exact and not _mismatch(keys, asked, done)
+        pending = [done[k]["x"] if k in done else x for k, x in zip(keys, asked)]
         if not all(k in done for k in keys):
             break
         es.tell([np.asarray(x) for x in pending], [done[k]["fitness"] for k in keys])
         generation += 1
-    later = [k for k, r in done.items() if r["generation"] > generation]
-    _drop(out, done, later)  # they followed designs the log no longer holds
+    _drop(out, done, [k for k, r in done.items() if r["generation"] > generation])
+    if not exact:
+        warnings.warn(f"{os.path.join(out, STATE)} rebuilt from {LOG}, whose designs the "
+                      "seeded optimiser does not ask again (another machine or version "
+                      "wrote them): it was told them, and goes on from an equivalent, not "
+                      "the identical, state", stacklevel=3)
     _save(out, es, generation, pending, config)
     return es, generation, pending
 
