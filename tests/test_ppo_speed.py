@@ -89,3 +89,22 @@ def test_learning_curves_driver_records_a_run_once(tmp_path):
     t = json.loads(p.stdout)["kresling"]
     assert t["seeds"][0]["timesteps"] >= 128 and np.isfinite(t["final_speed_mean"])
     assert (tmp_path / "res" / "kresling.png").stat().st_size > 0
+
+
+def test_resume_refuses_a_damaged_model_and_repair_falls_back_to_a_good_checkpoint(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    _train(tmp_path, 128)
+    for bad in (tmp_path / "ppo_crawler.zip",
+                tmp_path / "checkpoints" / "ppo_crawler_128_steps.zip"):
+        bad.write_bytes(bad.read_bytes()[:100])  # truncated
+    cmd = [sys.executable, os.path.join(ROOT, "examples", "train_ppo_kresling_crawler.py"),
+           "--out", str(tmp_path), "--resume", "--n-envs", "2", "--n-steps", "32",
+           "--batch-size", "32", "--episode-seconds", "0.4", "--eval-freq", "64",
+           "--eval-episodes", "1", "--checkpoint-freq", "64", "--total-timesteps", "192"]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr[-3000:]
+    assert "ppo_crawler_128_steps.zip: is not a whole SB3 model" in p.stderr
+    assert "--repair" in p.stderr and "64 steps" in p.stderr
+    resumed = _train(tmp_path, 192, "--resume", "--repair")
+    assert resumed["resumed_from_timesteps"] == 64 and resumed["total_timesteps"] == 192
+    assert (tmp_path / "ppo_crawler.zip.rejected").exists()

@@ -442,3 +442,20 @@ def test_a_ppo_resume_into_another_runs_folder_or_a_bad_log_stops(tmp_path, caps
     with pytest.raises(RunFolderError, match="line 2 lacks a finite 'mean_reward'"):
         read_history(str(log))
     assert [r["timesteps"] for r in read_history(str(log), repair=True)] == [64]
+
+
+def test_a_folder_written_before_the_manifest_resumes(tmp_path):
+    """The committed runs (config.json without kind or schema, records without run ids)
+    resume as they are, and new records get the run's id."""
+    src = os.path.join(ROOT, "benchmarks", "results", "optimize_crawler_random")
+    out = str(tmp_path / "legacy")
+    shutil.copytree(src, out)
+    before = load_evaluations(out)
+    config = json.load(open(os.path.join(out, "config.json")))
+    assert "kind" not in config and not any("run" in r for r in before)
+    s = optimize("crawler-speed", len(before), out, seed=config["seed"],
+                 popsize=config["popsize"], search="random", progress=False)
+    assert s["evaluations"] == len(before) and load_evaluations(out) == before
+    with pytest.raises(RunFolderError, match="holds a run with seed=0, not 1"):
+        optimize("crawler-speed", len(before), out, seed=1, popsize=config["popsize"],
+                 search="random", progress=False)
