@@ -58,11 +58,18 @@ def test_the_cli_prints_valid_json_or_one_line(capsys):
 
     from origami_mj.cli import main
 
-    assert main(["crawl", "kresling", "--period", "1e-4"]) == 2
+    def run(argv):  # argparse refuses an option itself (exit 2), the command its values
+        try:
+            return main(argv)
+        except SystemExit as exc:
+            return exc.code
+
+    assert run(["crawl", "kresling", "--period", "1e-4"]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "cycle_period=0.0001 is invalid" in err
-    assert main(["robot", "manipulator", "--switch-path", "figure8", "--cue-seconds", "nan",
-                 "--json"]) == 2
-    assert "cue_seconds=nan is invalid" in capsys.readouterr().err
-    assert main(["pattern", "miura", "--rows", "3", "--cols", "3", "--json"]) == 0
+    assert err.count("\n") == 1 and "0.0001" in err and "period" in err
+    assert run(["robot", "manipulator", "--switch-path", "figure8", "--cue-seconds", "nan",
+                "--json"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "cue" in err and "nan" in err and "is invalid" in err
+    assert run(["pattern", "miura", "--rows", "3", "--cols", "3", "--json"]) == 0
     json.loads(capsys.readouterr().out, parse_constant=lambda c: pytest.fail(c))

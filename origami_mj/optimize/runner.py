@@ -387,14 +387,15 @@ def summary(out: str, records: list[dict], wall_seconds: float) -> dict:
         config = json.load(f)
     metric = config.get("metric", "mse")
     best = best_record(records, metric)
-    return _json_safe({"task": config["task"], "evaluations": len(records),
-            "failed": sum(bool(r["failed"]) for r in records),
-            "rejected": sum(bool(r.get("rejected")) for r in records),
-            "objective": config.get("objective", PLAIN),
-            f"best_{metric}": best[metric] if best else None,
-            "best_key": best["key"] if best else None,
-            "best_design": best["design"] if best else None,
-            "optimizer": config["optimizer"], "out": out, "wall_seconds": wall_seconds})
+    return _json_safe({
+        "task": config["task"], "evaluations": len(records),
+        "failed": sum(bool(r["failed"]) for r in records),
+        "rejected": sum(bool(r.get("rejected")) for r in records),
+        "objective": config.get("objective", PLAIN),
+        f"best_{metric}": best[metric] if best else None,
+        "best_key": best["key"] if best else None,
+        "best_design": best["design"] if best else None,
+        "optimizer": config["optimizer"], "out": out, "wall_seconds": wall_seconds})
 
 
 def _json_safe(x):
