@@ -207,8 +207,8 @@ def _state(out, config, x0, done, repair):
                 bad = _mismatch(_keys(generation, len(pending)), pending, done)
                 problem = bad and f"holds {bad[0]} with another design than {STATE} asked"
             if problem:
-                raise RunFolderError(log, problem, remedy.replace(
-                    f"from the {len(done)} records of {LOG}", f"from the records of {LOG}"))
+                raise RunFolderError(log, problem, f"rerun with --repair to rebuild {STATE} "
+                                     f"from the records kept, or {OUT_HINT}")
             return es, generation, pending
         except RunFolderError:
             if not repair:
