@@ -28,9 +28,7 @@ faster, which is physics, not an exploit.
 from __future__ import annotations
 
 import argparse
-import json
 import math
-import os
 import time
 
 import gymnasium as gym

@@ -29,7 +29,6 @@ the quartiles; every set's seconds per call are in the JSON (``seconds_per_set``
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import time
 

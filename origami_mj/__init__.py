@@ -20,4 +20,4 @@ _load_plugin()
 
 __version__ = "0.1.0"
 
-from .mechanics.folding import fold  # noqa: E402  (origami_mj.fold: fold any pattern)
+from .mechanics.folding import fold  # noqa: E402,F401  (origami_mj.fold: fold any pattern)
