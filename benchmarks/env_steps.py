@@ -1,0 +1,229 @@
+"""Env steps per second of every registered env, beside a fixed reference MuJoCo model.
+
+    .venv/bin/python benchmarks/env_steps.py [--envs MiuraCrawler-v0 ...] [--seconds S] [--json]
+
+One process, one env at a time, uniform random actions from a fixed seed (the action
+space's box; +-inf bounds are clipped to +-1). Each env is made with its registered
+defaults, reset with seed 0, stepped a few times to warm its caches, then timed for about
+``--seconds`` of wall time (default 10; at least 5 env steps).
+
+The reference model is a fixed MJCF in this file: an ant-like body (a free torso, four
+two-hinge legs, capsule contacts with a plane, Euler at 10 ms; the shape of Gymnasium's
+Ant, written out here so that no other package's file can change it), stepped with
+``mujoco.mj_step`` under seeded random controls, timed before and after the envs. Its
+physics steps/s measure the machine and the moment; each env's ``ratio_to_reference``
+(env steps/s over reference steps/s) is what compares across machines. The reference
+is timed twice (before and after the envs) and the mean is used; the spread of the two
+says how steady the machine was.
+
+Writes ``benchmarks/results/env_steps.json`` (``--out``) atomically with the command,
+commit, machine and load.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+
+import origami_mj.envs  # noqa: F401  (registers the ids)
+from origami_mj.atomic import atomic_write_json
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULT = os.path.join(HERE, "results", "env_steps.json")
+SEED = 0
+
+REFERENCE_MJCF = """
+<mujoco model="reference-ant">
+  <option timestep="0.01" integrator="Euler"/>
+  <default>
+    <joint limited="true" damping="1" armature="1"/>
+    <geom condim="3" friction="1 0.5 0.5" density="5" margin="0.01"/>
+    <motor ctrlrange="-1 1" ctrllimited="true" gear="150"/>
+  </default>
+  <worldbody>
+    <geom name="floor" type="plane" size="40 40 40" conaffinity="1" condim="3"/>
+    <body name="torso" pos="0 0 0.75">
+      <freejoint/>
+      <geom type="sphere" size="0.25"/>
+      <body pos="0 0 0">
+        <geom type="capsule" fromto="0 0 0 0.2 0.2 0" size="0.08"/>
+        <body pos="0.2 0.2 0">
+          <joint name="hip1" type="hinge" axis="0 0 1" range="-30 30"/>
+          <geom type="capsule" fromto="0 0 0 0.2 0.2 0" size="0.08"/>
+          <body pos="0.2 0.2 0">
+            <joint name="ankle1" type="hinge" axis="-1 1 0" range="30 70"/>
+            <geom type="capsule" fromto="0 0 0 0.4 0.4 0" size="0.08"/>
+          </body>
+        </body>
+      </body>
+      <body pos="0 0 0">
+        <geom type="capsule" fromto="0 0 0 -0.2 0.2 0" size="0.08"/>
+        <body pos="-0.2 0.2 0">
+          <joint name="hip2" type="hinge" axis="0 0 1" range="-30 30"/>
+          <geom type="capsule" fromto="0 0 0 -0.2 0.2 0" size="0.08"/>
+          <body pos="-0.2 0.2 0">
+            <joint name="ankle2" type="hinge" axis="1 1 0" range="-70 -30"/>
+            <geom type="capsule" fromto="0 0 0 -0.4 0.4 0" size="0.08"/>
+          </body>
+        </body>
+      </body>
+      <body pos="0 0 0">
+        <geom type="capsule" fromto="0 0 0 -0.2 -0.2 0" size="0.08"/>
+        <body pos="-0.2 -0.2 0">
+          <joint name="hip3" type="hinge" axis="0 0 1" range="-30 30"/>
+          <geom type="capsule" fromto="0 0 0 -0.2 -0.2 0" size="0.08"/>
+          <body pos="-0.2 -0.2 0">
+            <joint name="ankle3" type="hinge" axis="-1 1 0" range="-70 -30"/>
+            <geom type="capsule" fromto="0 0 0 -0.4 -0.4 0" size="0.08"/>
+          </body>
+        </body>
+      </body>
+      <body pos="0 0 0">
+        <geom type="capsule" fromto="0 0 0 0.2 -0.2 0" size="0.08"/>
+        <body pos="0.2 -0.2 0">
+          <joint name="hip4" type="hinge" axis="0 0 1" range="-30 30"/>
+          <geom type="capsule" fromto="0 0 0 0.2 -0.2 0" size="0.08"/>
+          <body pos="0.2 -0.2 0">
+            <joint name="ankle4" type="hinge" axis="1 1 0" range="30 70"/>
+            <geom type="capsule" fromto="0 0 0 0.4 -0.4 0" size="0.08"/>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor joint="hip1"/><motor joint="ankle1"/><motor joint="hip2"/><motor joint="ankle2"/>
+    <motor joint="hip3"/><motor joint="ankle3"/><motor joint="hip4"/><motor joint="ankle4"/>
+  </actuator>
+</mujoco>
+"""
+"""The fixed reference: never edit it (the ratios of earlier records would stop meaning
+the same); a new reference is a new name."""
+
+REFERENCE_NAME = "reference-ant-v1"
+
+
+def reference_steps_per_second(seconds: float, chunk: int = 1000) -> float:
+    """Physics steps/s of :data:`REFERENCE_MJCF`: seeded random controls, new every 5 steps
+    (the Ant's frame skip), reset to the start pose every ``chunk`` steps."""
+    m = mujoco.MjModel.from_xml_string(REFERENCE_MJCF)
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(SEED)
+    ctrl = rng.uniform(-1.0, 1.0, (chunk // 5, m.nu))
+    mujoco.mj_step(m, d, 100)  # warm
+    n, t0 = 0, time.perf_counter()
+    while True:
+        mujoco.mj_resetData(m, d)
+        for u in ctrl:
+            d.ctrl[:] = u
+            mujoco.mj_step(m, d, 5)
+        n += chunk
+        wall = time.perf_counter() - t0
+        if wall >= seconds:
+            return n / wall
+
+
+def env_ids() -> list[str]:
+    return list(origami_mj.envs._ENVS) if hasattr(origami_mj.envs, "_ENVS") else sorted(
+        k for k in gym.registry if k.startswith("origami_mj/"))
+
+
+def env_steps_per_second(env_id: str, seconds: float, warm: int = 3, min_steps: int = 5) -> dict:
+    """Env steps/s of ``env_id`` under seeded uniform random actions; the env resets when
+    an episode ends (the reset's time is counted: a learner pays it too)."""
+    env = gym.make(env_id)
+    env.reset(seed=SEED)
+    space = env.action_space
+    lo = np.where(np.isfinite(space.low), space.low, -1.0)
+    hi = np.where(np.isfinite(space.high), space.high, 1.0)
+    rng = np.random.default_rng(SEED)
+
+    def act():
+        return rng.uniform(lo, hi).astype(space.dtype)
+
+    for _ in range(warm):
+        env.step(act())
+    n, resets, t0 = 0, 0, time.perf_counter()
+    while True:
+        _, _, term, trunc, _ = env.step(act())
+        n += 1
+        if term or trunc:
+            env.reset()
+            resets += 1
+        wall = time.perf_counter() - t0
+        if wall >= seconds and n >= min_steps:
+            break
+    u = env.unwrapped
+    # the control period: Gymnasium's ``dt``, or the reservoir env's sample period
+    dt = float(getattr(u, "dt", getattr(u, "sample_period", np.nan)))
+    env.close()
+    return {"env_steps_per_s": n / wall, "steps": n, "wall_s": wall, "resets": resets,
+            "control_period_s": dt, "real_time_factor": n * dt / wall}
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=HERE, text=True,
+                              capture_output=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--envs", nargs="*", default=None,
+                    help="env ids, with or without the 'origami_mj/' prefix (default: all)")
+    ap.add_argument("--seconds", type=float, default=10.0, help="wall seconds per env")
+    ap.add_argument("--reference-seconds", type=float, default=3.0)
+    ap.add_argument("--json", action="store_true", help="print the record as JSON")
+    ap.add_argument("--out", default=RESULT)
+    args = ap.parse_args(argv)
+    if not (np.isfinite(args.seconds) and args.seconds > 0):
+        raise ValueError(f"--seconds={args.seconds!r} is invalid: must be > 0")
+    ids = env_ids() if not args.envs else [
+        e if e.startswith("origami_mj/") else f"origami_mj/{e}" for e in args.envs]
+    ref_a = reference_steps_per_second(args.reference_seconds)
+    envs = {}
+    for e in ids:
+        envs[e] = env_steps_per_second(e, args.seconds)
+        if not args.json:
+            print(f"{e}: {envs[e]['env_steps_per_s']:.1f} env steps/s", file=sys.stderr)
+    ref_b = reference_steps_per_second(args.reference_seconds)
+    ref = 0.5 * (ref_a + ref_b)
+    for r in envs.values():
+        r["ratio_to_reference"] = r["env_steps_per_s"] / ref
+    record = {
+        "command": " ".join([os.path.basename(sys.executable), *sys.argv]),
+        "commit": _commit(), "machine": platform.processor() or platform.machine(),
+        "cpu_count": os.cpu_count(), "load_average": list(os.getloadavg()),
+        "mujoco": mujoco.__version__, "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
+        "seed": SEED, "seconds_per_env": args.seconds,
+        "reference": {"name": REFERENCE_NAME, "steps_per_s": ref,
+                      "steps_per_s_before": ref_a, "steps_per_s_after": ref_b},
+        "envs": envs,
+    }
+    atomic_write_json(args.out, record, indent=1)
+    if args.json:
+        print(json.dumps(record, indent=1))
+    else:
+        print(f"reference {REFERENCE_NAME}: {ref:.0f} physics steps/s "
+              f"(before {ref_a:.0f}, after {ref_b:.0f})")
+        print("| env | env steps/s | ratio to reference | real-time factor |")
+        print("|---|---|---|---|")
+        for e, r in envs.items():
+            print(f"| {e} | {r['env_steps_per_s']:.1f} | {r['ratio_to_reference']:.2e} | "
+                  f"{r['real_time_factor']:.2f}x |")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
