@@ -62,6 +62,13 @@ TROT_ROWS = {
     "mass4_fine": ("mass x4, 0.125 ms (its own converged step)", mass_scaled(4, 1.25e-4)),
     "mass16_fine": ("mass x16, 0.25 ms", mass_scaled(16, 2.5e-4)),
     "facets0.1": ("facet hinges 0.1x (a physics change), 0.5 ms", {"facet_k": 0.01, "timestep": 5e-4}),
+    "bars10": ("bars 10x stiffer (EA 1 N), 0.125 ms: towards rigid panels", {"bar_ea": 1.0}),
+    "bars100": ("bars 100x stiffer (EA 10 N), 0.05 ms: towards rigid panels",
+                {"bar_ea": 10.0, "timestep": 5e-5}),
+    "rows5": ("coarser: 5 rows per side (132 vertices, 169 sensors), 0.125 ms",
+              {"pattern_kwargs": {"rows": 5}}),
+    "rows3": ("coarser: 3 rows per side (84 vertices, 85 sensors), 0.125 ms",
+              {"pattern_kwargs": {"rows": 3}}),
     "lowcontact": ("contact only for vertices that come within 5 mm of the ground, 0.125 ms",
                    {"_low_contact": 5e-3}),
 }
@@ -73,6 +80,8 @@ MODE_ROWS = {
     "no facet hinges (bars + fold creases)": {"facet_k": 1e-9},
     "facet hinges 0.1x": {"facet_k": 0.01},
     "bars 0.01x": {"bar_ea": 1e-3},
+    "coarser: 5 rows per side (132 vertices)": {"pattern_kwargs": {"rows": 5}},
+    "coarser: 3 rows per side (84 vertices)": {"pattern_kwargs": {"rows": 3}},
     "bars 0.01x, facet hinges 0.1x": {"bar_ea": 1e-3, "facet_k": 0.01},
 }
 
@@ -205,6 +214,51 @@ def trot_row(key, seconds: float, gait: str = "trot") -> dict:
     }
 
 
+COST_VARIANTS = {
+    "default (Newton, pyramidal, 180 colliding vertices)": {},
+    "contact only for the 28 vertices within 5 mm of the ground": {"_low_contact": 5e-3},
+    "solver CG": {"solver": mujoco.mjtSolver.mjSOL_CG},
+    "solver PGS": {"solver": mujoco.mjtSolver.mjSOL_PGS},
+    "elliptic cones": {"cone": mujoco.mjtCone.mjCONE_ELLIPTIC},
+    "no contact at all (floor of the lattice: bodies + plugin)": {"_no_contact": True},
+}
+
+
+def cost_rows(seconds: float = 0.5, rounds: int = 3) -> list[dict]:
+    """Wall us per physics step of the reference trot under per-step cost levers, the
+    variants interleaved over ``rounds`` (medians), each from the same state."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    robot = OrigamiQuadruped()
+    m, d = robot.model, robot.data
+    n = int(round(seconds / robot.sample_period))
+    z = robot.targets(np.arange(n) * robot.sample_period)
+    base = {"solver": int(m.opt.solver), "cone": int(m.opt.cone)}
+    types = (m.geom_contype.copy(), m.geom_conaffinity.copy())
+    low_contact(robot, 5e-3)
+    low = (m.geom_contype.copy(), m.geom_conaffinity.copy())
+    times = {k: [] for k in COST_VARIANTS}
+    for _ in range(rounds):
+        for key, kw in COST_VARIANTS.items():
+            m.geom_contype[:], m.geom_conaffinity[:] = types
+            m.opt.solver, m.opt.cone = base["solver"], base["cone"]
+            if "_low_contact" in kw:
+                m.geom_contype[:], m.geom_conaffinity[:] = low
+            if kw.get("_no_contact"):
+                m.geom_contype[:] = 0
+                m.geom_conaffinity[:] = 0
+            for name in ("solver", "cone"):
+                if name in kw:
+                    setattr(m.opt, name, int(kw[name]))
+            robot.reset()
+            t0 = time.perf_counter()
+            robot.run(n, targets=z)
+            times[key].append(1e6 * (time.perf_counter() - t0) / (n * robot.steps_per_sample))
+    ref = float(np.median(times[next(iter(COST_VARIANTS))]))
+    return [{"key": k, "label": k, "us_per_step": float(np.median(v)), "all_us": v,
+             "relative": float(np.median(v)) / ref} for k, v in times.items()]
+
+
 def _done(path) -> dict:
     rows = {}
     if os.path.exists(path):
@@ -217,6 +271,12 @@ def _done(path) -> dict:
 
 
 def markdown(mode, rows) -> str:
+    if mode == "cost":
+        out = ["| per-step lever (reference trot, 0.125 ms) | us per physics step | vs default |",
+               "|---|---|---|"]
+        out += [f"| {r['label']} | {r['us_per_step']:.0f} | {r['relative']:.2f}x |"
+                for r in rows.values()]
+        return "\n".join(out)
     if mode == "modes":
         out = ["| explicit forces (walking design, standing) | omega_max (rad/s) | 2/omega_max |",
                "|---|---|---|"]
@@ -238,7 +298,7 @@ def markdown(mode, rows) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("modes", "trot"))
+    ap.add_argument("mode", choices=("modes", "trot", "cost"))
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--rows", default=None, help="comma-separated row keys (trot mode)")
     ap.add_argument("--markdown", action="store_true")
@@ -246,7 +306,12 @@ def main(argv=None) -> int:
     path = os.path.join(RESULTS, f"quadruped_fast_levers_{args.mode}.jsonl")
     done = _done(path)
     if not args.markdown:
-        if args.mode == "modes":
+        if args.mode == "cost":
+            if os.path.exists(path):
+                os.remove(path)  # timings: a fresh measurement each run
+            for row in cost_rows():
+                append_line(path, json.dumps(row))
+        elif args.mode == "modes":
             todo = [(lab, kw) for lab, kw in MODE_ROWS.items() if lab not in done]
             for lab, kw in todo:
                 row = modes_row(lab, kw)

@@ -1,0 +1,261 @@
+"""Hinges as re-linearised fixed tendons: the lattice's stiff hinges implicit in MuJoCo.
+
+The walking quadruped's step is set by its explicit hinge forces (the plugin's): the facet
+hinges' modes (~9000 rad/s at 10 mg vertices) cap semi-implicit Euler at ~0.22 ms, and
+MuJoCo cannot treat a plugin's forces implicitly under any integrator. A MuJoCo *fixed
+tendon* is a linear combination of joint positions, and every vertex here has three
+world-aligned slide joints whose positions are its displacement: a hinge's dihedral angle
+linearised at the current state,
+
+    phi(x) ~ phi(x_n) + g(x_n) . (x - x_n),     g = d phi / d x  (Eqs. 5.7-5.9),
+
+is a fixed tendon with coefficients g(x_n) over the 12 slide joints of its four vertices,
+and the hinge's energy K/2 (phi - phi0)^2 is that tendon's spring with stiffness K = k_b L0
+and spring length s = g . q_n - phi(x_n) + phi0 (q: the joints' positions). Under the
+``discrete`` integrator tendon stiffness enters the implicit metric, so these hinges no
+longer bound the step. The linearisation is renewed every ``relinearize_every`` control
+samples (coefficients in ``model.wrap_prm``, spring lengths in
+``model.tendon_lengthspring``): within a sample the hinge's axis and wings are frozen
+(a co-rotational, lagged-Jacobian treatment, as in implicit cloth solvers). The rest angles
+follow the actuators' controls at each renewal (phi0 + w tanh(u), Eq. 5.13).
+
+The bars, the damping, the sensors and the hinges not moved to tendons stay in the plugin.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+
+from origami_mj.mechanics.lattice import dihedral_angles, dihedral_gradients
+from origami_mj.mjcf.builder import AXES, mjcf_xml
+from origami_mj.simulation import numerical_warnings
+
+__all__ = ["LinearizedHinges", "teacher_trot"]
+
+HINGE_SETS = ("facets", "folds", "all")
+
+
+class LinearizedHinges:
+    """A MuJoCo model of ``robot``'s lattice whose ``hinges`` are re-linearised tendons.
+
+    Args:
+        robot: a built :class:`~origami_mj.robots.reservoir_robot.ReservoirRobot`.
+        hinges: 'facets' (the facet diagonals), 'folds' (every fold crease, actuated ones
+            included) or 'all'.
+        integrator: MuJoCo integrator of the new model ('discrete': tendon stiffness
+            implicit).
+        timestep: s (default: the robot's).
+        relinearize_every: control samples between renewals of the linearisation.
+    """
+
+    def __init__(self, robot, hinges: str = "facets", integrator: str = "discrete",
+                 timestep: float | None = None, relinearize_every: int = 1):
+        if hinges not in HINGE_SETS:
+            raise ValueError(f"hinges={hinges!r} is invalid: must be one of {HINGE_SETS}")
+        self.robot = robot
+        built = robot.built
+        p = built.pattern
+        par = built.params
+        kind = p.hinge_kind
+        pick = {"facets": kind == 1, "folds": kind == 0, "all": np.ones(len(kind), bool)}[hinges]
+        self.hinges = np.flatnonzero(pick)
+        self.quads = np.asarray(p.hinges, dtype=int)[self.hinges]
+        # the plugin's hinge law 'current' (appendix) uses the current axis length; the
+        # tendon keeps the rest length (the bars hold it to ~1 %)
+        self.K = par.hinge_k[self.hinges] * par.hinge_l0[self.hinges]
+        self.rest = par.hinge_rest[self.hinges].copy()
+        self.channel = par.hinge_channel[self.hinges]
+        self.weight = par.hinge_weight[self.hinges]
+        kept = dataclasses.replace(par, hinge_k=np.where(pick, 0.0, par.hinge_k))
+        scene = dataclasses.replace(built.scene, integrator=integrator,
+                                    timestep=float(timestep or built.scene.timestep))
+        self.x_ref = p.nodes.copy()
+        g0 = dihedral_gradients(self.x_ref, self.quads)
+        xml = mjcf_xml(p, scene, kept)
+        lines = ["  <tendon>"]
+        for t, (quad, g) in enumerate(zip(self.quads, g0)):
+            joints = "".join(f'<joint joint="node{a}_{AXES[c]}" coef="{float(g[i, c])!r}"/>'
+                             for i, a in enumerate(quad) for c in range(3))
+            lines.append(f'    <fixed name="lin{t}" stiffness="{float(self.K[t])!r}" '
+                         f'springlength="0">{joints}</fixed>')
+        lines.append("  </tendon>")
+        xml = xml.replace("</mujoco>", "\n".join(lines) + "\n</mujoco>")
+        self.xml = xml
+        self.model = mujoco.MjModel.from_xml_string(xml)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        adr = m.tendon_adr[:len(self.quads)]
+        self._wrap = (adr[:, None] + np.arange(12)[None, :]).ravel()
+        jid = m.wrap_objid[self._wrap].reshape(-1, 12)
+        self._qadr = m.jnt_qposadr[jid]
+        self.every = int(relinearize_every)
+        self.steps_per_sample = int(round(robot.sample_period / m.opt.timestep))
+        self.sample_period = self.steps_per_sample * m.opt.timestep
+        self._phi = dihedral_angles(self.x_ref, self.quads)
+        self.relinearize()
+
+    def positions(self) -> np.ndarray:
+        """(n, 3) vertex positions, m."""
+        return self.x_ref + self.data.qpos.reshape(-1, 3)
+
+    def relinearize(self) -> None:
+        """Renew each tendon's coefficients and spring length at the current state."""
+        m, d = self.model, self.data
+        x = self.positions()
+        self._phi = dihedral_angles(x, self.quads, reference=self._phi)
+        g = dihedral_gradients(x, self.quads).reshape(-1, 12)
+        m.wrap_prm[self._wrap] = g.ravel()
+        lin = np.sum(g * d.qpos[self._qadr], axis=1)
+        u = np.where(self.channel >= 0, d.ctrl[np.maximum(self.channel, 0)], 0.0)
+        phi0 = self.rest + self.weight * np.tanh(u)
+        s = lin - self._phi + phi0
+        m.tendon_lengthspring[:len(s), 0] = s
+        m.tendon_lengthspring[:len(s), 1] = s
+
+    def reset(self) -> None:
+        mujoco.mj_resetData(self.model, self.data)
+        self._phi = dihedral_angles(self.x_ref, self.quads)
+        self.relinearize()
+
+
+def teacher_trot(sim, seconds: float, gait: str = "trot", zero_friction: bool = False) -> dict:
+    """Teacher-force ``gait`` on ``sim`` (a :class:`LinearizedHinges`) from rest for
+    ``seconds``: speed along +x over the last two thirds (m/s), heading change (rad),
+    the body's lowest clearance (m). Raises FloatingPointError when MuJoCo warns."""
+    r = sim.robot
+    m, d = sim.model, sim.data
+    if zero_friction:
+        m.geom_friction[:, 0] = 0.0
+    sim.reset()
+    n = int(round(seconds / sim.sample_period))
+    z = r.targets(np.arange(n) * sim.sample_period, gait)
+    masses = r._masses
+    com = np.empty((n + 1, 3))
+    x = sim.positions()
+    com[0] = masses @ x / masses.sum()
+    h0 = r.heading(x)
+    heads, low = [h0], np.inf
+    for j in range(n):
+        d.ctrl[:z.shape[1]] = r.actuator_controls(z[j])
+        if j % sim.every == 0:
+            sim.relinearize()
+        mujoco.mj_step(m, d, sim.steps_per_sample)
+        warned = numerical_warnings(d)
+        if warned or not np.all(np.isfinite(d.qpos)):
+            raise FloatingPointError(f"diverged at t = {d.time:.4f} s (warnings {warned})")
+        x = sim.positions()
+        com[j + 1] = masses @ x / masses.sum()
+        heads.append(r.heading(x))
+        low = min(low, r.body_height(x))
+    heads = np.unwrap(heads)
+    k = n // 3
+    return {"speed": float((com[-1, 0] - com[k, 0]) / ((n - k) * sim.sample_period)),
+            "heading_change": float(heads[-1] - heads[0]), "body_min_height": float(low),
+            "displacement": float(com[-1, 0] - com[0, 0]), "com": com, "headings": heads}
+
+
+class StabilizedLattice(LinearizedHinges):
+    """The lattice with its stiffness in the plugin and every damping in MuJoCo tendons,
+    integrated with implicit damping: stiff explicit modes stabilised by stiffness-
+    proportional (Rayleigh) damping tau K.
+
+    For one mode of stiffness omega^2 and damping rate gamma, semi-implicit Euler with the
+    stiffness explicit and the damping implicit is stable when h gamma >= h^2 omega^2 / 2 - 2,
+    so damping C = tau K with tau >= h / 2 makes every mode stable at step h; the damping's
+    force is tau K phi-dot against the elastic K (phi - phi0), a ratio tau omega_gait
+    (~1e-2 at tau = 1 ms and a 1.5 Hz gait): the quasi-static gait barely sees it.
+
+    * every hinge gets a lagged fixed tendon with damping ``tau`` K_b (no stiffness);
+    * every bar a lagged fixed tendon along its axis with damping ``tau`` EA / L0;
+    * the appendix's bar dashpots (c / 2 on the full relative velocity) are three fixed
+      tendons per bar (one per axis, constant coefficients: exact), and the plugin's own
+      damping is switched off.
+
+    Args:
+        robot: a built ReservoirRobot; tau: s (default: the timestep); integrator:
+            'implicit' (tendon damping with its couplings in the implicit solve) or
+            'implicitfast'.
+    """
+
+    def __init__(self, robot, tau: float | None = None, integrator: str = "implicit",
+                 timestep: float | None = None, relinearize_every: int = 1,
+                 appendix_damping: bool = True, hinges: str = "all", bars: bool = True):
+        built = robot.built
+        p, par = built.pattern, built.params
+        self.robot = robot
+        h = float(timestep or built.scene.timestep)
+        tau = h if tau is None else float(tau)
+        self.tau = tau
+        if hinges not in HINGE_SETS:
+            raise ValueError(f"hinges={hinges!r} is invalid: must be one of {HINGE_SETS}")
+        kind = p.hinge_kind
+        pick = {"facets": kind == 1, "folds": kind == 0, "all": np.ones(len(kind), bool)}[hinges]
+        self.hinges = np.flatnonzero(pick)
+        self.quads = np.asarray(p.hinges, dtype=int)[self.hinges]
+        self.K = (par.hinge_k * par.hinge_l0)[self.hinges]
+        self.bars = np.asarray(p.bars, dtype=int)
+        kbar = par.bar_ea / par.bar_rest
+        self.all_bars = self.bars
+        if not bars:
+            self.bars = self.bars[:0]
+        dash = appendix_damping and built.scene.damping_ratio > 0
+        scene = dataclasses.replace(built.scene, integrator=integrator, timestep=h,
+                                    damping_ratio=0.0 if dash else built.scene.damping_ratio)
+        self.x_ref = p.nodes.copy()
+        xml = mjcf_xml(p, scene, par)
+        g0 = dihedral_gradients(self.x_ref, self.quads)
+        lines = ["  <tendon>"]
+        for t, (quad, g) in enumerate(zip(self.quads, g0)):
+            joints = "".join(f'<joint joint="node{a}_{AXES[c]}" coef="{float(g[i, c])!r}"/>'
+                             for i, a in enumerate(quad) for c in range(3))
+            lines.append(f'    <fixed name="hinge{t}" damping="{float(tau * self.K[t])!r}">'
+                         f'{joints}</fixed>')
+        u0 = self._bar_units(self.x_ref)
+        for e, ((a, b), u) in enumerate(zip(self.bars, u0)):
+            joints = "".join(f'<joint joint="node{n}_{AXES[c]}" coef="{float(s * u[c])!r}"/>'
+                             for n, s in ((a, -1.0), (b, 1.0)) for c in range(3))
+            lines.append(f'    <fixed name="bar{e}" damping="{float(tau * kbar[e])!r}">'
+                         f'{joints}</fixed>')
+        if dash:
+            ab = self.all_bars
+            mm = 0.5 * (par.masses[ab[:, 0]] + par.masses[ab[:, 1]])
+            cd = built.scene.damping_ratio * np.sqrt(kbar * mm)
+            for e, (a, b) in enumerate(ab):
+                for c in range(3):
+                    lines.append(f'    <fixed name="dash{e}{AXES[c]}" damping="{float(cd[e])!r}">'
+                                 f'<joint joint="node{a}_{AXES[c]}" coef="-1"/>'
+                                 f'<joint joint="node{b}_{AXES[c]}" coef="1"/></fixed>')
+        lines.append("  </tendon>")
+        self.xml = xml.replace("</mujoco>", "\n".join(lines) + "\n</mujoco>")
+        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        nh, nb = len(self.quads), len(self.bars)
+        adr = m.tendon_adr[:nh]
+        self._wrap = (adr[:, None] + np.arange(12)[None, :]).ravel()
+        badr = m.tendon_adr[nh:nh + nb]
+        self._bwrap = (badr[:, None] + np.arange(6)[None, :]).ravel()
+        self.every = int(relinearize_every)
+        self.steps_per_sample = int(round(robot.sample_period / h))
+        self.sample_period = self.steps_per_sample * h
+        self._phi = dihedral_angles(self.x_ref, self.quads)
+
+    def _bar_units(self, x):
+        d = x[self.bars[:, 1]] - x[self.bars[:, 0]]
+        return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+    def relinearize(self) -> None:
+        """Renew the hinge and bar dampers' directions at the current state."""
+        m = self.model
+        x = self.positions()
+        m.wrap_prm[self._wrap] = dihedral_gradients(x, self.quads).ravel()
+        u = self._bar_units(x)
+        m.wrap_prm[self._bwrap] = np.hstack([-u, u]).ravel()
+
+    def reset(self) -> None:
+        mujoco.mj_resetData(self.model, self.data)
+        self.relinearize()
