@@ -2,6 +2,8 @@
 
     .venv/bin/python benchmarks/quadruped_fast_levers.py modes            # explicit step limits, ~1 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py trot [--seconds 10] [--rows a,b]
+    .venv/bin/python benchmarks/quadruped_fast_levers.py cost             # us per step, per-step levers, ~1 min
+    .venv/bin/python benchmarks/quadruped_fast_levers.py tendons --seconds 3   # hinges/bars as tendons, ~5 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py MODE --markdown  # the table from the records
 
 ``modes``: the largest eigenvalue omega_max of M^-1 K (K: the central finite-difference
@@ -224,6 +226,75 @@ COST_VARIANTS = {
 }
 
 
+TENDON_ROWS = {
+    "plugin_ref": ("the plugin lattice (reference), Euler", dict(kind="plugin", timestep=1.25e-4)),
+    "facets_euler": ("facet hinges as re-linearised tendons (per 10 ms), Euler",
+                     dict(kind="lin", hinges="facets", integrator="Euler", timestep=1.25e-4)),
+    "facets_discrete_0.5": ("facet hinges as tendons, discrete",
+                            dict(kind="lin", hinges="facets", integrator="discrete", timestep=5e-4)),
+    "facets_discrete_1": ("facet hinges as tendons, discrete",
+                          dict(kind="lin", hinges="facets", integrator="discrete", timestep=1e-3)),
+    "native_euler": ("all elasticity native (hinge tendons renewed every step, bars spatial "
+                     "tendons, dashpots fixed tendons), Euler",
+                     dict(kind="lin", hinges="all", native_bars=True, every=-1,
+                          integrator="Euler", timestep=1.25e-4)),
+    "native_discrete_1": ("all elasticity native, discrete (tolerance 1e-6)",
+                          dict(kind="lin", hinges="all", native_bars=True, every=-1,
+                               integrator="discrete", timestep=1e-3, tolerance=1e-6)),
+    "native_discrete_2.5": ("all elasticity native, discrete (tolerance 1e-6)",
+                            dict(kind="lin", hinges="all", native_bars=True, every=-1,
+                                 integrator="discrete", timestep=2.5e-3, tolerance=1e-6)),
+    "native_discrete_5": ("all elasticity native, discrete (tolerance 1e-6)",
+                          dict(kind="lin", hinges="all", native_bars=True, every=-1,
+                               integrator="discrete", timestep=5e-3, tolerance=1e-6)),
+}
+
+
+def tendon_row(key, seconds: float) -> dict:
+    """A teacher-forced trot of a :mod:`origami_mj.robots.quadruped_fast_model` variant
+    (or the plugin reference through the same loop): displacement over the run,
+    heading change, wall us per physics step; MuJoCo's solver warnings are counted."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped_fast_model import LinearizedHinges, teacher_trot
+
+    label, kw = TENDON_ROWS[key]
+    kw = dict(kw)
+    robot = OrigamiQuadruped()
+    if kw["kind"] == "plugin":
+        robot.reset()
+        n = int(round(seconds / robot.sample_period))
+        t0 = time.perf_counter()
+        run, headings, body = robot._tracked_run(
+            n, targets=robot.targets(np.arange(n) * robot.sample_period))
+        wall = time.perf_counter() - t0
+        out = {"displacement": run.com[-1, 0] - run.com[0, 0],
+               "heading_change": headings[-1] - headings[0], "body_min_height": body.min()}
+        h, warn = robot.scene.timestep, 0
+    else:
+        sim = LinearizedHinges(robot, hinges=kw["hinges"], integrator=kw["integrator"],
+                               timestep=kw["timestep"], relinearize_every=kw.get("every", 1),
+                               native_bars=kw.get("native_bars", False))
+        if "tolerance" in kw:
+            sim.model.opt.tolerance = kw["tolerance"]
+        h = sim.model.opt.timestep
+        t0 = time.perf_counter()
+        try:
+            out = teacher_trot(sim, seconds)
+        except FloatingPointError as exc:
+            return {"key": key, "label": label, "timestep": h, "diverged": str(exc)[:200],
+                    "ntendon": int(sim.model.ntendon)}
+        wall = time.perf_counter() - t0
+        warn = int(sum(w.number for w in sim.data.warning))
+    steps = seconds / h
+    return {"key": key, "label": label, "timestep": h, "seconds": seconds,
+            "displacement_mm": 1e3 * float(out["displacement"]),
+            "heading_change_deg": math.degrees(out["heading_change"]),
+            "body_min_height_mm": 1e3 * float(out["body_min_height"]),
+            "us_per_step": 1e6 * wall / steps,
+            "physics_env_steps_per_s": 1.0 / (wall / steps * round(0.05 / h)),
+            "mujoco_warnings": warn}
+
+
 def cost_rows(seconds: float = 0.5, rounds: int = 3) -> list[dict]:
     """Wall us per physics step of the reference trot under per-step cost levers, the
     variants interleaved over ``rounds`` (medians), each from the same state."""
@@ -271,6 +342,19 @@ def _done(path) -> dict:
 
 
 def markdown(mode, rows) -> str:
+    if mode == "tendons":
+        ref = rows.get("plugin_ref")
+        out = ["| variant | step | displacement | vs ref | heading change | us/step | "
+               "physics env steps/s | MuJoCo warnings |", "|---|---|---|---|---|---|---|---|"]
+        for r in rows.values():
+            if "diverged" in r:
+                out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms | diverged | | | | | |")
+                continue
+            rel = (f"{r['displacement_mm'] / ref['displacement_mm'] - 1:+.1%}" if ref else "")
+            out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms | {r['displacement_mm']:+.2f} mm | "
+                       f"{rel} | {r['heading_change_deg']:+.2f} deg | {r['us_per_step']:.0f} | "
+                       f"{r['physics_env_steps_per_s']:.1f} | {r['mujoco_warnings']} |")
+        return "\n".join(out)
     if mode == "cost":
         out = ["| per-step lever (reference trot, 0.125 ms) | us per physics step | vs default |",
                "|---|---|---|"]
@@ -298,7 +382,7 @@ def markdown(mode, rows) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("modes", "trot", "cost"))
+    ap.add_argument("mode", choices=("modes", "trot", "cost", "tendons"))
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--rows", default=None, help="comma-separated row keys (trot mode)")
     ap.add_argument("--markdown", action="store_true")
@@ -311,6 +395,12 @@ def main(argv=None) -> int:
                 os.remove(path)  # timings: a fresh measurement each run
             for row in cost_rows():
                 append_line(path, json.dumps(row))
+        elif args.mode == "tendons":
+            for key in (args.rows.split(",") if args.rows else list(TENDON_ROWS)):
+                if key not in done:
+                    row = tendon_row(key, args.seconds)
+                    append_line(path, json.dumps(row))
+                    print(json.dumps(row), flush=True)
         elif args.mode == "modes":
             todo = [(lab, kw) for lab, kw in MODE_ROWS.items() if lab not in done]
             for lab, kw in todo:

@@ -49,11 +49,13 @@ class LinearizedHinges:
         integrator: MuJoCo integrator of the new model ('discrete': tendon stiffness
             implicit).
         timestep: s (default: the robot's).
-        relinearize_every: control samples between renewals of the linearisation.
+        relinearize_every: control samples between renewals of the linearisation (-k:
+            every k physics steps).
     """
 
     def __init__(self, robot, hinges: str = "facets", integrator: str = "discrete",
-                 timestep: float | None = None, relinearize_every: int = 1):
+                 timestep: float | None = None, relinearize_every: int = 1,
+                 native_bars: bool = False):
         if hinges not in HINGE_SETS:
             raise ValueError(f"hinges={hinges!r} is invalid: must be one of {HINGE_SETS}")
         self.robot = robot
@@ -71,8 +73,13 @@ class LinearizedHinges:
         self.channel = par.hinge_channel[self.hinges]
         self.weight = par.hinge_weight[self.hinges]
         kept = dataclasses.replace(par, hinge_k=np.where(pick, 0.0, par.hinge_k))
+        zeta = built.scene.damping_ratio
+        if native_bars:
+            # the plugin keeps only the sensors: bars and dashpots become tendons
+            kept = dataclasses.replace(kept, bar_ea=np.full_like(par.bar_ea, 1e-12))
         scene = dataclasses.replace(built.scene, integrator=integrator,
-                                    timestep=float(timestep or built.scene.timestep))
+                                    timestep=float(timestep or built.scene.timestep),
+                                    damping_ratio=0.0 if native_bars else zeta)
         self.x_ref = p.nodes.copy()
         g0 = dihedral_gradients(self.x_ref, self.quads)
         xml = mjcf_xml(p, scene, kept)
@@ -82,10 +89,25 @@ class LinearizedHinges:
                              for i, a in enumerate(quad) for c in range(3))
             lines.append(f'    <fixed name="lin{t}" stiffness="{float(self.K[t])!r}" '
                          f'springlength="0">{joints}</fixed>')
+        if native_bars:
+            xml = _vertex_sites(xml, p.n_nodes)
+            bars = np.asarray(p.bars, dtype=int)
+            kbar = par.bar_ea / par.bar_rest
+            mm = 0.5 * (par.masses[bars[:, 0]] + par.masses[bars[:, 1]])
+            cd = zeta * np.sqrt(kbar * mm)  # the appendix dashpot c / 2, per axis
+            for e, (a, b) in enumerate(bars):
+                lines.append(f'    <spatial name="bar{e}" stiffness="{float(kbar[e])!r}" '
+                             f'springlength="{float(par.bar_rest[e])!r}"><site site="v{a}"/>'
+                             f'<site site="v{b}"/></spatial>')
+            for e, (a, b) in enumerate(bars if zeta > 0 else []):
+                for c in range(3):
+                    lines.append(f'    <fixed name="dash{e}_{AXES[c]}" damping="{float(cd[e])!r}">'
+                                 f'<joint joint="node{a}_{AXES[c]}" coef="-1"/>'
+                                 f'<joint joint="node{b}_{AXES[c]}" coef="1"/></fixed>')
         lines.append("  </tendon>")
         xml = xml.replace("</mujoco>", "\n".join(lines) + "\n</mujoco>")
         self.xml = xml
-        self.model = mujoco.MjModel.from_xml_string(xml)
+        self.model = _compile(xml)
         self.data = mujoco.MjData(self.model)
         m = self.model
         adr = m.tendon_adr[:len(self.quads)]
@@ -141,9 +163,14 @@ def teacher_trot(sim, seconds: float, gait: str = "trot", zero_friction: bool = 
     heads, low = [h0], np.inf
     for j in range(n):
         d.ctrl[:z.shape[1]] = r.actuator_controls(z[j])
-        if j % sim.every == 0:
-            sim.relinearize()
-        mujoco.mj_step(m, d, sim.steps_per_sample)
+        if sim.every > 0:
+            if j % sim.every == 0:
+                sim.relinearize()
+            mujoco.mj_step(m, d, sim.steps_per_sample)
+        else:  # every -k: renew every k physics steps
+            for _ in range(0, sim.steps_per_sample, -sim.every):
+                sim.relinearize()
+                mujoco.mj_step(m, d, -sim.every)
         warned = numerical_warnings(d)
         if warned or not np.all(np.isfinite(d.qpos)):
             raise FloatingPointError(f"diverged at t = {d.time:.4f} s (warnings {warned})")
@@ -156,6 +183,24 @@ def teacher_trot(sim, seconds: float, gait: str = "trot", zero_friction: bool = 
     return {"speed": float((com[-1, 0] - com[k, 0]) / ((n - k) * sim.sample_period)),
             "heading_change": float(heads[-1] - heads[0]), "body_min_height": float(low),
             "displacement": float(com[-1, 0] - com[0, 0]), "com": com, "headings": heads}
+
+
+def _compile(xml: str) -> mujoco.MjModel:
+    """Compile with MuJoCo's passive dampers on: the lattice builder switches them off
+    (its damping is the plugin's), the tendon dashpots here need them."""
+    m = mujoco.MjModel.from_xml_string(xml)
+    m.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_DAMPER)
+    return m
+
+
+def _vertex_sites(xml: str, n: int) -> str:
+    """A site at every vertex body's origin (a spatial tendon's ends)."""
+    for a in range(n):
+        head = f'<body name="node{a}" '
+        i = xml.index(head)
+        j = xml.index(">", i) + 1
+        xml = xml[:j] + f'<site name="v{a}" pos="0 0 0" size="1e-4" group="5"/>' + xml[j:]
+    return xml
 
 
 class StabilizedLattice(LinearizedHinges):
@@ -231,7 +276,7 @@ class StabilizedLattice(LinearizedHinges):
                                  f'<joint joint="node{b}_{AXES[c]}" coef="1"/></fixed>')
         lines.append("  </tendon>")
         self.xml = xml.replace("</mujoco>", "\n".join(lines) + "\n</mujoco>")
-        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.model = _compile(self.xml)
         self.data = mujoco.MjData(self.model)
         m = self.model
         nh, nb = len(self.quads), len(self.bars)
