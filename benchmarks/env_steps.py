@@ -211,6 +211,10 @@ def main(argv=None) -> int:
                       "steps_per_s_before": ref_a, "steps_per_s_after": ref_b},
         "envs": envs,
     }
+    for r in envs.values():  # strict JSON: null, not NaN, where an env has no period
+        for k in ("control_period_s", "real_time_factor"):
+            if not np.isfinite(r[k]):
+                r[k] = None
     atomic_write_json(args.out, record, indent=1)
     if args.json:
         print(json.dumps(record, indent=1))
@@ -220,8 +224,8 @@ def main(argv=None) -> int:
         print("| env | env steps/s | ratio to reference | real-time factor |")
         print("|---|---|---|---|")
         for e, r in envs.items():
-            print(f"| {e} | {r['env_steps_per_s']:.1f} | {r['ratio_to_reference']:.2e} | "
-                  f"{r['real_time_factor']:.2f}x |")
+            rtf = "" if r["real_time_factor"] is None else f"{r['real_time_factor']:.2f}x"
+            print(f"| {e} | {r['env_steps_per_s']:.1f} | {r['ratio_to_reference']:.2e} | {rtf} |")
     return 0
 
 

@@ -172,8 +172,10 @@ def teacher_trot(sim, seconds: float, gait: str = "trot", zero_friction: bool = 
                 sim.relinearize()
                 mujoco.mj_step(m, d, -sim.every)
         warned = numerical_warnings(d)
-        if warned or not np.all(np.isfinite(d.qpos)):
-            raise FloatingPointError(f"diverged at t = {d.time:.4f} s (warnings {warned})")
+        # a solver that gives up can leave a finite, exploded state: a vertex a metre away
+        if warned or not np.all(np.isfinite(d.qpos)) or np.abs(d.qpos).max() > 1.0:
+            raise FloatingPointError(f"diverged at t = {d.time:.4f} s (warnings {warned}, "
+                                     f"largest displacement {np.abs(d.qpos).max():.3g} m)")
         x = sim.positions()
         com[j + 1] = masses @ x / masses.sum()
         heads.append(r.heading(x))
