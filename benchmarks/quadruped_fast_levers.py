@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/quadruped_fast_levers.py modes            # explicit step limits, ~1 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py trot [--seconds 10] [--rows a,b]
+    .venv/bin/python benchmarks/quadruped_fast_levers.py profile          # MuJoCo stage timers, ~10 s
     .venv/bin/python benchmarks/quadruped_fast_levers.py cost             # us per step, per-step levers, ~1 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py tendons --seconds 3   # hinges/bars as tendons, ~5 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py MODE --markdown  # the table from the records
@@ -330,6 +331,31 @@ def cost_rows(seconds: float = 0.5, rounds: int = 3) -> list[dict]:
              "relative": float(np.median(v)) / ref} for k, v in times.items()]
 
 
+def profile_rows(seconds: float = 1.0) -> list[dict]:
+    """MuJoCo's stage timers over a teacher-forced trot of ``seconds`` after 1 s from rest
+    (us per call, calls): where a physics step of the reference spends its time."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    robot = OrigamiQuadruped()
+    robot.reset()
+    n = int(round(seconds / robot.sample_period))
+    z = robot.targets(np.arange(2 * n) * robot.sample_period)
+    robot.run(n, targets=z[:n])
+    d = robot.data
+    for t in d.timer:
+        t.duration, t.number = 0.0, 0
+    robot.run(n, targets=z[n:])
+    rows = []
+    for name in dir(mujoco.mjtTimer):
+        if not name.startswith("mjTIMER_") or name == "mjTIMER_NTIMER":
+            continue
+        t = d.timer[int(getattr(mujoco.mjtTimer, name))]
+        if t.number:
+            rows.append({"key": name, "label": name[8:].lower(), "us": 1e6 * t.duration / t.number,
+                         "calls": int(t.number), "ncon": int(d.ncon), "nefc": int(d.nefc)})
+    return rows
+
+
 def _done(path) -> dict:
     rows = {}
     if os.path.exists(path):
@@ -354,6 +380,10 @@ def markdown(mode, rows) -> str:
             out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms | {r['displacement_mm']:+.2f} mm | "
                        f"{rel} | {r['heading_change_deg']:+.2f} deg | {r['us_per_step']:.0f} | "
                        f"{r['physics_env_steps_per_s']:.1f} | {r['mujoco_warnings']} |")
+        return "\n".join(out)
+    if mode == "profile":
+        out = ["| MuJoCo stage (reference trot, 0.125 ms) | us per call | calls |", "|---|---|---|"]
+        out += [f"| {r['label']} | {r['us']:.1f} | {r['calls']} |" for r in rows.values()]
         return "\n".join(out)
     if mode == "cost":
         out = ["| per-step lever (reference trot, 0.125 ms) | us per physics step | vs default |",
@@ -382,7 +412,7 @@ def markdown(mode, rows) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("modes", "trot", "cost", "tendons"))
+    ap.add_argument("mode", choices=("modes", "trot", "cost", "tendons", "profile"))
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--rows", default=None, help="comma-separated row keys (trot mode)")
     ap.add_argument("--markdown", action="store_true")
@@ -390,10 +420,10 @@ def main(argv=None) -> int:
     path = os.path.join(RESULTS, f"quadruped_fast_levers_{args.mode}.jsonl")
     done = _done(path)
     if not args.markdown:
-        if args.mode == "cost":
+        if args.mode in ("cost", "profile"):
             if os.path.exists(path):
                 os.remove(path)  # timings: a fresh measurement each run
-            for row in cost_rows():
+            for row in (cost_rows() if args.mode == "cost" else profile_rows()):
                 append_line(path, json.dumps(row))
         elif args.mode == "tendons":
             for key in (args.rows.split(",") if args.rows else list(TENDON_ROWS)):

@@ -1,25 +1,29 @@
-"""Hinges as re-linearised fixed tendons: the lattice's stiff hinges implicit in MuJoCo.
+"""Hinges as re-linearised fixed tendons: the lattice's elasticity implicit in MuJoCo.
 
-The walking quadruped's step is set by its explicit hinge forces (the plugin's): the facet
-hinges' modes (~9000 rad/s at 10 mg vertices) cap semi-implicit Euler at ~0.22 ms, and
-MuJoCo cannot treat a plugin's forces implicitly under any integrator. A MuJoCo *fixed
-tendon* is a linear combination of joint positions, and every vertex here has three
-world-aligned slide joints whose positions are its displacement: a hinge's dihedral angle
-linearised at the current state,
+A prototype of a speed lever for the walking quadruped (BENCHMARKS.md, "Quadruped speed
+levers"). The lattice's hinge forces live in the native plugin, and MuJoCo treats a
+plugin's forces explicitly under every integrator, so the stiffest hinge modes bound the
+step. A MuJoCo *fixed tendon* is a linear combination of joint positions, and every vertex
+here has three world-aligned slide joints whose positions are its displacement: a hinge's
+dihedral angle linearised at the current state,
 
     phi(x) ~ phi(x_n) + g(x_n) . (x - x_n),     g = d phi / d x  (Eqs. 5.7-5.9),
 
 is a fixed tendon with coefficients g(x_n) over the 12 slide joints of its four vertices,
 and the hinge's energy K/2 (phi - phi0)^2 is that tendon's spring with stiffness K = k_b L0
 and spring length s = g . q_n - phi(x_n) + phi0 (q: the joints' positions). Under the
-``discrete`` integrator tendon stiffness enters the implicit metric, so these hinges no
-longer bound the step. The linearisation is renewed every ``relinearize_every`` control
-samples (coefficients in ``model.wrap_prm``, spring lengths in
-``model.tendon_lengthspring``): within a sample the hinge's axis and wings are frozen
-(a co-rotational, lagged-Jacobian treatment, as in implicit cloth solvers). The rest angles
-follow the actuators' controls at each renewal (phi0 + w tanh(u), Eq. 5.13).
+``discrete`` integrator tendon stiffness enters the implicit metric. The linearisation is
+renewed every ``relinearize_every`` control samples, or every k physics steps
+(coefficients in ``model.wrap_prm``, spring lengths in ``model.tendon_lengthspring``):
+between renewals the hinge's axis and wings are frozen (a lagged-Jacobian, co-rotational
+treatment). The rest angles follow the actuators' controls at each renewal
+(phi0 + w tanh(u), Eq. 5.13).
 
-The bars, the damping, the sensors and the hinges not moved to tendons stay in the plugin.
+With ``native_bars`` the bars become spatial tendons (stiffness EA/L0, Hookean rather than
+Eq. 5.3's EA/l) and the appendix's dashpots (c/2 on the full relative velocity of a bar's
+ends) three fixed tendons per bar, one per axis: the plugin then keeps only the sensors.
+Otherwise the bars, the damping, the sensors and the hinges not moved to tendons stay in
+the plugin.
 """
 
 from __future__ import annotations
@@ -51,6 +55,7 @@ class LinearizedHinges:
         timestep: s (default: the robot's).
         relinearize_every: control samples between renewals of the linearisation (-k:
             every k physics steps).
+        native_bars: bars and dashpots as tendons too (see the module docstring).
     """
 
     def __init__(self, robot, hinges: str = "facets", integrator: str = "discrete",
@@ -58,6 +63,9 @@ class LinearizedHinges:
                  native_bars: bool = False):
         if hinges not in HINGE_SETS:
             raise ValueError(f"hinges={hinges!r} is invalid: must be one of {HINGE_SETS}")
+        if int(relinearize_every) != relinearize_every or relinearize_every == 0:
+            raise ValueError(f"relinearize_every={relinearize_every!r} is invalid: must be a "
+                             "nonzero integer (samples, or -k for every k physics steps)")
         self.robot = robot
         built = robot.built
         p = built.pattern
@@ -203,106 +211,3 @@ def _vertex_sites(xml: str, n: int) -> str:
         j = xml.index(">", i) + 1
         xml = xml[:j] + f'<site name="v{a}" pos="0 0 0" size="1e-4" group="5"/>' + xml[j:]
     return xml
-
-
-class StabilizedLattice(LinearizedHinges):
-    """The lattice with its stiffness in the plugin and every damping in MuJoCo tendons,
-    integrated with implicit damping: stiff explicit modes stabilised by stiffness-
-    proportional (Rayleigh) damping tau K.
-
-    For one mode of stiffness omega^2 and damping rate gamma, semi-implicit Euler with the
-    stiffness explicit and the damping implicit is stable when h gamma >= h^2 omega^2 / 2 - 2,
-    so damping C = tau K with tau >= h / 2 makes every mode stable at step h; the damping's
-    force is tau K phi-dot against the elastic K (phi - phi0), a ratio tau omega_gait
-    (~1e-2 at tau = 1 ms and a 1.5 Hz gait): the quasi-static gait barely sees it.
-
-    * every hinge gets a lagged fixed tendon with damping ``tau`` K_b (no stiffness);
-    * every bar a lagged fixed tendon along its axis with damping ``tau`` EA / L0;
-    * the appendix's bar dashpots (c / 2 on the full relative velocity) are three fixed
-      tendons per bar (one per axis, constant coefficients: exact), and the plugin's own
-      damping is switched off.
-
-    Args:
-        robot: a built ReservoirRobot; tau: s (default: the timestep); integrator:
-            'implicit' (tendon damping with its couplings in the implicit solve) or
-            'implicitfast'.
-    """
-
-    def __init__(self, robot, tau: float | None = None, integrator: str = "implicit",
-                 timestep: float | None = None, relinearize_every: int = 1,
-                 appendix_damping: bool = True, hinges: str = "all", bars: bool = True):
-        built = robot.built
-        p, par = built.pattern, built.params
-        self.robot = robot
-        h = float(timestep or built.scene.timestep)
-        tau = h if tau is None else float(tau)
-        self.tau = tau
-        if hinges not in HINGE_SETS:
-            raise ValueError(f"hinges={hinges!r} is invalid: must be one of {HINGE_SETS}")
-        kind = p.hinge_kind
-        pick = {"facets": kind == 1, "folds": kind == 0, "all": np.ones(len(kind), bool)}[hinges]
-        self.hinges = np.flatnonzero(pick)
-        self.quads = np.asarray(p.hinges, dtype=int)[self.hinges]
-        self.K = (par.hinge_k * par.hinge_l0)[self.hinges]
-        self.bars = np.asarray(p.bars, dtype=int)
-        kbar = par.bar_ea / par.bar_rest
-        self.all_bars = self.bars
-        if not bars:
-            self.bars = self.bars[:0]
-        dash = appendix_damping and built.scene.damping_ratio > 0
-        scene = dataclasses.replace(built.scene, integrator=integrator, timestep=h,
-                                    damping_ratio=0.0 if dash else built.scene.damping_ratio)
-        self.x_ref = p.nodes.copy()
-        xml = mjcf_xml(p, scene, par)
-        g0 = dihedral_gradients(self.x_ref, self.quads)
-        lines = ["  <tendon>"]
-        for t, (quad, g) in enumerate(zip(self.quads, g0)):
-            joints = "".join(f'<joint joint="node{a}_{AXES[c]}" coef="{float(g[i, c])!r}"/>'
-                             for i, a in enumerate(quad) for c in range(3))
-            lines.append(f'    <fixed name="hinge{t}" damping="{float(tau * self.K[t])!r}">'
-                         f'{joints}</fixed>')
-        u0 = self._bar_units(self.x_ref)
-        for e, ((a, b), u) in enumerate(zip(self.bars, u0)):
-            joints = "".join(f'<joint joint="node{n}_{AXES[c]}" coef="{float(s * u[c])!r}"/>'
-                             for n, s in ((a, -1.0), (b, 1.0)) for c in range(3))
-            lines.append(f'    <fixed name="bar{e}" damping="{float(tau * kbar[e])!r}">'
-                         f'{joints}</fixed>')
-        if dash:
-            ab = self.all_bars
-            mm = 0.5 * (par.masses[ab[:, 0]] + par.masses[ab[:, 1]])
-            cd = built.scene.damping_ratio * np.sqrt(kbar * mm)
-            for e, (a, b) in enumerate(ab):
-                for c in range(3):
-                    lines.append(f'    <fixed name="dash{e}{AXES[c]}" damping="{float(cd[e])!r}">'
-                                 f'<joint joint="node{a}_{AXES[c]}" coef="-1"/>'
-                                 f'<joint joint="node{b}_{AXES[c]}" coef="1"/></fixed>')
-        lines.append("  </tendon>")
-        self.xml = xml.replace("</mujoco>", "\n".join(lines) + "\n</mujoco>")
-        self.model = _compile(self.xml)
-        self.data = mujoco.MjData(self.model)
-        m = self.model
-        nh, nb = len(self.quads), len(self.bars)
-        adr = m.tendon_adr[:nh]
-        self._wrap = (adr[:, None] + np.arange(12)[None, :]).ravel()
-        badr = m.tendon_adr[nh:nh + nb]
-        self._bwrap = (badr[:, None] + np.arange(6)[None, :]).ravel()
-        self.every = int(relinearize_every)
-        self.steps_per_sample = int(round(robot.sample_period / h))
-        self.sample_period = self.steps_per_sample * h
-        self._phi = dihedral_angles(self.x_ref, self.quads)
-
-    def _bar_units(self, x):
-        d = x[self.bars[:, 1]] - x[self.bars[:, 0]]
-        return d / np.linalg.norm(d, axis=1, keepdims=True)
-
-    def relinearize(self) -> None:
-        """Renew the hinge and bar dampers' directions at the current state."""
-        m = self.model
-        x = self.positions()
-        m.wrap_prm[self._wrap] = dihedral_gradients(x, self.quads).ravel()
-        u = self._bar_units(x)
-        m.wrap_prm[self._bwrap] = np.hstack([-u, u]).ravel()
-
-    def reset(self) -> None:
-        mujoco.mj_resetData(self.model, self.data)
-        self.relinearize()
