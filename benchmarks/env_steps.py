@@ -1,6 +1,7 @@
 """Env steps per second of every registered env, beside a fixed reference MuJoCo model.
 
     .venv/bin/python benchmarks/env_steps.py [--envs MiuraCrawler-v0 ...] [--seconds S] [--json]
+    .venv/bin/python benchmarks/env_steps.py --envs MiuraCrawler-v0 --env-kwargs '{"preset": "fast"}' --out /tmp/x.json
 
 One process, one env at a time, uniform random actions from a fixed seed (the action
 space's box; +-inf bounds are clipped to +-1). Each env is made with its registered
@@ -137,10 +138,12 @@ def env_ids() -> list[str]:
         k for k in gym.registry if k.startswith("origami_mj/"))
 
 
-def env_steps_per_second(env_id: str, seconds: float, warm: int = 3, min_steps: int = 5) -> dict:
-    """Env steps/s of ``env_id`` under seeded uniform random actions; the env resets when
-    an episode ends (the reset's time is counted: a learner pays it too)."""
-    env = gym.make(env_id)
+def env_steps_per_second(env_id: str, seconds: float, warm: int = 3, min_steps: int = 5,
+                         kwargs: dict | None = None) -> dict:
+    """Env steps/s of ``env_id`` (made with ``kwargs``) under seeded uniform random
+    actions; the env resets when an episode ends (the reset's time is counted: a learner
+    pays it too)."""
+    env = gym.make(env_id, **(kwargs or {}))
     env.reset(seed=SEED)
     space = env.action_space
     lo = np.where(np.isfinite(space.low), space.low, -1.0)
@@ -184,17 +187,22 @@ def main(argv=None) -> int:
                     help="env ids, with or without the 'origami_mj/' prefix (default: all)")
     ap.add_argument("--seconds", type=float, default=10.0, help="wall seconds per env")
     ap.add_argument("--reference-seconds", type=float, default=3.0)
+    ap.add_argument("--env-kwargs", default="{}",
+                    help="JSON object of keyword arguments for every env made (a lever to compare)")
     ap.add_argument("--json", action="store_true", help="print the record as JSON")
     ap.add_argument("--out", default=RESULT)
     args = ap.parse_args(argv)
     if not (np.isfinite(args.seconds) and args.seconds > 0):
         raise ValueError(f"--seconds={args.seconds!r} is invalid: must be > 0")
+    env_kwargs = json.loads(args.env_kwargs)
+    if not isinstance(env_kwargs, dict):
+        raise ValueError(f"--env-kwargs={args.env_kwargs!r} is invalid: must be a JSON object")
     ids = env_ids() if not args.envs else [
         e if e.startswith("origami_mj/") else f"origami_mj/{e}" for e in args.envs]
     ref_a = reference_steps_per_second(args.reference_seconds)
     envs = {}
     for e in ids:
-        envs[e] = env_steps_per_second(e, args.seconds)
+        envs[e] = env_steps_per_second(e, args.seconds, kwargs=env_kwargs)
         if not args.json:
             print(f"{e}: {envs[e]['env_steps_per_s']:.1f} env steps/s", file=sys.stderr)
     ref_b = reference_steps_per_second(args.reference_seconds)
@@ -206,7 +214,7 @@ def main(argv=None) -> int:
         "commit": _commit(), "machine": platform.processor() or platform.machine(),
         "cpu_count": os.cpu_count(), "load_average": list(os.getloadavg()),
         "mujoco": mujoco.__version__, "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
-        "seed": SEED, "seconds_per_env": args.seconds,
+        "seed": SEED, "seconds_per_env": args.seconds, "env_kwargs": env_kwargs,
         "reference": {"name": REFERENCE_NAME, "steps_per_s": ref,
                       "steps_per_s_before": ref_a, "steps_per_s_after": ref_b},
         "envs": envs,
