@@ -398,14 +398,16 @@ def markdown(mode, rows) -> str:
                 for r in rows.values()]
         return "\n".join(out)
     ref = rows.get("reference")
-    out = ["| lever | step | mm/s | vs ref | heading change | body clearance | us/step | "
-           "physics env steps/s | inertia / friction | inertia / elastic |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+    # timings of these rows were taken one by one on a shared machine: the table gives
+    # the step's gain (fewer steps per env step) and leaves us/step to the 'cost' mode
+    out = ["| lever | step (x the reference's) | mm/s | vs ref | heading change | "
+           "body clearance | inertia / friction | inertia / elastic |",
+           "|---|---|---|---|---|---|---|---|"]
     for r in rows.values():
         rel = (f"{r['speed_mm_per_s'] / ref['speed_mm_per_s'] - 1:+.1%}" if ref else "")
-        out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms | {r['speed_mm_per_s']:+.2f} | "
-                   f"{rel} | {r['heading_change_deg']:+.1f} deg | {r['body_min_height_mm']:.2f} mm | "
-                   f"{r['us_per_step']:.0f} | {r['physics_env_steps_per_s']:.0f} | "
+        out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms ({r['timestep'] / 1.25e-4:g}x) | "
+                   f"{r['speed_mm_per_s']:+.2f} | {rel} | {r['heading_change_deg']:+.1f} deg | "
+                   f"{r['body_min_height_mm']:.2f} mm | "
                    f"{r['inertia_over_friction']:.3f} | {r['inertia_over_elastic']:.3f} |")
     return "\n".join(out)
 
