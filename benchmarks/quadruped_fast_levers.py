@@ -5,6 +5,7 @@
     .venv/bin/python benchmarks/quadruped_fast_levers.py profile          # MuJoCo stage timers, ~10 s
     .venv/bin/python benchmarks/quadruped_fast_levers.py cost             # us per step, per-step levers, ~1 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py tendons --seconds 3   # hinges/bars as tendons, ~5 min
+    .venv/bin/python benchmarks/quadruped_fast_levers.py flex             # facets as bending flexes, ~1 min
     .venv/bin/python benchmarks/quadruped_fast_levers.py MODE --markdown  # the table from the records
 
 ``modes``: the largest eigenvalue omega_max of M^-1 K (K: the central finite-difference
@@ -296,6 +297,89 @@ def tendon_row(key, seconds: float) -> dict:
             "mujoco_warnings": warn}
 
 
+def flex_facets_model(robot, integrator: str, timestep: float, young=None,
+                      thickness: float = 1e-4):
+    """The robot's lattice with its facet hinges as 2D flexes with bending only
+    (``elastic2d="bend"``, one two-triangle flex per facet, no collision), the plugin
+    keeping the bars and fold creases. ``young`` (Pa, one per facet; None: 1)."""
+    import dataclasses
+
+    from origami_mj.mjcf.builder import mjcf_xml
+
+    b = robot.built
+    p, par = b.pattern, b.params
+    facets = np.asarray(p.hinges, dtype=int)[p.hinge_kind == 1]
+    young = np.ones(len(facets)) if young is None else np.asarray(young, dtype=float)
+    kept = dataclasses.replace(par, hinge_k=np.where(p.hinge_kind == 1, 0.0, par.hinge_k))
+    scene = dataclasses.replace(b.scene, integrator=integrator, timestep=timestep)
+    lines = ["  <deformable>"]
+    for f, (i, j, k, l) in enumerate(facets):  # triangles (j, k, i) and (k, j, l)
+        lines.append(f'    <flex name="facet{f}" dim="2" body="node{i} node{j} node{k} node{l}" '
+                     'element="1 2 0 2 1 3" radius="1e-4"><edge stiffness="0" damping="0"/>'
+                     '<contact contype="0" conaffinity="0"/>'
+                     f'<elasticity young="{float(young[f])!r}" poisson="0" '
+                     f'thickness="{thickness!r}" elastic2d="bend"/></flex>')
+    lines.append("  </deformable>")
+    xml = mjcf_xml(p, scene, kept).replace("</mujoco>", "\n".join(lines) + "\n</mujoco>")
+    return mujoco.MjModel.from_xml_string(xml), facets, (par.hinge_k * par.hinge_l0)[p.hinge_kind == 1]
+
+
+def flex_rows(seconds: float = 1.0) -> list[dict]:
+    """Facet hinges as bending flexes, each flex's Young's modulus calibrated so that a
+    wing vertex moved along its dihedral gradient feels the hinge's K = k_b L0 (flex
+    force linear in Young's modulus: the difference of moduli 2 and 1); then a
+    teacher-forced trot of ``seconds`` per integrator and step against the plugin."""
+    from origami_mj.mechanics.lattice import dihedral_gradients
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    robot = OrigamiQuadruped()
+    x0 = robot.built.pattern.nodes
+    m1, facets, K = flex_facets_model(robot, "Euler", 1.25e-4)
+    m2, _, _ = flex_facets_model(robot, "Euler", 1.25e-4, young=2 * np.ones(len(facets)))
+    g = dihedral_gradients(x0, facets)
+    c = np.empty(len(facets))
+    for f, quad in enumerate(facets):
+        a, gl = quad[0], g[f, 0]
+        n = gl / np.linalg.norm(gl)
+        force = []
+        for mm in (m1, m2):
+            d = mujoco.MjData(mm)
+            d.qpos[3 * a:3 * a + 3] = 1e-6 * n
+            mujoco.mj_forward(mm, d)
+            force.append(d.qfrc_passive[3 * a:3 * a + 3].copy())
+        c[f] = -((force[1] - force[0]) @ n) / (np.linalg.norm(gl) ** 2 * 1e-6)
+    young = K / c
+    rows = []
+    masses = robot._masses
+    n = int(round(seconds / robot.sample_period))
+    z = robot.targets(np.arange(n) * robot.sample_period)
+    cases = [("plugin", "Euler", 1.25e-4), ("flex", "Euler", 1.25e-4),
+             ("flex", "discrete", 1.25e-4), ("flex", "discrete", 5e-4), ("flex", "discrete", 1e-3)]
+    for kind, integ, h in cases:
+        m = robot.model if kind == "plugin" else flex_facets_model(robot, integ, h, young)[0]
+        d = mujoco.MjData(m)
+        x = x0 + d.qpos.reshape(-1, 3)
+        c0, h0 = masses @ x / masses.sum(), robot.heading(x)
+        steps = int(round(robot.sample_period / h))
+        t0 = time.perf_counter()
+        ok = True
+        for j in range(n):
+            d.ctrl[:z.shape[1]] = z[j]
+            mujoco.mj_step(m, d, steps)
+            if not np.all(np.isfinite(d.qpos)) or np.abs(d.qpos).max() > 1.0:
+                ok = False
+                break
+        wall = time.perf_counter() - t0
+        x = x0 + d.qpos.reshape(-1, 3)
+        rows.append({"key": f"{kind}_{integ}_{h:g}", "label": f"{kind}, {integ}", "timestep": h,
+                     "diverged": not ok,
+                     "displacement_mm": 1e3 * float((masses @ x / masses.sum() - c0)[0]),
+                     "heading_change_deg": math.degrees(robot.heading(x) - h0),
+                     "us_per_step": 1e6 * wall / ((j + 1) * steps), "young_range": [
+                         float(young.min()), float(young.max())]})
+    return rows
+
+
 def cost_rows(seconds: float = 0.5, rounds: int = 3) -> list[dict]:
     """Wall us per physics step of the reference trot under per-step cost levers, the
     variants interleaved over ``rounds`` (medians), each from the same state."""
@@ -381,6 +465,18 @@ def markdown(mode, rows) -> str:
                        f"{rel} | {r['heading_change_deg']:+.2f} deg | {r['us_per_step']:.0f} | "
                        f"{r['physics_env_steps_per_s']:.1f} | {r['mujoco_warnings']} |")
         return "\n".join(out)
+    if mode == "flex":
+        ref = rows.get("plugin_Euler_0.000125")
+        out = ["| facet hinges as | step | 1 s displacement | vs plugin | heading change | us/step |",
+               "|---|---|---|---|---|---|"]
+        for r in rows.values():
+            if r["diverged"]:
+                out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms | diverged | | | |")
+                continue
+            rel = f"{r['displacement_mm'] / ref['displacement_mm'] - 1:+.1%}" if ref else ""
+            out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms | {r['displacement_mm']:+.2f} mm | "
+                       f"{rel} | {r['heading_change_deg']:+.2f} deg | {r['us_per_step']:.0f} |")
+        return "\n".join(out)
     if mode == "profile":
         out = ["| MuJoCo stage (reference trot, 0.125 ms) | us per call | calls |", "|---|---|---|"]
         out += [f"| {r['label']} | {r['us']:.1f} | {r['calls']} |" for r in rows.values()]
@@ -414,7 +510,7 @@ def markdown(mode, rows) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("modes", "trot", "cost", "tendons", "profile"))
+    ap.add_argument("mode", choices=("modes", "trot", "cost", "tendons", "profile", "flex"))
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--rows", default=None, help="comma-separated row keys (trot mode)")
     ap.add_argument("--markdown", action="store_true")
@@ -422,10 +518,11 @@ def main(argv=None) -> int:
     path = os.path.join(RESULTS, f"quadruped_fast_levers_{args.mode}.jsonl")
     done = _done(path)
     if not args.markdown:
-        if args.mode in ("cost", "profile"):
+        if args.mode in ("cost", "profile", "flex"):
             if os.path.exists(path):
                 os.remove(path)  # timings: a fresh measurement each run
-            for row in (cost_rows() if args.mode == "cost" else profile_rows()):
+            make = {"cost": cost_rows, "profile": profile_rows, "flex": flex_rows}[args.mode]
+            for row in make():
                 append_line(path, json.dumps(row))
         elif args.mode == "tendons":
             for key in (args.rows.split(",") if args.rows else list(TENDON_ROWS)):
