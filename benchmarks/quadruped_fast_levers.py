@@ -63,6 +63,10 @@ TROT_ROWS = {
     "reference_0.05ms": ("walking design, 0.05 ms (converged)", {"timestep": 5e-5}),
     "mass2": ("mass x2, 0.2 ms", mass_scaled(2, 2e-4)),
     "mass4": ("mass x4, 0.25 ms", mass_scaled(4, 2.5e-4)),
+    "reference_walk": ("walk: walking design, 0.125 ms (the reference)", {"gait": "walk"}),
+    "mass2_walk": ("walk: mass x2, 0.2 ms", mass_scaled(2, 2e-4, gait="walk")),
+    "reference_bound": ("bound: walking design, 0.125 ms (the reference)", {"gait": "bound"}),
+    "mass2_bound": ("bound: mass x2, 0.2 ms", mass_scaled(2, 2e-4, gait="bound")),
     "mass16": ("mass x16, 0.5 ms", mass_scaled(16, 5e-4)),
     "mass64": ("mass x64, 1 ms", mass_scaled(64, 1e-3)),
     "mass4_fine": ("mass x4, 0.125 ms (its own converged step)", mass_scaled(4, 1.25e-4)),
@@ -191,6 +195,7 @@ def trot_row(key, seconds: float, gait: str = "trot") -> dict:
     label, kw = TROT_ROWS[key]
     kw = dict(kw)
     low = kw.pop("_low_contact", None)
+    gait = kw.pop("gait", gait)
     robot = OrigamiQuadruped(gait=gait, **kw)
     colliding = low_contact(robot, low) if low is not None else robot.pattern.n_nodes
     robot.reset()
@@ -325,7 +330,10 @@ def markdown(mode, rows) -> str:
            "body clearance | inertia / friction | inertia / elastic |",
            "|---|---|---|---|---|---|---|---|"]
     for r in rows.values():
-        rel = (f"{r['speed_mm_per_s'] / ref['speed_mm_per_s'] - 1:+.1%}" if ref else "")
+        # each gait against its own reference row
+        g = r.get("gait", "trot")
+        gref = ref if g == "trot" else rows.get(f"reference_{g}")
+        rel = (f"{r['speed_mm_per_s'] / gref['speed_mm_per_s'] - 1:+.1%}" if gref else "")
         out.append(f"| {r['label']} | {1e3 * r['timestep']:g} ms ({r['timestep'] / 1.25e-4:g}x) | "
                    f"{r['speed_mm_per_s']:+.2f} | {rel} | {r['heading_change_deg']:+.1f} deg | "
                    f"{r['body_min_height_mm']:.2f} mm | "
