@@ -120,22 +120,24 @@ def stiffness(robot, h: float = 1e-7) -> np.ndarray:
     return 0.5 * (K + K.T)
 
 
-def omega_max(robot) -> float:
+def modes_row(label, kw) -> dict:
+    """omega_max of M^-1 K and, per vertex, the Gershgorin bound of its step,
+    2 sqrt(m_i / max over its rows of sum_j |K_ij|) (s): how evenly the stiffness is spread."""
     import scipy.linalg
 
-    m = robot.model
-    M = m.body_mass[m.jnt_bodyid]
-    w2 = scipy.linalg.eigh(stiffness(robot), np.diag(M), eigvals_only=True)
-    return float(math.sqrt(w2.max()))
-
-
-def modes_row(label, kw) -> dict:
     from origami_mj.robots.quadruped import OrigamiQuadruped
 
     robot = OrigamiQuadruped(damping_ratio=0.0, **kw)
     robot.reset()
-    w = omega_max(robot)
-    return {"label": label, "kwargs": kw, "omega_max": w, "explicit_limit_ms": 2e3 / w}
+    m = robot.model
+    M = m.body_mass[m.jnt_bodyid]
+    K = stiffness(robot)
+    w = float(math.sqrt(scipy.linalg.eigh(K, np.diag(M), eigvals_only=True).max()))
+    row = np.abs(K).sum(axis=1).reshape(-1, 3).max(axis=1)
+    dt_vertex = 2.0 * np.sqrt(M.reshape(-1, 3)[:, 0] / row)
+    return {"label": label, "kwargs": kw, "omega_max": w, "explicit_limit_ms": 2e3 / w,
+            "vertex_limit_ms_percentiles_0_5_50_95": (1e3 * np.percentile(
+                dt_vertex, [0, 5, 50, 95])).tolist()}
 
 
 def low_contact(robot, height: float, seconds: float = 3.0) -> int:
