@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/quadruped_implicit_levers.py tendons --seconds 3   # ~8 min
     .venv/bin/python benchmarks/quadruped_implicit_levers.py flex                  # ~1 min
+    .venv/bin/python benchmarks/quadruped_implicit_levers.py fill                  # ~10 s
     .venv/bin/python benchmarks/quadruped_implicit_levers.py MODE --markdown       # the table
 
 MuJoCo treats the lattice plugin's forces explicitly; its ``discrete`` integrator puts
@@ -10,9 +11,10 @@ fixed tendons (:mod:`origami_mj.robots.quadruped_fast_model`), optionally the ba
 appendix's dashpots too, teacher-forced trot from rest for ``--seconds`` against the plugin
 lattice through the same loop: displacement, heading change, wall us per step, MuJoCo's
 warning count. ``flex``: the facet hinges as calibrated two-triangle bending flexes
-(``elastic2d="bend"``), a 1 s trot per integrator and step. Records:
-``benchmarks/results/quadruped_fast_levers_{tendons,flex}.jsonl`` (tendons: rows appended
-as they finish and skipped on a re-run; flex: re-measured each run). The explicit-lever
+(``elastic2d="bend"``), a 1 s trot per integrator and step. ``fill``: the sparse
+factorisation an implicit lattice step of 1 ms would need (nonzeros, flops). Records:
+``benchmarks/results/quadruped_fast_levers_{tendons,flex,fill}.jsonl`` (tendons: rows
+appended as they finish and skipped on a re-run; flex, fill: re-measured each run). The explicit-lever
 study is ``benchmarks/quadruped_fast_levers.py``.
 """
 
@@ -183,7 +185,52 @@ def flex_rows(seconds: float = 1.0) -> list[dict]:
     return rows
 
 
+def fill_rows(h: float = 1e-3) -> list[dict]:
+    """The sparse factorisation an implicit lattice step would need: A = M + h C + h^2 K
+    of the standing walking design (K, C: central finite differences of the passive forces
+    in position and velocity), factorised by SuperLU in symmetric mode under three column
+    orderings: nonzeros of L and the Cholesky flop count sum_j nnz(L_:j)^2."""
+    import scipy.sparse
+    import scipy.sparse.linalg
+
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from quadruped_fast_levers import stiffness
+
+    robot = OrigamiQuadruped()
+    robot.reset()
+    m, d = robot.model, robot.data
+    mujoco.mj_forward(m, d)
+    K = stiffness(robot)
+    d2 = mujoco.MjData(m)
+    d2.qpos[:] = d.qpos
+    mujoco.mj_forward(m, d2)
+    f0 = d2.qfrc_passive.copy()  # the elastic part, subtracted
+    C = np.empty((m.nv, m.nv))
+    for i in range(m.nv):  # the damping is linear in the velocities
+        d2.qvel[:] = 0.0
+        d2.qvel[i] = 1e-4
+        mujoco.mj_forward(m, d2)
+        C[:, i] = -(d2.qfrc_passive - f0) / 1e-4
+    A = np.diag(m.body_mass[m.jnt_bodyid]) + h * C + h * h * K
+    A[np.abs(A) < 1e-14 * np.abs(A).max()] = 0.0
+    S = scipy.sparse.csc_matrix(A)
+    rows = []
+    for spec in ("NATURAL", "MMD_AT_PLUS_A", "COLAMD"):
+        lu = scipy.sparse.linalg.splu(S, permc_spec=spec, diag_pivot_thresh=0.0,
+                                      options={"SymmetricMode": True})
+        cols = np.diff(lu.L.tocsc().indptr).astype(float)
+        rows.append({"key": spec, "label": spec, "n": int(S.shape[0]), "nnz_A": int(S.nnz),
+                     "nnz_L": int(lu.L.nnz), "cholesky_flops": float((cols ** 2).sum()),
+                     "timestep": h})
+    return rows
+
+
 def markdown(mode, rows) -> str:
+    if mode == "fill":
+        out = ["| ordering | n | nonzeros of A | nonzeros of L | Cholesky flops |", "|---|---|---|---|---|"]
+        out += [f"| {r['label']} | {r['n']} | {r['nnz_A']} | {r['nnz_L']} | {r['cholesky_flops']:.2e} |"
+                for r in rows.values()]
+        return "\n".join(out)
     if mode == "tendons":
         ref = rows.get("plugin_ref")
         out = ["| variant | step | displacement | vs ref | heading change | us/step | "
@@ -214,7 +261,7 @@ def markdown(mode, rows) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("tendons", "flex"))
+    ap.add_argument("mode", choices=("tendons", "flex", "fill"))
     ap.add_argument("--seconds", type=float, default=3.0, help="tendons: trot seconds")
     ap.add_argument("--rows", default=None, help="comma-separated row keys (tendons mode)")
     ap.add_argument("--markdown", action="store_true")
@@ -222,10 +269,10 @@ def main(argv=None) -> int:
     path = os.path.join(RESULTS, f"quadruped_fast_levers_{args.mode}.jsonl")
     done = done_rows(path)
     if not args.markdown:
-        if args.mode == "flex":
+        if args.mode in ("flex", "fill"):
             if os.path.exists(path):
-                os.remove(path)  # timings: a fresh measurement each run
-            for row in flex_rows():
+                os.remove(path)  # re-measured each run
+            for row in (flex_rows() if args.mode == "flex" else fill_rows()):
                 append_line(path, json.dumps(row))
         else:
             for key in (args.rows.split(",") if args.rows else list(TENDON_ROWS)):
