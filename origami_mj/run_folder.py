@@ -67,6 +67,7 @@ def check_out(out, name: str = "out") -> str:
 
 
 def library_version() -> str:
+    """The installed origami_mj's version (what a run folder's manifest records)."""
     from origami_mj import __version__
 
     return __version__

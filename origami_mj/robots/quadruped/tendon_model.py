@@ -147,6 +147,7 @@ class LinearizedHinges:
         m.tendon_lengthspring[:len(s), 1] = s
 
     def reset(self) -> None:
+        """Back to the reference state, the tendons linearised there."""
         mujoco.mj_resetData(self.model, self.data)
         self._phi = dihedral_angles(self.x_ref, self.quads)
         self.relinearize()
