@@ -29,13 +29,20 @@ import gymnasium as gym
 from origami_mj.envs._native import NativeStepping
 from origami_mj.validation import MAX_FRAME, check_count, check_positive, check_real, require
 
-__all__ = ["OrigamiEnv", "check_max_strain"]
+__all__ = ["OrigamiEnv", "check_max_strain", "check_reset_noise"]
 
 
 def check_max_strain(value) -> float:
     """``max_strain``: a bar's |l/L0 - 1| past which the episode ends as diverged; > 0, or
     ``math.inf`` to disable the bound."""
     return check_positive("max_strain", value, allow_inf=True)
+
+
+def check_reset_noise(value, span: float) -> float:
+    """``reset_noise_scale`` (m): >= 0 and at most a tenth of the body's span ``span`` (m),
+    past which a reset would not be the body any more."""
+    return check_real("reset_noise_scale", value, 0.0, 0.1 * span,
+                      unit=f"m (at most a tenth of the body's {span:.3g} m span)")
 
 
 class OrigamiEnv(NativeStepping, gym.Env):

@@ -71,7 +71,8 @@ class OneActuatorCrawlerEnv(OrigamiEnv):
         check_positive("speed_window", speed_window, unit="s")
         self.dt = self.frame_skip * self.model.opt.timestep
         self.n_steps = self._episode_steps(episode_seconds, self.dt)
-        self._window = max(1, int(round(speed_window / self.dt)))
+        # a window longer than the episode is the whole episode
+        self._window = int(max(1.0, min(round(speed_window / self.dt), self.n_steps)))
         self._hist = deque(maxlen=self._window + 1)
         self.action_space = spaces.Box(min_length, max_length, (1,), dtype=np.float64)
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)

@@ -33,7 +33,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
-from origami_mj.envs._base import OrigamiEnv, check_max_strain
+from origami_mj.envs._base import OrigamiEnv, check_max_strain, check_reset_noise
 from origami_mj.envs._info_columns import InfoColumns, hold_rows
 from origami_mj.envs._native import CTRL_EQ, UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
@@ -42,6 +42,10 @@ from origami_mj.simulation.world_states import gather
 from origami_mj.robots.reservoir_robot import update_anchors
 from origami_mj.simulation import divergence, numerical_warnings
 from origami_mj.validation import check_count, check_positive, check_real
+
+
+#: the largest action box (|z| <= 100): tanh(z) is 1 to double precision long before
+MAX_ACTION = 100.0
 
 
 class ReservoirRobotEnv(OrigamiEnv):
@@ -62,9 +66,11 @@ class ReservoirRobotEnv(OrigamiEnv):
                           width=width, height=height, camera_config=camera_config,
                           ctrl_cost_weight=ctrl_cost_weight, **weights)
         self.frame_skip = check_count("frame_skip", frame_skip, 1)
-        check_positive("action_limit", action_limit)
-        self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0,
-                                            unit="m")
+        # z enters through tanh (Eq. 5.12): past ~20 it saturates, and a larger box only
+        # makes the control cost |a|^2 overflow
+        check_real("action_limit", action_limit, 0.0, MAX_ACTION, lo_open=True)
+        self.reset_noise_scale = check_reset_noise(
+            reset_noise_scale, float(np.ptp(self.robot.pattern.nodes, axis=0).max()))
         self.max_strain = check_max_strain(max_strain)
         r = self.robot
         # the limits act on the actuators (a robot may drive several per output, the

@@ -16,7 +16,7 @@ import numpy as np
 
 from origami_mj.envs._crawler import OneActuatorCrawlerEnv
 from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
-from origami_mj.validation import check_real
+from origami_mj.envs._base import check_reset_noise
 
 
 class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
@@ -142,8 +142,7 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                 dataclasses.replace(self.spec_module, drawing=True))
         self.data = mujoco.MjData(self.model)
         self.initial_length = float(sum(self.spec_module.lengths()))
-        self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0,
-                                            unit="m")
+        self.reset_noise_scale = check_reset_noise(reset_noise_scale, self.initial_length)
         m = self.model
         self._seg_q = [m.joint(f"seg{k}_length").qposadr[0] for k in range(2)]
         self._seg_v = [m.joint(f"seg{k}_length").dofadr[0] for k in range(2)]

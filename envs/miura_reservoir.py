@@ -15,7 +15,7 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
-from origami_mj.envs._base import OrigamiEnv, check_max_strain
+from origami_mj.envs._base import OrigamiEnv, check_max_strain, check_reset_noise
 from origami_mj.envs._info_columns import InfoColumns, hold_rows
 from origami_mj.envs._native import UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
@@ -164,15 +164,23 @@ class MiuraReservoirEnv(OrigamiEnv):
         self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
                           width=width, height=height,
                           camera_config={**DEFAULT_CAMERA_CONFIG, **(default_camera_config or {})})
-        self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0,
-                                            unit="m")
         self.max_strain = check_max_strain(max_strain)
         from origami_mj.patterns.miura import miura_ori
 
+        # the sheet's arguments by the names this env takes (degrees here, rad in miura_ori)
+        check_count("layout_seed", layout_seed, 0)
+        check_count("rows", rows, 3)
+        check_count("cols", cols, 3)
+        check_positive("a", a, unit="m")
+        check_positive("b", b, unit="m")
+        check_real("sector_deg", sector_deg, 0.0, 90.0, lo_open=True, hi_open=True, unit="deg")
+        check_real("fold_deg", fold_deg, 0.0, 90.0, hi_open=True, unit="deg")
         pattern = (baseline_pattern() if (rows, cols, a, b, sector_deg, fold_deg) ==
                    (9, 9, 0.016, 0.010, 50.0, 60.0) else
                    miura_ori(cols, rows, a=a, b=b, sector_angle=math.radians(sector_deg),
                              fold_angle=math.radians(fold_deg)))
+        self.reset_noise_scale = check_reset_noise(
+            reset_noise_scale, float(np.ptp(pattern.nodes, axis=0).max()))
         n_out, self._target_fn, _ = TASKS[task]
         self.task = task
         if timestep is None and material == "appendix":

@@ -18,7 +18,7 @@ TWO_PI = 2.0 * math.pi
 
 
 def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
-                    keep_in_range: bool = False) -> float:
+                    keep_in_range: bool = False, margin_name: str = "margin") -> float:
     """One feedback weight W_fb (rad, > 0) for a group of creases with these rest angles.
 
     Appendix C.2's rule, given the target's range (zmin, zmax): a crease whose rest angle
@@ -36,6 +36,7 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
     loop: on the baseline sheet it cuts the weight from ~1.5 to 0.86 rad and raises the
     quadratic limit cycle's MSE about 5x (docs/lab-log.md). Without ``z_range`` the cap is
     returned either way. The weight is always below pi (Scene's limit on |W|).
+    ``margin_name`` is the name a bad margin is reported under (the caller's argument).
     """
     phi0 = np.asarray(rest_angles, dtype=float).ravel()
     if phi0.size == 0:
@@ -43,12 +44,14 @@ def feedback_weight(rest_angles, z_range=None, margin: float = 0.2,
     if not np.all((phi0 > 0) & (phi0 < TWO_PI)):
         raise ValueError("rest_angles is invalid: must lie in (0, 2 pi)")
     if not np.isfinite(margin) or margin < 0:
-        raise ValueError(f"margin={margin!r} is invalid: must be >= 0 and finite")
+        raise ValueError(f"{margin_name}={margin!r} is invalid: must be >= 0 and finite")
     cap = float(np.min(np.minimum(phi0, TWO_PI - phi0)) - margin)
     cap = min(cap, math.pi - 1e-9)  # Scene's |W| < pi
     if cap <= 0:
-        raise ValueError(f"margin={margin!r} is invalid: a rest angle is within the margin "
-                         "of 0 or 2 pi, no positive weight keeps it in range")
+        raise ValueError(f"{margin_name}={margin!r} is invalid: must be below "
+                         f"{float(np.min(np.minimum(phi0, TWO_PI - phi0))):.4g} rad, the "
+                         "group's least clearance from 0 or 2 pi (no positive weight keeps "
+                         "it in range)")
     if z_range is None:
         return cap
     zmin, zmax = (float(v) for v in z_range)

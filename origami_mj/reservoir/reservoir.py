@@ -240,7 +240,8 @@ class OrigamiReservoir:
             if len(ranges) != n:
                 raise ValueError(f"z_range has {len(ranges)} entries: one per group ({n})")
             w = [min(c * feedback_weight(self.rest_angles[g], r, self.feedback_margin,
-                                         self.feedback_in_range), math.pi - 1e-9)
+                                         self.feedback_in_range,
+                                         margin_name="feedback_margin"), math.pi - 1e-9)
                  for g, r, c in zip(self.feedback_creases, ranges, self.feedback_scale)]
         else:
             w = np.broadcast_to(np.asarray(weights, dtype=float), (n,)).tolist()
