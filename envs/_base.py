@@ -27,15 +27,40 @@ import functools
 import gymnasium as gym
 
 from origami_mj.envs._native import NativeStepping
-from origami_mj.validation import MAX_FRAME, check_count, check_positive, check_real, require
+from origami_mj.validation import (MAX_FRAME, check_count, check_finite_array, check_positive,
+                                   check_real, require)
 
-__all__ = ["OrigamiEnv", "check_max_strain", "check_reset_noise"]
+__all__ = ["FRAME_CAMERA", "MODEL_CAMERA", "OrigamiEnv", "camera_config", "check_max_strain",
+           "check_reset_noise"]
+
+#: the camera settings of the lattice envs' FrameRenderer, and of a plain model's free camera
+FRAME_CAMERA = ("azimuth", "elevation", "zoom", "fill")
+MODEL_CAMERA = ("azimuth", "elevation", "distance", "lookat")
 
 
 def check_max_strain(value) -> float:
     """``max_strain``: a bar's |l/L0 - 1| past which the episode ends as diverged; > 0, or
     ``math.inf`` to disable the bound."""
     return check_positive("max_strain", value, allow_inf=True)
+
+
+def camera_config(defaults: dict, user, allowed: tuple) -> dict:
+    """The env's camera settings: ``defaults`` updated by the user's
+    ``default_camera_config`` (a dict of ``allowed`` keys, each a finite number, or for
+    ``lookat`` three, in degrees and metres), checked at construction."""
+    if user is None:
+        user = {}
+    if not isinstance(user, dict):
+        raise TypeError(f"default_camera_config={user!r} is invalid: must be a dict of "
+                        f"{allowed} (or None)")
+    for key, value in user.items():
+        require(key in allowed, "default_camera_config", user,
+                f"a dict whose keys are among {allowed} (not {key!r})")
+        if key == "lookat":
+            check_finite_array("default_camera_config['lookat']", value, shape=(3,))
+        else:
+            check_real(f"default_camera_config[{key!r}]", value)
+    return {**defaults, **user}
 
 
 def check_reset_noise(value, span: float) -> float:

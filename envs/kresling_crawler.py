@@ -16,7 +16,7 @@ import numpy as np
 
 from origami_mj.envs._crawler import OneActuatorCrawlerEnv
 from origami_mj.robots.kresling_crawler.model import KreslingModuleSpec, build_kresling_module
-from origami_mj.envs._base import check_reset_noise
+from origami_mj.envs._base import MODEL_CAMERA, camera_config, check_reset_noise
 
 
 class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
@@ -162,8 +162,8 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
                     forward_reward_weight=forward_reward_weight,
                     ctrl_cost_weight=ctrl_cost_weight, render_mode=render_mode, width=width,
                     height=height,
-                    camera_config={"azimuth": 120.0, "elevation": -25.0, "distance": 0.35,
-                                   **(default_camera_config or {})},
+                    camera_config=camera_config({"azimuth": 120.0, "elevation": -25.0, "distance": 0.35},
+                                                default_camera_config, MODEL_CAMERA),
                     max_speed=max_speed, max_force=max_force,
                     speed_flag_factor=speed_flag_factor, speed_window=speed_window)
 

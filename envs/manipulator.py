@@ -16,6 +16,7 @@ from gymnasium import spaces
 
 from origami_mj.envs._info_columns import stack
 from origami_mj.simulation.simulator import node_positions_of
+from origami_mj.envs._base import FRAME_CAMERA, camera_config
 from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.robots.manipulator.robot import TRAJECTORIES, OrigamiManipulator
 
@@ -199,8 +200,8 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
                     distance_reward_weight=distance_reward_weight,
                     reset_noise_scale=reset_noise_scale, max_strain=max_strain,
                     render_mode=render_mode, width=width, height=height,
-                    camera_config={"azimuth": 60.0, "elevation": -15.0,
-                                   **(default_camera_config or {})},
+                    camera_config=camera_config({"azimuth": 60.0, "elevation": -15.0},
+                                                default_camera_config, FRAME_CAMERA),
                     max_fold_rate=max_fold_rate)
         self.obs_dim = len(r.sensors) + 6
         # the tip's qpos addresses: three in a row for a free node, read as one slice

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.envs._base import FRAME_CAMERA, camera_config
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 from origami_mj.validation import check_real
@@ -191,8 +192,8 @@ class MiuraCrawlerEnv(GroundRobotEnv):
                     ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
                     max_strain=max_strain, render_mode=render_mode, width=width,
                     height=height,
-                    camera_config={"azimuth": 30.0, "elevation": -30.0,
-                                   **(default_camera_config or {})},
+                    camera_config=camera_config({"azimuth": 30.0, "elevation": -30.0},
+                                                default_camera_config, FRAME_CAMERA),
                     max_fold_rate=max_fold_rate)
         self.target_heading = None
         if target_heading is not None:

@@ -15,7 +15,8 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, to_ctrl
-from origami_mj.envs._base import OrigamiEnv, check_max_strain, check_reset_noise
+from origami_mj.envs._base import (FRAME_CAMERA, OrigamiEnv, camera_config, check_max_strain,
+                                   check_reset_noise)
 from origami_mj.envs._info_columns import InfoColumns, hold_rows
 from origami_mj.envs._native import UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
@@ -163,7 +164,8 @@ class MiuraReservoirEnv(OrigamiEnv):
         require(task in TASKS, "task", task, f"one of {tuple(TASKS)}")
         self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
                           width=width, height=height,
-                          camera_config={**DEFAULT_CAMERA_CONFIG, **(default_camera_config or {})})
+                          camera_config=camera_config(DEFAULT_CAMERA_CONFIG, default_camera_config,
+                                                      FRAME_CAMERA))
         self.max_strain = check_max_strain(max_strain)
         from origami_mj.patterns.miura import miura_ori
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.envs._base import FRAME_CAMERA, camera_config
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
@@ -195,8 +196,8 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
                     ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
                     max_strain=max_strain, render_mode=render_mode, width=width,
                     height=height,
-                    camera_config={"azimuth": 150.0, "elevation": -20.0,
-                                   **(default_camera_config or {})},
+                    camera_config=camera_config({"azimuth": 150.0, "elevation": -20.0},
+                                                default_camera_config, FRAME_CAMERA),
                     max_fold_rate=max_fold_rate, fall_tilt=fall_tilt,
                     fall_forfeits_progress=fall_forfeits_progress)
         self.phase_observation = bool(phase_observation)

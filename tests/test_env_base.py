@@ -93,3 +93,13 @@ def test_rgb_array_frames_have_the_asked_size_and_show_something(env_id):
     assert frame.std() > 1.0  # not a blank frame
     env.close()
     env.close()  # closing twice is harmless
+
+
+@pytest.mark.parametrize("env_id", [CRAWLER, RESERVOIR])
+@pytest.mark.parametrize("config", ["north", {"azimut": 30.0}, {"azimuth": math.nan},
+                                    {"lookat": [0.0, 1.0]}])
+def test_camera_settings_are_checked_at_construction(env_id, config):
+    if env_id == RESERVOIR and isinstance(config, dict) and "lookat" in config:
+        config = {"distance": 1.0}  # not a setting of the lattice envs' camera
+    with pytest.raises((ValueError, TypeError), match="default_camera_config"):
+        gym.make(env_id, **FAST[env_id], default_camera_config=config)
