@@ -19,6 +19,8 @@ import time
 
 import numpy as np
 
+from origami_mj.validation import check_memory, check_positive
+
 from origami_mj.atomic import atomic_write_json, save_figure
 
 from origami_mj.mjcf.builder import build
@@ -34,8 +36,10 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
     ``input_gain`` scales u(t) before the tanh of Eq. 5.12 so the drive reaches the
     weight W_in (u of amplitude 0.2 alone would use a fifth of it).
     """
-    if seconds <= 0:
-        raise ValueError(f"seconds={seconds!r} is invalid: must be > 0")
+    check_positive("seconds", seconds, unit="s")
+    # the recorded run keeps qpos and the sensors of every 0.5 ms step
+    check_memory(f"seconds={seconds:g}: a demo run of {seconds / 5e-4:.3g} steps",
+                 8.0 * (seconds / 5e-4) * 2 * 400)
     os.makedirs(out_dir, exist_ok=True)
     rng = np.random.default_rng(seed)
     pattern = baseline_pattern()

@@ -75,3 +75,20 @@ def test_reports_are_strict_json(capsys):
     assert "NaN" not in text and "Infinity" not in text
     assert json_safe((1.0, math.nan)) == [1.0, None]
     assert json_text({"a": -math.inf}) == '{"a": null}'
+
+
+@pytest.mark.parametrize("argv,name", [
+    (["render", "miura", "--seconds", "1e300", "--out", "x.mp4"], "--seconds"),
+    (["demo", "--seconds", "1e300", "--no-video"], "seconds"),
+    (["record", "origami_mj/KreslingCrawler-v0", "--seconds", "1e300", "--out", "x.mp4"],
+     "seconds"),
+    (["reservoir", "--task", "quadratic", "--train-seconds", "1e-6", "--rows", "3",
+      "--cols", "3"], "train_seconds"),
+    (["crawl", "compliant", "--period", "1e-3"], "cycle_period"),
+])
+def test_runs_too_long_or_too_short_are_refused_before_they_start(argv, name, capsys, tmp_path,
+                                                                  monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert _exit_code(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and name in err

@@ -17,6 +17,7 @@ import numpy as np
 
 from origami_mj.atomic import prepare_output
 from origami_mj.json_safe import json_text
+from origami_mj.validation import check_memory
 
 from .common import MAX_FRAME, add_json, count, nonnegative, positive, report, with_gl_fallback
 from .patterns import add_miura_args, default_scene, miura_from_args
@@ -105,6 +106,8 @@ def _render(args) -> int:
     built: BuiltModel = build(pattern, scene)
     sim = LatticeSimulation(built)
     dt = scene.timestep
+    check_memory(f"--seconds {args.seconds:g}: a run of {args.seconds / dt:.3g} steps",
+                 8.0 * (args.seconds / dt) * (2 * built.model.nq + built.model.nsensordata))
     nstep = int(round(args.seconds / dt))
     if nstep < 1 or args.seconds * args.fps < 1:
         raise ValueError(f"--seconds {args.seconds:g} is invalid: must give at least one "

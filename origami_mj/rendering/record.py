@@ -42,6 +42,10 @@ from .video import RenderError, mp4_writer
 POLICIES = ("random", "zero", "mid", "teacher")
 
 
+#: the most env steps one recording takes (at 25 frames/s and one frame a step, 11 hours)
+MAX_RECORD_STEPS = 1_000_000
+
+
 def _env_dt(env) -> float | None:
     u = env.unwrapped
     for name in ("dt", "sample_period"):
@@ -123,8 +127,9 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
     prepare_output(path)  # before the env is made and run
     if steps is not None and seconds is not None:
         raise ValueError("give steps or seconds, not both")
-    if steps is not None and (int(steps) != steps or steps < 1):
-        raise ValueError(f"steps={steps!r} is invalid: must be an integer >= 1")
+    if steps is not None and (int(steps) != steps or not 1 <= steps <= MAX_RECORD_STEPS):
+        raise ValueError(f"steps={steps!r} is invalid: must be an integer in "
+                         f"[1, {MAX_RECORD_STEPS:g}]")
     if seconds is not None and not (np.isfinite(seconds) and seconds > 0):
         raise ValueError(f"seconds={seconds!r} is invalid: must be > 0 and finite")
     if fps is not None and not (np.isfinite(fps) and fps > 0):
@@ -145,6 +150,10 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
         if seconds is not None:
             if dt is None:
                 raise ValueError("seconds= needs an env with a dt or sample_period; give steps")
+            if seconds / dt > MAX_RECORD_STEPS:
+                raise ValueError(f"seconds={seconds!r} is invalid: {seconds / dt:.3g} env steps "
+                                 f"of {dt:g} s, more than the {MAX_RECORD_STEPS:g} a recording "
+                                 "may take (a video of days)")
             steps = max(1, int(math.ceil(seconds / dt - 1e-9)))
         target_fps = float(fps or env.metadata.get("render_fps") or 30.0)
         if dt is not None:

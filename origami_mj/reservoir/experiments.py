@@ -22,6 +22,7 @@ import time
 import numpy as np
 
 from origami_mj.simulation.simulator import DivergenceError
+from origami_mj.validation import check_real
 
 from .readout import combined_mse, mse
 from .reservoir import OrigamiReservoir, run_steps
@@ -48,6 +49,8 @@ def run_emulation(pattern=None, seconds: float = 100.0, seed: int = 0,
     pattern = baseline_pattern() if pattern is None else pattern
     res = OrigamiReservoir(pattern, seed=seed, material=material, input_gain=input_gain,
                            **reservoir_kwargs)
+    # half the run is washout and 45 % fitting (the text's split): at least 40 samples
+    check_real("seconds", seconds, 40 * res.sample_period, unit="s (40 samples at least)")
     t = sample_times(seconds, res.sample_period)
     u, Z = emulation_targets(t)
     washout = 0.5 * seconds if washout is None else washout
@@ -72,6 +75,14 @@ def run_emulation(pattern=None, seconds: float = 100.0, seed: int = 0,
             "simulation_wall_seconds": sim_s, "wall_seconds": time.perf_counter() - t0,
             "_series": {"time": t, "u": u, "targets": Z, "outputs": outputs,
                         "test": tr.test}}
+
+
+def check_training_time(train_seconds, washout, sample_period) -> float:
+    """``train_seconds`` (s): finite and long enough for the ``washout`` (s) and at least
+    ten samples of ``sample_period`` (s) to fit the readout on, or a ValueError naming it."""
+    check_real("washout", washout, 0.0, unit="s")
+    return check_real("train_seconds", train_seconds, washout + 10 * sample_period,
+                      unit="s (the washout and ten samples to fit)")
 
 
 def run_pattern(*args, **kwargs) -> dict:
@@ -110,6 +121,7 @@ def run_pattern_steps(name: str = "vanderpol", pattern=None, seed: int = 0,
     res = OrigamiReservoir(pattern, n_feedback=2, seed=seed, input_fraction=0.0,
                            material=material, timestep=timestep, **reservoir_kwargs)
     dt = res.sample_period
+    check_training_time(train_seconds, washout, dt)
     t = sample_times(train_seconds, dt)
     z = pattern_target(name, t)
     states = yield from res.teacher_forcing(z)
@@ -249,6 +261,7 @@ def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500
                            input_weight=input_weight, material=material, timestep=timestep,
                            **reservoir_kwargs)
     dt = res.sample_period
+    check_training_time(train_seconds, washout, dt)
     t = sample_times(train_seconds, dt)
     z = quadratic_limit_cycle(t, epsilon=eps)
 

@@ -78,7 +78,8 @@ from origami_mj.robots.compliant_crawler.model import (
 from origami_mj.patterns.pattern import require
 from origami_mj.validation import check_count, check_length, check_positive, check_real
 
-from origami_mj.robots.kresling_crawler.robot import CrawlerRecord, gait_analysis, rollout_command
+from origami_mj.robots.kresling_crawler.robot import (MIN_STEPS_PER_CYCLE, CrawlerRecord, gait_analysis,
+                                                    rollout_command)
 from origami_mj.robots.slip import holding_anchor, switch_slips
 
 __all__ = [
@@ -268,6 +269,11 @@ class CompliantCrawler:
             spec = dataclasses.replace(spec, **ACCURACY_PRESETS[preset])
         self.preset, self.direction = preset, direction
         self.spec = spec
+        # a cycle must be resolved by the integrator (as the Kresling crawler's)
+        shortest = MIN_STEPS_PER_CYCLE * spec.timestep
+        check_real("cycle_period", cycle_period, shortest, unit=(
+            f"s: at least {MIN_STEPS_PER_CYCLE} timesteps of {spec.timestep:g} s, so that "
+            "the triangle wave is resolved"))
         self.min_length, self.max_length = float(min_length), float(max_length)
         self.cycle_period = float(cycle_period)
         self.model, self.xml = build_compliant_module(spec)
