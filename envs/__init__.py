@@ -15,6 +15,7 @@ worlds on C threads (:class:`origami_mj.envs._vector.NativeVectorEnv`), and
 | ``origami_mj/MiuraCrawler-v0`` | the reservoir Miura crawler on the ground (5.6.1), feedback signals as actions |
 | ``origami_mj/OrigamiQuadruped-v0`` | the arc-Miura quadruped on the ground (5.6.2), the legs' feedback signals as actions (8 by default, 4 with ``design='text'``) |
 | ``origami_mj/OrigamiManipulator-v0`` | the hanging Miura-strip manipulator (Section 5.6): reach a point or track a path with its tip |
+| ``origami_mj/OrigamiSheet-v0`` | any crease pattern (a FOLD file, a FOLD document or a ``CreasePattern``), its crease groups as actions: fold it to its target state, or crawl on the ground |
 """
 
 from gymnasium.envs.registration import register, registry
@@ -30,6 +31,7 @@ _ENVS = {
     "origami_mj/MiuraCrawler-v0": "origami_mj.envs.miura_crawler:MiuraCrawlerEnv",
     "origami_mj/OrigamiQuadruped-v0": "origami_mj.envs.quadruped:OrigamiQuadrupedEnv",
     "origami_mj/OrigamiManipulator-v0": "origami_mj.envs.manipulator:OrigamiManipulatorEnv",
+    "origami_mj/OrigamiSheet-v0": "origami_mj.envs.origami_sheet:OrigamiSheetEnv",
 }
 
 for _id, _entry in _ENVS.items():

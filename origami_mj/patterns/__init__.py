@@ -7,6 +7,7 @@ from .kresling import (TABLE_3_1_SEGMENTS, kresling_folding, kresling_geometry,
 from .arc_miura import arc_miura, arc_miura_cell, arc_miura_flat_nodes, arc_miura_fold
 from .fold_import import from_fold
 from .fold_export import to_fold
+from .pattern_source import as_pattern
 from .square_twist import square_twist_fold
 
 __all__ = ["FACET", "FOLD", "CreasePattern", "build_topology", "appendix_fixed_axes",
@@ -14,4 +15,4 @@ __all__ = ["FACET", "FOLD", "CreasePattern", "build_topology", "appendix_fixed_a
            "TABLE_3_1_SEGMENTS", "kresling_folding", "kresling_geometry",
            "kresling_segment", "kresling_stack",
            "arc_miura", "arc_miura_cell", "arc_miura_flat_nodes", "arc_miura_fold",
-           "from_fold", "to_fold", "square_twist_fold"]
+           "from_fold", "to_fold", "square_twist_fold", "as_pattern"]

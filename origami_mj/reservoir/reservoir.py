@@ -25,13 +25,13 @@ its own outputs (tested to 1e-12 rad).
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 
 from origami_mj.mjcf.builder import build, lattice_parameters
 from origami_mj.mjcf.presets import apply_preset, input_sampling
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
-from origami_mj.patterns.miura import appendix_fixed_axes
 from origami_mj.simulation.closed_loop import SampleLoop
 from origami_mj.simulation.settle import rest_pattern, settle
 from origami_mj.simulation.simulator import (
@@ -40,6 +40,7 @@ from origami_mj.simulation.simulator import (
     controls_from_function,
 )
 from origami_mj.patterns.pattern import CreasePattern
+from origami_mj.patterns.pattern_source import as_pattern
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_indices, check_memory, check_positive,
                                    check_real)
@@ -49,7 +50,7 @@ from origami_mj.simulation.rollouts import run_steps
 from .feedback import check_stiffness_range, feedback_weight
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
 from .results import ClosedLoopResult, TrainResult
-from .sheet import baseline_pattern
+from .sheet import baseline_pattern, sheet_fixed_axes
 
 __all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight",
            "run_steps"]
@@ -61,7 +62,10 @@ class OrigamiReservoir:
     """A settled origami sheet with input, feedback and sensor creases.
 
     Args:
-        pattern: the crease pattern (default: the 9x9 Table 5.1 sheet).
+        pattern: the crease pattern (default: the 9x9 Table 5.1 sheet): a
+            :class:`~origami_mj.patterns.pattern.CreasePattern`, or a FOLD document (a
+            dict) or ``.fold`` path read by :func:`~origami_mj.patterns.from_fold`; every
+            fold crease (M, V, F, U) is a candidate input, feedback and sensor crease.
         n_feedback: number of fed-back outputs = feedback crease groups (0 for emulation).
         seed: seeds the random choice of creases (and the default readout noise).
         input_creases: hinge indices; default: a random ``input_fraction`` of the folds.
@@ -96,7 +100,9 @@ class OrigamiReservoir:
         crease_k_range: None (uniform k_b, above) or (lo, hi) in appendix units: every
             fold crease's k_b drawn from U[lo, hi] with the seed, as C.1's code does with
             (0.005, 0.5) (Table 5.4's "K_f" variation). 'appendix' material only.
-        fixed_axes: boundary conditions (default: Appendix C.1's).
+        fixed_axes: boundary conditions (default:
+            :func:`~origami_mj.reservoir.sheet.sheet_fixed_axes`: Appendix C.1's for a
+            Miura sheet with its edge node sets, else the centre facet held).
         **scene_kwargs: other :class:`~origami_mj.mjcf.scene.Scene` fields (material).
     """
 
@@ -109,10 +115,12 @@ class OrigamiReservoir:
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
                  crease_k_range=None, fixed_axes=None, **scene_kwargs):
-        if pattern is not None and not isinstance(pattern, CreasePattern):
+        if pattern is not None and not isinstance(pattern, (CreasePattern, dict, str,
+                                                            os.PathLike)):
             raise TypeError(f"pattern={type(pattern).__name__} is invalid: must be a "
-                            "CreasePattern (or None for the Table 5.1 sheet)")
-        self.pattern0 = baseline_pattern() if pattern is None else pattern
+                            "CreasePattern, a FOLD document or .fold path (or None for "
+                            "the Table 5.1 sheet)")
+        self.pattern0 = baseline_pattern() if pattern is None else as_pattern(pattern)
         self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
         folds = np.asarray(self.pattern0.groups["fold"])
@@ -180,7 +188,7 @@ class OrigamiReservoir:
             actuation.append(ActuatedCreases(f"feedback{g}", hinges, 0.5))  # placeholder
         self._input_channel = 0 if len(self.input_creases) else None
         self._fb_channels = np.arange(len(groups)) + (1 if len(self.input_creases) else 0)
-        fixed = appendix_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
+        fixed = sheet_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
         k_range = None if crease_k_range is None else check_stiffness_range(crease_k_range)
         if material == "table":
             kwargs = {"gravity": EARTH_GRAVITY}

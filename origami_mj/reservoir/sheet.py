@@ -17,6 +17,28 @@ from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.patterns.miura import appendix_fixed_axes, miura_ori
 
 
+def held_facet_axes(pattern) -> dict[str, np.ndarray]:
+    """Fixed axes that hold the three nodes of the facet nearest the sheet's centroid in
+    x, y and z: the six rigid-body motions removed, nothing else constrained (a triangle
+    is rigid, so any fold of the sheet stays free), as the quasi-static folding holds a
+    sheet (:func:`~origami_mj.mechanics.bar_hinge_newton.held_nodes`)."""
+    from origami_mj.mechanics.bar_hinge_newton import held_nodes
+
+    nodes = np.asarray(held_nodes(pattern.nodes, pattern.faces), dtype=int)
+    return {"x": nodes, "y": nodes, "z": nodes}
+
+
+def sheet_fixed_axes(pattern) -> dict[str, np.ndarray]:
+    """The reservoir's boundary conditions for any sheet: Appendix C.1's
+    (:func:`~origami_mj.patterns.miura.appendix_fixed_axes`) where the pattern names a
+    ``left_edge`` and a ``right_edge`` node set (a Miura sheet, generated or read back
+    from its FOLD file), else :func:`held_facet_axes` (an imported pattern)."""
+    sets = pattern.node_sets
+    if len(sets.get("left_edge", ())) and len(sets.get("right_edge", ())):
+        return appendix_fixed_axes(pattern)
+    return held_facet_axes(pattern)
+
+
 def baseline_pattern(n: int = 9, m: int = 9):
     """The Table 5.1 Miura sheet (SI units)."""
     return miura_ori(n, m, a=0.016, b=0.010, sector_angle=math.radians(50.0),

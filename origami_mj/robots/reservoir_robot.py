@@ -65,21 +65,23 @@ rad; 'balanced' (the default) 14x, 0.3 %, 6.6e-3 rad; 'reference' ~4x."""
 
 @dataclass
 class FeedbackChannel:
-    """One fed-back signal and the creases it drives (``signs`` +1/-1 per crease)."""
+    """One fed-back signal and the creases it drives (``signs``: a factor on the channel's
+    weight W per crease, in [-1, 1]: +1/-1 drive a crease in phase / in antiphase, a
+    fraction drives it with that part of W, e.g. in proportion to its target fold)."""
 
     name: str
     hinges: np.ndarray
     signs: np.ndarray | None = None
 
     def sign_array(self) -> np.ndarray:
-        """The +1/-1 sign of each crease of the channel (all +1 without ``signs``); raises
-        ``ValueError`` unless there is one +1 or -1 per crease."""
+        """The factor in [-1, 1] of each crease of the channel (all +1 without
+        ``signs``); raises ``ValueError`` unless there is one such number per crease."""
         if self.signs is None:
             return np.ones(len(self.hinges))
         s = np.asarray(self.signs, dtype=float)
-        if s.shape != (len(self.hinges),) or not np.all(np.isin(s, (-1.0, 1.0))):
+        if s.shape != (len(self.hinges),) or not np.all(np.abs(s) <= 1.0):
             raise ValueError(f"channel {self.name!r} signs={self.signs!r} is invalid: "
-                             "one +1 or -1 per crease")
+                             "one number in [-1, 1] per crease")
         return s
 
 
