@@ -68,5 +68,5 @@ def test_the_table_parser_reads_both_row_forms_and_skips_headers():
     assert table_names(text) == {"name", "a_b", "c"}
 
 
-def test_the_six_envs_are_checked():
-    assert len(ENV_IDS) == 6, ENV_IDS
+def test_the_seven_envs_are_checked():
+    assert len(ENV_IDS) == 7, ENV_IDS

@@ -16,6 +16,7 @@ SHORT = {
     "origami_mj/MiuraCrawler-v0": dict(episode_seconds=0.2),
     "origami_mj/OrigamiQuadruped-v0": dict(episode_seconds=0.2),
     "origami_mj/OrigamiManipulator-v0": dict(episode_seconds=0.2),
+    "origami_mj/OrigamiSheet-v0": dict(episode_seconds=0.2),
 }
 
 
@@ -79,7 +80,8 @@ def _trip_early(env):
 @pytest.mark.parametrize("mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP])
 @pytest.mark.parametrize("env_id", ["origami_mj/MiuraReservoir-v0",
                                     "origami_mj/OrigamiManipulator-v0",
-                                    "origami_mj/MiuraCrawler-v0"])
+                                    "origami_mj/MiuraCrawler-v0",
+                                    "origami_mj/OrigamiSheet-v0"])
 def test_one_world_diverges_while_the_others_go_on_in_both_autoreset_modes(env_id, mode):
     """World 1 diverges at its first step (and again after each reset); worlds 0 and 2
     run on across their own truncation: every world equals its single env, the

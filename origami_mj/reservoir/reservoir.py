@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 
 import numpy as np
 
@@ -123,7 +124,14 @@ class OrigamiReservoir:
         self.pattern0 = baseline_pattern() if pattern is None else as_pattern(pattern)
         self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
-        folds = np.asarray(self.pattern0.groups["fold"])
+        folds = np.asarray(self.pattern0.groups.get("fold", self.pattern0.fold_creases))
+        if folds.size and np.all(np.abs(self.pattern0.fold_angles()[folds] - math.pi) < 1e-6):
+            # at the flat state every crease can fold either way: the feedback creases fold
+            # flat through each other instead of moving the sheet about a folded state
+            warnings.warn("pattern is flat (every fold crease at pi): a flat sheet is not a "
+                          "working reservoir; fold it first, e.g. origami_mj.simulation."
+                          "rest_pattern(p, "
+                          "origami_mj.fold(p, 50)['positions'])", stacklevel=2)
         self.n_feedback = check_count("n_feedback", n_feedback)
         nh = self.pattern0.n_hinges
         for name, frac in (("input_fraction", input_fraction),
