@@ -25,6 +25,9 @@ def as_pattern(source, *, name: str = "pattern", frame=None, scale=None) -> Crea
             raise ValueError(f"frame={frame!r}, scale={scale!r} are invalid with a "
                              f"CreasePattern {name}: they apply to FOLD files only (None)")
         return source
+    if isinstance(source, (str, os.PathLike)) and not os.path.isfile(source):
+        raise ValueError(f"{name}={os.fspath(source)!r} is invalid: no such file; must be a "
+                         "CreasePattern, a FOLD document (dict) or a path to a .fold file")
     if isinstance(source, (dict, str, os.PathLike)):
         return from_fold(source, frame=frame, scale=scale)
     raise ValueError(f"{name}={type(source).__name__} is invalid: must be a CreasePattern, "

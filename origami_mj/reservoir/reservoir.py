@@ -116,11 +116,12 @@ class OrigamiReservoir:
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
                  crease_k_range=None, fixed_axes=None, **scene_kwargs):
-        if pattern is not None and not isinstance(pattern, (CreasePattern, dict, str,
-                                                            os.PathLike)):
+        path = isinstance(pattern, (str, os.PathLike))
+        if pattern is not None and not (isinstance(pattern, (CreasePattern, dict)) or
+                                        (path and os.path.isfile(pattern))):
             raise TypeError(f"pattern={type(pattern).__name__} is invalid: must be a "
-                            "CreasePattern, a FOLD document or .fold path (or None for "
-                            "the Table 5.1 sheet)")
+                            "CreasePattern, a FOLD document or the path of a .fold file "
+                            "(or None for the Table 5.1 sheet)")
         self.pattern0 = baseline_pattern() if pattern is None else as_pattern(pattern)
         self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
