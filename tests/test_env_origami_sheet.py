@@ -218,3 +218,19 @@ def test_a_positional_argument_is_refused():
 
     with pytest.raises(ValueError, match="keyword"):
         OrigamiSheetEnv(miura_document())
+
+
+@pytest.mark.parametrize("task", ["fold", "crawl"])
+def test_render_headless(task):
+    from helpers import gl_available
+
+    if not gl_available():
+        pytest.skip("no OpenGL context here")
+    env = gym.make(ID, pattern=miura_document(), task=task, render_mode="rgb_array",
+                   width=96, height=64)
+    env.reset(seed=0)
+    env.step(env.unwrapped.target_action())
+    frame = env.render()
+    assert frame.shape == (64, 96, 3) and frame.dtype == np.uint8
+    assert frame.std() > 1.0  # not a blank frame
+    env.close()
