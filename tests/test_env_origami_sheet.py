@@ -9,6 +9,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
+from helpers import needs_gl
 from stable_baselines3.common import env_checker as sb3_checker
 
 import origami_mj.envs  # noqa: F401
@@ -220,12 +221,9 @@ def test_a_positional_argument_is_refused():
         OrigamiSheetEnv(miura_document())
 
 
+@needs_gl
 @pytest.mark.parametrize("task", ["fold", "crawl"])
 def test_render_headless(task):
-    from helpers import gl_available
-
-    if not gl_available():
-        pytest.skip("no OpenGL context here")
     env = gym.make(ID, pattern=miura_document(), task=task, render_mode="rgb_array",
                    width=96, height=64)
     env.reset(seed=0)
