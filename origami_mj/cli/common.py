@@ -41,6 +41,11 @@ def finite(text: str) -> float:
     return _number(text, lambda v: True, "a finite number")
 
 
+def percent(text: str) -> float:
+    """argparse type: a number in [0, 100]."""
+    return _number(text, lambda v: 0.0 <= v <= 100.0, "a number in [0, 100]")
+
+
 def _number(text, ok, valid):
     try:
         v = float(text)

@@ -13,28 +13,16 @@ solver did not converge (its report says ``"converged": false``). Lengths in met
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 import warnings
 
 from origami_mj.atomic import atomic_write_json, prepare_output
 
-from .common import add_json, count, positive
+from .common import add_json, count, percent, positive
 from .common import report as print_report
 
 #: the generators ``export fold`` writes, with their default parameters
 GENERATORS = ("miura", "kresling", "arc-miura", "quadruped", "crawler", "square-twist")
-
-
-def _percent(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be a number in "
-                                         "[0, 100]") from None
-    if not (math.isfinite(v) and 0.0 <= v <= 100.0):
-        raise argparse.ArgumentTypeError(f"{text!r} is invalid: must be a number in [0, 100]")
-    return v
 
 
 def _frame_args(p: argparse.ArgumentParser) -> None:
@@ -56,7 +44,7 @@ def register(sub) -> None:
                                     "of its fold angles; report strain, angle error and the "
                                     "facets' share of the energy.")
     _frame_args(pf)
-    pf.add_argument("--percent", type=_percent, default=100.0,
+    pf.add_argument("--percent", type=percent, default=100.0,
                     help="percent of the target fold angles, in [0, 100]")
     pf.add_argument("--out", help="write the folded state as FOLD (the input's order)")
     pf.add_argument("--video", help="an .mp4/.gif of the fold (or a .png still of the "

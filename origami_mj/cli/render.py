@@ -1,6 +1,7 @@
 """``origami-mj render``, ``gallery`` and ``record``: pictures and videos, headless.
 
     origami-mj render miura --seconds 2 --out out/miura.mp4
+    origami-mj render sheet.fold --percent 80 --seconds 6 --out out/sheet.mp4
     origami-mj render --xml assets/miura_9x9.xml --seconds 1 --out out/file.mp4
     origami-mj gallery --out docs [--only NAME] [--small]
     origami-mj record origami_mj/KreslingCrawler-v0 --policy random --out out/record.mp4
@@ -18,19 +19,38 @@ import numpy as np
 from origami_mj.atomic import prepare_output
 from origami_mj.json_safe import json_text
 
-from .common import MAX_FRAME, add_json, count, nonnegative, positive, report, with_gl_fallback
+from .common import (MAX_FRAME, add_json, count, nonnegative, percent, positive, report,
+                     with_gl_fallback)
 from .patterns import add_miura_args, default_scene, miura_from_args
 from .view import add_view_args, view_kwargs
 
 
 def register(sub) -> None:
     """Add ``render``, ``gallery`` and ``record`` to ``sub``."""
-    pr = sub.add_parser("render", help="simulate and render to mp4 (headless)")
-    pr.add_argument("kind", nargs="?", choices=["miura"], default="miura")
+    pr = sub.add_parser(
+        "render", help="simulate and render to mp4 (headless)",
+        description="Simulate a sheet and render it. 'miura': the Table 5.1 Miura sheet "
+                    "(its Appendix C.1 supports, no gravity) with its input creases driven "
+                    "by u = 2 sin(2 pi f t). FILE.fold: the imported crease pattern held by "
+                    "its centre facet without gravity, every crease group (mountain, "
+                    "valley, flat, unassigned) folding it toward --percent of the file's "
+                    "fold angles and back at --freq (default: once over --seconds), "
+                    "with the rest-angle weights of OrigamiSheet-v0 (Table 5.1's material "
+                    "in SI, whose sheet follows its commands closely; no rate limit).")
+    pr.add_argument("kind", nargs="?", default="miura", metavar="miura|FILE.fold",
+                    help="'miura' (default) or a FOLD file")
     add_miura_args(pr)
+    pr.add_argument("--frame", type=count(0), help="FILE.fold: the frame to read (default: "
+                    "the creasePattern frame, else 0)")
+    pr.add_argument("--scale", type=positive, help="FILE.fold: metres per file unit "
+                    "(default: the file's frame_unit)")
+    pr.add_argument("--percent", type=percent, default=100.0,
+                    help="FILE.fold: percent of the file's fold angles folded to, in [0, 100]")
     pr.add_argument("--xml", help="render this MJCF file instead of a generated pattern")
     pr.add_argument("--seconds", type=positive, default=2.0, help="simulated s, > 0")
-    pr.add_argument("--freq", type=nonnegative, default=2.0, help="input frequency, Hz")
+    pr.add_argument("--freq", type=nonnegative, default=None,
+                    help="input frequency, Hz (miura: default 2; FILE.fold: default "
+                         "1 / --seconds, one fold and back)")
     pr.add_argument("--fps", type=positive, default=30.0, help="frames per s, > 0")
     pr.add_argument("--seed", type=count(0), default=0)
     pr.add_argument("--out", default="out/render.mp4", help=".mp4, .gif (a loop) or .png "
@@ -100,6 +120,8 @@ def _render(args) -> int:
                           elevation=view.get("elevation", -35.0))
         print(args.out)
         return 0
+    if args.kind != "miura":
+        return _render_fold(args, view)
     pattern = miura_from_args(args)
     scene = default_scene(pattern, args.seed)
     built: BuiltModel = build(pattern, scene)
@@ -110,7 +132,7 @@ def _render(args) -> int:
         raise ValueError(f"--seconds {args.seconds:g} is invalid: must give at least one "
                          f"frame at --fps {args.fps:g} and one {dt:g} s step")
     t = np.arange(nstep) * dt
-    u = 2.0 * np.sin(2 * np.pi * args.freq * t)
+    u = 2.0 * np.sin(2 * np.pi * (2.0 if args.freq is None else args.freq) * t)
     rec = sim.run(u[:, None], record_qpos=True)
     stride = max(1, int(round(1.0 / (args.fps * dt))))
     idx = np.arange(0, len(t), stride)
@@ -127,6 +149,44 @@ def _render(args) -> int:
         write_video(args.out, built, rec.qpos[idx], fps=1.0 / (stride * dt),
                     width=args.width, height=args.height, ctrl_frames=u[idx, None],
                     overlay=overlay, **view)
+    print(args.out)
+    return 0
+
+
+def _render_fold(args, view) -> int:
+    """``render FILE.fold``: the imported sheet folding toward its target and back."""
+    from origami_mj.patterns import from_fold
+    from origami_mj.rendering.video import render_still, write_video
+    from origami_mj.robots.sheet import SheetRobot
+
+    if not args.kind.lower().endswith(".fold"):
+        raise ValueError(f"kind={args.kind!r} is invalid: must be 'miura' or a .fold file")
+    if not os.path.isfile(args.kind):
+        raise FileNotFoundError(2, "no such FOLD file", args.kind)
+    pattern = from_fold(args.kind, frame=args.frame, scale=args.scale)
+    freq = 1.0 / args.seconds if args.freq is None else args.freq
+    # Table 5.1's material (fast modes: the sheet follows its rest angles, where the
+    # appendix material takes seconds to fold) at a 0.2 ms Euler step (0.4 ms, the
+    # reservoir's, diverges on a flat 9 x 9 Miura folding)
+    robot = SheetRobot(pattern, target_percent=args.percent, ground=False,
+                       frequency=max(freq, 1e-9), material="table", timestep=2e-4,
+                       crease_k_range=None)
+    n = int(round(args.seconds / robot.sample_period))
+    if n < 1 or args.seconds * args.fps < 1:
+        raise ValueError(f"--seconds {args.seconds:g} is invalid: must give at least one "
+                         f"frame at --fps {args.fps:g} and one {robot.sample_period:g} s "
+                         "sample")
+    t = np.arange(n) * robot.sample_period
+    z = robot.targets(t) if freq > 0 else np.tile(robot.fold_action(), (n, 1))
+    stride = max(1, int(round(1.0 / (args.fps * robot.sample_period))))
+    run = robot.run(n, targets=z, record_every=stride)
+    ctrl = z[::stride][:len(run.qpos)]
+    if args.out.lower().endswith(".png"):  # a still of the last frame
+        render_still(args.out, robot.built, run.qpos[-1], args.width, args.height,
+                     ctrl=ctrl[-1], **view)
+    else:
+        write_video(args.out, robot.built, run.qpos, fps=1.0 / (stride * robot.sample_period),
+                    width=args.width, height=args.height, ctrl_frames=ctrl, **view)
     print(args.out)
     return 0
 
