@@ -51,6 +51,12 @@ class OrigamiSheetEnv(GroundRobotEnv):
       centre of mass along ``travel_axis``. ``teacher_action()`` is the robot's teacher
       signal (every group folding to the command and back at ``frequency``).
 
+    The material is ReservoirRobot's (``material='appendix'``: Appendix C.1/C.2's numbers
+    in SI, the ground robots' material, 2 ms steps), whose folding modes are slow: a flat
+    9 x 9 Miura under its target action is within about 0.1 rad of its command after
+    some 10 s. ``material='table', timestep=2e-4`` (Table 5.1 in SI, stiffer and
+    faster) follows the command within 0.1 rad in 0.2 s, at about 7x the cost per step.
+
     ## Action Space
     ``Box(-action_limit, action_limit, (n_groups,), float64)``.
 
@@ -72,7 +78,7 @@ class OrigamiSheetEnv(GroundRobotEnv):
     period): a rest angle moves at most ``max_fold_rate`` rad/s toward its command, and
     the crease moment is bounded because abs(W f_i tanh(z)) <= W < pi. The default
     rate is twice the peak rest-angle rate of the robot's teacher signal
-    (``env.gait_fold_rate`` = pi ``frequency`` D): an actuator that folds the sheet to
+    (``env.gait_fold_rate`` = pi ``frequency`` D where the command is reachable): an actuator that folds the sheet to
     its command and back at 0.5 Hz (the Miura crawler's gait frequency) with a 2x
     margin, so the full command is reached in about 1 / (2 pi ``frequency``) s. NaN, a
     non-numeric value or a wrong shape raise ``ValueError``; +-inf and values outside
