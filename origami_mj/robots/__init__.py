@@ -10,6 +10,7 @@ robot class, its constants and its design-task encoding.
 | :mod:`.miura_crawler` | ``MiuraCrawler`` | reservoir-driven Miura crawler on the ground | 5.6.1 |
 | :mod:`.quadruped` | ``OrigamiQuadruped`` | reservoir-driven arc-Miura quadruped on the ground | 5.6.2 |
 | :mod:`.manipulator` | ``OrigamiManipulator`` | reservoir-driven hanging Miura-strip manipulator | 5.6 |
+| :mod:`.sheet` | ``SheetRobot`` | any crease pattern (a FOLD file's), its crease groups folding it toward its target | - |
 
 What they share sits beside them: :mod:`.reservoir_robot` (a crease pattern on the ground
 driven by its own readout), :mod:`.slip` (anchor slip at each switch), :mod:`.windows`
