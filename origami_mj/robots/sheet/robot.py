@@ -103,6 +103,7 @@ class SheetRobot(ReservoirRobot):
             in [weight_margin, 2 pi - weight_margin] (ReservoirRobot's in-range cap).
         frequency: of the teacher signal, Hz (> 0).
         ground: on the ground (True) or held in space without gravity (False).
+        weight_margin: rad, the margin of the default ``fold_weight`` (ReservoirRobot's).
         **robot_kwargs: ReservoirRobot's other arguments (material, seed, friction,
             timestep, ...; not those in ``OWN_ARGUMENTS``).
     """
