@@ -232,3 +232,43 @@ def test_render_headless(task):
     assert frame.shape == (64, 96, 3) and frame.dtype == np.uint8
     assert frame.std() > 1.0  # not a blank frame
     env.close()
+
+
+def test_the_fold_action_puts_every_rest_angle_on_its_command():
+    from origami_mj.robots.sheet import SheetRobot
+
+    robot = SheetRobot(from_fold(miura_document()), ground=False, target_percent=70.0)
+    z = robot.fold_action()
+    for ch, zc in zip(robot.channels, z):
+        f = ch.sign_array()
+        assert np.all(np.abs(f) <= 1.0)
+        rest = robot.rest_angles[ch.hinges] + robot.feedback_weights[0] * f * np.tanh(zc)
+        np.testing.assert_allclose(rest, robot.command[ch.hinges], atol=1e-12)
+    # the largest commanded fold takes the whole weight W
+    assert max(np.abs(ch.sign_array()).max() for ch in robot.channels) == pytest.approx(1.0)
+
+
+def test_a_generated_pattern_gets_its_groups_from_its_assignments():
+    pattern = miura_ori(3, 3)  # no FOLD groups: mountain and valley from mv
+    env = gym.make(ID, pattern=pattern).unwrapped
+    assert env.robot.group_names == ["mountain", "valley"]
+    mv = pattern.mv[env.robot.channels[0].hinges]
+    assert np.all(mv > 0) and np.all(pattern.mv[env.robot.channels[1].hinges] < 0)
+    # its reference state is its target: it starts there, and no push keeps it there
+    info = run(env, np.zeros(2), 5)[-1]
+    assert info["crease_error_rms"] < 1e-9
+
+
+def test_same_seed_same_rollout_with_reset_noise():
+    def rollout(seed):
+        env = gym.make(ID, pattern=miura_document(), task="crawl", reset_noise_scale=1e-4)
+        obs, _ = env.reset(seed=seed)
+        env.action_space.seed(seed)
+        out = [obs]
+        for _ in range(5):
+            obs, r, *_ = env.step(env.action_space.sample())
+            out.append(np.r_[obs, r])
+        return np.concatenate(out)
+
+    assert np.array_equal(rollout(3), rollout(3))
+    assert not np.array_equal(rollout(3), rollout(4))
