@@ -35,6 +35,7 @@ SMALL = {
     "origami_mj/MiuraCrawler-v0": {},
     "origami_mj/OrigamiManipulator-v0": {},
     "origami_mj/OrigamiQuadruped-v0": {},
+    "origami_mj/OrigamiSheet-v0": {},
 }
 
 edgy = st.one_of(

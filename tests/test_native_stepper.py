@@ -48,7 +48,6 @@ def test_plugin_rebinds_models_with_the_same_config_but_not_their_masses():
     from mujoco import rollout
 
     from origami_mj.mjcf import build
-    from origami_mj.simulation import LatticeSimulation
 
     from helpers import driven_scene, sheet
 

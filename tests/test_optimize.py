@@ -17,7 +17,7 @@ import pytest
 
 from origami_mj.cli import main
 from origami_mj.optimize import load_evaluations, optimize
-from origami_mj.optimize.encoding import GENES, base_vector, decode
+from origami_mj.optimize.encoding import base_vector, decode
 
 RUN = dict(task="quadratic", smoke=True, popsize=2, seed=3, progress=False)
 

@@ -181,8 +181,6 @@ def _quat_x(angle: float) -> str:
 def kresling_module_xml(spec: KreslingModuleSpec) -> str:
     """MJCF of the module (with pipe, anchors and actuator when ``pipe_radius`` is set)."""
     n_seg = spec.n_segments
-    L = spec.lengths()
-    tw = spec.twists()
     crawler = spec.pipe_radius is not None
     g_vec = spec.gravity if spec.gravity is not None else (0.0, 0.0, 0.0)
     lines = [

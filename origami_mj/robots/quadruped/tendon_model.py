@@ -29,7 +29,6 @@ the plugin.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import mujoco
 import numpy as np
