@@ -51,3 +51,26 @@ def gl_available() -> bool:
 #: skip a test that renders where no OpenGL context can be made
 needs_gl = pytest.mark.skipif("not __import__('helpers').gl_available()",
                               reason="no OpenGL (run ./run test for set-up)")
+
+
+def miura_fold_document(n=3, m=3, theta=math.radians(60.0), drop=()):
+    """The flat crease pattern of an n x m Table 5.1-like Miura sheet as a FOLD document
+    (``to_fold`` of the flat sheet), its creases' M/V and fold angles (degrees) those of
+    the sheet folded to ``theta`` (rad). ``drop``: 'groups' and/or 'node_sets', to make
+    it a plain crease pattern without origami_mj's own fields."""
+    from origami_mj.patterns import FACET, to_fold
+
+    kw = dict(a=0.016, b=0.010, sector_angle=math.radians(50.0))
+    flat, folded = miura_ori(n, m, fold_angle=0.0, **kw), miura_ori(n, m, fold_angle=theta, **kw)
+    doc = to_fold(flat)
+    phi = folded.fold_angles()
+    for h, bar in enumerate(flat.hinge_bar.tolist()):
+        if flat.hinge_kind[h] != FACET:
+            doc["edges_assignment"][bar] = "M" if folded.mv[h] > 0 else "V"
+            doc["edges_foldAngle"][bar] = math.degrees(math.pi - phi[h])
+    if "groups" in drop:
+        for k in [k for k in doc if k.startswith("edges_origami_mj:")]:
+            doc.pop(k)
+    if "node_sets" in drop:
+        doc.pop("origami_mj:node_sets", None)
+    return doc

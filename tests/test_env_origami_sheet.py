@@ -9,30 +9,19 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
-from helpers import needs_gl
+from helpers import miura_fold_document, needs_gl
 from stable_baselines3.common import env_checker as sb3_checker
 
 import origami_mj.envs  # noqa: F401
-from origami_mj.patterns import FACET, from_fold, miura_ori, to_fold
+from origami_mj.patterns import from_fold, miura_ori
 
 ID = "origami_mj/OrigamiSheet-v0"
 THETA = math.radians(60.0)
 
 
 def miura_document(n=3, m=3, theta=THETA):
-    """The flat crease pattern of an n x m Miura sheet (``to_fold`` of the flat sheet),
-    its creases' M/V and fold angles those of the sheet folded to ``theta``."""
-    kw = dict(a=0.016, b=0.010, sector_angle=math.radians(50.0))
-    flat, folded = miura_ori(n, m, fold_angle=0.0, **kw), miura_ori(n, m, fold_angle=theta, **kw)
-    doc = to_fold(flat)
-    phi = folded.fold_angles()
-    for h, bar in enumerate(flat.hinge_bar.tolist()):
-        if flat.hinge_kind[h] != FACET:
-            doc["edges_assignment"][bar] = "M" if folded.mv[h] > 0 else "V"
-            doc["edges_foldAngle"][bar] = math.degrees(math.pi - phi[h])
-    for k in [k for k in doc if k.startswith("edges_origami_mj:")] + ["origami_mj:node_sets"]:
-        doc.pop(k, None)  # a plain crease pattern: no groups or node sets of ours
-    return doc
+    """The flat n x m Miura crease pattern folding to ``theta``, a plain FOLD document."""
+    return miura_fold_document(n, m, theta, drop=("groups", "node_sets"))
 
 
 def vertex_document(fold_deg=90.0):

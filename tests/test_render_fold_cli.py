@@ -6,23 +6,14 @@ import os
 
 import imageio.v3 as iio
 import numpy as np
-from helpers import needs_gl
+from helpers import miura_fold_document, needs_gl
 
 from origami_mj import cli
-from origami_mj.patterns import FACET, miura_ori, to_fold
 
 
 def write_miura(path, theta=math.radians(60.0)):
     """A flat 3 x 3 Miura crease pattern with the fold angles of the sheet at ``theta``."""
-    kw = dict(a=0.016, b=0.010, sector_angle=math.radians(50.0))
-    flat, folded = miura_ori(3, 3, fold_angle=0.0, **kw), miura_ori(3, 3, fold_angle=theta, **kw)
-    doc = to_fold(flat)
-    phi = folded.fold_angles()
-    for h, bar in enumerate(flat.hinge_bar.tolist()):
-        if flat.hinge_kind[h] != FACET:
-            doc["edges_assignment"][bar] = "M" if folded.mv[h] > 0 else "V"
-            doc["edges_foldAngle"][bar] = math.degrees(math.pi - phi[h])
-    path.write_text(json.dumps(doc))
+    path.write_text(json.dumps(miura_fold_document(3, 3, theta)))
     return str(path)
 
 

@@ -8,8 +8,10 @@ import warnings
 import numpy as np
 import pytest
 
+from helpers import miura_fold_document
+
 import origami_mj
-from origami_mj.patterns import FACET, from_fold, miura_ori, to_fold
+from origami_mj.patterns import from_fold, to_fold
 from origami_mj.reservoir import OrigamiReservoir
 from origami_mj.reservoir.sheet import baseline_pattern
 from origami_mj.reservoir.tasks import sample_times, van_der_pol
@@ -21,16 +23,7 @@ KW = dict(n_feedback=2, seed=1, input_fraction=0, material="appendix", timestep=
 def flat_miura_document(n=5, m=5, theta=math.radians(60.0)):
     """The flat 5 x 5 Miura crease pattern with the closed form's fold angles at
     ``theta``, as a plain FOLD document (no node sets: no Appendix C.1 edges)."""
-    kw = dict(a=0.016, b=0.010, sector_angle=math.radians(50.0))
-    flat, folded = miura_ori(n, m, fold_angle=0.0, **kw), miura_ori(n, m, fold_angle=theta, **kw)
-    doc = to_fold(flat)
-    phi = folded.fold_angles()
-    for h, bar in enumerate(flat.hinge_bar.tolist()):
-        if flat.hinge_kind[h] != FACET:
-            doc["edges_assignment"][bar] = "M" if folded.mv[h] > 0 else "V"
-            doc["edges_foldAngle"][bar] = math.degrees(math.pi - phi[h])
-    doc.pop("origami_mj:node_sets", None)
-    return doc
+    return miura_fold_document(n, m, theta, drop=("node_sets",))
 
 
 @pytest.fixture(scope="module")
