@@ -289,16 +289,8 @@ def arc_miura(
     same_col = col[:, 0] == col[:, 1]
     is_b = (kind == FOLD) & same_col[hb]
     b1_col = (col[hb, 0] % 2) == 0
-    pattern = CreasePattern(
-        nodes=nodes,
-        bars=bars,
-        bar_kind=topo["bar_kind"],
-        hinges=topo["hinges"],
-        hinge_kind=kind,
-        hinge_bar=hb,
-        mv=np.zeros(len(hb), dtype=int),
-        faces=np.array(faces, dtype=int),
-        boundary_nodes=topo["boundary_nodes"],
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo,
         groups={
             "fold": np.flatnonzero(kind == FOLD),
             "facet": np.flatnonzero(kind == FACET),

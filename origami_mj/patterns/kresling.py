@@ -359,16 +359,8 @@ def kresling_stack(
     groups["facet"] = np.flatnonzero(kind == FACET)
 
     lam_text = "_".join(f"{float(s['lambda_ratio']):g}" for s in segments)
-    pattern = CreasePattern(
-        nodes=nodes,
-        bars=bars,
-        bar_kind=topo["bar_kind"],
-        hinges=topo["hinges"],
-        hinge_kind=kind,
-        hinge_bar=hb,
-        mv=mv,
-        faces=np.array(faces, dtype=int),
-        boundary_nodes=topo["boundary_nodes"],
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo, mv=mv,
         groups=groups,
         node_sets={f"ring{k}": np.arange(k * n, (k + 1) * n) for k in range(n_seg + 1)},
         name=f"kresling_n{n}_x{n_seg}_lambda{lam_text}",

@@ -112,16 +112,8 @@ def miura_ori(
     same_col = coords[bars[:, 0], 0] == coords[bars[:, 1], 0]
     hb = topo["hinge_bar"]
     kind = topo["hinge_kind"]
-    pattern = CreasePattern(
-        nodes=nodes,
-        bars=bars,
-        bar_kind=topo["bar_kind"],
-        hinges=topo["hinges"],
-        hinge_kind=kind,
-        hinge_bar=hb,
-        mv=np.zeros(len(hb), dtype=int),
-        faces=np.array(faces, dtype=int),
-        boundary_nodes=topo["boundary_nodes"],
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo,
         groups={
             "fold": np.flatnonzero(kind == FOLD),
             "facet": np.flatnonzero(kind == FACET),

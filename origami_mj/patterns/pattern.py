@@ -67,6 +67,19 @@ class CreasePattern:
     name: str = "pattern"
     target_angles: np.ndarray | None = None
 
+    @classmethod
+    def from_topology(cls, nodes, faces, topology: dict, *, groups: dict, node_sets: dict,
+                      name: str, mv=None) -> "CreasePattern":
+        """A pattern from its nodes (m), faces and :func:`build_topology`'s result, with
+        its crease groups, node sets and name; ``mv`` defaults to no assignment."""
+        hb = topology["hinge_bar"]
+        return cls(nodes=nodes, bars=topology["bars"], bar_kind=topology["bar_kind"],
+                   hinges=topology["hinges"], hinge_kind=topology["hinge_kind"],
+                   hinge_bar=hb, mv=np.zeros(len(hb), dtype=int) if mv is None else mv,
+                   faces=np.array(faces, dtype=int),
+                   boundary_nodes=topology["boundary_nodes"], groups=groups,
+                   node_sets=node_sets, name=name)
+
     @property
     def n_nodes(self) -> int:
         """Number of nodes (vertices)."""

@@ -291,16 +291,8 @@ def arc_miura_quadruped(
     node_sets["body"] = body_idx[~in_bridge]
     node_sets["bridge"] = body_idx[in_bridge]
 
-    pattern = CreasePattern(
-        nodes=nodes,
-        bars=bars,
-        bar_kind=topo["bar_kind"],
-        hinges=topo["hinges"],
-        hinge_kind=kind,
-        hinge_bar=hb,
-        mv=np.zeros(len(hb), dtype=int),
-        faces=np.array(faces, dtype=int),
-        boundary_nodes=topo["boundary_nodes"],
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo,
         groups=groups,
         node_sets=node_sets,
         name=f"arc_miura_quadruped_{n_x}x{rows}",
