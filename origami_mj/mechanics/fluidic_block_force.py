@@ -154,10 +154,8 @@ def miura_tube(n_cells: int = 3, a: float = 0.031, b: float = 0.025,
     same_col = col[:, 0] == col[:, 1]
     joint = np.isin(slot[:, 0], (0, 2)) & np.isin(slot[:, 1], (0, 2))
     fold = kind == FOLD
-    pattern = CreasePattern(
-        nodes=nodes, bars=bars, bar_kind=topo["bar_kind"], hinges=topo["hinges"],
-        hinge_kind=kind, hinge_bar=hb, mv=np.zeros(len(hb), dtype=int),
-        faces=np.array(faces, dtype=int), boundary_nodes=topo["boundary_nodes"],
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo,
         groups={
             "fold": np.flatnonzero(fold),
             "facet": np.flatnonzero(kind == FACET),

@@ -48,10 +48,8 @@ def kresling_lattice_pattern(n_sides=8, side_length=0.030, lambda_ratio=0.8,
     is_v = np.array([frozenset(bars[b].tolist()) in valley for b in hb])
     mv = np.where(is_m, 1, np.where(is_v, -1, 0))
     bar_m = np.array([frozenset(b.tolist()) in mountain for b in bars])
-    pattern = CreasePattern(
-        nodes=nodes, bars=bars, bar_kind=topo["bar_kind"], hinges=topo["hinges"],
-        hinge_kind=kind, hinge_bar=hb, mv=mv, faces=np.array(faces),
-        boundary_nodes=topo["boundary_nodes"],
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo, mv=mv,
         groups={"fold": np.flatnonzero(kind == FOLD), "facet": np.flatnonzero(kind == FACET),
                 "mountain": np.flatnonzero(is_m), "valley": np.flatnonzero(is_v)},
         node_sets={"ring0": ring0, "ring1": ring1, "hub0": np.array([h0]),
