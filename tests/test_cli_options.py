@@ -92,3 +92,19 @@ def test_runs_too_long_or_too_short_are_refused_before_they_start(argv, name, ca
     assert _exit_code(argv) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and name in err
+
+
+def test_the_fold_commands_short_forms(tmp_path, capsys):
+    from origami_mj.cli import spelled_out
+
+    assert spelled_out(["pattern", "a.fold", "--json"]) == ["pattern", "fold", "a.fold", "--json"]
+    assert spelled_out(["export", "quadruped", "--format", "fold", "--out", "q.fold"]) == \
+        ["export", "fold", "quadruped", "--out", "q.fold"]
+    assert spelled_out(["export", "miura", "--format=mjcf"]) == ["export", "miura"]
+    out = tmp_path / "m.fold"
+    assert main(["export", "miura", "--format", "fold", "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["pattern", str(out), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["vertices"] == 81 and summary["fold_creases"] == 112
+    assert _exit_code(["export", "miura", "--format", "png"]) == 2

@@ -3,6 +3,8 @@
     origami-mj pattern miura --rows 9 --cols 9 --a 0.016 --b 0.010 --sector-deg 50 --fold-deg 60 --json
     origami-mj export miura --out assets/miura_9x9.xml
     origami-mj fold FILE.fold --percent 50 --out folded.fold --json   # any FOLD crease pattern
+    origami-mj pattern FILE.fold --json          # = pattern fold FILE.fold
+    origami-mj export miura --format fold --out miura.fold   # = export fold miura
     origami-mj render miura --seconds 2 --out out/miura.mp4
     origami-mj gallery --out docs
     origami-mj demo [--out out/demo] [--seconds 4] [--json]
@@ -41,8 +43,32 @@ def build_parser() -> Parser:
     return parser
 
 
+def spelled_out(argv: list[str]) -> list[str]:
+    """``argv`` with the short forms of the FOLD commands spelled out:
+    ``pattern FILE.fold ...`` is ``pattern fold FILE.fold ...`` and ``export PATTERN
+    --format fold ...`` is ``export fold PATTERN ...`` (``--format mjcf``: the MJCF
+    export, as without it)."""
+    argv = list(argv)
+    if len(argv) > 1 and argv[0] == "pattern" and argv[1].lower().endswith(".fold"):
+        return ["pattern", "fold", *argv[1:]]
+    if argv and argv[0] == "export":
+        for k, a in enumerate(argv):
+            fmt = a.split("=", 1)[1] if a.startswith("--format=") else (
+                argv[k + 1] if a == "--format" and k + 1 < len(argv) else None)
+            if fmt is None:
+                continue
+            rest = argv[:k] + argv[k + (1 if "=" in a else 2):]
+            if fmt == "fold" and len(rest) > 1:
+                return ["export", "fold", *rest[1:]]
+            if fmt == "mjcf":
+                return rest
+            return argv  # the parser names the bad value
+    return argv
+
+
 def main(argv=None) -> int:
     """Run ``origami-mj`` with ``argv`` (default: the process's); the exit status."""
+    argv = spelled_out(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)  # a bad argument: one line (Parser.error), exit 2
     try:
         check = getattr(args, "check", None)
