@@ -34,7 +34,9 @@ def prepare_output(path: str) -> str:
     """Create ``path``'s folder if needed and check it can take a file; returns the
     absolute path. Raises OSError (with the path) before any work is done otherwise."""
     path = os.fspath(path)
-    if not path or path.endswith(os.sep):
+    if not path:
+        raise IsADirectoryError(21, "the output path is empty: name a file", "''")
+    if path.endswith(os.sep):
         raise IsADirectoryError(21, "output path names a folder, not a file", path)
     full = os.path.abspath(path)
     if os.path.isdir(full):

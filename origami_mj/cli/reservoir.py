@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import math
 
+from origami_mj.validation import check_real
+
 from .common import add_json, count, positive, report
 
 
@@ -52,6 +54,8 @@ def cmd_reservoir(args) -> int:
     train = {} if args.train_seconds is None else {"train_seconds": args.train_seconds}
     if args.task == "emulation":
         seconds = train.get("train_seconds", 100.0)
+        # the emulation's whole run is its training: checked here under the option's name
+        check_real("--train-seconds", seconds, 0.4, unit="s (40 samples of 10 ms at least)")
         res = public(run_emulation(pattern, seconds=seconds, seed=args.seed, **material))
         res["mse"] = {name: res["results"]["tau=0"][name]["mse_test"] for name in EMULATION_NAMES}
         res["recovered"] = None
