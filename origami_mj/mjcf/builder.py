@@ -109,11 +109,19 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     """
     p = params or lattice_parameters(pattern, scene)
     draw = scene.draw_facets if draw_facets is None else draw_facets
-    n = pattern.n_nodes
     anchors = [] if scene.anchors is None else [int(a) for a in np.ravel(scene.anchors)]
-    node_contact = scene.contact and scene.contact_geometry == "nodes"
-    flex_contact = scene.contact and scene.contact_geometry == "flex"
-    flags = {
+    flags = _option_flags(scene, anchors)
+    lines = _header_lines(pattern, scene, flags)
+    lines += _plugin_lines(pattern, scene, p, flags["sensor"], hinge_forces)
+    lines += _worldbody_lines(pattern, scene, p, anchors)
+    lines += _element_lines(pattern, scene, p, anchors, draw, flags["sensor"])
+    lines.append('</mujoco>')
+    return "\n".join(lines) + "\n"
+
+
+def _option_flags(scene: Scene, anchors: list) -> dict:
+    """MuJoCo's option flags: only what the scene names is enabled."""
+    return {
         "contact": scene.contact,
         "constraint": scene.contact or bool(anchors),
         "gravity": scene.gravity is not None,
@@ -126,10 +134,14 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         "autoreset": False,  # divergence must surface, not silently reset the state
         "island": False,
     }
+
+
+def _header_lines(pattern: CreasePattern, scene: Scene, flags: dict) -> list:
+    """The model's compiler, option, statistic and visual elements."""
     flag_attr = " ".join(f'{k}="{"enable" if v else "disable"}"' for k, v in flags.items())
     gravity = scene.gravity if scene.gravity is not None else (0.0, 0.0, 0.0)
     ext = float(np.ptp(pattern.nodes, axis=0).max())
-    lines = [
+    return [
         f'<mujoco model={quoteattr(pattern.name)}>',
         '  <compiler angle="radian" autolimits="true"/>',
         f'  <option timestep="{float(scene.timestep)!r}" integrator="{scene.integrator}" '
@@ -139,22 +151,27 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         f'  <statistic extent="{ext!r}" center="{_numbers(pattern.nodes.mean(axis=0))}"/>',
         '  <visual><global offwidth="1280" offheight="960"/>'
         '<quality shadowsize="0" offsamples="0"/></visual>',
-        '  <extension>',
-        f'    <plugin plugin="{PLUGIN_NAME}">',
-        '      <instance name="lattice">',
     ]
+
+
+def _plugin_lines(pattern: CreasePattern, scene: Scene, p: LatticeParameters,
+                  sensors: bool, hinge_forces: bool) -> list:
+    """The ``origami.lattice`` plugin instance with the bars and hinges as its config, and
+    its divergence bounds as numerics."""
+    lines = ['  <extension>', f'    <plugin plugin="{PLUGIN_NAME}">',
+             '      <instance name="lattice">']
     hinge_rows = np.column_stack([
         pattern.hinges, p.hinge_k, p.hinge_l0, p.hinge_rest, p.hinge_channel, p.hinge_weight])
     bar_rows = np.column_stack([pattern.bars, p.bar_rest, p.bar_ea])
     config = {
-        "nnode": str(n),
+        "nnode": str(pattern.n_nodes),
         "node_body0": "1",
         "bars": _numbers(bar_rows),
         "hinges": _numbers(hinge_rows),
         "zeta": repr(float(scene.damping_ratio)),
         "bar_law": scene.bar_law,
         "hinge_law": scene.hinge_law,
-        "sensors": _numbers(scene.sensors) if flags["sensor"] else "",
+        "sensors": _numbers(scene.sensors) if sensors else "",
         "hinge_forces": "on" if hinge_forces else "off",
         # with equal masses both laws give the same forces; 'mean' costs one sqrt less
         "damping_law": ("node" if scene.damping_law == "node" and np.ptp(p.masses) > 0
@@ -168,11 +185,21 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
     lines += ['  <custom>']
     for key in ("max_strain", "max_excursion"):
         lines.append(f'    <numeric name="origami_{key}" data="{_bound(getattr(scene, key))}"/>')
-    lines += ['  </custom>', '  <worldbody>']
+    lines += ['  </custom>']
+    return lines
+
+
+def _worldbody_lines(pattern: CreasePattern, scene: Scene, p: LatticeParameters,
+                     anchors: list) -> list:
+    """One body per vertex with its slide joints, mass, contact sphere and sites; the
+    light, the ground and the anchors' world ends."""
+    node_contact = scene.contact and scene.contact_geometry == "nodes"
+    ext = float(np.ptp(pattern.nodes, axis=0).max())
+    lines = ['  <worldbody>']
     site_at: dict = {}
     for name, node in scene.sites.items():
         site_at.setdefault(int(node), []).append(name)
-    for a in range(n):
+    for a in range(pattern.n_nodes):
         lines.append(f'    <body name="node{a}" pos="{_numbers(pattern.nodes[a])}">')
         for c in range(3):
             if p.free[a, c]:
@@ -205,6 +232,16 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
         # the world end of an anchor; a controller moves it to where the node grips
         lines.append(f'    <site name="ground{a}" pos="{_numbers(pattern.nodes[a])}" size="0.0005" group="4"/>')
     lines.append('  </worldbody>')
+    return lines
+
+
+def _element_lines(pattern: CreasePattern, scene: Scene, p: LatticeParameters,
+                   anchors: list, draw: bool, sensors: bool) -> list:
+    """The anchors' equality constraints, the facets' flex (drawn, or for contact), the
+    actuation channels and the crease sensors."""
+    n = pattern.n_nodes
+    flex_contact = scene.contact and scene.contact_geometry == "flex"
+    lines = []
     if anchors:
         lines.append('  <equality>')
         for a in anchors:
@@ -230,11 +267,10 @@ def mjcf_xml(pattern: CreasePattern, scene: Scene, params: LatticeParameters | N
             lines.append(f'    <general name={quoteattr(group.name)} joint="{target}" '
                          'gainprm="0" biasprm="0 0 0" ctrllimited="false"/>')
         lines.append('  </actuator>')
-    if flags["sensor"]:
+    if sensors:
         lines += ['  <sensor>', '    <plugin name="crease_angles" instance="lattice"/>',
                   '  </sensor>']
-    lines.append('</mujoco>')
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 _EXPECTED_WARNING = "is not rigid and has no equality constraints or passive forces"
