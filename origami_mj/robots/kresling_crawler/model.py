@@ -180,7 +180,6 @@ def _quat_x(angle: float) -> str:
 
 def kresling_module_xml(spec: KreslingModuleSpec) -> str:
     """MJCF of the module (with pipe, anchors and actuator when ``pipe_radius`` is set)."""
-    n_seg = spec.n_segments
     crawler = spec.pipe_radius is not None
     g_vec = spec.gravity if spec.gravity is not None else (0.0, 0.0, 0.0)
     lines = [
@@ -207,6 +206,17 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
     swivel = crawler and spec.anchor_mount == "swivel"
     lines += _swivel_chain(spec) if swivel else _twisting_chain(spec, crawler)
     lines.append('  </worldbody>')
+    lines += _tendon_lines(spec, crawler, swivel)
+    lines += _constraint_lines(spec, crawler, swivel)
+    lines.append('</mujoco>')
+    return "\n".join(lines) + "\n"
+
+
+def _tendon_lines(spec: KreslingModuleSpec, crawler: bool, swivel: bool) -> list:
+    """The crease tendons (mountain springs, valley lengths), the total length and twist
+    tendons, and the anchors' compliant deployment springs."""
+    n_seg = spec.n_segments
+    lines = []
     lines.append('  <tendon>')
     for seg in range(n_seg):
         nside = spec.segments[seg]["n_sides"]
@@ -252,6 +262,14 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
                                  f'<joint joint="seg{seg}_length" coef="{spec.anchor_slope!r}"/>')
                     lines.append('    </fixed>')
     lines.append('  </tendon>')
+    return lines
+
+
+def _constraint_lines(spec: KreslingModuleSpec, crawler: bool, swivel: bool) -> list:
+    """The valley creases' inextensibility and the pads' deployment as equalities, the
+    pads' contact pairs, the length actuator and the sensors."""
+    n_seg = spec.n_segments
+    lines = []
     lines.append('  <equality>')
     for seg in range(n_seg):
         lines.append(f'    <tendon tendon1="valley{seg}_0" solref="0.002 1"/>')
@@ -284,8 +302,7 @@ def kresling_module_xml(spec: KreslingModuleSpec) -> str:
             for j in range(spec.n_pads):
                 lines.append(f'    <touch name="pad{k}_{j}" site="pad{k}_{j}"/>')
         lines.append('  </sensor>')
-    lines.append('</mujoco>')
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 def _seg_slide(spec: KreslingModuleSpec, seg: int, indent: str) -> str:
