@@ -237,48 +237,13 @@ def compliant_module_xml(spec: CompliantModuleSpec) -> str:
     L = spec._init
     mech = spec.mechanisms
     crawler = spec.ground
-    pm = spec.part_mass
-    outer_a, outer_b, outer_eq = _crank("outer", mech["outer"], L["segI"], 0.0, spec)
-    in1_a, in1_b, in1_eq = _crank("inner1", mech["inner1"], L["inner1"], 0.01, spec)
-    in2_a, in2_b, in2_eq = _crank("inner2", mech["inner2"], L["inner2"], 0.01, spec)
-    s2_a, s2_b, s2_eq = _crank("segII", mech["segII"], L["segII"], 0.0, spec)
-    r_outer = _range(mech["outer"], L["segI"], spec.stop_margin)
-    r_in1 = _range(mech["inner1"], L["inner1"], spec.stop_margin)
-    r_in2 = _range(mech["inner2"], L["inner2"], spec.stop_margin)
-    r_s2 = _range(mech["segII"], L["segII"], spec.stop_margin)
-
-    def part(name):
-        return (f'<inertial pos="0 0 0" mass="{pm!r}" diaginertia="{pm * 1e-4!r} '
-                f'{pm * 1e-4!r} {pm * 1e-4!r}"/>')
-
-    def ind(lines, n):
-        return [" " * n + s for s in lines]
-
-    def pads(key, n):
-        if not crawler:
-            return []
-        r = spec.pad_radius
-        # pad bottom level with the skids at the cut-off length
-        k = ELEMENTS.index(key)
-        zc0 = -spec.skid_depth + r - spec.anchor_slope[k] * (spec.cutoffs[k] - L[key])
-        return ind([f'<body name="pad_{key}" pos="0 0 {zc0!r}" gravcomp="1">',
-                    f'  <joint name="pad_{key}" type="slide" axis="0 0 1" damping="0.5"/>',
-                    f'  <geom name="pad_{key}" type="sphere" size="{r!r}" mass="{spec.pad_mass!r}" '
-                    f'friction="{spec.friction!r} 0.005 0.0001" condim="3" contype="1" '
-                    'conaffinity="0" rgba="0.9 0.3 0.6 1"/>',
-                    f'  <site name="pad_{key}" type="sphere" size="{1.3 * r!r}" rgba="0 0 0 0"/>',
-                    '</body>'], n)
-
-    def skid(name, n):
-        if not crawler:
-            return []
-        r = spec.pad_radius
-        return ind([f'<geom name="skid_{name}" type="sphere" size="{r!r}" '
-                    f'pos="0 0 {-spec.skid_depth + r!r}" condim="1" contype="1" conaffinity="0" '
-                    'mass="0" rgba="0.5 0.5 0.5 1"/>'], n)
-
+    cranks = {name: _crank(name, mech[name], L[length], offset, spec)
+              for name, length, offset in (("outer", "segI", 0.0), ("inner1", "inner1", 0.01),
+                                           ("inner2", "inner2", 0.01), ("segII", "segII", 0.0))}
+    ranges = {key: _range(mech[name], L[key], spec.stop_margin)
+              for name, key in (("outer", "segI"), ("inner1", "inner1"), ("inner2", "inner2"),
+                                ("segII", "segII"))}
     g = spec.gravity if crawler else (0.0, 0.0, 0.0)
-    z0 = spec.skid_depth + 0.001 if crawler else 0.0
     lines = [
         '<mujoco model="compliant_module">',
         '  <compiler angle="radian" autolimits="true"/>',
@@ -295,6 +260,58 @@ def compliant_module_xml(spec: CompliantModuleSpec) -> str:
         '  <worldbody>',
         '    <light pos="0 0 1" dir="0 0 -1" directional="true"/>',
     ]
+    lines += _compliant_bodies(spec, cranks, ranges)
+    lines.append('  </worldbody>')
+    lines += _compliant_elements(spec, [c[2] for c in cranks.values()], ranges["inner2"])
+    lines.append('</mujoco>')
+    return "\n".join(lines) + "\n"
+
+
+def _indent(lines, n):
+    return [" " * n + s for s in lines]
+
+
+def _part_inertial(pm: float) -> str:
+    """A rigid part's inertial element (``pm`` kg, a small isotropic inertia)."""
+    return (f'<inertial pos="0 0 0" mass="{pm!r}" diaginertia="{pm * 1e-4!r} '
+            f'{pm * 1e-4!r} {pm * 1e-4!r}"/>')
+
+
+def _pad_lines(spec: CompliantModuleSpec, key: str, n: int) -> list:
+    """The anchor pad of element ``key``, indented ``n`` (none off the ground)."""
+    if not spec.ground:
+        return []
+    r = spec.pad_radius
+    # pad bottom level with the skids at the cut-off length
+    k = ELEMENTS.index(key)
+    zc0 = -spec.skid_depth + r - spec.anchor_slope[k] * (spec.cutoffs[k] - spec._init[key])
+    return _indent([f'<body name="pad_{key}" pos="0 0 {zc0!r}" gravcomp="1">',
+                    f'  <joint name="pad_{key}" type="slide" axis="0 0 1" damping="0.5"/>',
+                    f'  <geom name="pad_{key}" type="sphere" size="{r!r}" mass="{spec.pad_mass!r}" '
+                    f'friction="{spec.friction!r} 0.005 0.0001" condim="3" contype="1" '
+                    'conaffinity="0" rgba="0.9 0.3 0.6 1"/>',
+                    f'  <site name="pad_{key}" type="sphere" size="{1.3 * r!r}" rgba="0 0 0 0"/>',
+                    '</body>'], n)
+
+
+def _skid_lines(spec: CompliantModuleSpec, name: str, n: int) -> list:
+    """A frictionless skid under part ``name``, indented ``n`` (none off the ground)."""
+    if not spec.ground:
+        return []
+    r = spec.pad_radius
+    return _indent([f'<geom name="skid_{name}" type="sphere" size="{r!r}" '
+                    f'pos="0 0 {-spec.skid_depth + r!r}" condim="1" contype="1" conaffinity="0" '
+                    'mass="0" rgba="0.5 0.5 0.5 1"/>'], n)
+
+
+def _compliant_bodies(spec: CompliantModuleSpec, cranks: dict, ranges: dict) -> list:
+    """The ground and the module's chain of parts: tail, mid, Segment I's end, head, with
+    the cranks' links and the pads."""
+    L, pm, crawler = spec._init, spec.part_mass, spec.ground
+    (outer_a, outer_b, _), (in1_a, in1_b, _), (in2_a, in2_b, _), (s2_a, s2_b, _) = (
+        cranks[k] for k in ("outer", "inner1", "inner2", "segII"))
+    z0 = spec.skid_depth + 0.001 if crawler else 0.0
+    lines = []
     if crawler:
         lines.append(f'    <geom name="ground" type="plane" size="2 0.5 0.1" condim="1" '
                      f'friction="{spec.friction!r} 0.005 0.0001" contype="0" conaffinity="1" '
@@ -303,40 +320,46 @@ def compliant_module_xml(spec: CompliantModuleSpec) -> str:
     if crawler:
         lines.append('      <joint name="root_x" type="slide" axis="1 0 0" damping="0"/>')
         lines.append('      <joint name="root_z" type="slide" axis="0 0 1" damping="0"/>')
-    lines.append(f'      {part("tail")}')
+    lines.append(f'      {_part_inertial(pm)}')
     lines.append('      <geom type="box" size="0.004 0.03 0.004" rgba="0.2 0.6 0.3 1"/>')
-    lines += skid("tail", 6)
-    lines += pads("inner1", 6)
-    lines += ind(outer_a + in1_a, 6)
+    lines += _skid_lines(spec, "tail", 6)
+    lines += _pad_lines(spec, "inner1", 6)
+    lines += _indent(outer_a + in1_a, 6)
     # part mid: between B-1 and B-2
     lines.append(f'      <body name="mid" pos="{L["inner1"]!r} 0 0">')
     lines.append(f'        <joint name="inner1_length" type="slide" axis="1 0 0" '
-                 f'range="{_f(r_in1)}" solreflimit="0.002 1"/>')
-    lines.append(f'        {part("mid")}')
+                 f'range="{_f(ranges["inner1"])}" solreflimit="0.002 1"/>')
+    lines.append(f'        {_part_inertial(pm)}')
     lines.append('        <geom type="box" size="0.003 0.02 0.003" pos="0 0.02 0.01" rgba="0.2 0.6 0.3 1"/>')
-    lines += pads("inner2", 8)
-    lines += ind(in1_b + in2_a, 8)
+    lines += _pad_lines(spec, "inner2", 8)
+    lines += _indent(in1_b + in2_a, 8)
     lines.append('      </body>')
     # part segI_end = A of Segment II
     lines.append(f'      <body name="segI_end" pos="{L["segI"]!r} 0 0">')
     lines.append(f'        <joint name="segI_length" type="slide" axis="1 0 0" '
-                 f'range="{_f(r_outer)}" solreflimit="0.002 1"/>')
-    lines.append(f'        {part("segI_end")}')
+                 f'range="{_f(ranges["segI"])}" solreflimit="0.002 1"/>')
+    lines.append(f'        {_part_inertial(pm)}')
     lines.append('        <geom type="box" size="0.004 0.03 0.004" rgba="0.2 0.6 0.3 1"/>')
-    lines += ind(outer_b + in2_b + s2_a, 8)
+    lines += _indent(outer_b + in2_b + s2_a, 8)
     lines.append(f'        <body name="head" pos="{L["segII"]!r} 0 0">')
     lines.append(f'          <joint name="segII_length" type="slide" axis="1 0 0" '
-                 f'range="{_f(r_s2)}" solreflimit="0.002 1"/>')
-    lines.append(f'          {part("head")}')
+                 f'range="{_f(ranges["segII"])}" solreflimit="0.002 1"/>')
+    lines.append(f'          {_part_inertial(pm)}')
     lines.append('          <geom type="box" size="0.004 0.03 0.004" rgba="0.2 0.6 0.3 1"/>')
-    lines += skid("head", 10)
-    lines += pads("segII", 10)
-    lines += ind(s2_b, 10)
+    lines += _skid_lines(spec, "head", 10)
+    lines += _pad_lines(spec, "segII", 10)
+    lines += _indent(s2_b, 10)
     lines.append('        </body>')
     lines.append('      </body>')
     lines.append('    </body>')
-    lines.append('  </worldbody>')
-    lines.append('  <tendon>')
+    return lines
+
+
+def _compliant_elements(spec: CompliantModuleSpec, crank_equalities: list, r_in2) -> list:
+    """The length tendons, the cranks' loop closures and the pads' deployment as
+    equalities, the length actuator and the pads' touch sensors."""
+    crawler = spec.ground
+    lines = ['  <tendon>']
     lines.append('    <fixed name="total_length"><joint joint="segI_length" coef="1"/>'
                  '<joint joint="segII_length" coef="1"/></fixed>')
     lines.append(f'    <fixed name="inner2_length" range="{_f(r_in2)}" solreflimit="0.002 1">'
@@ -348,7 +371,7 @@ def compliant_module_xml(spec: CompliantModuleSpec) -> str:
             lines.append(f'    <fixed name="pad_{key}"><joint joint="pad_{key}" coef="1"/></fixed>')
     lines.append('  </tendon>')
     lines.append('  <equality>')
-    for eq in (outer_eq, in1_eq, in2_eq, s2_eq):
+    for eq in crank_equalities:
         lines.append('    ' + eq)
     if crawler:
         for key in ELEMENTS:
@@ -368,8 +391,7 @@ def compliant_module_xml(spec: CompliantModuleSpec) -> str:
         for key in ELEMENTS:
             lines.append(f'    <touch name="pad_{key}" site="pad_{key}"/>')
         lines.append('  </sensor>')
-    lines.append('</mujoco>')
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 def build_compliant_module(spec: CompliantModuleSpec | None = None):
