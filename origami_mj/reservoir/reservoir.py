@@ -25,8 +25,6 @@ its own outputs (tested to 1e-12 rad).
 from __future__ import annotations
 
 import math
-import os
-import warnings
 
 import numpy as np
 
@@ -40,8 +38,6 @@ from origami_mj.simulation.simulator import (
     LatticeSimulation,
     controls_from_function,
 )
-from origami_mj.patterns.pattern import CreasePattern
-from origami_mj.patterns.pattern_source import as_pattern
 from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_indices, check_memory, check_positive,
                                    check_real)
@@ -51,7 +47,7 @@ from origami_mj.simulation.rollouts import run_steps
 from .feedback import check_stiffness_range, feedback_weight
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
 from .results import ClosedLoopResult, TrainResult
-from .sheet import baseline_pattern, sheet_fixed_axes
+from .sheet import reservoir_pattern, sheet_fixed_axes
 
 __all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight",
            "run_steps"]
@@ -116,23 +112,10 @@ class OrigamiReservoir:
                  preset: str = "fast", sample_period: float = 0.01,
                  timestep: float | None = None, material: str = "table",
                  crease_k_range=None, fixed_axes=None, **scene_kwargs):
-        path = isinstance(pattern, (str, os.PathLike))
-        if pattern is not None and not (isinstance(pattern, (CreasePattern, dict)) or
-                                        (path and os.path.isfile(pattern))):
-            raise TypeError(f"pattern={type(pattern).__name__} is invalid: must be a "
-                            "CreasePattern, a FOLD document or the path of a .fold file "
-                            "(or None for the Table 5.1 sheet)")
-        self.pattern0 = baseline_pattern() if pattern is None else as_pattern(pattern)
+        self.pattern0 = reservoir_pattern(pattern)
         self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
         folds = np.asarray(self.pattern0.groups.get("fold", self.pattern0.fold_creases))
-        if folds.size and np.all(np.abs(self.pattern0.fold_angles()[folds] - math.pi) < 1e-6):
-            # at the flat state every crease can fold either way: the feedback creases fold
-            # flat through each other instead of moving the sheet about a folded state
-            warnings.warn("pattern is flat (every fold crease at pi): a flat sheet is not a "
-                          "working reservoir; fold it first, e.g. origami_mj.simulation."
-                          "rest_pattern(p, "
-                          "origami_mj.fold(p, 50)['positions'])", stacklevel=2)
         self.n_feedback = check_count("n_feedback", n_feedback)
         nh = self.pattern0.n_hinges
         for name, frac in (("input_fraction", input_fraction),

@@ -10,11 +10,15 @@ creases unless given.
 from __future__ import annotations
 
 import math
+import os
+import warnings
 
 import numpy as np
 
 from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.patterns.miura import appendix_fixed_axes, miura_ori
+from origami_mj.patterns.pattern import CreasePattern
+from origami_mj.patterns.pattern_source import as_pattern
 
 
 def held_facet_axes(pattern) -> dict[str, np.ndarray]:
@@ -80,3 +84,24 @@ def emulation_input(t: np.ndarray, f1: float = 2.11, f2: float = 3.73, f3: float
     t = np.asarray(t, dtype=float)
     return amplitude * np.sin(2 * np.pi * f1 * t) * np.sin(2 * np.pi * f2 * t) * np.sin(
         2 * np.pi * f3 * t)
+
+
+def reservoir_pattern(pattern) -> CreasePattern:
+    """The sheet an :class:`~origami_mj.reservoir.reservoir.OrigamiReservoir` is made of:
+    ``pattern`` (a :class:`CreasePattern`, a FOLD document or a ``.fold`` path), or the
+    Table 5.1 sheet for None. Warns for a flat sheet, which is no working reservoir."""
+    is_path = isinstance(pattern, (str, os.PathLike))
+    if pattern is not None and not (isinstance(pattern, (CreasePattern, dict)) or
+                                    (is_path and os.path.isfile(pattern))):
+        raise TypeError(f"pattern={type(pattern).__name__} is invalid: must be a "
+                        "CreasePattern, a FOLD document or the path of a .fold file "
+                        "(or None for the Table 5.1 sheet)")
+    p = baseline_pattern() if pattern is None else as_pattern(pattern)
+    folds = np.asarray(p.groups.get("fold", p.fold_creases))
+    if folds.size and np.all(np.abs(p.fold_angles()[folds] - math.pi) < 1e-6):
+        # at the flat state every crease can fold either way: the feedback creases fold
+        # flat through each other instead of moving the sheet about a folded state
+        warnings.warn("pattern is flat (every fold crease at pi): a flat sheet is not a "
+                      "working reservoir; fold it first, e.g. origami_mj.simulation."
+                      "rest_pattern(p, origami_mj.fold(p, 50)['positions'])", stacklevel=3)
+    return p
