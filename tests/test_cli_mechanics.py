@@ -97,6 +97,7 @@ def test_cycle_table_3_1_module_jumps_and_gait(capsys):
     assert 0.022 < out["gait_length"] < out["total_length_range"][1] - out["total_length_range"][0]
 
 
+@pytest.mark.slow
 def test_figures_command_writes_every_png(tmp_path, capsys):
     from origami_mj.mechanics.figures import FIGURES
 

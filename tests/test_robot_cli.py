@@ -21,6 +21,7 @@ def test_crawler_json(capsys):
     assert np.isclose(out["mean_speed"], out["displacement"] / 5.0)
 
 
+@pytest.mark.slow
 def test_quadruped_json_with_switch_and_push(capsys):
     # the text's design (appendix material, 1 ms steps): cheap enough for a switch + push
     out = _run(capsys, "quadruped", "--design", "text", "--gait", "walk", "--train-seconds",
@@ -31,6 +32,7 @@ def test_quadruped_json_with_switch_and_push(capsys):
     assert out["wall_seconds"] > 0
 
 
+@pytest.mark.slow
 def test_quadruped_walking_json_keys(capsys):
     out = _run(capsys, "quadruped", "--gait", "trot", "--train-seconds", "6", "--seconds", "5")
     assert out["design"] == "walking" and out["friction"] == 0.4
