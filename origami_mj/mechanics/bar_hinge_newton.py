@@ -140,6 +140,14 @@ class SparseAssembly:
         col_of = uniq // n_free
         self.indptr = np.searchsorted(col_of, np.arange(n_free + 1)).astype(np.int32)
         self.n = n_free
+        self._order = None  # the fill-reducing ordering, found on the first factor
+
+    def factor(self, mat: sp.csc_matrix) -> OrderedLU:
+        """The LU of ``mat`` (this assembly's pattern): the minimum-degree ordering is
+        found once, on the first matrix, and reused (the pattern does not change)."""
+        if self._order is None:
+            self._order = np.argsort(factor(mat).perm_c)
+        return OrderedLU(mat, self._order)
 
     def matrix(self, bar_blocks, hinge_blocks) -> sp.csc_matrix:
         """The sparse (CSC) matrix over the free coordinates summed from the bars' and
@@ -210,7 +218,7 @@ def _direction(asm, bh, hh, g, model, x, rest, ref):
     """Newton direction and the factor used; Gauss-Newton where the full Hessian gives
     no descent (or is singular)."""
     try:
-        lu = factor(asm.matrix(bh, hh))
+        lu = asm.factor(asm.matrix(bh, hh))
         dx = lu.solve(-g)
         if np.all(np.isfinite(dx)) and g @ dx < 0:
             return dx, lu
@@ -219,7 +227,7 @@ def _direction(asm, bh, hh, g, model, x, rest, ref):
     _, bh, hh = model.gradient_and_blocks(x, rest, ref, gauss_newton=True)
     mat = asm.matrix(bh, hh)
     shift = 1e-8 * float(np.max(np.abs(mat.diagonal())))
-    lu = factor(mat + shift * sp.identity(asm.n, format="csc"))
+    lu = asm.factor(mat + shift * sp.identity(asm.n, format="csc"))
     return lu.solve(-g), lu
 
 
@@ -227,6 +235,22 @@ def factor(mat: sp.csc_matrix):
     """Sparse LU of a symmetric matrix (minimum-degree ordering of A^T + A)."""
     return splu(mat, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                 options={"SymmetricMode": True})
+
+
+class OrderedLU:
+    """The LU of P A P^T for a fixed symmetric permutation P (``order``: the rows of A
+    that P takes first), solving A x = b."""
+
+    def __init__(self, mat: sp.csc_matrix, order: np.ndarray):
+        self.order = order
+        self.lu = splu(mat[order][:, order].tocsc(), permc_spec="NATURAL",
+                       diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        """x with A x = b."""
+        x = np.empty_like(b, dtype=float)
+        x[self.order] = self.lu.solve(np.asarray(b, dtype=float)[self.order])
+        return x
 
 
 def tangent(model: FoldingModel, lu, free, x, rate, ref) -> np.ndarray:

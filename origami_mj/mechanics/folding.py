@@ -243,12 +243,12 @@ def _factor_at(model, asm, x, rest, ref):
     """The factorised Hessian at x (Gauss-Newton, slightly shifted, if singular)."""
     _, bh, hh = model.gradient_and_blocks(x, rest, ref)
     try:
-        return factor(asm.matrix(bh, hh))
+        return asm.factor(asm.matrix(bh, hh))
     except RuntimeError:
         _, bh, hh = model.gradient_and_blocks(x, rest, ref, gauss_newton=True)
         mat = asm.matrix(bh, hh)
         shift = 1e-8 * float(np.max(np.abs(mat.diagonal())))
-        return factor(mat + shift * sp.identity(asm.n, format="csc"))
+        return asm.factor(mat + shift * sp.identity(asm.n, format="csc"))
 
 
 def _progress(enabled, total):
