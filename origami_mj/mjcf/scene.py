@@ -45,6 +45,26 @@ class ActuatedCreases:
         return np.broadcast_to(np.asarray(self.weight, dtype=float), (len(self.hinges),)).copy()
 
 
+def _numbers(name, val):
+    try:
+        return np.asarray(val, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}={val!r} is invalid: must be a number or an array "
+                        "of numbers") from None
+
+
+def _positive(name, val):
+    arr = _numbers(name, val)
+    if arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+        raise ValueError(f"{name}={val!r} is invalid: must be > 0 and finite")
+
+
+def _nonneg(name, val):
+    arr = _numbers(name, val)
+    if not np.all(np.isfinite(arr)) or np.any(arr < 0):
+        raise ValueError(f"{name}={val!r} is invalid: must be >= 0 and finite")
+
+
 @dataclass
 class Scene:
     """Material, effects and numerics of an origami simulation (SI units).
@@ -126,37 +146,32 @@ class Scene:
 
     def validate(self, pattern) -> None:
         """Raise ValueError naming any parameter outside its valid range."""
-        def numbers(name, val):
-            try:
-                return np.asarray(val, dtype=float)
-            except (TypeError, ValueError):
-                raise TypeError(f"{name}={val!r} is invalid: must be a number or an array "
-                                "of numbers") from None
+        self._check_material()
+        self._check_options(pattern)
+        self._check_fixed_axes(pattern)
+        self._check_actuation(pattern)
+        self._check_sensors_and_sites(pattern)
 
-        def positive(name, val):
-            arr = numbers(name, val)
-            if arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-                raise ValueError(f"{name}={val!r} is invalid: must be > 0 and finite")
-
-        def nonneg(name, val):
-            arr = numbers(name, val)
-            if not np.all(np.isfinite(arr)) or np.any(arr < 0):
-                raise ValueError(f"{name}={val!r} is invalid: must be >= 0 and finite")
-
-        positive("node_mass", self.node_mass)
-        positive("bar_ea", self.bar_ea)
-        nonneg("crease_k", self.crease_k)
-        nonneg("facet_k", self.facet_k)
-        nonneg("actuated_k", self.actuated_k)
-        nonneg("damping_ratio", self.damping_ratio)
-        positive("timestep", self.timestep)
-        nonneg("friction", self.friction)
-        positive("node_radius", self.node_radius)
+    def _check_material(self) -> None:
+        """The material's and the numerics' numbers, and the divergence bounds."""
+        _positive("node_mass", self.node_mass)
+        _positive("bar_ea", self.bar_ea)
+        _nonneg("crease_k", self.crease_k)
+        _nonneg("facet_k", self.facet_k)
+        _nonneg("actuated_k", self.actuated_k)
+        _nonneg("damping_ratio", self.damping_ratio)
+        _positive("timestep", self.timestep)
+        _nonneg("friction", self.friction)
+        _positive("node_radius", self.node_radius)
         for name in ("max_strain", "max_excursion"):
             val = getattr(self, name)
             if not isinstance(val, (int, float, np.floating, np.integer)) or not val > 0:
                 raise ValueError(f"{name}={val!r} is invalid: must be a number > 0 "
                                  "(math.inf disables the bound)")
+
+    def _check_options(self, pattern) -> None:
+        """Contact, flags, anchors, the arrays' shapes, the force laws, the integrator and
+        gravity."""
         if self.contact_geometry not in ("flex", "nodes"):
             raise ValueError(f"contact_geometry={self.contact_geometry!r} is invalid: "
                              "must be 'flex' or 'nodes'")
@@ -194,6 +209,9 @@ class Scene:
             g = np.asarray(self.gravity, dtype=float)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
                 raise ValueError(f"gravity={self.gravity!r} is invalid: must be None or 3 finite values")
+
+    def _check_fixed_axes(self, pattern) -> None:
+        """The boundary conditions: node indices per world axis."""
         if not isinstance(self.fixed_axes, dict):
             raise TypeError(f"fixed_axes={self.fixed_axes!r} is invalid: must be a dict "
                             "{'x'|'y'|'z': node indices}")
@@ -201,6 +219,9 @@ class Scene:
             if axis not in ("x", "y", "z"):
                 raise ValueError(f"fixed_axes key {axis!r} is invalid: must be 'x', 'y' or 'z'")
             check_indices(f"fixed_axes[{axis!r}]", nodes, pattern.n_nodes, "node")
+
+    def _check_actuation(self, pattern) -> None:
+        """The actuated crease groups: distinct names, disjoint creases, |weight| < pi."""
         if not isinstance(self.actuation, (list, tuple)):
             raise TypeError(f"actuation={self.actuation!r} is invalid: must be a list of "
                             "ActuatedCreases")
@@ -227,6 +248,9 @@ class Scene:
                 raise ValueError(
                     f"actuation group {group.name!r} weight={group.weight!r} is invalid: "
                     "|weight| must be < pi rad")
+
+    def _check_sensors_and_sites(self, pattern) -> None:
+        """The sensor creases and the named sites' nodes."""
         if self.sensors is not None:
             check_indices("sensors", self.sensors, pattern.n_hinges, "hinge")
         if not isinstance(self.sites, dict):
