@@ -1,15 +1,15 @@
-"""Named accuracy presets: integrator, timestep and input sampling, with measured cost.
+"""Named accuracy presets: integrator, timestep and input sampling.
 
-Measured on the 9x9 Table 5.1 baseline (17 input creases driven at 5 Hz, 112 sensors,
-2 s, one core) by ``benchmarks/lattice_speed.py``; see docs/lab-log.md for the table this
-comes from. The stable step scales with sqrt(m / EA): for stiffer bars or lighter nodes
-scale ``timestep`` accordingly (the simulator raises DivergenceError past it).
+| preset    | integrator | timestep | input sampled at |
+|-----------|------------|----------|------------------|
+| fast      | Euler      | 0.4 ms   | step start       |
+| balanced  | RK4        | 0.5 ms   | step midpoint    |
+| reference | RK4        | 0.1 ms   | step midpoint    |
 
-| preset    | integrator | timestep | input sampled at | max crease error | real time |
-|-----------|------------|----------|------------------|------------------|-----------|
-| fast      | Euler      | 0.4 ms   | step start       | 3.2e-4 rad       | ~12x      |
-| balanced  | RK4        | 0.5 ms   | step midpoint    | 6.2e-6 rad       | ~3.8x     |
-| reference | RK4        | 0.1 ms   | step midpoint    | 1.5e-7 rad       | ~0.8x     |
+What each costs in time and gives in accuracy on the 9x9 Table 5.1 baseline is measured
+by ``benchmarks/lattice_speed.py`` (RESULTS.md, "Lattice speed and accuracy"). The stable
+step scales with sqrt(m / EA): for stiffer bars or lighter nodes scale ``timestep``
+accordingly (the simulator raises DivergenceError past it).
 
 Why the sampling differs: MuJoCo holds ``ctrl`` over a step. For RK4 the hold is
 second-order accurate when u is sampled at the step's midpoint (start-sampling costs two

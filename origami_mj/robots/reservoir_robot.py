@@ -57,10 +57,9 @@ __all__ = ["ROBOT_PRESETS", "AnchorSet", "FeedbackChannel", "ReservoirRobot", "R
 SPLIT_STEP_INTEGRATORS = ("Euler", "implicitfast", "implicit")
 
 ROBOT_PRESETS = {"fast": 0.005, "balanced": 0.002, "reference": 0.0005}
-"""Named accuracy presets of the ground robots: semi-implicit Euler timestep, s. Measured
-on the Miura crawler (``benchmarks/ground_robots.py``, 10 s teacher forcing against
-0.5 ms): 'fast' 25x real time, displacement within 0.7 %, crease angles within 1.4e-2
-rad; 'balanced' (the default) 14x, 0.3 %, 6.6e-3 rad; 'reference' ~4x."""
+"""Named accuracy presets of the ground robots: semi-implicit Euler timestep, s ('balanced'
+is the default). Their cost and accuracy on the Miura crawler against 0.5 ms are measured
+by ``benchmarks/ground_robots.py`` (the lab log, docs/lab-log.md, has the table)."""
 
 
 @dataclass

@@ -102,20 +102,11 @@ __all__ = [
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 #: Named accuracy presets: MJCF integrator and timestep (s) of the crawler model.
-#: ``preset=None`` keeps the spec's own, whose defaults are "balanced". Measured by
-#: ``benchmarks/compliant_accuracy.py`` (bidirectional design, 8 s cycles, 2 cycles,
-#: 20 noslip iterations, errors against RK4 at 25 us, which RK4 at 50 us matches to
-#: 0.024 mm of gait; worst of forward / backward; real time on a shared 2-core CPU):
-#:
-#: * "fast": implicitfast 1 ms: gait error 0.39 mm (1.1 % of the 36 mm gait), jump
-#:   location 0.04 mm, pad positions 0.72 mm; ~32x real time. 2 ms runs at ~64x but
-#:   moves the jumps by 0.42 mm and the pads by 5 mm; Euler and RK4 diverge at 1 ms.
-#: * "balanced" (the default model): implicitfast 0.5 ms: gait 0.35 mm, jumps 0.02 mm,
-#:   pads 0.76 mm; ~16x. (Euler 0.5 ms is stable but lands backward runs on another
-#:   branch: 51 mm gait error.)
-#: * "reference": Euler 0.1 ms: gait 0.036 mm, jumps 0.003 mm, pads 0.11 mm; ~3.2x.
-#:   More accurate than RK4 at 0.1 ms (gait 0.19 mm) at 4x its speed: with noslip and
-#:   soft contacts RK4 gains little here.
+#: ``preset=None`` keeps the spec's own, whose defaults are "balanced": "fast" is
+#: implicitfast at 1 ms, "balanced" implicitfast at 0.5 ms, "reference" Euler at 0.1 ms
+#: (with noslip and soft contacts RK4 gains little here). Their gait, jump and pad errors
+#: against RK4 at 25 us and their speed are measured by ``benchmarks/compliant_accuracy.py``
+#: (the lab log, docs/lab-log.md, has the table).
 ACCURACY_PRESETS = {
     "fast": {"integrator": "implicitfast", "timestep": 1e-3},
     "balanced": {"integrator": "implicitfast", "timestep": 5e-4},
