@@ -103,6 +103,42 @@ class RobotRun:
     extra: dict = field(default_factory=dict)
 
 
+def _material_scene_kwargs(material: str, n_folds: int, rng, crease_k_range, stiffness_scale,
+                           crease_scale, gravity, scene_kwargs: dict) -> dict:
+    """The Scene keywords of a robot's material: the appendix's (mapped to SI; uniform or
+    drawn crease stiffness, scaled) or Table 5.1's read literally, then the caller's."""
+    if not (np.isfinite(stiffness_scale) and stiffness_scale > 0):
+        raise ValueError(f"stiffness_scale={stiffness_scale!r} is invalid: must be > 0")
+    if material == "appendix":
+        if crease_k_range is None:
+            kw = appendix_scene_kwargs()  # Table 5.1's uniform k_b, one per crease
+            kw["crease_k"] = [kw["crease_k"]] * n_folds
+        else:
+            lo, hi = check_stiffness_range(crease_k_range)
+            kw = appendix_scene_kwargs(rng.uniform(lo, hi, n_folds))
+        if stiffness_scale != 1.0:
+            # every hinge (fold, facet, actuated) stiffer by the same factor
+            kw["crease_k"] = [c * stiffness_scale for c in kw["crease_k"]]
+            kw["facet_k"] *= stiffness_scale
+            kw["actuated_k"] *= stiffness_scale
+    elif material == "table":
+        kw = {"gravity": EARTH_GRAVITY}
+    else:
+        raise ValueError(f"material={material!r} is invalid: must be 'appendix' or 'table'")
+    if gravity is not None:
+        kw["gravity"] = tuple(float(g) for g in gravity)
+    kw.update(scene_kwargs)
+    scale = np.broadcast_to(np.asarray(crease_scale, dtype=float), (n_folds,))
+    if not (np.all(np.isfinite(scale)) and np.all(scale > 0)):
+        raise ValueError(f"crease_scale={crease_scale!r} is invalid: must be > 0, scalar "
+                         f"or one per fold crease ({n_folds})")
+    if np.any(scale != 1.0):
+        ck = np.broadcast_to(np.asarray(kw.get("crease_k", Scene.crease_k), dtype=float),
+                             (n_folds,))
+        kw["crease_k"] = ck * scale
+    return kw
+
+
 class ReservoirRobot:
     """A crease pattern on the ground with feedback channels, sensors and anchors.
 
@@ -166,36 +202,9 @@ class ReservoirRobot:
         if not self.channels:
             raise ValueError("channels is empty: a robot needs at least one feedback channel")
         folds = np.flatnonzero(pattern.hinge_kind == 0)
-        if not (np.isfinite(stiffness_scale) and stiffness_scale > 0):
-            raise ValueError(f"stiffness_scale={stiffness_scale!r} is invalid: must be > 0")
-        if material == "appendix":
-            if crease_k_range is None:
-                kw = appendix_scene_kwargs()  # Table 5.1's uniform k_b, one per crease
-                kw["crease_k"] = [kw["crease_k"]] * len(folds)
-            else:
-                lo, hi = check_stiffness_range(crease_k_range)
-                kw = appendix_scene_kwargs(rng.uniform(lo, hi, len(folds)))
-            if stiffness_scale != 1.0:
-                # every hinge (fold, facet, actuated) stiffer by the same factor
-                kw["crease_k"] = [c * stiffness_scale for c in kw["crease_k"]]
-                kw["facet_k"] *= stiffness_scale
-                kw["actuated_k"] *= stiffness_scale
-        elif material == "table":
-            kw = {"gravity": EARTH_GRAVITY}
-        else:
-            raise ValueError(f"material={material!r} is invalid: must be 'appendix' or 'table'")
+        kw = _material_scene_kwargs(material, len(folds), rng, crease_k_range,
+                                    stiffness_scale, crease_scale, gravity, scene_kwargs)
         self.material = material
-        if gravity is not None:
-            kw["gravity"] = tuple(float(g) for g in gravity)
-        kw.update(scene_kwargs)
-        scale = np.broadcast_to(np.asarray(crease_scale, dtype=float), (len(folds),))
-        if not (np.all(np.isfinite(scale)) and np.all(scale > 0)):
-            raise ValueError(f"crease_scale={crease_scale!r} is invalid: must be > 0, scalar "
-                             f"or one per fold crease ({len(folds)})")
-        if np.any(scale != 1.0):
-            ck = np.broadcast_to(np.asarray(kw.get("crease_k", Scene.crease_k), dtype=float),
-                                 (len(folds),))
-            kw["crease_k"] = ck * scale
         # lift the pattern so its lowest vertex's sphere touches the ground at z = 0
         lifted = pattern.nodes.copy()
         lifted[:, 2] += node_radius - lifted[:, 2].min()
@@ -236,36 +245,42 @@ class ReservoirRobot:
         self.model, self.data = self.sim.model, self.sim.data
         self.readout: LinearReadout | None = None
         self._masses = self.built.params.masses
-        sidx = {int(h): i for i, h in enumerate(self.sensors)}
         if self.anchors is not None:
-            na = len(self.anchors.nodes)
-            self._anchor_avg = np.zeros((na, len(self.sensors)))
-            signed = self.anchors.signs is not None
-            for i, cs in enumerate(self.anchors.creases):
-                cs = np.ravel(cs)
-                sg = np.ravel(self.anchors.signs[i]) if signed else np.ones(len(cs))
-                for c, sgn in zip(cs, sg):
-                    if int(c) not in sidx:
-                        raise ValueError(f"anchor crease {int(c)} is not a sensor crease")
-                    self._anchor_avg[i, sidx[int(c)]] = sgn / len(cs)
-            self._anchor_signed = signed
-            rest_s = rest[self.sensors]
-            self._anchor_ref = rest_s if signed else np.abs(rest_s - math.pi)
-            self._anchor_rest = self._anchor_avg @ self._anchor_ref
-            # the averages as sums over each anchor's own creases (sensor columns, weights,
-            # each anchor's first entry): a fixed order of additions per anchor, so a
-            # batch of robots gives each one what it alone gives (a matrix product's order
-            # may change with the batch's size)
-            nz = [np.flatnonzero(row) for row in self._anchor_avg]
-            self._anchor_cols = np.concatenate(nz)
-            self._anchor_w = self._anchor_avg[np.repeat(np.arange(na), [len(c) for c in nz]),
-                                              self._anchor_cols]
-            self._anchor_first = np.cumsum([0] + [len(c) for c in nz[:-1]])
-            m = self.model
-            self._eq = np.array([m.equality(f"anchor{a}").id for a in self.anchors.nodes])
-            self._gsite = np.array([m.site(f"ground{a}").id for a in self.anchors.nodes])
+            self._set_up_anchors(rest)
         self._anchor_state = np.zeros(0 if self.anchors is None else len(self.anchors.nodes),
                                       dtype=bool)
+
+    def _set_up_anchors(self, rest: np.ndarray) -> None:
+        """Each anchor's switching signal: the (signed) mean excess fold of its creases
+        over their rest state, as fixed-order sums over sensor columns; the MuJoCo ids of
+        its weld and ground site."""
+        sidx = {int(h): i for i, h in enumerate(self.sensors)}
+        na = len(self.anchors.nodes)
+        self._anchor_avg = np.zeros((na, len(self.sensors)))
+        signed = self.anchors.signs is not None
+        for i, cs in enumerate(self.anchors.creases):
+            cs = np.ravel(cs)
+            sg = np.ravel(self.anchors.signs[i]) if signed else np.ones(len(cs))
+            for c, sgn in zip(cs, sg):
+                if int(c) not in sidx:
+                    raise ValueError(f"anchor crease {int(c)} is not a sensor crease")
+                self._anchor_avg[i, sidx[int(c)]] = sgn / len(cs)
+        self._anchor_signed = signed
+        rest_s = rest[self.sensors]
+        self._anchor_ref = rest_s if signed else np.abs(rest_s - math.pi)
+        self._anchor_rest = self._anchor_avg @ self._anchor_ref
+        # the averages as sums over each anchor's own creases (sensor columns, weights,
+        # each anchor's first entry): a fixed order of additions per anchor, so a
+        # batch of robots gives each one what it alone gives (a matrix product's order
+        # may change with the batch's size)
+        nz = [np.flatnonzero(row) for row in self._anchor_avg]
+        self._anchor_cols = np.concatenate(nz)
+        self._anchor_w = self._anchor_avg[np.repeat(np.arange(na), [len(c) for c in nz]),
+                                          self._anchor_cols]
+        self._anchor_first = np.cumsum([0] + [len(c) for c in nz[:-1]])
+        m = self.model
+        self._eq = np.array([m.equality(f"anchor{a}").id for a in self.anchors.nodes])
+        self._gsite = np.array([m.site(f"ground{a}").id for a in self.anchors.nodes])
 
     # -- accessors ------------------------------------------------------------------------
     @property
