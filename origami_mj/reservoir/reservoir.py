@@ -30,7 +30,7 @@ import numpy as np
 
 from origami_mj.mjcf.builder import build, lattice_parameters
 from origami_mj.mjcf.presets import apply_preset, input_sampling
-from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
+from origami_mj.mjcf.scene import ActuatedCreases, Scene
 from origami_mj.simulation.closed_loop import SampleLoop
 from origami_mj.simulation.settle import rest_pattern, settle
 from origami_mj.simulation.simulator import (
@@ -38,16 +38,15 @@ from origami_mj.simulation.simulator import (
     LatticeSimulation,
     controls_from_function,
 )
-from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_indices, check_memory, check_positive,
                                    check_real)
 
 from origami_mj.simulation.rollouts import run_steps
 
-from .feedback import check_stiffness_range, feedback_weight
+from .feedback import feedback_weight
 from .readout import LinearReadout, mse, multiplex, test_scores, washout_split
 from .results import ClosedLoopResult, TrainResult
-from .sheet import reservoir_pattern, sheet_fixed_axes
+from .sheet import material_scene_kwargs, reservoir_pattern, sheet_fixed_axes
 
 __all__ = ["ClosedLoopResult", "OrigamiReservoir", "TrainResult", "feedback_weight",
            "run_steps"]
@@ -122,34 +121,8 @@ class OrigamiReservoir:
                            ("feedback_fraction", feedback_fraction)):
             check_real(name, frac, 0.0, 1.0)
         self.input_gain = check_real("input_gain", input_gain)
-        perm = rng.permutation(folds)
-        if input_creases is None:
-            n_in = math.ceil(input_fraction * len(folds))
-            input_creases = perm[:n_in]
-            pool = perm[n_in:]
-        else:
-            input_creases = check_indices("input_creases", input_creases, nh, "hinge")
-            pool = np.array([f for f in perm if f not in set(input_creases.tolist())])
-        self.input_creases = np.sort(np.asarray(input_creases, dtype=int))
-        if feedback_creases is None:
-            groups = []
-            if self.n_feedback:
-                # a group needs one crease at least: too many groups is n_feedback's fault
-                check_count("n_feedback", self.n_feedback, 0, len(pool))
-                n_fb = math.ceil(feedback_fraction * len(folds))
-                per = max(1, n_fb // self.n_feedback)
-                if per * self.n_feedback > len(pool):
-                    raise ValueError(f"feedback_fraction={feedback_fraction!r} is invalid: "
-                                     f"with input_fraction={input_fraction!r} it needs "
-                                     f"{per * self.n_feedback} fold creases, and "
-                                     f"{len(pool)} are left after the inputs")
-                groups = [np.sort(pool[g * per:(g + 1) * per]) for g in range(self.n_feedback)]
-        else:
-            groups = [np.sort(check_indices(f"feedback_creases[{i}]", g, nh, "hinge"))
-                      for i, g in enumerate(feedback_creases)]
-            if len(groups) != self.n_feedback:
-                raise ValueError(f"feedback_creases has {len(groups)} groups: must be "
-                                 f"n_feedback={self.n_feedback}")
+        self.input_creases, groups = self._choose_creases(
+            rng, folds, input_creases, feedback_creases, input_fraction, feedback_fraction)
         self.feedback_creases = groups
         if isinstance(sensors, str):
             if sensors == "all":
@@ -181,18 +154,7 @@ class OrigamiReservoir:
         self._input_channel = 0 if len(self.input_creases) else None
         self._fb_channels = np.arange(len(groups)) + (1 if len(self.input_creases) else 0)
         fixed = sheet_fixed_axes(self.pattern0) if fixed_axes is None else fixed_axes
-        k_range = None if crease_k_range is None else check_stiffness_range(crease_k_range)
-        if material == "table":
-            kwargs = {"gravity": EARTH_GRAVITY}
-        elif material == "appendix":
-            # C.1/C.2's numbers in SI with the same dynamics (origami_mj.units)
-            kwargs = appendix_scene_kwargs(None if k_range is None else
-                                           rng.uniform(*k_range, len(folds)))
-        else:
-            raise ValueError(f"material={material!r} is invalid: must be 'table' or 'appendix'")
-        if k_range is not None and material != "appendix":
-            raise ValueError(f"crease_k_range={crease_k_range!r} is invalid with "
-                             f"material={material!r}: only the 'appendix' material draws it")
+        kwargs, k_range = material_scene_kwargs(material, crease_k_range, rng, len(folds))
         self.crease_k_range = k_range
         self.material = material
         kwargs.update(scene_kwargs)
@@ -220,6 +182,41 @@ class OrigamiReservoir:
         self.readout: LinearReadout | None = None
         if feedback_weights is not None or not groups:
             self.set_feedback_weights(feedback_weights)
+
+    def _choose_creases(self, rng, folds, input_creases, feedback_creases, input_fraction,
+                        feedback_fraction) -> tuple:
+        """(input creases, feedback groups): the given ones checked, or a seeded random
+        ``input_fraction`` of the folds and ``n_feedback`` groups from the rest."""
+        nh = self.pattern0.n_hinges
+        perm = rng.permutation(folds)
+        if input_creases is None:
+            n_in = math.ceil(input_fraction * len(folds))
+            input_creases = perm[:n_in]
+            pool = perm[n_in:]
+        else:
+            input_creases = check_indices("input_creases", input_creases, nh, "hinge")
+            pool = np.array([f for f in perm if f not in set(input_creases.tolist())])
+        chosen_inputs = np.sort(np.asarray(input_creases, dtype=int))
+        if feedback_creases is None:
+            groups = []
+            if self.n_feedback:
+                # a group needs one crease at least: too many groups is n_feedback's fault
+                check_count("n_feedback", self.n_feedback, 0, len(pool))
+                n_fb = math.ceil(feedback_fraction * len(folds))
+                per = max(1, n_fb // self.n_feedback)
+                if per * self.n_feedback > len(pool):
+                    raise ValueError(f"feedback_fraction={feedback_fraction!r} is invalid: "
+                                     f"with input_fraction={input_fraction!r} it needs "
+                                     f"{per * self.n_feedback} fold creases, and "
+                                     f"{len(pool)} are left after the inputs")
+                groups = [np.sort(pool[g * per:(g + 1) * per]) for g in range(self.n_feedback)]
+        else:
+            groups = [np.sort(check_indices(f"feedback_creases[{i}]", g, nh, "hinge"))
+                      for i, g in enumerate(feedback_creases)]
+            if len(groups) != self.n_feedback:
+                raise ValueError(f"feedback_creases has {len(groups)} groups: must be "
+                                 f"n_feedback={self.n_feedback}")
+        return chosen_inputs, groups
 
     # -- set-up ---------------------------------------------------------------------------
     @property

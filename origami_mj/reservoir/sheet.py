@@ -19,6 +19,9 @@ from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
 from origami_mj.patterns.miura import appendix_fixed_axes, miura_ori
 from origami_mj.patterns.pattern import CreasePattern
 from origami_mj.patterns.pattern_source import as_pattern
+from origami_mj.units import appendix_scene_kwargs
+
+from .feedback import check_stiffness_range
 
 
 def held_facet_axes(pattern) -> dict[str, np.ndarray]:
@@ -105,3 +108,22 @@ def reservoir_pattern(pattern) -> CreasePattern:
                       "working reservoir; fold it first, e.g. origami_mj.simulation."
                       "rest_pattern(p, origami_mj.fold(p, 50)['positions'])", stacklevel=3)
     return p
+
+
+def material_scene_kwargs(material: str, crease_k_range, rng, n_folds: int) -> tuple:
+    """(Scene keywords, the checked crease_k_range) of a reservoir's material: Table 5.1
+    read in SI, or C.1/C.2's numbers in SI with the same dynamics (the 'appendix' one
+    alone draws per-crease stiffness from ``crease_k_range``)."""
+    k_range = None if crease_k_range is None else check_stiffness_range(crease_k_range)
+    if material == "table":
+        kwargs = {"gravity": EARTH_GRAVITY}
+    elif material == "appendix":
+        # C.1/C.2's numbers in SI with the same dynamics (origami_mj.units)
+        kwargs = appendix_scene_kwargs(None if k_range is None else
+                                       rng.uniform(*k_range, n_folds))
+    else:
+        raise ValueError(f"material={material!r} is invalid: must be 'table' or 'appendix'")
+    if k_range is not None and material != "appendix":
+        raise ValueError(f"crease_k_range={crease_k_range!r} is invalid with "
+                         f"material={material!r}: only the 'appendix' material draws it")
+    return kwargs, k_range
