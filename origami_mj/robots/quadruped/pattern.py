@@ -149,6 +149,35 @@ def arc_miura_quadruped(
     Returns a CreasePattern whose nodes are the folded robot, translated so that the
     body's mirror planes are x = 0 and y = 0 and min z = 0 (the feet).
     """
+    _check_quadruped(leg_columns, rows, body_columns, bridge_rows, fold_angle, l1, b1,
+                     sector_angle1, sector_angle2, a, b, gamma)
+    n_x, h = leg_columns, (body_columns + 1) // 2
+    nrows = 2 * rows + bridge_rows
+    n_cols = 2 * (n_x - 1 + h)  # all node columns, rear tip = 0
+    keys, body_keys, nodes, flat = _quadruped_nodes(
+        n_x, rows, h, nrows, n_cols, bridge_rows, fold_angle, l1, b1, sector_angle1,
+        sector_angle2, a, b, gamma)
+    index = {key: i for i, key in enumerate(keys)}
+    faces, diagonals = _quadruped_facets(index, flat, n_cols, nrows)
+    topo = build_topology(nodes, faces, diagonals)
+    groups, node_sets = _quadruped_groups(topo, keys, body_keys, index, nodes, n_x, rows,
+                                          nrows, n_cols, bridge_rows)
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo,
+        groups=groups,
+        node_sets=node_sets,
+        name=f"arc_miura_quadruped_{n_x}x{rows}",
+    )
+    phi = pattern.fold_angles()
+    pattern.mv = np.where(pattern.hinge_kind == FOLD, np.sign(np.round(phi - math.pi, 9)), 0).astype(int)
+    pattern.validate()
+    pattern.flat_nodes = flat  # the flat assembly, same node order (for isometry checks)
+    return pattern
+
+
+def _check_quadruped(leg_columns, rows, body_columns, bridge_rows, fold_angle, l1, b1,
+                     sector_angle1, sector_angle2, a, b, gamma) -> None:
+    """Every argument of :func:`arc_miura_quadruped` in its range, or a ValueError."""
     _int_param(leg_columns, "leg_columns", 3, odd=True)
     _int_param(rows, "rows", 2)
     _int_param(body_columns, "body_columns", 1, odd=True)
@@ -168,8 +197,11 @@ def arc_miura_quadruped(
     require(a > b * math.cos(gamma), "a", a,
             f"> b cos(gamma) = {b * math.cos(gamma)!r} m (straddle facets)")
 
-    n_x, h = leg_columns, (body_columns + 1) // 2
-    nrows = 2 * rows + bridge_rows
+
+def _quadruped_nodes(n_x, rows, h, nrows, n_cols, bridge_rows, fold_angle, l1, b1,
+                     sector_angle1, sector_angle2, a, b, gamma):
+    """(node keys (column, row), the body's keys, folded nodes (m), flat nodes (m)): the
+    rear half built from the arc-Miura legs and the body/bridge Miura, mirrored in x."""
     # C.3 miura_original at th_A (folded) and at pi (flat)
     def miura(th):
         et_z = math.acos(min(1.0, math.sin(gamma) ** 2 * math.cos(th) + math.cos(gamma) ** 2))
@@ -190,8 +222,6 @@ def arc_miura_quadruped(
     half_f = _half(*args, body_fold, straddle, True, -psi)
     half_0 = _half(*args, body_flat, straddle, False, 0.0)
 
-    n_cols = 2 * (n_x - 1 + h)  # all node columns, rear tip = 0
-
     def mirror_key(c):
         return n_cols - 1 - c
 
@@ -210,7 +240,6 @@ def arc_miura_quadruped(
         keys += leg_keys[k]
     body_keys = [(c, g) for c in range(n_x - 1, n_cols - n_x + 1) for g in range(nrows)]
     keys += body_keys
-    index = {key: i for i, key in enumerate(keys)}
 
     def place(half, key):
         c, g = key
@@ -223,7 +252,12 @@ def arc_miura_quadruped(
     flat = np.array([place(half_0, k) for k in keys])
     nodes[:, 2] -= nodes[:, 2].min()
     flat[:, 2] = 0.0
+    return keys, body_keys, nodes, flat
 
+
+def _quadruped_facets(index, flat, n_cols, nrows):
+    """(triangles, facet diagonals): each quad of the grid split along its long diagonal
+    in the flat assembly (the straddle trapezoids tie: alternate with the row)."""
     faces, diagonals = [], []
     for c in range(n_cols - 1):
         for g in range(nrows - 1):
@@ -240,8 +274,19 @@ def arc_miura_quadruped(
             else:
                 faces += [(p00, p10, p01), (p10, p11, p01)]
                 diagonals.append((p10, p01))
-    topo = build_topology(nodes, faces, diagonals)
+    return faces, diagonals
+
+
+def _quadruped_groups(topo, keys, body_keys, index, nodes, n_x, rows, nrows, n_cols,
+                      bridge_rows):
+    """(crease groups, node sets) of the robot: each leg's creases (all, feedback, by leg
+    column), its nodes and feet, the body and the bridge."""
     bars, hb, kind = topo["bars"], topo["hinge_bar"], topo["hinge_kind"]
+    left_rows = range(nrows - rows, nrows)   # y > 0
+    right_rows = range(rows)
+
+    def mirror_key(c):
+        return n_cols - 1 - c
 
     n_leg = (n_x - 1) * rows
     leg_of = np.zeros(len(nodes), dtype=int)
@@ -290,18 +335,7 @@ def arc_miura_quadruped(
     in_bridge = np.array([rows <= k[1] < rows + bridge_rows for k in body_keys])
     node_sets["body"] = body_idx[~in_bridge]
     node_sets["bridge"] = body_idx[in_bridge]
-
-    pattern = CreasePattern.from_topology(
-        nodes, faces, topo,
-        groups=groups,
-        node_sets=node_sets,
-        name=f"arc_miura_quadruped_{n_x}x{rows}",
-    )
-    phi = pattern.fold_angles()
-    pattern.mv = np.where(kind == FOLD, np.sign(np.round(phi - math.pi, 9)), 0).astype(int)
-    pattern.validate()
-    pattern.flat_nodes = flat  # the flat assembly, same node order (for isometry checks)
-    return pattern
+    return groups, node_sets
 
 
 def quadruped_flat_nodes(**kwargs) -> np.ndarray:
