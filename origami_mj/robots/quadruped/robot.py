@@ -51,7 +51,6 @@ from origami_mj.reservoir.readout import mse
 from origami_mj.validation import check_positive
 
 from origami_mj.robots.reservoir_robot import (
-    AnchorSet,
     FeedbackChannel,
     ReservoirRobot,
     RobotRun,
@@ -59,51 +58,12 @@ from origami_mj.robots.reservoir_robot import (
     phase_lags,
 )
 
+from .channels import channel_weights, stance_anchors
 from .designs import DESIGNS, PAPER_NODE_MASS
 from .gaits import GAITS, TEXT_LEG_ORDER, expected_lags, gait_signals, lift_signals
 
 __all__ = ["DESIGNS", "GAITS", "PAPER_NODE_MASS", "TEXT_LEG_ORDER", "OrigamiQuadruped",
            "expected_lags", "gait_signals", "lift_signals"]
-
-def _channel_weights(feedback_weights, two: bool, lift_weight):
-    """The channels' weights W (rad): one per leg (scalar broadcast), then the lift
-    groups' ``lift_weight`` with two groups; None for 'cap' (the rule's cap)."""
-    if isinstance(feedback_weights, str):
-        if feedback_weights != "cap":
-            raise ValueError(f"feedback_weights={feedback_weights!r} is invalid: must be "
-                             "rad (scalar or one per leg) or 'cap'")
-        if two:
-            raise ValueError("feedback_weights='cap' is for the one-group designs "
-                             "('hip', 'fold')")
-        weights = None
-    else:
-        w = np.asarray(feedback_weights, dtype=float)
-        if w.ndim > 1 or w.size not in (1, 4) or not np.all(np.isfinite(w)) or np.any(w <= 0):
-            raise ValueError(f"feedback_weights={feedback_weights!r} is invalid: must be "
-                             "> 0 rad, scalar or one per leg")
-        weights = np.broadcast_to(w, (4,)).tolist()
-        if two:
-            weights += [lift_weight] * 4
-    return weights
-
-
-def _stance_anchors(p, fb, signs, stance_sign, on_rate, grip_at, release_at) -> AnchorSet:
-    """Every foot an anchor that grips in its leg's stance half cycle."""
-    nodes, creases = [], []
-    asigns = []
-    for k in range(1, 5):
-        # front legs (1, 2) mirror the rear legs (3, 4): the same fold moves their
-        # feet the opposite way, so a rate-based stance flips sign front to back
-        leg_sign = float(stance_sign) * (1.0 if (k <= 2 or not on_rate) else -1.0)
-        for v in p.node_sets[f"feet_leg{k}"]:
-            nodes.append(int(v))
-            creases.append(list(map(int, fb[k])))
-            asigns.append((leg_sign * signs[k]).tolist())
-    # a leg's feedback creases mix mountains and valleys: the stance is the half
-    # cycle in which they turn (signed) the way a positive signal drives them
-    return AnchorSet(np.array(nodes), creases, grip_at=grip_at, release_at=release_at,
-                     signs=asigns, on_rate=on_rate)
-
 
 class OrigamiQuadruped(ReservoirRobot):
     """The Section 5.6.2 quadruped.
@@ -206,10 +166,10 @@ class OrigamiQuadruped(ReservoirRobot):
         self.lift_phase = None if not two else float(lift_phase)
         p = arc_miura_quadruped(**(pattern_kwargs or {}))
         fb, signs, channels = self._leg_channels(p, leg_creases, two)
-        weights = _channel_weights(feedback_weights, two, self.lift_weight)
+        weights = channel_weights(feedback_weights, two, self.lift_weight)
         if stance_sign not in (1.0, -1.0, 1, -1):
             raise ValueError(f"stance_sign={stance_sign!r} is invalid: must be +1 or -1")
-        anchor_set = (_stance_anchors(p, fb, signs, stance_sign, on_rate, grip_at, release_at)
+        anchor_set = (stance_anchors(p, fb, signs, stance_sign, on_rate, grip_at, release_at)
                       if anchors else None)
         super().__init__(p, channels, anchors=anchor_set, friction=friction,
                          feedback_weights=weights, stiffness_scale=stiffness_scale,
