@@ -273,6 +273,25 @@ def kresling_stack(
     ``mv`` is +1 on mountain creases, -1 on valley creases and +1 on shared polygon
     edges (which fold outward, phi > pi).
     """
+    n_seg, states, chir = _stack_arguments(segments, states, chirality)
+    n, nodes = _stack_nodes(segments, states, chir)
+    faces, mountain_pairs, valley_pairs = _stack_faces(n, chir)
+    topo = build_topology(nodes, faces)
+    groups, mv = _stack_groups(topo, n, n_seg, mountain_pairs, valley_pairs)
+
+    lam_text = "_".join(f"{float(s['lambda_ratio']):g}" for s in segments)
+    pattern = CreasePattern.from_topology(
+        nodes, faces, topo, mv=mv,
+        groups=groups,
+        node_sets={f"ring{k}": np.arange(k * n, (k + 1) * n) for k in range(n_seg + 1)},
+        name=f"kresling_n{n}_x{n_seg}_lambda{lam_text}",
+    )
+    pattern.validate()
+    return pattern
+
+
+def _stack_arguments(segments, states, chirality) -> tuple:
+    """(number of segments, a state per segment, a chirality +1/-1 per segment)."""
     require(isinstance(segments, Sequence) and len(segments) >= 1
             and all(isinstance(s, Mapping) for s in segments),
             "segments", segments, "a non-empty sequence of parameter mappings")
@@ -289,7 +308,13 @@ def kresling_stack(
         chir = list(chirality)
         require(len(chir) == n_seg and all(c in (1, -1) for c in chir), "chirality",
                 chirality, f"'alternating', 'same' or a sequence of {n_seg} values +1/-1")
+    return n_seg, states, chir
 
+
+def _stack_nodes(segments, states, chir) -> tuple:
+    """(polygon sides N, node positions (m)): ring k's vertex i at angle 2 pi i / N plus
+    the twists below it, at the height of the segments below it."""
+    n_seg = len(segments)
     seg_geom = []
     for k, (params, st) in enumerate(zip(segments, states)):
         seg_geom.append(_segment_state(params, st, f"segments[{k}]."))
@@ -313,7 +338,12 @@ def kresling_stack(
          height_acc[k])
         for k in range(n_seg + 1) for i in range(n)
     ])
+    return n, nodes
 
+
+def _stack_faces(n: int, chir) -> tuple:
+    """(triangles, mountain and valley node pairs per segment): each segment's panels
+    split along its valley crease, the way its chirality turns."""
     faces = []
     mountain_pairs: list[set] = []
     valley_pairs: list[set] = []
@@ -331,9 +361,13 @@ def kresling_stack(
             mnt.add(frozenset((bi, ti)))
         mountain_pairs.append(mnt)
         valley_pairs.append(val)
-    topo = build_topology(nodes, faces)
-    bars, hb, kind = topo["bars"], topo["hinge_bar"], topo["hinge_kind"]
+    return faces, mountain_pairs, valley_pairs
 
+
+def _stack_groups(topo: dict, n: int, n_seg: int, mountain_pairs, valley_pairs) -> tuple:
+    """(crease groups, mv): each segment's mountain and valley creases, the shared
+    polygons' edges, all mountains, valleys and folds."""
+    bars, hb, kind = topo["bars"], topo["hinge_bar"], topo["hinge_kind"]
     groups: dict[str, np.ndarray] = {}
     mv = np.zeros(len(hb), dtype=int)
     hinge_pairs = [frozenset(bars[b].tolist()) for b in hb]
@@ -357,16 +391,7 @@ def kresling_stack(
     groups["valley"] = np.array(sorted(all_v), dtype=int)
     groups["fold"] = np.flatnonzero(kind == FOLD)
     groups["facet"] = np.flatnonzero(kind == FACET)
-
-    lam_text = "_".join(f"{float(s['lambda_ratio']):g}" for s in segments)
-    pattern = CreasePattern.from_topology(
-        nodes, faces, topo, mv=mv,
-        groups=groups,
-        node_sets={f"ring{k}": np.arange(k * n, (k + 1) * n) for k in range(n_seg + 1)},
-        name=f"kresling_n{n}_x{n_seg}_lambda{lam_text}",
-    )
-    pattern.validate()
-    return pattern
+    return groups, mv
 
 
 def kresling_segment(
