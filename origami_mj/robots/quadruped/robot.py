@@ -60,6 +60,7 @@ from origami_mj.robots.reservoir_robot import (
 
 from .channels import channel_weights, stance_anchors
 from .designs import DESIGNS, PAPER_NODE_MASS
+from .experiment_parts import parts_report, push_report
 from .gaits import GAITS, TEXT_LEG_ORDER, expected_lags, gait_signals, lift_signals
 
 __all__ = ["DESIGNS", "GAITS", "PAPER_NODE_MASS", "TEXT_LEG_ORDER", "OrigamiQuadruped",
@@ -344,9 +345,48 @@ class OrigamiQuadruped(ReservoirRobot):
         """
         train_seconds = self.train_seconds if train_seconds is None else train_seconds
         noise = self.train_noise if noise is None else noise
+        ramp_seconds = min(40.0, train_seconds / 3.0) if ramp_seconds is None else ramp_seconds
+        sequence = self._experiment_sequence(train_seconds, closed_seconds, switch_to, push,
+                                             settle_seconds, switch_seconds)
+        t0 = time.perf_counter()
+        readouts, tr = self._train_readouts(sequence, train_seconds, washout, noise,
+                                            ramp_seconds, record_every)
+        n = int(round(closed_seconds / self.sample_period))
+        n_parts = len(sequence)
+        bounds = [round(i * n / n_parts) for i in range(n_parts + 1)]
+        nr = max(1, int(round(switch_seconds / self.sample_period)))
+        switch = {}
+        for i in range(1, n_parts):
+            # blend the readouts over ``switch_seconds``: an abrupt swap from one limit
+            # cycle's readout to another's can fall onto a small, wrong cycle
+            Wa, Wb = readouts[sequence[i - 1]], readouts[sequence[i]]
+            switch.update({bounds[i] + j: Wa + (Wb - Wa) * (j + 1) / nr for j in range(nr)})
+        main_seconds = bounds[1] * self.sample_period
+        force = self.push(push, main_seconds / 3.0) if push else None
+        h0 = self.heading()
+        cl, headings, body_h = self._tracked_run(n, closed_loop=True, record_every=record_every,
+                                                 force=force, switch=switch or None)
+        headings = np.unwrap(np.r_[h0, headings])
+        self.data.xfrc_applied[:] = 0.0
+        wall = time.perf_counter() - t0
+        ns = int(round(settle_seconds / self.sample_period))
+        report = self._experiment_report(tr, cl, headings, body_h, bounds, ns, train_seconds,
+                                         noise, closed_seconds, main_seconds, window_seconds)
+        if n_parts > 1:
+            report.update(parts_report(self, cl, headings, sequence, bounds, ns, nr))
+        if push:
+            report["push"] = push_report(self, cl, push, main_seconds, ns, bounds[1])
+        report["wall_seconds"] = wall
+        sim_s = train_seconds * len(readouts) + closed_seconds
+        report["real_time_factor"] = sim_s / wall
+        return report, tr, cl
+
+    def _experiment_sequence(self, train_seconds, closed_seconds, switch_to, push,
+                             settle_seconds, switch_seconds) -> list:
+        """The gaits of the closed loop's parts (this robot's, then ``switch_to``'s),
+        the experiment's arguments checked."""
         for name, val in (("train_seconds", train_seconds), ("closed_seconds", closed_seconds)):
             check_positive(name, val, unit="s")
-        ramp_seconds = min(40.0, train_seconds / 3.0) if ramp_seconds is None else ramp_seconds
         if not (np.isfinite(push) and push >= 0):
             raise ValueError(f"push={push!r} is invalid: must be >= 0 N s and finite")
         later = [] if switch_to is None else (
@@ -363,9 +403,14 @@ class OrigamiQuadruped(ReservoirRobot):
             raise ValueError(f"closed_seconds={closed_seconds!r} is invalid: must be >= "
                              f"{n_parts * need:g} s for the lags to be measured after each "
                              "settle (switch/push windows included)")
-        t0 = time.perf_counter()
+        return sequence
+
+    def _train_readouts(self, sequence, train_seconds, washout, noise, ramp_seconds,
+                        record_every) -> tuple:
+        """({gait: readout weights}, the main gait's training run): the later gaits'
+        readouts first, so the closed loop starts in the main gait."""
         readouts = {}
-        for gname in dict.fromkeys(later):
+        for gname in dict.fromkeys(sequence[1:]):
             if gname != self.gait:
                 self.reset()
                 self.train(self.growing_targets(gname, ramp_seconds), seconds=train_seconds,
@@ -375,31 +420,18 @@ class OrigamiQuadruped(ReservoirRobot):
         tr = self.train(self.growing_targets(None, ramp_seconds), seconds=train_seconds,
                         washout=washout, record_every=record_every, noise=noise)
         readouts[self.gait] = self.readout.weights.copy()
-        n = int(round(closed_seconds / self.sample_period))
-        bounds = [round(i * n / n_parts) for i in range(n_parts + 1)]
-        switch = {}
-        nr = max(1, int(round(switch_seconds / self.sample_period)))
-        for i in range(1, n_parts):
-            # blend the readouts over ``switch_seconds``: an abrupt swap from one limit
-            # cycle's readout to another's can fall onto a small, wrong cycle
-            Wa, Wb = readouts[sequence[i - 1]], readouts[sequence[i]]
-            switch.update({bounds[i] + j: Wa + (Wb - Wa) * (j + 1) / nr for j in range(nr)})
-        main_seconds = bounds[1] * self.sample_period
-        force = self.push(push, main_seconds / 3.0) if push else None
-        h0 = self.heading()
-        cl, headings, body_h = self._tracked_run(n, closed_loop=True, record_every=record_every,
-                                                 force=force, switch=switch or None)
-        headings = np.unwrap(np.r_[h0, headings])
-        self.data.xfrc_applied[:] = 0.0
-        wall = time.perf_counter() - t0
+        return readouts, tr
+
+    def _experiment_report(self, tr, cl, headings, body_h, bounds, ns, train_seconds, noise,
+                           closed_seconds, main_seconds, window_seconds) -> dict:
+        """The closed loop's main part: errors, travel, heading, lags, ground clearance."""
         nw = tr.extra["washout_samples"]
-        ns = int(round(settle_seconds / self.sample_period))
         end_main = bounds[1]
         ref = self.targets(cl.time)
         ax = self.travel_axis
         disp = float(cl.com[-1, ax] - cl.com[0, ax])
         speed = disp / closed_seconds
-        report = {
+        return {
             "robot": "quadruped",
             "design": self.design,
             "gait": self.gait,
@@ -429,46 +461,3 @@ class OrigamiQuadruped(ReservoirRobot):
             "body_touched_ground": bool(body_h.min() <= 0.0),
             "mse_windows": self.windows(cl, min(window_seconds, main_seconds), 0, end_main),
         }
-
-        def aligned_mse(gait, start, stop):
-            # a switch or a push shifts the oscillation's phase: compare shapes over the
-            # best shift within one period, the same measure as the main report's
-            return phase_aligned_mse(cl.outputs[start:stop], cl.time[start:stop],
-                                     lambda t: self.targets(t, gait), self.frequency,
-                                     self.sample_period)
-
-        if later:
-            parts = []
-            for i, gname in enumerate(sequence):
-                a, b = bounds[i], bounds[i + 1]
-                a_set = a + ns + (nr if i else 0)
-                seconds = (b - a) * self.sample_period
-                d_part = float(cl.com[b - 1, ax] - cl.com[a, ax])
-                parts.append({
-                    "gait": gname, "at": float(cl.time[a] - cl.time[0]), "seconds": seconds,
-                    "displacement": d_part,
-                    "speed_body_lengths_per_s": d_part / seconds / self.body_length,
-                    "heading_change_deg": float(np.degrees(headings[b] - headings[a])),
-                    "mse_phase_aligned": aligned_mse(gname, a_set, b),
-                    "amplitude": np.ptp(cl.outputs[a_set:b, :4], axis=0).tolist(),
-                    **self._lags(cl, a_set, b),
-                    "phase_lags_expected": expected_lags(gname).tolist()})
-            report["parts"] = parts
-            report["switched_to"] = {k: v for k, v in parts[1].items()
-                                     if k not in ("seconds", "displacement",
-                                                  "speed_body_lengths_per_s")}
-        if push:
-            k0 = int(round(main_seconds / 3.0 / self.sample_period))
-            after = k0 + ns
-            lat = cl.com[k0:after, 1 - ax] - cl.com[k0, 1 - ax]
-            v_after = (cl.com[end_main - 1, ax] - cl.com[after, ax]) / \
-                max(self.sample_period, (end_main - 1 - after) * self.sample_period)
-            report["push"] = {"impulse": push, "at": main_seconds / 3.0,
-                              "lateral_shift": float(lat[np.argmax(np.abs(lat))]),
-                              "mse_phase_aligned": aligned_mse(self.gait, after, end_main),
-                              "speed_after_body_lengths_per_s": float(v_after / self.body_length),
-                              **self._lags(cl, after, end_main)}
-        report["wall_seconds"] = wall
-        sim_s = train_seconds * len(readouts) + closed_seconds
-        report["real_time_factor"] = sim_s / wall
-        return report, tr, cl
