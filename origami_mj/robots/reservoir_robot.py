@@ -39,15 +39,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from origami_mj.mjcf.builder import build
-from origami_mj.mjcf.scene import EARTH_GRAVITY, ActuatedCreases, Scene
+from origami_mj.mjcf.scene import ActuatedCreases, Scene
 from origami_mj.reservoir.readout import LinearReadout
-from origami_mj.reservoir.feedback import check_stiffness_range, feedback_weight
+from origami_mj.reservoir.feedback import feedback_weight
 from origami_mj.simulation.closed_loop import SampleLoop
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation
 
 from .anchors import AnchorSet, update_anchors
+from .material import robot_material_kwargs
 from .gait_phase import phase_aligned_mse, phase_lags
-from origami_mj.units import appendix_scene_kwargs
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
                                    check_positive, check_real)
 
@@ -101,42 +101,6 @@ class RobotRun:
     qpos_time: np.ndarray
     wall_seconds: float = 0.0
     extra: dict = field(default_factory=dict)
-
-
-def _material_scene_kwargs(material: str, n_folds: int, rng, crease_k_range, stiffness_scale,
-                           crease_scale, gravity, scene_kwargs: dict) -> dict:
-    """The Scene keywords of a robot's material: the appendix's (mapped to SI; uniform or
-    drawn crease stiffness, scaled) or Table 5.1's read literally, then the caller's."""
-    if not (np.isfinite(stiffness_scale) and stiffness_scale > 0):
-        raise ValueError(f"stiffness_scale={stiffness_scale!r} is invalid: must be > 0")
-    if material == "appendix":
-        if crease_k_range is None:
-            kw = appendix_scene_kwargs()  # Table 5.1's uniform k_b, one per crease
-            kw["crease_k"] = [kw["crease_k"]] * n_folds
-        else:
-            lo, hi = check_stiffness_range(crease_k_range)
-            kw = appendix_scene_kwargs(rng.uniform(lo, hi, n_folds))
-        if stiffness_scale != 1.0:
-            # every hinge (fold, facet, actuated) stiffer by the same factor
-            kw["crease_k"] = [c * stiffness_scale for c in kw["crease_k"]]
-            kw["facet_k"] *= stiffness_scale
-            kw["actuated_k"] *= stiffness_scale
-    elif material == "table":
-        kw = {"gravity": EARTH_GRAVITY}
-    else:
-        raise ValueError(f"material={material!r} is invalid: must be 'appendix' or 'table'")
-    if gravity is not None:
-        kw["gravity"] = tuple(float(g) for g in gravity)
-    kw.update(scene_kwargs)
-    scale = np.broadcast_to(np.asarray(crease_scale, dtype=float), (n_folds,))
-    if not (np.all(np.isfinite(scale)) and np.all(scale > 0)):
-        raise ValueError(f"crease_scale={crease_scale!r} is invalid: must be > 0, scalar "
-                         f"or one per fold crease ({n_folds})")
-    if np.any(scale != 1.0):
-        ck = np.broadcast_to(np.asarray(kw.get("crease_k", Scene.crease_k), dtype=float),
-                             (n_folds,))
-        kw["crease_k"] = ck * scale
-    return kw
 
 
 class ReservoirRobot:
@@ -202,8 +166,8 @@ class ReservoirRobot:
         if not self.channels:
             raise ValueError("channels is empty: a robot needs at least one feedback channel")
         folds = np.flatnonzero(pattern.hinge_kind == 0)
-        kw = _material_scene_kwargs(material, len(folds), rng, crease_k_range,
-                                    stiffness_scale, crease_scale, gravity, scene_kwargs)
+        kw = robot_material_kwargs(material, len(folds), rng, crease_k_range,
+                                   stiffness_scale, crease_scale, gravity, scene_kwargs)
         self.material = material
         # lift the pattern so its lowest vertex's sphere touches the ground at z = 0
         lifted = pattern.nodes.copy()
