@@ -81,24 +81,7 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
         "outputs": {},
     }
 
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    axes[0].plot(t, u, color="k")
-    axes[0].set_ylabel("input u(t)")
-    axes[0].set_title("9x9 Miura reservoir (Table 5.1), input creases driven")
-    show = np.linspace(0, angles.shape[1] - 1, 8).astype(int)
-    axes[1].plot(rec.time, np.degrees(angles[:, show] - rest[show]))
-    axes[1].set_ylabel("crease angle - rest (deg)")
-    axes[1].set_xlabel("time (s)")
-    fig.tight_layout()
-    plot_path = os.path.join(out_dir, "crease_angles.png")
-    save_figure(fig, plot_path, dpi=110)
-    plt.close(fig)
-    summary["outputs"]["plot"] = plot_path
+    summary["outputs"]["plot"] = _plot_crease_angles(out_dir, t, u, rec.time, angles, rest)
 
     if video:
         from origami_mj.rendering.video import write_video
@@ -118,6 +101,29 @@ def run_demo(out_dir: str = "out/demo", seconds: float = 4.0, seed: int = 0,
     atomic_write_json(os.path.join(out_dir, "summary.json"), summary)
     summary["outputs"]["summary"] = os.path.join(out_dir, "summary.json")
     return summary
+
+
+def _plot_crease_angles(out_dir: str, t, u, times, angles, rest) -> str:
+    """``crease_angles.png``: the input u(t) and eight sensor creases' angles against
+    their rest angles (deg); returns its path."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    axes[0].plot(t, u, color="k")
+    axes[0].set_ylabel("input u(t)")
+    axes[0].set_title("9x9 Miura reservoir (Table 5.1), input creases driven")
+    show = np.linspace(0, angles.shape[1] - 1, 8).astype(int)
+    axes[1].plot(times, np.degrees(angles[:, show] - rest[show]))
+    axes[1].set_ylabel("crease angle - rest (deg)")
+    axes[1].set_xlabel("time (s)")
+    fig.tight_layout()
+    plot_path = os.path.join(out_dir, "crease_angles.png")
+    save_figure(fig, plot_path, dpi=110)
+    plt.close(fig)
+    return plot_path
 
 
 def _crawler_demo(out_dir: str, video: bool, cycles: float = 3.0) -> dict:
