@@ -39,11 +39,11 @@ import time
 import origami_mj  # noqa: F401
 from origami_mj.atomic import atomic_write_json
 from origami_mj.run_folder import RunFolderError, check_out, open_manifest
+from origami_mj.reservoir.study_plots import plot_study
 from origami_mj.reservoir.studies import (
     STUDIES,
     TASKS,
     make_designs,
-    plot_study,
     run_study,
     summarize,
 )

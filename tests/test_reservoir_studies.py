@@ -7,13 +7,13 @@ import pytest
 
 from origami_mj.patterns import miura_ori
 from origami_mj.reservoir import studies
+from origami_mj.reservoir.study_plots import plot_study
 from origami_mj.reservoir.studies import (
     design_key,
     evaluate_design,
     load_results,
     make_designs,
     perturb_vertices,
-    plot_study,
     run_study,
     summarize,
 )
