@@ -116,6 +116,10 @@ class OrigamiEnv(NativeStepping, gym.Env):
         self._renderer = None
         self._viewer = None
 
+    def step(self, action):
+        """One env step of this world (the same batched hooks as the vector env's)."""
+        return self._native_step(action)
+
     @staticmethod
     def _episode_steps(episode_seconds: float, dt: float) -> int:
         """Env steps in ``episode_seconds`` of ``dt`` s each (at least one)."""

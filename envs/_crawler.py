@@ -139,9 +139,6 @@ class OneActuatorCrawlerEnv(OrigamiEnv):
         self._hist.append(self._head_x())
         return self._obs(), self._positions()
 
-    def step(self, action):
-        return self._native_step(action)
-
     # -- the step, batched over worlds (a single env is a batch of one) -----------------
     def step_fields(self) -> tuple:
         return (("qpos", 0, None), ("qvel", 0, None), ("sensordata", 0, None))

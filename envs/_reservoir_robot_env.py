@@ -130,9 +130,6 @@ class ReservoirRobotEnv(OrigamiEnv):
         z = np.asarray(self.robot.targets(t), dtype=float)
         return np.array([self.robot.actuator_controls(row) for row in z])
 
-    def step(self, action):
-        return self._native_step(action)
-
     @classmethod
     def _inputs_batch(cls, envs, actions: np.ndarray) -> np.ndarray:
         """(n, channels) feedback signals of the worlds' checked actions (n, ...): the

@@ -236,9 +236,6 @@ class MiuraReservoirEnv(OrigamiEnv):
         mujoco.mj_forward(self.sim.model, self.sim.data)
         return self._obs(), {"target": self.targets[0].copy(), "time": 0.0}
 
-    def step(self, action):
-        return self._native_step(action)
-
     def _world(self):
         return self.sim.model, self.sim.data
 
