@@ -130,6 +130,7 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | ``phase_observation`` | bool | False | append the gait clock (sin, cos of 2 pi f t) to the observation |
     | ``fall_tilt`` | float | 0.5 | the episode ends when the body's mean facet normal tilts more than this from vertical, rad (in (0, pi/2]; pi/2: only a flip ends it) |
     | ``fall_forfeits_progress`` | bool | True | a fall or flip costs the episode's forward reward so far, if positive (``reward_fall``) |
+    | ``model`` | str | ``'lattice'`` | ``'lattice'`` (this robot) or ``'reduced'``: the same task on :class:`~origami_mj.envs.quadruped_reduced.ReducedQuadrupedEnv`, a rigid body on four two-joint legs calibrated to the lattice's gaits (its own arguments; the crease angles it observes are a fitted estimate) |
 
     Robot arguments (passed to
     :class:`~origami_mj.robots.quadruped.robot.OrigamiQuadruped` through
@@ -182,7 +183,19 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     travel_axis = 0
 
-    def __init__(self, *, frame_skip: int = 5, episode_seconds: float = 20.0,
+    def __new__(cls, *args, model: str = "lattice", **kwargs):
+        # model="reduced": the same task on the reduced model (envs/quadruped_reduced.py)
+        if model not in ("lattice", "reduced"):
+            raise ValueError(f"model={model!r} is invalid: must be 'lattice' (the arc-Miura "
+                             "lattice, the reference) or 'reduced' (a rigid body on four "
+                             "two-joint legs, calibrated to it)")
+        if model == "reduced":
+            from origami_mj.envs.quadruped_reduced import ReducedQuadrupedEnv
+
+            return ReducedQuadrupedEnv(*args, **kwargs)
+        return super().__new__(cls)
+
+    def __init__(self, *, model: str = "lattice", frame_skip: int = 5, episode_seconds: float = 20.0,
                  action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
                  ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
                  max_strain: float = 0.5, default_camera_config: dict | None = None,

@@ -1,0 +1,321 @@
+"""The reduced quadruped (rigid body, four two-joint legs) against the arc-Miura lattice.
+
+    .venv/bin/python benchmarks/quadruped_reduced.py reference [--seconds 20]   # the lattice, ~2 min
+    .venv/bin/python benchmarks/quadruped_reduced.py calibrate [--evals 300] [--seed 0]
+    .venv/bin/python benchmarks/quadruped_reduced.py creases       # fit the crease-angle map
+    .venv/bin/python benchmarks/quadruped_reduced.py table         # accuracy against time
+    .venv/bin/python benchmarks/quadruped_reduced.py MODE --markdown  # a table from the records
+
+``reference``: the lattice (``OrigamiQuadruped``, walking design, friction 0.4, its 0.125 ms
+step) teacher-forced from rest for each gait; its samples (centre of mass, heading, the 253
+crease angles, the feet) go to ``results/quadruped_reduced/reference_<gait>.npz`` (not kept
+in git: ~2 MB each) and its outcome to ``results/quadruped_reduced_reference.jsonl``.
+Speed: along +x over the last two thirds; heading change over the whole run.
+
+``calibrate``: CMA-ES (the ``cma`` package, seeded) over the reduced model's stiffnesses,
+damping and set-point gains; the loss is the sum over the three gaits of
+((v - v_ref) / (0.1 v_ref))^2 + ((h - h_ref) / 3 deg)^2, so that 1 per gait is the issue's
+bound. Each evaluation is appended to ``results/quadruped_reduced_calibrate.jsonl`` as it
+finishes; a re-run replays the same seeded search and takes the recorded losses instead of
+simulating again (resumable).
+
+``creases``: a ridge-regularised linear map from the reduced model's state to the lattice's
+crease angles, fitted on the teacher-forced trot and walk and tested on the bound (and on
+the last third of each), written to ``origami_mj/robots/quadruped/reduced_creases.npz``.
+
+``table``: the reference and each reduced variant (the uncalibrated start, the calibrated
+model at several steps and integrators): speed, heading, the crease map's error and the
+wall time per 50 ms of simulation, in one run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import os
+import time
+
+import numpy as np
+
+from origami_mj.atomic import append_line
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "results")
+CACHE = os.path.join(RESULTS, "quadruped_reduced")
+GAIT_NAMES = ("trot", "walk", "bound")
+
+
+def _records(name: str) -> list[dict]:
+    path = os.path.join(RESULTS, f"quadruped_reduced_{name}.jsonl")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def _append(name: str, row: dict) -> None:
+    append_line(os.path.join(RESULTS, f"quadruped_reduced_{name}.jsonl"), json.dumps(row))
+
+
+# -- the lattice's teacher-forced gaits ---------------------------------------------------
+def reference(seconds: float = 20.0, gaits=GAIT_NAMES) -> list[dict]:
+    """Teacher-force the lattice for each gait; keep its samples and outcome."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.reduced_robot import gait_outcome
+
+    os.makedirs(CACHE, exist_ok=True)
+    rows = []
+    for gait in gaits:
+        r = OrigamiQuadruped(gait=gait)
+        n = int(round(seconds / r.sample_period))
+        z = r.targets(np.arange(n) * r.sample_period)
+        feet = [np.asarray(r.pattern.node_sets[f"feet_leg{k}"]) for k in range(1, 5)]
+        body = np.asarray(r.pattern.node_sets["body"])
+        track = {"feet": [], "body": []}
+
+        def record(t, robot):  # before each sample: the previous sample's end
+            x = robot.sim.node_positions()
+            track["feet"].append(np.stack([x[f].mean(0) for f in feet]))
+            track["body"].append(x[body].mean(0))
+
+        t0 = time.perf_counter()
+        run, headings, body_h = r._tracked_run(n, targets=z, force=record)
+        wall = time.perf_counter() - t0
+        np.savez_compressed(os.path.join(CACHE, f"reference_{gait}.npz"), time=run.time,
+                            com=run.com, heading=headings, body_height=body_h,
+                            states=run.states.astype(np.float32), targets=z,
+                            rest=r.rest_angles[r.sensors], feet=np.array(track["feet"]),
+                            body=np.array(track["body"]))
+        out = gait_outcome(run.com, headings, r.sample_period)
+        row = {"gait": gait, "seconds": seconds, "timestep": r.scene.timestep,
+               "speed_mm_per_s": 1e3 * out["speed"],
+               "heading_change_deg": out["heading_change_deg"], "wall_s": wall,
+               "wall_ms_per_50ms": 1e3 * wall / (seconds / 0.05)}
+        _append("reference", row)
+        rows.append(row)
+        print(json.dumps(row), flush=True)
+    return rows
+
+
+def reference_outcomes() -> dict:
+    """{gait: the latest reference row}."""
+    return {r["gait"]: r for r in _records("reference")}
+
+
+# -- calibration ---------------------------------------------------------------------------
+#: (name, start, scale): a parameter is start + scale * x (log10 of it for the positive
+#: stiffnesses and dampings), x the search's coordinate
+SEARCH = (
+    ("log10.hip_kp", math.log10(2e-3), 0.5),
+    ("log10.hip_kv", math.log10(2e-5), 0.5),
+    ("log10.knee_kp", math.log10(10.0), 0.5),
+    ("log10.knee_kv", math.log10(0.05), 0.5),
+    ("swing_gain.0.0", 0.1, 0.1),
+    ("swing_gain.0.1", 0.0, 0.1),
+    ("swing_gain.1.0", 0.1, 0.1),
+    ("swing_gain.1.1", 0.0, 0.1),
+    ("lift_gain.0.0", 0.0, 5e-4),
+    ("lift_gain.0.1", 5e-4, 5e-4),
+    ("lift_gain.1.0", 0.0, 5e-4),
+    ("lift_gain.1.1", -5e-4, 5e-4),
+)
+
+
+def params_of(x):
+    """The reduced model's parameters at search coordinates ``x``."""
+    from origami_mj.robots.quadruped.reduced_model import ReducedParams
+
+    names, values = [], []
+    for (name, start, scale), xi in zip(SEARCH, x):
+        v = start + scale * float(xi)
+        if name.startswith("log10."):
+            name, v = name[6:], 10.0 ** v
+        names.append(name)
+        values.append(v)
+    return ReducedParams().with_vector(names, values)
+
+
+def simulate(params, gait: str, seconds: float = 20.0, **kw) -> dict:
+    """Teacher-forced run of the reduced model: outcome, wall time, whether it stood."""
+    from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped, gait_outcome
+
+    r = ReducedQuadruped(gait, params=params, **kw)
+    n = int(round(seconds / r.sample_period))
+    z = r.targets(np.arange(n) * r.sample_period)
+    t0 = time.perf_counter()
+    try:
+        run = r.run(n, z)
+    except FloatingPointError:
+        return {"gait": gait, "diverged": True}
+    wall = time.perf_counter() - t0
+    out = gait_outcome(run.com, run.heading, r.sample_period)
+    return {"gait": gait, "speed_mm_per_s": 1e3 * out["speed"],
+            "heading_change_deg": out["heading_change_deg"], "wall_s": wall,
+            "min_com_z_mm": 1e3 * float(run.com[:, 2].min()),
+            "warnings": int(sum(w.number for w in r.data.warning)), "diverged": False,
+            "run": run}
+
+
+def gait_loss(sim: dict, ref: dict) -> float:
+    """The issue's bounds as a loss: 1 where speed is 10 % off or heading 3 deg off."""
+    if sim["diverged"] or sim["warnings"] or sim["min_com_z_mm"] < 15.0:
+        return 1e4
+    ev = (sim["speed_mm_per_s"] - ref["speed_mm_per_s"]) / (0.1 * ref["speed_mm_per_s"])
+    eh = (sim["heading_change_deg"] - ref["heading_change_deg"]) / 3.0
+    return ev * ev + eh * eh
+
+
+def _key(x) -> str:
+    return hashlib.sha1(np.asarray(x, dtype=float).round(12).tobytes()).hexdigest()[:16]
+
+
+def evaluate(x, refs, seconds: float, cache: dict, tag: str) -> float:
+    key = _key(x)
+    if key in cache:
+        return cache[key]["loss"]
+    p = params_of(x)
+    per_gait = {}
+    loss = 0.0
+    for gait in GAIT_NAMES:
+        s = simulate(p, gait, seconds)
+        s.pop("run", None)
+        per_gait[gait] = s
+        loss += gait_loss(s, refs[gait]) if not s["diverged"] else 1e4
+    row = {"tag": tag, "key": key, "x": list(map(float, x)), "loss": loss,
+           "params": {n: v for n, v in zip([s[0] for s in SEARCH], _values(x))},
+           "gaits": per_gait}
+    _append("calibrate", row)
+    cache[key] = row
+    return loss
+
+
+def _values(x):
+    return [(start + scale * float(xi)) for (name, start, scale), xi in zip(SEARCH, x)]
+
+
+def calibrate(evals: int = 300, seed: int = 0, seconds: float = 20.0, sigma: float = 1.0,
+              start: str = "zero"):
+    """CMA-ES from the search's start (``start='zero'``) or from the best evaluation of
+    the searches from it (``'best'``, a refinement with a smaller ``sigma``)."""
+    import cma
+
+    refs = reference_outcomes()
+    missing = [g for g in GAIT_NAMES if g not in refs]
+    if missing:
+        raise SystemExit(f"no reference rows for {missing}: run `reference` first")
+    x0 = np.zeros(len(SEARCH))
+    tag = f"cma seed {seed} sigma {sigma} {seconds:g}s"
+    if start == "best":
+        # the first stages' best (not a refinement's own rows: a re-run finds the same x0)
+        done = [r for r in _records("calibrate") if r["loss"] < 1e4 and " from " not in r["tag"]]
+        best = min(done, key=lambda r: r["loss"])
+        x0 = np.array(best["x"])
+        tag += f" from {best['key']}"
+    cache = {r["key"]: r for r in _records("calibrate") if r.get("tag") == tag}
+    es = cma.CMAEvolutionStrategy(x0, sigma,
+                                  {"seed": seed + 1, "maxfevals": evals, "verbose": -9})
+    while not es.stop():
+        xs = es.ask()
+        es.tell(xs, [evaluate(x, refs, seconds, cache, tag) for x in xs])
+        best = min(cache.values(), key=lambda r: r["loss"])
+        print(f"evals {es.countevals}: best loss {best['loss']:.3f} "
+              + " | ".join(f"{g} {best['gaits'][g].get('speed_mm_per_s', float('nan')):+.2f} mm/s "
+                           f"{best['gaits'][g].get('heading_change_deg', float('nan')):+.1f} deg"
+                           for g in GAIT_NAMES), flush=True)
+    best = min(cache.values(), key=lambda r: r["loss"])
+    print(json.dumps({"best": best["params"], "loss": best["loss"]}))
+    return best
+
+
+# -- the crease-angle map -------------------------------------------------------------------
+def _paired(gait: str, params=None):
+    """(features, crease changes, time) of the reduced model and the lattice on ``gait``'s
+    teacher-forced run: the same signals, sample by sample."""
+    from origami_mj.robots.quadruped.reduced_creases import reduced_features
+
+    d = np.load(os.path.join(CACHE, f"reference_{gait}.npz"))
+    from origami_mj.robots.quadruped.reduced_model import REDUCED_PARAMS
+    from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
+
+    r = ReducedQuadruped(gait, params=params or REDUCED_PARAMS)
+    z = d["targets"]
+    run = r.run(len(z), z)
+    F = reduced_features(run.qpos, run.qvel, run.command)
+    Y = d["states"].astype(float) - d["rest"][None, :]
+    return F, Y, d["time"]
+
+
+def _rms(e) -> float:
+    return float(np.sqrt(np.mean(np.square(e))))
+
+
+def creases(ridge: float = 1e-3, skip_seconds: float = 1.0, path=None) -> dict:
+    """Fit the crease map on the trot and walk (after ``skip_seconds``), test it on the
+    bound and on each gait's last third; write it (``path``: the package's by default)."""
+    from origami_mj.robots.quadruped.reduced_creases import (CREASE_MAP_PATH, FEATURES,
+                                                             fit_crease_map)
+
+    data = {g: _paired(g) for g in GAIT_NAMES}
+    k0 = int(round(skip_seconds / 0.01))
+    rows = {}
+
+    def split(g):
+        F, Y, _ = data[g]
+        n = len(F)
+        return F[k0:2 * n // 3], Y[k0:2 * n // 3], F[2 * n // 3:], Y[2 * n // 3:]
+
+    fits = {"trot+walk": ("trot", "walk"), "trot+walk+bound": GAIT_NAMES}
+    for name, gaits in fits.items():
+        Ftr = np.concatenate([split(g)[0] for g in gaits])
+        Ytr = np.concatenate([split(g)[1] for g in gaits])
+        C = fit_crease_map(Ftr, Ytr, ridge)
+        Cu = fit_crease_map(Ftr[:, :9], Ytr, ridge)  # the commands alone
+        for g in GAIT_NAMES:
+            _, _, Fte, Yte = split(g)
+            rows[f"{name} -> {g} (last third)"] = {
+                "rms_rad": _rms(Fte @ C - Yte), "rms_commands_only_rad": _rms(Fte[:, :9] @ Cu - Yte),
+                "rms_signal_rad": _rms(Yte - Yte.mean(axis=0)),
+                "rms_angles_rad": _rms(Yte),
+                "max_abs_rad": float(np.abs(Fte @ C - Yte).max()),
+                "r2": float(1 - np.sum((Fte @ C - Yte) ** 2) / np.sum((Yte - Yte.mean(0)) ** 2)),
+                "held_out_gait": g not in gaits}
+    # the kept map: fitted on all three gaits' first two thirds
+    out = path or CREASE_MAP_PATH
+    from origami_mj.atomic import atomic_path
+
+    with atomic_path(out) as tmp:
+        with open(tmp, "wb") as f:
+            np.savez(f, coef=C, features=np.array(FEATURES), ridge=ridge,
+                     fitted_on=np.array(GAIT_NAMES), skip_seconds=skip_seconds)
+    for k, v in rows.items():
+        print(f"{k}: rms {v['rms_rad']:.4f} rad (commands only {v['rms_commands_only_rad']:.4f}, "
+              f"signal {v['rms_signal_rad']:.4f}, angles {v['rms_angles_rad']:.4f}), "
+              f"R^2 {v['r2']:.3f}, max {v['max_abs_rad']:.3f}", flush=True)
+    row = {"ridge": ridge, "skip_seconds": skip_seconds, "rows": rows}
+    _append("creases", row)
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("mode", choices=("reference", "calibrate", "creases", "table"))
+    ap.add_argument("--seconds", type=float, default=20.0)
+    ap.add_argument("--evals", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--sigma", type=float, default=1.0)
+    ap.add_argument("--start", choices=("zero", "best"), default="zero")
+    ap.add_argument("--ridge", type=float, default=1e-3)
+    ap.add_argument("--markdown", action="store_true")
+    a = ap.parse_args()
+    if a.mode == "reference":
+        reference(a.seconds)
+    elif a.mode == "calibrate":
+        calibrate(a.evals, a.seed, a.seconds, a.sigma, a.start)
+    elif a.mode == "creases":
+        creases(a.ridge)
+
+
+if __name__ == "__main__":
+    main()
