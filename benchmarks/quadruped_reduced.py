@@ -68,9 +68,10 @@ def reference(seconds: float = 20.0, gaits=GAIT_NAMES) -> list[dict]:
     os.makedirs(CACHE, exist_ok=True)
     rows = []
     for gait in gaits:
-        r = OrigamiQuadruped(gait=gait)
+        r = OrigamiQuadruped(gait=gait if gait in GAIT_NAMES else "trot")
         n = int(round(seconds / r.sample_period))
-        z = r.targets(np.arange(n) * r.sample_period)
+        z = (r.targets(np.arange(n) * r.sample_period) if gait in GAIT_NAMES
+             else random_commands(r, n, seed=0))
         feet = [np.asarray(r.pattern.node_sets[f"feet_leg{k}"]) for k in range(1, 5)]
         body = np.asarray(r.pattern.node_sets["body"])
         track = {"feet": [], "body": []}
@@ -97,6 +98,21 @@ def reference(seconds: float = 20.0, gaits=GAIT_NAMES) -> list[dict]:
         rows.append(row)
         print(json.dumps(row), flush=True)
     return rows
+
+
+def random_commands(robot, n: int, seed: int = 0, frame_skip: int = 5) -> np.ndarray:
+    """(n, 8) signals z of the env's random actions: uniform in [-2, 2] per 50 ms env step
+    (seeded), through the env's fold-rate limit (twice the gait's peak rate, per 10 ms)."""
+    from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
+
+    W = np.asarray(robot.feedback_weights, dtype=float)
+    limit = FoldRateLimit(2.0 * gait_fold_rate(robot.targets, W, 1.0 / robot.frequency))
+    a = np.random.default_rng(seed).uniform(-2.0, 2.0, (-(-n // frame_skip), len(W)))
+    u, out = np.zeros(len(W)), []
+    for j in range(n):
+        u = limit.step(u, a[j // frame_skip], W, robot.sample_period)
+        out.append(u)
+    return to_ctrl(np.array(out))
 
 
 def reference_outcomes() -> dict:
@@ -197,8 +213,9 @@ def _values(x):
 
 def calibrate(evals: int = 300, seed: int = 0, seconds: float = 20.0, sigma: float = 1.0,
               start: str = "zero"):
-    """CMA-ES from the search's start (``start='zero'``) or from the best evaluation of
-    the searches from it (``'best'``, a refinement with a smaller ``sigma``)."""
+    """CMA-ES from the search's start (``start='zero'``), from the best evaluation of the
+    searches from it (``'best'``) or from a recorded evaluation's ``key`` (a refinement,
+    with a smaller ``sigma``)."""
     import cma
 
     refs = reference_outcomes()
@@ -207,10 +224,12 @@ def calibrate(evals: int = 300, seed: int = 0, seconds: float = 20.0, sigma: flo
         raise SystemExit(f"no reference rows for {missing}: run `reference` first")
     x0 = np.zeros(len(SEARCH))
     tag = f"cma seed {seed} sigma {sigma} {seconds:g}s"
-    if start == "best":
-        # the first stages' best (not a refinement's own rows: a re-run finds the same x0)
-        done = [r for r in _records("calibrate") if r["loss"] < 1e4 and " from " not in r["tag"]]
-        best = min(done, key=lambda r: r["loss"])
+    if start != "zero":
+        # the first search's best, or a recorded evaluation named by its key
+        done = [r for r in _records("calibrate") if r["loss"] < 1e4]
+        first = [r for r in done if " from " not in r["tag"]]
+        best = (min(first, key=lambda r: r["loss"]) if start == "best"
+                else next(r for r in done if r["key"] == start))
         x0 = np.array(best["x"])
         tag += f" from {best['key']}"
     cache = {r["key"]: r for r in _records("calibrate") if r.get("tag") == tag}
@@ -231,90 +250,208 @@ def calibrate(evals: int = 300, seed: int = 0, seconds: float = 20.0, sigma: flo
 
 # -- the crease-angle map -------------------------------------------------------------------
 def _paired(gait: str, params=None):
-    """(features, crease changes, time) of the reduced model and the lattice on ``gait``'s
-    teacher-forced run: the same signals, sample by sample."""
+    """(features, crease changes) of the reduced model and the lattice on ``gait``'s
+    teacher-forced run ('random': the env's random actions): the same signals, sample by
+    sample."""
     from origami_mj.robots.quadruped.reduced_creases import reduced_features
-
-    d = np.load(os.path.join(CACHE, f"reference_{gait}.npz"))
     from origami_mj.robots.quadruped.reduced_model import REDUCED_PARAMS
     from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
 
-    r = ReducedQuadruped(gait, params=params or REDUCED_PARAMS)
+    d = np.load(os.path.join(CACHE, f"reference_{gait}.npz"))
+    r = ReducedQuadruped(gait if gait in GAIT_NAMES else "trot",
+                         params=params or REDUCED_PARAMS)
     z = d["targets"]
     run = r.run(len(z), z)
     F = reduced_features(run.qpos, run.qvel, run.command)
-    Y = d["states"].astype(float) - d["rest"][None, :]
-    return F, Y, d["time"]
+    return F, d["states"].astype(float) - d["rest"][None, :]
 
 
 def _rms(e) -> float:
     return float(np.sqrt(np.mean(np.square(e))))
 
 
+CREASE_DATA = ("trot", "walk", "bound", "random")
+CREASE_FITS = {"trot+walk": ("trot", "walk"), "gaits": GAIT_NAMES, "random": ("random",),
+               "all": CREASE_DATA}
+
+
 def creases(ridge: float = 1e-3, skip_seconds: float = 1.0, path=None) -> dict:
-    """Fit the crease map on the trot and walk (after ``skip_seconds``), test it on the
-    bound and on each gait's last third; write it (``path``: the package's by default)."""
+    """Fit the crease map on the first two thirds (after ``skip_seconds``) of each set of
+    :data:`CREASE_FITS` and test it on the last third of every run; keep the map fitted
+    on them all (``path``: the package's by default)."""
+    from origami_mj.atomic import atomic_path
     from origami_mj.robots.quadruped.reduced_creases import (CREASE_MAP_PATH, FEATURES,
                                                              fit_crease_map)
 
-    data = {g: _paired(g) for g in GAIT_NAMES}
     k0 = int(round(skip_seconds / 0.01))
-    rows = {}
-
-    def split(g):
-        F, Y, _ = data[g]
+    parts = {}
+    for g in CREASE_DATA:
+        F, Y = _paired(g)
         n = len(F)
-        return F[k0:2 * n // 3], Y[k0:2 * n // 3], F[2 * n // 3:], Y[2 * n // 3:]
-
-    fits = {"trot+walk": ("trot", "walk"), "trot+walk+bound": GAIT_NAMES}
-    for name, gaits in fits.items():
-        Ftr = np.concatenate([split(g)[0] for g in gaits])
-        Ytr = np.concatenate([split(g)[1] for g in gaits])
+        parts[g] = (F[k0:2 * n // 3], Y[k0:2 * n // 3], F[2 * n // 3:], Y[2 * n // 3:])
+    rows = {}
+    for name, sets in CREASE_FITS.items():
+        Ftr = np.concatenate([parts[g][0] for g in sets])
+        Ytr = np.concatenate([parts[g][1] for g in sets])
         C = fit_crease_map(Ftr, Ytr, ridge)
         Cu = fit_crease_map(Ftr[:, :9], Ytr, ridge)  # the commands alone
-        for g in GAIT_NAMES:
-            _, _, Fte, Yte = split(g)
-            rows[f"{name} -> {g} (last third)"] = {
-                "rms_rad": _rms(Fte @ C - Yte), "rms_commands_only_rad": _rms(Fte[:, :9] @ Cu - Yte),
-                "rms_signal_rad": _rms(Yte - Yte.mean(axis=0)),
-                "rms_angles_rad": _rms(Yte),
-                "max_abs_rad": float(np.abs(Fte @ C - Yte).max()),
-                "r2": float(1 - np.sum((Fte @ C - Yte) ** 2) / np.sum((Yte - Yte.mean(0)) ** 2)),
-                "held_out_gait": g not in gaits}
-    # the kept map: fitted on all three gaits' first two thirds
-    out = path or CREASE_MAP_PATH
-    from origami_mj.atomic import atomic_path
-
-    with atomic_path(out) as tmp:
+        for g in CREASE_DATA:
+            Fte, Yte = parts[g][2], parts[g][3]
+            e = Fte @ C - Yte
+            rows[f"{name} -> {g}"] = {
+                "fit": name, "test": g, "held_out_run": g not in sets,
+                "rms_rad": _rms(e), "rms_commands_only_rad": _rms(Fte[:, :9] @ Cu - Yte),
+                "rms_signal_rad": _rms(Yte - Yte.mean(axis=0)), "max_abs_rad": float(np.abs(e).max()),
+                "r2": float(1 - np.sum(e ** 2) / np.sum((Yte - Yte.mean(0)) ** 2))}
+            v = rows[f"{name} -> {g}"]
+            print(f"{name} -> {g}: rms {v['rms_rad']:.4f} rad (commands only "
+                  f"{v['rms_commands_only_rad']:.4f}, signal {v['rms_signal_rad']:.4f}), "
+                  f"R^2 {v['r2']:.3f}, max {v['max_abs_rad']:.3f}", flush=True)
+    with atomic_path(path or CREASE_MAP_PATH) as tmp:  # C: the last fit, on everything
         with open(tmp, "wb") as f:
             np.savez(f, coef=C, features=np.array(FEATURES), ridge=ridge,
-                     fitted_on=np.array(GAIT_NAMES), skip_seconds=skip_seconds)
-    for k, v in rows.items():
-        print(f"{k}: rms {v['rms_rad']:.4f} rad (commands only {v['rms_commands_only_rad']:.4f}, "
-              f"signal {v['rms_signal_rad']:.4f}, angles {v['rms_angles_rad']:.4f}), "
-              f"R^2 {v['r2']:.3f}, max {v['max_abs_rad']:.3f}", flush=True)
+                     fitted_on=np.array(CREASE_DATA), skip_seconds=skip_seconds)
     row = {"ridge": ridge, "skip_seconds": skip_seconds, "rows": rows}
     _append("creases", row)
     return row
 
 
+# -- accuracy against time ----------------------------------------------------------------
+TABLE_ROWS = {
+    "start": ("the search's start (uncalibrated), 2 ms implicitfast", {}, "start"),
+    "calibrated": ("calibrated, 2 ms implicitfast (the default)", {}, None),
+    "calibrated_1ms": ("calibrated, 1 ms implicitfast", {"timestep": 1e-3}, None),
+    "calibrated_2.5ms": ("calibrated, 2.5 ms implicitfast", {"timestep": 2.5e-3}, None),
+    "calibrated_5ms": ("calibrated, 5 ms implicitfast", {"timestep": 5e-3}, None),
+    "calibrated_euler": ("calibrated, 2 ms Euler", {"integrator": "Euler"}, None),
+    "calibrated_implicit": ("calibrated, 2 ms implicit", {"integrator": "implicit"}, None),
+    "friction0": ("calibrated, friction 0 (control: no walking)", {"friction": 0.0}, None),
+}
+
+
+def _foot_stroke(run, params) -> dict:
+    """RMS of the front and rear feet's x relative to the body's centre (mm) over the last
+    two thirds (legs 1 and 3): the legs' stroke, beside the lattice's."""
+    import mujoco
+
+    from origami_mj.robots.quadruped.reduced_model import build
+
+    m, d = build(params)
+    n = len(run.qpos)
+    shins = [m.body(f"shin{k}").id for k in (1, 3)]
+    rel = []
+    for j in range(n // 3, n):
+        d.qpos[:] = run.qpos[j]
+        mujoco.mj_kinematics(m, d)
+        rel.append([d.xpos[b, 0] - d.xpos[1, 0] for b in shins])
+    rel = np.array(rel)
+    return {"front": 1e3 * float(rel[:, 0].std()), "rear": 1e3 * float(rel[:, 1].std())}
+
+
+def _lattice_stroke(gait: str) -> dict:
+    d = np.load(os.path.join(CACHE, f"reference_{gait}.npz"))
+    rel = d["feet"][:, :, 0] - d["body"][:, None, 0]
+    n = len(rel)
+    return {"front": 1e3 * float(rel[n // 3:, 0].std()), "rear": 1e3 * float(rel[n // 3:, 2].std())}
+
+
+def table(seconds: float = 20.0, lattice_seconds: float = 2.0) -> list[dict]:
+    """Every row of :data:`TABLE_ROWS` on the three gaits, and the lattice's wall time
+    for ``lattice_seconds`` of its trot in the same run."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+    from origami_mj.robots.quadruped.reduced_model import REDUCED_PARAMS
+
+    refs = reference_outcomes()
+    r = OrigamiQuadruped()
+    n = int(round(lattice_seconds / r.sample_period))
+    t0 = time.perf_counter()
+    r.run(n, targets=r.targets(np.arange(n) * r.sample_period))
+    lat_ms = 1e3 * (time.perf_counter() - t0) / (lattice_seconds / 0.05)
+    rows = [{"key": "lattice", "label": "lattice (reference), 0.125 ms Euler",
+             "wall_ms_per_50ms": lat_ms,
+             "gaits": {g: {"speed_mm_per_s": refs[g]["speed_mm_per_s"],
+                           "heading_change_deg": refs[g]["heading_change_deg"],
+                           "foot_stroke_mm": _lattice_stroke(g)} for g in GAIT_NAMES}}]
+    for key, (label, kw, which) in TABLE_ROWS.items():
+        p = params_of(np.zeros(len(SEARCH))) if which == "start" else REDUCED_PARAMS
+        row = {"key": key, "label": label, "gaits": {}}
+        walls = []
+        for g in GAIT_NAMES:
+            sim = simulate(p, g, seconds, **kw)
+            if sim["diverged"]:
+                row["gaits"][g] = {"diverged": True}
+                continue
+            run = sim.pop("run")
+            walls.append(sim["wall_s"])
+            ref = refs[g]
+            sim["speed_error"] = sim["speed_mm_per_s"] / ref["speed_mm_per_s"] - 1.0
+            sim["heading_error_deg"] = sim["heading_change_deg"] - ref["heading_change_deg"]
+            sim["within_bounds"] = bool(abs(sim["speed_error"]) <= 0.1
+                                        and abs(sim["heading_error_deg"]) <= 3.0)
+            sim["foot_stroke_mm"] = _foot_stroke(run, p)
+            row["gaits"][g] = sim
+        if walls:
+            row["wall_ms_per_50ms"] = 1e3 * float(np.mean(walls)) / (seconds / 0.05)
+            row["vs_lattice"] = lat_ms / row["wall_ms_per_50ms"]
+        rows.append(row)
+        _append("table", {**row, "seconds": seconds})
+        print(json.dumps(row), flush=True)
+    return rows
+
+
+def env_rates(seconds: float = 5.0, rounds: int = 2) -> dict:
+    """Env steps/s of ``OrigamiQuadruped-v0`` on the lattice and on the reduced model
+    (both observations), alternating, beside env_steps.py's reference model."""
+    import sys
+
+    sys.path.insert(0, HERE)
+    from env_steps import env_steps_per_second, reference_steps_per_second
+
+    variants = {"lattice": {}, "reduced": {"model": "reduced"},
+                "reduced, state observation": {"model": "reduced", "observation": "state"}}
+    out = {k: [] for k in variants}
+    refs = [reference_steps_per_second(2.0)]
+    for _ in range(rounds):
+        for k, kw in variants.items():
+            out[k].append(env_steps_per_second("origami_mj/OrigamiQuadruped-v0",
+                                               seconds if k != "lattice" else 2 * seconds,
+                                               kwargs=kw)["env_steps_per_s"])
+        refs.append(reference_steps_per_second(2.0))
+    ref = float(np.mean(refs))
+    row = {"reference_steps_per_s": refs, "load_average": os.getloadavg()[0],
+           "variants": {k: {"env_steps_per_s": v, "median": float(np.median(v)),
+                            "ratio_to_reference": float(np.median(v)) / ref}
+                        for k, v in out.items()}}
+    row["speedup"] = row["variants"]["reduced"]["median"] / row["variants"]["lattice"]["median"]
+    _append("env_steps", row)
+    print(json.dumps(row, indent=1))
+    return row
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=("reference", "calibrate", "creases", "table"))
+    ap.add_argument("mode", choices=("reference", "calibrate", "creases", "table", "env_steps"))
     ap.add_argument("--seconds", type=float, default=20.0)
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--sigma", type=float, default=1.0)
-    ap.add_argument("--start", choices=("zero", "best"), default="zero")
+    ap.add_argument("--gaits", nargs="+", default=list(GAIT_NAMES) + ["random"],
+                    help="reference: the gaits, and 'random' (the env's random actions)")
+    ap.add_argument("--start", default="zero",
+                    help="calibrate: 'zero', 'best' or an evaluation's key")
     ap.add_argument("--ridge", type=float, default=1e-3)
     ap.add_argument("--markdown", action="store_true")
     a = ap.parse_args()
     if a.mode == "reference":
-        reference(a.seconds)
+        reference(a.seconds, a.gaits)
     elif a.mode == "calibrate":
         calibrate(a.evals, a.seed, a.seconds, a.sigma, a.start)
     elif a.mode == "creases":
         creases(a.ridge)
+    elif a.mode == "table":
+        table(a.seconds)
+    elif a.mode == "env_steps":
+        env_rates()
 
 
 if __name__ == "__main__":

@@ -1,0 +1,108 @@
+"""The reduced quadruped (a rigid body on four two-joint legs, MuJoCo-native): it walks on
+friction and only on friction, it travels as the lattice does on the teacher-forced gaits,
+and its env is the lattice env's task with the same spaces."""
+
+import math
+import pickle
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import origami_mj.envs  # noqa: F401  (registers the ids)
+from origami_mj.robots.quadruped.reduced_model import (REDUCED_PARAMS, ReducedParams,
+                                                       reduced_quadruped_xml)
+from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped, gait_outcome
+
+
+def _teacher(gait="trot", seconds=5.0, **kw):
+    r = ReducedQuadruped(gait, **kw)
+    n = int(round(seconds / r.sample_period))
+    run = r.run(n, r.targets(np.arange(n) * r.sample_period))
+    return r, run
+
+
+def test_the_model_has_no_plugin_and_only_native_elements():
+    xml = reduced_quadruped_xml()
+    assert "plugin" not in xml and "tendon" not in xml
+    r = ReducedQuadruped()
+    assert r.model.nplugin == 0
+    assert r.model.nv == 6 + 8  # the free body and two joints per leg
+
+
+def test_it_advances_in_the_trot():
+    r, run = _teacher("trot", 5.0)
+    out = gait_outcome(run.com, run.heading, r.sample_period)
+    assert out["speed"] > 2e-3  # m/s along +x (the lattice: 4.8 mm/s)
+    assert abs(out["heading_change_deg"]) < 10.0
+    assert run.com[:, 2].min() > 0.02  # standing: the body never sinks
+
+
+def test_frictionless_it_does_not_advance():
+    # condim 1 on a flat floor: only vertical contact forces, so nothing moves the centre
+    # of mass horizontally; the gait that walks at friction 0.4 goes nowhere
+    r, run = _teacher("trot", 5.0, friction=0.0)
+    assert abs(run.com[-1, 0] - run.com[0, 0]) < 1e-6
+    assert abs(run.com[-1, 1] - run.com[0, 1]) < 1e-6
+    _, walked = _teacher("trot", 5.0)
+    assert walked.com[-1, 0] - walked.com[0, 0] > 5e-3
+
+
+def test_the_mirror_image_gait_is_the_mirror_image_walk():
+    # left/right mirror symmetry of the model: lift_phase and the gait are symmetric, so
+    # the bound (left and right legs in phase) goes straight, without turning
+    r, run = _teacher("bound", 5.0)
+    assert abs(run.com[-1, 1] - run.com[0, 1]) < 1e-6
+    assert abs(math.degrees(run.heading[-1] - run.heading[0])) < 1e-3
+
+
+def test_timestep_refinement_keeps_the_trot():
+    r, a = _teacher("trot", 5.0, timestep=2e-3)
+    _, b = _teacher("trot", 5.0, timestep=1e-3)
+    da, db = a.com[-1, 0] - a.com[0, 0], b.com[-1, 0] - b.com[0, 0]
+    assert da == pytest.approx(db, rel=0.1)
+
+
+def test_bad_parameters_are_value_errors():
+    with pytest.raises(ValueError, match="hip_kp"):
+        reduced_quadruped_xml(ReducedParams(hip_kp=-1.0))
+    with pytest.raises(ValueError, match="friction"):
+        reduced_quadruped_xml(REDUCED_PARAMS, friction=-0.1)
+    with pytest.raises(ValueError, match="timestep"):
+        ReducedQuadruped(timestep=3e-3)  # does not divide the 10 ms sample
+    with pytest.raises(ValueError, match="model"):
+        gym.make("origami_mj/OrigamiQuadruped-v0", model="rigid")
+
+
+def test_the_env_has_the_lattice_envs_spaces_and_walks_under_the_teacher():
+    env = gym.make("origami_mj/OrigamiQuadruped-v0", model="reduced")
+    u = env.unwrapped
+    assert env.action_space.shape == (8,)
+    assert env.observation_space.shape == (257,)  # 253 estimated creases, velocity, up
+    obs, info = env.reset(seed=0)
+    x0 = info["com"][0]
+    for _ in range(100):  # 5 s
+        obs, reward, term, trunc, info = env.step(u.teacher_action())
+        assert not term and np.all(np.isfinite(obs))
+    assert info["com"][0] - x0 > 5e-3
+    copy = pickle.loads(pickle.dumps(u))
+    assert copy.observation == "creases" and copy.observation_space == u.observation_space
+    env.close()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("gait", ["trot", "walk", "bound"])
+def test_it_travels_as_the_lattice_does(gait):
+    # the issue's bound: 20 s teacher-forced on friction 0.4, speed within 10 % of the
+    # lattice's, heading within 3 deg (the lattice measured here, ~30 s per gait)
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    lat = OrigamiQuadruped(gait=gait)
+    n = int(round(20.0 / lat.sample_period))
+    z = lat.targets(np.arange(n) * lat.sample_period)
+    run, headings, _ = lat._tracked_run(n, targets=z)
+    ref = gait_outcome(run.com, headings, lat.sample_period)
+    r, red = _teacher(gait, 20.0)
+    out = gait_outcome(red.com, red.heading, r.sample_period)
+    assert out["speed"] == pytest.approx(ref["speed"], rel=0.1)
+    assert out["heading_change_deg"] == pytest.approx(ref["heading_change_deg"], abs=3.0)
