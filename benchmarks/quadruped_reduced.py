@@ -31,6 +31,7 @@ wall time per 50 ms of simulation, in one run.
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import math
@@ -92,7 +93,8 @@ def reference(seconds: float = 20.0, gaits=GAIT_NAMES) -> list[dict]:
         out = gait_outcome(run.com, headings, r.sample_period)
         row = {"gait": gait, "seconds": seconds, "timestep": r.scene.timestep,
                "speed_mm_per_s": 1e3 * out["speed"],
-               "heading_change_deg": out["heading_change_deg"], "wall_s": wall,
+               "heading_change_deg": out["heading_change_deg"],
+               "heading_end_deg": out["heading_end_deg"], "wall_s": wall,
                "wall_ms_per_50ms": 1e3 * wall / (seconds / 0.05)}
         _append("reference", row)
         rows.append(row)
@@ -116,41 +118,85 @@ def random_commands(robot, n: int, seed: int = 0, frame_skip: int = 5) -> np.nda
 
 
 def reference_outcomes() -> dict:
-    """{gait: the latest reference row}."""
-    return {r["gait"]: r for r in _records("reference")}
+    """{gait: the latest reference row that has the last period's mean heading}."""
+    return {r["gait"]: r for r in _records("reference") if "heading_end_deg" in r}
+
+
+def reoutcome() -> None:
+    """Reference rows recomputed from the cached runs with the current measures."""
+    from origami_mj.robots.quadruped.reduced_robot import gait_outcome
+
+    for g in GAIT_NAMES + ("random",):
+        d = np.load(os.path.join(CACHE, f"reference_{g}.npz"))
+        out = gait_outcome(d["com"], d["heading"], 0.01)
+        old = [r for r in _records("reference") if r["gait"] == g][-1]
+        row = {**old, "speed_mm_per_s": 1e3 * out["speed"],
+               "heading_change_deg": out["heading_change_deg"],
+               "heading_end_deg": out["heading_end_deg"],
+               "note": "recomputed from the cached run: heading = the last period's mean"}
+        _append("reference", row)
+        print(json.dumps(row))
 
 
 # -- calibration ---------------------------------------------------------------------------
-#: (name, start, scale): a parameter is start + scale * x (log10 of it for the positive
-#: stiffnesses and dampings), x the search's coordinate
+#: (name, start, scale): a parameter is start + scale * x (log10 of it where the name says
+#: so), x the search's coordinate. The legs' joints are set by their stiffness kp, one
+#: natural frequency omega (rad/s) and one damping ratio zeta: armature (added inertia, no
+#: weight) brings each joint's sqrt(kp / I) down to omega, and kv = 2 zeta sqrt(kp I). The
+#: first search (version 1, its rows untagged "v2") had free kv and no armature: its legs
+#: rang at 190-330 rad/s with zeta ~0.07 and its outcomes were chaotic (a 1e-3 change of kp
+#: moved the bound's speed 22 %, 1 ms against 2 ms the trot's 17 %), so it fitted noise.
 SEARCH = (
-    ("log10.hip_kp", math.log10(2e-3), 0.5),
-    ("log10.hip_kv", math.log10(2e-5), 0.5),
-    ("log10.knee_kp", math.log10(10.0), 0.5),
-    ("log10.knee_kv", math.log10(0.05), 0.5),
-    ("swing_gain.0.0", 0.1, 0.1),
-    ("swing_gain.0.1", 0.0, 0.1),
-    ("swing_gain.1.0", 0.1, 0.1),
-    ("swing_gain.1.1", 0.0, 0.1),
-    ("lift_gain.0.0", 0.0, 5e-4),
-    ("lift_gain.0.1", 5e-4, 5e-4),
-    ("lift_gain.1.0", 0.0, 5e-4),
-    ("lift_gain.1.1", -5e-4, 5e-4),
+    ("log10.hip_kp", math.log10(4e-3), 0.5),
+    ("log10.knee_kp", math.log10(15.0), 0.5),
+    ("log10.omega", math.log10(40.0), 0.3),
+    ("zeta", 0.7, 0.3),
+    ("swing_gain.0.0", -0.03, 0.1),
+    ("swing_gain.0.1", -0.19, 0.1),
+    ("swing_gain.1.0", 0.18, 0.1),
+    ("swing_gain.1.1", 0.025, 0.1),
+    ("lift_gain.0.0", 5.8e-4, 5e-4),
+    ("lift_gain.0.1", 2.7e-4, 5e-4),
+    ("lift_gain.1.0", -7.2e-4, 5e-4),
+    ("lift_gain.1.1", -5.7e-4, 5e-4),
 )
+SEARCH_VERSION = "v3"  # v2: the same search against the last sample's heading
+OMEGA_MAX = 100.0  # rad/s: omega h <= 0.2 at the 2 ms step
+ZETA_RANGE = (0.2, 2.0)
+
+
+@functools.lru_cache(maxsize=1)
+def _joint_inertias() -> tuple:
+    """(hip inertia, knee mass) of the model without armature at rest, kg m^2 and kg."""
+    import mujoco
+
+    from origami_mj.robots.quadruped.reduced_model import build
+
+    m, d = build()
+    M = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, M)
+    return float(M[6, 6]), float(M[7, 7])
 
 
 def params_of(x):
     """The reduced model's parameters at search coordinates ``x``."""
     from origami_mj.robots.quadruped.reduced_model import ReducedParams
 
-    names, values = [], []
+    v = {}
     for (name, start, scale), xi in zip(SEARCH, x):
-        v = start + scale * float(xi)
+        val = start + scale * float(xi)
         if name.startswith("log10."):
-            name, v = name[6:], 10.0 ** v
-        names.append(name)
-        values.append(v)
-    return ReducedParams().with_vector(names, values)
+            name, val = name[6:], 10.0 ** val
+        v[name] = val
+    omega = min(v.pop("omega"), OMEGA_MAX)
+    zeta = float(np.clip(v.pop("zeta"), *ZETA_RANGE))
+    ih, mk = _joint_inertias()
+    for joint, inertia in (("hip", ih), ("knee", mk)):
+        kp = v[f"{joint}_kp"]
+        total = max(inertia, kp / omega ** 2)
+        v[f"{joint}_armature"] = total - inertia
+        v[f"{joint}_kv"] = 2.0 * zeta * math.sqrt(kp * total)
+    return ReducedParams().with_vector(list(v), list(v.values()))
 
 
 def simulate(params, gait: str, seconds: float = 20.0, **kw) -> dict:
@@ -168,7 +214,8 @@ def simulate(params, gait: str, seconds: float = 20.0, **kw) -> dict:
     wall = time.perf_counter() - t0
     out = gait_outcome(run.com, run.heading, r.sample_period)
     return {"gait": gait, "speed_mm_per_s": 1e3 * out["speed"],
-            "heading_change_deg": out["heading_change_deg"], "wall_s": wall,
+            "heading_change_deg": out["heading_change_deg"],
+            "heading_end_deg": out["heading_end_deg"], "wall_s": wall,
             "min_com_z_mm": 1e3 * float(run.com[:, 2].min()),
             "warnings": int(sum(w.number for w in r.data.warning)), "diverged": False,
             "run": run}
@@ -200,11 +247,19 @@ def evaluate(x, refs, seconds: float, cache: dict, tag: str) -> float:
         per_gait[gait] = s
         loss += gait_loss(s, refs[gait]) if not s["diverged"] else 1e4
     row = {"tag": tag, "key": key, "x": list(map(float, x)), "loss": loss,
-           "params": {n: v for n, v in zip([s[0] for s in SEARCH], _values(x))},
+           "search": {n: v for n, v in zip([s[0] for s in SEARCH], _values(x))},
+           "params": _physical(p),
            "gaits": per_gait}
     _append("calibrate", row)
     cache[key] = row
     return loss
+
+
+def _physical(p) -> dict:
+    """The parameters as JSON (the gain tables as lists)."""
+    import dataclasses
+
+    return {k: v for k, v in dataclasses.asdict(p).items() if k != "extras"}
 
 
 def _values(x):
@@ -223,10 +278,11 @@ def calibrate(evals: int = 300, seed: int = 0, seconds: float = 20.0, sigma: flo
     if missing:
         raise SystemExit(f"no reference rows for {missing}: run `reference` first")
     x0 = np.zeros(len(SEARCH))
-    tag = f"cma seed {seed} sigma {sigma} {seconds:g}s"
+    tag = f"{SEARCH_VERSION} cma seed {seed} sigma {sigma} {seconds:g}s"
     if start != "zero":
         # the first search's best, or a recorded evaluation named by its key
-        done = [r for r in _records("calibrate") if r["loss"] < 1e4]
+        done = [r for r in _records("calibrate")
+                if r["loss"] < 1e4 and r["tag"].startswith(SEARCH_VERSION)]
         first = [r for r in done if " from " not in r["tag"]]
         best = (min(first, key=lambda r: r["loss"]) if start == "best"
                 else next(r for r in done if r["key"] == start))
@@ -244,7 +300,7 @@ def calibrate(evals: int = 300, seed: int = 0, seconds: float = 20.0, sigma: flo
                            f"{best['gaits'][g].get('heading_change_deg', float('nan')):+.1f} deg"
                            for g in GAIT_NAMES), flush=True)
     best = min(cache.values(), key=lambda r: r["loss"])
-    print(json.dumps({"best": best["params"], "loss": best["loss"]}))
+    print(json.dumps({"best": best["params"], "key": best["key"], "loss": best["loss"]}))
     return best
 
 
@@ -430,7 +486,8 @@ def env_rates(seconds: float = 5.0, rounds: int = 2) -> dict:
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=("reference", "calibrate", "creases", "table", "env_steps"))
+    ap.add_argument("mode", choices=("reference", "reoutcome", "calibrate", "creases", "table",
+                                     "env_steps"))
     ap.add_argument("--seconds", type=float, default=20.0)
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
@@ -444,6 +501,8 @@ def main():
     a = ap.parse_args()
     if a.mode == "reference":
         reference(a.seconds, a.gaits)
+    elif a.mode == "reoutcome":
+        reoutcome()
     elif a.mode == "calibrate":
         calibrate(a.evals, a.seed, a.seconds, a.sigma, a.start)
     elif a.mode == "creases":

@@ -59,6 +59,8 @@ class ReducedParams:
     foot_radius: float = 5e-4   # m
     swing_gain: tuple = ((0.1, 0.0), (0.2, 0.0))  # rad/rad: (front, rear) x (u_s, u_l)
     lift_gain: tuple = ((0.0, 1e-3), (0.0, 1e-3))  # m/rad
+    hip_armature: float = 0.0   # kg m^2, the hip's added (rotor) inertia
+    knee_armature: float = 0.0  # kg, the knee's added inertia
     hip_force: float = 0.02     # N m, the hip actuator's moment limit
     knee_force: float = 0.2     # N, the knee actuator's force limit
     extras: dict = field(default_factory=dict)
@@ -81,6 +83,8 @@ class ReducedParams:
         for name in ("hip_kp", "hip_kv", "knee_kp", "knee_kv", "body_mass", "leg_mass",
                      "foot_radius", "hip_force", "knee_force"):
             check_positive(name, getattr(self, name))
+        for name in ("hip_armature", "knee_armature"):
+            check_real(name, getattr(self, name), 0.0)
         for name in ("swing_gain", "lift_gain"):
             g = np.asarray(getattr(self, name), dtype=float)
             require(g.shape == (2, 2) and np.all(np.isfinite(g)), name, getattr(self, name),
@@ -110,10 +114,10 @@ def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: floa
     for k, (x, y) in enumerate(LEG_XY, start=1):
         legs.append(f"""
       <body name="thigh{k}" pos="{x!r} {y!r} {HIP_HEIGHT - BODY_CENTRE_Z!r}">
-        <joint name="hip{k}" type="hinge" axis="0 1 0"/>
+        <joint name="hip{k}" type="hinge" axis="0 1 0" armature="{p.hip_armature!r}"/>
         <geom type="capsule" fromto="0 0 0 0 0 {-0.5 * leg_len!r}" size="{r!r}" mass="{p.leg_mass!r}" contype="0" conaffinity="0"/>
         <body name="shin{k}" pos="0 0 {-0.5 * leg_len!r}">
-          <joint name="knee{k}" type="slide" axis="0 0 1"/>
+          <joint name="knee{k}" type="slide" axis="0 0 1" armature="{p.knee_armature!r}"/>
           <geom type="capsule" fromto="0 0 0 0 0 {-0.5 * leg_len!r}" size="{r!r}" mass="{0.2 * p.leg_mass!r}" contype="0" conaffinity="0"/>
           <geom name="foot{k}a" type="sphere" pos="0 {FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {fr}/>
           <geom name="foot{k}b" type="sphere" pos="0 {-FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {fr}/>

@@ -137,10 +137,17 @@ class ReducedQuadruped:
         return ReducedRun(T, com, np.unwrap(head), qpos, qvel, u)
 
 
-def gait_outcome(com, heading, sample_period: float) -> dict:
-    """Speed along +x over the last two thirds (m/s) and the heading change (deg) of a
-    run's samples: the measures the calibration matches to the lattice's."""
+def gait_outcome(com, heading, sample_period: float, frequency: float = 1.5) -> dict:
+    """The measures the calibration matches to the lattice's, from a run's samples: the
+    speed along +x over the last two thirds (m/s) and the heading change (deg): the mean
+    heading over the last gait period minus the first sample's. The body yaws back and
+    forth within a cycle (the lattice's trot by +-3.3 deg), so the last sample's heading
+    (``heading_end_deg``) says as much about the phase at which the run stops as about
+    where the robot is going."""
     n = len(com)
     k = n // 3
     v = (com[-1, 0] - com[k, 0]) / ((n - 1 - k) * sample_period)
-    return {"speed": float(v), "heading_change_deg": math.degrees(heading[-1] - heading[0])}
+    period = max(1, int(round(1.0 / (frequency * sample_period))))
+    mean_end = float(np.mean(heading[-period:]))
+    return {"speed": float(v), "heading_change_deg": math.degrees(mean_end - heading[0]),
+            "heading_end_deg": math.degrees(heading[-1] - heading[0])}
