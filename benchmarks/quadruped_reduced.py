@@ -455,6 +455,39 @@ def table(seconds: float = 20.0, lattice_seconds: float = 2.0) -> list[dict]:
     return rows
 
 
+def table_markdown() -> str:
+    """The latest ``table`` run's rows (and the reference's) as a markdown table."""
+    refs = reference_outcomes()
+    rows = {r["key"]: r for r in _records("table")}
+    head = ("| model | wall ms per 50 ms (x faster than the lattice) | "
+            + " | ".join(f"{g}: mm/s (vs ref), heading deg (vs ref)" for g in GAIT_NAMES)
+            + " | all within 10 % and 3 deg |")
+    lines = [head, "|" + "---|" * (3 + len(GAIT_NAMES))]
+    lat = rows.get("calibrated", {})
+    lat_ms = lat.get("wall_ms_per_50ms", float("nan")) * lat.get("vs_lattice", float("nan"))
+    lines.append("| lattice (reference), 0.125 ms Euler | " + f"{lat_ms:.1f} (1x) | "
+                 + " | ".join(f"{refs[g]['speed_mm_per_s']:+.2f}, {refs[g]['heading_change_deg']:+.1f}"
+                              for g in GAIT_NAMES) + " | |")
+    for key, (label, kw, _) in TABLE_ROWS.items():
+        r = rows.get(key)
+        if r is None:
+            continue
+        cells, ok = [], True
+        for g in GAIT_NAMES:
+            x = r["gaits"][g]
+            if x.get("diverged"):
+                cells.append("diverged")
+                ok = False
+                continue
+            ok &= x["within_bounds"]
+            cells.append(f"{x['speed_mm_per_s']:+.2f} ({100 * x['speed_error']:+.1f} %), "
+                         f"{x['heading_change_deg']:+.1f} ({x['heading_error_deg']:+.1f})")
+        lines.append(f"| {label} | {r.get('wall_ms_per_50ms', float('nan')):.2f} "
+                     f"({r.get('vs_lattice', float('nan')):.0f}x) | " + " | ".join(cells)
+                     + f" | {'yes' if ok else 'no'} |")
+    return "\n".join(lines)
+
+
 def env_rates(seconds: float = 5.0, rounds: int = 2) -> dict:
     """Env steps/s of ``OrigamiQuadruped-v0`` on the lattice and on the reduced model
     (both observations), alternating, beside env_steps.py's reference model."""
@@ -508,7 +541,7 @@ def main():
     elif a.mode == "creases":
         creases(a.ridge)
     elif a.mode == "table":
-        table(a.seconds)
+        print(table_markdown()) if a.markdown else table(a.seconds)
     elif a.mode == "env_steps":
         env_rates()
 

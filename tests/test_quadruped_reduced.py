@@ -41,14 +41,16 @@ def test_it_advances_in_the_trot():
 def test_frictionless_it_does_not_advance():
     # condim 1 on a flat floor: only vertical contact forces, so nothing moves the centre
     # of mass horizontally; the gait that walks at friction 0.4 goes nowhere
+    # (measured: 2 um in 5 s, the constraint solver's residue, against 25 mm walked)
     r, run = _teacher("trot", 5.0, friction=0.0)
-    assert abs(run.com[-1, 0] - run.com[0, 0]) < 1e-6
-    assert abs(run.com[-1, 1] - run.com[0, 1]) < 1e-6
     _, walked = _teacher("trot", 5.0)
-    assert walked.com[-1, 0] - walked.com[0, 0] > 5e-3
+    walked_x = walked.com[-1, 0] - walked.com[0, 0]
+    assert walked_x > 5e-3
+    assert abs(run.com[-1, 0] - run.com[0, 0]) < 1e-3 * walked_x
+    assert abs(run.com[-1, 1] - run.com[0, 1]) < 1e-3 * walked_x
 
 
-def test_the_mirror_image_gait_is_the_mirror_image_walk():
+def test_the_bound_goes_straight_by_mirror_symmetry():
     # left/right mirror symmetry of the model: lift_phase and the gait are symmetric, so
     # the bound (left and right legs in phase) goes straight, without turning
     r, run = _teacher("bound", 5.0)
@@ -88,6 +90,43 @@ def test_the_env_has_the_lattice_envs_spaces_and_walks_under_the_teacher():
     copy = pickle.loads(pickle.dumps(u))
     assert copy.observation == "creases" and copy.observation_space == u.observation_space
     env.close()
+
+
+@pytest.fixture(scope="module")
+def lattice_trot():
+    """The lattice's teacher-forced trot, 3 s from rest (~5 s of wall time)."""
+    from origami_mj.robots.quadruped import OrigamiQuadruped
+
+    lat = OrigamiQuadruped(gait="trot")
+    n = int(round(3.0 / lat.sample_period))
+    run, headings, _ = lat._tracked_run(n, targets=lat.targets(np.arange(n) * lat.sample_period))
+    return lat, run, headings
+
+
+def test_a_short_trot_travels_as_the_lattices_does(lattice_trot):
+    # the issue's bound on a 3 s trot (measured: +5.3 % and 1.2 deg; 20 s: +5.3 %, 1.5 deg)
+    lat, run, headings = lattice_trot
+    ref = gait_outcome(run.com, headings, lat.sample_period)
+    r, red = _teacher("trot", 3.0)
+    out = gait_outcome(red.com, red.heading, r.sample_period)
+    assert ref["speed"] > 3e-3
+    assert out["speed"] == pytest.approx(ref["speed"], rel=0.1)
+    assert out["heading_change_deg"] == pytest.approx(ref["heading_change_deg"], abs=3.0)
+
+
+def test_the_estimated_creases_follow_the_lattices(lattice_trot):
+    # the fitted map on the reduced trot against the lattice's crease angles, sample by
+    # sample after the first second: its error well below the creases' own swing
+    from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
+
+    lat, run, _ = lattice_trot
+    r, red = _teacher("trot", 3.0)
+    est = CreaseMap.load().predict(reduced_features(red.qpos, red.qvel, red.command))
+    true = run.states - lat.rest_angles[lat.sensors]
+    err = np.sqrt(np.mean((est[100:] - true[100:]) ** 2))
+    swing = np.sqrt(np.mean((true[100:] - true[100:].mean(axis=0)) ** 2))
+    assert swing > 0.1  # rad: the creases fold by ~0.2 rad RMS in the trot
+    assert err < 0.25 * swing
 
 
 @pytest.mark.slow

@@ -92,8 +92,15 @@ class ReducedParams:
         return self
 
 
-REDUCED_PARAMS = ReducedParams()
-"""The calibrated parameters (``benchmarks/quadruped_reduced.py calibrate``)."""
+REDUCED_PARAMS = ReducedParams(
+    hip_kp=0.2384, hip_kv=0.02204, hip_armature=3.628e-4,
+    knee_kp=20.76, knee_kv=1.920, knee_armature=0.03147,
+    swing_gain=((-0.03736, -0.1884), (0.08235, 0.08185)),
+    lift_gain=((5.631e-4, 4.513e-4), (-5.967e-4, -9.242e-4)))
+"""The calibrated parameters (``benchmarks/quadruped_reduced.py calibrate``, evaluation
+83ebf2c7b94ecb9f, rounded to 4 digits): legs whose joints have one natural frequency,
+25.6 rad/s (armature, which adds inertia but no weight, brings them down to it), and
+damping ratio 1.18; the masses are the lattice's (1.8 g)."""
 
 
 def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: float = 0.4,
@@ -132,8 +139,11 @@ def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: floa
     return f"""<mujoco model="reduced_quadruped">
   <option timestep="{timestep!r}" integrator="{integrator}" gravity="0 0 -9.81"/>
   <compiler angle="radian"/>
+  <visual><headlight ambient="0.4 0.4 0.4" diffuse="0.7 0.7 0.7"/></visual>
+  <default><geom rgba="0.93 0.87 0.72 1"/></default>
   <worldbody>
-    <geom name="ground" type="plane" size="1 1 0.01" {fr}/>
+    <light pos="0 0 1" dir="0 0 -1" directional="true"/>
+    <geom name="ground" type="plane" size="1 1 0.01" rgba="0.45 0.5 0.55 1" {fr}/>
     <body name="torso" pos="0 0 {BODY_CENTRE_Z!r}">
       <freejoint name="root"/>
       <geom name="body" type="box" size="{bx!r} {by!r} {bz!r}" mass="{p.body_mass!r}" {fr}/>{''.join(legs)}
