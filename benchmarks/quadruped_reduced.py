@@ -3,8 +3,9 @@
     .venv/bin/python benchmarks/quadruped_reduced.py reference [--seconds 20]   # the lattice, ~2 min
     .venv/bin/python benchmarks/quadruped_reduced.py calibrate [--evals 300] [--seed 0]
     .venv/bin/python benchmarks/quadruped_reduced.py creases       # fit the crease-angle map
-    .venv/bin/python benchmarks/quadruped_reduced.py table         # accuracy against time
-    .venv/bin/python benchmarks/quadruped_reduced.py MODE --markdown  # a table from the records
+
+The checks of the calibrated model (accuracy against time, env rates, the closed loop) are
+in ``benchmarks/quadruped_reduced_checks.py``.
 
 ``reference``: the lattice (``OrigamiQuadruped``, walking design, friction 0.4, its 0.125 ms
 step) teacher-forced from rest for each gait; its samples (centre of mass, heading, the 253
@@ -22,10 +23,6 @@ simulating again (resumable).
 ``creases``: a ridge-regularised linear map from the reduced model's state to the lattice's
 crease angles, fitted on the teacher-forced trot and walk and tested on the bound (and on
 the last third of each), written to ``origami_mj/robots/quadruped/reduced_creases.npz``.
-
-``table``: the reference and each reduced variant (the uncalibrated start, the calibrated
-model at several steps and integrators): speed, heading, the crease map's error and the
-wall time per 50 ms of simulation, in one run.
 """
 
 from __future__ import annotations
@@ -372,155 +369,9 @@ def creases(ridge: float = 1e-3, skip_seconds: float = 1.0, path=None) -> dict:
     return row
 
 
-# -- accuracy against time ----------------------------------------------------------------
-TABLE_ROWS = {
-    "start": ("the search's start (uncalibrated), 2 ms implicitfast", {}, "start"),
-    "calibrated": ("calibrated, 2 ms implicitfast (the default)", {}, None),
-    "calibrated_1ms": ("calibrated, 1 ms implicitfast", {"timestep": 1e-3}, None),
-    "calibrated_2.5ms": ("calibrated, 2.5 ms implicitfast", {"timestep": 2.5e-3}, None),
-    "calibrated_5ms": ("calibrated, 5 ms implicitfast", {"timestep": 5e-3}, None),
-    "calibrated_euler": ("calibrated, 2 ms Euler", {"integrator": "Euler"}, None),
-    "calibrated_implicit": ("calibrated, 2 ms implicit", {"integrator": "implicit"}, None),
-    "friction0": ("calibrated, friction 0 (control: no walking)", {"friction": 0.0}, None),
-}
-
-
-def _foot_stroke(run, params) -> dict:
-    """RMS of the front and rear feet's x relative to the body's centre (mm) over the last
-    two thirds (legs 1 and 3): the legs' stroke, beside the lattice's."""
-    import mujoco
-
-    from origami_mj.robots.quadruped.reduced_model import build
-
-    m, d = build(params)
-    n = len(run.qpos)
-    shins = [m.body(f"shin{k}").id for k in (1, 3)]
-    rel = []
-    for j in range(n // 3, n):
-        d.qpos[:] = run.qpos[j]
-        mujoco.mj_kinematics(m, d)
-        rel.append([d.xpos[b, 0] - d.xpos[1, 0] for b in shins])
-    rel = np.array(rel)
-    return {"front": 1e3 * float(rel[:, 0].std()), "rear": 1e3 * float(rel[:, 1].std())}
-
-
-def _lattice_stroke(gait: str) -> dict:
-    d = np.load(os.path.join(CACHE, f"reference_{gait}.npz"))
-    rel = d["feet"][:, :, 0] - d["body"][:, None, 0]
-    n = len(rel)
-    return {"front": 1e3 * float(rel[n // 3:, 0].std()), "rear": 1e3 * float(rel[n // 3:, 2].std())}
-
-
-def table(seconds: float = 20.0, lattice_seconds: float = 2.0) -> list[dict]:
-    """Every row of :data:`TABLE_ROWS` on the three gaits, and the lattice's wall time
-    for ``lattice_seconds`` of its trot in the same run."""
-    from origami_mj.robots.quadruped import OrigamiQuadruped
-    from origami_mj.robots.quadruped.reduced_model import REDUCED_PARAMS
-
-    refs = reference_outcomes()
-    r = OrigamiQuadruped()
-    n = int(round(lattice_seconds / r.sample_period))
-    t0 = time.perf_counter()
-    r.run(n, targets=r.targets(np.arange(n) * r.sample_period))
-    lat_ms = 1e3 * (time.perf_counter() - t0) / (lattice_seconds / 0.05)
-    rows = [{"key": "lattice", "label": "lattice (reference), 0.125 ms Euler",
-             "wall_ms_per_50ms": lat_ms,
-             "gaits": {g: {"speed_mm_per_s": refs[g]["speed_mm_per_s"],
-                           "heading_change_deg": refs[g]["heading_change_deg"],
-                           "foot_stroke_mm": _lattice_stroke(g)} for g in GAIT_NAMES}}]
-    for key, (label, kw, which) in TABLE_ROWS.items():
-        p = params_of(np.zeros(len(SEARCH))) if which == "start" else REDUCED_PARAMS
-        row = {"key": key, "label": label, "gaits": {}}
-        walls = []
-        for g in GAIT_NAMES:
-            sim = simulate(p, g, seconds, **kw)
-            if sim["diverged"]:
-                row["gaits"][g] = {"diverged": True}
-                continue
-            run = sim.pop("run")
-            walls.append(sim["wall_s"])
-            ref = refs[g]
-            sim["speed_error"] = sim["speed_mm_per_s"] / ref["speed_mm_per_s"] - 1.0
-            sim["heading_error_deg"] = sim["heading_change_deg"] - ref["heading_change_deg"]
-            sim["within_bounds"] = bool(abs(sim["speed_error"]) <= 0.1
-                                        and abs(sim["heading_error_deg"]) <= 3.0)
-            sim["foot_stroke_mm"] = _foot_stroke(run, p)
-            row["gaits"][g] = sim
-        if walls:
-            row["wall_ms_per_50ms"] = 1e3 * float(np.mean(walls)) / (seconds / 0.05)
-            row["vs_lattice"] = lat_ms / row["wall_ms_per_50ms"]
-        rows.append(row)
-        _append("table", {**row, "seconds": seconds})
-        print(json.dumps(row), flush=True)
-    return rows
-
-
-def table_markdown() -> str:
-    """The latest ``table`` run's rows (and the reference's) as a markdown table."""
-    refs = reference_outcomes()
-    rows = {r["key"]: r for r in _records("table")}
-    head = ("| model | wall ms per 50 ms (x faster than the lattice) | "
-            + " | ".join(f"{g}: mm/s (vs ref), heading deg (vs ref)" for g in GAIT_NAMES)
-            + " | all within 10 % and 3 deg |")
-    lines = [head, "|" + "---|" * (3 + len(GAIT_NAMES))]
-    lat = rows.get("calibrated", {})
-    lat_ms = lat.get("wall_ms_per_50ms", float("nan")) * lat.get("vs_lattice", float("nan"))
-    lines.append("| lattice (reference), 0.125 ms Euler | " + f"{lat_ms:.1f} (1x) | "
-                 + " | ".join(f"{refs[g]['speed_mm_per_s']:+.2f}, {refs[g]['heading_change_deg']:+.1f}"
-                              for g in GAIT_NAMES) + " | |")
-    for key, (label, kw, _) in TABLE_ROWS.items():
-        r = rows.get(key)
-        if r is None:
-            continue
-        cells, ok = [], True
-        for g in GAIT_NAMES:
-            x = r["gaits"][g]
-            if x.get("diverged"):
-                cells.append("diverged")
-                ok = False
-                continue
-            ok &= x["within_bounds"]
-            cells.append(f"{x['speed_mm_per_s']:+.2f} ({100 * x['speed_error']:+.1f} %), "
-                         f"{x['heading_change_deg']:+.1f} ({x['heading_error_deg']:+.1f})")
-        lines.append(f"| {label} | {r.get('wall_ms_per_50ms', float('nan')):.2f} "
-                     f"({r.get('vs_lattice', float('nan')):.0f}x) | " + " | ".join(cells)
-                     + f" | {'yes' if ok else 'no'} |")
-    return "\n".join(lines)
-
-
-def env_rates(seconds: float = 5.0, rounds: int = 2) -> dict:
-    """Env steps/s of ``OrigamiQuadruped-v0`` on the lattice and on the reduced model
-    (both observations), alternating, beside env_steps.py's reference model."""
-    import sys
-
-    sys.path.insert(0, HERE)
-    from env_steps import env_steps_per_second, reference_steps_per_second
-
-    variants = {"lattice": {}, "reduced": {"model": "reduced"},
-                "reduced, state observation": {"model": "reduced", "observation": "state"}}
-    out = {k: [] for k in variants}
-    refs = [reference_steps_per_second(2.0)]
-    for _ in range(rounds):
-        for k, kw in variants.items():
-            out[k].append(env_steps_per_second("origami_mj/OrigamiQuadruped-v0",
-                                               seconds if k != "lattice" else 2 * seconds,
-                                               kwargs=kw)["env_steps_per_s"])
-        refs.append(reference_steps_per_second(2.0))
-    ref = float(np.mean(refs))
-    row = {"reference_steps_per_s": refs, "load_average": os.getloadavg()[0],
-           "variants": {k: {"env_steps_per_s": v, "median": float(np.median(v)),
-                            "ratio_to_reference": float(np.median(v)) / ref}
-                        for k, v in out.items()}}
-    row["speedup"] = row["variants"]["reduced"]["median"] / row["variants"]["lattice"]["median"]
-    _append("env_steps", row)
-    print(json.dumps(row, indent=1))
-    return row
-
-
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=("reference", "reoutcome", "calibrate", "creases", "table",
-                                     "env_steps"))
+    ap.add_argument("mode", choices=("reference", "reoutcome", "calibrate", "creases"))
     ap.add_argument("--seconds", type=float, default=20.0)
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
@@ -530,7 +381,6 @@ def main():
     ap.add_argument("--start", default="zero",
                     help="calibrate: 'zero', 'best' or an evaluation's key")
     ap.add_argument("--ridge", type=float, default=1e-3)
-    ap.add_argument("--markdown", action="store_true")
     a = ap.parse_args()
     if a.mode == "reference":
         reference(a.seconds, a.gaits)
@@ -540,10 +390,6 @@ def main():
         calibrate(a.evals, a.seed, a.seconds, a.sigma, a.start)
     elif a.mode == "creases":
         creases(a.ridge)
-    elif a.mode == "table":
-        print(table_markdown()) if a.markdown else table(a.seconds)
-    elif a.mode == "env_steps":
-        env_rates()
 
 
 if __name__ == "__main__":
