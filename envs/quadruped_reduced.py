@@ -19,6 +19,11 @@ height (m) and quaternion (4), the 8 joint positions (rad, m), the body's veloci
 the 8 joint rates, the centre of mass's velocity (3), the 8 rest-angle offsets in force
 (rad) and the up axis's z. ``phase_observation=True`` appends sin, cos of the gait clock.
 
+## Starting State
+The model standing at rest (zero commands, t = 0). With ``reset_noise_scale`` s > 0 (m, at
+most 1 mm) each knee is displaced by U(-s, s) m and each hip by U(-10 s, 10 s) rad from the
+env's ``np_random``, and the body is lifted by s so that no foot starts in the ground.
+
 ## Episode End
 Terminated on a flip, a fall or a diverged simulation (``info["terminated_by"]``); never
 truncated by the env itself: ``gymnasium.make`` adds the registered ``TimeLimit``.
