@@ -95,6 +95,7 @@ def table(seconds: float = 20.0, lattice_seconds: float = 2.0) -> list[dict]:
              "gaits": {g: {"speed_mm_per_s": refs[g]["speed_mm_per_s"],
                            "heading_change_deg": refs[g]["heading_change_deg"],
                            "foot_stroke_mm": _lattice_stroke(g)} for g in GAIT_NAMES}}]
+    _append("table", {**rows[0], "seconds": seconds})
     for key, (label, kw, which) in TABLE_ROWS.items():
         p = params_of(np.zeros(len(SEARCH))) if which == "start" else REDUCED_PARAMS
         row = {"key": key, "label": label, "gaits": {}}
