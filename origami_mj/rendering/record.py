@@ -107,7 +107,7 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
         env_or_id: a Gymnasium env made with ``render_mode="rgb_array"`` (left open), or an
             env id (``'origami_mj/KreslingCrawler-v0'``, short ``'KreslingCrawler-v0'``),
             made here with ``render_mode="rgb_array"`` and ``env_kwargs`` (e.g. ``width``,
-            ``height``, ``episode_seconds``) and closed afterwards.
+            ``height``, ``max_episode_steps``) and closed afterwards.
         policy: a callable obs -> action, an object with ``predict(obs, deterministic=True)``
             (Stable-Baselines3), or 'random', 'zero', 'mid', 'teacher' (module docstring).
         steps: env steps to run; ``seconds``: simulated seconds instead (needs the env's
@@ -121,40 +121,15 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
         ``total_reward``, ``episode_returns`` (finished episodes), ``fps`` (of the file),
         ``stride``, ``frame_shape`` (height, width, 3), ``policy``, ``wall_seconds``.
     """
-    import gymnasium as gym
-
     t0 = time.perf_counter()
     prepare_output(path)  # before the env is made and run
-    if steps is not None and seconds is not None:
-        raise ValueError("give steps or seconds, not both")
-    if steps is not None and (int(steps) != steps or not 1 <= steps <= MAX_RECORD_STEPS):
-        raise ValueError(f"steps={steps!r} is invalid: must be an integer in "
-                         f"[1, {MAX_RECORD_STEPS:g}]")
-    if seconds is not None and not (np.isfinite(seconds) and seconds > 0):
-        raise ValueError(f"seconds={seconds!r} is invalid: must be > 0 and finite")
-    if fps is not None and not (np.isfinite(fps) and fps > 0):
-        raise ValueError(f"fps={fps!r} is invalid: must be > 0 and finite")
+    _check_lengths(steps, seconds, fps)
     own = isinstance(env_or_id, str)
-    if own:
-        env = gym.make(resolve_env_id(env_or_id), render_mode="rgb_array", **env_kwargs)
-    else:
-        if env_kwargs:
-            raise ValueError(f"env keyword arguments {sorted(env_kwargs)} need an env id, "
-                             "not an env object")
-        env = env_or_id
-        if getattr(env, "render_mode", None) != "rgb_array":
-            raise ValueError(f"the env's render_mode is {getattr(env, 'render_mode', None)!r}:"
-                             " make it with render_mode='rgb_array' to record it")
+    env = _record_env(env_or_id, env_kwargs)
     try:
         dt = _env_dt(env)
         if seconds is not None:
-            if dt is None:
-                raise ValueError("seconds= needs an env with a dt or sample_period; give steps")
-            if seconds / dt > MAX_RECORD_STEPS:
-                raise ValueError(f"seconds={seconds!r} is invalid: {seconds / dt:.3g} env steps "
-                                 f"of {dt:g} s, more than the {MAX_RECORD_STEPS:g} a recording "
-                                 "may take (a video of days)")
-            steps = max(1, int(math.ceil(seconds / dt - 1e-9)))
+            steps = _steps_of(seconds, dt)
         target_fps = float(fps or env.metadata.get("render_fps") or 30.0)
         if dt is not None:
             stride = max(1, int(round(1.0 / (target_fps * dt))))
@@ -173,34 +148,81 @@ def record(env_or_id, policy, path: str, steps: int | None = None,
             raise ValueError("env.render() gave no rgb frame: make the env with "
                              "render_mode='rgb_array'")
         shape = tuple(int(s) for s in np.shape(first))
-        total, ep_return, returns, episodes, n, frames = 0.0, 0.0, [], 1, 0, 0
         # written to a temporary file and renamed when complete: a failed or interrupted
         # recording leaves no partial mp4
         with mp4_writer(path, file_fps, macro_block_size=2) as writer:
             writer.append_data(np.asarray(first, dtype=np.uint8))
-            frames += 1
-            while True:
-                obs, r, terminated, truncated, info = env.step(act(obs, info))
-                n += 1
-                total += float(r)
-                ep_return += float(r)
-                done = terminated or truncated
-                if n % stride == 0 or done:
-                    writer.append_data(np.asarray(env.render(), dtype=np.uint8))
-                    frames += 1
-                if done:
-                    returns.append(ep_return)
-                    ep_return = 0.0
-                    if steps is None or n >= steps:
-                        break
-                    obs, info = env.reset()
-                    episodes += 1
-                elif steps is not None and n >= steps:
-                    break
+            run = _write_episodes(env, act, obs, info, writer, stride, steps)
     finally:
         if own:
             env.close()
-    return {"path": path, "frames": frames, "steps": n, "episodes": episodes,
-            "total_reward": total, "episode_returns": returns, "fps": file_fps,
-            "stride": stride, "frame_shape": list(shape), "policy": name,
+    return {"path": path, **run, "fps": file_fps, "stride": stride,
+            "frame_shape": list(shape), "policy": name,
             "wall_seconds": time.perf_counter() - t0}
+
+
+def _check_lengths(steps, seconds, fps) -> None:
+    """``record``'s length and rate arguments, checked before any work."""
+    if steps is not None and seconds is not None:
+        raise ValueError("give steps or seconds, not both")
+    if steps is not None and (int(steps) != steps or not 1 <= steps <= MAX_RECORD_STEPS):
+        raise ValueError(f"steps={steps!r} is invalid: must be an integer in "
+                         f"[1, {MAX_RECORD_STEPS:g}]")
+    if seconds is not None and not (np.isfinite(seconds) and seconds > 0):
+        raise ValueError(f"seconds={seconds!r} is invalid: must be > 0 and finite")
+    if fps is not None and not (np.isfinite(fps) and fps > 0):
+        raise ValueError(f"fps={fps!r} is invalid: must be > 0 and finite")
+
+
+def _record_env(env_or_id, env_kwargs: dict):
+    """The env to record: made from an id with ``rgb_array`` rendering, or the caller's
+    (which must render ``rgb_array`` and takes no keyword arguments)."""
+    import gymnasium as gym
+
+    if isinstance(env_or_id, str):
+        return gym.make(resolve_env_id(env_or_id), render_mode="rgb_array", **env_kwargs)
+    if env_kwargs:
+        raise ValueError(f"env keyword arguments {sorted(env_kwargs)} need an env id, "
+                         "not an env object")
+    if getattr(env_or_id, "render_mode", None) != "rgb_array":
+        raise ValueError(f"the env's render_mode is {getattr(env_or_id, 'render_mode', None)!r}:"
+                         " make it with render_mode='rgb_array' to record it")
+    return env_or_id
+
+
+def _steps_of(seconds: float, dt) -> int:
+    """Env steps in ``seconds`` of simulated time (``dt``: s per env step)."""
+    if dt is None:
+        raise ValueError("seconds= needs an env with a dt or sample_period; give steps")
+    if seconds / dt > MAX_RECORD_STEPS:
+        raise ValueError(f"seconds={seconds!r} is invalid: {seconds / dt:.3g} env steps "
+                         f"of {dt:g} s, more than the {MAX_RECORD_STEPS:g} a recording "
+                         "may take (a video of days)")
+    return max(1, int(math.ceil(seconds / dt - 1e-9)))
+
+
+def _write_episodes(env, act, obs, info, writer, stride: int, steps) -> dict:
+    """Step ``env`` under ``act`` from (obs, info), a frame every ``stride`` steps and at
+    each episode's end to ``writer``; ``steps`` env steps (None: one episode). The run's
+    counts and returns."""
+    total, ep_return, returns, episodes, n, frames = 0.0, 0.0, [], 1, 0, 1
+    while True:
+        obs, r, terminated, truncated, info = env.step(act(obs, info))
+        n += 1
+        total += float(r)
+        ep_return += float(r)
+        done = terminated or truncated
+        if n % stride == 0 or done:
+            writer.append_data(np.asarray(env.render(), dtype=np.uint8))
+            frames += 1
+        if done:
+            returns.append(ep_return)
+            ep_return = 0.0
+            if steps is None or n >= steps:
+                break
+            obs, info = env.reset()
+            episodes += 1
+        elif steps is not None and n >= steps:
+            break
+    return {"frames": frames, "steps": n, "episodes": episodes, "total_reward": total,
+            "episode_returns": returns}

@@ -279,49 +279,14 @@ def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500
            "feedback_creases": [len(g) for g in res.feedback_creases],
            "train": tr.summary(), "mse": None, "mse_per_output": None, "diverged": None,
            "recovered": None}
-    t_end = float(res.sim.time)
     try:
-        cl = res.closed_loop(closed_seconds, inputs=lambda tt: u(tt + t_end))
-        eps_shift = lambda tt: eps(tt + t_end)
-        zc = cl.outputs[:, :2]
-        ref = quadratic_limit_cycle(cl.time - cl.time[0], x0=zc[0], epsilon=eps_shift)
-        m = min(len(cl.time), int(round(10.0 / dt)))
-        out["mse_per_output"] = mse(ref[:m], zc[:m]).tolist()
-        out["mse"] = combined_mse(ref[:m], zc[:m])
-        out["mse_whole_run"] = combined_mse(ref, zc)
-        env = amplitude_envelope(zc, dt, envelope_window)
-        env_ref = amplitude_envelope(ref, dt, envelope_window)
-        e = np.asarray(eps(cl.time), dtype=float)
-        out["envelope_corr_reference"] = [correlation(env[:, i], env_ref[:, i]) for i in range(2)]
-        out["envelope_corr_epsilon"] = [correlation(env[:, i], e) for i in range(2)]
-        series = {"closed_time": cl.time, "closed_output": zc, "closed_reference": ref,
-                  "epsilon": e, "envelope": env, "envelope_reference": env_ref}
-        if sense_input:
-            uc = u(cl.time)
-            sensed = cl.outputs[:, 2]
-            u_train_mean = float(np.mean(targets[tr.train, 2]))
-            out["sensed_input"] = {
-                "mse_closed_loop": float(np.mean((sensed - uc) ** 2)),
-                "mse_constant_predictor": float(np.mean((u_train_mean - uc) ** 2)),
-                "mse_zero_predictor": float(np.mean(uc ** 2)),
-                "mse_teacher_forcing_test": float(tr.mse_test[2]),
-                "corr_closed_loop": correlation(sensed, uc)}
-            series.update(sensed_input=sensed, input=uc)
-        out["_series"] = series
+        _modulation_closed_loop(res, out, closed_seconds, eps, u, envelope_window,
+                                (targets, tr) if sense_input else None)
     except DivergenceError as exc:
         out["diverged"] = str(exc)
     if rest_seconds and rest_seconds > 0:
         try:
-            rc = res.closed_loop(rest_seconds, from_rest=True, inputs=u)
-            zr = rc.outputs[:, :2]
-            zt = quadratic_limit_cycle(rc.time, epsilon=eps)  # the training target's start
-            q = max(1, len(rc.time) // 4)
-            ratio = np.median(amplitude_envelope(zr, dt, envelope_window)[-q:]
-                              / amplitude_envelope(zt, dt, envelope_window)[-q:], axis=0)
-            out["rest_envelope_ratio"] = ratio.tolist()
-            out["recovered"] = bool(np.all(np.abs(ratio - 1) < recover_tol))
-            if "_series" in out:
-                out["_series"].update(rest_time=rc.time, rest_output=zr, rest_target=zt)
+            _modulation_recovery(res, out, rest_seconds, eps, u, envelope_window, recover_tol)
         except DivergenceError as exc:
             out["recovered"] = False
             out["rest_diverged"] = str(exc)
@@ -329,6 +294,65 @@ def run_modulation_steps(pattern=None, seed: int = 0, train_seconds: float = 500
         out["_reservoir"] = res
     out["wall_seconds"] = time.perf_counter() - t0
     return out
+
+
+def _modulation_closed_loop(res, out: dict, closed_seconds: float, eps, u,
+                            envelope_window: float, sensed) -> None:
+    """The modulation task's closed loop, continued from the end of training with the
+    input running: its errors, envelopes and series into ``out``. ``sensed``: (targets,
+    training result) where a readout output senses the input (the hybrid task), else
+    None."""
+    from .tasks import quadratic_limit_cycle
+
+    dt = res.sample_period
+    t_end = float(res.sim.time)
+    cl = res.closed_loop(closed_seconds, inputs=lambda tt: u(tt + t_end))
+    eps_shift = lambda tt: eps(tt + t_end)
+    zc = cl.outputs[:, :2]
+    ref = quadratic_limit_cycle(cl.time - cl.time[0], x0=zc[0], epsilon=eps_shift)
+    m = min(len(cl.time), int(round(10.0 / dt)))
+    out["mse_per_output"] = mse(ref[:m], zc[:m]).tolist()
+    out["mse"] = combined_mse(ref[:m], zc[:m])
+    out["mse_whole_run"] = combined_mse(ref, zc)
+    env = amplitude_envelope(zc, dt, envelope_window)
+    env_ref = amplitude_envelope(ref, dt, envelope_window)
+    e = np.asarray(eps(cl.time), dtype=float)
+    out["envelope_corr_reference"] = [correlation(env[:, i], env_ref[:, i]) for i in range(2)]
+    out["envelope_corr_epsilon"] = [correlation(env[:, i], e) for i in range(2)]
+    series = {"closed_time": cl.time, "closed_output": zc, "closed_reference": ref,
+              "epsilon": e, "envelope": env, "envelope_reference": env_ref}
+    if sensed is not None:
+        targets, tr = sensed
+        uc = u(cl.time)
+        sensed_u = cl.outputs[:, 2]
+        u_train_mean = float(np.mean(targets[tr.train, 2]))
+        out["sensed_input"] = {
+            "mse_closed_loop": float(np.mean((sensed_u - uc) ** 2)),
+            "mse_constant_predictor": float(np.mean((u_train_mean - uc) ** 2)),
+            "mse_zero_predictor": float(np.mean(uc ** 2)),
+            "mse_teacher_forcing_test": float(tr.mse_test[2]),
+            "corr_closed_loop": correlation(sensed_u, uc)}
+        series.update(sensed_input=sensed_u, input=uc)
+    out["_series"] = series
+
+
+def _modulation_recovery(res, out: dict, rest_seconds: float, eps, u,
+                         envelope_window: float, recover_tol: float) -> None:
+    """Fig. 5.5(d)'s recovery test: the closed loop from total rest against the training
+    target; ``rest_envelope_ratio`` and ``recovered`` into ``out``."""
+    from .tasks import quadratic_limit_cycle
+
+    dt = res.sample_period
+    rc = res.closed_loop(rest_seconds, from_rest=True, inputs=u)
+    zr = rc.outputs[:, :2]
+    zt = quadratic_limit_cycle(rc.time, epsilon=eps)  # the training target's start
+    q = max(1, len(rc.time) // 4)
+    ratio = np.median(amplitude_envelope(zr, dt, envelope_window)[-q:]
+                      / amplitude_envelope(zt, dt, envelope_window)[-q:], axis=0)
+    out["rest_envelope_ratio"] = ratio.tolist()
+    out["recovered"] = bool(np.all(np.abs(ratio - 1) < recover_tol))
+    if "_series" in out:
+        out["_series"].update(rest_time=rc.time, rest_output=zr, rest_target=zt)
 
 
 def run_hybrid(pattern=None, seed: int = 0, **kwargs) -> dict:

@@ -79,14 +79,7 @@ class ManipulatorExperiments:
         cl = self.closed_loop(closed_seconds, record_every=record_every)
         nw = tr.extra["washout_samples"]
         err = self.path_error(cl)
-        windows = []
-        nwin = max(1, int(closed_seconds // window_seconds))
-        span = closed_seconds / nwin
-        for w in range(nwin):
-            sub = slice_run(cl, int(round(w * span / self.sample_period)),
-                             int(round((w + 1) * span / self.sample_period)))
-            windows.append({"start": w * span, "stop": (w + 1) * span,
-                            **self.path_error(sub)})
+        windows = self._error_windows(cl, closed_seconds, window_seconds)
         report = {
             "robot": "manipulator",
             "trajectory": trajectory,
@@ -114,26 +107,46 @@ class ManipulatorExperiments:
         }
         rc = None
         if from_rest:
-            self.reset()
             rest_seconds = closed_seconds if rest_seconds is None else float(rest_seconds)
-            rc = self.closed_loop(rest_seconds, record_every=record_every)
-            last = max(period, min(10.0, rest_seconds / 2))
-            rest = self.path_error(rc, skip=rest_seconds - last)
-            report["rest_relative_error"] = rest["relative_error"]
-            report["recovered"] = bool(rest["relative_error"] <= tolerance)
-            # when it got there: the start of the first 10 s window from which every
-            # window is within the tolerance
-            nw10 = int(round(10.0 / self.sample_period))
-            errs = [self.path_error(slice_run(rc, a, a + nw10), window=None)["relative_error"]
-                    for a in range(0, len(rc.time) - nw10 + 1, nw10)]
-            good = [all(e <= tolerance for e in errs[i:]) for i in range(len(errs))]
-            report["recovery_seconds"] = (10.0 * good.index(True)
-                                          if report["recovered"] and True in good else None)
+            rc = self._recovery(report, rest_seconds, tolerance, record_every)
         report["wall_seconds"] = time.perf_counter() - t0
         sim_s = train_seconds + closed_seconds + (len(rc.time) * self.sample_period
                                                   if from_rest else 0.0)
         report["real_time_factor"] = sim_s / report["wall_seconds"]
         return report, tr, cl, rc
+
+    def _error_windows(self, cl, closed_seconds: float, window_seconds: float) -> list:
+        """The closed loop's path error per ``window_seconds`` (whole windows)."""
+        windows = []
+        nwin = max(1, int(closed_seconds // window_seconds))
+        span = closed_seconds / nwin
+        for w in range(nwin):
+            sub = slice_run(cl, int(round(w * span / self.sample_period)),
+                            int(round((w + 1) * span / self.sample_period)))
+            windows.append({"start": w * span, "stop": (w + 1) * span,
+                            **self.path_error(sub)})
+        return windows
+
+    def _recovery(self, report: dict, rest_seconds: float, tolerance: float,
+                  record_every: int):
+        """The closed loop from total rest for ``rest_seconds``: whether (and when) it
+        reaches the path within ``tolerance``, into ``report``; returns its run."""
+        period = 1.0 / self.frequency
+        self.reset()
+        rc = self.closed_loop(rest_seconds, record_every=record_every)
+        last = max(period, min(10.0, rest_seconds / 2))
+        rest = self.path_error(rc, skip=rest_seconds - last)
+        report["rest_relative_error"] = rest["relative_error"]
+        report["recovered"] = bool(rest["relative_error"] <= tolerance)
+        # when it got there: the start of the first 10 s window from which every
+        # window is within the tolerance
+        nw10 = int(round(10.0 / self.sample_period))
+        errs = [self.path_error(slice_run(rc, a, a + nw10), window=None)["relative_error"]
+                for a in range(0, len(rc.time) - nw10 + 1, nw10)]
+        good = [all(e <= tolerance for e in errs[i:]) for i in range(len(errs))]
+        report["recovery_seconds"] = (10.0 * good.index(True)
+                                      if report["recovered"] and True in good else None)
+        return rc
 
     def switch_experiment(self, first: str = "circle", second: str = "figure8",
                           train_seconds: float = 100.0, washout: float = 15.0,

@@ -118,11 +118,10 @@ class OrigamiManipulator(ManipulatorExperiments, ReservoirRobot):
             the default) or 'random' (a seeded random subset, as 5.3.2's 30 %).
         frequency: the path's frequency, Hz (0.5-1 Hz is the useful range; 0.5 default).
         node_mass: kg per vertex (1 g; the appendix's 10 g makes the strip's folding so
-            slow that its tip moves at 0.5 Hz a fifth as far as held still: measured,
-            docs/lab-log.md). Mass sets only the time scale of this model (its damping
+            slow that its tip barely follows a 0.5 Hz gait; docs/lab-log.md). Mass sets only the time scale of this model (its damping
             2 zeta sqrt(EA m / l) scales with sqrt(m)): 1 g at 0.5 Hz is the appendix
             strip at 0.16 Hz. Stiffer hinges instead (``stiffness_scale``) overpower the
-            appendix's soft bars: at 10x they stretch past 20 % (measured).
+            appendix's soft bars (at 10x they overstretch; docs/lab-log.md).
         **robot_kwargs: see :class:`ReservoirRobot` (seed, timestep, sample_period, ...);
             ``contact`` is off (nothing to touch) and the top row is clamped.
     """

@@ -15,10 +15,10 @@ Two designs (``design=``):
 
 * ``'walking'`` (default): each leg has two feedback groups in quadrature. The *swing*
   group is the text's: the 5 straight creases where the leg joins the body; folding them
-  swings the foot along x (+-1.9 mm per 0.3 rad, measured). The *lift* group is the
+  swings the foot along x. The *lift* group is the
   straight creases at the leg's tip plus the zig-zag creases of its middle column
   (``leg{k}_straight0`` + ``leg{k}_zigzag2``): folding them curls the arc and raises
-  the foot (+1.1 mm per 0.3 rad with 0.2 mm along x). The lift signal is phase-shifted
+  the foot. The lift signal is phase-shifted
   from the swing signal (``lift_phase``), so each foot is lighter while it swings
   forward than while it pushes back: the feet trace loops, and the robot walks on
   Coulomb friction alone. 1.5 Hz, W = 1.0 rad (swing), 0.5 rad (lift).
@@ -26,8 +26,8 @@ Two designs (``design=``):
   gravity. The weight m g, and so the standing height, equal the appendix material's
   (10 g under 9.81e-3 m/s^2), but the ground's grip does not: friction can accelerate a
   body by at most mu g, 3.9 m/s^2 here against 3.9 mm/s^2 with the appendix's numbers, where
-  the feet's 0.2 m/s^2 strokes make every floor ice (measured: that robot slides, spins
-  and collapses within a minute). Earth's gravity on the same height makes the dynamics
+  the feet's strokes make every floor ice (that robot slides, spins and collapses;
+  docs/lab-log.md, the walking quadruped). Earth's gravity on the same height makes the dynamics
   sqrt(1000) ~ 32x faster, so the step is 0.125 ms (0.25 ms diverges; 0.2 ms runs but
   its gait is not converged: 0.125 and 0.05 ms agree to 0.1 mm over 3 s).
 * ``'text'``: one group per leg (the swing group) at 1 Hz, W = 0.5 rad, on the appendix
@@ -66,6 +66,28 @@ from .gaits import GAITS, TEXT_LEG_ORDER, expected_lags, gait_signals, lift_sign
 __all__ = ["DESIGNS", "GAITS", "PAPER_NODE_MASS", "TEXT_LEG_ORDER", "OrigamiQuadruped",
            "expected_lags", "gait_signals", "lift_signals"]
 
+def _lift_parameters(dflt: dict, leg_creases: str, lift_weight, lift_phase) -> tuple:
+    """(lift_weight, lift_phase), rad, of a robot with the legs' two groups
+    (``leg_creases='swing_lift'``; unset: the design's, a 'text' robot the walking
+    design's), checked; (None, None) with one group, which takes neither."""
+    if leg_creases != "swing_lift":
+        if lift_weight is not None or lift_phase is not None:
+            raise ValueError(f"lift_weight/lift_phase need leg_creases='swing_lift' "
+                             f"(got leg_creases={leg_creases!r})")
+        return None, None
+    walking = DESIGNS["walking"]  # a 'text' robot given two groups gets its values
+    if lift_weight is None:
+        lift_weight = dflt["lift_weight"] or walking["lift_weight"]
+    if lift_phase is None:
+        lift_phase = walking["lift_phase"] if dflt["lift_phase"] is None else dflt["lift_phase"]
+    for name, val in (("lift_weight", lift_weight), ("lift_phase", lift_phase)):
+        if not (isinstance(val, (int, float, np.floating)) and np.isfinite(val)):
+            raise ValueError(f"{name}={val!r} is invalid: must be a finite number (rad)")
+    if lift_weight <= 0:
+        raise ValueError(f"lift_weight={lift_weight!r} is invalid: must be > 0 rad")
+    return float(lift_weight), float(lift_phase)
+
+
 class OrigamiQuadruped(ReservoirRobot):
     """The Section 5.6.2 quadruped.
 
@@ -94,7 +116,7 @@ class OrigamiQuadruped(ReservoirRobot):
             the legs' fold rate). Off by default: the robot walks on friction.
         stiffness_scale: hinge stiffness over the appendix material's. 10 by default: at
             1 the arc-Miura legs cannot carry the body under the material's own gravity
-            and it sinks to the ground within a minute even unactuated (measured).
+            and it sinks to the ground even unactuated (docs/lab-log.md).
         timestep: s (1 ms: the 10x stiffer hinges' modes are ~3x faster).
         grip_at, release_at, stance_sign, on_rate: the foot anchors' switching (with
             ``anchors``): fold-rate thresholds (rad/s with ``on_rate``), the stance sense.
@@ -149,22 +171,8 @@ class OrigamiQuadruped(ReservoirRobot):
         self.frequency = float(frequency)
         self.leg_creases = leg_creases
         two = leg_creases == "swing_lift"
-        if two:
-            walking = DESIGNS["walking"]  # a 'text' robot given two groups gets its values
-            if lift_weight is None:
-                lift_weight = dflt["lift_weight"] or walking["lift_weight"]
-            if lift_phase is None:
-                lift_phase = walking["lift_phase"] if dflt["lift_phase"] is None else dflt["lift_phase"]
-            for name, val in (("lift_weight", lift_weight), ("lift_phase", lift_phase)):
-                if not (isinstance(val, (int, float, np.floating)) and np.isfinite(val)):
-                    raise ValueError(f"{name}={val!r} is invalid: must be a finite number (rad)")
-            if lift_weight <= 0:
-                raise ValueError(f"lift_weight={lift_weight!r} is invalid: must be > 0 rad")
-        elif lift_weight is not None or lift_phase is not None:
-            raise ValueError(f"lift_weight/lift_phase need leg_creases='swing_lift' "
-                             f"(got leg_creases={leg_creases!r})")
-        self.lift_weight = None if not two else float(lift_weight)
-        self.lift_phase = None if not two else float(lift_phase)
+        self.lift_weight, self.lift_phase = _lift_parameters(dflt, leg_creases, lift_weight,
+                                                             lift_phase)
         p = arc_miura_quadruped(**(pattern_kwargs or {}))
         fb, signs, channels = self._leg_channels(p, leg_creases, two)
         weights = channel_weights(feedback_weights, two, self.lift_weight)
@@ -177,6 +185,11 @@ class OrigamiQuadruped(ReservoirRobot):
                          timestep=timestep, **robot_kwargs)
         self._leg_sensors = [np.searchsorted(self.sensors, fb[k]) for k in range(1, 5)]
         self._leg_signs = [signs[k] for k in range(1, 5)]
+        self._body_geometry()
+
+    def _body_geometry(self) -> None:
+        """The body's vertices (all but the feet), its left and right blocks and its
+        length along the travel axis."""
         x = self.pattern.nodes
         feet = self.pattern.node_sets["feet"]
         self.body_nodes = np.setdiff1d(np.arange(self.pattern.n_nodes), feet)
@@ -275,7 +288,7 @@ class OrigamiQuadruped(ReservoirRobot):
 
         Trained on full-amplitude signals only, the closed loop's limit cycle is not
         self-exciting: started from rest or from another gait's states (a readout switch)
-        it settles on a small cycle at ~5 % amplitude (measured). Teaching the growth
+        it settles on a small cycle near rest (docs/lab-log.md). Teaching the growth
         makes the rest state unstable and the gait's cycle the attractor.
         """
         def f(t):
