@@ -121,7 +121,7 @@ def _position(u, info):
 
 
 def run_env(env_id, seconds, no_limits, periods, freqs, amps, seeds):
-    kw = {"episode_seconds": seconds + 1.0}
+    kw = {"max_episode_steps": -1}  # no TimeLimit: the runs below count their own steps
     if no_limits and env_id in CRAWLERS:
         # the flag stays where the default servo puts it (2 x 24 mm/s over 1 s)
         kw.update(max_speed=1e3, max_force=1e6, speed_flag_factor=2 * 0.024 / 1e3)

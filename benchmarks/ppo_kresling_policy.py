@@ -27,12 +27,12 @@ ENV_ID = "origami_mj.envs:origami_mj/KreslingCrawler-v0"
 
 def episode(make_act, seconds: float, skip: float) -> dict:
     """Run ``make_act(env)(k, obs)`` (length command, m) for ``seconds``; speeds in m/s."""
-    env = gym.make(ENV_ID, episode_seconds=seconds)
+    env = gym.make(ENV_ID, max_episode_steps=-1)
     u = env.unwrapped
     act = make_act(u)
     obs, info = env.reset(seed=0)
     x, sp, flags = [info["head_x"]], [], 0
-    for k in range(u.n_steps):
+    for k in range(max(1, int(round(seconds / u.dt)))):
         obs, _, term, trunc, info = env.step(act(k, obs))
         x.append(info["head_x"])
         sp.append(info["setpoint_length"])

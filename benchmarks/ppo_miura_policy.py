@@ -25,12 +25,12 @@ ENV_ID = "origami_mj.envs:origami_mj/MiuraCrawler-v0"
 
 
 def commands(make_act, seconds: float = 8.0, skip: float = 2.0) -> dict:
-    env = gym.make(ENV_ID, episode_seconds=seconds)
+    env = gym.make(ENV_ID, max_episode_steps=-1)
     u = env.unwrapped
     act = make_act(u)
     obs, _ = env.reset(seed=0)
     a = []
-    for k in range(u.n_steps):
+    for k in range(max(1, int(round(seconds / u.dt)))):
         a.append(np.asarray(act(k, obs), float))
         obs, _, term, trunc, _ = env.step(a[-1])
         if term or trunc:

@@ -55,7 +55,9 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     out = {}
     for name, kw in CONFIGS.items():
-        env = gym.make("origami_mj/OrigamiQuadruped-v0", episode_seconds=args.seconds, **kw)
+        env = gym.make("origami_mj/OrigamiQuadruped-v0",
+                       max_episode_steps=max(1, int(round(args.seconds / 0.05))),  # 50 ms steps
+                       **kw)
         rows = [episode(env, "random", s) for s in range(args.random_episodes)]
         rows += [episode(env, "zero", 0), episode(env, "teacher", 0)]
         env.close()

@@ -22,7 +22,7 @@ IDS = ["KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraReservoir-v0", "MiuraC
 
 
 def steps_per_second(env_id: str, n: int) -> float:
-    e = gym.make(f"origami_mj/{env_id}", episode_seconds=60.0).unwrapped
+    e = gym.make(f"origami_mj/{env_id}").unwrapped
     e.reset(seed=0)
     rng = np.random.default_rng(0)
     acts = rng.uniform(e.action_space.low, e.action_space.high, (n + 5, *e.action_space.shape))

@@ -43,7 +43,8 @@ def measure(env_id: str, num_envs: int, rounds: int = 7) -> dict:
     native.step_worlds, real = timed, native.step_worlds
     try:
         v = gym.make_vec(f"origami_mj/{env_id}", num_envs=num_envs, nthread=0,
-                         vectorization_mode="vector_entry_point", episode_seconds=60.0)
+                         vectorization_mode="vector_entry_point",
+                         max_episode_steps=None)  # no truncation while timed
         v.reset(seed=0)
         sp = v.single_action_space
         acts = np.random.default_rng(0).uniform(sp.low, sp.high, (num_envs, *sp.shape))

@@ -177,7 +177,7 @@ def main(argv=None) -> int:
     out = []
     for env_id in args.envs:
         r = measure(env_id, args.num_envs, args.threads, args.steps, args.rounds,
-                    {"episode_seconds": 60.0})  # long enough: no truncation while timed
+                    {"max_episode_steps": None})  # no truncation while timed
         def m(k):
             return f"{r[k]['median']:.2f}x [{r[k]['q25']:.2f}, {r[k]['q75']:.2f}]"
         print(f"{env_id} N={r['num_envs']}, {args.threads} threads, median [quartiles] of "

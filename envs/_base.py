@@ -9,9 +9,13 @@ A concrete env derives from one of the family bases built on :class:`OrigamiEnv`
 step hooks of :class:`~origami_mj.envs._native.NativeStepping` (a single env is a batch
 of one world). What every env shares is here:
 
-* :meth:`OrigamiEnv._init_common` checks the arguments every env takes (episode length,
-  render mode and size, reward weights) through :mod:`origami_mj.validation`, so a bad
-  value is a ``ValueError`` naming the argument, its value and the valid range;
+* :meth:`OrigamiEnv._init_common` checks the arguments every env takes (render mode and
+  size, reward weights) through :mod:`origami_mj.validation`, so a bad value is a
+  ``ValueError`` naming the argument, its value and the valid range;
+* episode length: an env never truncates by itself. Its episode ends by truncation where
+  Gymnasium puts it: ``gymnasium.make`` wraps the env in ``TimeLimit`` with the id's
+  registered ``max_episode_steps`` (or the one ``make`` is given), and the native vector
+  env counts the same steps per world (``make_vec`` passes it the same number);
 * :meth:`OrigamiEnv.render` and :meth:`OrigamiEnv.close`: ``rgb_array`` frames from the
   family's frame renderer (:meth:`OrigamiEnv._frame_renderer`) and ``human`` through
   MuJoCo's passive viewer, for every env;
@@ -98,12 +102,10 @@ class OrigamiEnv(NativeStepping, gym.Env):
     def __setstate__(self, state: dict) -> None:
         type(self).__init__(self, **state["init_kwargs"])
 
-    def _init_common(self, *, episode_seconds: float, render_mode: str | None, width: int,
-                     height: int, camera_config: dict | None = None,
-                     **weights: float) -> None:
+    def _init_common(self, *, render_mode: str | None, width: int, height: int,
+                     camera_config: dict | None = None, **weights: float) -> None:
         """Check and keep the arguments every env has; ``weights``: the env's reward
         weights by name (finite)."""
-        check_positive("episode_seconds", episode_seconds, unit="s")
         modes = self.metadata["render_modes"]
         require(render_mode is None or render_mode in modes, "render_mode", render_mode,
                 f"None or one of {modes}")
@@ -117,13 +119,10 @@ class OrigamiEnv(NativeStepping, gym.Env):
         self._viewer = None
 
     def step(self, action):
-        """One env step of this world (the same batched hooks as the vector env's)."""
+        """One env step of this world (the same batched hooks as the vector env's);
+        ``truncated`` is always False (the ``TimeLimit`` that ``gymnasium.make`` adds
+        truncates)."""
         return self._native_step(action)
-
-    @staticmethod
-    def _episode_steps(episode_seconds: float, dt: float) -> int:
-        """Env steps in ``episode_seconds`` of ``dt`` s each (at least one)."""
-        return max(1, int(round(episode_seconds / dt)))
 
     # -- rendering: one path for every env ---------------------------------------------
     def _frame_renderer(self):

@@ -42,21 +42,20 @@ class OneActuatorCrawlerEnv(OrigamiEnv):
     """The base of the one-actuator crawler envs (see the module docstring)."""
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 25}
-    # the step count, the last commanded length (m) and the servo's setpoint (its length
-    # offset from initial_length, m), per world (rows a vector env's worlds share, see
+    # the last commanded length (m) and the servo's setpoint (its length offset from
+    # initial_length, m), per world (rows a vector env's worlds share, see
     # envs/_world_rows.py)
-    _k = WorldRow(np.int64)
     _prev = WorldRow()
     _setpoint = WorldRow()
     obs_dim = 0
     track_body: str | None = None
 
-    def _setup(self, *, frame_skip, episode_seconds, min_length, max_length,
+    def _setup(self, *, frame_skip, min_length, max_length,
                forward_reward_weight, ctrl_cost_weight, render_mode, width, height,
                camera_config=None, max_speed=0.024, max_force=5.0,
                speed_flag_factor=2.0, speed_window=1.0):
         """Check and keep the crawler env's arguments (after the subclass built its model)."""
-        self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
+        self._init_common(render_mode=render_mode,
                           width=width, height=height, camera_config=camera_config,
                           forward_reward_weight=forward_reward_weight,
                           ctrl_cost_weight=ctrl_cost_weight)
@@ -70,13 +69,10 @@ class OneActuatorCrawlerEnv(OrigamiEnv):
         self.speed_flag = check_positive("speed_flag_factor", speed_flag_factor) * self.servo.max_speed
         check_positive("speed_window", speed_window, unit="s")
         self.dt = self.frame_skip * self.model.opt.timestep
-        self.n_steps = self._episode_steps(episode_seconds, self.dt)
-        # a window longer than the episode is the whole episode
-        self._window = int(max(1.0, min(round(speed_window / self.dt), self.n_steps)))
+        self._window = int(max(1.0, round(speed_window / self.dt)))
         self._hist = deque(maxlen=self._window + 1)
         self.action_space = spaces.Box(min_length, max_length, (1,), dtype=np.float64)
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
-        self._k = 0
         self._prev = self.initial_length
         self._setpoint = 0.0  # the servo's length offset from initial_length, m
 
@@ -132,7 +128,6 @@ class OneActuatorCrawlerEnv(OrigamiEnv):
         mujoco.mj_resetData(self.model, self.data)
         self._perturb()
         mujoco.mj_forward(self.model, self.data)
-        self._k = 0
         self._prev = self.initial_length
         self._setpoint = 0.0
         self._hist.clear()
@@ -181,25 +176,22 @@ class OneActuatorCrawlerEnv(OrigamiEnv):
         info.add("window_speed", window)
         info.add("unphysical_speed", np.abs(window) > e0.speed_flag)
         forward = forward * e0.forward_reward_weight
-        prevs, steps = step.rows("_prev"), step.rows("_k")
+        prevs = step.rows("_prev")
         ctrl = -e0.ctrl_cost_weight * (a - prevs.get()) ** 2 / e0.dt
-        k = steps.get() + 1
         prevs.set(a)
-        steps.set(k)
         info.add("reward_forward", forward)
         info.add("reward_ctrl", ctrl)
         info.add("setpoint_length", step.rows("_setpoint").get() + e0.initial_length)
         info.add("head_x", head)
         info.add("tail_x", tail)
         terminated = ~ok
-        truncated = (k >= e0.n_steps) & ~terminated
         obs = np.zeros((n, e0.obs_dim))
         if ok.any():
             if ok.all():
                 obs[:] = cls._obs_batch(envs, q, step)
             else:
                 obs[ok] = cls._obs_batch([e for e, o in zip(envs, ok) if o], q[ok])
-        return obs, forward + ctrl, terminated, truncated, info
+        return obs, forward + ctrl, terminated, info
 
     def _frame_renderer(self):
         from origami_mj.rendering.model_frames import ModelFrameRenderer

@@ -176,10 +176,8 @@ class NativeStepping:
 
     def _native_step(self, action):
         a = check_action(action, self.action_space)
-        obs, reward, terminated, truncated, info = self._step_worlds(
-            [self], a[None], self._stepper())
-        return (obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]),
-                info.world(0))
+        obs, reward, terminated, info = self._step_worlds([self], a[None], self._stepper())
+        return obs[0], float(reward[0]), bool(terminated[0]), False, info.world(0)
 
     def _prepare(self, action) -> None:
         m, d = self._world()
@@ -195,7 +193,8 @@ class NativeStepping:
     def _step_worlds(cls, envs, actions: np.ndarray, stepper: WorldStepper):
         """One env step of the worlds ``envs`` (instances of this class) under their
         checked ``actions`` (n, ...): (obs (n, obs_dim), rewards (n,), terminated (n,),
-        truncated (n,), infos: :class:`~origami_mj.envs._info_columns.InfoColumns`)."""
+        infos: :class:`~origami_mj.envs._info_columns.InfoColumns`). Truncation is not
+        the worlds' business: the caller counts steps (``TimeLimit``, the vector env)."""
         models, datas, memo = stepper.worlds_of(envs)
         step = StepBatch(envs, actions, np.ones(len(envs), dtype=bool), models, datas, memo)
         cls._prepare_batch(envs, step)
@@ -242,6 +241,6 @@ class NativeStepping:
 
     @classmethod
     def _finish_batch(cls, envs, step: StepBatch):
-        """The step's (obs, rewards, terminated, truncated, infos as
+        """The step's (obs, rewards, terminated, infos as
         :class:`~origami_mj.envs._info_columns.InfoColumns`)."""
         raise NotImplementedError

@@ -52,17 +52,16 @@ class ReservoirRobotEnv(OrigamiEnv):
     """The base of the reservoir-driven robots' envs (see the module docstring)."""
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
-    # the actuators' rest-angle set-points (rad) and the step count, per world (rows a
-    # vector env's worlds share, see envs/_world_rows.py)
+    # the actuators' rest-angle set-points (rad), per world (rows a vector env's worlds
+    # share, see envs/_world_rows.py)
     _u = WorldRow()
-    _k = WorldRow(np.int64)
 
-    def _setup(self, *, frame_skip, episode_seconds, action_limit, ctrl_cost_weight,
+    def _setup(self, *, frame_skip, action_limit, ctrl_cost_weight,
                reset_noise_scale, max_strain, render_mode, width, height, camera_config,
                max_fold_rate=None, **weights):
         """Check and keep the arguments every reservoir robot's env has (``weights``:
         the task's reward weights by name)."""
-        self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
+        self._init_common(render_mode=render_mode,
                           width=width, height=height, camera_config=camera_config,
                           ctrl_cost_weight=ctrl_cost_weight, **weights)
         self.frame_skip = check_count("frame_skip", frame_skip, 1)
@@ -91,14 +90,12 @@ class ReservoirRobotEnv(OrigamiEnv):
         self.control_spec = CTRL_EQ
         self.dt = self.frame_skip * r.sample_period
         self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
-        self.n_steps = self._episode_steps(episode_seconds, self.dt)
         # the plugin checks this bound at every step (model-wide, see LatticeSimulation)
         r.model.numeric("origami_max_strain").data[0] = self.max_strain
         # the plugin's divergence status in data.plugin_state (0: healthy)
         self._record = divergence.record_offset(r.model)
         self.action_space = spaces.Box(-float(action_limit), float(action_limit),
                                        (r.n_channels,), dtype=np.float64)
-        self._k = 0
         self._rest = r.rest_angles[r.sensors]
         self._free = r.built.node_qpos_address() >= 0
         self._u = np.zeros(self.n_actuators)
@@ -114,7 +111,7 @@ class ReservoirRobotEnv(OrigamiEnv):
 
     def _reset_robot(self, seed) -> None:
         """Reset the robot, displace its free vertices by the reset noise, zero the
-        episode's counters (the subclass finishes with ``mj_forward``)."""
+        actuators' set-points (the subclass finishes with ``mj_forward``)."""
         gym.Env.reset(self, seed=seed)
         r = self.robot
         r.reset()
@@ -122,7 +119,6 @@ class ReservoirRobotEnv(OrigamiEnv):
             idx = r.built.node_qpos_address()[self._free]
             r.data.qpos[idx] += self.np_random.uniform(-self.reset_noise_scale,
                                                        self.reset_noise_scale, len(idx))
-        self._k = 0
         self._u = np.zeros(self.n_actuators)
 
     def _actuator_targets(self, t) -> np.ndarray:
@@ -243,11 +239,7 @@ class ReservoirRobotEnv(OrigamiEnv):
         info.add("terminated_by", ended_by, mask=terminated)
         info.add("diverged", why, mask=diverged)
         info.add("reward_ctrl", ctrl)
-        steps = step.rows("_k")
-        k = steps.get() + 1
-        steps.set(k)
-        truncated = (k >= e0.n_steps) & ~terminated
-        return obs, reward, terminated, truncated, info
+        return obs, reward, terminated, info
 
     @classmethod
     def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):

@@ -19,6 +19,12 @@ written for all worlds at once.
 A vector env is not thread-safe: step (and reset) it from one Python thread at a time;
 nothing locks its worlds.
 
+Episode length: the worlds never truncate by themselves (as a single env, whose
+truncation is the ``TimeLimit`` that ``gymnasium.make`` adds); the vector env counts each
+world's steps since its reset and truncates it at ``max_episode_steps``, as ``TimeLimit``
+does (``truncated`` is set at the limit whether or not the world also terminated there).
+``make_vec`` passes the id's registered ``max_episode_steps``; None never truncates.
+
 Autoreset: ``metadata["autoreset_mode"]`` is ``NEXT_STEP`` by default (Gymnasium 1.x's
 default: the step after a terminal step resets that world and ignores its action) or
 ``SAME_STEP`` (the terminal step returns the reset observation; the terminal one is in
@@ -38,6 +44,7 @@ from gymnasium.vector.utils import batch_space
 from origami_mj.envs._actuation import check_actions
 from origami_mj.envs._native import WorldStepper
 from origami_mj.envs._world_rows import share_rows
+from origami_mj.validation import check_count
 
 
 class NativeVectorEnv(VectorEnv):
@@ -49,17 +56,23 @@ class NativeVectorEnv(VectorEnv):
         nthread: threads of the stepping pool, the calling thread's included (default:
             the machine's cores, at most N; 0 or 1 steps on the calling thread).
         autoreset_mode: ``AutoresetMode.NEXT_STEP`` (default) or ``SAME_STEP``.
+        max_episode_steps: steps after which a world is truncated (an integer >= 1), as
+            ``TimeLimit`` truncates the single env; None (default): never.
         **kwargs: the env's constructor arguments (the same for every world).
     """
 
     def __init__(self, env_cls, num_envs: int, nthread: int | None = None,
-                 autoreset_mode=AutoresetMode.NEXT_STEP, **kwargs):
+                 autoreset_mode=AutoresetMode.NEXT_STEP, max_episode_steps: int | None = None,
+                 **kwargs):
         if int(num_envs) != num_envs or num_envs < 1:
             raise ValueError(f"num_envs={num_envs!r} is invalid: must be an integer >= 1")
         mode = AutoresetMode(autoreset_mode)
         if mode not in (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP):
             raise ValueError(f"autoreset_mode={autoreset_mode!r} is invalid: must be "
                              "NEXT_STEP or SAME_STEP")
+        if max_episode_steps is not None:
+            check_count("max_episode_steps", max_episode_steps, 1)
+        self.max_episode_steps = max_episode_steps
         self.num_envs = int(num_envs)
         self.envs = [env_cls(**kwargs) for _ in range(self.num_envs)]
         share_rows(self.envs)  # their per-world state: rows of one array each
@@ -75,6 +88,7 @@ class NativeVectorEnv(VectorEnv):
         self.nthread = int(nthread)
         self._stepper = WorldStepper(e0._world()[0], nthread=self.nthread)
         self._needs_reset = np.zeros(self.num_envs, dtype=bool)
+        self._elapsed = np.zeros(self.num_envs, dtype=np.int64)  # steps since each reset
         self._obs = np.zeros((self.num_envs, *e0.observation_space.shape))
         self._was_reset = False  # a step before the first reset is refused, as a single env's
 
@@ -94,6 +108,7 @@ class NativeVectorEnv(VectorEnv):
             self._obs[i], info = env.reset(seed=s, options=options)
             infos = self._add_info(infos, info, i)
         self._needs_reset[:] = False
+        self._elapsed[:] = 0
         self._was_reset = True
         return self._obs.copy(), infos
 
@@ -115,12 +130,15 @@ class NativeVectorEnv(VectorEnv):
         if live.size:
             # every live world at once through the env class's batched hooks
             worlds = self.envs if live.size == n else [self.envs[i] for i in live.tolist()]
-            obs, rewards[live], terminated[live], truncated[live], step_infos = \
+            obs, rewards[live], terminated[live], step_infos = \
                 type(worlds[0])._step_worlds(worlds, a[live], self._stepper)
             self._obs[live] = obs
             step_infos.scatter(infos, live, n)
+            self._elapsed[live] += 1
+            truncated[live] = self._time_limit(live)
         for i in np.flatnonzero(self._needs_reset):
             self._obs[i], info = self.envs[i].reset()
+            self._elapsed[i] = 0
             infos = self._add_info(infos, info, i)
         self._needs_reset = terminated | truncated
         return self._obs.copy(), rewards, terminated, truncated, infos
@@ -131,12 +149,13 @@ class NativeVectorEnv(VectorEnv):
         into them. SAME_STEP: the worlds that ended return their reset's observation,
         with the terminal observation and info."""
         n = self.num_envs
-        obs, rewards, terminated, truncated, step_infos = \
+        obs, rewards, terminated, step_infos = \
             type(self.envs[0])._step_worlds(self.envs, a, self._stepper)
         # the hooks' fresh arrays, as the general path's dtypes (no copy where they are)
         rewards = np.asarray(rewards, dtype=np.float64)
         terminated = np.asarray(terminated, dtype=bool)
-        truncated = np.asarray(truncated, dtype=bool)
+        self._elapsed += 1
+        truncated = self._time_limit(None)
         infos = step_infos.scatter({}, None, n)
         self._obs = np.asarray(obs, dtype=np.float64)  # the step's own (e.g. the C copy)
         ended = terminated | truncated
@@ -147,11 +166,19 @@ class NativeVectorEnv(VectorEnv):
                     info = step_infos.world(i)
                     extra = {"final_obs": obs[i], "final_info": dict(info)}
                     self._obs[i], reset_info = self.envs[i].reset()
+                    self._elapsed[i] = 0
                     extra.update({key: v for key, v in reset_info.items() if key not in info})
                     infos = self._add_info(infos, extra, i)
         else:
             self._needs_reset = ended
         return self._obs.copy(), rewards, terminated, truncated, infos
+
+    def _time_limit(self, worlds) -> np.ndarray:
+        """Which of the ``worlds`` (indices; None: all) reached ``max_episode_steps``."""
+        elapsed = self._elapsed if worlds is None else self._elapsed[worlds]
+        if self.max_episode_steps is None:
+            return np.zeros(len(elapsed), dtype=bool)
+        return elapsed >= self.max_episode_steps
 
     def call(self, name, *args, **kwargs):
         out = []

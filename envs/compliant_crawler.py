@@ -81,8 +81,9 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     gives the same state. ``info`` holds ``head_x`` and ``tail_x`` (m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, at least
-    one). Terminated when the simulation diverges (a non-finite state, a MuJoCo
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 600 steps
+    (``gymnasium.make(..., max_episode_steps=N)`` changes it; the env itself never
+    truncates). Terminated when the simulation diverges (a non-finite state, a MuJoCo
     numerical warning or a clock that was reset); ``info["diverged"]`` then says why
     (the key is present only on such a step).
 
@@ -91,7 +92,6 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     |---|---|---|---|
     | ``design`` | str | ``'forward'`` | ``'forward'`` (the Cycle-1 design) or ``'backward'`` (the Cycle-2 design) |
     | ``frame_skip`` | int | 80 | physics steps per env step (>= 1; 80 x 0.5 ms = 40 ms by default) |
-    | ``episode_seconds`` | float | 24.0 | truncation time, s (> 0) |
     | ``min_length`` | float or None | None | lower bound of the action box, m (0 < min_length < max_length); None: the design's minimum minus 10 mm |
     | ``max_length`` | float or None | None | upper bound of the action box, m (> 0); None: the design's maximum plus 10 mm |
     | ``forward_reward_weight`` | float | 1.0 | weight of the head's speed, reward per m/s (finite) |
@@ -106,12 +106,14 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
 
     ## Version History
     * v0: initial version
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (600), truncated by ``TimeLimit``.
     * v0, unreleased: every constructor argument is keyword-only (a positional argument
       is a ``ValueError``).
     * v0, unreleased: ``render_mode='human'`` (MuJoCo's passive viewer) besides
       ``'rgb_array'``.
     * v0, unreleased: the common arguments are checked at construction (reward weights
-      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      finite, ``width`` / ``height`` integers in [1,
       8192]), a bad value is a ``ValueError``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy
       is a new env, not yet reset.
@@ -120,7 +122,7 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
     obs_dim = 7
 
     def __init__(self, *, design: str = "forward", frame_skip: int = 80,
-                 episode_seconds: float = 24.0, min_length: float | None = None,
+                 min_length: float | None = None,
                  max_length: float | None = None, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, render_mode: str | None = None,
                  width: int = 480, height: int = 360, max_speed: float = 0.024,
@@ -146,7 +148,7 @@ class CompliantCrawlerEnv(OneActuatorCrawlerEnv):
         self._tail_q = int(self._q["root_x"])
         self._length_v = np.array(self._v)
         self._touch_groups = [np.array([a]) for a in self._touch]
-        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds, min_length=lo,
+        self._setup(frame_skip=frame_skip, min_length=lo,
                     max_length=hi, forward_reward_weight=forward_reward_weight,
                     ctrl_cost_weight=ctrl_cost_weight, render_mode=render_mode, width=width,
                     height=height, camera_config=None, max_speed=max_speed,

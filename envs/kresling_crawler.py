@@ -86,8 +86,9 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     ``reset(seed=...)``). ``info`` holds ``head_x`` and ``tail_x`` (m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, at least
-    one). Terminated when the simulation diverges (a non-finite state, a MuJoCo
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 500 steps
+    (``gymnasium.make(..., max_episode_steps=N)`` changes it; the env itself never
+    truncates). Terminated when the simulation diverges (a non-finite state, a MuJoCo
     numerical warning or a clock that was reset); ``info["diverged"]`` then says why
     (the key is present only on such a step).
 
@@ -96,7 +97,6 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     |---|---|---|---|
     | ``spec`` | KreslingModuleSpec or None | None | the robot (:class:`~origami_mj.robots.kresling_crawler.model.KreslingModuleSpec`); None: its defaults, the Table 3.1 segments in a pipe of 47.5 mm inner radius, 0.5 ms implicitfast steps |
     | ``frame_skip`` | int | 80 | physics steps per env step (>= 1; 80 x 0.5 ms = 40 ms by default) |
-    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
     | ``min_length`` | float | 0.035 | lower bound of the action box, m (0 < min_length < max_length) |
     | ``max_length`` | float | 0.095 | upper bound of the action box, m (> 0) |
     | ``forward_reward_weight`` | float | 1.0 | weight of the head's speed, reward per m/s (finite) |
@@ -113,12 +113,14 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
 
     ## Version History
     * v0: initial version
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (500), truncated by ``TimeLimit``.
     * v0, unreleased: every constructor argument is keyword-only (a positional argument
       is a ``ValueError``).
     * v0, unreleased: ``render_mode='human'`` (MuJoCo's passive viewer) besides
       ``'rgb_array'``.
     * v0, unreleased: the common arguments are checked at construction (reward weights
-      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      finite, ``width`` / ``height`` integers in [1,
       8192]), a bad value is a ``ValueError``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy
       is a new env, not yet reset.
@@ -128,7 +130,7 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
     track_body = "ring1"
 
     def __init__(self, *, spec: KreslingModuleSpec | None = None, frame_skip: int = 80,
-                 episode_seconds: float = 20.0, min_length: float = 0.035,
+                 min_length: float = 0.035,
                  max_length: float = 0.095, forward_reward_weight: float = 1.0,
                  ctrl_cost_weight: float = 0.1, reset_noise_scale: float = 0.0,
                  default_camera_config: dict | None = None, render_mode: str | None = None,
@@ -157,8 +159,7 @@ class KreslingCrawlerEnv(OneActuatorCrawlerEnv):
         self._tail_q = int(self._tail)
         self._length_v = np.array(self._seg_v)
         self._touch_groups = [np.arange(s.start, s.stop) for s in self._touch]
-        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
-                    min_length=min_length, max_length=max_length,
+        self._setup(frame_skip=frame_skip, min_length=min_length, max_length=max_length,
                     forward_reward_weight=forward_reward_weight,
                     ctrl_cost_weight=ctrl_cost_weight, render_mode=render_mode, width=width,
                     height=height,

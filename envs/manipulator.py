@@ -91,8 +91,9 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     ``tip``, the tip's position (3 floats, m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
-    ``frame_skip`` sample periods; 200 by default). Terminated when the simulation
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 200 steps
+    (``gymnasium.make(..., max_episode_steps=N)`` changes it; the env itself never
+    truncates). Terminated when the simulation
     diverges: a non-finite state, a MuJoCo numerical warning or a clock that was reset,
     or the lattice plugin's per-step watch (a bar strained past ``max_strain``, a crease
     farther than the scene's ``max_excursion`` from its rest angle):
@@ -109,7 +110,6 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     | ``target`` | 3 floats or None | None | the point of ``'reach'``, m (finite); None: the rest tip moved ``reach_offset`` along x |
     | ``reach_offset`` | float | 0.002 | x offset of the default reach target from the rest tip, m (abs <= 0.01; checked where ``target`` is None) |
     | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
-    | ``episode_seconds`` | float | 10.0 | truncation time, s (> 0) |
     | ``action_limit`` | float | 2.0 | the action box's bound on each feedback signal, dimensionless (> 0) |
     | ``distance_reward_weight`` | float | 1000.0 | weight of the tip's distance to the target, reward per m (finite; 1000 makes 1 mm worth -1 per step) |
     | ``ctrl_cost_weight`` | float | 0.01 | weight of the control cost, reward per unit of z^2 (finite) |
@@ -141,8 +141,8 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     | ``seed`` | int | 0 | ReservoirRobot's: seeds C.1's random fold-crease stiffness draw (and the readout noise) |
     | ``feedback_weights`` | float, sequence or None | None | ReservoirRobot's: W per feedback channel, rad; None: the in-range cap of :func:`~origami_mj.reservoir.feedback_weight` (the largest W that keeps every rest angle in [weight_margin, 2 pi - weight_margin]) |
     | ``gravity`` | 3 floats or None | None | ReservoirRobot's: gravity vector, m/s^2; None: the material's |
-    | ``friction`` | float | 0.5 | ReservoirRobot's: ReservoirRobot's: ground friction coefficient (no effect here: the manipulator has no ground) |
-    | ``node_radius`` | float | 5e-4 | ReservoirRobot's: ReservoirRobot's: radius of each vertex's contact sphere, m (no contact here) |
+    | ``friction`` | float | 0.5 | ReservoirRobot's: ground friction coefficient (no effect here: the manipulator has no ground) |
+    | ``node_radius`` | float | 5e-4 | ReservoirRobot's: radius of each vertex's contact sphere, m (no contact here) |
     | ``timestep`` | float | 0.002 | ReservoirRobot's: integrator step, s |
     | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
     | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
@@ -151,14 +151,16 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
     | ``crease_scale`` | float or sequence | 1.0 | ReservoirRobot's: factor on the fold creases' stiffness, scalar or one per fold crease (> 0) |
     | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
     | ``crease_k_range`` | (lo, hi) or None | (0.005, 0.5) | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; None: Table 5.1's uniform k_b |
-    | ``**scene_kwargs`` |  |  | ReservoirRobot's: ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields |
+    | ``**scene_kwargs`` |  |  | ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields |
 
     ## Version History
     * v0: initial version
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (200), truncated by ``TimeLimit``.
     * v0, unreleased: every constructor argument is keyword-only (a positional argument
       is a ``ValueError``).
     * v0, unreleased: the common arguments are checked at construction (reward weights
-      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      finite, ``width`` / ``height`` integers in [1,
       8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments (the
       robot's included); the copy is a new env, not yet reset.
@@ -166,19 +168,36 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
 
     def __init__(self, *, task: str = "reach", trajectory: str = "circle",
                  size: float | None = None, target=None, reach_offset: float = 0.002,
-                 frame_skip: int = 5, episode_seconds: float = 10.0,
-                 action_limit: float = 2.0, distance_reward_weight: float = 1000.0,
-                 ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
-                 max_strain: float = 0.5, default_camera_config: dict | None = None,
-                 render_mode: str | None = None, width: int = 480, height: int = 360,
-                 max_fold_rate: float | None = None, **robot_kwargs):
+                 frame_skip: int = 5, action_limit: float = 2.0,
+                 distance_reward_weight: float = 1000.0, ctrl_cost_weight: float = 0.01,
+                 reset_noise_scale: float = 0.0, max_strain: float = 0.5,
+                 default_camera_config: dict | None = None, render_mode: str | None = None,
+                 width: int = 480, height: int = 360, max_fold_rate: float | None = None,
+                 # the robot's (OrigamiManipulator's, then ReservoirRobot's)
+                 columns: int = 3, rows: int = 9, grouping: str = "left-center-right",
+                 feedback_fraction: float = 0.3, feedback_selection: str = "spread",
+                 frequency: float = 0.5, node_mass: float = 1e-3, sensors=None,
+                 material: str = "appendix", seed: int = 0, feedback_weights=None,
+                 gravity=None, friction: float = 0.5, node_radius: float = 5e-4,
+                 timestep: float = 0.002, sample_period: float = 0.01,
+                 weight_margin: float = 0.2, preset: str | None = None,
+                 stiffness_scale: float = 1.0, crease_scale=1.0, integrator: str = "Euler",
+                 crease_k_range=(0.005, 0.5), **scene_kwargs):
         if task not in TASKS:
             raise ValueError(f"task={task!r} is invalid: must be one of {TASKS}")
         if trajectory not in TRAJECTORIES:
             raise ValueError(f"trajectory={trajectory!r} is invalid: must be one of "
                              f"{TRAJECTORIES}")
         self.task = task
-        self.robot = OrigamiManipulator(**robot_kwargs)
+        self.robot = OrigamiManipulator(
+            columns=columns, rows=rows, grouping=grouping,
+            feedback_fraction=feedback_fraction, feedback_selection=feedback_selection,
+            frequency=frequency, node_mass=node_mass, sensors=sensors, material=material,
+            seed=seed, feedback_weights=feedback_weights, gravity=gravity,
+            friction=friction, node_radius=node_radius, timestep=timestep,
+            sample_period=sample_period, weight_margin=weight_margin, preset=preset,
+            stiffness_scale=stiffness_scale, crease_scale=crease_scale,
+            integrator=integrator, crease_k_range=crease_k_range, **scene_kwargs)
         r = self.robot
         if task == "track":
             r.design(trajectory, size)
@@ -195,9 +214,8 @@ class OrigamiManipulatorEnv(ReservoirRobotEnv):
         if target.shape != (3,) or not np.all(np.isfinite(target)):
             raise ValueError(f"target={target!r} is invalid: must be 3 finite values, m")
         self.target = target
-        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
-                    action_limit=action_limit, ctrl_cost_weight=ctrl_cost_weight,
-                    distance_reward_weight=distance_reward_weight,
+        self._setup(frame_skip=frame_skip, action_limit=action_limit,
+                    ctrl_cost_weight=ctrl_cost_weight, distance_reward_weight=distance_reward_weight,
                     reset_noise_scale=reset_noise_scale, max_strain=max_strain,
                     render_mode=render_mode, width=width, height=height,
                     camera_config=camera_config({"azimuth": 60.0, "elevation": -15.0},

@@ -8,6 +8,8 @@ part of the readout: its action is what the closed loop would feed back.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from gymnasium import spaces
 
@@ -101,8 +103,9 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     input is reset to 0.
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
-    ``frame_skip`` sample periods; 400 by default). Terminated when the body flips (its
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 400 steps
+    (``gymnasium.make(..., max_episode_steps=N)`` changes it; the env itself never
+    truncates). Terminated when the body flips (its
     mean facet normal turns below the horizontal: ``info["terminated_by"] = "flipped"``)
     or the simulation diverges: a non-finite state, a MuJoCo numerical warning or a
     clock that was reset, or the lattice plugin's per-step watch (a bar strained past
@@ -115,7 +118,6 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | name | type | default | meaning (with units) |
     |---|---|---|---|
     | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
-    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
     | ``action_limit`` | float | 2.0 | the action box's bound on each feedback signal, dimensionless (> 0) |
     | ``forward_reward_weight`` | float | 1000.0 | weight of the forward speed, reward per m/s (finite; 1000 makes 1 mm/s worth 1 per step) |
     | ``ctrl_cost_weight`` | float | 0.01 | weight of the control cost, reward per unit of z^2 (finite) |
@@ -167,10 +169,12 @@ class MiuraCrawlerEnv(GroundRobotEnv):
 
     ## Version History
     * v0: initial version
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (400), truncated by ``TimeLimit``.
     * v0, unreleased: every constructor argument is keyword-only (a positional argument
       is a ``ValueError``).
     * v0, unreleased: the common arguments are checked at construction (reward weights
-      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      finite, ``width`` / ``height`` integers in [1,
       8192], ``max_strain`` > 0 or ``math.inf``, ``target_heading`` a finite number in
       rad), a bad value is a ``ValueError``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments (the
@@ -179,16 +183,35 @@ class MiuraCrawlerEnv(GroundRobotEnv):
 
     travel_axis = 1
 
-    def __init__(self, *, frame_skip: int = 5, episode_seconds: float = 20.0,
-                 action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
-                 ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
-                 max_strain: float = 0.5, default_camera_config: dict | None = None,
-                 render_mode: str | None = None, width: int = 480, height: int = 360,
-                 max_fold_rate: float | None = None, target_heading: float | None = None,
-                 **crawler_kwargs):
-        self.robot = MiuraCrawler(**crawler_kwargs)
-        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
-                    action_limit=action_limit, forward_reward_weight=forward_reward_weight,
+    def __init__(self, *, frame_skip: int = 5, action_limit: float = 2.0,
+                 forward_reward_weight: float = 1000.0, ctrl_cost_weight: float = 0.01,
+                 reset_noise_scale: float = 0.0, max_strain: float = 0.5,
+                 default_camera_config: dict | None = None, render_mode: str | None = None,
+                 width: int = 480, height: int = 360, max_fold_rate: float | None = None,
+                 target_heading: float | None = None,
+                 # the robot's (MiuraCrawler's, then ReservoirRobot's)
+                 frequency: float = 0.5, ridge_stiffness: float = 10.0,
+                 anchors: bool = True, grip_at: float = 0.02, release_at: float = -0.02,
+                 friction: float = 0.05, rows: int = 9, strip_columns: int = 3,
+                 pattern_kwargs: dict | None = None, turn_anchor_lead: float = math.pi / 4,
+                 amplitude: float = 1.0, sensors=None, material: str = "appendix",
+                 seed: int = 0, feedback_weights=None, gravity=None,
+                 node_radius: float = 5e-4, contact: bool = True, timestep: float = 0.002,
+                 sample_period: float = 0.01, weight_margin: float = 0.2,
+                 preset: str | None = None, stiffness_scale: float = 1.0,
+                 integrator: str = "Euler", crease_k_range=(0.005, 0.5), **scene_kwargs):
+        self.robot = MiuraCrawler(
+            frequency=frequency, ridge_stiffness=ridge_stiffness, anchors=anchors,
+            grip_at=grip_at, release_at=release_at, friction=friction, rows=rows,
+            strip_columns=strip_columns, pattern_kwargs=pattern_kwargs,
+            turn_anchor_lead=turn_anchor_lead, amplitude=amplitude, sensors=sensors,
+            material=material, seed=seed, feedback_weights=feedback_weights,
+            gravity=gravity, node_radius=node_radius, contact=contact, timestep=timestep,
+            sample_period=sample_period, weight_margin=weight_margin, preset=preset,
+            stiffness_scale=stiffness_scale, integrator=integrator,
+            crease_k_range=crease_k_range, **scene_kwargs)
+        self._setup(frame_skip=frame_skip, action_limit=action_limit,
+                    forward_reward_weight=forward_reward_weight,
                     ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
                     max_strain=max_strain, render_mode=render_mode, width=width,
                     height=height,

@@ -62,7 +62,7 @@ class MiuraReservoirEnv(OrigamiEnv):
     W_fb (rad, one per group) is fixed at construction by Appendix C.2's rule
     (:func:`origami_mj.reservoir.feedback_weight`): the group's mean of the weights that
     take each crease to within ``feedback_margin`` of 0 or 2 pi at the target's extremes
-    over the episode (t in [0, episode_seconds]), kept below pi.
+    over the target's horizon (t in [0, target_seconds]), kept below pi.
 
     The action is held for one sample period (``sample_period``, 10 ms by default). The
     actuator is rate-limited (:class:`~origami_mj.envs._actuation.FoldRateLimit`,
@@ -102,8 +102,10 @@ class MiuraReservoirEnv(OrigamiEnv):
     target) and ``time`` (0.0).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / sample_period) steps,
-    at least one). Terminated when the simulation diverges: a non-finite state, a MuJoCo
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 2000 steps
+    (20 s at the default sample period; ``gymnasium.make(..., max_episode_steps=N)``
+    changes it); the env itself never truncates, and past ``target_seconds`` its target
+    signal goes on (computed further on demand). Terminated when the simulation diverges: a non-finite state, a MuJoCo
     numerical warning or a clock that was reset, or the lattice plugin's per-step watch
     (a bar strained past ``max_strain``, a crease farther than the scene's
     ``max_excursion`` from its rest angle); ``info["diverged"]`` then says why (the key
@@ -125,7 +127,7 @@ class MiuraReservoirEnv(OrigamiEnv):
     | ``timestep`` | float or None | None | integrator step, s; None: 2 ms for ``'appendix'``, the preset's for ``'table'`` |
     | ``sample_period`` | float | 0.01 | s per env step, a whole multiple of the timestep |
     | ``frame_skip`` | int or None | None | integrator steps per env step; overrides ``sample_period`` when given |
-    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
+    | ``target_seconds`` | float | 20.0 | horizon of the target signal over which W_fb and the default ``max_fold_rate`` are set, s (> 0) |
     | ``reset_noise_scale`` | float | 0.0 | std of the normal node displacement at reset, m (>= 0; 0: exact rest) |
     | ``feedback_margin`` | float | 0.2 | margin of the W_fb rule, rad |
     | ``default_camera_config`` | dict or None | None | camera over ``{'azimuth': 60.0, 'elevation': -35.0, 'zoom': 1.0}`` (degrees, degrees, -) |
@@ -140,8 +142,11 @@ class MiuraReservoirEnv(OrigamiEnv):
     * v0, unreleased: every constructor argument is keyword-only (a positional argument
       is a ``ValueError``).
     * v0, unreleased: the common arguments are checked at construction
-      (``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1, 8192],
+      (``width`` / ``height`` integers in [1, 8192],
       ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (2000), truncated by ``TimeLimit``; the target's
+      horizon for W_fb is ``target_seconds``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments; the copy
       is a new env, not yet reset.
     """
@@ -157,12 +162,12 @@ class MiuraReservoirEnv(OrigamiEnv):
                  fold_deg: float = 60.0, layout_seed: int = 0, material: str = "appendix",
                  preset: str = "fast", timestep: float | None = None,
                  sample_period: float = 0.01, frame_skip: int | None = None,
-                 episode_seconds: float = 20.0, reset_noise_scale: float = 0.0,
+                 target_seconds: float = 20.0, reset_noise_scale: float = 0.0,
                  feedback_margin: float = 0.2, default_camera_config: dict | None = None,
                  render_mode: str | None = None, width: int = 480, height: int = 360,
                  max_fold_rate: float | None = None, max_strain: float = 0.5):
         require(task in TASKS, "task", task, f"one of {tuple(TASKS)}")
-        self._init_common(episode_seconds=episode_seconds, render_mode=render_mode,
+        self._init_common(render_mode=render_mode,
                           width=width, height=height,
                           camera_config=camera_config(DEFAULT_CAMERA_CONFIG, default_camera_config,
                                                       FRAME_CAMERA))
@@ -175,6 +180,7 @@ class MiuraReservoirEnv(OrigamiEnv):
         check_count("cols", cols, 3)
         check_positive("a", a, unit="m")
         check_positive("b", b, unit="m")
+        self.target_seconds = check_positive("target_seconds", target_seconds, unit="s")
         check_real("sector_deg", sector_deg, 0.0, 90.0, lo_open=True, hi_open=True, unit="deg")
         check_real("fold_deg", fold_deg, 0.0, 90.0, hi_open=True, unit="deg")
         pattern = (baseline_pattern() if (rows, cols, a, b, sector_deg, fold_deg) ==
@@ -197,10 +203,10 @@ class MiuraReservoirEnv(OrigamiEnv):
                                           material=material, sample_period=sample_period,
                                           feedback_margin=feedback_margin)
         self.sample_period = self.reservoir.sample_period
+        self.dt = self.sample_period  # s per env step, as every env's dt
         self.frame_skip = self.reservoir.steps_per_sample
-        self.n_steps = self._episode_steps(episode_seconds, self.sample_period)
-        t = np.arange(self.n_steps + 1) * self.sample_period
-        self.targets = np.asarray(self._target_fn(t), dtype=float).reshape(len(t), n_out)
+        self.targets = self._target_signal(max(1, int(round(target_seconds /
+                                                            self.sample_period))) + 1)
         ranges = [(float(col.min()), float(col.max())) for col in self.targets.T]
         self.reservoir.set_feedback_weights(None, ranges)
         self.sim = self.reservoir.sim
@@ -222,6 +228,27 @@ class MiuraReservoirEnv(OrigamiEnv):
         self._record = divergence.record_offset(self.sim.model)
         self._u = np.zeros(n_out)
         self._k = 0
+
+    def _target_signal(self, n: int) -> np.ndarray:
+        """(n, n_outputs): the task's target at the first n sample times from t = 0."""
+        t = np.arange(n) * self.sample_period
+        return np.asarray(self._target_fn(t), dtype=float).reshape(n, -1)
+
+    def target_at(self, k) -> np.ndarray:
+        """The target at sample(s) ``k`` (t = k sample_period), (..., n_outputs). Past
+        the horizon computed so far the signal is recomputed from t = 0 over twice the
+        horizon and only the new samples appended, so a target once given never changes
+        (the tasks are deterministic; an integrated one differs from a longer
+        integration at the join by the integrator's tolerance, ~1e-9)."""
+        k = np.asarray(k)
+        need = int(k.max()) + 1 if k.size else 0
+        if need > len(self.targets):
+            n = len(self.targets)
+            while n < need:
+                n *= 2
+            self.targets = np.concatenate(
+                [self.targets, self._target_signal(n)[len(self.targets):]])
+        return self.targets[k]
 
     # -- gymnasium API ----------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -269,9 +296,7 @@ class MiuraReservoirEnv(OrigamiEnv):
         a = step.actions
         steps = step.rows("_k")
         k = steps.get()
-        # past the horizon (stepped on after truncation, as the other envs allow) the
-        # target holds its last value
-        target = e0.targets[np.minimum(k, e0.n_steps)]
+        target = e0.target_at(k)
         # the plugin's watch, checked at every physics step against max_strain
         tripped = step.field("plugin_state", e0._record, e0._record + 1)[:, 0] != 0
         ok = step.ok
@@ -290,11 +315,10 @@ class MiuraReservoirEnv(OrigamiEnv):
                           divergence.brief(envs[i].sim.divergence(), "sheet"))
             info.add("diverged", why, mask=terminated)
         info.add("reward_tracking", tracking)
-        info.add("target", e0.targets[np.minimum(k1, e0.n_steps)])
-        truncated = (k1 >= e0.n_steps) & ~terminated
+        info.add("target", e0.target_at(k1))
         ns = len(e0._sensor_idx)
         obs = step.field("sensordata", 0, ns)  # a new float64 array
-        return obs, tracking, terminated, truncated, info
+        return obs, tracking, terminated, info
 
     def _obs(self) -> np.ndarray:
         # the plugin's sensor (continuous angles, computed in C at the POS stage) of the

@@ -2,10 +2,14 @@
 ``CreasePattern``) driven by its named crease groups: fold it to its target state, or
 crawl on the ground.
 
-The robot is :class:`origami_mj.robots.sheet.SheetRobot`; the env is a
-:class:`~origami_mj.envs._ground_robot.GroundRobotEnv` (actuation, stepping, divergence,
-the control cost and, for ``task='crawl'``, the locomotion task are that base's), whose
-``task='fold'`` replaces the locomotion reward by the crease-angle error to the target.
+The robot is :class:`origami_mj.robots.sheet.SheetRobot`. The id's entry point
+:func:`OrigamiSheetEnv` makes one of two envs by ``task``: :class:`OrigamiSheetFoldEnv`
+(``'fold'``, a :class:`~origami_mj.envs._reservoir_robot_env.ReservoirRobotEnv`: the
+sheet held in space, rewarded by its crease-angle error to the target) or
+:class:`OrigamiSheetCrawlEnv` (``'crawl'``, a
+:class:`~origami_mj.envs._ground_robot.GroundRobotEnv`: the locomotion task on the
+ground). What the two share (the sheet robot from any pattern, its commanded creases)
+is :class:`SheetParts`.
 """
 
 from __future__ import annotations
@@ -15,17 +19,25 @@ import numpy as np
 from gymnasium import spaces
 
 from origami_mj.envs._ground_robot import GroundRobotEnv
+from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.patterns.pattern_source import as_pattern
 from origami_mj.patterns.square_twist import square_twist_fold
 from origami_mj.robots.sheet import SheetRobot
 from origami_mj.validation import require
 
-__all__ = ["TASKS", "OrigamiSheetEnv"]
+__all__ = ["TASKS", "OrigamiSheetCrawlEnv", "OrigamiSheetEnv", "OrigamiSheetFoldEnv",
+           "SheetParts"]
 
 TASKS = ("fold", "crawl")
 
+#: each task's own arguments (the others are both tasks')
+TASK_ARGUMENTS = {"fold": ("fold_error_weight",),
+                  "crawl": ("forward_reward_weight", "travel_axis", "gravity")}
 
-class OrigamiSheetEnv(GroundRobotEnv):
+_CAMERA = {"azimuth": 30.0, "elevation": -30.0}
+
+
+def OrigamiSheetEnv(*args, task: str = "fold", **kwargs):
     """Fold any crease pattern to its target state, or crawl with it on the ground.
 
     ## Description
@@ -120,8 +132,9 @@ class OrigamiSheetEnv(GroundRobotEnv):
     until it touches. ``info``: ``crease_error_rms`` (fold, rad) or ``com`` (crawl, m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
-    ``frame_skip`` sample periods; 200 by default). Terminated when the simulation
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 200 steps
+    (``gymnasium.make(..., max_episode_steps=N)`` changes it; the env itself never
+    truncates). Terminated when the simulation
     diverges (a non-finite state, a MuJoCo numerical warning, or the lattice plugin's
     per-step watch: a bar strained past ``max_strain``, a crease farther than the
     scene's ``max_excursion`` from its rest angle): ``info["terminated_by"] =
@@ -138,7 +151,6 @@ class OrigamiSheetEnv(GroundRobotEnv):
     | ``frame`` | int or None | None | the FOLD frame to read (a FOLD source only; see ``from_fold``) |
     | ``scale`` | float or None | None | metres per FOLD file unit (a FOLD source only; default by ``frame_unit``) |
     | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
-    | ``episode_seconds`` | float | 10.0 | truncation time, s (> 0) |
     | ``action_limit`` | float | 2.0 | the action box's bound on each signal, dimensionless (> 0) |
     | ``fold_error_weight`` | float | 1.0 | weight of the mean squared crease error (fold), reward per rad^2 (finite) |
     | ``forward_reward_weight`` | float | 1000.0 | weight of the forward speed (crawl), reward per m/s (finite; 1 mm/s is worth 1 per step) |
@@ -153,40 +165,54 @@ class OrigamiSheetEnv(GroundRobotEnv):
     | ``render_mode`` | str or None | None | ``'rgb_array'`` (frames, headless) or ``'human'`` (MuJoCo's passive viewer) |
     | ``width`` | int | 480 | frame width, pixels, in [1, 8192] |
     | ``height`` | int | 360 | frame height, pixels, in [1, 8192] |
-    | ``**robot_kwargs`` |  |  | ReservoirRobot's other arguments: ``material`` (``'appendix'`` default or ``'table'``), ``seed`` (the crease stiffness draw), ``crease_k_range``, ``friction`` (0.5), ``node_radius``, ``timestep`` (2 ms), ``sample_period`` (10 ms), ``preset``, ``stiffness_scale``, ``integrator``, ``gravity``, ``sensors`` and Scene fields |
+    | ``sensors`` | hinge indices or None | None | ReservoirRobot's: the hinges read as the observation's crease angles; None: every fold crease |
+    | ``material`` | str | ``'appendix'`` | ReservoirRobot's: ``'appendix'`` (Appendix C.1/C.2's numbers in SI) or ``'table'`` (Table 5.1 in SI, Earth gravity) |
+    | ``seed`` | int | 0 | ReservoirRobot's: seeds C.1's random fold-crease stiffness draw |
+    | ``friction`` | float | 0.5 | ReservoirRobot's: Coulomb friction of the vertices on the ground (crawl), >= 0 |
+    | ``node_radius`` | float | 5e-4 | ReservoirRobot's: radius of each vertex's contact sphere, m |
+    | ``timestep`` | float | 0.002 | ReservoirRobot's: integrator step, s |
+    | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the rate limiter's update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
+    | ``weight_margin`` | float | 0.2 | SheetRobot's: margin of the default ``fold_weight``, rad |
+    | ``preset`` | str or None | None | ReservoirRobot's: ``'fast'`` (5 ms), ``'balanced'`` (2 ms) or ``'reference'`` (0.5 ms): overrides ``timestep`` |
+    | ``stiffness_scale`` | float | 1.0 | ReservoirRobot's: factor on every hinge stiffness of the appendix material (> 0) |
+    | ``crease_scale`` | float or sequence | 1.0 | ReservoirRobot's: factor on the fold creases' stiffness, scalar or one per fold crease (> 0) |
+    | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
+    | ``crease_k_range`` | (lo, hi) or None | (0.005, 0.5) | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed`` |
+    | ``gravity`` | 3 floats or None | None | ReservoirRobot's (crawl only; the fold task has none): gravity vector, m/s^2; None: the material's |
+    | ``**scene_kwargs`` |  |  | ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex) |
 
     ## Version History
     * v0: initial version
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (200), truncated by ``TimeLimit``.
     """
+    require(not args, "positional arguments", args,
+            "keyword arguments only (every env argument is keyword-only)")
+    require(task in TASKS, "task", task, f"one of {TASKS}")
+    for other, names in TASK_ARGUMENTS.items():
+        for name in names:
+            require(other == task or name not in kwargs, name, kwargs.get(name),
+                    f"an argument of task={other!r} only (this env's task is {task!r})")
+    cls = OrigamiSheetFoldEnv if task == "fold" else OrigamiSheetCrawlEnv
+    return cls(**kwargs)
 
-    def __init__(self, *, pattern=None, groups=None, task: str = "fold",
-                 target_percent: float = 100.0, frame=None, scale=None, frame_skip: int = 5,
-                 episode_seconds: float = 10.0, action_limit: float = 2.0,
-                 fold_error_weight: float = 1.0, forward_reward_weight: float = 1000.0,
-                 travel_axis: int = 0, ctrl_cost_weight: float = 0.01,
-                 reset_noise_scale: float = 0.0, max_strain: float = 0.5,
-                 fold_weight: float | None = None, max_fold_rate: float | None = None,
-                 frequency: float = 0.5, default_camera_config: dict | None = None,
-                 render_mode: str | None = None, width: int = 480, height: int = 360,
-                 **robot_kwargs):
-        require(task in TASKS, "task", task, f"one of {TASKS}")
-        require(travel_axis in (0, 1) and not isinstance(travel_axis, bool), "travel_axis",
-                travel_axis, "0 (+x) or 1 (+y)")
-        self.task = task
-        self.travel_axis = int(travel_axis)
+
+class SheetParts:
+    """What both tasks' envs share: the :class:`~origami_mj.robots.sheet.SheetRobot`
+    built from any pattern, and its commanded creases (a mixin before the env base)."""
+
+    task = "fold"
+
+    def _build_sheet(self, *, pattern, groups, target_percent, frame, scale, fold_weight,
+                     frequency, robot_kwargs) -> None:
         source = square_twist_fold() if pattern is None else pattern
-        sheet = as_pattern(source, name="pattern", frame=frame, scale=scale)
-        self.robot = SheetRobot(sheet, groups=groups, target_percent=target_percent,
+        self.sheet = as_pattern(source, name="pattern", frame=frame, scale=scale)
+        self.robot = SheetRobot(self.sheet, groups=groups, target_percent=target_percent,
                                 fold_weight=fold_weight, frequency=frequency,
-                                ground=task == "crawl", **robot_kwargs)
-        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
-                    action_limit=action_limit, forward_reward_weight=forward_reward_weight,
-                    fold_error_weight=fold_error_weight, ctrl_cost_weight=ctrl_cost_weight,
-                    reset_noise_scale=reset_noise_scale, max_strain=max_strain,
-                    render_mode=render_mode, width=width, height=height,
-                    camera_config={"azimuth": 30.0, "elevation": -30.0,
-                                   **(default_camera_config or {})},
-                    max_fold_rate=max_fold_rate)
+                                ground=self.task == "crawl", **robot_kwargs)
+
+    def _commanded_creases(self) -> None:
+        """After the base's set-up: which sensed creases have a command, and theirs."""
         r = self.robot
         # the observation's crease angles are absolute (the target is), not from rest
         self._rest = np.zeros(len(r.sensors))
@@ -194,15 +220,7 @@ class OrigamiSheetEnv(GroundRobotEnv):
         #: positions in the sensors of the creases with a command, and their commands
         self._scored = np.flatnonzero(np.isfinite(command))
         self._goal = command[self._scored]
-        if task == "fold":
-            require(self._scored.size > 0, "pattern", sheet.name,
-                    "a pattern with commanded creases for task='fold' (target_angles or "
-                    "M/V/F assignments)")
-            self.obs_dim = len(r.sensors)
-            self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,),
-                                                dtype=np.float64)
 
-    # -- what the fold task changes ------------------------------------------------------
     def target_action(self) -> np.ndarray:
         """The signals that put every actuated crease's rest angle on its command
         (:meth:`~origami_mj.robots.sheet.SheetRobot.fold_action`), clipped to the box."""
@@ -219,38 +237,64 @@ class OrigamiSheetEnv(GroundRobotEnv):
         phi = self.robot.data.sensordata[:len(self.robot.sensors)]
         return phi[self._scored] - self._goal
 
+
+class OrigamiSheetFoldEnv(SheetParts, ReservoirRobotEnv):
+    """``OrigamiSheet-v0`` with ``task='fold'``: the sheet held in space by its centre
+    facet, rewarded by minus the mean squared crease error to its commands (the
+    arguments and spaces are :func:`OrigamiSheetEnv`'s, less the crawl's own)."""
+
+    task = "fold"
+
+    def __init__(self, *, pattern=None, groups=None, target_percent: float = 100.0,
+                 frame=None, scale=None, frame_skip: int = 5, action_limit: float = 2.0,
+                 fold_error_weight: float = 1.0, ctrl_cost_weight: float = 0.01,
+                 reset_noise_scale: float = 0.0, max_strain: float = 0.5,
+                 fold_weight: float | None = None, max_fold_rate: float | None = None,
+                 frequency: float = 0.5, default_camera_config: dict | None = None,
+                 render_mode: str | None = None, width: int = 480, height: int = 360,
+                 # the robot's (ReservoirRobot's)
+                 sensors=None, material: str = "appendix", seed: int = 0,
+                 friction: float = 0.5, node_radius: float = 5e-4, timestep: float = 0.002,
+                 sample_period: float = 0.01, weight_margin: float = 0.2,
+                 preset: str | None = None, stiffness_scale: float = 1.0, crease_scale=1.0,
+                 integrator: str = "Euler", crease_k_range=(0.005, 0.5),
+                 **scene_kwargs):
+        robot = dict(
+            sensors=sensors, material=material, seed=seed, friction=friction,
+            node_radius=node_radius, timestep=timestep, sample_period=sample_period,
+            weight_margin=weight_margin, preset=preset, stiffness_scale=stiffness_scale,
+            crease_scale=crease_scale, integrator=integrator,
+            crease_k_range=crease_k_range, **scene_kwargs)
+        self._build_sheet(pattern=pattern, groups=groups, target_percent=target_percent,
+                          frame=frame, scale=scale, fold_weight=fold_weight,
+                          frequency=frequency, robot_kwargs=robot)
+        self._setup(frame_skip=frame_skip, action_limit=action_limit,
+                    fold_error_weight=fold_error_weight, ctrl_cost_weight=ctrl_cost_weight,
+                    reset_noise_scale=reset_noise_scale, max_strain=max_strain,
+                    render_mode=render_mode, width=width, height=height,
+                    camera_config={**_CAMERA, **(default_camera_config or {})},
+                    max_fold_rate=max_fold_rate)
+        self._commanded_creases()
+        require(self._scored.size > 0, "pattern", self.sheet.name,
+                "a pattern with commanded creases for task='fold' (target_angles or "
+                "M/V/F assignments)")
+        self.obs_dim = len(self.robot.sensors)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,),
+                                            dtype=np.float64)
+
     def _obs(self) -> np.ndarray:
-        if self.task == "crawl":
-            return super()._obs()
         return self.robot.data.sensordata[:len(self.robot.sensors)].astype(np.float64)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
-        if self.task == "crawl":
-            return super().reset(seed=seed, options=options)
         self._reset_robot(seed)
         r = self.robot
         mujoco.mj_forward(r.model, r.data)
-        self._gained = 0.0
         err = self.crease_error()
         return self._obs(), {"crease_error_rms": float(np.sqrt(np.mean(err * err)))}
-
-    def step_fields(self) -> tuple:
-        if self.task == "crawl":
-            return super().step_fields()
-        return self._health_fields()
-
-    @classmethod
-    def _prepare_batch(cls, envs, step) -> None:
-        if envs[0].task == "crawl":
-            return super()._prepare_batch(envs, step)
-        # no centre of mass to track: the reservoir robots' actuator set-points only
-        super(GroundRobotEnv, cls)._prepare_batch(envs, step)
 
     @classmethod
     def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):
         e0 = envs[0]
-        if e0.task == "crawl":
-            return super()._outcome_batch(envs, alive, obs, ended_by, info, step)
         n = len(envs)
         fold, rms, worst = np.zeros(n), np.zeros(n), np.zeros(n)
         if alive.size:
@@ -268,3 +312,50 @@ class OrigamiSheetEnv(GroundRobotEnv):
         info.add("reward_fold", fold)
         return fold, None
 
+
+class OrigamiSheetCrawlEnv(SheetParts, GroundRobotEnv):
+    """``OrigamiSheet-v0`` with ``task='crawl'``: the sheet on the ground, rewarded by
+    the forward speed of its centre of mass (the arguments and spaces are
+    :func:`OrigamiSheetEnv`'s, less the fold's own)."""
+
+    task = "crawl"
+
+    def __init__(self, *, pattern=None, groups=None, target_percent: float = 100.0,
+                 frame=None, scale=None, frame_skip: int = 5, action_limit: float = 2.0,
+                 forward_reward_weight: float = 1000.0, travel_axis: int = 0,
+                 ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
+                 max_strain: float = 0.5, fold_weight: float | None = None,
+                 max_fold_rate: float | None = None, frequency: float = 0.5,
+                 default_camera_config: dict | None = None, render_mode: str | None = None,
+                 width: int = 480, height: int = 360,
+                 # the robot's (ReservoirRobot's)
+                 sensors=None, material: str = "appendix", seed: int = 0,
+                 friction: float = 0.5, node_radius: float = 5e-4, timestep: float = 0.002,
+                 sample_period: float = 0.01, weight_margin: float = 0.2,
+                 preset: str | None = None, stiffness_scale: float = 1.0, crease_scale=1.0,
+                 integrator: str = "Euler", crease_k_range=(0.005, 0.5), gravity=None,
+                 **scene_kwargs):
+        require(travel_axis in (0, 1) and not isinstance(travel_axis, bool), "travel_axis",
+                travel_axis, "0 (+x) or 1 (+y)")
+        self.travel_axis = int(travel_axis)
+        robot = dict(
+            sensors=sensors, material=material, seed=seed, friction=friction,
+            node_radius=node_radius, timestep=timestep, sample_period=sample_period,
+            weight_margin=weight_margin, preset=preset, stiffness_scale=stiffness_scale,
+            crease_scale=crease_scale, integrator=integrator,
+            crease_k_range=crease_k_range, gravity=gravity, **scene_kwargs)
+        self._build_sheet(pattern=pattern, groups=groups, target_percent=target_percent,
+                          frame=frame, scale=scale, fold_weight=fold_weight,
+                          frequency=frequency, robot_kwargs=robot)
+        self._setup(frame_skip=frame_skip, action_limit=action_limit,
+                    forward_reward_weight=forward_reward_weight,
+                    ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
+                    max_strain=max_strain, render_mode=render_mode, width=width,
+                    height=height,
+                    camera_config={**_CAMERA, **(default_camera_config or {})},
+                    max_fold_rate=max_fold_rate)
+        self._commanded_creases()
+
+
+#: the class :func:`OrigamiSheetEnv` makes, by task (the docstring tests read their arguments)
+OrigamiSheetEnv.env_classes = {"fold": OrigamiSheetFoldEnv, "crawl": OrigamiSheetCrawlEnv}

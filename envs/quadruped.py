@@ -18,6 +18,17 @@ from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.robots.quadruped.robot import OrigamiQuadruped
 
 
+class _ByDesign:
+    """The default of a robot argument that ``design`` sets (``'walking'`` and ``'text'``
+    differ, see the Arguments table): passed on to the robot only when given."""
+
+    def __repr__(self) -> str:
+        return "BY_DESIGN"
+
+
+BY_DESIGN = _ByDesign()
+
+
 class OrigamiQuadrupedEnv(GroundRobotEnv):
     """Walk forward (+x) by driving the four legs' feedback creases.
 
@@ -101,8 +112,9 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     crease angles. ``info`` holds ``com``, the centre of mass (3 floats, m).
 
     ## Episode End
-    Truncated after ``episode_seconds`` (round(episode_seconds / dt) steps, dt =
-    ``frame_skip`` sample periods; 400 by default). Terminated when the body flips (its
+    Truncated by ``TimeLimit`` after the registered ``max_episode_steps`` = 400 steps
+    (``gymnasium.make(..., max_episode_steps=N)`` changes it; the env itself never
+    truncates). Terminated when the body flips (its
     mean facet normal turns below the horizontal: ``info["terminated_by"] =
     "flipped"``), tilts more than ``fall_tilt`` from vertical (``"fell"``), or the
     simulation diverges: a non-finite state, a MuJoCo numerical warning or a clock that
@@ -116,7 +128,6 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | name | type | default | meaning (with units) |
     |---|---|---|---|
     | ``frame_skip`` | int | 5 | sample periods per env step (>= 1; 5 x 10 ms = 50 ms by default) |
-    | ``episode_seconds`` | float | 20.0 | truncation time, s (> 0) |
     | ``action_limit`` | float | 2.0 | the action box's bound on each feedback signal, dimensionless (> 0) |
     | ``forward_reward_weight`` | float | 1000.0 | weight of the forward speed, reward per m/s (finite; 1000 makes 1 mm/s worth 1 per step) |
     | ``ctrl_cost_weight`` | float | 0.01 | weight of the control cost, reward per unit of z^2 (finite) |
@@ -159,22 +170,24 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
     | ``sensors`` | hinge indices or None | None | ReservoirRobot's: the hinges read as the reservoir state (the observation's crease angles); None: every fold crease |
     | ``material`` | str | ``'appendix'`` | ReservoirRobot's: ``'appendix'`` (Appendix C.1/C.2's numbers in SI) or ``'table'`` (Table 5.1 in SI, Earth gravity) |
     | ``seed`` | int | 0 | ReservoirRobot's: seeds C.1's random fold-crease stiffness draw (and the readout noise) |
-    | ``gravity`` | 3 floats or None | by ``design`` | ReservoirRobot's: ReservoirRobot's: gravity vector, m/s^2; ``'walking'``: Earth's (0, 0, -9.81), ``'text'``: None, the material's |
+    | ``gravity`` | 3 floats or None | by ``design`` | ReservoirRobot's: gravity vector, m/s^2; ``'walking'``: Earth's (0, 0, -9.81), ``'text'``: None, the material's |
     | ``node_radius`` | float | 5e-4 | ReservoirRobot's: radius of each vertex's contact sphere, m |
     | ``contact`` | bool | True | ReservoirRobot's: False drops the ground and the anchors (the robot in free fall) |
     | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
     | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
     | ``crease_scale`` | float or sequence | 1.0 | ReservoirRobot's: factor on the fold creases' stiffness, scalar or one per fold crease (> 0) |
     | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
-    | ``crease_k_range`` | (lo, hi) or None | by ``design`` | ReservoirRobot's: ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; ``'walking'``: None (Table 5.1's uniform k_b, a left/right mirror-symmetric robot), ``'text'``: (0.005, 0.5) |
-    | ``**scene_kwargs`` |  |  | ReservoirRobot's: ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex; ``'walking'``: 1e-5, ``'text'``: the appendix material's 0.01) |
+    | ``crease_k_range`` | (lo, hi) or None | by ``design`` | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; ``'walking'``: None (Table 5.1's uniform k_b, a left/right mirror-symmetric robot), ``'text'``: (0.005, 0.5) |
+    | ``**scene_kwargs`` |  |  | ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex; ``'walking'``: 1e-5, ``'text'``: the appendix material's 0.01) |
 
     ## Version History
     * v0: initial version
+    * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
+      registered ``max_episode_steps`` (400), truncated by ``TimeLimit``.
     * v0, unreleased: every constructor argument is keyword-only (a positional argument
       is a ``ValueError``).
     * v0, unreleased: the common arguments are checked at construction (reward weights
-      finite, ``episode_seconds`` finite and > 0, ``width`` / ``height`` integers in [1,
+      finite, ``width`` / ``height`` integers in [1,
       8192], ``max_strain`` > 0 or ``math.inf``), a bad value is a ``ValueError``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments (the
       robot's included); the copy is a new env, not yet reset.
@@ -182,17 +195,41 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
 
     travel_axis = 0
 
-    def __init__(self, *, frame_skip: int = 5, episode_seconds: float = 20.0,
-                 action_limit: float = 2.0, forward_reward_weight: float = 1000.0,
-                 ctrl_cost_weight: float = 0.01, reset_noise_scale: float = 0.0,
-                 max_strain: float = 0.5, default_camera_config: dict | None = None,
-                 render_mode: str | None = None, width: int = 480, height: int = 360,
-                 max_fold_rate: float | None = None, phase_observation: bool = False,
-                 fall_tilt: float = 0.5, fall_forfeits_progress: bool = True,
-                 **quadruped_kwargs):
-        self.robot = OrigamiQuadruped(**quadruped_kwargs)
-        self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
-                    action_limit=action_limit, forward_reward_weight=forward_reward_weight,
+    def __init__(self, *, frame_skip: int = 5, action_limit: float = 2.0,
+                 forward_reward_weight: float = 1000.0, ctrl_cost_weight: float = 0.01,
+                 reset_noise_scale: float = 0.0, max_strain: float = 0.5,
+                 default_camera_config: dict | None = None, render_mode: str | None = None,
+                 width: int = 480, height: int = 360, max_fold_rate: float | None = None,
+                 phase_observation: bool = False, fall_tilt: float = 0.5,
+                 fall_forfeits_progress: bool = True,
+                 # the robot's (OrigamiQuadruped's, then ReservoirRobot's)
+                 gait: str = "trot", design: str = "walking", frequency=None,
+                 leg_creases=None, feedback_weights=None, lift_weight=None,
+                 lift_phase=None, friction: float = 0.4, anchors: bool = False,
+                 grip_at: float = 0.05, release_at: float = -0.05,
+                 stance_sign: float = -1.0, on_rate: bool = True,
+                 stiffness_scale: float = 10.0, timestep=None, preset: str | None = None,
+                 pattern_kwargs: dict | None = None, sensors=None,
+                 material: str = "appendix", seed: int = 0, gravity=BY_DESIGN,
+                 node_radius: float = 5e-4, contact: bool = True,
+                 sample_period: float = 0.01, weight_margin: float = 0.2, crease_scale=1.0,
+                 integrator: str = "Euler", crease_k_range=BY_DESIGN, **scene_kwargs):
+        # gravity and crease_k_range default by design: passed on only when given
+        by_design = {k: v for k, v in (("gravity", gravity),
+                                       ("crease_k_range", crease_k_range))
+                     if v is not BY_DESIGN}
+        self.robot = OrigamiQuadruped(
+            gait=gait, design=design, frequency=frequency, leg_creases=leg_creases,
+            feedback_weights=feedback_weights, lift_weight=lift_weight,
+            lift_phase=lift_phase, friction=friction, anchors=anchors, grip_at=grip_at,
+            release_at=release_at, stance_sign=stance_sign, on_rate=on_rate,
+            stiffness_scale=stiffness_scale, timestep=timestep, preset=preset,
+            pattern_kwargs=pattern_kwargs, sensors=sensors, material=material, seed=seed,
+            node_radius=node_radius, contact=contact, sample_period=sample_period,
+            weight_margin=weight_margin, crease_scale=crease_scale, integrator=integrator,
+            **by_design, **scene_kwargs)
+        self._setup(frame_skip=frame_skip, action_limit=action_limit,
+                    forward_reward_weight=forward_reward_weight,
                     ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
                     max_strain=max_strain, render_mode=render_mode, width=width,
                     height=height,

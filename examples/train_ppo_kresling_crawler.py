@@ -229,11 +229,12 @@ def _train(argv, env_id, name, default_out) -> int:
     torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
     os.makedirs(args.out, exist_ok=True)
     open_run(args, ENV_ID, name)
-    env_kwargs = {**args.env_kwargs, "episode_seconds": args.episode_seconds}
-
-    probe = gym.make(ENV_ID, **env_kwargs).unwrapped
+    probe = gym.make(ENV_ID, **args.env_kwargs).unwrapped
     weight = probe.forward_reward_weight  # reward_forward / weight = forward speed, m/s
+    dt = probe.dt  # s per env step: --episode-seconds in the steps TimeLimit counts
     probe.close()
+    env_kwargs = {**args.env_kwargs,
+                  "max_episode_steps": max(1, int(round(args.episode_seconds / dt)))}
     ckpt_dir = os.path.join(args.out, "checkpoints")
     resume = latest_checkpoint(ckpt_dir, name, args.repair) if args.resume else None
     final_zip = os.path.join(args.out, f"{name}.zip")
@@ -313,7 +314,8 @@ def _train(argv, env_id, name, default_out) -> int:
     random_r = mean_random_return(eval_env.venv, args.eval_episodes, args.seed)
     steady = None
     if args.steady_seconds > args.episode_seconds:
-        long_kwargs = dict(env_kwargs, episode_seconds=args.steady_seconds)
+        long_kwargs = dict(env_kwargs,
+                           max_episode_steps=max(1, int(round(args.steady_seconds / dt))))
         env = gym.make(ENV_ID, **long_kwargs)
         box = env.action_space
         skip = int(round(args.episode_seconds / env.unwrapped.dt))

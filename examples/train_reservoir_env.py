@@ -84,8 +84,8 @@ def run(args) -> tuple[dict, dict]:
         except (ValueError, SyntaxError):
             extra[key] = value
     env = gym.make(ENV_ID, task=args.task, rows=args.rows, cols=args.cols,
-                   layout_seed=args.seed, preset=args.preset, episode_seconds=total + 0.05,
-                   **extra)
+                   layout_seed=args.seed, preset=args.preset, target_seconds=total + 0.05,
+                   max_episode_steps=-1, **extra)  # one run of `total` s: no TimeLimit
     dt = env.unwrapped.sample_period
     n_wash, n_train = int(round(args.washout / dt)), int(round(args.train / dt))
     n_closed = int(round(args.closed_loop / dt))

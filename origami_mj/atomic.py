@@ -89,8 +89,14 @@ def atomic_write_text(path: str, text: str) -> str:
 
 
 def atomic_write_json(path: str, obj, **dump_kwargs) -> str:
-    """``json.dump`` ``obj`` to ``path`` atomically (``indent=2`` unless given)."""
+    """``json.dump`` ``obj`` to ``path`` atomically (``indent=2`` unless given), as strict
+    JSON: a non-finite number is written as ``null`` (:func:`~origami_mj.json_safe.json_safe`),
+    never as ``NaN`` or ``Infinity``, which other readers refuse."""
+    from origami_mj.json_safe import json_safe
+
     dump_kwargs.setdefault("indent", 2)
+    dump_kwargs.setdefault("allow_nan", False)
+    obj = json_safe(obj)
     if is_result_file(path):
         if same_result(path, obj):
             return path  # the same numbers again (a summary rebuilt): keep when they were made

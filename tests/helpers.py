@@ -74,3 +74,32 @@ def miura_fold_document(n=3, m=3, theta=math.radians(60.0), drop=()):
     if "node_sets" in drop:
         doc.pop("origami_mj:node_sets", None)
     return doc
+
+
+def env_entry(env_id: str):
+    """The registered entry point of ``env_id``: an env class, or a function that makes
+    one of its ``env_classes`` (OrigamiSheet-v0's by ``task``)."""
+    import importlib
+
+    import gymnasium as gym
+
+    entry = gym.spec(env_id).entry_point
+    if isinstance(entry, str):
+        module, name = entry.split(":")
+        entry = getattr(importlib.import_module(module), name)
+    return entry
+
+
+def env_parameters(entry) -> dict:
+    """name -> inspect.Parameter of the named arguments an env entry point takes: a
+    class's ``__init__``'s, or a function's own and those of all its ``env_classes``."""
+    import inspect
+
+    named = (inspect.Parameter.KEYWORD_ONLY, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+    if inspect.isfunction(entry):
+        out = {n: p for n, p in inspect.signature(entry).parameters.items() if p.kind in named}
+        for cls in entry.env_classes.values():
+            out.update({n: p for n, p in env_parameters(cls).items() if n not in out})
+        return out
+    return {n: p for n, p in inspect.signature(entry.__init__).parameters.items()
+            if n != "self" and p.kind in named}

@@ -85,3 +85,24 @@ def test_a_failed_recording_leaves_no_partial_mp4(tmp_path):
     with pytest.raises(RuntimeError, match="policy failed"):
         record("KreslingCrawler-v0", policy, str(out), steps=10, width=64, height=48)
     assert _names(tmp_path) == []
+
+
+def test_json_is_written_strict_with_null_for_non_finite_numbers(tmp_path):
+    """``atomic_write_json`` writes JSON any reader takes: NaN and +-inf (Python floats,
+    numpy scalars or inside arrays) as null, never the non-standard NaN / Infinity."""
+    import json
+
+    import numpy as np
+
+    from origami_mj.atomic import atomic_write_json
+
+    path = str(tmp_path / "r.json")
+    atomic_write_json(path, {"mse": float("nan"), "speed": np.float64(np.inf),
+                             "series": np.array([1.0, np.nan, -np.inf]), "ok": 2.5})
+
+    def refuse(name):
+        raise ValueError(f"non-standard JSON constant {name}")
+
+    with open(path) as f:
+        data = json.load(f, parse_constant=refuse)
+    assert data == {"mse": None, "speed": None, "series": [1.0, None, None], "ok": 2.5}

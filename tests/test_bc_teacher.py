@@ -31,7 +31,7 @@ def test_cloned_policy_commands_the_teacher_signals():
     from bc_teacher import clone_teacher, collect_teacher
     from origami_mj.envs import SB3VecEnv
 
-    kw = {"phase_observation": True, "episode_seconds": 1.0}
+    kw = {"phase_observation": True, "max_episode_steps": 20}
     env = VecNormalize(SB3VecEnv("origami_mj/OrigamiQuadruped-v0", 2, seed=0,
                                  rescale_action=True, nthread=0, **kw))
     model = PPO("MlpPolicy", env, n_steps=16, batch_size=16, seed=0, device="cpu")

@@ -12,7 +12,7 @@ from helpers import needs_gl
 
 CRAWLER = "origami_mj/KreslingCrawler-v0"
 RESERVOIR = "origami_mj/MiuraReservoir-v0"
-FAST = {CRAWLER: dict(episode_seconds=0.4), RESERVOIR: dict(rows=5, cols=5, episode_seconds=0.1)}
+FAST = {CRAWLER: dict(max_episode_steps=10), RESERVOIR: dict(rows=5, cols=5, max_episode_steps=10)}
 
 
 def _run(env, actions, seed=0):
@@ -42,7 +42,7 @@ def test_constructor_arguments_are_keyword_only():
 
 
 @pytest.mark.parametrize("env_id", [CRAWLER, RESERVOIR])
-@pytest.mark.parametrize("name,value", [("episode_seconds", math.inf), ("episode_seconds", -1.0),
+@pytest.mark.parametrize("name,value", [("max_episode_steps", 0), ("max_episode_steps", 2.5),
                                         ("width", 0), ("height", -5), ("render_mode", "film")])
 def test_common_arguments_are_checked_with_their_name(env_id, name, value):
     with pytest.raises((ValueError, TypeError), match=name):
@@ -103,3 +103,27 @@ def test_camera_settings_are_checked_at_construction(env_id, config):
         config = {"distance": 1.0}  # not a setting of the lattice envs' camera
     with pytest.raises((ValueError, TypeError), match="default_camera_config"):
         gym.make(env_id, **FAST[env_id], default_camera_config=config)
+
+
+@pytest.mark.parametrize("value", [0, 2.5, -3])
+def test_the_vector_env_checks_its_step_limit(value):
+    with pytest.raises(ValueError, match="max_episode_steps"):
+        gym.make_vec(CRAWLER, num_envs=2, vectorization_mode="vector_entry_point",
+                     max_episode_steps=value)
+
+
+@pytest.mark.parametrize("env_id", [CRAWLER, RESERVOIR])
+def test_the_env_never_truncates_and_time_limit_does(env_id):
+    """The episode's length is the registration's: the env class itself steps on, the
+    TimeLimit that gym.make adds truncates at the registered max_episode_steps."""
+    env = gym.make(env_id, **{k: v for k, v in FAST[env_id].items()
+                              if k != "max_episode_steps"})
+    assert env.spec.max_episode_steps == gym.spec(env_id).max_episode_steps
+    raw = env.unwrapped
+    raw.reset(seed=0)
+    a = raw.action_space.sample()
+    assert not any(raw.step(a)[3] for _ in range(12))
+    limited = gym.make(env_id, **FAST[env_id])
+    limited.reset(seed=0)
+    ends = [limited.step(a)[3] for _ in range(10)]
+    assert ends == [False] * 9 + [True]

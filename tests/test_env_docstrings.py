@@ -1,7 +1,6 @@
 """Every registered env's class docstring follows Gymnasium's MuJoCo envs: the eight
 sections in order, and an Arguments table that names every constructor argument."""
 
-import importlib
 import inspect
 import re
 
@@ -9,6 +8,7 @@ import gymnasium as gym
 import pytest
 
 import origami_mj.envs  # noqa: F401 (registers the envs)
+from helpers import env_entry, env_parameters
 
 ENV_IDS = sorted(i for i in gym.registry if i.startswith("origami_mj/"))
 
@@ -20,8 +20,7 @@ ROW = re.compile(r"^\s*\|\s*(?:``(?P<quoted>[^`|]+)``|(?P<bare>[^|`\s][^|]*?))\s
 
 
 def env_class(env_id: str):
-    module, name = gym.registry[env_id].entry_point.split(":")
-    return getattr(importlib.import_module(module), name)
+    return env_entry(env_id)
 
 
 def section(doc: str, heading: str) -> str:
@@ -41,9 +40,8 @@ def table_names(text: str) -> set[str]:
 
 
 def init_parameters(cls) -> list[str]:
-    sig = inspect.signature(cls.__init__)
-    return [p.name for p in sig.parameters.values()
-            if p.name != "self" and p.kind not in (p.VAR_KEYWORD, p.VAR_POSITIONAL)]
+    """The entry point's named arguments (a function's: its own and its env classes')."""
+    return list(env_parameters(cls))
 
 
 @pytest.mark.parametrize("env_id", ENV_IDS)

@@ -115,16 +115,16 @@ def test_a_named_custom_group_is_the_only_action():
 
 @pytest.mark.parametrize("task", ["fold", "crawl"])
 def test_checkers_pass(task):
-    env = gym.make(ID, pattern=miura_document(), task=task, episode_seconds=1.0)
+    env = gym.make(ID, pattern=miura_document(), task=task, max_episode_steps=20)
     check_env(env.unwrapped, skip_render_check=True)
     sb3_checker.check_env(env.unwrapped, warn=False)
     env.close()
 
 
 def test_crawl_runs_on_the_ground_with_finite_rewards():
-    env = gym.make(ID, pattern=miura_document(), task="crawl", episode_seconds=2.0).unwrapped
+    env = gym.make(ID, pattern=miura_document(), task="crawl", max_episode_steps=40)
     obs, info = env.reset(seed=0)
-    n_s = len(env.robot.sensors)
+    n_s = len(env.unwrapped.robot.sensors)
     assert obs.shape == (n_s + 4,) and obs[-1] == pytest.approx(1.0)  # upright
     assert info["com"][2] > 0  # lying on the ground, not in it
     rng = np.random.default_rng(0)
@@ -142,7 +142,7 @@ def test_crawl_runs_on_the_ground_with_finite_rewards():
 
 @pytest.mark.parametrize("task", ["fold", "crawl"])
 def test_vector_env_equals_single_envs(task):
-    kw = dict(pattern=miura_document(), task=task, episode_seconds=0.3)
+    kw = dict(pattern=miura_document(), task=task, max_episode_steps=6)
     venv = gym.make_vec(ID, num_envs=2, vectorization_mode="vector_entry_point", **kw)
     singles = [gym.make(ID, **kw).unwrapped for _ in range(2)]
     ov, _ = venv.reset(seed=3)
@@ -188,10 +188,11 @@ def test_a_fold_path_and_a_pattern_make_the_same_env(tmp_path):
     (dict(groups="mountain"), "groups='mountain'"),
     (dict(target_percent=150.0), "target_percent=150"),
     (dict(fold_weight=4.0), "fold_weight=4"),
-    (dict(travel_axis=2), "travel_axis=2"),
+    (dict(task="crawl", travel_axis=2), "travel_axis=2"),
+    (dict(travel_axis=1), "travel_axis=1 .*task='crawl' only"),
+    (dict(task="crawl", fold_error_weight=2.0), "fold_error_weight=2.0 .*task='fold' only"),
     (dict(max_fold_rate=-1.0), "max_fold_rate=-1"),
     (dict(frequency=0.0), "frequency=0"),
-    (dict(episode_seconds=-1.0), "episode_seconds=-1"),
     (dict(contact=False), "contact"),
     (dict(pattern=42), "pattern=int"),
     (dict(pattern={"edges_vertices": [[0, 1]]}), "vertices_coords"),
@@ -201,6 +202,23 @@ def test_bad_arguments_name_themselves(kwargs, named):
     kw = {"pattern": miura_document(), **kwargs}
     with pytest.raises(ValueError, match=named.replace("(", r"\(").replace("[", r"\[")):
         gym.make(ID, **kw)
+
+
+@pytest.mark.parametrize("task", ["fold", "crawl"])
+def test_each_task_is_its_own_env_class_and_pickles_as_it(task):
+    import pickle
+
+    from origami_mj.envs._ground_robot import GroundRobotEnv
+    from origami_mj.envs.origami_sheet import OrigamiSheetEnv
+
+    env = gym.make(ID, pattern=miura_document(), task=task).unwrapped
+    assert type(env) is OrigamiSheetEnv.env_classes[task]
+    assert isinstance(env, GroundRobotEnv) == (task == "crawl")
+    copy = pickle.loads(pickle.dumps(env))
+    assert type(copy) is type(env) and copy.task == task
+    o1, _ = env.reset(seed=0)
+    o2, _ = copy.reset(seed=0)
+    np.testing.assert_array_equal(o1, o2)
 
 
 def test_a_positional_argument_is_refused():

@@ -8,7 +8,6 @@ huge numbers, booleans, strings, None. Examples are derandomized (CI is reproduc
 """
 
 import contextlib
-import inspect
 import io
 import math
 import os
@@ -20,7 +19,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import origami_mj.envs  # noqa: F401  (registers the envs)
+from helpers import env_entry, env_parameters
+
 from origami_mj import cli
+from origami_mj.simulation.divergence import DivergenceError
 
 EXAMPLES = int(os.environ.get("HYPOTHESIS_EXAMPLES", 12))
 SETTINGS = settings(max_examples=EXAMPLES, deadline=None, derandomize=True,
@@ -47,13 +49,9 @@ edgy = st.one_of(
 
 def _numeric_arguments(env_id):
     """The constructor's arguments whose default is a number (or None for an optional one)."""
-    cls = gym.spec(env_id).entry_point
-    if isinstance(cls, str):
-        module, name = cls.split(":")
-        cls = getattr(__import__(module, fromlist=[name]), name)
-    sig = inspect.signature(cls.__init__)
-    return sorted(n for n, p in sig.parameters.items()
-                  if p.kind == p.KEYWORD_ONLY and n not in SMALL[env_id]
+    params = env_parameters(env_entry(env_id))
+    return sorted(n for n, p in params.items()
+                  if n not in SMALL[env_id]
                   and (isinstance(p.default, (int, float)) and not isinstance(p.default, bool)))
 
 
@@ -72,6 +70,11 @@ def test_env_arguments_give_a_working_env_or_name_the_argument(env_id, data):
         env = gym.make(env_id, **kwargs)
     except (ValueError, TypeError) as exc:
         assert any(n in str(exc) for n in chosen), (kwargs, str(exc))
+        return
+    except DivergenceError as exc:
+        # a robot whose construction simulates (the manipulator settles under its
+        # commands) may diverge under a legal but wild material: said, not silent
+        assert "diverged" in str(exc), (kwargs, str(exc))
         return
     try:
         obs, _ = env.reset(seed=0)

@@ -7,7 +7,7 @@ from gymnasium.utils.env_checker import check_env
 from helpers import needs_gl
 
 ENV = "origami_mj.envs:origami_mj/MiuraReservoir-v0"
-SMALL = dict(rows=5, cols=5, episode_seconds=0.5)
+SMALL = dict(rows=5, cols=5, max_episode_steps=50)
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def test_episode_truncates_and_reward_terms_are_reported(env):
         assert r == info["reward_tracking"]
         if term or trunc:
             break
-    assert trunc and steps == env.unwrapped.n_steps
+    assert trunc and steps == SMALL["max_episode_steps"]
 
 
 def test_bad_arguments_name_themselves():
@@ -76,7 +76,7 @@ CRAWLER = "origami_mj.envs:origami_mj/KreslingCrawler-v0"
 
 
 def test_crawler_env_check_and_a_triangle_wave_moves_it_forward():
-    env = gym.make(CRAWLER, episode_seconds=9.0)
+    env = gym.make(CRAWLER, max_episode_steps=225)
     check_env(env.unwrapped, skip_render_check=True)
     obs, info = env.reset(seed=0)
     x0 = info["head_x"]
@@ -98,7 +98,7 @@ def test_crawler_env_check_and_a_triangle_wave_moves_it_forward():
 
 
 def test_crawler_env_is_deterministic():
-    env = gym.make(CRAWLER, episode_seconds=1.0)
+    env = gym.make(CRAWLER, max_episode_steps=25)
     outs = []
     for _ in range(2):
         env.reset(seed=5)
@@ -112,7 +112,7 @@ COMPLIANT = "origami_mj.envs:origami_mj/CompliantCrawler-v0"
 
 @pytest.mark.parametrize("design,sign", [("forward", 1), ("backward", -1)])
 def test_compliant_crawler_env_moves_in_its_designs_direction(design, sign):
-    env = gym.make(COMPLIANT, design=design, episode_seconds=26.0)
+    env = gym.make(COMPLIANT, design=design, max_episode_steps=650)
     check_env(env.unwrapped, skip_render_check=True)
     c = env.unwrapped.crawler
     obs, info = env.reset(seed=0)

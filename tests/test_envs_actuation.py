@@ -8,11 +8,11 @@ import pytest
 import origami_mj.envs  # noqa: F401
 
 SMALL = {
-    "origami_mj/KreslingCrawler-v0": dict(episode_seconds=2.0),
-    "origami_mj/CompliantCrawler-v0": dict(episode_seconds=2.0),
-    "origami_mj/MiuraReservoir-v0": dict(rows=5, cols=5, episode_seconds=0.5),
-    "origami_mj/MiuraCrawler-v0": dict(episode_seconds=1.0),
-    "origami_mj/OrigamiQuadruped-v0": dict(episode_seconds=1.0),
+    "origami_mj/KreslingCrawler-v0": dict(max_episode_steps=50),
+    "origami_mj/CompliantCrawler-v0": dict(max_episode_steps=50),
+    "origami_mj/MiuraReservoir-v0": dict(rows=5, cols=5, max_episode_steps=50),
+    "origami_mj/MiuraCrawler-v0": dict(max_episode_steps=20),
+    "origami_mj/OrigamiQuadruped-v0": dict(max_episode_steps=20),
 }
 IDS = list(SMALL)
 CRAWLERS = IDS[:2]
@@ -87,8 +87,7 @@ def test_force_limit_binds_on_the_designed_gait():
     c = KreslingCrawler(cycle_period=4.0)
     res = []
     for force in (0.3, 5.0):
-        e = gym.make("origami_mj/KreslingCrawler-v0", max_force=force,
-                     episode_seconds=6.0).unwrapped
+        e = gym.make("origami_mj/KreslingCrawler-v0", max_force=force).unwrapped
         _, info = e.reset(seed=0)
         x0, gap = info["head_x"], 0.0
         for k in range(125):
@@ -108,7 +107,7 @@ def test_unphysical_speed_flag():
     from origami_mj.robots.kresling_crawler.robot import KreslingCrawler
 
     c = KreslingCrawler(cycle_period=4.0)
-    e = gym.make("origami_mj/KreslingCrawler-v0", episode_seconds=6.0).unwrapped
+    e = gym.make("origami_mj/KreslingCrawler-v0").unwrapped
     e.reset(seed=0)
     flags = [e.step([float(c.commanded_length((k + 1) * e.dt))])[4]["unphysical_speed"]
              for k in range(100)]

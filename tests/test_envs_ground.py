@@ -17,7 +17,7 @@ def _ids():
 
 @pytest.mark.parametrize("env_id", _ids())
 def test_checkers_pass(env_id):
-    env = gym.make(env_id, episode_seconds=1.0)
+    env = gym.make(env_id)
     check_env(env.unwrapped, skip_render_check=True)
     sb3_checker.check_env(env.unwrapped, warn=False)
     env.close()
@@ -26,7 +26,7 @@ def test_checkers_pass(env_id):
 @pytest.mark.parametrize("env_id", _ids())
 def test_same_seed_same_rollout(env_id):
     def rollout():
-        env = gym.make(env_id, episode_seconds=1.0, reset_noise_scale=1e-4)
+        env = gym.make(env_id, reset_noise_scale=1e-4)
         obs, _ = env.reset(seed=3)
         env.action_space.seed(3)
         out = [obs]
@@ -41,7 +41,7 @@ def test_same_seed_same_rollout(env_id):
 
 @pytest.mark.parametrize("env_id", _ids())
 def test_render_headless(env_id):
-    env = gym.make(env_id, render_mode="rgb_array", width=96, height=64, episode_seconds=1.0)
+    env = gym.make(env_id, render_mode="rgb_array", width=96, height=64)
     env.reset(seed=0)
     env.step(env.action_space.sample())
     frame = env.render()
@@ -52,7 +52,7 @@ def test_render_headless(env_id):
 
 def test_crawler_teacher_signals_beat_random():
     """The reservoir's target gait, fed as actions, crawls; random signals do not."""
-    env = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=10.0)
+    env = gym.make("origami_mj/MiuraCrawler-v0", max_episode_steps=200)
     u = env.unwrapped
     env.reset(seed=0)
     teacher = sum(env.step(u.teacher_action())[1] for _ in range(100))
@@ -65,7 +65,7 @@ def test_crawler_teacher_signals_beat_random():
 
 def test_divergence_ends_the_episode_with_a_reason():
     env = gym.make("origami_mj/MiuraCrawler-v0", timestep=0.05, sample_period=0.05,
-                   episode_seconds=20.0)
+                   max_episode_steps=400)
     env.reset(seed=0)
     for _ in range(400):
         obs, r, terminated, truncated, info = env.step(env.action_space.high)
@@ -85,7 +85,7 @@ def test_bad_kwargs():
 
 @pytest.mark.slow
 def test_quadruped_teacher_gait_moves_the_body():
-    env = gym.make("origami_mj/OrigamiQuadruped-v0", episode_seconds=10.0)
+    env = gym.make("origami_mj/OrigamiQuadruped-v0", max_episode_steps=200)
     u = env.unwrapped
     env.reset(seed=0)
     x = []
@@ -105,7 +105,7 @@ def test_reservoir_env_observation_is_the_crease_angles():
     state gives exactly those angles."""
     import mujoco
 
-    env = gym.make("origami_mj/MiuraReservoir-v0", rows=5, cols=5, episode_seconds=1.0)
+    env = gym.make("origami_mj/MiuraReservoir-v0", rows=5, cols=5, max_episode_steps=100)
     u = env.unwrapped
     env.reset(seed=0)
     a = np.array([0.3, -0.2])
@@ -129,9 +129,9 @@ def test_reservoir_env_observation_is_the_crease_angles():
 def test_crawler_target_heading_observation_action_and_reward():
     """With a target heading the agent gets a turn input and the heading error; the
     forward reward is the progress along the target direction."""
-    plain = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=2.0)
-    aimed = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=2.0, target_heading=0.0)
-    side = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=2.0,
+    plain = gym.make("origami_mj/MiuraCrawler-v0", max_episode_steps=40)
+    aimed = gym.make("origami_mj/MiuraCrawler-v0", max_episode_steps=40, target_heading=0.0)
+    side = gym.make("origami_mj/MiuraCrawler-v0", max_episode_steps=40,
                     target_heading=0.5 * np.pi)
     assert aimed.action_space.shape == (3,) and side.action_space.shape == (3,)
     assert aimed.observation_space.shape[0] == plain.observation_space.shape[0] + 2

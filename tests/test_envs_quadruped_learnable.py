@@ -11,8 +11,8 @@ QUAD = "origami_mj/OrigamiQuadruped-v0"
 
 
 def test_phase_observation_is_the_gait_clock_the_teacher_is_linear_in():
-    env = gym.make(QUAD, episode_seconds=1.0, phase_observation=True)
-    plain = gym.make(QUAD, episode_seconds=1.0)
+    env = gym.make(QUAD, max_episode_steps=20, phase_observation=True)
+    plain = gym.make(QUAD, max_episode_steps=20)
     u = env.unwrapped
     assert env.observation_space.shape[0] == plain.observation_space.shape[0] + 2
     obs, _ = env.reset(seed=0)
@@ -43,7 +43,7 @@ def test_fall_tilt_ends_a_falling_episode_before_it_flips():
     episode ends 'fell' at the first step whose tilt exceeds 0.5 rad, while fall_tilt = pi/2
     runs on until the normal points below the horizontal ('flipped')."""
     def run(**kw):
-        env = gym.make(QUAD, episode_seconds=4.0, **kw)
+        env = gym.make(QUAD, max_episode_steps=80, **kw)
         rng = np.random.default_rng(0)
         env.reset(seed=0)
         tilts, info, done = [], {}, False
@@ -78,7 +78,7 @@ def test_fall_tilt_range():
 def test_heading_error_behind_is_not_a_flip():
     """A target heading behind the crawler makes the last observation cos(err) = -1;
     the body is upright, so the episode goes on."""
-    env = gym.make("origami_mj/MiuraCrawler-v0", episode_seconds=1.0, target_heading=np.pi)
+    env = gym.make("origami_mj/MiuraCrawler-v0", max_episode_steps=20, target_heading=np.pi)
     env.reset(seed=0)
     obs, r, term, trunc, info = env.step(np.r_[env.unwrapped.teacher_action(), 0.0])
     assert obs[-1] < -0.99 and env.unwrapped._upright > 0.9
@@ -91,7 +91,7 @@ def test_a_fall_forfeits_the_episode_progress():
     first half second, after walking forward. With the forfeit the episode's return is its
     control cost alone (the forward progress given back); without, progress + cost."""
     def run(forfeit):
-        env = gym.make(QUAD, episode_seconds=2.0, fall_tilt=0.02,
+        env = gym.make(QUAD, max_episode_steps=40, fall_tilt=0.02,
                        fall_forfeits_progress=forfeit)
         u = env.unwrapped
         env.reset(seed=0)

@@ -1,4 +1,4 @@
-"""Native vector envs (issue 15, item 3): N worlds on C threads equal N single envs."""
+"""Native vector envs: N worlds on C threads equal N single envs (under gym.make's TimeLimit)."""
 
 import gymnasium as gym
 import numpy as np
@@ -10,13 +10,13 @@ from origami_mj.envs import SB3VecEnv
 
 # episodes a few steps long, so every run crosses at least one autoreset
 SHORT = {
-    "origami_mj/KreslingCrawler-v0": dict(episode_seconds=0.4),
-    "origami_mj/CompliantCrawler-v0": dict(episode_seconds=0.4),
-    "origami_mj/MiuraReservoir-v0": dict(rows=5, cols=5, episode_seconds=0.1),
-    "origami_mj/MiuraCrawler-v0": dict(episode_seconds=0.2),
-    "origami_mj/OrigamiQuadruped-v0": dict(episode_seconds=0.2),
-    "origami_mj/OrigamiManipulator-v0": dict(episode_seconds=0.2),
-    "origami_mj/OrigamiSheet-v0": dict(episode_seconds=0.2),
+    "origami_mj/KreslingCrawler-v0": dict(max_episode_steps=10),
+    "origami_mj/CompliantCrawler-v0": dict(max_episode_steps=10),
+    "origami_mj/MiuraReservoir-v0": dict(rows=5, cols=5, max_episode_steps=10),
+    "origami_mj/MiuraCrawler-v0": dict(max_episode_steps=4),
+    "origami_mj/OrigamiQuadruped-v0": dict(max_episode_steps=4),
+    "origami_mj/OrigamiManipulator-v0": dict(max_episode_steps=4),
+    "origami_mj/OrigamiSheet-v0": dict(max_episode_steps=4),
 }
 
 
@@ -40,9 +40,10 @@ def test_vector_env_equals_single_envs_across_an_autoreset(env_id):
     venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **kw)
     assert isinstance(venv, VectorEnv) and venv.nthread >= 1
     assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
-    singles = [gym.make(env_id, **kw).unwrapped for _ in range(n)]
+    # the singles under the TimeLimit that gym.make adds: the vector env truncates alike
+    singles = [gym.make(env_id, **kw) for _ in range(n)]
     sp = venv.single_action_space
-    steps = singles[0].n_steps + 3
+    steps = kw["max_episode_steps"] + 3
     acts = np.random.default_rng(1).uniform(sp.low, sp.high, (steps, n, *sp.shape))
     ov, _ = venv.reset(seed=11)
     os_ = np.array([e.reset(seed=11 + i)[0] for i, e in enumerate(singles)])
@@ -91,11 +92,11 @@ def test_one_world_diverges_while_the_others_go_on_in_both_autoreset_modes(env_i
     kw = SHORT[env_id]
     venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point",
                         autoreset_mode=mode, **kw)
-    singles = [gym.make(env_id, **kw).unwrapped for _ in range(n)]
+    singles = [gym.make(env_id, **kw) for _ in range(n)]
     _trip_early(venv.envs[1])
-    _trip_early(singles[1])
+    _trip_early(singles[1].unwrapped)
     sp = venv.single_action_space
-    steps = singles[0].n_steps + 2
+    steps = kw["max_episode_steps"] + 2
     acts = np.random.default_rng(2).uniform(sp.low, sp.high, (steps, n, *sp.shape))
     venv.reset(seed=5)
     for i, e in enumerate(singles):
@@ -131,7 +132,7 @@ def test_one_world_diverges_while_the_others_go_on_in_both_autoreset_modes(env_i
 
 def test_vector_actions_are_checked():
     venv = gym.make_vec("origami_mj/KreslingCrawler-v0", num_envs=2,
-                        vectorization_mode="vector_entry_point", episode_seconds=0.4)
+                        vectorization_mode="vector_entry_point", max_episode_steps=10)
     venv.reset(seed=0)
     with pytest.raises(ValueError, match=r"actions\[1\].*NaN"):
         venv.step(np.array([[0.05], [np.nan]]))
@@ -142,7 +143,7 @@ def test_vector_actions_are_checked():
 
 def test_same_step_autoreset_reports_the_final_observation():
     venv = gym.make_vec("origami_mj/KreslingCrawler-v0", num_envs=2,
-                        vectorization_mode="vector_entry_point", episode_seconds=0.2,
+                        vectorization_mode="vector_entry_point", max_episode_steps=5,
                         autoreset_mode=AutoresetMode.SAME_STEP)
     obs0, _ = venv.reset(seed=0)
     for _ in range(5):
@@ -158,7 +159,7 @@ def test_sb3_adapter_runs_ppo_for_a_few_steps():
     from stable_baselines3 import PPO
 
     venv = SB3VecEnv("origami_mj/KreslingCrawler-v0", num_envs=2, seed=0,
-                     episode_seconds=0.4)
+                     max_episode_steps=10)
     obs = venv.reset()
     assert obs.shape == (2, 6)
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=8, n_epochs=1, seed=0, verbose=0)

@@ -94,7 +94,7 @@ def test_env_reward_is_the_tip_distance():
 
     import origami_mj.envs  # noqa: F401
 
-    env = gym.make("origami_mj/OrigamiManipulator-v0", episode_seconds=1.0)
+    env = gym.make("origami_mj/OrigamiManipulator-v0", max_episode_steps=20)
     check_env(env.unwrapped, skip_render_check=True)
     obs, _ = env.reset(seed=0)
     for _ in range(20):  # 1 s with the signals at zero: the tip settles towards rest

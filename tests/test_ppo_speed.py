@@ -37,7 +37,7 @@ def test_evaluated_speed_is_the_head_displacement_over_the_episode():
 
     from origami_mj.envs import SB3VecEnv
 
-    kw = {"episode_seconds": 1.0}
+    kw = {"max_episode_steps": 25}
     venv = VecMonitor(SB3VecEnv(ENV, 1, seed=3, rescale_action=True, nthread=0, **kw))
     res = evaluate_speed(_Sweep(), venv, 1, forward_reward_weight=1.0)
     venv.close()

@@ -12,8 +12,8 @@ from helpers import needs_gl
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESERVOIR = "origami_mj/MiuraReservoir-v0"
 CRAWLER = "origami_mj/KreslingCrawler-v0"
-SMALL = {RESERVOIR: dict(rows=5, cols=5, episode_seconds=0.05),
-         CRAWLER: dict(episode_seconds=0.4)}
+SMALL = {RESERVOIR: dict(rows=5, cols=5, max_episode_steps=5),
+         CRAWLER: dict(max_episode_steps=10)}
 
 
 
@@ -60,7 +60,7 @@ def test_record_is_seeded_and_takes_env_objects_and_callables(tmp_path):
                width=64, height=48, **SMALL[CRAWLER])
     assert a["total_reward"] == b["total_reward"]
     env = gym.make("origami_mj.envs:" + CRAWLER, render_mode="rgb_array", width=64,
-                   height=48, episode_seconds=1.0)
+                   height=48, max_episode_steps=25)
     dt = env.unwrapped.dt
     out = record(env, lambda obs: np.array([0.05]), str(tmp_path / "c.mp4"), seconds=2.5 * dt)
     assert out["steps"] == 3 and out["episodes"] == 1 and out["policy"] == "<lambda>"
@@ -76,7 +76,7 @@ def test_record_cli_writes_the_video_and_json(tmp_path):
     out = tmp_path / "x.mp4"
     p = subprocess.run([sys.executable, "-m", "origami_mj.cli", "record", CRAWLER,
                         "--policy", "random", "--steps", "6", "--out", str(out), "--seed", "2",
-                        "--width", "64", "--height", "48", "-k", "episode_seconds=1.0",
+                        "--width", "64", "--height", "48", "-k", "max_episode_steps=25",
                         "--json"], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert p.returncode == 0, p.stderr
     summary = json.loads(p.stdout)

@@ -381,7 +381,7 @@ def checkpoint(tmp_path_factory):
 
     folder = tmp_path_factory.mktemp("ckpt")
     venv = VecNormalize(SB3VecEnv("origami_mj/KreslingCrawler-v0", 1, seed=0, nthread=0,
-                                  episode_seconds=0.4))
+                                  max_episode_steps=10))
     model = PPO("MlpPolicy", venv, n_steps=32, batch_size=32, device="cpu")
     for steps in (64, 128):
         model.save(str(folder / f"ppo_crawler_{steps}_steps.zip"))

@@ -53,28 +53,46 @@ def test_sb3_vec_env_refuses_a_step_before_reset_and_names_the_batch_shape():
 
 
 def test_the_reservoir_steps_on_past_truncation_in_a_single_and_a_vector_env():
-    env = gym.make(RESERVOIR, episode_seconds=0.05)
+    env = gym.make(RESERVOIR, max_episode_steps=5)
     env.reset(seed=0)
     a = np.full(env.action_space.shape, 0.1)
-    for k in range(env.unwrapped.n_steps):
+    for k in range(5):
         _, _, term, trunc, info = env.step(a)
-    assert trunc and not term
-    last = info["target"]
-    for _ in range(3):  # as the other envs: on past the horizon, still truncated
+        assert trunc == (k == 4) and not term
+    u = env.unwrapped
+    for k in range(5, 8):  # on past the limit, as TimeLimit allows: still truncated
         _, r, term, trunc, info = env.step(a)
         assert trunc and not term and np.isfinite(r)
-        np.testing.assert_array_equal(info["rewarded_target"], last)  # the target held
+        # the target goes on with time (the env has no horizon of its own)
+        np.testing.assert_array_equal(info["rewarded_target"], u.target_at(k))
+        assert info["time"] == pytest.approx(k * u.sample_period)
     env.close()
     for mode in (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP):
-        v = _vec(RESERVOIR, episode_seconds=0.05, autoreset_mode=mode)
+        v = _vec(RESERVOIR, max_episode_steps=5, autoreset_mode=mode)
         v.reset(seed=0)
         ends = 0
-        for _ in range(4 * env.unwrapped.n_steps):
+        for _ in range(20):
             _, r, term, trunc, _ = v.step(np.full((2, *a.shape), 0.1))
             ends += int(trunc.all())
             assert np.all(np.isfinite(r)) and not term.any()
         assert ends >= 3
         v.close()
+
+
+def test_the_reservoir_target_goes_on_past_its_horizon():
+    """Past ``target_seconds`` the target is the same signal computed further: equal to
+    the task's target over the longer span to the integrator's tolerance, and what was
+    given before is never changed."""
+    from origami_mj.reservoir import tasks
+
+    env = gym.make(RESERVOIR, rows=5, cols=5, target_seconds=0.5).unwrapped
+    first = env.targets.copy()
+    assert len(first) == 51
+    far = env.target_at(np.arange(400))
+    np.testing.assert_array_equal(far[:51], first)
+    t = np.arange(400) * env.sample_period
+    np.testing.assert_allclose(far, tasks.van_der_pol(t), atol=1e-7, rtol=0)
+    env.close()
 
 
 def test_a_script_that_makes_a_vector_env_and_exits_prints_nothing():

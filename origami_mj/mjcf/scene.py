@@ -155,6 +155,10 @@ class Scene:
     def _check_material(self) -> None:
         """The material's and the numerics' numbers, and the divergence bounds."""
         _positive("node_mass", self.node_mass)
+        # MuJoCo refuses a moving body whose mass is below mjMINVAL
+        if np.min(np.asarray(self.node_mass, dtype=float)) <= 1e-15:
+            raise ValueError(f"node_mass={self.node_mass!r} is invalid: must exceed 1e-15 kg "
+                             "(MuJoCo's least body mass)")
         _positive("bar_ea", self.bar_ea)
         _nonneg("crease_k", self.crease_k)
         _nonneg("facet_k", self.facet_k)

@@ -37,7 +37,10 @@ def robot_material_kwargs(material: str, n_folds: int, rng, crease_k_range, stif
     if gravity is not None:
         kw["gravity"] = tuple(float(g) for g in gravity)
     kw.update(scene_kwargs)
-    scale = np.broadcast_to(np.asarray(crease_scale, dtype=float), (n_folds,))
+    try:
+        scale = np.broadcast_to(np.asarray(crease_scale, dtype=float), (n_folds,))
+    except (TypeError, ValueError):
+        scale = np.full(n_folds, np.nan)  # not numbers, or the wrong count: refused below
     if not (np.all(np.isfinite(scale)) and np.all(scale > 0)):
         raise ValueError(f"crease_scale={crease_scale!r} is invalid: must be > 0, scalar "
                          f"or one per fold crease ({n_folds})")

@@ -61,6 +61,10 @@ ROBOT_PRESETS = {"fast": 0.005, "balanced": 0.002, "reference": 0.0005}
 is the default). Their cost and accuracy on the Miura crawler against 0.5 ms are measured
 by ``benchmarks/ground_robots.py`` (the lab log, docs/lab-log.md, has the table)."""
 
+#: the most physics steps one sample period may hold (a 10 ms sample of 0.1 us steps): past
+#: it a run is a typo, and its arrays would not fit in memory
+MAX_STEPS_PER_SAMPLE = 100_000
+
 
 @dataclass
 class FeedbackChannel:
@@ -161,7 +165,8 @@ class ReservoirRobot:
         self.seed = check_count("seed", seed)
         rng = np.random.default_rng(self.seed)
         check_positive("timestep", timestep, unit="s")
-        check_positive("node_radius", node_radius, unit="m")
+        check_real("node_radius", node_radius, 0.0, float(np.ptp(pattern.nodes, axis=0).max()),
+                   lo_open=True, unit="m (at most the body's span)")
         self.channels = list(channels)
         if not self.channels:
             raise ValueError("channels is empty: a robot needs at least one feedback channel")
@@ -183,7 +188,8 @@ class ReservoirRobot:
         rest = self.pattern.fold_angles()
         self.rest_angles = rest
         if feedback_weights is None:
-            w = [feedback_weight(rest[np.asarray(ch.hinges, dtype=int)], None, weight_margin)
+            w = [feedback_weight(rest[np.asarray(ch.hinges, dtype=int)], None, weight_margin,
+                                 margin_name="weight_margin")
                  for ch in self.channels]
         else:
             w = np.broadcast_to(np.asarray(feedback_weights, dtype=float),
@@ -202,6 +208,10 @@ class ReservoirRobot:
         if not np.isfinite(k) or k < 1 or abs(k - round(k)) > 1e-9:
             raise ValueError(f"sample_period={sample_period!r} is invalid: must be a whole "
                              f"multiple of the timestep {timestep:g} s")
+        if k > MAX_STEPS_PER_SAMPLE:
+            raise ValueError(f"timestep={timestep!r} with sample_period={sample_period!r} is "
+                             f"invalid: {k:.3g} steps per sample period, more than the "
+                             f"{MAX_STEPS_PER_SAMPLE:g} one may take")
         self.steps_per_sample = int(round(k))
         self.sample_period = self.steps_per_sample * float(timestep)
         self.built = build(self.pattern, scene)

@@ -131,7 +131,8 @@ class SheetRobot(ReservoirRobot):
         has = np.isfinite(d) & (np.abs(d) > 1e-12)
         D = float(np.max(np.abs(d[hinges][has[hinges]]), initial=0.0))
         if fold_weight is None:
-            fold_weight = feedback_weight(rest[hinges], None, weight_margin)
+            fold_weight = feedback_weight(rest[hinges], None, weight_margin,
+                                          margin_name="weight_margin")
         W = check_real("fold_weight", fold_weight, 0.0, math.pi, lo_open=True, hi_open=True,
                        unit="rad")
         #: D: the largest commanded fold of an actuated crease, rad
