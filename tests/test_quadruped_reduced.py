@@ -145,3 +145,14 @@ def test_it_travels_as_the_lattice_does(gait):
     out = gait_outcome(red.com, red.heading, r.sample_period)
     assert out["speed"] == pytest.approx(ref["speed"], rel=0.1)
     assert out["heading_change_deg"] == pytest.approx(ref["heading_change_deg"], abs=3.0)
+
+
+def test_the_reduced_model_has_no_native_vector_env_and_says_what_to_use():
+    with pytest.raises(ValueError, match="ReducedQuadrupedEnv.*sync"):
+        gym.make_vec("origami_mj/OrigamiQuadruped-v0", num_envs=2,
+                     vectorization_mode="vector_entry_point", model="reduced")
+    venv = gym.make_vec("origami_mj/OrigamiQuadruped-v0", num_envs=2,
+                        vectorization_mode="sync", model="reduced")
+    obs, _ = venv.reset(seed=0)
+    assert obs.shape == (2, 257)
+    venv.close()
