@@ -31,30 +31,39 @@ truncated by the env itself: ``gymnasium.make`` adds the registered ``TimeLimit`
 
 from __future__ import annotations
 
-import gymnasium as gym
 import mujoco
 import numpy as np
 from gymnasium import spaces
-from gymnasium.utils import EzPickle
 
-from origami_mj.envs._actuation import FoldRateLimit, check_action, gait_fold_rate
-from origami_mj.envs._base import MODEL_CAMERA, camera_config
+from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate
+from origami_mj.envs._base import MODEL_CAMERA, OrigamiEnv, camera_config
+from origami_mj.envs._info_columns import InfoColumns
+from origami_mj.envs._native import CTRL
+from origami_mj.envs._world_rows import WorldRow
 from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
 from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
-from origami_mj.simulation import numerical_warnings
-from origami_mj.validation import (MAX_FRAME, check_count, check_positive, check_real,
-                                   require)
+from origami_mj.validation import check_count, check_positive, check_real, require
 
 __all__ = ["ReducedQuadrupedEnv"]
+
+#: ``info["diverged"]`` of a world whose step blew up
+DIVERGED = ("MuJoCo numerical warning or a non-finite state (the state blew up); reduce the "
+            "timestep")
 
 #: the lattice robot's largest span (its width along y), m: the unphysical-speed flag's
 LATTICE_SPAN = 0.143
 
 
-class ReducedQuadrupedEnv(gym.Env, EzPickle):
+class ReducedQuadrupedEnv(OrigamiEnv):
     """Walk forward (+x) with the reduced quadruped (see the module docstring)."""
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
+    n_chunks = 1  # no anchors: the whole env step is one chunk of physics steps
+    control_spec = CTRL
+    # the rate limiter's tanh-space set-points and the episode's forward reward so far,
+    # per world (rows a vector env's worlds share, see envs/_world_rows.py)
+    _u = WorldRow()
+    _gained = WorldRow()
 
     def __init__(self, *, frame_skip: int = 5, action_limit: float = 2.0,
                  forward_reward_weight: float = 1000.0, ctrl_cost_weight: float = 0.01,
@@ -64,32 +73,19 @@ class ReducedQuadrupedEnv(gym.Env, EzPickle):
                  fall_tilt: float = 0.5, fall_forfeits_progress: bool = True,
                  observation: str = "creases", gait: str = "trot", friction: float = 0.4,
                  timestep: float = 2e-3, integrator: str = "implicitfast", params=None):
-        EzPickle.__init__(self, frame_skip=frame_skip, action_limit=action_limit,
-                          forward_reward_weight=forward_reward_weight,
-                          ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,
-                          render_mode=render_mode, width=width, height=height,
-                          default_camera_config=default_camera_config,
-                          max_fold_rate=max_fold_rate, phase_observation=phase_observation,
-                          fall_tilt=fall_tilt, fall_forfeits_progress=fall_forfeits_progress,
-                          observation=observation, gait=gait, friction=friction,
-                          timestep=timestep, integrator=integrator, params=params)
         self.robot = r = ReducedQuadruped(gait, params=params, friction=friction,
                                           timestep=timestep, integrator=integrator)
         self.model, self.data = r.model, r.data
+        self._init_common(render_mode=render_mode, width=width, height=height,
+                          camera_config=camera_config({"azimuth": 150.0, "elevation": -20.0,
+                                                       "distance": 0.3}, default_camera_config,
+                                                      MODEL_CAMERA),
+                          forward_reward_weight=forward_reward_weight,
+                          ctrl_cost_weight=ctrl_cost_weight)
         self.frame_skip = check_count("frame_skip", frame_skip, 1)
         check_real("action_limit", action_limit, 0.0, 100.0, lo_open=True)
-        self.forward_reward_weight = check_real("forward_reward_weight", forward_reward_weight)
-        self.ctrl_cost_weight = check_real("ctrl_cost_weight", ctrl_cost_weight)
         self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0, 1e-3,
                                             unit="m")
-        require(render_mode is None or render_mode in self.metadata["render_modes"],
-                "render_mode", render_mode, f"None or one of {self.metadata['render_modes']}")
-        self.render_mode = render_mode
-        self.width = check_count("width", width, 1, MAX_FRAME)
-        self.height = check_count("height", height, 1, MAX_FRAME)
-        self.camera_config = camera_config({"azimuth": 150.0, "elevation": -20.0,
-                                            "distance": 0.3}, default_camera_config,
-                                           MODEL_CAMERA)
         require(observation in ("creases", "state"), "observation", observation,
                 "'creases' (the lattice's crease angles, estimated) or 'state'")
         self.observation = observation
@@ -114,9 +110,8 @@ class ReducedQuadrupedEnv(gym.Env, EzPickle):
         self.obs_dim = n + (2 if self.phase_observation else 0)
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
         self._torso = r.model.body("torso").id
-        self._u = np.zeros(8)  # the rate limiter's state: tanh-space set-points
+        self._u = np.zeros(8)
         self._gained = 0.0
-        self._renderer = self._viewer = None
 
     # -- the state's readouts ----------------------------------------------------------
     def _com_velocity(self) -> np.ndarray:
@@ -156,59 +151,73 @@ class ReducedQuadrupedEnv(gym.Env, EzPickle):
         self._gained = 0.0
         return self._obs(), {"com": r.com().tolist()}
 
-    def step(self, action):
-        a = check_action(action, self.action_space)
-        r, m, d = self.robot, self.model, self.data
-        target = np.tanh(a)
-        c0 = r.com()
-        W = r.feedback_weights
-        for _ in range(self.frame_skip):
-            self._u = self._u + np.clip(target - self._u, -self._max_step, self._max_step)
-            d.ctrl[:] = r.setpoints @ (W * self._u)
-            mujoco.mj_step(m, d, nstep=r.steps_per_sample)
-        ctrl = -self.ctrl_cost_weight * float(a @ a)
-        info = {"reward_ctrl": ctrl}
-        if (not np.all(np.isfinite(d.qpos)) or not np.all(np.isfinite(d.qvel))
-                or numerical_warnings(d)):
-            info.update(terminated_by="diverged", diverged="MuJoCo numerical warning or a "
-                        "non-finite state (the state blew up); reduce the timestep",
-                        reward_forward=0.0, reward_fall=0.0)
-            return np.zeros(self.obs_dim), ctrl, True, False, info
-        c1 = r.com()
-        forward = self.forward_reward_weight * (c1[0] - c0[0]) / self.dt
-        speed = float(np.linalg.norm(c1 - c0) / self.dt)
-        self._gained += forward
-        up = r.upright()
-        ended = "flipped" if up < 0 else ("fell" if up < self._fall_cos else None)
-        fall = (-max(0.0, self._gained) if ended is not None and self.fall_forfeits_progress
-                else 0.0)
-        if ended is not None:
-            info["terminated_by"] = ended
-        info.update(com=c1.tolist(), com_speed=speed, unphysical_speed=speed > self.speed_flag,
-                    reward_forward=forward, reward_fall=fall, anchored=0)
-        return self._obs(), forward + ctrl + fall, ended is not None, False, info
+    # -- the step, batched over worlds (a single env is a batch of one) -----------------
+    def _world(self):
+        return self.model, self.data
 
-    # -- rendering -----------------------------------------------------------------------
-    def render(self):
-        if self.render_mode is None:
-            return None
-        if self.render_mode == "human":
-            from origami_mj.rendering.video import launch_viewer
+    def _frame_renderer(self):
+        from origami_mj.rendering.model_frames import ModelFrameRenderer
 
-            if self._viewer is None:
-                self._viewer = launch_viewer(self.model, self.data)
-            self._viewer.sync()
-            return None
-        if self._renderer is None:
-            from origami_mj.rendering.model_frames import ModelFrameRenderer
+        return ModelFrameRenderer(self.model, self.width, self.height, self.camera_config,
+                                  track_body="torso")
 
-            self._renderer = ModelFrameRenderer(self.model, self.width, self.height,
-                                                self.camera_config, track_body="torso")
-        return self._renderer.render_qpos(self.data.qpos)
+    @classmethod
+    def _prepare_batch(cls, envs, step) -> None:
+        step.c0 = np.array([e.robot.com() for e in envs])  # the step's starting centre of mass
 
-    def close(self):
-        for name in ("_renderer", "_viewer"):
-            thing = getattr(self, name, None)
-            if thing is not None:
-                thing.close()
-                setattr(self, name, None)
+    @classmethod
+    def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
+        e0 = envs[0]
+        r0 = e0.robot
+        sel = None if len(run) == len(envs) else run
+        rows = step.rows("_u")
+        u = rows.get(sel)
+        target = np.tanh(step.actions[run])
+        W = r0.feedback_weights
+        ctrl = np.empty((len(run), e0.frame_skip * r0.steps_per_sample, r0.model.nu))
+        for k in range(e0.frame_skip):  # the rate limit once per sample, held over it
+            u = u + np.clip(target - u, -e0._max_step, e0._max_step)
+            for i in range(len(run)):
+                ctrl[i, k * r0.steps_per_sample:(k + 1) * r0.steps_per_sample] = \
+                    r0.setpoints @ (W * u[i])
+        rows.set(u, sel)
+        return ctrl
+
+    @classmethod
+    def _finish_batch(cls, envs, step):
+        e0 = envs[0]
+        n = len(envs)
+        a = step.actions
+        ok = step.ok
+        ctrl = -e0.ctrl_cost_weight * np.einsum("ij,ij->i", a, a)
+        c1 = np.array([e.robot.com() for e in envs])
+        forward = np.where(ok, e0.forward_reward_weight * (c1[:, 0] - step.c0[:, 0]) / e0.dt,
+                           0.0)
+        speed = np.linalg.norm(c1 - step.c0, axis=1) / e0.dt
+        gained = step.rows("_gained")
+        g = gained.get() + forward
+        gained.set(g)
+        up = np.array([e.robot.upright() for e in envs])
+        ended = np.full(n, None, dtype=object)
+        ended[ok & (up < e0._fall_cos)] = "fell"
+        ended[ok & (up < 0)] = "flipped"
+        ended[~ok] = "diverged"
+        fell = ok & (ended != None)  # noqa: E711 (elementwise on the object array)
+        fall = np.where(fell & e0.fall_forfeits_progress, -np.maximum(0.0, g), 0.0)
+        info = InfoColumns(n)
+        info.add("reward_ctrl", ctrl)
+        terminated = ended != None  # noqa: E711
+        info.add("terminated_by", ended, mask=terminated)
+        why = np.full(n, None, dtype=object)
+        why[~ok] = DIVERGED
+        info.add("diverged", why, mask=~ok)
+        info.add("reward_forward", forward)
+        info.add("reward_fall", fall)
+        info.add("com", c1, mask=ok, as_list=True)
+        info.add("com_speed", speed, mask=ok)
+        info.add("unphysical_speed", speed > e0.speed_flag, mask=ok)
+        info.add("anchored", np.zeros(n, dtype=int), mask=ok)
+        obs = np.zeros((n, e0.obs_dim))
+        for i in np.flatnonzero(ok).tolist():
+            obs[i] = envs[i]._obs()
+        return obs, forward + ctrl + fall, terminated, info

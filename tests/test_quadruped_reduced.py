@@ -147,12 +147,29 @@ def test_it_travels_as_the_lattice_does(gait):
     assert out["heading_change_deg"] == pytest.approx(ref["heading_change_deg"], abs=3.0)
 
 
-def test_the_reduced_model_has_no_native_vector_env_and_says_what_to_use():
-    with pytest.raises(ValueError, match="ReducedQuadrupedEnv.*sync"):
-        gym.make_vec("origami_mj/OrigamiQuadruped-v0", num_envs=2,
-                     vectorization_mode="vector_entry_point", model="reduced")
-    venv = gym.make_vec("origami_mj/OrigamiQuadruped-v0", num_envs=2,
-                        vectorization_mode="sync", model="reduced")
-    obs, _ = venv.reset(seed=0)
-    assert obs.shape == (2, 257)
+def test_the_reduced_model_vector_env_equals_its_single_envs():
+    """The reduced env steps through the same native hooks as every env: N worlds on C
+    threads give each single env's numbers (under the TimeLimit gym.make adds)."""
+    n, steps = 2, 7
+    kw = dict(model="reduced", max_episode_steps=5)
+    venv = gym.make_vec("origami_mj/OrigamiQuadruped-v0", num_envs=n,
+                        vectorization_mode="vector_entry_point", **kw)
+    singles = [gym.make("origami_mj/OrigamiQuadruped-v0", **kw) for _ in range(n)]
+    acts = np.random.default_rng(0).uniform(-2, 2, (steps, n, 8))
+    ov, _ = venv.reset(seed=3)
+    os_ = np.array([e.reset(seed=3 + i)[0] for i, e in enumerate(singles)])
+    np.testing.assert_array_equal(ov, os_)
+    need, truncations = [False] * n, 0
+    for t in range(steps):
+        ov, rv, tv, trv, info = venv.step(acts[t])
+        truncations += int(trv.sum())
+        for i, e in enumerate(singles):
+            if need[i]:
+                o, r, te, tr = e.reset()[0], 0.0, False, False
+            else:
+                o, r, te, tr, _ = e.step(acts[t, i])
+            np.testing.assert_array_equal(ov[i], o)
+            assert rv[i] == r and tv[i] == te and trv[i] == tr
+            need[i] = te or tr
+    assert truncations == n  # every world crossed its truncation
     venv.close()
