@@ -195,6 +195,26 @@ def _catch(dt):
     return value
 
 
+def _reduced_env_steps(records):
+    d = records[-1]["variants"]
+    lat, red = d["lattice"], d["reduced"]
+    return (f"lattice {lat['median']:.1f}, reduced {red['median']:.0f} steps/s "
+            f"({red['median'] / lat['median']:.0f}x; ratios to the reference model "
+            f"{lat['ratio_to_reference']:.2e} and {red['ratio_to_reference']:.2e})")
+
+
+def _reduced_gaits(records):
+    r = [r for r in records if r["key"] == "calibrated"][-1]["gaits"]
+    return "; ".join(f"{g} {r[g]['speed_error']:+.1%}, {r[g]['heading_error_deg']:+.1f} deg"
+                     for g in ("trot", "walk", "bound"))
+
+
+def _reduced_closed_loop(records):
+    by = {r["gait"]: r for r in records}
+    return ", ".join(f"{g} {by[g]['speed_body_lengths_per_s']:.3f}"
+                     for g in ("trot", "walk", "bound")) + " body lengths/s"
+
+
 VECTOR_CMD = (f"{PY}vector_throughput.py --envs KreslingCrawler-v0 CompliantCrawler-v0 "
               "MiuraReservoir-v0 MiuraCrawler-v0 OrigamiManipulator-v0 --num-envs 64 --rounds 9 "
               "--steps 4 --json benchmarks/results/vector_step_end/five_n64_b.json")
@@ -261,6 +281,18 @@ TOPICS = [
                     "origami_mj/MiuraReservoir-v0", "origami_mj/MiuraCrawler-v0",
                     "origami_mj/OrigamiQuadruped-v0")
     ]),
+    Topic("Fast quadruped: the reduced model (OrigamiQuadruped-v0, model='reduced')",
+          "A reduced quadruped calibrated to the lattice (issue 31, the quadruped half, continued)", [
+              Row("env steps/s, one process, one core: lattice / reduced",
+                  "quadruped_reduced_env_steps.jsonl", _reduced_env_steps,
+                  f"{PY}quadruped_reduced_checks.py env_steps"),
+              Row("teacher-forced gaits, 20 s, friction 0.4: speed and heading against the "
+                  "lattice's", "quadruped_reduced_table.jsonl", _reduced_gaits,
+                  f"{PY}quadruped_reduced_checks.py table"),
+              Row("reservoir closed loop on the reduced model, 20 s",
+                  "quadruped_reduced_closed_loop.jsonl", _reduced_closed_loop,
+                  f"{PY}quadruped_reduced_checks.py closed_loop"),
+          ]),
     Topic("Native vector envs: thread speedup (shared machine, other tenants present)",
           "The other envs, N = 256, and the targets", [
               Row(env, "vector_step_end/five_n64_b.json", _vector(env), VECTOR_CMD)
