@@ -65,6 +65,7 @@ class CreaseMap:
 
     @classmethod
     def load(cls, path: str = CREASE_MAP_PATH) -> "CreaseMap":
+        """The fitted map saved at ``path`` (default: the one shipped with the package)."""
         if not os.path.exists(path):
             raise FileNotFoundError(f"no crease map at {path}: fit it with "
                                     "`benchmarks/quadruped_reduced.py creases`")
@@ -74,6 +75,7 @@ class CreaseMap:
 
     @property
     def n_creases(self) -> int:
+        """How many crease angles the map estimates (the lattice env's 253)."""
         return self.coef.shape[1]
 
     def predict(self, features) -> np.ndarray:

@@ -80,6 +80,8 @@ class ReducedParams:
         return replace(self, **simple, **{k: tuple(tuple(r) for r in v) for k, v in out.items()})
 
     def check(self) -> "ReducedParams":
+        """These parameters, each checked finite and > 0 (a ``ValueError`` names one that is
+        not)."""
         for name in ("hip_kp", "hip_kv", "knee_kp", "knee_kv", "body_mass", "leg_mass",
                      "foot_radius", "hip_force", "knee_force"):
             check_positive(name, getattr(self, name))
