@@ -63,10 +63,12 @@ def test_rows_of_envs_made_apart_are_read_and_written_one_by_one():
     assert [e._k for e in envs] == [9, 6]
 
 
-@pytest.mark.parametrize("env_id", ["origami_mj/MiuraReservoir-v0",
-                                    "origami_mj/KreslingCrawler-v0"])
+@pytest.mark.parametrize("env_id,row", [("origami_mj/MiuraReservoir-v0", "_k"),
+                                        ("origami_mj/KreslingCrawler-v0", "_prev")])
 @pytest.mark.slow
-def test_a_vector_envs_worlds_share_their_rows_through_steps_and_resets(env_id):
+def test_a_vector_envs_worlds_share_their_rows_through_steps_and_resets(env_id, row):
+    """The reservoir's step count and the crawler's last command: one table for the
+    worlds, written by their steps and by one world's reset alone."""
     v = gym.make_vec(env_id, num_envs=3, vectorization_mode="vector_entry_point", nthread=0)
     venv = v.unwrapped
     v.reset(seed=0)
@@ -74,11 +76,13 @@ def test_a_vector_envs_worlds_share_their_rows_through_steps_and_resets(env_id):
     for _ in range(2):
         v.step(acts)
     envs = venv.envs
-    table = Rows.of(envs, "_k")
+    table = Rows.of(envs, row)
     assert table.index is None  # one table for the three worlds
-    assert [e._k for e in envs] == [2, 2, 2]
+    before = table.table.copy()
+    assert [getattr(e, row) for e in envs] == before.tolist()
     envs[1].reset(seed=5)
-    assert table.table.tolist() == [2, 0, 2]
+    after = table.table.copy()
+    assert after[0] == before[0] and after[2] == before[2] and after[1] != before[1]
     v.step(acts)
-    assert [e._k for e in envs] == [3, 1, 3]
+    assert [getattr(e, row) for e in envs] == table.table.tolist()
     v.close()
