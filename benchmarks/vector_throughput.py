@@ -53,7 +53,7 @@ def _seconds_per_call(f, n):
 
 def record_step(venv, actions) -> list:
     """The chunks (models, initial states under mjSTATE_INTEGRATION, controls,
-    control_spec) of one vector step of ``venv`` under ``actions``."""
+    control_spec, switches) of one vector step of ``venv`` under ``actions``."""
     st = venv._stepper
     st.record = []
     venv.step(actions)
@@ -68,7 +68,8 @@ class RawReplay:
     from where the last one left them: the C stepping called back to back, as the env
     calls it (setting the states before every timed call would leave them in the cache
     and time a warmer stepping than any loop gets). The worlds' addresses are taken once,
-    so a call is the C stepping and nothing else."""
+    so a call is the C stepping and nothing else. (A robot's anchor rule writes the
+    recorded copies of the anchor memories and the models' ground sites: timing only.)"""
 
     def __init__(self, calls, nthread: int):
         self.calls = calls
@@ -80,13 +81,13 @@ class RawReplay:
         self.pool = self.stepper._pool_for(max(len(c[0]) for c in calls))
 
     def prepare(self):
-        for (models, init, _, _), datas in zip(self.calls, self.worlds):
+        for (models, init, _, _, _), datas in zip(self.calls, self.worlds):
             for m, d, x in zip(models, datas, init):
                 mujoco.mj_setState(m, d, x, INTEGRATION)
 
     def __call__(self):
-        for (_, _, ctrl, spec), (ma, da) in zip(self.calls, self.addr):
-            step_worlds(self.pool, ma, da, ctrl, spec)
+        for (_, _, ctrl, spec, switches), (ma, da) in zip(self.calls, self.addr):
+            step_worlds(self.pool, ma, da, ctrl, spec, switches=switches)
 
     def close(self):
         self.stepper.close()

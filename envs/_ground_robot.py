@@ -55,7 +55,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
         r = self.robot
         span = np.ptp(r.pattern.nodes, axis=0).max()
         self.speed_flag = float(self.fold_limit.max_rate * span)
-        self.obs_dim = len(r.sensors) + 3 + len(r._anchor_state) + 1
+        self.obs_dim = len(r.sensors) + 3 + len(r.anchor_state) + 1
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
         self._faces = r.pattern.faces
         self._up0 = np.sign(mean_normal_z(r.sim.node_positions(), self._faces)) or 1.0
@@ -83,7 +83,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
         x = node_positions_of(sims, datas) if x is None else x
         upright = e0._up0 * mean_normal_z(x, e0._faces)
         if anchored is None:
-            anchored = stack([e.robot._anchor_state for e in envs])
+            anchored = stack([e.robot.anchor_state for e in envs])
         parts = [phi - e0._rest, v, anchored.astype(float), upright[:, None]]
         extra = cls._extra_obs_batch(envs)
         if extra is not None:
@@ -101,7 +101,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
             r.data.qpos[zadr[zadr >= 0]] += max(0.0, lift)
         mujoco.mj_forward(r.model, r.data)
         self._gained = 0.0
-        r._update_anchors(r.data.sensordata[:len(r.sensors)].copy())
+        r._update_anchors()
         return self._obs(), {"com": r.com().tolist()}
 
     @classmethod
@@ -117,7 +117,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
         return None
 
     def step_fields(self) -> tuple:
-        return self._health_fields() + (("qpos", 0, None), ("qvel", 0, None))
+        return super().step_fields() + (("qpos", 0, None), ("qvel", 0, None))
 
     @classmethod
     def _prepare_batch(cls, envs, step) -> None:
@@ -144,7 +144,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
         com = np.zeros((n, 3))
         anchored = getattr(step, "anchored", None)
         if anchored is None:
-            anchored = stack([e.robot._anchor_state for e in envs])
+            anchored = stack([e.robot.anchor_state for e in envs])
         if alive.size:
             every = alive.size == n
             sel = None if every else alive

@@ -3,9 +3,10 @@
 An env step is a few *chunks*; each chunk is a fixed number of physics steps under a
 control sequence the env computes beforehand (its actuator filter is a deterministic
 function of the command, see :mod:`origami_mj.envs._actuation`). Between chunks the env
-may do bookkeeping in Python (the ground robots switch their anchors every sample
-period). A single env steps its one world through :class:`WorldStepper` exactly as the
-vector env steps N worlds, so the two agree bit for bit: each world's own ``MjData``
+may do bookkeeping in Python; what must happen between the sample periods inside a
+chunk (the ground robots' anchor switching) the C stepping does itself
+(:meth:`NativeStepping._sample_switches_batch`). A single env steps its one world
+through :class:`WorldStepper` exactly as the vector env steps N worlds, so the two agree bit for bit: each world's own ``MjData``
 (its state, the lattice plugin's per-``MjData`` state and scratch) is stepped in place by
 one C call for all worlds of a chunk (:func:`origami_mj.simulation.world_states.step_worlds`,
 on MuJoCo's batch thread pool), with the controls written before every step as
@@ -34,7 +35,6 @@ from origami_mj.simulation.world_states import (WorldPool, addresses, gather, ge
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
-CTRL_EQ = CTRL | int(mujoco.mjtState.mjSTATE_EQ_ACTIVE)
 INTEGRATION = int(mujoco.mjtState.mjSTATE_INTEGRATION)
 
 #: ``info["diverged"]`` of a world whose chunk the C stepping found unhealthy
@@ -54,29 +54,32 @@ class WorldStepper:
         #: wall seconds spent stepping in C (the raw physics), for benchmarks
         self.physics_seconds = 0.0
         #: a list to which each chunk's (models, initial states under mjSTATE_INTEGRATION,
-        #: controls, control_spec) is appended (None: not recorded), for benchmarks to
-        #: replay
+        #: controls, control_spec, switches) is appended (None: not recorded), for
+        #: benchmarks to replay; the switches (None: none) carry copies of the worlds'
+        #: anchor memories, so that a replay leaves the env's own as they are
         self.record = None
 
     def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL,
-             fields: tuple = ()):
+             fields: tuple = (), switches=None):
         """Advance each (model, data) pair in place by ``controls[i]`` (nstep, ncontrol):
         ``datas[i]`` holds the final state, the last step's sensor readings and the last
         controls. Returns a bool array: True where the world stayed finite and its clock
         advanced (the others stopped where that failed); with ``fields`` ((name, start,
         stop) each, as :func:`~origami_mj.simulation.world_states.gather` takes them), also
         {field: (N, ...) array} of them as each world's chunk left them, copied in C by
-        the thread that stepped it."""
+        the thread that stepped it. ``switches``: the worlds' anchor switching between
+        sample periods (:class:`~origami_mj.simulation.world_states.SampleSwitches`)."""
         n = len(datas)
         maddr, daddr = addresses(models), addresses(datas)  # kept per list of worlds
         if self.record is not None:
             init = np.empty((n, mujoco.mj_stateSize(models[0], INTEGRATION)))
             get_states(maddr, daddr, init, INTEGRATION)
             self.record.append((list(models), init, np.ascontiguousarray(controls, np.float64),
-                                control_spec))
+                                control_spec, switches and switches.copy()))
         table = output_table(datas, fields) if fields else None
         tic = time.perf_counter()
-        out = step_worlds(self._pool_for(n), maddr, daddr, controls, control_spec, table)
+        out = step_worlds(self._pool_for(n), maddr, daddr, controls, control_spec, table,
+                          switches)
         self.physics_seconds += time.perf_counter() - tic
         return out
 
@@ -165,7 +168,7 @@ class NativeStepping:
     def step_fields(self) -> tuple:
         """The (name, start, stop) fields the hooks read after a chunk (through
         :meth:`StepBatch.field`), copied out by the C stepping; none by default. Only
-        fields that no hook writes between chunks (not ``ctrl`` or ``eq_active``)."""
+        fields that no hook writes between chunks (not ``ctrl``)."""
         return ()
 
     def _stepper(self) -> WorldStepper:
@@ -210,7 +213,8 @@ class NativeStepping:
                     ms, ds = models, datas
                 else:
                     ms, ds = [models[i] for i in run], [datas[i] for i in run]
-                res = stepper.step(ms, ds, ctrl, e0.control_spec, fields)
+                res = stepper.step(ms, ds, ctrl, e0.control_spec, fields,
+                                   cls._sample_switches_batch(envs, run, step))
                 if fields:
                     res, out = res
                     if run.size == len(envs):  # chunk 0 always, and later ones mostly
@@ -235,6 +239,13 @@ class NativeStepping:
                              step: StepBatch) -> np.ndarray:
         """(len(run), nstep, ncontrol): chunk j's controls of the worlds ``envs[run]``."""
         raise NotImplementedError
+
+    @classmethod
+    def _sample_switches_batch(cls, envs, run: np.ndarray, step: StepBatch):
+        """What the C stepping does between the sample periods of a chunk of the worlds
+        ``envs[run]`` (:class:`~origami_mj.simulation.world_states.SampleSwitches`, their
+        anchors); default None: nothing."""
+        return None
 
     @classmethod
     def _after_chunk_batch(cls, envs, j: int, step: StepBatch) -> None:

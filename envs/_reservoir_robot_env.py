@@ -12,10 +12,11 @@ controller's update rate), and the crease moment is bounded because |W tanh(z)| 
 The text has no prototype of these robots; the default rate is twice the peak rest-angle
 rate of the robot's own teacher gait (``gait_fold_rate``), an actuator sized for the gait
 with a 2x margin. The physics is stepped in C (:mod:`origami_mj.envs._native`), one
-chunk per sample period with the anchors' ``eq_active`` in the control vector (one chunk
-per env step for a robot without anchors); the anchors and the observation read the
-crease sensors of the period's last physics step (one timestep of sensor latency), so
-the single env and the vector env run the same code.
+chunk per env step; the anchors switch in C between its sample periods (the robots'
+anchor rule, :mod:`origami_mj.robots.anchors`, with the solver's warm start zeroed at
+each period's start). The anchors and the observation read the crease sensors of the
+period's last physics step (one timestep of sensor latency), so the single env and the
+vector env run the same code.
 
 The step's end (:meth:`ReservoirRobotEnv._finish_batch`) finds the worlds that diverged
 (a MuJoCo numerical warning, a non-finite state, or the plugin's per-step watch: a bar
@@ -34,12 +35,10 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
 from origami_mj.envs._base import OrigamiEnv, check_max_strain, check_reset_noise
-from origami_mj.envs._info_columns import InfoColumns, hold_rows
-from origami_mj.envs._native import CTRL_EQ, UNHEALTHY
+from origami_mj.envs._info_columns import InfoColumns
+from origami_mj.envs._native import CTRL, UNHEALTHY
 from origami_mj.envs._world_rows import WorldRow
-from origami_mj.simulation.simulator import node_positions_of
-from origami_mj.simulation.world_states import gather
-from origami_mj.robots.reservoir_robot import update_anchors
+from origami_mj.simulation.world_states import SampleSwitches, gather
 from origami_mj.simulation import divergence, numerical_warnings
 from origami_mj.validation import check_count, check_positive, check_real
 
@@ -56,6 +55,9 @@ class ReservoirRobotEnv(OrigamiEnv):
     # vector env's worlds share, see envs/_world_rows.py)
     _u = WorldRow()
     _k = WorldRow(np.int64)
+    #: the solver's warm start zeroed at every sample period's start (True), or only at
+    #: the env step's (False)
+    zero_warm_each_sample = True
 
     def _setup(self, *, frame_skip, episode_seconds, action_limit, ctrl_cost_weight,
                reset_noise_scale, max_strain, render_mode, width, height, camera_config,
@@ -82,13 +84,11 @@ class ReservoirRobotEnv(OrigamiEnv):
             max_fold_rate = 2.0 * self.gait_fold_rate
         self.fold_limit = FoldRateLimit(check_positive("max_fold_rate", max_fold_rate,
                                                        unit="rad/s"))
-        # one chunk per sample period where the anchors switch between periods; a robot
-        # without anchors has nothing to do between them: one chunk holds the whole step,
-        # one state round trip per world instead of frame_skip (the solver's warm start
-        # then carries over between periods instead of starting at zero: no difference
-        # without constraints, as in the manipulator)
-        self.n_chunks = self.frame_skip if r.anchors is not None else 1
-        self.control_spec = CTRL_EQ
+        # one chunk holds the whole step: the anchors switch in C between its sample
+        # periods (a robot without anchors carries the warm start over between them: no
+        # difference without constraints, as in the manipulator)
+        self.n_chunks = 1
+        self.control_spec = CTRL
         self.dt = self.frame_skip * r.sample_period
         self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
         self.n_steps = self._episode_steps(episode_seconds, self.dt)
@@ -145,7 +145,8 @@ class ReservoirRobotEnv(OrigamiEnv):
                 ("sensordata", 0, len(self.robot.sensors)))
 
     def step_fields(self) -> tuple:
-        return self._health_fields()
+        anchors = (("eq_active", 0, None),) if self.robot.anchors is not None else ()
+        return self._health_fields() + anchors
 
     @classmethod
     def _prepare_batch(cls, envs, step) -> None:
@@ -169,33 +170,38 @@ class ReservoirRobotEnv(OrigamiEnv):
         e0 = envs[0]
         every = len(run) == len(envs)
         datas = step.datas if every else [step.datas[i] for i in run]
-        rows = np.concatenate([gather(datas, "ctrl"), gather(datas, "eq_active")], axis=1)
+        rows = gather(datas, "ctrl")
         sps, na = e0.robot.steps_per_sample, e0.n_actuators
         z = step.z if every else step.z[:, run]  # (frame_skip, len(run), k)
-        if e0.n_chunks == e0.frame_skip:  # chunk j is sample period j
-            rows[:, :na] = z[j]
-            return hold_rows(rows, sps)
         # the whole step: each period's controls held for its physics steps
         out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
         out[:, :, :na] = np.repeat(z.transpose(1, 0, 2), sps, axis=1)
         return out
 
     @classmethod
+    def _sample_switches_batch(cls, envs, run, step):
+        r0 = envs[0].robot
+        if r0.anchors is None:
+            return None
+
+        def tables():
+            robots = step.memo("robots", lambda: [e.robot for e in envs])
+            return (np.array([r.anchor_rule.address for r in robots], dtype=np.uintp),
+                    np.array([r.anchor_memory.address for r in robots], dtype=np.uintp))
+
+        rules, mems = step.memo("anchor_tables", tables)
+        if len(run) != len(envs):
+            rules, mems = rules[run], mems[run]
+        return SampleSwitches(rules, mems, len(r0.anchor_memory.block), r0.steps_per_sample,
+                              zero_warm_each_sample=envs[0].zero_warm_each_sample)
+
+    @classmethod
     def _after_chunk_batch(cls, envs, j: int, step) -> None:
-        if envs[0].robot.anchors is not None:
-            ok = step.ok
-            step.anchored = None  # the worlds' anchor states, where all were switched
-            if ok.all():
-                robots = step.memo("robots", lambda: [e.robot for e in envs])
-                sims = step.memo("sims", lambda: [r.sim for r in robots])
-                ns = len(robots[0].sensors)
-                x = node_positions_of(sims, step.datas, qpos=step.field("qpos"))
-                step.anchored = update_anchors(robots, step.field("sensordata", 0, ns), x)
-                return
-            robots = [e.robot for e, o in zip(envs, ok.tolist()) if o]
-            if robots:
-                ns = len(robots[0].sensors)
-                update_anchors(robots, gather([r.data for r in robots], "sensordata", 0, ns))
+        r0 = envs[0].robot
+        if r0.anchors is not None:
+            # the worlds' anchor states as the C rule left them (a diverged world's as its
+            # last healthy sample period left them)
+            step.anchored = step.field("eq_active")[:, r0._eq] != 0
 
     @classmethod
     def _diverged_batch(cls, envs, step) -> np.ndarray:

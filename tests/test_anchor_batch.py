@@ -1,5 +1,5 @@
 """The ground robots' anchors and actuator controls over a batch of robots (a vector env's
-worlds) in one numpy call per quantity: each robot of the batch gets exactly what it gets
+worlds) in one call (C for the anchors, numpy for the controls): each robot of the batch gets exactly what it gets
 alone (the single env is the batch of one), and the batched excess fold is Section 5.6's
 mean excess fold of each anchor's creases."""
 
@@ -24,8 +24,19 @@ def _driven(robots, seed):
 
 
 def _anchor_snapshot(r):
-    return (r._anchor_state.copy(), r.data.eq_active.copy(),
-            r.model.site_pos[r._gsite].copy())
+    return (r.anchor_state, r.data.eq_active.copy(), r.model.site_pos[r._gsite].copy(),
+            r.anchor_memory.block.copy())
+
+
+def _save(r):
+    return r.data.eq_active.copy(), r.model.site_pos.copy(), r.anchor_memory.block.copy()
+
+
+def _restore(r, saved):
+    eq, sp, mem = saved
+    r.data.eq_active[:] = eq
+    r.model.site_pos[:] = sp
+    r.anchor_memory.block[:] = mem
 
 
 @pytest.fixture(scope="module")
@@ -56,23 +67,19 @@ def test_update_anchors_of_a_batch_equals_each_robot_alone(crawlers):
         for r in robots:
             mujoco.mj_step(r.model, r.data, r.steps_per_sample)
         phi = np.stack([r.data.sensordata[:ns].copy() for r in robots])
-        before = [(r._anchor_state.copy(), r.data.eq_active.copy(), r.model.site_pos.copy(),
-                   r._prev_anchor_excess) for r in robots]
+        before = [_save(r) for r in robots]
         now = update_anchors(robots, phi)
         batch = [_anchor_snapshot(r) for r in robots]
-        prev_batch = [np.array(r._prev_anchor_excess) for r in robots]
-        for r, (st, eq, sp, prev) in zip(robots, before):  # undo, then one at a time
-            r._anchor_state, r._prev_anchor_excess = st, prev
-            r.data.eq_active[:] = eq
-            r.model.site_pos[:] = sp
+        for r, saved in zip(robots, before):  # undo, then one at a time
+            _restore(r, saved)
         for i, r in enumerate(robots):
             alone = update_anchors([r], phi[i:i + 1])
             assert np.array_equal(alone[0], now[i])
             for got, want in zip(_anchor_snapshot(r), batch[i]):
                 assert np.array_equal(got, want)
-            assert np.array_equal(r._prev_anchor_excess, prev_batch[i])
-    switched = np.array([r._anchor_state for r in robots])
+    switched = np.array([r.anchor_state for r in robots])
     assert switched.any() and not switched.all()
+    robots[1].turn = 0.0
 
 
 def test_crawler_controls_of_a_batch_equal_each_robot_alone(crawlers):
@@ -99,20 +106,18 @@ def test_rate_anchors_of_a_batch_equal_each_robot_alone():
     gripped = False
     for k in range(12):
         if k == 5:
-            robots[2].reset()  # its _prev_excess is gone
+            robots[2].reset()  # its previous sample is gone
         for r in robots:
             mujoco.mj_step(r.model, r.data, r.steps_per_sample)
         phi = np.stack([r.data.sensordata[:ns].copy() for r in robots])
-        saved = [(r._anchor_state.copy(), r.data.eq_active.copy(), r.model.site_pos.copy(),
-                  getattr(r, "_prev_excess", None)) for r in robots]
+        saved = [_save(r) for r in robots]
         now = update_anchors(robots, phi)
-        prev_batch = [getattr(r, "_prev_excess", None) for r in robots]
-        for r, (st, eq, sp, prev) in zip(robots, saved):
-            r._anchor_state, r._prev_excess = st, prev
-            r.data.eq_active[:] = eq
-            r.model.site_pos[:] = sp
+        batch = [_anchor_snapshot(r) for r in robots]
+        for r, sv in zip(robots, saved):
+            _restore(r, sv)
         for i, r in enumerate(robots):
             assert np.array_equal(update_anchors([r], phi[i:i + 1])[0], now[i])
-            assert np.array_equal(r._prev_excess, prev_batch[i])
+            for got, want in zip(_anchor_snapshot(r), batch[i]):
+                assert np.array_equal(got, want)
         gripped |= bool(now.any())
     assert gripped  # the feet switch on the way

@@ -45,7 +45,7 @@ from origami_mj.reservoir.feedback import feedback_weight
 from origami_mj.simulation.closed_loop import SampleLoop
 from origami_mj.simulation.simulator import DivergenceError, LatticeSimulation
 
-from .anchors import AnchorSet, update_anchors
+from .anchors import AnchorMemory, AnchorRule, AnchorSet, switch_signals, update_anchors
 from .material import robot_material_kwargs
 from .gait_phase import phase_aligned_mse, phase_lags
 from origami_mj.validation import (check_count, check_finite_array, check_indices, check_memory,
@@ -209,10 +209,11 @@ class ReservoirRobot:
         self.model, self.data = self.sim.model, self.sim.data
         self.readout: LinearReadout | None = None
         self._masses = self.built.params.masses
+        self.anchor_rule: AnchorRule | None = None
+        self.anchor_memory: AnchorMemory | None = None
+        self._eq = np.zeros(0, dtype=int)
         if self.anchors is not None:
             self._set_up_anchors(rest)
-        self._anchor_state = np.zeros(0 if self.anchors is None else len(self.anchors.nodes),
-                                      dtype=bool)
 
     def _set_up_anchors(self, rest: np.ndarray) -> None:
         """Each anchor's switching signal: the (signed) mean excess fold of its creases
@@ -245,6 +246,14 @@ class ReservoirRobot:
         m = self.model
         self._eq = np.array([m.equality(f"anchor{a}").id for a in self.anchors.nodes])
         self._gsite = np.array([m.site(f"ground{a}").id for a in self.anchors.nodes])
+        nodes = self.anchors.nodes
+        self.anchor_rule = AnchorRule(
+            self.anchors, len(self.sensors), self._anchor_cols, self._anchor_w,
+            self._anchor_first, self._anchor_rest, signed, self._eq, self._gsite,
+            self.built.node_qpos_address()[nodes], self.sim.pattern.nodes[nodes],
+            self.scene.ground_height, self.scene.node_radius, self.sample_period)
+        self.anchor_memory = AnchorMemory(na)
+        self.anchor_memory.set_lead(self.anchor_lead())
 
     # -- accessors ------------------------------------------------------------------------
     @property
@@ -264,38 +273,45 @@ class ReservoirRobot:
 
     def anchor_excess_folds(self, phi: np.ndarray) -> np.ndarray:
         """(n, anchors) :meth:`anchor_excess_fold` of n rows of sensor angles (n robots of
-        this design), in one numpy call per quantity."""
-        val = phi[:, self._anchor_cols]
-        if not self._anchor_signed:
-            val = np.abs(val - math.pi)
-        return np.add.reduceat(val * self._anchor_w, self._anchor_first, axis=1) - self._anchor_rest
+        this design): the anchor rule's own sum (C)."""
+        return self.anchor_rule.excess_folds(phi)
+
+    @property
+    def anchor_state(self) -> np.ndarray:
+        """(anchors,) bool: which anchors grip (their equality constraints are active)."""
+        return self.data.eq_active[self._eq] != 0
+
+    def anchor_lead(self):
+        """The anchor rule's lead filter: None (the anchors switch on their excess fold
+        e), or (mask, a, omega): the anchors in the bool mask switch on
+        cos(a) e + sin(a) (de/dt) / omega (a rad, omega rad/s; de/dt by the difference
+        over one sample period), e advanced by a for a harmonic fold of angular frequency
+        omega. None here; a robot whose switching changes with an input (the crawler's
+        turn) overrides it and calls :meth:`_set_anchor_lead` when the input changes."""
+        return None
+
+    def _set_anchor_lead(self) -> None:
+        if getattr(self, "anchor_memory", None) is not None:
+            self.anchor_memory.set_lead(self.anchor_lead())
 
     def anchor_switch_signal(self, excess: np.ndarray) -> np.ndarray:
-        """The per-anchor signal (rad) compared with ``grip_at`` / ``release_at``, from
-        the excess folds of one sample; the identity here (a subclass may filter it, e.g.
-        the crawler's turning anchors). Called once per sample period."""
-        return excess
-
-    @classmethod
-    def anchor_switch_signals(cls, robots, excess: np.ndarray) -> np.ndarray:
-        """(n, anchors) each robot's :meth:`anchor_switch_signal` of its row of ``excess``
-        (robots of this class); the identity at no cost where the class keeps it."""
-        if cls.anchor_switch_signal is ReservoirRobot.anchor_switch_signal:
-            return excess
-        return np.stack([r.anchor_switch_signal(e) for r, e in zip(robots, excess)])
+        """The per-anchor signal (rad, or rad/s for anchors that switch on the rate)
+        compared with ``grip_at`` / ``release_at``, from the excess folds of one sample:
+        the anchor rule's (C), which remembers this sample as a switch would."""
+        return switch_signals([self], np.asarray(excess, dtype=float)[None])[0]
 
     def reset(self) -> None:
         """Back to the initial state with every anchor released."""
         self.sim.reset()
         if self.anchors is not None:
             self.data.eq_active[self._eq] = 0
-        self._anchor_state[:] = False
-        self._prev_excess = None
+            self.anchor_memory.forget()
 
     # -- the loop -------------------------------------------------------------------------
-    def _update_anchors(self, phi, x=None) -> None:
+    def _update_anchors(self, phi=None, x=None) -> None:
         if self.anchors is not None:
-            update_anchors([self], np.asarray(phi)[None], None if x is None else np.asarray(x)[None])
+            update_anchors([self], None if phi is None else np.asarray(phi)[None],
+                           None if x is None else np.asarray(x)[None])
 
     def run(self, n: int, targets=None, closed_loop: bool = False, record_every: int = 0,
             force=None, switch=None, check_every: int = 100, max_output: float = 1e3) -> RobotRun:
@@ -318,7 +334,7 @@ class ReservoirRobot:
         check_every = check_count("check_every", check_every, minimum=1)
         check_positive("max_output", max_output)
         check_memory(f"a robot run of {n} samples",
-                     8.0 * n * (3 * nch + len(self.sensors) + 4 + 4 * len(self._anchor_state)))
+                     8.0 * n * (3 * nch + len(self.sensors) + 4 + 4 * len(self._eq)))
         if not closed_loop:
             targets = check_finite_array("targets", targets)
             if targets.ndim == 1:
@@ -334,7 +350,7 @@ class ReservoirRobot:
         shadow = np.full((n, nch), np.nan)
         states = np.empty((n, ns))
         com = np.empty((n, 3))
-        na = len(self._anchor_state)
+        na = len(self._eq)
         anchored = np.zeros((n, na), dtype=bool)
         anchor_pos = np.zeros((n, na, 3))
         min_height = np.empty(n)
@@ -365,7 +381,7 @@ class ReservoirRobot:
                 qpos.append(d.qpos.copy())
                 qtime.append(times[j])
             self._set_sample_controls(z, phi, x)
-            anchored[j] = self._anchor_state
+            anchored[j] = self.anchor_state
         return RobotRun(time=times, outputs=outputs, readout=shadow,
                         targets=None if closed_loop else targets, states=states, com=com,
                         anchored=anchored, anchor_pos=anchor_pos, min_height=min_height,

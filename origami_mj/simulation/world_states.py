@@ -48,7 +48,7 @@ def _library():
         lib.origami_pool_delete.argtypes = [_P]
         lib.origami_pool_delete.restype = None
         lib.origami_step_worlds.argtypes = [_P, _I, _P, _P, _P, _L, _L, _I, _I, _I, _P, _I,
-                                            _P, _P, _P]
+                                            _P, _P, _P, _P, _P, _I, _I]
         lib.origami_step_worlds.restype = _I
         _lib = lib
     return _lib
@@ -231,8 +231,43 @@ class WorldPool:
         self._pool = None
 
 
+class SampleSwitches:
+    """What :func:`step_worlds` does between the sample periods of a chunk: it switches
+    each world's anchors (the C rule of :mod:`origami_mj.robots.anchors`) every
+    ``sample_steps`` physics steps. ``rules`` and ``memories``: per world the addresses of
+    its ``AnchorRule`` and of its anchor memory, ``memory_size`` float64 each (uintp
+    arrays; the caller keeps what they point to alive); ``zero_warm_each_sample``: zero
+    the solver's warm start at every period's start (as a chunk per period did), not only
+    at the chunk's."""
+
+    def __init__(self, rules: np.ndarray, memories: np.ndarray, memory_size: int,
+                 sample_steps: int, zero_warm_each_sample: bool = False):
+        self.rules = np.ascontiguousarray(rules, dtype=np.uintp)
+        self.memories = np.ascontiguousarray(memories, dtype=np.uintp)
+        if self.rules.shape != self.memories.shape or int(sample_steps) < 1:
+            raise ValueError(f"SampleSwitches: {self.rules.shape} rules, "
+                             f"{self.memories.shape} memories and sample_steps="
+                             f"{sample_steps!r} (>= 1) must agree")
+        self.memory_size = int(memory_size)
+        self.sample_steps = int(sample_steps)
+        self.zero_warm_each_sample = bool(zero_warm_each_sample)
+        self._held = None
+
+    def copy(self) -> "SampleSwitches":
+        """The same rules with copies of the memories as they are now (held by the copy),
+        e.g. for a benchmark that replays a chunk: a replay then writes those."""
+        buf = ctypes.c_double * self.memory_size
+        held = [np.array(np.ctypeslib.as_array(buf.from_address(int(a))))
+                for a in self.memories]
+        c = SampleSwitches(self.rules, [h.ctypes.data for h in held], self.memory_size,
+                           self.sample_steps, self.zero_warm_each_sample)
+        c._held = held
+        return c
+
+
 def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
-                controls: np.ndarray, spec: int, outputs: OutputTable | None = None):
+                controls: np.ndarray, spec: int, outputs: OutputTable | None = None,
+                switches: SampleSwitches | None = None):
     """Step world w (``models[w]``/``datas[w]`` from :func:`addresses`) in place by
     ``controls[w]`` ((nstep, ncontrol) rows written under ``spec`` before each step, from
     a zero warm start; float64 with contiguous rows are read in place, broadcast views
@@ -242,7 +277,9 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
     its clock advanced by the chunk (where MuJoCo's auto-reset is on it sends the world
     back to 0; that world stops stepping there). With ``outputs`` (an
     :func:`output_table` of these worlds): (ok, {field: (N, ...) array}), the fields as
-    each world's chunk left them."""
+    each world's chunk left them. With ``switches`` (:class:`SampleSwitches` of these
+    worlds) each world's anchors switch after every sample period of the chunk, and its
+    health is checked there too (a diverged world stops stepping at that period)."""
     n = len(models)
     if len(datas) != n or controls.ndim != 3 or controls.shape[0] != n:
         raise ValueError(f"step_worlds: {n} models, {len(datas)} datas and controls "
@@ -259,13 +296,21 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
             raise ValueError(f"step_worlds: outputs are for {outputs.n} worlds, not {n}")
         arrays, dst = outputs.new()
         nout, src, nbytes = len(outputs.fields), outputs.src, outputs.nbytes
+    rules = mems = None
+    if switches is not None:
+        if len(switches.rules) != n:
+            raise ValueError(f"step_worlds: switches are for {len(switches.rules)} worlds, "
+                             f"not {n}")
+        rules, mems = switches.rules, switches.memories
     if n == 0:
         return ok.view(bool) if outputs is None else (ok.view(bool), arrays)
     rc = _library().origami_step_worlds(
         pool._pool if pool is not None else None, n, _ptr(models), _ptr(datas),
         _ptr(controls), controls.strides[0] // 8, controls.strides[1] // 8,
         controls.shape[2], controls.shape[1], int(spec), _ptr(ok), nout, _ptr(src),
-        _ptr(nbytes), _ptr(dst))
+        _ptr(nbytes), _ptr(dst), _ptr(rules), _ptr(mems),
+        0 if switches is None else switches.sample_steps,
+        int(switches is not None and switches.zero_warm_each_sample))
     if rc < -n:
         raise RuntimeError(f"MuJoCo raised an error in {-1 - n - rc} of {n} worlds' chunk")
     if rc < 0:

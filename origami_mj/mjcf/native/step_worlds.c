@@ -8,6 +8,15 @@
 // threads: mjb_apply runs step_one for world w on one of its threads; step_one ignores
 // the batch's own mjData and steps the caller's world w. Built into the lattice plugin's
 // shared library (setup.py), called through ctypes (origami_mj/mjcf/world_states.py).
+//
+// A world with anchors (anchor_rule.h) switches them after every sample period of
+// ``sample_steps`` physics steps, here between the steps, so that a whole env step of
+// several sample periods is one chunk: its health is checked after each period (the rule
+// never acts on a diverged state, and a diverged world stops stepping there), and the
+// solver's warm start is zeroed at the chunk's start, and at each period's start too with
+// ``zero_warm_each_sample``.
+
+#include "anchor_rule.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -33,6 +42,10 @@ typedef struct {
   const int64_t* out_bytes;  // field f has out_bytes[f] bytes
   const uintptr_t* out_dst;  // and goes to out_dst[f] + w * out_bytes[f]
   int nworld;
+  const uintptr_t* rules;  // NULL, or world w's AnchorRule* (NULL: no anchors) and
+  const uintptr_t* mems;   // its anchor memory, switched every sample_steps steps
+  int sample_steps;
+  int zero_warm_each_sample;  // 1: the warm start is zeroed at every period's start too
 } Chunk;
 
 // 0 when x[0 .. n) are all finite (x - x is NaN for NaN and inf, 0 otherwise)
@@ -53,25 +66,39 @@ static int bad_numbers(const mjData* d) {
 // clock advanced by nstep timesteps (to within 1e-6 relative: where the auto-reset is on,
 // it sends the world back to t = 0, and stepping stops there). The control's size is
 // checked by the caller.
+static mjtNum bad_state(const mjModel* m, const mjData* d) {
+  return bad_sum(&d->time, 1) + bad_sum(d->qpos, m->nq) + bad_sum(d->qvel, m->nv) +
+         bad_sum(d->act, m->na) + bad_sum(d->plugin_state, m->npluginstate) +
+         bad_sum(d->sensordata, m->nsensordata);
+}
+
 static void step_one(const Chunk* c, int w) {
-  const mjModel* m = (const mjModel*)c->models[w];
+  mjModel* m = (mjModel*)c->models[w];  // the anchors move its ground sites
   mjData* d = (mjData*)c->datas[w];
   const mjtNum* u = c->control + w * c->world_stride;
+  const AnchorRule* rule = c->rules ? (const AnchorRule*)c->rules[w] : NULL;
+  // steps between anchor switches
+  int k = rule && c->sample_steps > 0 ? c->sample_steps : c->nstep;
   mjtNum t0 = d->time;
   int warned0 = bad_numbers(d);
-  int reset = 0;
+  int stop = 0;
   mju_zero(d->qacc_warmstart, m->nv);
-  for (int s = 0; s < c->nstep && !reset; s++) {
+  for (int s = 0; s < c->nstep && !stop; s++) {
+    if (rule && s > 0 && s % k == 0 && c->zero_warm_each_sample) {
+      mju_zero(d->qacc_warmstart, m->nv);
+    }
     mj_setState(m, d, u + s * c->step_stride, (unsigned int)c->spec);
     mjtNum before = d->time;
     mj_step(m, d);
-    reset = !(d->time > before);  // auto-reset (or a clock that stopped)
+    stop = !(d->time > before);  // auto-reset (or a clock that stopped)
+    if (rule && !stop && (s + 1) % k == 0) {
+      stop = bad_state(m, d) != 0 || bad_numbers(d) != warned0;
+      if (!stop) origami_anchor_switch(rule, m, d, (double*)c->mems[w], NULL, NULL, NULL);
+    }
   }
-  mjtNum bad = bad_sum(&d->time, 1) + bad_sum(d->qpos, m->nq) + bad_sum(d->qvel, m->nv) +
-               bad_sum(d->act, m->na) + bad_sum(d->plugin_state, m->npluginstate) +
-               bad_sum(d->sensordata, m->nsensordata);
+  mjtNum bad = bad_state(m, d);
   mjtNum t1 = t0 + c->nstep * m->opt.timestep;
-  c->ok[w] = !reset && bad == 0 && bad_numbers(d) == warned0 &&
+  c->ok[w] = !stop && bad == 0 && bad_numbers(d) == warned0 &&
              fabs(d->time - t1) < 1e-6 * mju_max(1, t1);
   // the fields the env reads next, copied while this thread has them in its cache
   for (int f = 0; f < c->nout; f++) {
@@ -98,7 +125,9 @@ ORIGAMI_EXPORT mjBatch* origami_pool_make(const mjModel* m, int nworld, int nthr
 ORIGAMI_EXPORT void origami_pool_delete(mjBatch* pool) { mjb_deleteBatch(pool); }
 
 // Steps worlds 0 .. n-1 (models[w], datas[w]) by one chunk each (strides in numbers;
-// 0 repeats a row) on pool's threads (NULL: on the calling thread, in order), and copies
+// 0 repeats a row) on pool's threads (NULL: on the calling thread, in order), switching
+// their anchors every sample_steps steps where rules is not NULL (rules, mems,
+// zero_warm_each_sample as in Chunk), and copies
 // nout fields of each out after its chunk (out_*, as in Chunk); ok[w] as step_one says. Returns the number of ok
 // worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
 // -1 - n - k when the pool reported k worlds failed with a MuJoCo error (their ok is 0).
@@ -108,14 +137,17 @@ ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* mo
                                        int ncontrol, int nstep,
                                        int control_spec, uint8_t* ok, int nout,
                                        const uintptr_t* out_src, const int64_t* out_bytes,
-                                       const uintptr_t* out_dst) {
+                                       const uintptr_t* out_dst, const uintptr_t* rules,
+                                       const uintptr_t* mems, int sample_steps,
+                                       int zero_warm_each_sample) {
   for (int w = 0; w < n; w++) {
     if (mj_stateSize((const mjModel*)models[w], (unsigned int)control_spec) != ncontrol) {
       return -1 - w;
     }
   }
   Chunk c = {models, datas, control, world_stride, step_stride, ncontrol, nstep,
-             control_spec, ok, nout, out_src, out_bytes, out_dst, n};
+             control_spec, ok, nout, out_src, out_bytes, out_dst, n, rules, mems,
+             sample_steps, zero_warm_each_sample};
   if (!pool) {
     for (int w = 0; w < n; w++) step_one(&c, w);
   } else {

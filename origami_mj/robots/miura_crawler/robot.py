@@ -20,7 +20,7 @@ input :attr:`MiuraCrawler.turn` blends the inner half's signals with their rever
 inner half's wave weakens into a standing wave while the outer half keeps crawling, and
 the body yaws towards the inner half. While turning, the inner half's anchors also switch
 ``turn_anchor_lead`` of a period early (a robot's setae on one side set and lifted early,
-:meth:`MiuraCrawler.anchor_switch_signal`): with both, ~35 deg per minute, twice the
+:meth:`MiuraCrawler.anchor_lead`): with both, ~35 deg per minute, twice the
 blend's best alone (docs/lab-log.md).
 Heading: :meth:`MiuraCrawler.body_yaw`.
 """
@@ -51,7 +51,7 @@ __all__ = ["TURN_INPUTS", "MiuraCrawler"]
 TURN_INPUTS = {"left": 1.0, "right": -1.0, "none": 0.0}
 """The CLI's ``--turn`` choices as :attr:`MiuraCrawler.turn` inputs. 1: the inner half's
 wave runs the other way, and its anchors grip and let go ``turn_anchor_lead`` (pi/4) of a
-period early (:meth:`MiuraCrawler.anchor_switch_signal`): ~36 deg per 60 s either way in
+period early (:meth:`MiuraCrawler.anchor_lead`): ~36 deg per 60 s either way in
 closed loop (seeds 0-2, docs/lab-log.md), where the blend alone (u = 0.6) gave ~18."""
 
 
@@ -69,7 +69,7 @@ class MiuraCrawler(ReservoirRobot):
         friction: ground friction of the vertices (low: the anchors do the gripping).
         turn_anchor_lead: phase lead (rad of the gait's cycle) of the inner half's anchor
             switching while a turn input acts (0: the inner anchors keep the outer
-            half's timing; pi/4 default, see :meth:`anchor_switch_signal`).
+            half's timing; pi/4 default, see :meth:`anchor_lead`).
         rows, strip_columns, pattern kwargs: see :func:`miura_crawler`.
         **robot_kwargs: see :class:`ReservoirRobot` (material, seed, timestep, ...).
     """
@@ -125,7 +125,6 @@ class MiuraCrawler(ReservoirRobot):
             anchor_set = AnchorSet(nodes, creases, grip_at=grip_at, release_at=release_at)
             # each anchor vertex belongs to one strip (none lies on the ridge column)
             self._anchor_left = p.grid[nodes, 0] < strip_columns
-        self._prev_anchor_excess = None
         self.n_segments = n_seg
         # the ridge: stiffer fold creases (scaled after the material's random draw)
         folds = np.flatnonzero(p.hinge_kind == 0)
@@ -158,6 +157,7 @@ class MiuraCrawler(ReservoirRobot):
         if not (math.isfinite(u) and -1.0 <= u <= 1.0):
             raise ValueError(f"turn={u!r} is invalid: must be in [-1, 1]")
         self._turn = u
+        self._set_anchor_lead()
 
     def actuator_controls(self, z) -> np.ndarray:
         """Controls of the actuators (segment0 left, segment0 right, segment1 left, ...)
@@ -197,41 +197,24 @@ class MiuraCrawler(ReservoirRobot):
         out[:, 1::2] = r0._ctrl_sign * right[:, r0._ctrl_channel]
         return out
 
-    def anchor_switch_signal(self, excess: np.ndarray) -> np.ndarray:
-        """The anchors' switching signal (rad): each anchor's excess fold e, except the
-        inner half's while a turn input acts, which get cos(a) e + sin(a) (de/dt) / omega,
-        a = ``turn_anchor_lead``, omega the gait's angular frequency (de/dt by the finite
-        difference over one sample period). For the harmonic fold e ~ sin(omega t) that is
-        sin(omega t + a): the inner anchors grip and release a / (2 pi) of a period (1/8,
-        0.25 s at 0.5 Hz) before the outer half's, on the same crease. Buildable as a
-        switched anchor (a retractable claw or setae, an electroadhesive pad) whose switch
-        reads the crease's angle through a lead filter. Teacher forced (docs/lab-log.md),
-        leads of 30-60 deg turn fastest; -45 and +135 deg stall the crawl.
+    def anchor_lead(self):
+        """The anchors' lead while a turn input acts: the inner half's anchors switch on
+        cos(a) e + sin(a) (de/dt) / omega instead of their excess fold e, a =
+        ``turn_anchor_lead``, omega the gait's angular frequency (de/dt by the finite
+        difference over one sample period; the anchor rule,
+        :meth:`~origami_mj.robots.reservoir_robot.ReservoirRobot.anchor_lead`). For the
+        harmonic fold e ~ sin(omega t) that is sin(omega t + a): the inner anchors grip and
+        release a / (2 pi) of a period (1/8, 0.25 s at 0.5 Hz) before the outer half's, on
+        the same crease. Buildable as a switched anchor (a retractable claw or setae, an
+        electroadhesive pad) whose switch reads the crease's angle through a lead filter.
+        Teacher forced (docs/lab-log.md), leads of 30-60 deg turn fastest; -45 and +135
+        deg stall the crawl. None without a turn input or lead.
         """
-        prev, self._prev_anchor_excess = self._prev_anchor_excess, np.array(excess)
         u = self._turn
         if u == 0.0 or self.turn_anchor_lead == 0.0:
-            return excess
-        rate = (np.zeros_like(excess) if prev is None
-                else (excess - prev) / self.sample_period)
-        a = self.turn_anchor_lead
-        led = math.cos(a) * excess + math.sin(a) * rate / (2.0 * math.pi * self.frequency)
+            return None
         inner = self._anchor_left if u > 0 else ~self._anchor_left
-        return np.where(inner, led, excess)
-
-    @classmethod
-    def anchor_switch_signals(cls, robots, excess: np.ndarray) -> np.ndarray:
-        if cls.anchor_switch_signal is not MiuraCrawler.anchor_switch_signal or any(
-                r._turn != 0.0 and r.turn_anchor_lead != 0.0 for r in robots):
-            return super().anchor_switch_signals(robots, excess)
-        for r, e in zip(robots, excess):  # no turn: the identity, each sample remembered
-            r._prev_anchor_excess = e  # a row of the caller's fresh array
-        return excess
-
-    def reset(self) -> None:
-        """Back to the initial state, anchors released and the anchor filters cleared."""
-        super().reset()
-        self._prev_anchor_excess = None
+        return inner, self.turn_anchor_lead, 2.0 * math.pi * self.frequency
 
     def targets(self, t) -> np.ndarray:
         """The harmonic signals: signal c = A sin(2 pi f t + c pi/2), shape (T, channels),
