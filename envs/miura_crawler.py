@@ -17,6 +17,10 @@ from origami_mj.robots.miura_crawler.robot import MiuraCrawler
 from origami_mj.validation import check_real
 
 
+#: the env's default physics step, s: one per 10 ms sample period of the robot
+ENV_TIMESTEP = 0.01
+
+
 class MiuraCrawlerEnv(GroundRobotEnv):
     """Crawl forward (+y) by folding the feedback crease groups.
 
@@ -153,7 +157,7 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | ``gravity`` | 3 floats or None | None | ReservoirRobot's: gravity vector, m/s^2; None: the material's |
     | ``node_radius`` | float | 5e-4 | ReservoirRobot's: radius of each vertex's contact sphere, m |
     | ``contact`` | bool | True | ReservoirRobot's: False drops the ground and the anchors (the robot in free fall) |
-    | ``timestep`` | float | 0.002 | ReservoirRobot's: integrator step, s |
+    | ``timestep`` | float | 0.01 | integrator step, s: this env's default is one step per sample period (ReservoirRobot's own default is 0.002, the reference model of the robot; ``timestep=0.002`` or ``preset='balanced'`` gives it) |
     | ``sample_period`` | float | 0.01 | ReservoirRobot's: s per sample period (the fold-rate filter's and the anchors' update; an env step is ``frame_skip`` of them), a whole multiple of the timestep |
     | ``weight_margin`` | float | 0.2 | ReservoirRobot's: margin of the default feedback weights, rad |
     | ``preset`` | str or None | None | ReservoirRobot's: ``'fast'`` (5 ms), ``'balanced'`` (2 ms) or ``'reference'`` (0.5 ms): overrides ``timestep`` |
@@ -175,6 +179,9 @@ class MiuraCrawlerEnv(GroundRobotEnv):
       rad), a bad value is a ``ValueError``.
     * v0, unreleased: the env pickles as its constructor's keyword arguments (the
       robot's included); the copy is a new env, not yet reset.
+    * v0, unreleased: the default ``timestep`` is 0.01 s, one physics step per sample
+      period (it was the robot's 0.002 s): the crawl and the turns hold (docs/lab-log.md),
+      ~3x the env steps per second; ``timestep=0.002`` gives the previous env.
     """
 
     travel_axis = 1
@@ -186,6 +193,8 @@ class MiuraCrawlerEnv(GroundRobotEnv):
                  render_mode: str | None = None, width: int = 480, height: int = 360,
                  max_fold_rate: float | None = None, target_heading: float | None = None,
                  **crawler_kwargs):
+        # one physics step per sample period unless asked otherwise (a preset overrides it)
+        crawler_kwargs.setdefault("timestep", ENV_TIMESTEP)
         self.robot = MiuraCrawler(**crawler_kwargs)
         self._setup(frame_skip=frame_skip, episode_seconds=episode_seconds,
                     action_limit=action_limit, forward_reward_weight=forward_reward_weight,
