@@ -6,8 +6,9 @@ function of the command, see :mod:`origami_mj.envs._actuation`). Between chunks 
 may do bookkeeping in Python; what must happen between the sample periods inside a
 chunk (the ground robots' anchor switching) the C stepping does itself
 (:meth:`NativeStepping._sample_switches_batch`). A single env steps its one world
-through :class:`WorldStepper` exactly as the vector env steps N worlds, so the two agree bit for bit: each world's own ``MjData``
-(its state, the lattice plugin's per-``MjData`` state and scratch) is stepped in place by
+through :class:`WorldStepper` exactly as the vector env steps N worlds, so the two agree
+bit for bit: each world's own ``MjData`` (its state, the lattice plugin's per-``MjData``
+state and scratch) is stepped in place by
 one C call for all worlds of a chunk (:func:`origami_mj.simulation.world_states.step_worlds`,
 on MuJoCo's batch thread pool), with the controls written before every step as
 ``mujoco.rollout`` writes them, and the solver's warm start zero at every chunk's start

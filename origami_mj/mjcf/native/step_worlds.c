@@ -127,9 +127,8 @@ ORIGAMI_EXPORT void origami_pool_delete(mjBatch* pool) { mjb_deleteBatch(pool); 
 // Steps worlds 0 .. n-1 (models[w], datas[w]) by one chunk each (strides in numbers;
 // 0 repeats a row) on pool's threads (NULL: on the calling thread, in order), switching
 // their anchors every sample_steps steps where rules is not NULL (rules, mems,
-// zero_warm_each_sample as in Chunk), and copies
-// nout fields of each out after its chunk (out_*, as in Chunk); ok[w] as step_one says. Returns the number of ok
-// worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
+// zero_warm_each_sample as in Chunk), and copies nout fields of each out after its chunk
+// (out_*, as in Chunk); ok[w] as step_one says. Returns the number of ok worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
 // -1 - n - k when the pool reported k worlds failed with a MuJoCo error (their ok is 0).
 ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* models,
                                        const uintptr_t* datas, const mjtNum* control,
