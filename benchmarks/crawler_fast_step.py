@@ -36,22 +36,11 @@ from origami_mj.robots.miura_crawler import MiuraCrawler
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from env_steps import env_steps_per_second, reference_steps_per_second  # noqa: E402
+from quadruped_fast_levers import done_rows  # noqa: E402  (the records by key)
 
 RESULTS = os.path.join(HERE, "results")
 STEPS = {0.002: "2 ms (the robot's default; the env's reference)", 0.005: "5 ms (`fast`)",
          0.01: "10 ms (one step per sample: the env's default)"}
-
-
-def done_rows(path: str) -> dict:
-    """The records of ``path`` by key (none if it does not exist)."""
-    rows = {}
-    if os.path.exists(path):
-        with open(path) as fh:
-            for line in fh:
-                if line.strip():
-                    r = json.loads(line)
-                    rows[r["key"]] = r
-    return rows
 
 
 def closed_row(dt: float, turn: float, seed: int, closed_seconds: float = 60.0) -> dict:

@@ -304,7 +304,7 @@ def done_rows(path) -> dict:
             for line in fh:
                 if line.strip():
                     r = json.loads(line)
-                    rows[r.get("key", r["label"])] = r
+                    rows[r["key"] if "key" in r else r["label"]] = r
     return rows
 
 
