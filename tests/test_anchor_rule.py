@@ -150,3 +150,20 @@ def test_the_vector_env_equals_single_envs_while_turning():
             anchored.append(info["anchored"])
     assert 0 < np.mean(anchored) < len(singles[0].robot.anchors.nodes)  # anchors switched
     venv.close()
+
+
+def test_the_rule_and_its_memory_pickle():
+    """The C struct holds addresses: a pickled rule is rebuilt from its arrays, a pickled
+    memory is a copy at a new address (a robot pickles with them)."""
+    import pickle
+
+    robot = MiuraCrawler(timestep=0.01)
+    robot.turn = 1.0
+    robot.advance(robot.targets([0.0])[0], n=20)
+    rule = pickle.loads(pickle.dumps(robot.anchor_rule))
+    mem = pickle.loads(pickle.dumps(robot.anchor_memory))
+    phi = np.random.default_rng(0).uniform(2.0, 4.0, (3, len(robot.sensors)))
+    assert np.array_equal(rule.excess_folds(phi), robot.anchor_rule.excess_folds(phi))
+    assert rule.address != robot.anchor_rule.address
+    assert mem.address != robot.anchor_memory.address
+    assert np.array_equal(mem.block, robot.anchor_memory.block) and mem.block[0] == 1.0

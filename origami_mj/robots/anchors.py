@@ -108,6 +108,9 @@ class AnchorRule:
     def __init__(self, anchors: AnchorSet, nsensor: int, cols, weights, first, rest,
                  signed: bool, eq, site, qadr, x0, ground_height: float,
                  node_radius: float, sample_period: float):
+        # what pickling rebuilds the rule from (the C struct holds addresses)
+        self._args = (anchors, nsensor, cols, weights, first, rest, signed, eq, site, qadr,
+                      x0, ground_height, node_radius, sample_period)
         na = len(anchors.nodes)
         i32 = lambda a: np.ascontiguousarray(a, dtype=np.int32)  # noqa: E731
         f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
@@ -130,6 +133,9 @@ class AnchorRule:
                             max_gap=float(anchors.max_gap), ground_height=float(ground_height),
                             node_radius=float(node_radius), sample_period=float(sample_period))
         self.address = ctypes.addressof(self.struct)
+
+    def __reduce__(self):
+        return AnchorRule, self._args
 
     def excess_folds(self, phi) -> np.ndarray:
         """(n, anchors) excess folds, rad, of n rows of sensor angles ``phi``."""
@@ -155,6 +161,9 @@ class AnchorMemory:
         self.block = np.zeros(self._HEADER + 3 * self.nanchor)
         self.address = self.block.ctypes.data
 
+    def __reduce__(self):
+        return _memory_of, (self.block.copy(),)
+
     def forget(self) -> None:
         """No previous sample (after a reset): the first rates are zero."""
         self.block[0] = 0.0
@@ -172,6 +181,13 @@ class AnchorMemory:
                              "finite, omega > 0")
         b[1:self._HEADER] = 1.0, math.cos(a), math.sin(a), omega
         b[self._HEADER:self._HEADER + na] = np.broadcast_to(np.asarray(mask, dtype=bool), na)
+
+
+def _memory_of(block: np.ndarray) -> AnchorMemory:
+    """An :class:`AnchorMemory` holding ``block`` (unpickling: a new address)."""
+    m = AnchorMemory((len(block) - AnchorMemory._HEADER) // 3)
+    m.block[:] = block
+    return m
 
 
 def update_anchors(robots, phi=None, x=None) -> np.ndarray:
