@@ -11,8 +11,9 @@
 //
 // A world with anchors (anchor_rule.h) switches them after every sample period of
 // ``sample_steps`` physics steps, here between the steps, so that a whole env step of
-// several sample periods is one chunk: its health is checked after each period (the rule
-// never acts on a diverged state, and a diverged world stops stepping there), and the
+// several sample periods is one chunk: its health is checked after every step (qpos,
+// qvel, MuJoCo's warnings) and period (the whole state: the rule never acts on a
+// diverged state, and a diverged world stops stepping where it was found), and the
 // solver's warm start is zeroed at the chunk's start, and at each period's start too with
 // ``zero_warm_each_sample``.
 
@@ -91,9 +92,16 @@ static void step_one(const Chunk* c, int w) {
     mjtNum before = d->time;
     mj_step(m, d);
     stop = !(d->time > before);  // auto-reset (or a clock that stopped)
-    if (rule && !stop && (s + 1) % k == 0) {
-      stop = bad_state(m, d) != 0 || bad_numbers(d) != warned0;
-      if (!stop) origami_anchor_switch(rule, m, d, (double*)c->mems[w], NULL, NULL, NULL);
+    if (rule && !stop) {
+      // a world with anchors (steps of ~100 us) is checked after every step, its whole
+      // state after every period, before the rule reads it
+      if ((s + 1) % k == 0) {
+        stop = bad_state(m, d) != 0 || bad_numbers(d) != warned0;
+        if (!stop) origami_anchor_switch(rule, m, d, (double*)c->mems[w], NULL, NULL, NULL);
+      } else {
+        stop = bad_sum(d->qpos, m->nq) + bad_sum(d->qvel, m->nv) != 0 ||
+               bad_numbers(d) != warned0;
+      }
     }
   }
   mjtNum bad = bad_state(m, d);
