@@ -10,7 +10,7 @@ import mujoco
 import pytest
 
 from envs.manipulator import OrigamiManipulatorEnv
-from envs.miura_crawler import MiuraCrawlerEnv
+from envs.miura_crawler import ENV_TIMESTEP, MiuraCrawlerEnv
 from envs.origami_sheet import OrigamiSheetCrawlEnv, OrigamiSheetFoldEnv
 from envs.quadruped import OrigamiQuadrupedEnv
 from origami_mj.patterns.square_twist import square_twist_fold
@@ -59,12 +59,17 @@ def _model_text(model, tmp_path, name) -> str:
         return f.read()
 
 
+#: where an env's default deliberately differs from its robot's (each stated in the env's
+#: Arguments table): the robot is built with these for the comparison
+ENV_DEFAULTS = {MiuraCrawlerEnv: {"timestep": ENV_TIMESTEP}}
+
+
 def _bare(env_cls):
     robot_cls = ENVS[env_cls][0]
     if robot_cls is SheetRobot:
         return SheetRobot(as_pattern(square_twist_fold(), name="pattern"),
                           ground=env_cls is OrigamiSheetCrawlEnv)
-    return robot_cls()
+    return robot_cls(**ENV_DEFAULTS.get(env_cls, {}))
 
 
 @pytest.mark.parametrize("env_cls", list(ENVS), ids=lambda c: c.__name__)
