@@ -39,8 +39,13 @@ from origami_mj.atomic import append_line, atomic_write_json, save_figure  # noq
 # the Miura crawler's reservoir closed loop, seed 0, 60 s (docs/lab-log.md, "Closed loop
 # (`origami-mj robot crawler --json`)": +64 mm in 60 s), and the quadruped's reservoir trot
 # of issue 9, seed 0, 20 s (`origami-mj robot quadruped --json`, README: 4.6 mm/s).
+# The reduced quadruped's own closed loop through its estimated creases: 4.83 mm/s, 0.141
+# body lengths/s (benchmarks/quadruped_reduced_checks.py closed_loop, lab log "A reduced
+# quadruped calibrated to the lattice").
 CLOSED_LOOP = {"miura": (1.07e-3, "reservoir closed loop (origami-mj robot crawler)"),
-               "quadruped": (4.60e-3, "reservoir trot (origami-mj robot quadruped)")}
+               "quadruped": (4.60e-3, "reservoir trot (origami-mj robot quadruped)"),
+               "quadruped_reduced": (4.83e-3, "reduced model's closed-loop trot "
+                                              "(quadruped_reduced_checks.py closed_loop)")}
 
 # Per env: the example, its options, the step cap and the training wall cap (s).
 KRESLING = ["--n-envs", "16", "--n-steps", "128", "--batch-size", "256", "--eval-freq", "10000",
@@ -83,6 +88,17 @@ RUNS["quadruped_phase"] = {"script": "train_ppo_quadruped.py", "steps": 100_000,
 RUNS["quadruped_bc"] = {"script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 600,
                         "args": [*QUADRUPED, "--log-std-init", "-2", "--learning-rate", "1e-4",
                                  "--bc-seconds", "8"]}
+# From scratch on the reduced quadruped (model="reduced": ~70x the lattice's env steps/s,
+# no native vector env, so the trainer steps a DummyVecEnv): the learnable settings of
+# quadruped_phase, with rollouts of 2048 samples per update (8 worlds x 256) now that
+# samples are cheap; 1050 s of training keeps a run, evaluation and video within 20 min.
+REDUCED_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
+                                          "fall_tilt": 0.5, "fall_forfeits_progress": True})]
+RUNS["quadruped_reduced"] = {
+    "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 1050,
+    "args": ["--n-envs", "8", "--n-steps", "256", "--batch-size", "128", "--episode-seconds",
+             "8", "--eval-freq", "20480", "--eval-episodes", "1", "--checkpoint-freq",
+             "40960", "--steady-seconds", "16", "--log-std-init", "-1", *REDUCED_ENV]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]
@@ -188,8 +204,9 @@ def env_table(env: str, rows: list[dict]) -> dict:
            "designed_gait_steady_speed": ((s0.get("steady") or {}).get("designed") or {}
                                           ).get("steady_speed")}
     base = env.split("_")[0]  # "quadruped_bc" is a configuration of "quadruped"
-    if base in CLOSED_LOOP:
-        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP[base]
+    if env in CLOSED_LOOP or base in CLOSED_LOOP:
+        out["closed_loop_speed"], out["closed_loop_source"] = CLOSED_LOOP.get(
+            env, CLOSED_LOOP.get(base))
     goal = out.get("closed_loop_speed", out["designed_gait_speed"])
     out["goal_speed"] = goal
     out["seeds_at_goal"] = int(sum(f >= goal for f in finals)) if goal is not None else None

@@ -23,9 +23,10 @@ worlds on C threads (:class:`origami_mj.envs._vector.NativeVectorEnv`), and
 
 from gymnasium.envs.registration import register, registry
 
-from origami_mj.envs._vector import NativeVectorEnv, SB3VecEnv, vector_entry_point
+from origami_mj.envs._vector import (NativeVectorEnv, SB3VecEnv, has_native_vector_env,
+                                     vector_entry_point)
 
-__all__ = ["NativeVectorEnv", "SB3VecEnv"]
+__all__ = ["NativeVectorEnv", "SB3VecEnv", "has_native_vector_env"]
 
 #: id -> (entry point, registered max_episode_steps: 20 s of the reservoir's 10 ms samples, 20 s
 #: of the Kresling and 24 s of the compliant crawler's 40 ms steps, 20 s of the Miura

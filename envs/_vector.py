@@ -203,6 +203,14 @@ class NativeVectorEnv(VectorEnv):
             env.close()
 
 
+def has_native_vector_env(env) -> bool:
+    """Whether the single env ``env`` (any wrapper stack) steps through the C stepper, so
+    that its id's ``vector_entry_point`` (:class:`NativeVectorEnv`, :class:`SB3VecEnv`)
+    takes it; an env without native stepping (the reduced quadruped) is vectorised by
+    ``make_vec(..., vectorization_mode='sync')`` or SB3's ``DummyVecEnv`` instead."""
+    return isinstance(env.unwrapped, NativeStepping)
+
+
 def vector_entry_point(entry: str):
     """The ``vector_entry_point`` for ``gymnasium.register`` of the env class at ``entry``
     ('module:Class', imported on first use): (num_envs, **kwargs) -> NativeVectorEnv."""

@@ -25,12 +25,23 @@ from origami_mj.run_folder import (OUT_HINT, RunFolderError, finite_number, load
                                    read_records, set_aside)
 
 
+def episode_limit(env) -> int | None:
+    """The single env's episode length in steps: the ``max_episode_steps`` of the
+    ``TimeLimit`` that ``gym.make`` added (None: no limit)."""
+    spec = env.spec
+    return None if spec is None else spec.max_episode_steps
+
+
 def horizon_steps(vec_env) -> int | None:
-    """The env's episode length in steps (``n_steps`` of the single env behind an SB3
-    VecEnv stack: :class:`SB3VecEnv` or ``DummyVecEnv``), None if it has none."""
+    """The episode length in steps of the worlds behind an SB3 VecEnv stack: the native
+    vector env's ``max_episode_steps`` (:class:`SB3VecEnv`) or the first world's
+    ``TimeLimit`` (``DummyVecEnv``); None if they have none."""
     base = vec_env.unwrapped
-    worlds = getattr(getattr(base, "venv", None), "envs", None) or getattr(base, "envs", None)
-    return getattr(worlds[0].unwrapped, "n_steps", None) if worlds else None
+    native = getattr(base, "venv", None)
+    if native is not None and hasattr(native, "max_episode_steps"):
+        return native.max_episode_steps
+    worlds = getattr(base, "envs", None)
+    return episode_limit(worlds[0]) if worlds else None
 
 
 def evaluate_speed(model, env, episodes: int, forward_reward_weight: float) -> dict:
@@ -202,7 +213,7 @@ def rollout_speed(env, act, seed: int, skip_steps: int = 0) -> dict:
     out = {"return": total, "steps": k, "unphysical_steps": flags}
     if term:
         out["terminated_by"] = info.get("terminated_by")
-    fwd += [0.0] * max(0, getattr(u, "n_steps", k) - k)  # fallen: no further progress
+    fwd += [0.0] * max(0, (episode_limit(env) or k) - k)  # fallen: no further progress
     out["mean_speed"] = float(np.mean(fwd))
     if 0 < skip_steps < len(fwd):
         out["steady_speed"] = float(np.mean(fwd[skip_steps:]))

@@ -127,6 +127,25 @@ def rescaled(env):
     return RescaleAction(env, min_action=-1.0, max_action=1.0)
 
 
+def vec_env(env_id: str, num_envs: int, seed: int, native: bool, nthread, env_kwargs: dict):
+    """``num_envs`` worlds of the env as an SB3 VecEnv acting in [-1, 1], world i seeded
+    ``seed + i`` at its first reset: the native vector env (:class:`SB3VecEnv`, the worlds
+    stepped on ``nthread`` C threads) where the env steps natively (``native``), else SB3's
+    ``DummyVecEnv`` of :func:`rescaled` ``gym.make`` envs (each with the ``TimeLimit`` that
+    ``gym.make`` adds at ``env_kwargs["max_episode_steps"]``), stepped one after another."""
+    if native:
+        from origami_mj.envs import SB3VecEnv
+
+        return SB3VecEnv(env_id, num_envs, seed=seed, rescale_action=True, nthread=nthread,
+                         **env_kwargs)
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    venv = DummyVecEnv([lambda: rescaled(gym.make(env_id, **env_kwargs))] * num_envs)
+    venv.seed(seed)
+    return venv
+
+
 def mean_random_return(venv, episodes: int, seed: int) -> float:
     """Mean episode return of uniform random actions on a 1-env VecEnv."""
     venv.action_space.seed(seed)
@@ -224,12 +243,13 @@ def _train(argv, env_id, name, default_out) -> int:
     from stable_baselines3.common.vec_env import (DummyVecEnv, VecMonitor, VecNormalize,
                                                   sync_envs_normalization)
 
-    from origami_mj.envs import SB3VecEnv
+    from origami_mj.envs import has_native_vector_env
 
     torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
     os.makedirs(args.out, exist_ok=True)
     open_run(args, ENV_ID, name)
     probe = gym.make(ENV_ID, **args.env_kwargs).unwrapped
+    native = has_native_vector_env(probe)  # else: DummyVecEnv (the reduced quadruped)
     weight = probe.forward_reward_weight  # reward_forward / weight = forward speed, m/s
     dt = probe.dt  # s per env step: --episode-seconds in the steps TimeLimit counts
     probe.close()
@@ -252,14 +272,12 @@ def _train(argv, env_id, name, default_out) -> int:
         n = PPO.load(final_zip, device="cpu").num_timesteps
         if resume is None or n >= resume[0]:
             resume = (n, final_zip, final_norm)
-    venv = VecMonitor(SB3VecEnv(ENV_ID, args.n_envs, seed=args.seed, rescale_action=True,
-                                nthread=args.threads, **env_kwargs))
+    venv = VecMonitor(vec_env(ENV_ID, args.n_envs, args.seed, native, args.threads, env_kwargs))
     if resume:
         train_env = VecNormalize.load(resume[2], venv)
     else:
         train_env = VecNormalize(venv, norm_obs=True, norm_reward=True, clip_obs=10.0)
-    eval_env = VecMonitor(SB3VecEnv(ENV_ID, 1, seed=args.seed + 1000, rescale_action=True,
-                                    nthread=0, **env_kwargs))
+    eval_env = VecMonitor(vec_env(ENV_ID, 1, args.seed + 1000, native, 0, env_kwargs))
     eval_env = VecNormalize(eval_env, training=False, norm_obs=True, norm_reward=False,
                             clip_obs=10.0)
     def per_env(total):  # the callbacks count calls, one call = n_envs steps
@@ -337,7 +355,8 @@ def _train(argv, env_id, name, default_out) -> int:
         "env": ENV_ID.split(":")[-1],
         "total_timesteps": int(model.num_timesteps),
         "n_envs": args.n_envs,
-        "vector_env": "native (mujoco.rollout on C threads)",
+        "vector_env": ("native (mujoco.rollout on C threads)" if native else
+                       "DummyVecEnv (the env has no native stepping)"),
         "episode_seconds": args.episode_seconds,
         "final_eval_mean_reward": float(mean_r),
         "final_eval_std_reward": float(std_r),
