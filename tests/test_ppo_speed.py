@@ -112,3 +112,38 @@ def test_resume_refuses_a_damaged_model_and_repair_falls_back_to_a_good_checkpoi
     resumed = _train(tmp_path, 192, "--resume", "--repair")
     assert resumed["resumed_from_timesteps"] == 64 and resumed["total_timesteps"] == 192
     assert (tmp_path / "ppo_crawler.zip.rejected").exists()
+
+
+def test_the_evaluation_horizon_is_the_time_limit_of_either_vector_env():
+    # an episode that ends early counts the rest of the horizon at zero speed, so the
+    # horizon must be found behind the native vector env and behind a DummyVecEnv
+    pytest.importorskip("stable_baselines3")
+    import gymnasium as gym
+    from gymnasium.wrappers import RescaleAction
+    from ppo_speed import evaluate_speed, horizon_steps
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor, VecNormalize
+
+    from origami_mj.envs import SB3VecEnv
+
+    native = VecNormalize(VecMonitor(SB3VecEnv(ENV, 1, nthread=0, max_episode_steps=7)))
+    assert horizon_steps(native) == 7
+    native.close()
+    quad = "origami_mj.envs:origami_mj/OrigamiQuadruped-v0"
+    # fall_tilt 1e-6 rad: the reduced quadruped "falls" on its first step
+    dummy = VecMonitor(DummyVecEnv([lambda: RescaleAction(gym.make(
+        quad, model="reduced", fall_tilt=1e-6, max_episode_steps=20), -1.0, 1.0)]))
+    assert horizon_steps(VecNormalize(dummy)) == 20
+
+    class Teacher:  # the gait's signals, on the [-1, 1] scale
+        def predict(self, obs, state=None, episode_start=None, deterministic=True):
+            u = dummy.venv.envs[0].unwrapped
+            return np.array([u.teacher_action() / u.action_space.high]), None
+
+    res = evaluate_speed(Teacher(), dummy, 1, forward_reward_weight=1000.0)
+    dummy.close()
+    assert res["ended_early"] == 1
+    env = gym.make(quad, model="reduced", fall_tilt=1e-6)
+    env.reset()
+    _, _, term, _, info = env.step(env.unwrapped.teacher_action())
+    assert term and info["terminated_by"] == "fell"
+    assert res["mean_speed"] == pytest.approx(info["reward_forward"] / 1000.0 / 20, rel=1e-9)

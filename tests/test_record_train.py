@@ -136,3 +136,26 @@ def test_train_ppo_miura_crawler_smoke(tmp_path):
     s = _smoke("train_ppo_miura_crawler.py", tmp_path)
     assert s["env"].endswith("MiuraCrawler-v0") and s["total_timesteps"] >= 128
     assert s["vector_env"].startswith("native") and np.isfinite(s["final_eval_mean_reward"])
+
+
+@pytest.mark.slow
+def test_train_ppo_quadruped_reduced_smoke_trains_on_a_dummy_vec_env(tmp_path):
+    # the reduced quadruped has no native vector env: the trainer steps SB3's DummyVecEnv
+    pytest.importorskip("stable_baselines3")
+    kw = {"model": "reduced", "phase_observation": True}
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "train_ppo_quadruped.py"),
+                        "--smoke", "--json", "--no-video", "--out", str(tmp_path / "out"),
+                        "--env-kwargs", json.dumps(kw)],
+                       capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
+    s = json.loads(p.stdout)
+    assert s["vector_env"].startswith("DummyVecEnv") and s["env_kwargs"] == kw
+    assert s["total_timesteps"] >= 128 and s["eval_history"]["timesteps"]
+    assert np.isfinite(s["final_eval_mean_reward"]) and s["final_eval_unphysical_steps"] == 0
+    assert s["designed_gait"]["mean_speed"] > 2e-3  # the teacher walks the reduced model
+    with open(tmp_path / "out" / "summary.json") as f:
+        assert json.load(f)["total_timesteps"] == s["total_timesteps"]
+    from stable_baselines3 import PPO
+
+    model = PPO.load(str(tmp_path / "out" / "ppo_quadruped.zip"), device="cpu")
+    assert model.observation_space.shape == (259,)  # the lattice env's layout + the clock
