@@ -18,8 +18,11 @@ channel; a 1.5 Hz gait reverses 3 times a second, a chattering one up to 20 time
 ``--teacher-scales``: the teacher trot on a faster clock too (the reduced model is
 calibrated at the gaits' 1.5 Hz only; the rest-angle rate limit, twice the trot's peak
 rate, cuts the amplitude of a clock more than twice as fast). The same deterministic
-policy is applied to both models through the run's saved ``VecNormalize`` statistics. Records: ``results/quadruped_reduced_transfer.jsonl``
-(one row per run and model, appended as it finishes; a rerun skips rows it has).
+policy is applied to both models through the run's saved ``VecNormalize`` statistics;
+``--replay`` also plays the actions it took on the reduced model, open loop, on the
+lattice (the dynamics apart from the observation). Records:
+``results/quadruped_reduced_transfer.jsonl`` (one row per policy and model, appended as it
+finishes; a rerun skips rows it has).
 """
 
 from __future__ import annotations
@@ -88,8 +91,9 @@ def command_stats(a: np.ndarray, dt: float, bound: np.ndarray) -> dict:
             "tanh_abs_mean": float(np.mean(np.abs(np.tanh(a))))}
 
 
-def episode(model_name: str, kwargs: dict, make_act, seconds: float, skip: float) -> dict:
-    """One episode of ``make_act`` on ``model_name`` (see the module docstring)."""
+def episode(model_name: str, kwargs: dict, make_act, seconds: float, skip: float):
+    """One episode of ``make_act`` on ``model_name`` (see the module docstring): its row
+    and the actions it took (steps x 8)."""
     env = gym.make(ENV_ID, **{**kwargs, **MODELS[model_name]},
                    max_episode_steps=max(1, int(round(seconds / ENV_DT))))
     u = env.unwrapped
@@ -115,7 +119,7 @@ def episode(model_name: str, kwargs: dict, make_act, seconds: float, skip: float
            "steady_body_lengths_per_s": out.get("steady_speed", float("nan")) / BODY_LENGTH}
     if len(a) > 2:
         row["commands"] = command_stats(a, u.dt, u.action_space.high)
-    return row
+    return row, np.asarray(actions)
 
 
 def teacher(scale: float):
@@ -174,6 +178,8 @@ def main(argv=None) -> int:
                    help="comma-separated: the teacher trot with its clock run this many times "
                         "faster (1: the calibrated 1.5 Hz trot; none: no teacher)")
     p.add_argument("--markdown", action="store_true", help="print the records' table only")
+    p.add_argument("--replay", action="store_true",
+                   help="also replay each run's reduced-model actions open loop on the lattice")
     p.add_argument("--video-seconds", type=float, default=0.0,
                    help="also render each run's policy on the lattice for this long (0: no)")
     p.add_argument("--video-size", default="320x240")
@@ -202,7 +208,16 @@ def main(argv=None) -> int:
             if (name, model_name, args.seconds) in done:
                 continue
             row = {"policy": name, **episode(model_name, kwargs, make_act, args.seconds,
-                                             args.skip)}
+                                             args.skip)[0]}
+            append_line(args.records, json.dumps(row))
+            print(json.dumps(row), flush=True)
+        replay = f"{name} (replayed open loop from reduced)"
+        if isinstance(run, str) and args.replay and (replay, "lattice", args.seconds) not in done:
+            # the reduced model's episode of actions, without the policy's feedback: do the
+            # dynamics carry over, or only not the (estimated vs measured) observation?
+            _, actions = episode("reduced", kwargs, make_act, args.seconds, args.skip)
+            row = {"policy": replay, **episode("lattice", kwargs, lambda u: (
+                lambda k, obs: actions[k]), args.seconds, args.skip)[0]}
             append_line(args.records, json.dumps(row))
             print(json.dumps(row), flush=True)
         if isinstance(run, str) and args.video_seconds > 0:
