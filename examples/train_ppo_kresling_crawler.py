@@ -9,8 +9,10 @@ The agent commands the crawler's total length (the env's one action, filtered by
 speed- and force-limited servo); the reward is the head's forward speed minus a cost on
 fast length changes. Training steps ``--n-envs`` worlds in the native vector env
 (``gym.make_vec(..., vectorization_mode="vector_entry_point")``: one ``mujoco.rollout``
-per step on C threads) through :class:`origami_mj.envs.SB3VecEnv`, the action rescaled
-to [-1, 1] and the observation normalised with running statistics (``VecNormalize``,
+per step on C threads) through :class:`origami_mj.envs.SB3VecEnv`; an env without native
+stepping (``OrigamiQuadruped-v0`` with ``model="reduced"``) is stepped instead as SB3's
+``DummyVecEnv`` of ``gym.make`` envs, one after another (:func:`vec_env`). The action is
+rescaled to [-1, 1] and the observation normalised with running statistics (``VecNormalize``,
 saved next to the model). ``CheckpointCallback`` writes
 ``checkpoints/``; every ``--eval-freq`` steps the deterministic policy is evaluated for its
 return and its mean forward speed, with the steps ``info["unphysical_speed"]`` flagged

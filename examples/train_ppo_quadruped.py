@@ -7,6 +7,10 @@
         '{"phase_observation": true, "fall_tilt": 0.5, "fall_forfeits_progress": true}' \
         --bc-seconds 8 --log-std-init -2 --learning-rate 1e-4 --n-envs 8 --n-steps 64 \
         --batch-size 128 --max-wall-seconds 600
+    # from scratch on the reduced model (no native vector env: a DummyVecEnv of 8 worlds)
+    .venv/bin/python examples/train_ppo_quadruped.py --env-kwargs \
+        '{"model": "reduced", "phase_observation": true}' --log-std-init -1 \
+        --n-envs 8 --n-steps 256 --batch-size 128 --max-wall-seconds 1050
 
 The agent replaces the reservoir's readout: it commands the four legs' feedback signals
 (``RescaleAction`` to [-1, 1]); the reward is the body's forward speed (x) minus an
