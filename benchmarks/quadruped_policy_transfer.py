@@ -50,7 +50,10 @@ ENV_DT = 0.05  # s per env step of both models at the default frame skip
 #: --models entries: the env arguments each adds (frictionless: the control that a gait
 #: walks by friction, not by a contact or integration artefact)
 MODELS = {"reduced": {"model": "reduced"}, "lattice": {"model": "lattice"},
-          "reduced-frictionless": {"model": "reduced", "friction": 0.0}}
+          "reduced-frictionless": {"model": "reduced", "friction": 0.0},
+          # the lattice that ends an episode only at a flip (up axis below horizontal):
+          # what a policy that tilts the body past fall_tilt does afterwards
+          "lattice-flip-only": {"model": "lattice", "fall_tilt": 0.5 * np.pi}}
 
 
 def run_policy(run: str):
