@@ -314,7 +314,12 @@ def main(argv=None) -> int:
             report[env] = env_table(env, rows)
             report[env]["curve"] = plot_env(env, rows, report[env],
                                             os.path.join(args.results, f"{env}.png"))
-    atomic_write_json(os.path.join(args.results, "summary.json"), report)
+    summary_path = os.path.join(args.results, "summary.json")
+    kept = {}  # the other envs' tables stay: a run of some envs updates theirs only
+    if os.path.exists(summary_path):
+        with open(summary_path) as f:
+            kept = {k: v for k, v in json.load(f).items() if k != "provenance"}
+    atomic_write_json(summary_path, {**kept, **report})
     if args.json:
         print(json.dumps(report, indent=2))
     else:

@@ -53,7 +53,8 @@ MODELS = {"reduced": {"model": "reduced"}, "lattice": {"model": "lattice"},
           "reduced-frictionless": {"model": "reduced", "friction": 0.0},
           # the lattice that ends an episode only at a flip (up axis below horizontal):
           # what a policy that tilts the body past fall_tilt does afterwards
-          "lattice-flip-only": {"model": "lattice", "fall_tilt": 0.5 * np.pi}}
+          "lattice-flip-only": {"model": "lattice", "fall_tilt": 0.5 * np.pi},
+          "lattice-frictionless": {"model": "lattice", "friction": 0.0}}
 
 
 def run_policy(run: str):
