@@ -156,3 +156,11 @@ def test_the_reduced_model_has_no_native_vector_env_and_says_what_to_use():
     obs, _ = venv.reset(seed=0)
     assert obs.shape == (2, 257)
     venv.close()
+    from origami_mj.envs import has_native_vector_env
+
+    env = gym.make("origami_mj/OrigamiQuadruped-v0", model="reduced")
+    assert not has_native_vector_env(env)  # what the PPO trainer asks before SB3VecEnv
+    env.close()
+    env = gym.make("origami_mj/MiuraCrawler-v0")
+    assert has_native_vector_env(env)
+    env.close()
