@@ -215,6 +215,18 @@ def _reduced_closed_loop(records):
                      for g in ("trot", "walk", "bound")) + " body lengths/s"
 
 
+def _transfer(records):
+    """Each PPO seed's policy on the lattice: its speed after the start-up, or its fall."""
+    out = []
+    for r in records:
+        if r["model"] != "lattice" or "seed" not in r["policy"] or "replayed" in r["policy"]:
+            continue
+        seed = r["policy"].rsplit("seed", 1)[-1]
+        out.append(f"seed {seed}: " + (r["terminated_by"] if r["terminated_by"]
+                                       else f"{r['steady_speed_mm_per_s']:+.2f} mm/s"))
+    return "; ".join(out)
+
+
 VECTOR_CMD = (f"{PY}vector_throughput.py --envs KreslingCrawler-v0 CompliantCrawler-v0 "
               "MiuraReservoir-v0 MiuraCrawler-v0 OrigamiManipulator-v0 --num-envs 64 --rounds 9 "
               "--steps 4 --json benchmarks/results/vector_step_end/five_n64_b.json")
@@ -292,6 +304,17 @@ TOPICS = [
               Row("reservoir closed loop on the reduced model, 20 s",
                   "quadruped_reduced_closed_loop.jsonl", _reduced_closed_loop,
                   f"{PY}quadruped_reduced_checks.py closed_loop"),
+              Row("PPO from scratch on the reduced model, 3 seeds of ~1070 s",
+                  "learning_curves/summary.json", _learning("quadruped_reduced"),
+                  f"nice -n 10 {PY}learning_curves.py --envs quadruped_reduced --seeds 0,1,2",
+                  "PPO from scratch on the reduced quadruped, and its policies on the lattice "
+                  "(issue 31, item 3)"),
+              Row("those policies run on the lattice, 16 s (speed after 8 s)",
+                  "quadruped_reduced_transfer.jsonl", _transfer,
+                  f"{PY}quadruped_policy_transfer.py "
+                  "out/learning_curves/quadruped_reduced/seed{0,1,2} --teacher-scales none",
+                  "PPO from scratch on the reduced quadruped, and its policies on the lattice "
+                  "(issue 31, item 3)"),
           ]),
     Topic("Native vector envs: thread speedup (shared machine, other tenants present)",
           "The other envs, N = 256, and the targets", [

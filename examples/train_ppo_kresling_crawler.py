@@ -9,8 +9,9 @@ The agent commands the crawler's total length (the env's one action, filtered by
 speed- and force-limited servo); the reward is the head's forward speed minus a cost on
 fast length changes. Training steps ``--n-envs`` worlds in the native vector env
 (``gym.make_vec(..., vectorization_mode="vector_entry_point")``: one ``mujoco.rollout``
-per step on C threads) through :class:`origami_mj.envs.SB3VecEnv`, the action rescaled
-to [-1, 1] and the observation normalised with running statistics (``VecNormalize``,
+per step on C threads) through :class:`origami_mj.envs.SB3VecEnv` (:func:`vec_env`), the
+reduced quadruped (``OrigamiQuadruped-v0`` with ``model="reduced"``) too. The action is
+rescaled to [-1, 1] and the observation normalised with running statistics (``VecNormalize``,
 saved next to the model). ``CheckpointCallback`` writes
 ``checkpoints/``; every ``--eval-freq`` steps the deterministic policy is evaluated for its
 return and its mean forward speed, with the steps ``info["unphysical_speed"]`` flagged
@@ -127,6 +128,16 @@ def rescaled(env):
     return RescaleAction(env, min_action=-1.0, max_action=1.0)
 
 
+def vec_env(env_id: str, num_envs: int, seed: int, nthread, env_kwargs: dict):
+    """``num_envs`` worlds of the env as an SB3 VecEnv acting in [-1, 1], world i seeded
+    ``seed + i`` at its first reset: the native vector env (:class:`SB3VecEnv`, the worlds
+    stepped on ``nthread`` C threads, truncated at ``env_kwargs["max_episode_steps"]``)."""
+    from origami_mj.envs import SB3VecEnv
+
+    return SB3VecEnv(env_id, num_envs, seed=seed, rescale_action=True, nthread=nthread,
+                     **env_kwargs)
+
+
 def mean_random_return(venv, episodes: int, seed: int) -> float:
     """Mean episode return of uniform random actions on a 1-env VecEnv."""
     venv.action_space.seed(seed)
@@ -224,8 +235,6 @@ def _train(argv, env_id, name, default_out) -> int:
     from stable_baselines3.common.vec_env import (DummyVecEnv, VecMonitor, VecNormalize,
                                                   sync_envs_normalization)
 
-    from origami_mj.envs import SB3VecEnv
-
     torch.set_num_threads(1)  # the envs want the cores; the MLP is tiny
     os.makedirs(args.out, exist_ok=True)
     open_run(args, ENV_ID, name)
@@ -252,14 +261,12 @@ def _train(argv, env_id, name, default_out) -> int:
         n = PPO.load(final_zip, device="cpu").num_timesteps
         if resume is None or n >= resume[0]:
             resume = (n, final_zip, final_norm)
-    venv = VecMonitor(SB3VecEnv(ENV_ID, args.n_envs, seed=args.seed, rescale_action=True,
-                                nthread=args.threads, **env_kwargs))
+    venv = VecMonitor(vec_env(ENV_ID, args.n_envs, args.seed, args.threads, env_kwargs))
     if resume:
         train_env = VecNormalize.load(resume[2], venv)
     else:
         train_env = VecNormalize(venv, norm_obs=True, norm_reward=True, clip_obs=10.0)
-    eval_env = VecMonitor(SB3VecEnv(ENV_ID, 1, seed=args.seed + 1000, rescale_action=True,
-                                    nthread=0, **env_kwargs))
+    eval_env = VecMonitor(vec_env(ENV_ID, 1, args.seed + 1000, 0, env_kwargs))
     eval_env = VecNormalize(eval_env, training=False, norm_obs=True, norm_reward=False,
                             clip_obs=10.0)
     def per_env(total):  # the callbacks count calls, one call = n_envs steps
@@ -337,7 +344,7 @@ def _train(argv, env_id, name, default_out) -> int:
         "env": ENV_ID.split(":")[-1],
         "total_timesteps": int(model.num_timesteps),
         "n_envs": args.n_envs,
-        "vector_env": "native (mujoco.rollout on C threads)",
+        "vector_env": "native (worlds stepped on C threads)",
         "episode_seconds": args.episode_seconds,
         "final_eval_mean_reward": float(mean_r),
         "final_eval_std_reward": float(std_r),
