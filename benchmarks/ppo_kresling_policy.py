@@ -48,14 +48,17 @@ def episode(make_act, seconds: float, skip: float) -> dict:
             "unphysical_share": flags / (len(x) - 1)}
 
 
-def learned(run: str, env_id: str = ENV_ID, name: str = "ppo_crawler"):
+def learned(run: str, env_id: str = ENV_ID, name: str = "ppo_crawler",
+            env_kwargs: dict | None = None):
     """``make_act(env)``: the run's deterministic policy as ``act(k, obs)`` in the env's
-    own action units."""
+    own action units, its observation normalised by the run's saved statistics
+    (``env_kwargs``: the run's env arguments, which set the observation's layout)."""
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+    # statistics only: a 1-world stack of the env with the run's observation layout
     norm = VecNormalize.load(os.path.join(run, "vecnormalize.pkl"),
-                             DummyVecEnv([lambda: gym.make(env_id)]))
+                             DummyVecEnv([lambda: gym.make(env_id, **(env_kwargs or {}))]))
     model = PPO.load(os.path.join(run, f"{name}.zip"), device="cpu")
 
     def make_act(u):

@@ -39,6 +39,8 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "examples"))
+sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
+from ppo_kresling_policy import learned  # noqa: E402
 from ppo_speed import rollout_speed  # noqa: E402
 
 from origami_mj.atomic import append_line  # noqa: E402
@@ -59,27 +61,10 @@ MODELS = {"reduced": {"model": "reduced"}, "lattice": {"model": "lattice"},
 
 def run_policy(run: str):
     """(env kwargs of the run, ``make_act(env)``): the run's deterministic policy as
-    ``act(k, obs)`` in the env's own action units, its observation normalised by the
-    run's saved statistics."""
-    from gymnasium.wrappers import RescaleAction
-    from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
+    ``act(k, obs)`` in the env's own action units (``ppo_kresling_policy.learned``)."""
     with open(os.path.join(run, "summary.json")) as f:
         kwargs = json.load(f)["env_kwargs"]
-    # statistics only: a 1-world stack of the reduced model with the run's layout
-    stack = DummyVecEnv([lambda: RescaleAction(gym.make(ENV_ID, **kwargs), -1.0, 1.0)])
-    norm = VecNormalize.load(os.path.join(run, "vecnormalize.pkl"), stack)
-    model = PPO.load(os.path.join(run, "ppo_quadruped.zip"), device="cpu")
-
-    def make_act(u):
-        box = u.action_space
-
-        def act(k, obs):  # the policy acts in [-1, 1], mapped onto the env's box
-            a = np.clip(model.predict(norm.normalize_obs(obs), deterministic=True)[0], -1, 1)
-            return box.low + (a + 1.0) * 0.5 * (box.high - box.low)
-        return act
-    return kwargs, make_act
+    return kwargs, learned(run, ENV_ID, "ppo_quadruped", kwargs)
 
 
 def command_stats(a: np.ndarray, dt: float, bound: np.ndarray) -> dict:
