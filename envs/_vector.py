@@ -42,7 +42,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from origami_mj.envs._actuation import check_actions
-from origami_mj.envs._native import NativeStepping, WorldStepper
+from origami_mj.envs._native import WorldStepper
 from origami_mj.envs._world_rows import share_rows
 from origami_mj.validation import check_count
 
@@ -75,13 +75,6 @@ class NativeVectorEnv(VectorEnv):
         self.max_episode_steps = max_episode_steps
         self.num_envs = int(num_envs)
         self.envs = [env_cls(**kwargs) for _ in range(self.num_envs)]
-        if not isinstance(self.envs[0], NativeStepping):
-            name = type(self.envs[0]).__name__
-            for e in self.envs:
-                e.close()
-            raise ValueError(f"{name} has no native vector env (its worlds do not step "
-                             "through the C stepper): use gymnasium.make_vec(..., "
-                             "vectorization_mode='sync' or 'async')")
         share_rows(self.envs)  # their per-world state: rows of one array each
         e0 = self.envs[0]
         self.single_action_space = e0.action_space
