@@ -35,7 +35,7 @@ from origami_mj.validation import (MAX_FRAME, check_count, check_finite_array, c
                                    check_real, require)
 
 __all__ = ["FRAME_CAMERA", "MODEL_CAMERA", "OrigamiEnv", "camera_config", "check_max_strain",
-           "check_reset_noise"]
+           "check_reset_noise", "chosen_env"]
 
 #: the camera settings of the lattice envs' FrameRenderer, and of a plain model's free camera
 FRAME_CAMERA = ("azimuth", "elevation", "zoom", "fill")
@@ -74,6 +74,26 @@ def check_reset_noise(value, span: float) -> float:
                       unit=f"m (at most a tenth of the body's {span:.3g} m span)")
 
 
+def _check_keyword_only(args: tuple) -> None:
+    require(not args, "positional arguments", args,
+            "keyword arguments only (every env argument is keyword-only)")
+
+
+def chosen_env(entry, key: str, value, args: tuple, kwargs: dict, valid: str,
+               own_arguments: dict | None = None):
+    """The env of an id whose entry point ``entry`` chooses among its ``env_classes`` by
+    the argument ``key`` (OrigamiQuadruped-v0's ``model``, OrigamiSheet-v0's ``task``):
+    ``entry.env_classes[value](**kwargs)``. ``valid`` says what ``key`` may be;
+    ``own_arguments`` (choice -> argument names) are refused, by name, for another choice."""
+    _check_keyword_only(args)
+    require(value in entry.env_classes, key, value, valid)
+    for other, names in (own_arguments or {}).items():
+        for name in names:
+            require(other == value or name not in kwargs, name, kwargs.get(name),
+                    f"an argument of {key}={other!r} only (this env's {key} is {value!r})")
+    return entry.env_classes[value](**kwargs)
+
+
 class OrigamiEnv(NativeStepping, gym.Env):
     """What every origami_mj env shares (see the module docstring)."""
 
@@ -89,8 +109,7 @@ class OrigamiEnv(NativeStepping, gym.Env):
         @functools.wraps(init)
         def recording_init(self, *args, **kw):
             if not hasattr(self, "_init_kwargs"):  # the outermost class's arguments
-                require(not args, "positional arguments", args,
-                        "keyword arguments only (every env argument is keyword-only)")
+                _check_keyword_only(args)
                 self._init_kwargs = dict(kw)
             init(self, *args, **kw)
 

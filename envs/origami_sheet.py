@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
+from origami_mj.envs._base import chosen_env
 from origami_mj.envs._ground_robot import GroundRobotEnv
 from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.patterns.pattern_source import as_pattern
@@ -186,15 +187,8 @@ def OrigamiSheetEnv(*args, task: str = "fold", **kwargs):
     * v0, unreleased: ``episode_seconds`` is gone: the episode's length is the
       registered ``max_episode_steps`` (200), truncated by ``TimeLimit``.
     """
-    require(not args, "positional arguments", args,
-            "keyword arguments only (every env argument is keyword-only)")
-    require(task in TASKS, "task", task, f"one of {TASKS}")
-    for other, names in TASK_ARGUMENTS.items():
-        for name in names:
-            require(other == task or name not in kwargs, name, kwargs.get(name),
-                    f"an argument of task={other!r} only (this env's task is {task!r})")
-    cls = OrigamiSheetFoldEnv if task == "fold" else OrigamiSheetCrawlEnv
-    return cls(**kwargs)
+    return chosen_env(OrigamiSheetEnv, "task", task, args, kwargs, f"one of {TASKS}",
+                      TASK_ARGUMENTS)
 
 
 class SheetParts:

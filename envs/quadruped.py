@@ -13,10 +13,10 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._base import FRAME_CAMERA, camera_config
+from origami_mj.envs._base import FRAME_CAMERA, camera_config, chosen_env
 from origami_mj.envs._ground_robot import GroundRobotEnv
+from origami_mj.envs.quadruped_reduced import ReducedQuadrupedEnv
 from origami_mj.robots.quadruped.robot import OrigamiQuadruped
-from origami_mj.validation import require
 
 
 class _ByDesign:
@@ -260,24 +260,13 @@ class OrigamiQuadrupedEnv(GroundRobotEnv):
         return self.robot.targets([self.robot.data.time])[0]
 
 
-MODELS = ("lattice", "reduced")
-
-
 def quadruped_env(*args, model: str = "lattice", **kwargs):
-    require(not args, "positional arguments", args,
-            "keyword arguments only (every env argument is keyword-only)")
-    require(model in MODELS, "model", model, "'lattice' (the arc-Miura lattice, the "
-            "reference) or 'reduced' (a rigid body on four two-joint legs, calibrated to it)")
-    return quadruped_env.env_classes[model](**kwargs)
-
-
-def _env_classes() -> dict:
-    from origami_mj.envs.quadruped_reduced import ReducedQuadrupedEnv
-
-    return {"lattice": OrigamiQuadrupedEnv, "reduced": ReducedQuadrupedEnv}
+    return chosen_env(quadruped_env, "model", model, args, kwargs, "'lattice' (the arc-Miura "
+                      "lattice, the reference) or 'reduced' (a rigid body on four two-joint "
+                      "legs, calibrated to it)")
 
 
 # the id's entry point: the docstring is the env's (its Arguments table has ``model``)
 quadruped_env.__doc__ = OrigamiQuadrupedEnv.__doc__
 #: the class :func:`quadruped_env` makes, by model (the docstring tests read their arguments)
-quadruped_env.env_classes = _env_classes()
+quadruped_env.env_classes = {"lattice": OrigamiQuadrupedEnv, "reduced": ReducedQuadrupedEnv}
