@@ -30,7 +30,29 @@ from origami_mj.simulation.world_states import gather
 from origami_mj.robots.posture import mean_normal_z
 from origami_mj.validation import check_real
 
-__all__ = ["GroundRobotEnv"]
+__all__ = ["GroundRobotEnv", "check_fall_tilt", "falls", "forfeit"]
+
+
+def check_fall_tilt(fall_tilt) -> float:
+    """``fall_tilt`` (rad, in (0, pi/2]) checked, as the cosine the z of the body's up
+    direction is compared with: the episode ends when the body tilts past it from vertical
+    (pi/2: only a flip, the up direction below the horizontal, ends it)."""
+    check_real("fall_tilt", fall_tilt, 0.0, 0.5 * np.pi, lo_open=True, unit="rad")
+    return float(np.cos(fall_tilt)) if fall_tilt < 0.5 * np.pi else 0.0
+
+
+def falls(up: np.ndarray, alive: np.ndarray, fall_cos: float) -> tuple:
+    """(flipped, fell) of n worlds from the z of their bodies' up direction ``up`` (1
+    upright), among the ``alive`` ones (bool): flipped below the horizontal, or (not
+    flipped) tilted past ``fall_cos``."""
+    flipped = alive & (up < 0)
+    return flipped, alive & ~flipped & (up < fall_cos)
+
+
+def forfeit(ended: np.ndarray, gained: np.ndarray) -> np.ndarray:
+    """The fall reward of n worlds: where a world ``ended`` by a fall or flip it gives back
+    what its episode gained, if positive (diving forward never pays); 0 elsewhere."""
+    return np.where(ended, -np.maximum(0.0, gained), 0.0)
 
 
 class GroundRobotEnv(ReservoirRobotEnv):
@@ -46,10 +68,8 @@ class GroundRobotEnv(ReservoirRobotEnv):
                fall_forfeits_progress=False, **common):
         """Check and keep the locomotion task's arguments; ``common``: the base's."""
         super()._setup(forward_reward_weight=forward_reward_weight, **common)
-        check_real("fall_tilt", fall_tilt, 0.0, 0.5 * np.pi, lo_open=True, unit="rad")
         # the episode ends when the body's mean facet normal tilts past this from vertical
-        # (pi/2: flipped, the normal below the horizontal)
-        self._fall_cos = float(np.cos(fall_tilt)) if fall_tilt < 0.5 * np.pi else 0.0
+        self._fall_cos = check_fall_tilt(fall_tilt)
         self.fall_forfeits_progress = bool(fall_forfeits_progress)
         self._gained = 0.0  # the episode's forward reward so far
         r = self.robot
@@ -168,16 +188,14 @@ class GroundRobotEnv(ReservoirRobotEnv):
             is_alive[alive] = True
             up = np.zeros(n)
             up[alive] = upright
-            flipped = is_alive & (up < 0)
-            fell = is_alive & ~flipped & (up < e0._fall_cos)
+            flipped, fell = falls(up, is_alive, e0._fall_cos)
             ended_by[flipped] = "flipped"
             ended_by[fell] = "fell"
         gains = step.rows("_gained")
         gained = gains.get() + forward
         gains.set(gained)
         if e0.fall_forfeits_progress and alive.size:
-            # a fall gives back what the episode gained: diving forward never pays
-            fall = np.where(flipped | fell, -np.maximum(0.0, gained), 0.0)
+            fall = forfeit(flipped | fell, gained)
         has_com = np.zeros(n, dtype=bool)
         has_com[alive] = True
         info.add("com", com, mask=has_com, as_list=True)

@@ -37,8 +37,10 @@ from gymnasium import spaces
 
 from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate
 from origami_mj.envs._base import MODEL_CAMERA, OrigamiEnv, camera_config
+from origami_mj.envs._ground_robot import check_fall_tilt, falls, forfeit
 from origami_mj.envs._info_columns import InfoColumns
 from origami_mj.envs._native import CTRL
+from origami_mj.envs._reservoir_robot_env import MAX_ACTION
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
 from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
@@ -83,7 +85,7 @@ class ReducedQuadrupedEnv(OrigamiEnv):
                           forward_reward_weight=forward_reward_weight,
                           ctrl_cost_weight=ctrl_cost_weight)
         self.frame_skip = check_count("frame_skip", frame_skip, 1)
-        check_real("action_limit", action_limit, 0.0, 100.0, lo_open=True)
+        check_real("action_limit", action_limit, 0.0, MAX_ACTION, lo_open=True)
         self.reset_noise_scale = check_real("reset_noise_scale", reset_noise_scale, 0.0, 1e-3,
                                             unit="m")
         require(observation in ("creases", "state"), "observation", observation,
@@ -91,8 +93,7 @@ class ReducedQuadrupedEnv(OrigamiEnv):
         self.observation = observation
         self._creases = CreaseMap.load() if observation == "creases" else None
         self.phase_observation = bool(phase_observation)
-        check_real("fall_tilt", fall_tilt, 0.0, 0.5 * np.pi, lo_open=True, unit="rad")
-        self._fall_cos = float(np.cos(fall_tilt)) if fall_tilt < 0.5 * np.pi else 0.0
+        self._fall_cos = check_fall_tilt(fall_tilt)
         self.fall_forfeits_progress = bool(fall_forfeits_progress)
         W = r.feedback_weights
         self.gait_fold_rate = gait_fold_rate(r.targets, W, 1.0 / r.frequency)
@@ -198,12 +199,12 @@ class ReducedQuadrupedEnv(OrigamiEnv):
         g = gained.get() + forward
         gained.set(g)
         up = np.array([e.robot.upright() for e in envs])
+        flipped, fell = falls(up, ok, e0._fall_cos)
         ended = np.full(n, None, dtype=object)
-        ended[ok & (up < e0._fall_cos)] = "fell"
-        ended[ok & (up < 0)] = "flipped"
+        ended[flipped] = "flipped"
+        ended[fell] = "fell"
         ended[~ok] = "diverged"
-        fell = ok & (ended != None)  # noqa: E711 (elementwise on the object array)
-        fall = np.where(fell & e0.fall_forfeits_progress, -np.maximum(0.0, g), 0.0)
+        fall = forfeit((flipped | fell) & e0.fall_forfeits_progress, g)
         info = InfoColumns(n)
         info.add("reward_ctrl", ctrl)
         terminated = ended != None  # noqa: E711
