@@ -24,6 +24,7 @@ import os
 import tempfile
 from contextlib import contextmanager
 
+from origami_mj.json_safe import json_safe
 from origami_mj.provenance import is_result_file, same_result, with_provenance
 
 __all__ = ["append_line", "atomic_path", "atomic_write_json", "atomic_write_text",
@@ -92,8 +93,6 @@ def atomic_write_json(path: str, obj, **dump_kwargs) -> str:
     """``json.dump`` ``obj`` to ``path`` atomically (``indent=2`` unless given), as strict
     JSON: a non-finite number is written as ``null`` (:func:`~origami_mj.json_safe.json_safe`),
     never as ``NaN`` or ``Infinity``, which other readers refuse."""
-    from origami_mj.json_safe import json_safe
-
     dump_kwargs.setdefault("indent", 2)
     dump_kwargs.setdefault("allow_nan", False)
     obj = json_safe(obj)
