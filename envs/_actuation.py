@@ -82,10 +82,24 @@ def slew(start, target, max_step: float, n: int) -> np.ndarray:
     """``n`` setpoints moving from ``start`` toward ``target`` by at most ``max_step``
     each (elementwise for arrays); shape (n, *shape)."""
     start = np.asarray(start, dtype=np.float64)
+    return slew_within(start, target, slew_bound(max_step, n, np.ndim(start)))
+
+
+def slew_bound(max_step, n: int, ndim: int = 1) -> np.ndarray:
+    """(n, ...) how far a setpoint may have moved after each of ``n`` steps of at most
+    ``max_step`` (a scalar or per element), shaped to broadcast against (n, *shape) of
+    ``ndim``-dimensional setpoints (kept by a caller that slews every step)."""
+    k = np.arange(1, n + 1).reshape((n,) + (1,) * ndim)
+    return k * np.asarray(max_step, dtype=np.float64)
+
+
+def slew_within(start, target, bound: np.ndarray) -> np.ndarray:
+    """The setpoints from ``start`` toward ``target`` within :func:`slew_bound`'s
+    ``bound``: (n, *shape)."""
+    start = np.asarray(start, dtype=np.float64)
     gap = np.asarray(target, dtype=np.float64) - start
-    k = np.arange(1, n + 1).reshape((n,) + (1,) * start.ndim) * max_step
     # minimum/maximum: np.clip costs several times more on these few-element arrays
-    return start + np.maximum(np.minimum(gap, k), -k)
+    return start + np.maximum(np.minimum(gap, bound), -bound)
 
 
 @dataclass(frozen=True)

@@ -25,9 +25,8 @@ from gymnasium import spaces
 from origami_mj.envs._info_columns import stack
 from origami_mj.envs._reservoir_robot_env import ReservoirRobotEnv
 from origami_mj.envs._world_rows import WorldRow
-from origami_mj.simulation.simulator import node_positions_of, node_velocities_of
+from origami_mj.simulation.body_state import BodyState
 from origami_mj.simulation.world_states import gather
-from origami_mj.robots.posture import mean_normal_z
 from origami_mj.validation import check_real
 
 __all__ = ["GroundRobotEnv", "check_fall_tilt", "falls", "forfeit"]
@@ -77,8 +76,9 @@ class GroundRobotEnv(ReservoirRobotEnv):
         self.speed_flag = float(self.fold_limit.max_rate * span)
         self.obs_dim = len(r.sensors) + 3 + len(r.anchor_state) + 1
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float64)
-        self._faces = r.pattern.faces
-        self._up0 = np.sign(mean_normal_z(r.sim.node_positions(), self._faces)) or 1.0
+        # centre of mass, its velocity and the mean facet normal, in C
+        self._body = BodyState(r.built)
+        self._up0 = np.sign(self._body.of(r.data.qpos[None])[0, BodyState.UP]) or 1.0
         self._upright = 1.0  # until the first observation measures it
 
     def _obs(self) -> np.ndarray:
@@ -87,28 +87,28 @@ class GroundRobotEnv(ReservoirRobotEnv):
         return obs[0]
 
     @classmethod
-    def _obs_batch(cls, envs, sims, datas=None, x=None, phi=None, qvel=None,
+    def _obs_batch(cls, envs, sims, datas=None, body=None, phi=None,
                    anchored=None) -> tuple[np.ndarray, np.ndarray]:
         """(n, obs_dim) observations of the worlds and (n,) the z of their mean facet
-        normals (``sims``: their robots' simulations; ``datas``, ``x``, ``phi``, ``qvel``,
-        ``anchored``: their data list, node positions, sensors, qvel rows and anchor
-        states, if at hand)."""
+        normals (``sims``: their robots' simulations; ``datas``, ``body``, ``phi``,
+        ``anchored``: their data list, :class:`~origami_mj.simulation.body_state.
+        BodyState` rows, sensors and anchor states, if at hand)."""
         e0 = envs[0]
         r0 = e0.robot
         datas = [s.data for s in sims] if datas is None else datas
         if phi is None:
             phi = gather(datas, "sensordata", 0, len(r0.sensors))
-        v = np.matmul(r0._masses, node_velocities_of(sims, datas, qvel)) / r0._masses.sum()
-        # kept apart from the observation: a subclass's extra entries come after it
-        x = node_positions_of(sims, datas) if x is None else x
-        upright = e0._up0 * mean_normal_z(x, e0._faces)
+        if body is None:
+            body = e0._body.of(gather(datas, "qpos"), gather(datas, "qvel"))
+        upright = e0._up0 * body[:, BodyState.UP]
         if anchored is None:
             anchored = stack([e.robot.anchor_state for e in envs])
-        parts = [phi - e0._rest, v, anchored.astype(float), upright[:, None]]
+        # kept apart from the observation: a subclass's extra entries come after it
+        parts = [phi - e0._rest, body[:, BodyState.VELOCITY], anchored, upright[:, None]]
         extra = cls._extra_obs_batch(envs)
         if extra is not None:
             parts.append(extra)
-        return np.concatenate(parts, axis=1).astype(np.float64), upright
+        return np.concatenate(parts, axis=1, dtype=np.float64), upright
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         self._reset_robot(seed)
@@ -136,23 +136,10 @@ class GroundRobotEnv(ReservoirRobotEnv):
         """(n, k) a subclass's observation entries after the shared ones (None: none)."""
         return None
 
-    def step_fields(self) -> tuple:
-        return super().step_fields() + (("qpos", 0, None), ("qvel", 0, None))
-
-    @classmethod
-    def _prepare_batch(cls, envs, step) -> None:
-        super()._prepare_batch(envs, step)
-        # the step's starting centre of mass, for the locomotion reward
-        step.c0 = cls._com_batch(envs, datas=step.datas)
-
-    @staticmethod
-    def _com_batch(envs, x=None, datas=None) -> np.ndarray:
-        """(n, 3) centres of mass of the worlds' vertices, m (``x``: their node positions,
-        if at hand; ``datas``: the worlds' data list, if at hand)."""
-        r0 = envs[0].robot
-        if x is None:
-            x = node_positions_of([e.robot.sim for e in envs], datas)
-        return np.matmul(r0._masses, x) / r0._masses.sum()
+    def step_body_state(self) -> BodyState:
+        # the centre of mass before and after the step (the reward), its velocity and the
+        # posture after it (observation, fall), computed by the C stepping
+        return self._body
 
     @classmethod
     def _outcome_batch(cls, envs, alive, obs, ended_by, info, step):
@@ -173,14 +160,15 @@ class GroundRobotEnv(ReservoirRobotEnv):
             sims = step.memo("sims", lambda: [e.robot.sim for e in envs])
             sims = sims if every else [sims[i] for i in alive]
             ns = len(e0.robot.sensors)
-            q, qv, phi = (step.field(*f)[alive] for f in
-                          (("qpos", 0, None), ("qvel", 0, None), ("sensordata", 0, ns)))
-            x = node_positions_of(sims, datas, qpos=q)
-            c1 = cls._com_batch(live, x)
+            body, c0 = step.out["body"][:, 1], step.body_before
+            phi = step.field("sensordata", 0, ns)
+            if not every:
+                body, c0, phi = body[alive], c0[alive], phi[alive]
+            c0, c1 = c0[:, BodyState.COM], body[:, BodyState.COM]
             com[alive] = c1
-            obs[alive], upright = cls._obs_batch(live, sims, datas, x, phi, qv, anchored[alive])
+            obs[alive], upright = cls._obs_batch(live, sims, datas, body, phi,
+                                                 anchored if every else anchored[alive])
             step.rows("_upright").set(upright, sel)
-            c0 = step.c0[alive]
             d = c1 - c0
             speed[alive] = np.sqrt(np.einsum("ij,ij->i", d, d)) / e0.dt
             forward[alive] = e0.forward_reward_weight * cls._progress_batch(live, c0, c1) / e0.dt

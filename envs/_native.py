@@ -61,7 +61,7 @@ class WorldStepper:
         self.record = None
 
     def step(self, models, datas, controls: np.ndarray, control_spec: int = CTRL,
-             fields: tuple = (), switches=None):
+             fields: tuple = (), switches=None, body=None):
         """Advance each (model, data) pair in place by ``controls[i]`` (nstep, ncontrol):
         ``datas[i]`` holds the final state, the last step's sensor readings and the last
         controls. Returns a bool array: True where the world stayed finite and its clock
@@ -69,7 +69,9 @@ class WorldStepper:
         stop) each, as :func:`~origami_mj.simulation.world_states.gather` takes them), also
         {field: (N, ...) array} of them as each world's chunk left them, copied in C by
         the thread that stepped it. ``switches``: the worlds' anchor switching between
-        sample periods (:class:`~origami_mj.simulation.world_states.SampleSwitches`)."""
+        sample periods (:class:`~origami_mj.simulation.world_states.SampleSwitches`);
+        ``body``: their robot's :class:`~origami_mj.simulation.body_state.BodyState`, whose
+        rows before and after the chunk come with the fields as ``"body"`` (N, 2, 10)."""
         n = len(datas)
         maddr, daddr = addresses(models), addresses(datas)  # kept per list of worlds
         if self.record is not None:
@@ -80,7 +82,7 @@ class WorldStepper:
         table = output_table(datas, fields) if fields else None
         tic = time.perf_counter()
         out = step_worlds(self._pool_for(n), maddr, daddr, controls, control_spec, table,
-                          switches)
+                          switches, body)
         self.physics_seconds += time.perf_counter() - tic
         return out
 
@@ -172,6 +174,12 @@ class NativeStepping:
         fields that no hook writes between chunks (not ``ctrl``)."""
         return ()
 
+    def step_body_state(self):
+        """The :class:`~origami_mj.simulation.body_state.BodyState` the C stepping
+        computes before and after each chunk (``step.body_before``, and ``"body"`` among
+        the fields: the state after), or None (default): none."""
+        return None
+
     def _stepper(self) -> WorldStepper:
         s = getattr(self, "_own_stepper", None)
         if s is None:
@@ -205,6 +213,8 @@ class NativeStepping:
         e0 = envs[0]
         ok = step.ok
         fields = e0.step_fields()
+        body = e0.step_body_state()
+        copied = bool(fields) or body is not None
         for j in range(e0.n_chunks):
             run = np.flatnonzero(ok)
             if run.size:
@@ -214,9 +224,11 @@ class NativeStepping:
                 else:
                     ms, ds = [models[i] for i in run], [datas[i] for i in run]
                 res = stepper.step(ms, ds, ctrl, e0.control_spec, fields,
-                                   cls._sample_switches_batch(envs, run, step))
-                if fields:
+                                   cls._sample_switches_batch(envs, run, step), body)
+                if copied:
                     res, out = res
+                    if j == 0 and body is not None:  # every world runs the first chunk
+                        step.body_before = out["body"][:, 0]
                     if run.size == len(envs):  # chunk 0 always, and later ones mostly
                         step.out = out
                     else:  # the other worlds' rows stay as their last chunk left them

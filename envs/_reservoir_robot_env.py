@@ -33,7 +33,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
+from origami_mj.envs._actuation import (FoldRateLimit, gait_fold_rate, slew_bound, slew_within,
+                                        to_ctrl)
 from origami_mj.envs._base import OrigamiEnv, check_max_strain, check_reset_noise
 from origami_mj.envs._info_columns import InfoColumns
 from origami_mj.envs._native import CTRL, UNHEALTHY
@@ -45,6 +46,15 @@ from origami_mj.validation import check_count, check_positive, check_real
 
 #: the largest action box (|z| <= 100): tanh(z) is 1 to double precision long before
 MAX_ACTION = 100.0
+
+
+def as_slice(index: np.ndarray):
+    """``index`` (ascending integers) as the slice it spans when it is one run without gaps
+    (a view, no copy, when used to index), else the array itself."""
+    index = np.asarray(index)
+    if index.size and np.array_equal(index, np.arange(index[0], index[0] + index.size)):
+        return slice(int(index[0]), int(index[0]) + index.size)
+    return index
 
 
 class ReservoirRobotEnv(OrigamiEnv):
@@ -83,6 +93,10 @@ class ReservoirRobotEnv(OrigamiEnv):
             max_fold_rate = 2.0 * self.gait_fold_rate
         self.fold_limit = FoldRateLimit(check_positive("max_fold_rate", max_fold_rate,
                                                        unit="rad/s"))
+        # how far the setpoints may move by each of a step's sample periods
+        self._slew_bound = slew_bound(self.fold_limit.max_step(r.feedback_weights,
+                                                               r.sample_period),
+                                      self.frame_skip, ndim=2)
         # one chunk holds the whole step: the anchors switch in C between its sample
         # periods (a robot without anchors carries the warm start over between them: no
         # difference without constraints, as in the manipulator)
@@ -154,10 +168,10 @@ class ReservoirRobotEnv(OrigamiEnv):
         robots = step.memo("robots", lambda: [e.robot for e in envs])
         act = type(r0).actuator_controls_batch(robots, a)
         rows = step.rows("_u")
-        u = e0.fold_limit.setpoints(rows.get(), act, r0.feedback_weights,
-                                    r0.sample_period, e0.frame_skip)  # (frame_skip, n, k)
+        target = np.tanh(act)
+        u = slew_within(rows.get(), target, e0._slew_bound)  # (frame_skip, n, k)
         # the command itself where the limit did not bind (exact), else the limited one
-        z = np.where(u == np.tanh(act), act, to_ctrl(u))
+        z = np.where(u == target, act, to_ctrl(u))
         step.a, step.z = a, z  # z: (frame_skip, n, k)
         rows.set(u[-1])  # the filter's state, per world
 
@@ -165,13 +179,17 @@ class ReservoirRobotEnv(OrigamiEnv):
     def _chunk_control_batch(cls, envs, run, j: int, step) -> np.ndarray:
         e0 = envs[0]
         every = len(run) == len(envs)
-        datas = step.datas if every else [step.datas[i] for i in run]
-        rows = gather(datas, "ctrl")
         sps, na = e0.robot.steps_per_sample, e0.n_actuators
         z = step.z if every else step.z[:, run]  # (frame_skip, len(run), k)
         # the whole step: each period's controls held for its physics steps
-        out = np.repeat(rows[:, None], e0.frame_skip * sps, axis=1)
-        out[:, :, :na] = np.repeat(z.transpose(1, 0, 2), sps, axis=1)
+        held = z.transpose(1, 0, 2)
+        if sps > 1:
+            held = np.repeat(held, sps, axis=1)
+        if na == e0.robot.model.nu:  # every control is an actuator's (a strided view is read in place)
+            return held
+        datas = step.datas if every else [step.datas[i] for i in run]
+        out = np.repeat(gather(datas, "ctrl")[:, None], e0.frame_skip * sps, axis=1)
+        out[:, :, :na] = held
         return out
 
     @classmethod
@@ -179,17 +197,20 @@ class ReservoirRobotEnv(OrigamiEnv):
         r0 = envs[0].robot
         if r0.anchors is None:
             return None
+        zero_warm = envs[0].zero_warm_each_sample
 
-        def tables():
+        def switches(rows=None):
             robots = step.memo("robots", lambda: [e.robot for e in envs])
-            return (np.array([r.anchor_rule.address for r in robots], dtype=np.uintp),
-                    np.array([r.anchor_memory.address for r in robots], dtype=np.uintp))
+            rules = np.array([r.anchor_rule.address for r in robots], dtype=np.uintp)
+            mems = np.array([r.anchor_memory.address for r in robots], dtype=np.uintp)
+            if rows is not None:
+                rules, mems = rules[rows], mems[rows]
+            return SampleSwitches(rules, mems, len(r0.anchor_memory.block),
+                                  r0.steps_per_sample, zero_warm_each_sample=zero_warm)
 
-        rules, mems = step.memo("anchor_tables", tables)
         if len(run) != len(envs):
-            rules, mems = rules[run], mems[run]
-        return SampleSwitches(rules, mems, len(r0.anchor_memory.block), r0.steps_per_sample,
-                              zero_warm_each_sample=envs[0].zero_warm_each_sample)
+            return switches(run)
+        return step.memo(("switches", zero_warm), switches)
 
     @classmethod
     def _after_chunk_batch(cls, envs, j: int, step) -> None:
@@ -197,7 +218,8 @@ class ReservoirRobotEnv(OrigamiEnv):
         if r0.anchors is not None:
             # the worlds' anchor states as the C rule left them (a diverged world's as its
             # last healthy sample period left them)
-            step.anchored = step.field("eq_active")[:, r0._eq] != 0
+            eq = step.memo("anchor_eq", lambda: as_slice(r0._eq))
+            step.anchored = step.field("eq_active")[:, eq] != 0
 
     @classmethod
     def _diverged_batch(cls, envs, step) -> np.ndarray:
@@ -212,7 +234,10 @@ class ReservoirRobotEnv(OrigamiEnv):
         warned = step.field("warning")[:, :, 1].any(axis=1)  # any warning at all
         ok = step.ok
         why = np.full(n, None, dtype=object)
-        for i in np.flatnonzero(~ok | tripped | warned).tolist():
+        bad = ~ok | tripped | warned
+        if not bad.any():
+            return why
+        for i in np.flatnonzero(bad).tolist():
             e, d = envs[i], datas[i]
             if not ok[i]:
                 why[i] = UNHEALTHY

@@ -48,7 +48,7 @@ def _library():
         lib.origami_pool_delete.argtypes = [_P]
         lib.origami_pool_delete.restype = None
         lib.origami_step_worlds.argtypes = [_P, _I, _P, _P, _P, _L, _L, _I, _I, _I, _P, _I,
-                                            _P, _P, _P, _P, _P, _I, _I]
+                                            _P, _P, _P, _P, _P, _I, _I, _P, _P]
         lib.origami_step_worlds.restype = _I
         _lib = lib
     return _lib
@@ -63,6 +63,7 @@ class _Worlds:
         self.objs = list(objs)
         self.address = np.fromiter((o._address for o in self.objs), dtype=np.uintp,
                                    count=len(self.objs))
+        self.address_at = self.address.ctypes.data  # looked up once (~1.5 us each)
         self.fields: dict[tuple, tuple[np.ndarray, int, np.dtype, tuple, int]] = {}
         self.tables: dict[tuple, OutputTable] = {}
 
@@ -120,14 +121,20 @@ class OutputTable:
                     else np.zeros(0, dtype=np.uintp))
         self.nbytes = np.array([p[4] for p in specs], dtype=np.int64)
         self.layout = [(p[2], p[3]) for p in specs]
+        self.src_at, self.nbytes_at = self.src.ctypes.data, self.nbytes.ctypes.data
+        # one buffer per call, each field's (n, ...) block at an 8-byte aligned offset
+        sizes = [self.n * int(b) for b in self.nbytes]
+        starts = np.cumsum([0] + [-(-b // 8) * 8 for b in sizes])
+        self._offsets = [int(o) for o in starts[:-1]]
+        self._offset_array = np.array(starts[:-1], dtype=np.uintp)
+        self._size = int(starts[-1])
 
     def new(self):
         """({field: (n, ...) array}, their addresses), fresh for one call."""
-        arrays = {f: np.empty((self.n, *shape), dtype=dtype)
-                  for f, (dtype, shape) in zip(self.fields, self.layout)}
-        dst = np.fromiter((a.ctypes.data for a in arrays.values()), dtype=np.uintp,
-                          count=len(arrays))
-        return arrays, dst
+        buf = np.empty(self._size, dtype=np.uint8)
+        arrays = {f: np.ndarray((self.n, *shape), dtype, buf, off)
+                  for f, (dtype, shape), off in zip(self.fields, self.layout, self._offsets)}
+        return arrays, self._offset_array + np.uintp(buf.ctypes.data)
 
 
 def output_table(datas, fields) -> OutputTable:
@@ -193,6 +200,14 @@ def _ptr(a) -> int | None:
     return None if a is None else a.ctypes.data
 
 
+def _addresses_at(a: np.ndarray) -> int:
+    """The address of an :func:`addresses` array (looked up when it was made)."""
+    for w in _RECENT:
+        if w.address is a:
+            return w.address_at
+    return a.ctypes.data
+
+
 def get_states(models: np.ndarray, datas: np.ndarray, out: np.ndarray, spec: int) -> None:
     """``out[i]`` = world i's state under ``spec``: ``models``/``datas`` from
     :func:`addresses`, ``out`` a C-contiguous float64 (N, nstate) array."""
@@ -251,6 +266,7 @@ class SampleSwitches:
         self.memory_size = int(memory_size)
         self.sample_steps = int(sample_steps)
         self.zero_warm_each_sample = bool(zero_warm_each_sample)
+        self.rules_at, self.memories_at = self.rules.ctypes.data, self.memories.ctypes.data
         self._held = None
 
     def copy(self) -> "SampleSwitches":
@@ -267,7 +283,7 @@ class SampleSwitches:
 
 def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
                 controls: np.ndarray, spec: int, outputs: OutputTable | None = None,
-                switches: SampleSwitches | None = None):
+                switches: SampleSwitches | None = None, body=None):
     """Step world w (``models[w]``/``datas[w]`` from :func:`addresses`) in place by
     ``controls[w]`` ((nstep, ncontrol) rows written under ``spec`` before each step, from
     a zero warm start; float64 with contiguous rows are read in place, broadcast views
@@ -279,7 +295,10 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
     :func:`output_table` of these worlds): (ok, {field: (N, ...) array}), the fields as
     each world's chunk left them. With ``switches`` (:class:`SampleSwitches` of these
     worlds) each world's anchors switch after every sample period of the chunk, and its
-    health is checked there too (a diverged world stops stepping at that period)."""
+    health is checked there too (a diverged world stops stepping at that period). With
+    ``body`` (a :class:`~origami_mj.simulation.body_state.BodyState` of these worlds'
+    robot) the returned fields have ``"body"``: (N, 2, 10) each world's body state before
+    its chunk and after it (its last step, where a diverged world stopped)."""
     n = len(models)
     if len(datas) != n or controls.ndim != 3 or controls.shape[0] != n:
         raise ValueError(f"step_worlds: {n} models, {len(datas)} datas and controls "
@@ -295,25 +314,33 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
         if outputs.n != n:
             raise ValueError(f"step_worlds: outputs are for {outputs.n} worlds, not {n}")
         arrays, dst = outputs.new()
-        nout, src, nbytes = len(outputs.fields), outputs.src, outputs.nbytes
+        nout, src, nbytes = len(outputs.fields), outputs.src_at, outputs.nbytes_at
+        dst = dst.ctypes.data
     rules = mems = None
     if switches is not None:
         if len(switches.rules) != n:
             raise ValueError(f"step_worlds: switches are for {len(switches.rules)} worlds, "
                              f"not {n}")
-        rules, mems = switches.rules, switches.memories
+        rules, mems = switches.rules_at, switches.memories_at
+    body_out = body_at = None
+    if body is not None:
+        body_out = np.empty((n, 2, 10))
+        body_at = body_out.ctypes.data
+        arrays = {} if arrays is None else arrays
+        arrays["body"] = body_out
     if n == 0:
-        return ok.view(bool) if outputs is None else (ok.view(bool), arrays)
+        return ok.view(bool) if arrays is None else (ok.view(bool), arrays)
     rc = _library().origami_step_worlds(
-        pool._pool if pool is not None else None, n, _ptr(models), _ptr(datas),
-        _ptr(controls), controls.strides[0] // 8, controls.strides[1] // 8,
-        controls.shape[2], controls.shape[1], int(spec), _ptr(ok), nout, _ptr(src),
-        _ptr(nbytes), _ptr(dst), _ptr(rules), _ptr(mems),
+        pool._pool if pool is not None else None, n, _addresses_at(models),
+        _addresses_at(datas), controls.ctypes.data, controls.strides[0] // 8,
+        controls.strides[1] // 8, controls.shape[2], controls.shape[1], int(spec),
+        ok.ctypes.data, nout, src, nbytes, dst, rules, mems,
         0 if switches is None else switches.sample_steps,
-        int(switches is not None and switches.zero_warm_each_sample))
+        int(switches is not None and switches.zero_warm_each_sample),
+        None if body is None else body.address, body_at)
     if rc < -n:
         raise RuntimeError(f"MuJoCo raised an error in {-1 - n - rc} of {n} worlds' chunk")
     if rc < 0:
         raise ValueError(f"world {-1 - rc}'s control size under spec {spec} is not "
                          f"{controls.shape[2]}")
-    return ok.view(bool) if outputs is None else (ok.view(bool), arrays)
+    return ok.view(bool) if arrays is None else (ok.view(bool), arrays)

@@ -16,8 +16,14 @@
 // diverged state, and a diverged world stops stepping where it was found), and the
 // solver's warm start is zeroed at the chunk's start, and at each period's start too with
 // ``zero_warm_each_sample``.
+//
+// With a BodyShape (body_state.h) the chunk also writes each world's body state (centre of
+// mass, its velocity, the facet normals' sum) before its first step and after its last,
+// on its thread: the locomotion envs' reward and observation, read while the state is in
+// that core's cache.
 
 #include "anchor_rule.h"
+#include "body_state.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -47,6 +53,8 @@ typedef struct {
   const uintptr_t* mems;   // its anchor memory, switched every sample_steps steps
   int sample_steps;
   int zero_warm_each_sample;  // 1: the warm start is zeroed at every period's start too
+  const BodyShape* body;      // NULL, or the worlds' vertices and facets: world w's body
+  double* body_out;           // state before and after its chunk at body_out + w * 20
 } Chunk;
 
 // 0 when x[0 .. n) are all finite (x - x is NaN for NaN and inf, 0 otherwise)
@@ -83,6 +91,8 @@ static void step_one(const Chunk* c, int w) {
   mjtNum t0 = d->time;
   int warned0 = bad_numbers(d);
   int stop = 0;
+  double* body = c->body ? c->body_out + (size_t)w * 2 * ORIGAMI_BODY_STATE_SIZE : NULL;
+  if (body) origami_body_state_one(c->body, d->qpos, d->qvel, body);
   mju_zero(d->qacc_warmstart, m->nv);
   for (int s = 0; s < c->nstep && !stop; s++) {
     if (rule && s > 0 && s % k == 0 && c->zero_warm_each_sample) {
@@ -106,6 +116,7 @@ static void step_one(const Chunk* c, int w) {
   }
   mjtNum bad = bad_state(m, d);
   mjtNum t1 = t0 + c->nstep * m->opt.timestep;
+  if (body) origami_body_state_one(c->body, d->qpos, d->qvel, body + ORIGAMI_BODY_STATE_SIZE);
   c->ok[w] = !stop && bad == 0 && bad_numbers(d) == warned0 &&
              fabs(d->time - t1) < 1e-6 * mju_max(1, t1);
   // the fields the env reads next, copied while this thread has them in its cache
@@ -136,7 +147,8 @@ ORIGAMI_EXPORT void origami_pool_delete(mjBatch* pool) { mjb_deleteBatch(pool); 
 // 0 repeats a row) on pool's threads (NULL: on the calling thread, in order), switching
 // their anchors every sample_steps steps where rules is not NULL (rules, mems,
 // zero_warm_each_sample as in Chunk), and copies nout fields of each out after its chunk
-// (out_*, as in Chunk); ok[w] as step_one says. Returns the number of ok worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
+// (out_*, as in Chunk), and their body states where body is not NULL (body, body_out as
+// in Chunk); ok[w] as step_one says. Returns the number of ok worlds, -1 - w when world w's control size under control_spec is not ncontrol, or
 // -1 - n - k when the pool reported k worlds failed with a MuJoCo error (their ok is 0).
 ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* models,
                                        const uintptr_t* datas, const mjtNum* control,
@@ -146,7 +158,8 @@ ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* mo
                                        const uintptr_t* out_src, const int64_t* out_bytes,
                                        const uintptr_t* out_dst, const uintptr_t* rules,
                                        const uintptr_t* mems, int sample_steps,
-                                       int zero_warm_each_sample) {
+                                       int zero_warm_each_sample, const BodyShape* body,
+                                       double* body_out) {
   for (int w = 0; w < n; w++) {
     if (mj_stateSize((const mjModel*)models[w], (unsigned int)control_spec) != ncontrol) {
       return -1 - w;
@@ -154,7 +167,7 @@ ORIGAMI_EXPORT int origami_step_worlds(mjBatch* pool, int n, const uintptr_t* mo
   }
   Chunk c = {models, datas, control, world_stride, step_stride, ncontrol, nstep,
              control_spec, ok, nout, out_src, out_bytes, out_dst, n, rules, mems,
-             sample_steps, zero_warm_each_sample};
+             sample_steps, zero_warm_each_sample, body, body_out};
   if (!pool) {
     for (int w = 0; w < n; w++) step_one(&c, w);
   } else {
