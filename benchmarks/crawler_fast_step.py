@@ -6,15 +6,17 @@ loop at each step, and MiuraCrawler-v0's env steps per second beside the referen
     .venv/bin/python benchmarks/crawler_fast_step.py rate [--rounds 3]        # ~1 min
     .venv/bin/python benchmarks/crawler_fast_step.py MODE --markdown          # the tables
 
-``closed``: ``MiuraCrawler(timestep=dt, seed=s).experiment(closed_seconds=60, turn=u)``
-(100 s of teacher forcing, 15 s washout, 60 s of closed loop) for dt in 2 ms (the robot's
-default, the env's reference), 5 ms (``preset='fast'``) and 10 ms (one step per sample
-period, the env's default), u in 0, +1, -1: speed, heading change per minute, the
-segments' phase lags, the phase-aligned MSE, wall seconds. ``long``: the same at 10 ms
-and 2 ms for 600 s of closed loop (u = 0), with its per-minute windows. ``rate``: the
-env's steps/s at each dt (one process, seeded uniform random actions, ``env_steps.py``'s
-loop), timed in rounds that alternate with ``env_steps.py``'s fixed reference model:
-the ratio to it is what compares across machines and loads.
+``closed``: ``MiuraCrawler(timestep=dt, friction_cone=c, seed=s).experiment(
+closed_seconds=60, turn=u)`` (100 s of teacher forcing, 15 s washout, 60 s of closed loop)
+for each lever (:data:`LEVERS`): dt 2 ms (the robot's default, the env's reference), 5 ms
+(``preset='fast'``) and 10 ms (one step per sample period) under MuJoCo's pyramidal
+friction cone, and 10 ms under the elliptic cone (the env's default), u in 0, +1, -1:
+speed, heading change per minute, the segments' phase lags, the phase-aligned MSE, wall
+seconds. ``long``: the same at 10 ms (both cones) and 2 ms for 600 s of closed loop
+(u = 0), with its per-minute windows. ``rate``: the env's steps/s at each lever (one
+process, seeded uniform random actions, ``env_steps.py``'s loop), timed in rounds that
+alternate with ``env_steps.py``'s fixed reference model: the ratio to it is what compares
+across machines and loads.
 
 Records: ``benchmarks/results/crawler_fast_step_{closed,long,rate}.jsonl``, a row appended as
 it finishes (``closed`` and ``long`` skip the rows already there; ``rate`` starts afresh).
@@ -39,15 +41,25 @@ from env_steps import env_steps_per_second, reference_steps_per_second  # noqa: 
 from quadruped_fast_levers import done_rows  # noqa: E402  (the records by key)
 
 RESULTS = os.path.join(HERE, "results")
-STEPS = {0.002: "2 ms (the robot's default; the env's reference)", 0.005: "5 ms (`fast`)",
-         0.01: "10 ms (one step per sample: the env's default)"}
+#: (timestep s, friction cone) -> label
+LEVERS = {(0.002, "pyramidal"): "2 ms (the robot's default; the env's reference)",
+          (0.005, "pyramidal"): "5 ms (`fast`)",
+          (0.01, "pyramidal"): "10 ms (one step per sample)",
+          (0.01, "elliptic"): "10 ms, elliptic cone (the env's default)"}
 
 
-def closed_row(dt: float, turn: float, seed: int, closed_seconds: float = 60.0) -> dict:
-    report, _, _ = MiuraCrawler(timestep=dt, seed=seed).experiment(
+def _key(dt: float, cone: str, *rest) -> str:
+    # the pyramidal rows keep the keys they had before the cone was a lever
+    return "_".join([f"{dt:g}", *rest] + ([] if cone == "pyramidal" else [cone]))
+
+
+def closed_row(dt: float, turn: float, seed: int, closed_seconds: float = 60.0,
+               cone: str = "pyramidal") -> dict:
+    report, _, _ = MiuraCrawler(timestep=dt, friction_cone=cone, seed=seed).experiment(
         closed_seconds=closed_seconds, turn=turn)
-    row = {"key": f"{dt:g}_{turn:+g}_{seed}_{closed_seconds:g}", "timestep": dt,
-           "turn": turn, "seed": seed, "closed_seconds": closed_seconds}
+    row = {"key": _key(dt, cone, f"{turn:+g}", str(seed), f"{closed_seconds:g}"),
+           "timestep": dt, "friction_cone": cone, "turn": turn, "seed": seed,
+           "closed_seconds": closed_seconds}
     for k in ("mean_speed", "path_speed", "heading_rate_deg_per_min", "phase_lags",
               "mse_phase_aligned", "mse", "train_mse", "wall_seconds", "real_time_factor"):
         row[k] = report[k]
@@ -58,13 +70,14 @@ def closed_row(dt: float, turn: float, seed: int, closed_seconds: float = 60.0) 
 def rate_rows(rounds: int, seconds: float) -> list[dict]:
     rows = []
     for k in range(rounds):
-        for dt in STEPS:
+        for dt, cone in LEVERS:
             ref_a = reference_steps_per_second(1.0)
             r = env_steps_per_second("origami_mj/MiuraCrawler-v0", seconds,
-                                     kwargs={"timestep": dt})
+                                     kwargs={"timestep": dt, "friction_cone": cone})
             ref_b = reference_steps_per_second(1.0)
             ref = 0.5 * (ref_a + ref_b)
-            rows.append({"key": f"{dt:g}_{k}", "timestep": dt, "round": k,
+            rows.append({"key": _key(dt, cone, str(k)), "timestep": dt,
+                         "friction_cone": cone, "round": k,
                          "env_steps_per_s": r["env_steps_per_s"],
                          "reference_steps_per_s": ref,
                          "ratio_to_reference": r["env_steps_per_s"] / ref,
@@ -78,26 +91,28 @@ def markdown(mode: str, rows: dict) -> str:
     if mode == "rate":
         out = ["| step | env steps/s (rounds) | ratio to reference (rounds) | median ratio |",
                "|---|---|---|---|"]
-        for dt, label in STEPS.items():
-            rs = [r for r in rows.values() if r["timestep"] == dt]
+        for (dt, cone), label in LEVERS.items():
+            rs = [r for r in rows.values()
+                  if r["timestep"] == dt and r.get("friction_cone", "pyramidal") == cone]
             if rs:
                 ratios = [r["ratio_to_reference"] for r in rs]
                 rates = ", ".join(f"{r['env_steps_per_s']:.0f}" for r in rs)
                 out.append(f"| {label} | {rates} | {', '.join(f'{x:.2e}' for x in ratios)} | "
                            f"{np.median(ratios):.2e} |")
         return "\n".join(out)
-    out = ["| step | u | seed | speed (mm/s) | heading per 60 s | phase-aligned MSE | "
-           "segment lags (rad) | wall (s) |", "|---|---|---|---|---|---|---|---|"]
+    out = ["| step | cone | u | seed | speed (mm/s) | heading per 60 s | phase-aligned MSE | "
+           "segment lags (rad) | wall (s) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(rows.values(), key=lambda r: (r["turn"] != 0, -r["turn"], r["seed"],
-                                                  r["timestep"])):
-        out.append(f"| {1e3 * r['timestep']:g} ms | {r['turn']:+g} | {r['seed']} | "
+                                                  r["timestep"], r.get("friction_cone", ""))):
+        out.append(f"| {1e3 * r['timestep']:g} ms | {r.get('friction_cone', 'pyramidal')} | "
+                   f"{r['turn']:+g} | {r['seed']} | "
                    f"{1e3 * r['mean_speed']:+.3f} | {r['heading_rate_deg_per_min']:+.1f} deg | "
                    f"{r['mse_phase_aligned']:.1e} | "
                    f"{', '.join(f'{x:+.2f}' for x in r['phase_lags'])} | "
                    f"{r['wall_seconds']:.0f} |")
         if mode == "long":
             w = r["windows_phase_aligned_mse"]
-            out.append(f"| | | | per-minute phase-aligned MSE: "
+            out.append(f"| | | | | per-minute phase-aligned MSE: "
                        f"{', '.join(f'{x:.1e}' for x in w)}; plain MSE {r['mse']:.1e} | | | |")
     return "\n".join(out)
 
@@ -119,14 +134,15 @@ def main(argv=None) -> int:
                 append_line(path, json.dumps(row))
         else:
             done = done_rows(path)
-            todo = ([(dt, 0.0, s, 600.0) for s in args.seeds for dt in (0.01, 0.002)]
+            long = [(0.01, "elliptic"), (0.01, "pyramidal"), (0.002, "pyramidal")]
+            todo = ([(dt, c, 0.0, s, 600.0) for s in args.seeds for dt, c in long]
                     if args.mode == "long" else
-                    [(dt, u, s, 60.0) for s in args.seeds for u in (0.0, 1.0, -1.0)
-                     for dt in STEPS])
-            for dt, u, s, secs in todo:
-                if f"{dt:g}_{u:+g}_{s}_{secs:g}" in done:
+                    [(dt, c, u, s, 60.0) for s in args.seeds for u in (0.0, 1.0, -1.0)
+                     for dt, c in LEVERS])
+            for dt, c, u, s, secs in todo:
+                if _key(dt, c, f"{u:+g}", str(s), f"{secs:g}") in done:
                     continue
-                row = closed_row(dt, u, s, secs)
+                row = closed_row(dt, u, s, secs, c)
                 append_line(path, json.dumps(row))
                 print(json.dumps(row), flush=True)
     print(markdown(args.mode, done_rows(path)))

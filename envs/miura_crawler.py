@@ -21,6 +21,10 @@ from origami_mj.validation import check_real
 
 #: the env's default physics step, s: one per 10 ms sample period of the robot
 ENV_TIMESTEP = 0.01
+#: the env's default friction cone: the Coulomb cone itself (MuJoCo's Newton solver takes
+#: one iteration per step where the pyramid took about six; the crawl and the turns hold,
+#: docs/lab-log.md)
+ENV_FRICTION_CONE = "elliptic"
 
 
 class MiuraCrawlerEnv(GroundRobotEnv):
@@ -166,6 +170,7 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     | ``stiffness_scale`` | float | 1.0 | ReservoirRobot's: factor on every hinge stiffness of the appendix material (> 0) |
     | ``integrator`` | str | ``'Euler'`` | ReservoirRobot's: ``'Euler'``, ``'implicitfast'`` or ``'implicit'`` |
     | ``crease_k_range`` | (lo, hi) or None | (0.005, 0.5) | ReservoirRobot's: the appendix material's fold-crease stiffness, drawn from U(lo, hi) (appendix units) with ``seed``; None: Table 5.1's uniform k_b |
+    | ``friction_cone`` | str | ``'elliptic'`` | the Scene's: MuJoCo's friction cone, ``'elliptic'`` (this env's default: the Coulomb cone itself, the solver's fewest iterations) or ``'pyramidal'`` (the robot's and MuJoCo's default) |
     | ``**scene_kwargs`` |  |  | ReservoirRobot's: other :class:`~origami_mj.mjcf.scene.Scene` fields, e.g. ``node_mass`` (kg per vertex; the appendix material's 0.01) |
 
     MiuraCrawler sets ReservoirRobot's ``anchors``, ``friction`` and ``crease_scale``
@@ -186,6 +191,10 @@ class MiuraCrawlerEnv(GroundRobotEnv):
     * v0, unreleased: the default ``timestep`` is 0.01 s, one physics step per sample
       period (it was the robot's 0.002 s): the crawl and the turns hold (docs/lab-log.md),
       ~3x the env steps per second; ``timestep=0.002`` gives the previous env.
+    * v0, unreleased: the default ``friction_cone`` is ``'elliptic'`` (MuJoCo's exact
+      Coulomb cone; the robot's default is MuJoCo's pyramid): the crawl and the turns hold
+      (docs/lab-log.md), ~1.2x the env steps per second; ``friction_cone='pyramidal'``
+      gives the previous env.
     """
 
     travel_axis = 1
@@ -206,7 +215,8 @@ class MiuraCrawlerEnv(GroundRobotEnv):
                  node_radius: float = 5e-4, contact: bool = True,
                  timestep: float = ENV_TIMESTEP, sample_period: float = 0.01, weight_margin: float = 0.2,
                  preset: str | None = None, stiffness_scale: float = 1.0,
-                 integrator: str = "Euler", crease_k_range=(0.005, 0.5), **scene_kwargs):
+                 integrator: str = "Euler", crease_k_range=(0.005, 0.5),
+                 friction_cone: str = ENV_FRICTION_CONE, **scene_kwargs):
         self.robot = MiuraCrawler(
             frequency=frequency, ridge_stiffness=ridge_stiffness, anchors=anchors,
             grip_at=grip_at, release_at=release_at, friction=friction, rows=rows,
@@ -216,7 +226,7 @@ class MiuraCrawlerEnv(GroundRobotEnv):
             gravity=gravity, node_radius=node_radius, contact=contact, timestep=timestep,
             sample_period=sample_period, weight_margin=weight_margin, preset=preset,
             stiffness_scale=stiffness_scale, integrator=integrator,
-            crease_k_range=crease_k_range, **scene_kwargs)
+            crease_k_range=crease_k_range, friction_cone=friction_cone, **scene_kwargs)
         self._setup(frame_skip=frame_skip, action_limit=action_limit,
                     forward_reward_weight=forward_reward_weight,
                     ctrl_cost_weight=ctrl_cost_weight, reset_noise_scale=reset_noise_scale,

@@ -1,7 +1,8 @@
-"""MiuraCrawler-v0 at its default step (one physics step per 10 ms sample period): the
-teacher's gait still crawls as at the robot's 2 ms reference step, which stays one
-argument away, and the turn input still turns the body on command, either way; the
-reservoir's closed loop turns >= 30 deg per minute at that step (slow)."""
+"""MiuraCrawler-v0 at its default step (one physics step per 10 ms sample period) and
+friction cone (elliptic): the teacher's gait still crawls as at the robot's reference (a
+2 ms step under MuJoCo's pyramidal cone), which stays one argument away, and the turn
+input still turns the body on command, either way; the reservoir's closed loop turns
+>= 30 deg per minute at that step and cone (slow)."""
 
 import math
 
@@ -10,6 +11,7 @@ import numpy as np
 import pytest
 
 import origami_mj.envs  # noqa: F401
+from envs.miura_crawler import ENV_FRICTION_CONE, ENV_TIMESTEP
 from origami_mj.robots.miura_crawler import MiuraCrawler
 
 STEPS = 400  # 20 s of 50 ms env steps (the last one truncates the episode)
@@ -35,7 +37,8 @@ def _teacher_crawl(turn=None, **kw):
 def test_the_default_step_is_one_per_sample_and_the_reference_one_argument_away():
     (travel, yaw), dt = _teacher_crawl()
     assert dt == 0.01
-    (ref_travel, ref_yaw), ref_dt = _teacher_crawl(timestep=0.002)
+    # the reference: the robot's 2 ms step under MuJoCo's pyramidal cone
+    (ref_travel, ref_yaw), ref_dt = _teacher_crawl(timestep=0.002, friction_cone="pyramidal")
     assert ref_dt == 0.002
     assert _teacher_crawl(preset="balanced")[1] == 0.002
     assert ref_travel > 0.015  # ~1 mm/s along +y
@@ -55,8 +58,10 @@ def test_the_turn_input_turns_the_default_env_either_way():
 @pytest.mark.slow
 @pytest.mark.parametrize("turn", [0.0, 1.0, -1.0])
 def test_the_closed_loop_crawls_and_turns_at_the_env_step(turn):
-    """100 s of teacher forcing, 60 s of closed loop at 10 ms (seed 0)."""
-    report, _, _ = MiuraCrawler(timestep=0.01).experiment(closed_seconds=60.0, turn=turn)
+    """100 s of teacher forcing, 60 s of closed loop at the env's step and friction cone
+    (seed 0)."""
+    report, _, _ = MiuraCrawler(timestep=ENV_TIMESTEP, friction_cone=ENV_FRICTION_CONE
+                                ).experiment(closed_seconds=60.0, turn=turn)
     rate = report["heading_rate_deg_per_min"]
     if turn == 0.0:
         assert report["mean_speed"] > 1.0e-3 and abs(rate) < 5.0, report

@@ -3,6 +3,7 @@ each is one the robot takes, and an env made with every default builds the very 
 robot class builds with its own defaults, so the env's copies of the defaults cannot drift
 from the robot's."""
 
+import dataclasses
 import inspect
 import os
 
@@ -10,9 +11,10 @@ import mujoco
 import pytest
 
 from envs.manipulator import OrigamiManipulatorEnv
-from envs.miura_crawler import ENV_TIMESTEP, MiuraCrawlerEnv
+from envs.miura_crawler import ENV_FRICTION_CONE, ENV_TIMESTEP, MiuraCrawlerEnv
 from envs.origami_sheet import OrigamiSheetCrawlEnv, OrigamiSheetFoldEnv
 from envs.quadruped import OrigamiQuadrupedEnv
+from origami_mj.mjcf.scene import Scene
 from origami_mj.patterns.square_twist import square_twist_fold
 from origami_mj.patterns.pattern_source import as_pattern
 from origami_mj.robots.manipulator.robot import OrigamiManipulator
@@ -44,7 +46,9 @@ def _robot_arguments(env_cls) -> list[str]:
 @pytest.mark.parametrize("env_cls", list(ENVS), ids=lambda c: c.__name__)
 def test_every_robot_argument_is_one_the_robot_takes(env_cls):
     robot_cls = ENVS[env_cls][0]
-    takes = set(_names(robot_cls.__init__)) | set(_names(ReservoirRobot.__init__))
+    # the robot's, ReservoirRobot's, and the Scene fields those pass on (``**scene_kwargs``)
+    takes = (set(_names(robot_cls.__init__)) | set(_names(ReservoirRobot.__init__))
+             | {f.name for f in dataclasses.fields(Scene)})
     listed = _robot_arguments(env_cls)
     assert len(listed) >= 13, listed
     assert not set(listed) - takes, set(listed) - takes
@@ -61,7 +65,7 @@ def _model_text(model, tmp_path, name) -> str:
 
 #: where an env's default deliberately differs from its robot's (each stated in the env's
 #: Arguments table): the robot is built with these for the comparison
-ENV_DEFAULTS = {MiuraCrawlerEnv: {"timestep": ENV_TIMESTEP}}
+ENV_DEFAULTS = {MiuraCrawlerEnv: {"timestep": ENV_TIMESTEP, "friction_cone": ENV_FRICTION_CONE}}
 
 
 def _bare(env_cls):

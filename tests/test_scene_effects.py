@@ -84,3 +84,11 @@ def test_frictionless_ground_is_condim_1():
 
     m = MiuraCrawler(friction=0.0, anchors=False).model
     assert np.all(m.geom_condim[[m.geom(f"foot{a}").id for a in range(3)]] == 1)
+
+
+def test_the_friction_cone_is_mujocos_pyramid_unless_elliptic_is_asked_for():
+    from origami_mj.robots.miura_crawler.robot import MiuraCrawler
+
+    assert MiuraCrawler().model.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL
+    m = MiuraCrawler(friction_cone="elliptic").model
+    assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC

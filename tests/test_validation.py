@@ -19,6 +19,7 @@ from helpers import driven_scene, sheet
     (dict(node_mass=np.ones(3)), "node_mass"), (dict(crease_k=np.ones(3)), "crease_k"),
     (dict(fixed_axes={"w": [0]}), "fixed_axes"), (dict(fixed_axes={"x": [99]}), "fixed_axes"),
     (dict(sensors=[1000]), "sensors"), (dict(friction=-0.1), "friction"), (dict(node_radius=0.0), "node_radius"), (dict(contact_geometry="mesh"), "contact_geometry"), (dict(anchors=[1, 1]), "anchors"),
+    (dict(friction_cone="round"), "friction_cone"),
 ])
 def test_invalid_scene_parameters_name_themselves(kwargs, name):
     p = sheet(3, 3)

@@ -145,7 +145,9 @@ def _header_lines(pattern: CreasePattern, scene: Scene, flags: dict) -> list:
         f'<mujoco model={quoteattr(pattern.name)}>',
         '  <compiler angle="radian" autolimits="true"/>',
         f'  <option timestep="{float(scene.timestep)!r}" integrator="{scene.integrator}" '
-        f'gravity="{_numbers(gravity)}">',
+        # MuJoCo's default cone is pyramidal: written only when it is not
+        + ('' if scene.friction_cone == "pyramidal" else f'cone="{scene.friction_cone}" ')
+        + f'gravity="{_numbers(gravity)}">',
         f'    <flag {flag_attr}/>',
         '  </option>',
         f'  <statistic extent="{ext!r}" center="{_numbers(pattern.nodes.mean(axis=0))}"/>',

@@ -21,6 +21,8 @@ import numpy as np
 from origami_mj.validation import check_indices, check_real
 
 INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast", "discrete")
+#: MuJoCo's friction cones (``<option cone=...>``)
+FRICTION_CONES = ("pyramidal", "elliptic")
 EARTH_GRAVITY = (0.0, 0.0, -9.81)
 #: Default divergence bounds (see :class:`Scene`): a bar stretched or shortened by a fifth,
 #: or a crease turned more than pi rad from its rest angle (facets through each other).
@@ -93,6 +95,9 @@ class Scene:
             the point contact of the dissertation's robots, cheap).
         friction: sliding friction coefficient of the ground contact (0: frictionless,
             normal force only, MuJoCo condim 1).
+        friction_cone: MuJoCo's friction cone, 'pyramidal' (its default: the Coulomb cone
+            as a four-sided pyramid) or 'elliptic' (the cone itself; MuJoCo's Newton
+            solver then converges in fewer iterations).
         anchors: node indices that can be pinned to the ground (None: no anchors). Each
             is a site-based ``connect`` equality between the node and a world site,
             compiled inactive; a controller switches it with ``data.eq_active`` and
@@ -127,6 +132,7 @@ class Scene:
     contact: bool = False
     ground_height: float = 0.0
     friction: float = 1.0
+    friction_cone: str = "pyramidal"
     contact_geometry: str = "flex"
     node_radius: float = 1e-3
     anchors: np.ndarray | None = None
@@ -209,6 +215,9 @@ class Scene:
         if self.integrator not in INTEGRATORS:
             raise ValueError(
                 f"integrator={self.integrator!r} is invalid: must be one of {INTEGRATORS}")
+        if self.friction_cone not in FRICTION_CONES:
+            raise ValueError(f"friction_cone={self.friction_cone!r} is invalid: must be one "
+                             f"of {FRICTION_CONES}")
         if self.gravity is not None:
             g = np.asarray(self.gravity, dtype=float)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
