@@ -71,6 +71,11 @@ RUNS = {
                            "--eval-episodes", "1", "--checkpoint-freq", "2048",
                            "--steady-seconds", "16"]},
 }
+# The Miura crawler on the env's default since issue 31 (one 10 ms physics step per sample
+# period, the elliptic friction cone; "miura" ran at the 2 ms step): the same trainer
+# and the same 200 s of training, in which the faster env gives more samples (the step
+# cap no longer binds)
+RUNS["miura_fast"] = dict(RUNS["miura"], steps=400_000)
 # The quadruped made learnable (issue 15, item 4, second attempt): a gait-clock
 # observation (the teacher's signals are linear in it), episodes that end when the body
 # tilts past 0.5 rad (a fall's drop along x is not walking) and a narrower initial action

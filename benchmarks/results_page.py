@@ -162,8 +162,13 @@ def _learning(key):
 
 
 def _env(env):
-    return lambda d: (f"{d[env]['env_steps_per_s']:.0f} steps/s, "
-                      f"{x1(d[env]['real_time_factor'])} real time")
+    def value(d):
+        r = d["envs"][env]
+        rtf = "" if r["real_time_factor"] is None else f", {x1(r['real_time_factor'])} real time"
+        return (f"{r['env_steps_per_s']:.0f} steps/s{rtf}; "
+                f"{r['ratio_to_reference']:.2e} of the reference model's "
+                f"{d['reference']['steps_per_s'] / 1e3:.0f}k steps/s")
+    return value
 
 
 def _vector(env):
@@ -286,12 +291,13 @@ TOPICS = [
                        f"({100 * d['relative_error']:.2f} % of the path)"),
             f"nice -n 10 {PY}manipulator.py steady", "Steady over 600 s; the figure-eight; the switch"),
     ]),
-    Topic("Env throughput (single env, one core)", "Environments: step throughput", [
-        Row(env.split("/")[1], "env_throughput.json", _env(env),
-            "cd benchmarks && ../.venv/bin/python env_throughput.py")
-        for env in ("origami_mj/KreslingCrawler-v0", "origami_mj/CompliantCrawler-v0",
-                    "origami_mj/MiuraReservoir-v0", "origami_mj/MiuraCrawler-v0",
-                    "origami_mj/OrigamiQuadruped-v0")
+    Topic("Env throughput (single env, one core, uniform random actions)",
+          "Env steps per second of every env: the ground robots fast (issue 31)", [
+        Row(env.split("/")[1], "env_steps.json", _env(env), f"{PY}env_steps.py")
+        for env in ("origami_mj/MiuraReservoir-v0", "origami_mj/KreslingCrawler-v0",
+                    "origami_mj/CompliantCrawler-v0", "origami_mj/MiuraCrawler-v0",
+                    "origami_mj/OrigamiQuadruped-v0", "origami_mj/OrigamiManipulator-v0",
+                    "origami_mj/OrigamiSheet-v0")
     ]),
     Topic("Fast quadruped: the reduced model (OrigamiQuadruped-v0, model='reduced')",
           "A reduced quadruped calibrated to the lattice (issue 31, the quadruped half, continued)", [
@@ -325,8 +331,9 @@ TOPICS = [
     Topic("Learning curves (PPO, native vector env)", "Learning curves (issue 15, item 4)", [
         Row("KreslingCrawler-v0, 16 s episodes, entropy 0.01", "learning_curves/summary.json",
             _learning("kresling_ent"), f"{PY}learning_curves.py --plot-only"),
-        Row("MiuraCrawler-v0, 200 s of training", "learning_curves/summary.json",
-            _learning("miura"), f"{PY}learning_curves.py --plot-only"),
+        Row("MiuraCrawler-v0, 200 s of training (the env's default: 10 ms step, elliptic cone)",
+            "learning_curves/summary.json", _learning("miura_fast"),
+            f"nice -n 10 {PY}learning_curves.py --envs miura_fast --seeds 0,1,2"),
         Row("OrigamiQuadruped-v0 from scratch (gait clock)", "learning_curves/summary.json",
             _learning("quadruped_phase"), f"{PY}learning_curves.py --plot-only"),
         Row("OrigamiQuadruped-v0 cloned from the teacher, then PPO", "learning_curves/summary.json",
