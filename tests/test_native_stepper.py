@@ -75,3 +75,35 @@ def test_plugin_rebinds_models_with_the_same_config_but_not_their_masses():
             alone.append(d.sensordata.copy())
         np.testing.assert_array_equal(sens[i], np.array(alone))
     assert not np.allclose(sens[0], sens[1])  # the masses do change the motion
+
+
+_PICKLED_DATA = """
+import pickle, mujoco, numpy as np
+from origami_mj.mjcf import build
+from helpers import driven_scene, sheet
+p = sheet(4, 4)
+m = build(p, driven_scene(p, sensors=p.groups["fold"])).model
+d = mujoco.MjData(m)
+d.ctrl[:] = 0.7
+mujoco.mj_step(m, d, 30)
+copy = pickle.loads(pickle.dumps(d))  # the bindings copy plugin_data as a raw number
+mujoco.mj_step(m, d, 50)
+mujoco.mj_step(m, copy, 50)
+assert np.array_equal(copy.qpos, d.qpos) and np.array_equal(copy.sensordata, d.sensordata)
+del copy, d  # each data frees only its own plugin instance
+print("ok")
+"""
+
+
+def test_an_unpickled_mjdata_steps_as_the_original_and_nothing_is_freed_twice():
+    """MuJoCo's Python bindings unpickle an MjData by copying its plugin_data pointer, not
+    through the plugin's copy callback: the plugin gives the copy its own instance at its
+    first evaluation and frees only its own (before: 'double free' at exit, an abort)."""
+    import os
+    import subprocess
+    import sys
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    res = subprocess.run([sys.executable, "-c", _PICKLED_DATA], cwd=here, capture_output=True,
+                         text=True, timeout=120, env=dict(os.environ, PYTHONPATH=here))
+    assert res.returncode == 0 and res.stdout.strip() == "ok", res.stderr[-2000:]

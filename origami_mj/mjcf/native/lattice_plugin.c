@@ -113,6 +113,11 @@ typedef struct {
   mjtNum* v;
   mjtNum* f;
   mjtNum* tanh_u;  // 1 + nu: 0, then tanh of each control input, once per evaluation
+  // the mjData this belongs to: a pointer copied into another mjData without the plugin's
+  // copy callback (the Python bindings' unpickling copies plugin_data as a raw number) is
+  // not that data's, which then gets its own at its first evaluation and never frees
+  // this one (it would free it twice: once for each data)
+  const mjData* owner;
 } Lattice;
 
 static const char* kAttributes[] = {"nnode", "node_body0", "bars", "hinges", "zeta",
@@ -622,6 +627,7 @@ static int lattice_nsensordata(const mjModel* m, int instance, int sensor_id) {
 static int lattice_init(const mjModel* m, mjData* d, int instance) {
   Lattice* L = lattice_new(m, instance);
   if (!L) return -1;
+  L->owner = d;
   d->plugin_data[instance] = (uintptr_t)L;
   mjtNum* state = d->plugin_state + m->plugin_stateadr[instance];
   for (int h = 0; h < L->nhinge; h++) reference_from_angle(state + 3 * h, L->h_phi0[h]);
@@ -630,12 +636,14 @@ static int lattice_init(const mjModel* m, mjData* d, int instance) {
 }
 
 static void lattice_destroy(mjData* d, int instance) {
-  lattice_free((Lattice*)d->plugin_data[instance]);
+  Lattice* L = (Lattice*)d->plugin_data[instance];
+  if (L && L->owner == d) lattice_free(L);  // another data's (a raw copy): not ours to free
   d->plugin_data[instance] = 0;
 }
 
 static void lattice_copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
   Lattice* L = lattice_new(m, instance);
+  if (L) L->owner = dest;
   dest->plugin_data[instance] = (uintptr_t)L;
 }
 
@@ -649,11 +657,19 @@ static void lattice_reset(const mjModel* m, mjtNum* plugin_state, void* plugin_d
 
 static void lattice_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
   Lattice* L = (Lattice*)d->plugin_data[instance];
+  if (L && L->owner != d) {
+    // another data's parameters and scratch, copied as a raw pointer (the struct holds no
+    // state: the crease references are in plugin_state): this data's own, fresh
+    L = lattice_new(m, instance);
+    if (L) L->owner = d;
+    d->plugin_data[instance] = (uintptr_t)L;
+  }
   if (L && L->model != m) {
     // this mjData now serves another model of the same size (mujoco.rollout and
     // mujoco.batch do that with per-simulation models): re-read that model's parameters
     // (only its node bindings when its config is the same, see lattice_rebind)
     L = lattice_rebind(L, m, instance);
+    if (L) L->owner = d;
     d->plugin_data[instance] = (uintptr_t)L;
   }
   if (!L) return;
