@@ -18,7 +18,9 @@ is timed twice (before and after the envs) and the mean is used; the spread of t
 says how steady the machine was.
 
 Writes ``benchmarks/results/env_steps.json`` (``--out``) atomically with the command,
-commit, machine and load.
+commit, machine and load. ``--breakdown`` instead prints where an env step's wall time goes
+(us per step: the C stepping and each batched hook of :mod:`origami_mj.envs._native`, timed
+in place over ``--breakdown`` random-action steps) and writes nothing.
 """
 
 from __future__ import annotations
@@ -173,6 +175,59 @@ def env_steps_per_second(env_id: str, seconds: float, warm: int = 3, min_steps: 
             "control_period_s": dt, "real_time_factor": n * dt / wall}
 
 
+#: the batched hooks of the native stepping (envs/_native.py), timed by :func:`breakdown`
+HOOKS = ("_prepare_batch", "_chunk_control_batch", "_sample_switches_batch",
+         "_after_chunk_batch", "_finish_batch", "_outcome_batch", "_diverged_batch",
+         "_obs_batch")
+
+
+def breakdown(env_id: str, steps: int, kwargs: dict | None = None) -> dict:
+    """us per env step of ``env_id`` under seeded random actions: the whole step, its C
+    stepping (``WorldStepper.physics_seconds``) and each batched hook its class has (a
+    hook's time includes the hooks it calls: ``_finish_batch`` holds ``_outcome_batch``)."""
+    env = gym.make(env_id, **(kwargs or {})).unwrapped
+    cls, spent = type(env), {}
+
+    def timed(name, fn):
+        def hook(_cls, *a, **k):
+            t = time.perf_counter()
+            try:
+                return fn(*a, **k)
+            finally:
+                spent[name] = spent.get(name, 0.0) + time.perf_counter() - t
+        return classmethod(hook)
+
+    saved = {h: cls.__dict__.get(h) for h in HOOKS if hasattr(cls, h)}
+    for h in saved:
+        setattr(cls, h, timed(h, getattr(cls, h)))
+    try:
+        env.reset(seed=SEED)
+        space = env.action_space
+        lo = np.where(np.isfinite(space.low), space.low, -1.0)
+        hi = np.where(np.isfinite(space.high), space.high, 1.0)
+        rng = np.random.default_rng(SEED)
+        for _ in range(20):  # warm
+            env.step(rng.uniform(lo, hi))
+        spent.clear()
+        stepper = env._stepper()
+        stepper.physics_seconds = 0.0
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            _, _, term, _, _ = env.step(rng.uniform(lo, hi))
+            if term:
+                env.reset()
+        wall = time.perf_counter() - t0
+    finally:
+        for h, v in saved.items():  # the class as it was
+            if v is None:
+                delattr(cls, h)
+            else:
+                setattr(cls, h, v)
+    out = {"step_us": 1e6 * wall / steps, "c_stepping_us": 1e6 * stepper.physics_seconds / steps}
+    out.update({h.strip("_") + "_us": 1e6 * v / steps for h, v in spent.items()})
+    return out
+
+
 def _commit() -> str:
     try:
         return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=HERE, text=True,
@@ -190,6 +245,8 @@ def main(argv=None) -> int:
     ap.add_argument("--env-kwargs", default="{}",
                     help="JSON object of keyword arguments for every env made (a lever to compare)")
     ap.add_argument("--json", action="store_true", help="print the record as JSON")
+    ap.add_argument("--breakdown", type=int, default=0, metavar="STEPS",
+                    help="print where a step's time goes over STEPS steps (writes nothing)")
     ap.add_argument("--out", default=RESULT)
     args = ap.parse_args(argv)
     if not (np.isfinite(args.seconds) and args.seconds > 0):
@@ -199,6 +256,11 @@ def main(argv=None) -> int:
         raise ValueError(f"--env-kwargs={args.env_kwargs!r} is invalid: must be a JSON object")
     ids = env_ids() if not args.envs else [
         e if e.startswith("origami_mj/") else f"origami_mj/{e}" for e in args.envs]
+    if args.breakdown:
+        for e in ids:
+            row = {k: round(v, 1) for k, v in breakdown(e, args.breakdown, env_kwargs).items()}
+            print(json.dumps({"env": e, **row}))
+        return 0
     ref_a = reference_steps_per_second(args.reference_seconds)
     envs = {}
     for e in ids:
