@@ -232,12 +232,12 @@ class ResultFile(Claim):
 
 
 _ENVS = ("MiuraReservoir-v0", "KreslingCrawler-v0", "CompliantCrawler-v0", "MiuraCrawler-v0",
-         "OrigamiQuadruped-v0")
-CLAIMS.append(ResultFile(  # the README's env table, steps/s column (benchmarks/env_throughput.py)
+         "OrigamiQuadruped-v0", "OrigamiManipulator-v0", "OrigamiSheet-v0")
+CLAIMS.append(ResultFile(  # the README's env table, steps/s column (benchmarks/env_steps.py)
     "env_steps_per_s",
     r"[\s\S]*?".join(rf"`origami_mj/{e}` \|(?:[^|\n]*\|){{3}} (\d+) \|" for e in _ENVS),
-    "env_throughput.json",
-    [((lambda o, e=e: o[f"origami_mj/{e}"]["env_steps_per_s"]), lambda v: f"{v:.0f}")
+    "env_steps.json",
+    [((lambda o, e=e: o["envs"][f"origami_mj/{e}"]["env_steps_per_s"]), lambda v: f"{v:.0f}")
      for e in _ENVS]))
 
 #: claims whose sentence moved from the README to a docs page (path from the repository root)
