@@ -77,7 +77,7 @@ def provenance(rel: str, data) -> tuple[str, str, str]:
     rec = data[-1] if isinstance(data, list) and data and isinstance(data[-1], dict) else data
     p = rec.get("provenance") if isinstance(rec, dict) else None
     if isinstance(p, dict):
-        return p["commit"], p["mujoco"], f"{p['cores']} cores"
+        return p["commit"], p["mujoco"], f"{p['cores']} core{'' if p['cores'] == 1 else 's'}"
     commit = _git("log", "-1", "--format=%h", "--", os.path.join(RESULTS, rel))
     if not commit:
         raise ValueError(f"{rel} is not committed: commit it before generating RESULTS.md")
