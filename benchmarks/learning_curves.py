@@ -104,6 +104,14 @@ RUNS["quadruped_reduced"] = {
     "args": ["--n-envs", "8", "--n-steps", "256", "--batch-size", "128", "--episode-seconds",
              "8", "--eval-freq", "20480", "--eval-episodes", "1", "--checkpoint-freq",
              "40960", "--steady-seconds", "16", "--log-std-init", "-1", *REDUCED_ENV]}
+# Pretrained on the fast model, fine-tuned on the reference: each quadruped_reduced_wide
+# seed's final policy and observation statistics (--init-from; its run folder under
+# --runs) trained on the lattice with the learnable settings, the update size and the
+# cautious learning rate of quadruped_bc, for 600 s. PPO throughout, no cloning.
+RUNS["quadruped_finetune"] = {
+    "script": "train_ppo_quadruped.py", "steps": 100_000, "wall": 600,
+    "args": [*QUADRUPED, "--learning-rate", "1e-4",
+             "--init-from", "{runs}/quadruped_reduced_wide/seed{seed}"]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]
@@ -138,7 +146,9 @@ def run_one(env: str, seed: int, args, previous: dict | None = None) -> dict:
     cmd = [sys.executable, os.path.join(ROOT, "examples", cfg["script"]), "--json", "--resume",
            "--out", out, "--seed", str(seed), "--total-timesteps", str(steps),
            "--max-wall-seconds", str(wall), "--video-size", args.video_size,
-           *(SMOKE if args.smoke else cfg["args"])]
+           *(SMOKE if args.smoke else
+             [a.replace("{seed}", str(seed)).replace("{runs}", args.runs)
+              for a in cfg["args"]])]
     if args.no_video:
         cmd.append("--no-video")
     # the cap for evaluation, video and start-up on top of the training wall time
@@ -197,6 +207,8 @@ def env_table(env: str, rows: list[dict]) -> dict:
             # the curriculum's cloned policy before PPO (deterministic, one evaluation)
             "bc_speed": ((s.get("behaviour_cloning") or {}).get("eval") or {}).get(
                 "mean_speed"),
+            # an --init-from run's starting policy on this env, before any update
+            "init_speed": (s.get("initialised_from_eval") or {}).get("mean_speed"),
             "steady_speed": ((s.get("steady") or {}).get("policy") or {}).get("steady_speed"),
             "video": s.get("video", {}).get("path")})
     finals = [p["final_speed"] for p in per_seed]
@@ -230,8 +242,9 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
         s = r["summary"]
         h = s["eval_history"]
         t, ret, v = list(h["timesteps"]), list(h["mean_reward"]), list(h["mean_speed"])
-        bc = (s.get("behaviour_cloning") or {}).get("eval")
-        if bc:  # the cloned policy before PPO, at step 0
+        # the cloned policy before PPO, or an --init-from run's starting policy, at step 0
+        bc = (s.get("behaviour_cloning") or {}).get("eval") or s.get("initialised_from_eval")
+        if bc:
             t, ret, v = [0] + t, [bc["mean_reward"]] + ret, [bc["mean_speed"]] + v
         if not t or s["total_timesteps"] > t[-1]:  # the final evaluation after training
             t.append(s["total_timesteps"])
@@ -264,7 +277,8 @@ def plot_env(env: str, rows: list[dict], table: dict, path: str) -> str:
     ax_r.legend(fontsize=7)
     ax_v.legend(fontsize=7)
     fig.suptitle(f"PPO on {table['env']} (deterministic evaluations)\nlast point of a seed: "
-                 "its final evaluation; at step 0: the cloned policy, if any", fontsize=10)
+                 "its final evaluation; at step 0: the cloned or starting policy, if any",
+                 fontsize=10)
     fig.tight_layout()
     save_figure(fig, path, dpi=110)
     plt.close(fig)
@@ -347,7 +361,11 @@ def main(argv=None) -> int:
                   + (f"; behaviour cloning alone (before PPO) "
                      f"{', '.join(f'{1e3 * x:.2f}' for x in bc)} mm/s"
                      if (bc := [x["bc_speed"] for x in t["seeds"]
-                                if x["bc_speed"] is not None]) else ""))
+                                if x["bc_speed"] is not None]) else "")
+                  + (f"; the starting policy (before PPO) "
+                     f"{', '.join(f'{1e3 * x:.2f}' for x in init)} mm/s"
+                     if (init := [x.get("init_speed") for x in t["seeds"]
+                                  if x.get("init_speed") is not None]) else ""))
     return 0
 
 

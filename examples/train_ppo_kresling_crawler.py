@@ -102,6 +102,11 @@ def parse_args(argv=None):
                    help="curriculum: first clone env.teacher_action() from this many "
                         "simulated seconds per world (bc_teacher.py), then PPO (0: none)")
     p.add_argument("--bc-epochs", type=int, default=200)
+    p.add_argument("--init-from", default=None, metavar="RUN_DIR",
+                   help="start from another run's final policy and observation statistics "
+                        "(RUN_DIR/<name>.zip and vecnormalize.pkl, same observation and "
+                        "action shapes: e.g. a policy learned on the reduced quadruped, "
+                        "fine-tuned on the lattice); this run's own PPO settings")
     p.add_argument("--resume", action="store_true",
                    help="continue from the newest checkpoint in --out/checkpoints, if any")
     p.add_argument("--repair", action="store_true",
@@ -184,7 +189,42 @@ def designed_return(env_id: str, env_kwargs: dict, seed: int) -> dict:
 # the settings a resumed run must share with the run in its folder
 IDENTITY = ("env", "seed", "n_envs", "episode_seconds", "env_kwargs", "n_steps",
             "batch_size", "learning_rate", "ent_coef", "log_std_init", "bc_seconds",
-            "bc_epochs", "smoke")
+            "bc_epochs", "init_from", "smoke")
+
+
+def initialise_from(model, train_env, run_dir: str, name: str) -> None:
+    """Give ``model`` the final policy (weights, log std) of the run in ``run_dir`` (its
+    manifest's model name, else ``name``) and ``train_env`` its observation and return
+    statistics, which go on adapting here. The shapes must match (a ValueError says which
+    differs)."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    manifest = os.path.join(run_dir, "manifest.json")
+    if os.path.exists(manifest):  # the run's own model name (another script's runs too)
+        with open(manifest) as f:
+            name = json.load(f).get("name", name)
+    zip_path = os.path.join(run_dir, f"{name}.zip")
+    norm_path = os.path.join(run_dir, "vecnormalize.pkl")
+    for path in (zip_path, norm_path):
+        if not os.path.exists(path):
+            raise ValueError(f"--init-from={run_dir!r} is invalid: {path} does not exist "
+                             "(a finished run's folder holds it)")
+    src = PPO.load(zip_path, device="cpu")
+    for what, a, b in (("observation", src.observation_space, model.observation_space),
+                       ("action", src.action_space, model.action_space)):
+        if a.shape != b.shape:
+            raise ValueError(f"--init-from={run_dir!r} is invalid: its {what} shape {a.shape} "
+                             f"is not this env's {b.shape}")
+    model.policy.load_state_dict(src.policy.state_dict())
+    with open(norm_path, "rb") as f:
+        import pickle
+
+        stats = pickle.load(f)
+    if not isinstance(stats, VecNormalize):
+        raise ValueError(f"--init-from={run_dir!r} is invalid: {norm_path} is not a VecNormalize")
+    train_env.obs_rms = stats.obs_rms
+    train_env.ret_rms = stats.ret_rms
 
 
 def open_run(args, env_id: str, name: str):
@@ -286,6 +326,16 @@ def _train(argv, env_id, name, default_out) -> int:
                     n_epochs=1 if args.smoke else 10, gamma=0.99,
                     learning_rate=args.learning_rate, ent_coef=args.ent_coef, seed=args.seed,
                     device="cpu", verbose=0, policy_kwargs={"log_std_init": args.log_std_init})
+    init_eval = None
+    if args.init_from and not resume:
+        initialise_from(model, train_env, args.init_from, name)
+        sync_envs_normalization(train_env, eval_env)
+        # the starting policy on this env, before any update (the curve's step 0)
+        init_eval = evaluate_speed(model, eval_env, args.eval_episodes, weight)
+        atomic_write_json(os.path.join(args.out, "init_eval.json"), init_eval, indent=2)
+    elif resume and os.path.exists(os.path.join(args.out, "init_eval.json")):
+        with open(os.path.join(args.out, "init_eval.json")) as f:
+            init_eval = json.load(f)
     bc = None
     if args.bc_seconds > 0 and not resume:
         from bc_teacher import clone_teacher
@@ -359,6 +409,8 @@ def _train(argv, env_id, name, default_out) -> int:
         "log_std_init": args.log_std_init,
         "learning_rate": args.learning_rate,
         "behaviour_cloning": bc,
+        "initialised_from": args.init_from,
+        "initialised_from_eval": init_eval,
         "steady": steady,
         "random_policy_mean_reward": random_r,
         "designed_gait": gait,

@@ -159,3 +159,39 @@ def test_train_ppo_quadruped_reduced_smoke_trains(tmp_path):
 
     model = PPO.load(str(tmp_path / "out" / "ppo_quadruped.zip"), device="cpu")
     assert model.observation_space.shape == (259,)  # the lattice env's layout + the clock
+
+
+@pytest.mark.slow
+def test_init_from_starts_from_another_runs_policy_and_statistics(tmp_path):
+    """--init-from: a run starts from another run's final policy and observation
+    statistics (here the reduced quadruped's, as when a policy learned on the fast model is
+    fine-tuned on the lattice); a run whose shapes differ is refused in one line."""
+    pytest.importorskip("stable_baselines3")
+    import pickle
+
+    from stable_baselines3 import PPO
+
+    script = os.path.join(ROOT, "examples", "train_ppo_quadruped.py")
+    kw = json.dumps({"model": "reduced", "phase_observation": True})
+    small = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
+             "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
+             "--no-video", "--json", "--env-kwargs", kw]
+    src, dst = tmp_path / "src", tmp_path / "dst"
+    for out, extra in ((src, ["--total-timesteps", "128"]),
+                       (dst, ["--total-timesteps", "0", "--init-from", str(src), "--seed", "1"])):
+        p = subprocess.run([sys.executable, script, *small, *extra, "--out", str(out)],
+                           capture_output=True, text=True, timeout=300, cwd=ROOT)
+        assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
+    assert json.loads(p.stdout)["initialised_from"] == str(src)
+    a = PPO.load(str(src / "ppo_quadruped.zip"), device="cpu").policy.state_dict()
+    b = PPO.load(str(dst / "ppo_quadruped.zip"), device="cpu").policy.state_dict()
+    assert a.keys() == b.keys() and all((a[k] == b[k]).all() for k in a)
+    with open(src / "vecnormalize.pkl", "rb") as f, open(dst / "vecnormalize.pkl", "rb") as g:
+        ra, rb = pickle.load(f).obs_rms, pickle.load(g).obs_rms
+    assert np.array_equal(ra.mean, rb.mean) and np.array_equal(ra.var, rb.var)
+    # the Miura crawler's observation is not the quadruped's: refused, naming the shapes
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "train_ppo_miura_crawler.py"),
+                        "--smoke", "--no-video", "--init-from", str(src),
+                        "--out", str(tmp_path / "bad")],
+                       capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 2 and "--init-from" in p.stderr and "shape" in p.stderr, p.stderr
