@@ -156,8 +156,11 @@ def _learning(key):
     def value(d):
         s = d[key]
         goal = s["goal_speed"]
+        steady = [x["steady_speed"] for x in s["seeds"] if x.get("steady_speed") is not None]
+        after = (f"; after the training horizon {1e3 * min(steady):.2f}-"
+                 f"{1e3 * max(steady):.2f} mm/s" if steady else "")
         return (f"PPO {mm_s(s['final_speed_mean'])} (mean of {len(s['seeds'])} seeds, "
-                f"{s['seeds_at_goal']} at the goal); goal {mm_s(goal)}")
+                f"{s['seeds_at_goal']} at the goal){after}; goal {mm_s(goal)}")
     return value
 
 
@@ -338,6 +341,10 @@ TOPICS = [
             _learning("quadruped_phase"), f"{PY}learning_curves.py --plot-only"),
         Row("OrigamiQuadruped-v0 cloned from the teacher, then PPO", "learning_curves/summary.json",
             _learning("quadruped_bc"), f"{PY}learning_curves.py --plot-only"),
+        Row("OrigamiQuadruped-v0 (the lattice): PPO from scratch on the reduced model, then "
+            "600 s of PPO on the lattice", "learning_curves/summary.json",
+            _learning("quadruped_finetune"),
+            f"nice -n 10 {PY}learning_curves.py --envs quadruped_finetune --seeds 0,1,2"),
     ]),
     Topic("Design optimisation against random search", "Design optimisation with CMA-ES (issue 16)", [
         Row("quadratic limit cycle, CMA-ES", "optimize_quadratic/report.json",
