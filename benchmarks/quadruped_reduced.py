@@ -69,7 +69,7 @@ def reference(seconds: float = 20.0, gaits=GAIT_NAMES) -> list[dict]:
         r = OrigamiQuadruped(gait=gait if gait in GAIT_NAMES else "trot")
         n = int(round(seconds / r.sample_period))
         z = (r.targets(np.arange(n) * r.sample_period) if gait in GAIT_NAMES
-             else random_commands(r, n, seed=0))
+             else commands(gait, r, n))
         feet = [np.asarray(r.pattern.node_sets[f"feet_leg{k}"]) for k in range(1, 5)]
         body = np.asarray(r.pattern.node_sets["body"])
         track = {"feet": [], "body": []}
@@ -102,16 +102,33 @@ def reference(seconds: float = 20.0, gaits=GAIT_NAMES) -> list[dict]:
 def random_commands(robot, n: int, seed: int = 0, frame_skip: int = 5) -> np.ndarray:
     """(n, 8) signals z of the env's random actions: uniform in [-2, 2] per 50 ms env step
     (seeded), through the env's fold-rate limit (twice the gait's peak rate, per 10 ms)."""
+    a = np.random.default_rng(seed).uniform(-2.0, 2.0, (-(-n // frame_skip), 8))
+    return env_commands(robot, a, n, frame_skip)
+
+
+def env_commands(robot, actions, n: int, frame_skip: int = 5) -> np.ndarray:
+    """(n, 8) signals z of the env's actions (one per ``frame_skip`` samples, held)
+    through the env's fold-rate limit (twice the gait's peak rate, per 10 ms sample)."""
     from origami_mj.envs._actuation import FoldRateLimit, gait_fold_rate, to_ctrl
 
     W = np.asarray(robot.feedback_weights, dtype=float)
     limit = FoldRateLimit(2.0 * gait_fold_rate(robot.targets, W, 1.0 / robot.frequency))
-    a = np.random.default_rng(seed).uniform(-2.0, 2.0, (-(-n // frame_skip), len(W)))
+    a = np.asarray(actions, dtype=float)
     u, out = np.zeros(len(W)), []
     for j in range(n):
         u = limit.step(u, a[j // frame_skip], W, robot.sample_period)
         out.append(u)
     return to_ctrl(np.array(out))
+
+
+def commands(name: str, robot, n: int) -> np.ndarray:
+    """(n, 8) signals z of a named command set that is not a teacher gait: 'random' (the
+    env's random actions, seed 0) or one of ``quadruped_reduced_commands.COMMAND_SETS``."""
+    if name == "random":
+        return random_commands(robot, n, seed=0)
+    from quadruped_reduced_commands import command_actions
+
+    return env_commands(robot, command_actions(name, robot, n), n)
 
 
 def reference_outcomes() -> dict:
@@ -197,12 +214,14 @@ def params_of(x):
 
 
 def simulate(params, gait: str, seconds: float = 20.0, **kw) -> dict:
-    """Teacher-forced run of the reduced model: outcome, wall time, whether it stood."""
+    """Teacher-forced run of the reduced model (``gait``: a gait or a :func:`commands`
+    set): outcome, wall time, whether it stood."""
     from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped, gait_outcome
 
-    r = ReducedQuadruped(gait, params=params, **kw)
+    r = ReducedQuadruped(gait if gait in GAIT_NAMES else "trot", params=params, **kw)
     n = int(round(seconds / r.sample_period))
-    z = r.targets(np.arange(n) * r.sample_period)
+    z = (r.targets(np.arange(n) * r.sample_period) if gait in GAIT_NAMES
+         else commands(gait, r, n))
     t0 = time.perf_counter()
     try:
         run = r.run(n, z)

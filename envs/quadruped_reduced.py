@@ -24,6 +24,13 @@ The model standing at rest (zero commands, t = 0). With ``reset_noise_scale`` s 
 most 1 mm) each knee is displaced by U(-s, s) m and each hip by U(-10 s, 10 s) rad from the
 env's ``np_random``, and the body is lifted by s so that no foot starts in the ground.
 
+## Info
+As the lattice env's, but ``unphysical_speed`` flags a centre-of-mass speed over a step
+above the reduced model's own bound (``env.speed_flag``, m/s: :func:`~origami_mj.robots.
+quadruped.reduced_model.foot_speed_limit`, its legs' set-point rates at ``max_fold_rate``
+times the hip-to-foot length, plus the knee's; ~0.15 m/s at the defaults), the fastest
+its servos can move a foot relative to the body.
+
 ## Episode End
 Terminated on a flip, a fall or a diverged simulation (``info["terminated_by"]``); never
 truncated by the env itself: ``gymnasium.make`` adds the registered ``TimeLimit``.
@@ -43,6 +50,7 @@ from origami_mj.envs._native import CTRL
 from origami_mj.envs._reservoir_robot_env import MAX_ACTION
 from origami_mj.envs._world_rows import WorldRow
 from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
+from origami_mj.robots.quadruped.reduced_model import foot_speed_limit
 from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
 from origami_mj.validation import check_count, check_positive, check_real, require
 
@@ -51,9 +59,6 @@ __all__ = ["ReducedQuadrupedEnv"]
 #: ``info["diverged"]`` of a world whose step blew up
 DIVERGED = ("MuJoCo numerical warning or a non-finite state (the state blew up); reduce the "
             "timestep")
-
-#: the lattice robot's largest span (its width along y), m: the unphysical-speed flag's
-LATTICE_SPAN = 0.143
 
 
 class ReducedQuadrupedEnv(OrigamiEnv):
@@ -104,7 +109,8 @@ class ReducedQuadrupedEnv(OrigamiEnv):
         self._max_step = self.fold_limit.max_step(W, r.sample_period)
         self.dt = self.frame_skip * r.sample_period
         self.metadata = dict(self.metadata, render_fps=max(1, int(round(1.0 / self.dt))))
-        self.speed_flag = float(self.fold_limit.max_rate * LATTICE_SPAN)
+        # its own servos' bound: no foot moves faster than its set-points do
+        self.speed_flag = foot_speed_limit(r.params, self.fold_limit.max_rate)
         self.action_space = spaces.Box(-float(action_limit), float(action_limit), (8,),
                                        dtype=np.float64)
         n = (self._creases.n_creases + 4) if self._creases is not None else 39

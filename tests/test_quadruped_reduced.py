@@ -173,3 +173,31 @@ def test_the_reduced_model_vector_env_equals_its_single_envs():
             need[i] = te or tr
     assert truncations == n  # every world crossed its truncation
     venv.close()
+
+
+def test_the_speed_flag_is_its_servos_fastest_foot_and_flags_a_push_only():
+    from origami_mj.robots.quadruped.reduced_model import HIP_HEIGHT, foot_speed_limit
+
+    env = gym.make("origami_mj/OrigamiQuadruped-v0", model="reduced")
+    u = env.unwrapped
+    rate = u.fold_limit.max_rate
+    # leg 1 by hand: hip set-point rate x hip-to-foot length + knee set-point rate
+    (a, b), (c, d) = REDUCED_PARAMS.swing_gain[0], REDUCED_PARAMS.lift_gain[0]
+    leg1 = rate * ((abs(a) + abs(b)) * (HIP_HEIGHT - REDUCED_PARAMS.foot_radius)
+                   + abs(c) + abs(d))
+    assert u.speed_flag >= leg1 - 1e-12
+    assert u.speed_flag == pytest.approx(foot_speed_limit(REDUCED_PARAMS, rate))
+    assert u.speed_flag < 0.1 * rate * 0.143  # far below the lattice-span bound it replaces
+    # saturated bang-bang commands walk well below it, every step
+    env.reset(seed=0)
+    for k in range(40):
+        a = 2.0 * np.sign(np.sin(2 * np.pi * 3.4 * 0.05 * k + np.arange(8)))
+        _, _, term, _, info = env.step(a)
+        assert not info["unphysical_speed"] and info["com_speed"] < 0.5 * u.speed_flag
+    # a body thrown at 0.5 m/s is flagged on its step
+    env.reset(seed=0)
+    u.data.qvel[0] = 0.5
+    _, _, _, _, info = env.step(np.zeros(8))
+    assert info["unphysical_speed"]
+    with pytest.raises(ValueError, match="max_fold_rate"):
+        foot_speed_limit(REDUCED_PARAMS, 0.0)

@@ -29,7 +29,8 @@ import numpy as np
 
 from origami_mj.validation import check_positive, check_real, require
 
-__all__ = ["LEG_XY", "REDUCED_PARAMS", "ReducedParams", "reduced_quadruped_xml"]
+__all__ = ["LEG_XY", "REDUCED_PARAMS", "ReducedParams", "foot_speed_limit",
+           "reduced_quadruped_xml"]
 
 #: (x, y) of each leg's foot row centre, m (the lattice's feet: x = +-12.1 mm, rows
 #: y = +-17.9 .. +-71.5 mm), legs 1 FL, 2 FR, 3 RL, 4 RR
@@ -63,6 +64,7 @@ class ReducedParams:
     knee_armature: float = 0.0  # kg, the knee's added inertia
     hip_force: float = 0.02     # N m, the hip actuator's moment limit
     knee_force: float = 0.2     # N, the knee actuator's force limit
+    foot_friction: float = 1.0  # the feet's Coulomb coefficient over the ground's (slip)
     extras: dict = field(default_factory=dict)
 
     def with_vector(self, names, values) -> "ReducedParams":
@@ -83,7 +85,7 @@ class ReducedParams:
         """These parameters, each checked finite and > 0 (a ``ValueError`` names one that is
         not)."""
         for name in ("hip_kp", "hip_kv", "knee_kp", "knee_kv", "body_mass", "leg_mass",
-                     "foot_radius", "hip_force", "knee_force"):
+                     "foot_radius", "hip_force", "knee_force", "foot_friction"):
             check_positive(name, getattr(self, name))
         for name in ("hip_armature", "knee_armature"):
             check_real(name, getattr(self, name), 0.0)
@@ -116,6 +118,9 @@ def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: floa
     p = params
     condim = 1 if friction == 0 else 3  # frictionless: normal force only (both geoms say so)
     fr = f'friction="{friction!r} 0.005 0.0001" condim="{condim}"'
+    # the feet's own coefficient (priority: a foot-ground contact takes the foot's)
+    foot_fr = fr if p.foot_friction == 1.0 else (
+        f'friction="{friction * p.foot_friction!r} 0.005 0.0001" condim="{condim}" priority="1"')
     r = p.foot_radius
     leg_len = HIP_HEIGHT - r  # hip to foot axis: the foot rests on the ground at rest
     bx, by, bz = BODY_HALF
@@ -128,8 +133,8 @@ def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: floa
         <body name="shin{k}" pos="0 0 {-0.5 * leg_len!r}">
           <joint name="knee{k}" type="slide" axis="0 0 1" armature="{p.knee_armature!r}"/>
           <geom type="capsule" fromto="0 0 0 0 0 {-0.5 * leg_len!r}" size="{r!r}" mass="{0.2 * p.leg_mass!r}" contype="0" conaffinity="0"/>
-          <geom name="foot{k}a" type="sphere" pos="0 {FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {fr}/>
-          <geom name="foot{k}b" type="sphere" pos="0 {-FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {fr}/>
+          <geom name="foot{k}a" type="sphere" pos="0 {FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {foot_fr}/>
+          <geom name="foot{k}b" type="sphere" pos="0 {-FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {foot_fr}/>
         </body>
       </body>""")
     acts = []
@@ -168,6 +173,20 @@ def setpoint_matrix(params: ReducedParams) -> np.ndarray:
         S[2 * k, k], S[2 * k, 4 + k] = sg[fr]
         S[2 * k + 1, k], S[2 * k + 1, 4 + k] = lg[fr]
     return S
+
+
+def foot_speed_limit(params: ReducedParams, max_fold_rate: float) -> float:
+    """The fastest a foot can move relative to the body, m/s, when every channel's
+    rest-angle offset changes at ``max_fold_rate`` rad/s (the env's fold-rate limit):
+    per leg, the hip set-point's rate times the hip-to-foot length plus the knee
+    set-point's rate, the largest over the legs. A servo follows a rate-limited set-point
+    no faster than the set-point moves when it is not underdamped (its impulse response
+    does not change sign), and a body that walks on its feet, without a flight phase,
+    moves no faster than they do relative to it."""
+    check_positive("max_fold_rate", max_fold_rate, unit="rad/s")
+    S = np.abs(setpoint_matrix(params))
+    leg_len = HIP_HEIGHT - params.foot_radius
+    return float(max_fold_rate * np.max(S[0::2].sum(1) * leg_len + S[1::2].sum(1)))
 
 
 def build(params: ReducedParams = REDUCED_PARAMS, **kw):
