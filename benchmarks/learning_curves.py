@@ -99,6 +99,23 @@ RUNS["quadruped_reduced"] = {
     "args": ["--n-envs", "8", "--n-steps", "256", "--batch-size", "128", "--episode-seconds",
              "8", "--eval-freq", "20480", "--eval-episodes", "1", "--checkpoint-freq",
              "40960", "--steady-seconds", "16", "--log-std-init", "-1", *REDUCED_ENV]}
+# The same on the recalibrated reduced model (REDUCED_PARAMS of the widened calibration,
+# benchmarks/quadruped_reduced_commands.py), 7 min of training per seed: the first
+# calibration's seeds plateaued from ~300k steps (~7 min at their rates).
+RUNS["quadruped_reduced_wide"] = {**RUNS["quadruped_reduced"], "wall": 420}
+# The same on the reduced model with a control cost that makes saturating the channels
+# cost as much as the walk gains: the policies of "quadruped_reduced" hold 37-38 % of
+# their commands at the box's bound (|z|^2 ~19 per step against the teacher's 4), where
+# the reduced model and the lattice part (the lattice falls or walks backward under
+# them, benchmarks/quadruped_reduced_commands.py); at ctrl_cost_weight 1 (reward per
+# unit of |z|^2, against 1 per mm/s of forward speed) those commands' ~20 mm/s on the
+# reduced model pay ~1 per step, the teacher trot on a 2x clock ~3.
+REDUCED_CTRL_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
+                                               "fall_tilt": 0.5, "fall_forfeits_progress": True,
+                                               "ctrl_cost_weight": 1.0})]
+RUNS["quadruped_reduced_ctrl"] = {
+    "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
+    "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_CTRL_ENV]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]

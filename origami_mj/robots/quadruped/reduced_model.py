@@ -29,7 +29,7 @@ import numpy as np
 
 from origami_mj.validation import check_positive, check_real, require
 
-__all__ = ["LEG_XY", "REDUCED_PARAMS", "ReducedParams", "foot_speed_limit",
+__all__ = ["GAIT_PARAMS", "LEG_XY", "REDUCED_PARAMS", "ReducedParams", "foot_speed_limit",
            "reduced_quadruped_xml"]
 
 #: (x, y) of each leg's foot row centre, m (the lattice's feet: x = +-12.1 mm, rows
@@ -96,15 +96,29 @@ class ReducedParams:
         return self
 
 
-REDUCED_PARAMS = ReducedParams(
+GAIT_PARAMS = ReducedParams(
     hip_kp=0.2384, hip_kv=0.02204, hip_armature=3.628e-4,
     knee_kp=20.76, knee_kv=1.920, knee_armature=0.03147,
     swing_gain=((-0.03736, -0.1884), (0.08235, 0.08185)),
     lift_gain=((5.631e-4, 4.513e-4), (-5.967e-4, -9.242e-4)))
-"""The calibrated parameters (``benchmarks/quadruped_reduced.py calibrate``, evaluation
-83ebf2c7b94ecb9f, rounded to 4 digits): legs whose joints have one natural frequency,
-25.6 rad/s (armature, which adds inertia but no weight, brings them down to it), and
-damping ratio 1.18; the masses are the lattice's (1.8 g)."""
+"""The first calibration's parameters (``benchmarks/quadruped_reduced.py calibrate``,
+evaluation 83ebf2c7b94ecb9f, rounded to 4 digits), fitted on the three teacher gaits only:
+legs whose joints have one natural frequency, 25.6 rad/s (armature, which adds inertia but
+no weight, brings them down to it), and damping ratio 1.18; the masses are the lattice's
+(1.8 g)."""
+
+REDUCED_PARAMS = ReducedParams(
+    hip_kp=0.9141, hip_kv=0.1192, hip_armature=2.888e-3,
+    knee_kp=16.63, knee_kv=2.170, knee_armature=0.02754,
+    swing_gain=((-0.008656, -0.1555), (0.07196, 0.1484)),
+    lift_gain=((6.579e-4, -5.178e-6), (-7.170e-4, -8.344e-4)),
+    foot_friction=0.8529)
+"""The calibrated parameters (``benchmarks/quadruped_reduced_commands.py calibrate``,
+evaluation 6683ba2a178c238b, rounded to 4 digits): the three teacher gaits within the
+issue's bounds and, as near as this model gets, the lattice under random, saturated and
+faster commands and the first learned policies' actions; stiffer, slower hips than
+:data:`GAIT_PARAMS` (17.8 rad/s, damping ratio 1.16) and feet at 0.85 of the ground's
+friction."""
 
 
 def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: float = 0.4,
