@@ -179,21 +179,25 @@ OMEGA_MAX = 100.0  # rad/s: omega h <= 0.2 at the 2 ms step
 ZETA_RANGE = (0.2, 2.0)
 
 
-@functools.lru_cache(maxsize=1)
-def _joint_inertias() -> tuple:
-    """(hip inertia, knee mass) of the model without armature at rest, kg m^2 and kg."""
+@functools.lru_cache(maxsize=2)
+def _joint_inertias(base: str = "bare") -> tuple:
+    """(hip inertia, knee mass) at rest, kg m^2 and kg, of the model without armature
+    (``base='bare'``: the first search's) or with the first calibration's armature
+    (``'gait'``: what the widened search of ``quadruped_reduced_commands.py`` ran with, the
+    package default then, so its coordinates map through these)."""
     import mujoco
 
-    from origami_mj.robots.quadruped.reduced_model import build
+    from origami_mj.robots.quadruped.reduced_model import GAIT_PARAMS, ReducedParams, build
 
-    m, d = build()
+    m, d = build(ReducedParams() if base == "bare" else GAIT_PARAMS)
     M = np.zeros((m.nv, m.nv))
     mujoco.mj_fullM(m, d, M)
     return float(M[6, 6]), float(M[7, 7])
 
 
-def params_of(x):
-    """The reduced model's parameters at search coordinates ``x``."""
+def params_of(x, inertias: str = "bare"):
+    """The reduced model's parameters at search coordinates ``x`` (``inertias``: see
+    :func:`_joint_inertias`)."""
     from origami_mj.robots.quadruped.reduced_model import ReducedParams
 
     v = {}
@@ -204,7 +208,7 @@ def params_of(x):
         v[name] = val
     omega = min(v.pop("omega"), OMEGA_MAX)
     zeta = float(np.clip(v.pop("zeta"), *ZETA_RANGE))
-    ih, mk = _joint_inertias()
+    ih, mk = _joint_inertias(inertias)
     for joint, inertia in (("hip", ih), ("knee", mk)):
         kp = v[f"{joint}_kp"]
         total = max(inertia, kp / omega ** 2)

@@ -217,7 +217,7 @@ def wide_params(x, extra=()):
     """The parameters at the widened search's coordinates ``x`` (the first search's, then
     ``extra``'s)."""
     n = len(qr.SEARCH)
-    p = qr.params_of(x[:n])
+    p = qr.params_of(x[:n], inertias="gait")
     names, vals = [], []
     for (name, start, scale), xi in zip([EXTRA[e] for e in extra], x[n:]):
         val = start + scale * float(xi)
