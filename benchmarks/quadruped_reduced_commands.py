@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/quadruped_reduced_commands.py policy-actions RUN [RUN ...]
     .venv/bin/python benchmarks/quadruped_reduced.py reference --gaits random1 bangbang ...
-    .venv/bin/python benchmarks/quadruped_reduced_commands.py compare      # a model on them all
+    .venv/bin/python benchmarks/quadruped_reduced_commands.py compare [--params gait]  # a model on them all
     .venv/bin/python benchmarks/quadruped_reduced_commands.py calibrate [--evals 200]
 
 The first calibration (``quadruped_reduced.py calibrate``) matched three 1.5 Hz teacher
@@ -187,8 +187,9 @@ def loss_of(out: dict, refs: dict) -> tuple[float, dict]:
     return float(sum(per.values())), per
 
 
-def compare(params=None, sets=FIT_SETS) -> dict:
-    """A model (default: the package's) on every set beside the lattice's rows."""
+def compare(params=None, sets=FIT_SETS, label: str = "REDUCED_PARAMS") -> dict:
+    """A model (default: the package's) on every set beside the lattice's rows; the row
+    goes to ``results/quadruped_reduced_commands.jsonl``."""
     from origami_mj.robots.quadruped.reduced_model import REDUCED_PARAMS
 
     refs = references()
@@ -203,7 +204,10 @@ def compare(params=None, sets=FIT_SETS) -> dict:
               f" | reduced {s.get('speed_mm_per_s', float('nan')):+7.2f} mm/s "
               f"{s.get('heading_change_deg', float('nan')):+6.1f} deg | loss {per[n]:.2f}{up}")
     print(f"total loss {total:.2f}")
-    return {"loss": total, "per_set": per, "outcomes": out}
+    row = {"model": label, "loss": total, "per_set": per, "outcomes": out,
+           "lattice": {n: refs[n] for n in out}}
+    qr._append("commands", row)
+    return row
 
 
 #: the first calibration's kept evaluation (``REDUCED_PARAMS``), the widened search's start
@@ -277,17 +281,22 @@ def main():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--sigma", type=float, default=0.5)
     ap.add_argument("--key", default=None, help="compare: a recorded evaluation's key")
+    ap.add_argument("--params", default="default", choices=("default", "gait"),
+                    help="compare: REDUCED_PARAMS or the first calibration's GAIT_PARAMS")
     ap.add_argument("--extra", default="", help=f"calibrate: comma-separated of {sorted(EXTRA)}")
     a = ap.parse_args()
     if a.mode == "policy-actions":
         policy_actions(a.runs)
     elif a.mode == "compare":
-        params = None
+        from origami_mj.robots.quadruped.reduced_model import GAIT_PARAMS
+
+        params, label = (GAIT_PARAMS, "GAIT_PARAMS") if a.params == "gait" else (None, "REDUCED_PARAMS")
         if a.key:
+            label = a.key
             row = next(r for r in qr._records("calibrate") if r["key"] == a.key)
             extra = row["tag"].split(" extra ")[1].split(" ")[0] if " extra " in row["tag"] else "-"
             params = wide_params(row["x"], () if extra == "-" else tuple(extra.split(",")))
-        compare(params)
+        compare(params, label=label)
     elif a.mode == "calibrate":
         calibrate_wide(a.evals, a.seed, a.sigma, tuple(e for e in a.extra.split(",") if e))
 
