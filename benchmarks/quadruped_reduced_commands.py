@@ -4,6 +4,7 @@
     .venv/bin/python benchmarks/quadruped_reduced.py reference --gaits random1 bangbang ...
     .venv/bin/python benchmarks/quadruped_reduced_commands.py compare [--params gait]  # a model on them all
     .venv/bin/python benchmarks/quadruped_reduced_commands.py calibrate [--evals 200]
+    .venv/bin/python benchmarks/quadruped_reduced_commands.py corners [--params gait]  # DR's ranges
 
 The first calibration (``quadruped_reduced.py calibrate``) matched three 1.5 Hz teacher
 gaits; PPO on the reduced model then found bang-bang, partly saturated ~3.4 Hz commands
@@ -273,9 +274,34 @@ def calibrate_wide(evals: int = 200, seed: int = 0, sigma: float = 0.5, extra=()
     return best
 
 
+#: the ranges a domain randomisation would draw from (factors on the model's values)
+CORNERS = {"legs": (0.5, 2.0), "foot_friction": (0.5, 1.5), "body_mass": (0.7, 1.5)}
+
+
+def corners(params, label: str, sets=("trot", "random", "policy0", "policy1", "policy2")):
+    """``sets`` on every corner of :data:`CORNERS` (leg stiffness and damping scaled
+    together, foot friction, body mass): speed and whether the reduced model fell."""
+    import itertools
+    from dataclasses import replace
+
+    for kl, kf, km in itertools.product(*CORNERS.values()):
+        p = replace(params, hip_kp=params.hip_kp * kl, hip_kv=params.hip_kv * kl,
+                    knee_kp=params.knee_kp * kl, knee_kv=params.knee_kv * kl,
+                    foot_friction=params.foot_friction * kf, body_mass=params.body_mass * km)
+        out = {}
+        for name in sets:
+            sim = qr.simulate(p, name, seconds_of(name))
+            run = sim.pop("run", None)
+            out[name] = {"speed_mm_per_s": sim.get("speed_mm_per_s"),
+                         "fell": run is not None and fall_time(run.com) is not None}
+        row = {"model": label, "legs": kl, "foot_friction": kf, "body_mass": km, "sets": out}
+        qr._append("corners", row)
+        print(json.dumps(row), flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=("policy-actions", "compare", "calibrate"))
+    ap.add_argument("mode", choices=("policy-actions", "compare", "calibrate", "corners"))
     ap.add_argument("runs", nargs="*")
     ap.add_argument("--evals", type=int, default=200)
     ap.add_argument("--seed", type=int, default=0)
@@ -297,6 +323,11 @@ def main():
             extra = row["tag"].split(" extra ")[1].split(" ")[0] if " extra " in row["tag"] else "-"
             params = wide_params(row["x"], () if extra == "-" else tuple(extra.split(",")))
         compare(params, label=label)
+    elif a.mode == "corners":
+        from origami_mj.robots.quadruped.reduced_model import GAIT_PARAMS, REDUCED_PARAMS
+
+        corners(GAIT_PARAMS if a.params == "gait" else REDUCED_PARAMS,
+                "GAIT_PARAMS" if a.params == "gait" else "REDUCED_PARAMS")
     elif a.mode == "calibrate":
         calibrate_wide(a.evals, a.seed, a.sigma, tuple(e for e in a.extra.split(",") if e))
 
