@@ -103,19 +103,20 @@ RUNS["quadruped_reduced"] = {
 # benchmarks/quadruped_reduced_commands.py), 7 min of training per seed: the first
 # calibration's seeds plateaued from ~300k steps (~7 min at their rates).
 RUNS["quadruped_reduced_wide"] = {**RUNS["quadruped_reduced"], "wall": 420}
-# The same on the reduced model with a control cost that makes saturating the channels
-# cost as much as the walk gains: the policies of "quadruped_reduced" hold 37-38 % of
-# their commands at the box's bound (|z|^2 ~19 per step against the teacher's 4), where
-# the reduced model and the lattice part (the lattice falls or walks backward under
-# them, benchmarks/quadruped_reduced_commands.py); at ctrl_cost_weight 1 (reward per
-# unit of |z|^2, against 1 per mm/s of forward speed) those commands' ~20 mm/s on the
-# reduced model pay ~1 per step, the teacher trot on a 2x clock ~3.
-REDUCED_CTRL_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
+# The same with the action box at +-1 instead of +-2 (action_limit=1: the rest-angle
+# offset at most W tanh(1) = 0.76 W, the teacher gaits' own peak, the signals peaking at
+# |z| = 1): the first policies held 37-38 % of their commands at +-2, and beyond |z| = 1 the
+# lattice falls (random actions of +-2, the trot's signals saturated to +-2 at 3.4 Hz) where
+# the reduced model walks on; within it they mostly agree (the 3.4 Hz bang-bang at +-1:
+# lattice +10.8, reduced +5.8 mm/s; random +-1, seed 0: +1.5, +1.2; seed 1: the lattice
+# falls at 6.7 s; benchmarks/quadruped_reduced_commands.py compare --box1). The actuator's
+# range changes, not the reward.
+REDUCED_BOX1_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
                                                "fall_tilt": 0.5, "fall_forfeits_progress": True,
-                                               "ctrl_cost_weight": 1.0})]
-RUNS["quadruped_reduced_ctrl"] = {
+                                               "action_limit": 1.0})]
+RUNS["quadruped_reduced_box1"] = {
     "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
-    "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_CTRL_ENV]}
+    "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_BOX1_ENV]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]

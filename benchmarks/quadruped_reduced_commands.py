@@ -15,6 +15,8 @@ where the two models disagree in sign. The command sets here are env actions (on
   seed 0, is the first calibration's);
 * ``bangbang``, ``bangbang3.4``: the trot's signals saturated to the action bound (their
   sign times 2) on its 1.5 Hz clock and on a 3.4 Hz one (the learned policies' frequency);
+* ``random0@1``, ``bangbang3.4@1`` (any ``<random or bangbang set>@A``): the same in an
+  action box of +-A (``action_limit=A``) instead of +-2;
 * ``teacher_x2``, ``teacher_x2.67``: the trot on a clock 2 and 2.67 times faster;
 * ``policy0``, ``policy1``, ``policy2``: the actions the learned policies took on the
   reduced model in one 16 s episode from rest (``policy-actions``, kept in
@@ -53,15 +55,21 @@ FIT_SETS = ("random", "random1", "bangbang3.4", "teacher_x2", "teacher_x2.67",
             "policy0", "policy1", "policy2")
 
 
+#: the sets in the +-1 action box (``compare`` only; not fitted)
+BOX1_SETS = ("random0@1", "random1@1", "bangbang3.4@1")
+
+
 def command_actions(name: str, robot, n: int, frame_skip: int = 5) -> np.ndarray:
     """(ceil(n / frame_skip), 8) env actions of the command set ``name``."""
     k = -(-n // frame_skip)
     t = np.arange(k) * frame_skip * robot.sample_period
+    name, _, amp = name.partition("@")  # "<set>@A": the action box at +-A instead of +-2
+    amp = float(amp or MAX_ACTION)
     if name.startswith("random"):
-        return np.random.default_rng(int(name[6:])).uniform(-MAX_ACTION, MAX_ACTION, (k, 8))
+        return np.random.default_rng(int(name[6:])).uniform(-amp, amp, (k, 8))
     if name.startswith("bangbang"):
         hz = float(name[8:] or robot.frequency)
-        return MAX_ACTION * np.sign(robot.targets(t * hz / robot.frequency))
+        return amp * np.sign(robot.targets(t * hz / robot.frequency))
     if name.startswith("teacher_x"):
         return robot.targets(t * float(name[9:]))
     if name.startswith("policy"):
@@ -205,7 +213,7 @@ def compare(params=None, sets=FIT_SETS, label: str = "REDUCED_PARAMS") -> dict:
               f" | reduced {s.get('speed_mm_per_s', float('nan')):+7.2f} mm/s "
               f"{s.get('heading_change_deg', float('nan')):+6.1f} deg | loss {per[n]:.2f}{up}")
     print(f"total loss {total:.2f}")
-    row = {"model": label, "loss": total, "per_set": per, "outcomes": out,
+    row = {"model": label, "sets": list(out), "loss": total, "per_set": per, "outcomes": out,
            "lattice": {n: refs[n] for n in out}}
     qr._append("commands", row)
     return row
@@ -307,6 +315,8 @@ def main():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--sigma", type=float, default=0.5)
     ap.add_argument("--key", default=None, help="compare: a recorded evaluation's key")
+    ap.add_argument("--box1", action="store_true",
+                    help="compare: the +-1 action box's sets too (BOX1_SETS)")
     ap.add_argument("--params", default="default", choices=("default", "gait"),
                     help="compare: REDUCED_PARAMS or the first calibration's GAIT_PARAMS")
     ap.add_argument("--extra", default="", help=f"calibrate: comma-separated of {sorted(EXTRA)}")
@@ -322,7 +332,7 @@ def main():
             row = next(r for r in qr._records("calibrate") if r["key"] == a.key)
             extra = row["tag"].split(" extra ")[1].split(" ")[0] if " extra " in row["tag"] else "-"
             params = wide_params(row["x"], () if extra == "-" else tuple(extra.split(",")))
-        compare(params, label=label)
+        compare(params, FIT_SETS + (BOX1_SETS if a.box1 else ()), label=label)
     elif a.mode == "corners":
         from origami_mj.robots.quadruped.reduced_model import GAIT_PARAMS, REDUCED_PARAMS
 
