@@ -117,6 +117,18 @@ REDUCED_BOX1_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_obser
 RUNS["quadruped_reduced_box1"] = {
     "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
     "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_BOX1_ENV]}
+# And with the rest angles' rate limit at the trot's own peak rate (max_fold_rate 9.42
+# rad/s, env.gait_fold_rate, instead of twice it), a slower actuator: the policies of
+# "quadruped_reduced_wide" and "_box1" chatter (~10 reversals per second per channel
+# against the teacher's 3) and still walk the reduced model at 13-16 mm/s where the
+# lattice stands or goes backward under their actions.
+REDUCED_SLOW_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
+                                               "fall_tilt": 0.5, "fall_forfeits_progress": True,
+                                               "action_limit": 1.0,
+                                               "max_fold_rate": 9.424731451642169})]
+RUNS["quadruped_reduced_slow"] = {
+    "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
+    "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_SLOW_ENV]}
 SMOKE = ["--n-envs", "2", "--n-steps", "32", "--batch-size", "32", "--episode-seconds", "1",
          "--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64",
          "--video-size", "160x120"]
