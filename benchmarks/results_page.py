@@ -216,14 +216,15 @@ def _reduced_closed_loop(records):
 
 
 def _transfer(records):
-    """Each PPO seed's policy on the lattice: its speed after the start-up, or its fall."""
+    """Each PPO seed's policy on the lattice, by configuration (the run folder's parent):
+    its speed after the start-up, or its fall."""
     out = []
     for r in records:
         if r["model"] != "lattice" or "seed" not in r["policy"] or "replayed" in r["policy"]:
             continue
-        seed = r["policy"].rsplit("seed", 1)[-1]
-        out.append(f"seed {seed}: " + (r["terminated_by"] if r["terminated_by"]
-                                       else f"{r['steady_speed_mm_per_s']:+.2f} mm/s"))
+        config, seed = r["policy"].rstrip("/").split("/")[-2:]
+        out.append(f"{config} {seed}: " + (r["terminated_by"] if r["terminated_by"]
+                                           else f"{r['steady_speed_mm_per_s']:+.2f} mm/s"))
     return "; ".join(out)
 
 
@@ -309,10 +310,12 @@ TOPICS = [
                   f"nice -n 10 {PY}learning_curves.py --envs quadruped_reduced --seeds 0,1,2",
                   "PPO from scratch on the reduced quadruped, and its policies on the lattice "
                   "(issue 31, item 3)"),
-              Row("those policies run on the lattice, 16 s (speed after 8 s)",
+              Row("those policies and those of the recalibrated model (_wide, _box1, _slow) "
+                  "run on the lattice, 16 s (speed after 8 s)",
                   "quadruped_reduced_transfer.jsonl", _transfer,
                   f"{PY}quadruped_policy_transfer.py "
-                  "out/learning_curves/quadruped_reduced/seed{0,1,2} --teacher-scales none",
+                  "out/learning_curves/quadruped_reduced{,_wide,_box1,_slow}/seed{0,1,2} "
+                  "--teacher-scales none --replay",
                   "PPO from scratch on the reduced quadruped, and its policies on the lattice "
                   "(issue 31, item 3)"),
           ]),
