@@ -104,6 +104,36 @@ RUNS["quadruped_reduced"] = {
     "args": ["--n-envs", "8", "--n-steps", "256", "--batch-size", "128", "--episode-seconds",
              "8", "--eval-freq", "20480", "--eval-episodes", "1", "--checkpoint-freq",
              "40960", "--steady-seconds", "16", "--log-std-init", "-1", *REDUCED_ENV]}
+# The same on the recalibrated reduced model (REDUCED_PARAMS of the widened calibration,
+# benchmarks/quadruped_reduced_commands.py), 7 min of training per seed: the first
+# calibration's seeds plateaued from ~300k steps (~7 min at their rates).
+RUNS["quadruped_reduced_wide"] = {**RUNS["quadruped_reduced"], "wall": 420}
+# The same with the action box at +-1 instead of +-2 (action_limit=1: the rest-angle
+# offset at most W tanh(1) = 0.76 W, the teacher gaits' own peak, the signals peaking at
+# |z| = 1): the first policies held 37-38 % of their commands at +-2, and beyond |z| = 1 the
+# lattice falls (random actions of +-2, the trot's signals saturated to +-2 at 3.4 Hz) where
+# the reduced model walks on; within it they mostly agree (the 3.4 Hz bang-bang at +-1:
+# lattice +10.8, reduced +5.8 mm/s; random +-1, seed 0: +1.5, +1.2; seed 1: the lattice
+# falls at 6.7 s; benchmarks/quadruped_reduced_commands.py compare --box1). The actuator's
+# range changes, not the reward.
+REDUCED_BOX1_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
+                                               "fall_tilt": 0.5, "fall_forfeits_progress": True,
+                                               "action_limit": 1.0})]
+RUNS["quadruped_reduced_box1"] = {
+    "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
+    "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_BOX1_ENV]}
+# And with the rest angles' rate limit at the trot's own peak rate (max_fold_rate 9.42
+# rad/s, env.gait_fold_rate, instead of twice it), a slower actuator: the policies of
+# "quadruped_reduced_wide" and "_box1" chatter (~10 reversals per second per channel
+# against the teacher's 3) and still walk the reduced model at 13-16 mm/s where the
+# lattice stands or goes backward under their actions.
+REDUCED_SLOW_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_observation": True,
+                                               "fall_tilt": 0.5, "fall_forfeits_progress": True,
+                                               "action_limit": 1.0,
+                                               "max_fold_rate": 9.424731451642169})]
+RUNS["quadruped_reduced_slow"] = {
+    "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
+    "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_SLOW_ENV]}
 # Pretrained on the fast model, fine-tuned on the reference: each quadruped_reduced_wide
 # seed's final policy and observation statistics (--init-from; its run folder under
 # --runs) trained on the lattice with the learnable settings, the update size and the

@@ -224,14 +224,15 @@ def _reduced_closed_loop(records):
 
 
 def _transfer(records):
-    """Each PPO seed's policy on the lattice: its speed after the start-up, or its fall."""
+    """Each PPO seed's policy on the lattice, by configuration (the run folder's parent):
+    its speed after the start-up, or its fall."""
     out = []
     for r in records:
         if r["model"] != "lattice" or "seed" not in r["policy"] or "replayed" in r["policy"]:
             continue
-        seed = r["policy"].rsplit("seed", 1)[-1]
-        out.append(f"seed {seed}: " + (r["terminated_by"] if r["terminated_by"]
-                                       else f"{r['steady_speed_mm_per_s']:+.2f} mm/s"))
+        config, seed = r["policy"].rstrip("/").split("/")[-2:]
+        out.append(f"{config} {seed}: " + (r["terminated_by"] if r["terminated_by"]
+                                           else f"{r['steady_speed_mm_per_s']:+.2f} mm/s"))
     return "; ".join(out)
 
 
@@ -318,10 +319,13 @@ TOPICS = [
                   f"nice -n 10 {PY}learning_curves.py --envs quadruped_reduced --seeds 0,1,2",
                   "PPO from scratch on the reduced quadruped, and its policies on the lattice "
                   "(issue 31, item 3)"),
-              Row("those policies run on the lattice, 16 s (speed after 8 s)",
+              Row("those policies, those of the recalibrated model (_wide, _box1, _slow) and "
+                  "the _wide ones fine-tuned on the lattice (quadruped_finetune), run on the "
+                  "lattice, 16 s (speed after 8 s)",
                   "quadruped_reduced_transfer.jsonl", _transfer,
                   f"{PY}quadruped_policy_transfer.py "
-                  "out/learning_curves/quadruped_reduced/seed{0,1,2} --teacher-scales none",
+                  "out/learning_curves/quadruped_reduced{,_wide,_box1,_slow}/seed{0,1,2} "
+                  "--teacher-scales none --replay",
                   "PPO from scratch on the reduced quadruped, and its policies on the lattice "
                   "(issue 31, item 3)"),
           ]),
@@ -341,10 +345,12 @@ TOPICS = [
             _learning("quadruped_phase"), f"{PY}learning_curves.py --plot-only"),
         Row("OrigamiQuadruped-v0 cloned from the teacher, then PPO", "learning_curves/summary.json",
             _learning("quadruped_bc"), f"{PY}learning_curves.py --plot-only"),
-        Row("OrigamiQuadruped-v0 (the lattice): PPO from scratch on the reduced model, then "
-            "600 s of PPO on the lattice", "learning_curves/summary.json",
+        Row("OrigamiQuadruped-v0 (the lattice): PPO from scratch on the reduced model (7 min), "
+            "then 10-17 min of PPO on the lattice", "learning_curves/summary.json",
             _learning("quadruped_finetune"),
-            f"nice -n 10 {PY}learning_curves.py --envs quadruped_finetune --seeds 0,1,2"),
+            f"nice -n 10 {PY}learning_curves.py --envs quadruped_finetune --seeds 0,1,2",
+            "PPO on the lattice quadruped: pretrained on the reduced model, fine-tuned on the "
+            "lattice (issue 31, item 3, continued)"),
     ]),
     Topic("Design optimisation against random search", "Design optimisation with CMA-ES (issue 16)", [
         Row("quadratic limit cycle, CMA-ES", "optimize_quadratic/report.json",

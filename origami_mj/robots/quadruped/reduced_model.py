@@ -29,7 +29,8 @@ import numpy as np
 
 from origami_mj.validation import check_positive, check_real, require
 
-__all__ = ["LEG_XY", "REDUCED_PARAMS", "ReducedParams", "reduced_quadruped_xml"]
+__all__ = ["GAIT_PARAMS", "LEG_XY", "REDUCED_PARAMS", "ReducedParams", "foot_speed_limit",
+           "reduced_quadruped_xml"]
 
 #: (x, y) of each leg's foot row centre, m (the lattice's feet: x = +-12.1 mm, rows
 #: y = +-17.9 .. +-71.5 mm), legs 1 FL, 2 FR, 3 RL, 4 RR
@@ -63,6 +64,7 @@ class ReducedParams:
     knee_armature: float = 0.0  # kg, the knee's added inertia
     hip_force: float = 0.02     # N m, the hip actuator's moment limit
     knee_force: float = 0.2     # N, the knee actuator's force limit
+    foot_friction: float = 1.0  # the feet's Coulomb coefficient over the ground's (slip)
     extras: dict = field(default_factory=dict)
 
     def with_vector(self, names, values) -> "ReducedParams":
@@ -83,7 +85,7 @@ class ReducedParams:
         """These parameters, each checked finite and > 0 (a ``ValueError`` names one that is
         not)."""
         for name in ("hip_kp", "hip_kv", "knee_kp", "knee_kv", "body_mass", "leg_mass",
-                     "foot_radius", "hip_force", "knee_force"):
+                     "foot_radius", "hip_force", "knee_force", "foot_friction"):
             check_positive(name, getattr(self, name))
         for name in ("hip_armature", "knee_armature"):
             check_real(name, getattr(self, name), 0.0)
@@ -94,15 +96,29 @@ class ReducedParams:
         return self
 
 
-REDUCED_PARAMS = ReducedParams(
+GAIT_PARAMS = ReducedParams(
     hip_kp=0.2384, hip_kv=0.02204, hip_armature=3.628e-4,
     knee_kp=20.76, knee_kv=1.920, knee_armature=0.03147,
     swing_gain=((-0.03736, -0.1884), (0.08235, 0.08185)),
     lift_gain=((5.631e-4, 4.513e-4), (-5.967e-4, -9.242e-4)))
-"""The calibrated parameters (``benchmarks/quadruped_reduced.py calibrate``, evaluation
-83ebf2c7b94ecb9f, rounded to 4 digits): legs whose joints have one natural frequency,
-25.6 rad/s (armature, which adds inertia but no weight, brings them down to it), and
-damping ratio 1.18; the masses are the lattice's (1.8 g)."""
+"""The first calibration's parameters (``benchmarks/quadruped_reduced.py calibrate``,
+evaluation 83ebf2c7b94ecb9f, rounded to 4 digits), fitted on the three teacher gaits only:
+legs whose joints have one natural frequency, 25.6 rad/s (armature, which adds inertia but
+no weight, brings them down to it), and damping ratio 1.18; the masses are the lattice's
+(1.8 g)."""
+
+REDUCED_PARAMS = ReducedParams(
+    hip_kp=0.9141, hip_kv=0.1192, hip_armature=2.888e-3,
+    knee_kp=16.63, knee_kv=2.170, knee_armature=0.02754,
+    swing_gain=((-0.008656, -0.1555), (0.07196, 0.1484)),
+    lift_gain=((6.579e-4, -5.178e-6), (-7.170e-4, -8.344e-4)),
+    foot_friction=0.8529)
+"""The calibrated parameters (``benchmarks/quadruped_reduced_commands.py calibrate``,
+evaluation 6683ba2a178c238b, rounded to 4 digits): the three teacher gaits within the
+issue's bounds and, as near as this model gets, the lattice under random, saturated and
+faster commands and the first learned policies' actions; stiffer, slower hips than
+:data:`GAIT_PARAMS` (17.8 rad/s, damping ratio 1.16) and feet at 0.85 of the ground's
+friction."""
 
 
 def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: float = 0.4,
@@ -116,6 +132,9 @@ def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: floa
     p = params
     condim = 1 if friction == 0 else 3  # frictionless: normal force only (both geoms say so)
     fr = f'friction="{friction!r} 0.005 0.0001" condim="{condim}"'
+    # the feet's own coefficient (priority: a foot-ground contact takes the foot's)
+    foot_fr = fr if p.foot_friction == 1.0 else (
+        f'friction="{friction * p.foot_friction!r} 0.005 0.0001" condim="{condim}" priority="1"')
     r = p.foot_radius
     leg_len = HIP_HEIGHT - r  # hip to foot axis: the foot rests on the ground at rest
     bx, by, bz = BODY_HALF
@@ -128,8 +147,8 @@ def reduced_quadruped_xml(params: ReducedParams = REDUCED_PARAMS, friction: floa
         <body name="shin{k}" pos="0 0 {-0.5 * leg_len!r}">
           <joint name="knee{k}" type="slide" axis="0 0 1" armature="{p.knee_armature!r}"/>
           <geom type="capsule" fromto="0 0 0 0 0 {-0.5 * leg_len!r}" size="{r!r}" mass="{0.2 * p.leg_mass!r}" contype="0" conaffinity="0"/>
-          <geom name="foot{k}a" type="sphere" pos="0 {FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {fr}/>
-          <geom name="foot{k}b" type="sphere" pos="0 {-FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {fr}/>
+          <geom name="foot{k}a" type="sphere" pos="0 {FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {foot_fr}/>
+          <geom name="foot{k}b" type="sphere" pos="0 {-FOOT_HALF_LENGTH!r} {-0.5 * leg_len!r}" size="{r!r}" mass="{0.4 * p.leg_mass!r}" {foot_fr}/>
         </body>
       </body>""")
     acts = []
@@ -168,6 +187,20 @@ def setpoint_matrix(params: ReducedParams) -> np.ndarray:
         S[2 * k, k], S[2 * k, 4 + k] = sg[fr]
         S[2 * k + 1, k], S[2 * k + 1, 4 + k] = lg[fr]
     return S
+
+
+def foot_speed_limit(params: ReducedParams, max_fold_rate: float) -> float:
+    """The fastest a foot can move relative to the body, m/s, when every channel's
+    rest-angle offset changes at ``max_fold_rate`` rad/s (the env's fold-rate limit):
+    per leg, the hip set-point's rate times the hip-to-foot length plus the knee
+    set-point's rate, the largest over the legs. A servo follows a rate-limited set-point
+    no faster than the set-point moves when it is not underdamped (its impulse response
+    does not change sign), and a body that walks on its feet, without a flight phase,
+    moves no faster than they do relative to it."""
+    check_positive("max_fold_rate", max_fold_rate, unit="rad/s")
+    S = np.abs(setpoint_matrix(params))
+    leg_len = HIP_HEIGHT - params.foot_radius
+    return float(max_fold_rate * np.max(S[0::2].sum(1) * leg_len + S[1::2].sum(1)))
 
 
 def build(params: ReducedParams = REDUCED_PARAMS, **kw):
