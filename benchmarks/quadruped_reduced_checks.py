@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/quadruped_reduced_checks.py table [--markdown]  # ~30 s
     .venv/bin/python benchmarks/quadruped_reduced_checks.py env_steps           # ~1 min
     .venv/bin/python benchmarks/quadruped_reduced_checks.py closed_loop [--markdown]
+    .venv/bin/python benchmarks/quadruped_reduced_checks.py switch              # ~1 min
 
 ``table``: the lattice (its recorded 20 s gaits, ``quadruped_reduced.py reference``, and
 2 s of its trot timed in this run) and each reduced variant of :data:`TABLE_ROWS` (the
@@ -21,7 +22,11 @@ amplitude over the first third of 20 s (as the lattice robot's ``growing_targets
 run closed for 20 s from there. The estimated creases are a linear function of the reduced
 state and the commands, so this readout is a linear feedback law on 28 features, not
 computation by a compliant body: it says the gaits survive closing the loop on this model.
-Records: ``results/quadruped_reduced_{table,env_steps,closed_loop}.jsonl``.
+
+``switch``: that closed loop switching gaits, trot -> walk -> bound, 20 s each, the readout
+blended into the next over 1 s: each part's speed and which gait's teacher its outputs
+match best (:func:`nearest_gait`).
+Records: ``results/quadruped_reduced_{table,env_steps,closed_loop,switch}.jsonl``.
 """
 
 from __future__ import annotations
@@ -182,47 +187,66 @@ def env_rates(seconds: float = 5.0, rounds: int = 2) -> dict:
     return row
 
 
-def closed_loop(train_seconds: float = 20.0, closed_seconds: float = 20.0,
-                noise: float = 1e-2, ridge: float = 1e-6, seed: int = 0) -> list[dict]:
-    """Train a readout on each gait's teacher-forced run and close the loop."""
+def _readout(gait: str, train_seconds: float, noise: float, ridge: float, seed: int):
+    """(robot, W, the last feature row, train MSE): a readout trained on the gait's
+    teacher-forced run of the reduced model from rest (the estimated creases + 1)."""
+    from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
+    from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
+
+    cmap = CreaseMap.load()
+    r = ReducedQuadruped(gait)
+    n = int(round(train_seconds / r.sample_period))
+    t = np.arange(n) * r.sample_period
+    z = r.targets(t) * np.clip(t / (train_seconds / 3.0), 0.05, 1.0)[:, None]
+    run = r.run(n, z)
+    X = np.hstack([cmap.predict(reduced_features(run.qpos, run.qvel, run.command)),
+                   np.ones((n, 1))])
+    w0 = int(round(1.0 / r.sample_period))  # washout
+    # the state after sample j predicts the signal of sample j + 1
+    Xtr, Ytr = X[w0:-1], z[w0 + 1:]
+    rng = np.random.default_rng(seed)
+    Xn = Xtr.copy()
+    Xn[:, :-1] += noise * rng.standard_normal((len(Xtr), X.shape[1] - 1))
+    W = np.linalg.solve(Xn.T @ Xn + ridge * np.eye(X.shape[1]), Xn.T @ Ytr)
+    return r, W, X[-1], float(np.mean((Xtr @ W - Ytr) ** 2))
+
+
+def _close(r, weights, x, nc: int):
+    """The closed loop for ``nc`` samples from feature row ``x``; ``weights(j)`` is the
+    readout at sample j. (com (nc, 3), heading (nc,), outputs (nc, 8))."""
     import mujoco
 
     from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
-    from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped, gait_outcome
 
     cmap = CreaseMap.load()
+    m, d = r.model, r.data
+    com, head, out = np.empty((nc, 3)), np.empty(nc), np.empty((nc, 8))
+    for j in range(nc):
+        out[j] = x @ weights(j)
+        u = r.command(out[j])
+        d.ctrl[:] = r.setpoints @ u
+        mujoco.mj_step(m, d, nstep=r.steps_per_sample)
+        x = np.append(cmap.predict(reduced_features(d.qpos, d.qvel, u))[0], 1.0)
+        com[j], head[j] = r.com(), r.heading()
+    return com, head, out
+
+
+def _dominant_hz(signal: np.ndarray, sample_period: float) -> float:
+    spec = np.abs(np.fft.rfft(signal - signal.mean()))
+    return float(np.fft.rfftfreq(len(signal), sample_period)[int(np.argmax(spec))])
+
+
+def closed_loop(train_seconds: float = 20.0, closed_seconds: float = 20.0,
+                noise: float = 1e-2, ridge: float = 1e-6, seed: int = 0) -> list[dict]:
+    """Train a readout on each gait's teacher-forced run and close the loop."""
+    from origami_mj.robots.quadruped.reduced_robot import gait_outcome
+
     rows = []
     for gait in GAIT_NAMES:
-        r = ReducedQuadruped(gait)
-        n = int(round(train_seconds / r.sample_period))
-        t = np.arange(n) * r.sample_period
-        z = r.targets(t) * np.clip(t / (train_seconds / 3.0), 0.05, 1.0)[:, None]
-        run = r.run(n, z)
-        X = np.hstack([cmap.predict(reduced_features(run.qpos, run.qvel, run.command)),
-                       np.ones((n, 1))])
-        w0 = int(round(1.0 / r.sample_period))  # washout
-        # the state after sample j predicts the signal of sample j + 1
-        Xtr, Ytr = X[w0:-1], z[w0 + 1:]
-        rng = np.random.default_rng(seed)
-        Xn = Xtr.copy()
-        Xn[:, :-1] += noise * rng.standard_normal((len(Xtr), X.shape[1] - 1))
-        W = np.linalg.solve(Xn.T @ Xn + ridge * np.eye(X.shape[1]), Xn.T @ Ytr)
-        train_mse = float(np.mean((Xtr @ W - Ytr) ** 2))
-        m, d = r.model, r.data
-        x = X[-1]
+        r, W, x, train_mse = _readout(gait, train_seconds, noise, ridge, seed)
         nc = int(round(closed_seconds / r.sample_period))
-        com, head, out = np.empty((nc, 3)), np.empty(nc), np.empty((nc, 8))
-        for j in range(nc):
-            out[j] = x @ W
-            u = r.command(out[j])
-            d.ctrl[:] = r.setpoints @ u
-            mujoco.mj_step(m, d, nstep=r.steps_per_sample)
-            x = np.append(cmap.predict(reduced_features(d.qpos, d.qvel, u))[0], 1.0)
-            com[j], head[j] = r.com(), r.heading()
+        com, head, out = _close(r, lambda j: W, x, nc)
         o = gait_outcome(com, np.unwrap(head), r.sample_period)
-        last = out[nc // 3:, 0]
-        spec = np.abs(np.fft.rfft(last - last.mean()))
-        freq = np.fft.rfftfreq(len(last), r.sample_period)[int(np.argmax(spec))]
         ref = r.targets(np.arange(nc) * r.sample_period)
         row = {"gait": gait, "train_seconds": train_seconds, "closed_seconds": closed_seconds,
                "noise": noise, "ridge": ridge, "seed": seed, "train_mse": train_mse,
@@ -230,11 +254,72 @@ def closed_loop(train_seconds: float = 20.0, closed_seconds: float = 20.0,
                "speed_body_lengths_per_s": o["speed"] / r.body_length,
                "heading_change_deg": o["heading_change_deg"],
                "output_rms": float(out[nc // 3:].std()), "teacher_rms": float(ref.std()),
-               "output_frequency_hz": float(freq)}
+               "output_frequency_hz": _dominant_hz(out[nc // 3:, 0], r.sample_period)}
         _append("closed_loop", row)
         rows.append(row)
         print(json.dumps(row), flush=True)
     return rows
+
+
+def nearest_gait(r, out: np.ndarray) -> dict:
+    """{gait: match} of closed-loop outputs (n, 8) against each gait's teacher signals: the
+    largest normalised correlation over the time shifts of one gait period (the gaits
+    differ in their legs' relative phases, not in frequency)."""
+    n = len(out)
+    period = int(round(1.0 / (r.frequency * r.sample_period)))
+    a = out - out.mean(axis=0)
+    match = {}
+    for g in GAIT_NAMES:
+        t = np.arange(n + period) * r.sample_period
+        ref = r.targets(t, gait=g)
+        best = -1.0
+        for lag in range(period):
+            b = ref[lag:lag + n] - ref[lag:lag + n].mean(axis=0)
+            c = float(np.sum(a * b) / (np.linalg.norm(a) * np.linalg.norm(b) + 1e-300))
+            best = max(best, c)
+        match[g] = best
+    return match
+
+
+def switch(order=("trot", "walk", "bound"), train_seconds: float = 20.0,
+           part_seconds: float = 20.0, blend_seconds: float = 1.0, noise: float = 1e-2,
+           ridge: float = 1e-6, seed: int = 0) -> dict:
+    """The closed loop switching gaits: one reduced robot, a readout trained for each gait
+    (on its own teacher-forced run), the loop started on the first and the readout
+    blended linearly into the next over ``blend_seconds`` at each part's start. Per part
+    (its last two thirds): speed, heading, the output's frequency and its match with each
+    gait's teacher (:func:`nearest_gait`)."""
+    from origami_mj.robots.quadruped.reduced_robot import gait_outcome
+
+    trained = {g: _readout(g, train_seconds, noise, ridge, seed) for g in order}
+    r, _, x, _ = trained[order[0]]
+    Ws = [trained[g][1] for g in order]
+    per = int(round(part_seconds / r.sample_period))
+    nb = max(1, int(round(blend_seconds / r.sample_period)))
+
+    def weights(j):
+        k, i = divmod(j, per)
+        if k == 0 or i >= nb:
+            return Ws[k]
+        return Ws[k - 1] + (Ws[k] - Ws[k - 1]) * (i + 1) / nb
+
+    com, head, out = _close(r, weights, x, per * len(order))
+    parts = []
+    for k, g in enumerate(order):
+        sl = slice(k * per + per // 3, (k + 1) * per)
+        o = gait_outcome(com[sl], np.unwrap(head[sl]), r.sample_period)
+        match = nearest_gait(r, out[sl])
+        parts.append({"gait": g, "speed_mm_per_s": 1e3 * o["speed"],
+                      "speed_body_lengths_per_s": o["speed"] / r.body_length,
+                      "heading_change_deg": o["heading_change_deg"],
+                      "output_frequency_hz": _dominant_hz(out[sl, 0], r.sample_period),
+                      "match": match, "nearest": max(match, key=match.get)})
+    row = {"order": list(order), "train_seconds": train_seconds,
+           "part_seconds": part_seconds, "blend_seconds": blend_seconds, "noise": noise,
+           "ridge": ridge, "seed": seed, "parts": parts}
+    _append("switch", row)
+    print(json.dumps(row), flush=True)
+    return row
 
 
 def closed_loop_markdown() -> str:
@@ -252,7 +337,7 @@ def closed_loop_markdown() -> str:
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=("table", "env_steps", "closed_loop"))
+    ap.add_argument("mode", choices=("table", "env_steps", "closed_loop", "switch"))
     ap.add_argument("--seconds", type=float, default=20.0)
     ap.add_argument("--markdown", action="store_true")
     a = ap.parse_args()
@@ -260,6 +345,8 @@ def main():
         print(table_markdown()) if a.markdown else table(a.seconds)
     elif a.mode == "env_steps":
         env_rates()
+    elif a.mode == "switch":
+        switch()
     else:
         print(closed_loop_markdown()) if a.markdown else closed_loop()
 
