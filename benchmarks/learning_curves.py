@@ -134,6 +134,13 @@ REDUCED_SLOW_ENV = ["--env-kwargs", json.dumps({"model": "reduced", "phase_obser
 RUNS["quadruped_reduced_slow"] = {
     "script": "train_ppo_quadruped.py", "steps": 3_000_000, "wall": 420,
     "args": [*RUNS["quadruped_reduced"]["args"][:-2], *REDUCED_SLOW_ENV]}
+# The same as quadruped_reduced_wide on the registered env as it is (model="reduced" only:
+# no gait clock, only a flip ends an episode, a fall forfeits nothing): do the learnable
+# settings make the reduced model learnable, or is it so by itself?
+RUNS["quadruped_reduced_defaults"] = {
+    **RUNS["quadruped_reduced_wide"],
+    "args": [*RUNS["quadruped_reduced"]["args"][:-2], "--env-kwargs",
+             json.dumps({"model": "reduced"})]}
 # Pretrained on the fast model, fine-tuned on the reference: each quadruped_reduced_wide
 # seed's final policy and observation statistics (--init-from; its run folder under
 # --runs) trained on the lattice with the learnable settings, the update size and the
