@@ -140,6 +140,14 @@ def env_ids() -> list[str]:
         k for k in gym.registry if k.startswith("origami_mj/"))
 
 
+def random_actions(space):
+    """``act()``: seeded uniform draws from the action box (+-inf bounds clipped to +-1)."""
+    lo = np.where(np.isfinite(space.low), space.low, -1.0)
+    hi = np.where(np.isfinite(space.high), space.high, 1.0)
+    rng = np.random.default_rng(SEED)
+    return lambda: rng.uniform(lo, hi).astype(space.dtype)
+
+
 def env_steps_per_second(env_id: str, seconds: float, warm: int = 3, min_steps: int = 5,
                          kwargs: dict | None = None) -> dict:
     """Env steps/s of ``env_id`` (made with ``kwargs``) under seeded uniform random
@@ -147,14 +155,7 @@ def env_steps_per_second(env_id: str, seconds: float, warm: int = 3, min_steps: 
     pays it too)."""
     env = gym.make(env_id, **(kwargs or {}))
     env.reset(seed=SEED)
-    space = env.action_space
-    lo = np.where(np.isfinite(space.low), space.low, -1.0)
-    hi = np.where(np.isfinite(space.high), space.high, 1.0)
-    rng = np.random.default_rng(SEED)
-
-    def act():
-        return rng.uniform(lo, hi).astype(space.dtype)
-
+    act = random_actions(env.action_space)
     for _ in range(warm):
         env.step(act())
     n, resets, t0 = 0, 0, time.perf_counter()
@@ -202,18 +203,15 @@ def breakdown(env_id: str, steps: int, kwargs: dict | None = None) -> dict:
         setattr(cls, h, timed(h, getattr(cls, h)))
     try:
         env.reset(seed=SEED)
-        space = env.action_space
-        lo = np.where(np.isfinite(space.low), space.low, -1.0)
-        hi = np.where(np.isfinite(space.high), space.high, 1.0)
-        rng = np.random.default_rng(SEED)
+        act = random_actions(env.action_space)
         for _ in range(20):  # warm
-            env.step(rng.uniform(lo, hi))
+            env.step(act())
         spent.clear()
         stepper = env._stepper()
         stepper.physics_seconds = 0.0
         t0 = time.perf_counter()
         for _ in range(steps):
-            _, _, term, _, _ = env.step(rng.uniform(lo, hi))
+            _, _, term, _, _ = env.step(act())
             if term:
                 env.reset()
         wall = time.perf_counter() - t0

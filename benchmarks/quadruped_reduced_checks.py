@@ -32,6 +32,7 @@ Records: ``results/quadruped_reduced_{table,env_steps,closed_loop,switch}.jsonl`
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import sys
@@ -187,13 +188,21 @@ def env_rates(seconds: float = 5.0, rounds: int = 2) -> dict:
     return row
 
 
+@functools.lru_cache(maxsize=1)
+def _crease_map():
+    """The reduced model's crease estimate (its file read once per process)."""
+    from origami_mj.robots.quadruped.reduced_creases import CreaseMap
+
+    return CreaseMap.load()
+
+
 def _readout(gait: str, train_seconds: float, noise: float, ridge: float, seed: int):
     """(robot, W, the last feature row, train MSE): a readout trained on the gait's
     teacher-forced run of the reduced model from rest (the estimated creases + 1)."""
-    from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
+    from origami_mj.robots.quadruped.reduced_creases import reduced_features
     from origami_mj.robots.quadruped.reduced_robot import ReducedQuadruped
 
-    cmap = CreaseMap.load()
+    cmap = _crease_map()
     r = ReducedQuadruped(gait)
     n = int(round(train_seconds / r.sample_period))
     t = np.arange(n) * r.sample_period
@@ -216,9 +225,9 @@ def _close(r, weights, x, nc: int):
     readout at sample j. (com (nc, 3), heading (nc,), outputs (nc, 8))."""
     import mujoco
 
-    from origami_mj.robots.quadruped.reduced_creases import CreaseMap, reduced_features
+    from origami_mj.robots.quadruped.reduced_creases import reduced_features
 
-    cmap = CreaseMap.load()
+    cmap = _crease_map()
     m, d = r.model, r.data
     com, head, out = np.empty((nc, 3)), np.empty(nc), np.empty((nc, 8))
     for j in range(nc):

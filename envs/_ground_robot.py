@@ -82,20 +82,19 @@ class GroundRobotEnv(ReservoirRobotEnv):
         self._upright = 1.0  # until the first observation measures it
 
     def _obs(self) -> np.ndarray:
-        obs, upright = type(self)._obs_batch([self], [self.robot.sim])
+        obs, upright = type(self)._obs_batch([self], [self.robot.data])
         self._upright = upright[0]
         return obs[0]
 
     @classmethod
-    def _obs_batch(cls, envs, sims, datas=None, body=None, phi=None,
+    def _obs_batch(cls, envs, datas, body=None, phi=None,
                    anchored=None) -> tuple[np.ndarray, np.ndarray]:
         """(n, obs_dim) observations of the worlds and (n,) the z of their mean facet
-        normals (``sims``: their robots' simulations; ``datas``, ``body``, ``phi``,
-        ``anchored``: their data list, :class:`~origami_mj.simulation.body_state.
-        BodyState` rows, sensors and anchor states, if at hand)."""
+        normals (``datas``: their MjData list; ``body``, ``phi``, ``anchored``: their
+        :class:`~origami_mj.simulation.body_state.BodyState` rows, sensors and anchor
+        states, if at hand)."""
         e0 = envs[0]
         r0 = e0.robot
-        datas = [s.data for s in sims] if datas is None else datas
         if phi is None:
             phi = gather(datas, "sensordata", 0, len(r0.sensors))
         if body is None:
@@ -157,8 +156,6 @@ class GroundRobotEnv(ReservoirRobotEnv):
             sel = None if every else alive
             live = envs if every else [envs[i] for i in alive]
             datas = step.datas if every else [step.datas[i] for i in alive]
-            sims = step.memo("sims", lambda: [e.robot.sim for e in envs])
-            sims = sims if every else [sims[i] for i in alive]
             ns = len(e0.robot.sensors)
             body, c0 = step.out["body"][:, 1], step.body_before
             phi = step.field("sensordata", 0, ns)
@@ -166,7 +163,7 @@ class GroundRobotEnv(ReservoirRobotEnv):
                 body, c0, phi = body[alive], c0[alive], phi[alive]
             c0, c1 = c0[:, BodyState.COM], body[:, BodyState.COM]
             com[alive] = c1
-            obs[alive], upright = cls._obs_batch(live, sims, datas, body, phi,
+            obs[alive], upright = cls._obs_batch(live, datas, body, phi,
                                                  anchored if every else anchored[alive])
             step.rows("_upright").set(upright, sel)
             d = c1 - c0

@@ -31,6 +31,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import pickle
 import sys
 import time
 
@@ -218,8 +219,6 @@ def initialise_from(model, train_env, run_dir: str, name: str) -> None:
                              f"is not this env's {b.shape}")
     model.policy.load_state_dict(src.policy.state_dict())
     with open(norm_path, "rb") as f:
-        import pickle
-
         stats = pickle.load(f)
     if not isinstance(stats, VecNormalize):
         raise ValueError(f"--init-from={run_dir!r} is invalid: {norm_path} is not a VecNormalize")

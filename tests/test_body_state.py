@@ -17,7 +17,6 @@ from origami_mj.mjcf import build
 from origami_mj.robots.posture import mean_normal_z
 from origami_mj.simulation import LatticeSimulation
 from origami_mj.simulation.body_state import BodyState
-from origami_mj.simulation.simulator import node_velocities_of
 from origami_mj.simulation.world_states import addresses, gather, step_worlds
 
 from helpers import driven_scene, sheet
@@ -25,7 +24,7 @@ from helpers import driven_scene, sheet
 
 def _reference(sim, masses, faces):
     x = sim.node_positions()
-    v = node_velocities_of([sim])[0]
+    v = sim.node_velocities()
     return masses @ x / masses.sum(), masses @ v / masses.sum(), mean_normal_z(x, faces)
 
 

@@ -80,20 +80,6 @@ def node_positions_of(sims, datas=None, nodes=None, qpos=None) -> np.ndarray:
     return x
 
 
-def node_velocities_of(sims, datas=None, qvel=None) -> np.ndarray:
-    """(n, nodes, 3) node velocities, m/s (each one's ``node_velocities``, for all;
-    ``datas``: the sims' data list, ``qvel``: their (n, nv) qvel rows, if at hand)."""
-    s0 = sims[0]
-    if qvel is None:
-        qvel = gather([s.data for s in sims] if datas is None else datas, "qvel")
-    if s0._qblock is not None:
-        return np.array(qvel[:, s0._qblock].reshape(len(qvel), -1, 3))  # a new array
-    free, adr = s0._free, s0._qadr[s0._free]
-    v = np.zeros((len(sims), s0.pattern.n_nodes, 3))
-    v[:, free] = qvel[:, adr]
-    return v
-
-
 @dataclass
 class Recording:
     """Time series from :meth:`LatticeSimulation.run` (SI units)."""

@@ -26,6 +26,7 @@ import weakref
 import numpy as np
 
 from origami_mj.mjcf.plugin import load_plugin
+from origami_mj.simulation import body_state
 
 _lib = None
 _P = ctypes.c_void_p
@@ -324,7 +325,7 @@ def step_worlds(pool: WorldPool | None, models: np.ndarray, datas: np.ndarray,
         rules, mems = switches.rules_at, switches.memories_at
     body_out = body_at = None
     if body is not None:
-        body_out = np.empty((n, 2, 10))
+        body_out = np.empty((n, 2, body_state.SIZE))
         body_at = body_out.ctypes.data
         arrays = {} if arrays is None else arrays
         arrays["body"] = body_out
